@@ -456,37 +456,6 @@ pub fn slerp(a: &[f32], b: &[f32], u: f32, out: &mut [f32]) -> Result<()> {
     Ok(())
 }
 
-/// Allocates `len` zeroed f32 that outlive the call, for WASM-resident buffers that
-/// JavaScript views as a `Float32Array`. Free with [`free_f32`] and the same `len`.
-///
-/// The memory is a `Vec<f32>` whose capacity is exactly `len` (made exact by going through
-/// `Box<[f32]>`, since `Vec` only promises "at least" the requested capacity), leaked.
-/// For `len == 0` it returns a dangling, aligned, non-null pointer (no allocation).
-/// If the allocation fails it returns null instead of aborting, so the binding can raise
-/// an error.
-#[must_use]
-pub fn alloc_f32(len: usize) -> *mut f32 {
-    let mut v: Vec<f32> = Vec::new();
-    if v.try_reserve_exact(len).is_err() {
-        return ptr::null_mut();
-    }
-    v.resize(len, 0.0);
-    Box::into_raw(v.into_boxed_slice()).cast::<f32>()
-}
-
-/// Frees a buffer from [`alloc_f32`]. Null or `len == 0` does nothing.
-///
-/// # Safety
-/// `ptr` must be null, or a pointer returned by [`alloc_f32`]`(len)` with this same `len`
-/// and not freed before. No view of the buffer may be used afterwards.
-pub unsafe fn free_f32(ptr: *mut f32, len: usize) {
-    if ptr.is_null() || len == 0 {
-        return;
-    }
-    // SAFETY: by the contract, `ptr` and `len` are exactly what alloc_f32 leaked.
-    drop(Box::from_raw(ptr::slice_from_raw_parts_mut(ptr, len)));
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -922,26 +891,6 @@ mod tests {
             );
         }
         assert!(slerp(&a, &a, -0.0, &mut out).is_ok());
-    }
-
-    #[test]
-    fn alloc_free_round_trip() {
-        let p = alloc_f32(10);
-        assert!(!p.is_null());
-        unsafe {
-            let s = std::slice::from_raw_parts_mut(p, 10);
-            assert!(s.iter().all(|&x| x == 0.0));
-            s.copy_from_slice(&[1.0; 10]);
-            free_f32(p, 10);
-        }
-        let empty = alloc_f32(0);
-        assert!(!empty.is_null());
-        unsafe {
-            free_f32(empty, 0);
-            free_f32(ptr::null_mut(), 5);
-        }
-        // Impossible sizes fail with null, not a panic or an abort.
-        assert!(alloc_f32(usize::MAX / 2).is_null());
     }
 
     fn unit_quat_strategy() -> impl Strategy<Value = [f32; 4]> {

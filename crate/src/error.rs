@@ -24,11 +24,14 @@ pub enum ErrorCode {
     NotInitialized = 7,
     /// An argument that is not one of the accepted names (an Euler order, a frame).
     InvalidArgument = 8,
+    /// The wasm module crashed (a trap) and was restarted; the buffers it held are gone
+    /// (raised by the TS layer only).
+    CoreReset = 9,
 }
 
 impl ErrorCode {
     /// Every code, in numeric order.
-    pub const ALL: [ErrorCode; 8] = [
+    pub const ALL: [ErrorCode; 9] = [
         ErrorCode::ZeroQuaternion,
         ErrorCode::ZeroAxis,
         ErrorCode::NotFinite,
@@ -37,6 +40,7 @@ impl ErrorCode {
         ErrorCode::Parse,
         ErrorCode::NotInitialized,
         ErrorCode::InvalidArgument,
+        ErrorCode::CoreReset,
     ];
 
     /// The stable name, as JavaScript sees it.
@@ -51,6 +55,7 @@ impl ErrorCode {
             ErrorCode::Parse => "PARSE",
             ErrorCode::NotInitialized => "NOT_INITIALIZED",
             ErrorCode::InvalidArgument => "INVALID_ARGUMENT",
+            ErrorCode::CoreReset => "CORE_RESET",
         }
     }
 

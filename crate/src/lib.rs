@@ -15,6 +15,7 @@
 //! - Nothing panics: every failure is an [`error::Error`] with a stable [`error::ErrorCode`].
 
 pub mod bindings;
+pub mod buffers;
 pub mod bulk;
 pub mod error;
 pub mod euler;

@@ -254,8 +254,14 @@ function buildWasm() {
     const glue = fs.readFileSync(gluePath, 'utf8');
     const glueDefault = `module_or_path = new URL('${g}_bg.wasm', import.meta.url);`;
     if (!glue.includes(glueDefault)) stop(`the wasm-bindgen glue no longer contains ${glueDefault}; update run.mjs`);
-    fs.writeFileSync(abs(`${GENERATED}/${g}.js`), glue.replace(glueDefault, "throw new Error('quatlab: init() passes the .wasm to load');"));
-    fs.copyFileSync(path.join(first.outDir, `${g}.d.ts`), abs(`${GENERATED}/${g}.d.ts`));
+    // After a trap the instance is broken for good (web/src/core/wasm.ts): the glue gets a
+    // way to replace it with a fresh one of the module it compiled.
+    const reinit = '\n// Added by run.mjs: a fresh instance of the same module, after a trap.\n' +
+      'export function __quatlab_reinit() { wasm = undefined; return initSync({ module: wasmModule }); }\n';
+    if (!/^let wasmModule, wasmInstance, wasm;$/m.test(glue)) stop('the wasm-bindgen glue no longer declares `let wasmModule, wasmInstance, wasm;`; update run.mjs');
+    fs.writeFileSync(abs(`${GENERATED}/${g}.js`), glue.replace(glueDefault, "throw new Error('quatlab: init() passes the .wasm to load');") + reinit);
+    const types = fs.readFileSync(path.join(first.outDir, `${g}.d.ts`), 'utf8');
+    fs.writeFileSync(abs(`${GENERATED}/${g}.d.ts`), `${types}\n/** A fresh instance of the module loaded, after a trap (added by run.mjs). */\nexport function __quatlab_reinit(): InitOutput;\n`);
   }
   for (const v of VARIANTS) fs.copyFileSync(v.optimized, abs(`${GENERATED}/${v.out}`));
   fs.rmSync(tmp, { recursive: true, force: true });

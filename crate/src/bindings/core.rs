@@ -1,8 +1,9 @@
 //! The core module's exports: quaternion operations, traces and the bulk f32 buffers.
 
-use super::{fail, object, write, SCRATCH};
+use super::{fail, traced, write, SCRATCH};
+use crate::buffers::Buffers;
 use crate::error::Result;
-use crate::{bulk, euler, quat, slerp, trace};
+use crate::{euler, quat, slerp, trace};
 use glam::{DQuat, DVec3};
 use wasm_bindgen::prelude::*;
 
@@ -198,21 +199,21 @@ pub fn q_nlerp(aw: f64, ax: f64, ay: f64, az: f64, bw: f64, bx: f64, by: f64, bz
 #[wasm_bindgen]
 #[allow(clippy::too_many_arguments)]
 pub fn trace_slerp(aw: f64, ax: f64, ay: f64, az: f64, bw: f64, bx: f64, by: f64, bz: f64, u: f64, shortest: bool) -> JsValue {
-    object(slerp::trace_slerp(q(aw, ax, ay, az), q(bw, bx, by, bz), u, shortest))
+    traced(|| slerp::trace_slerp(q(aw, ax, ay, az), q(bw, bx, by, bz), u, shortest))
 }
 
 /// The derivation of r = q p q⁻¹ from a quaternion (`undefined` on error).
 #[wasm_bindgen]
 pub fn derive_rotation_quaternion(w: f64, x: f64, y: f64, z: f64, vx: f64, vy: f64, vz: f64) -> JsValue {
     let input = trace::RotationInput::Quaternion(q(w, x, y, z));
-    object(trace::derive_rotation(input, DVec3::new(vx, vy, vz)))
+    traced(|| trace::derive_rotation(input, DVec3::new(vx, vy, vz)))
 }
 
 /// The derivation of r = q p q⁻¹ from an axis and an angle in radians (`undefined` on error).
 #[wasm_bindgen]
 pub fn derive_rotation_axis_angle(ax: f64, ay: f64, az: f64, angle: f64, vx: f64, vy: f64, vz: f64) -> JsValue {
     let input = trace::RotationInput::AxisAngle { axis: DVec3::new(ax, ay, az), angle };
-    object(trace::derive_rotation(input, DVec3::new(vx, vy, vz)))
+    traced(|| trace::derive_rotation(input, DVec3::new(vx, vy, vz)))
 }
 
 /// The Hamilton product a b with its terms (s s′, v·v′, v×v′, s v′, s′ v), for the compose
@@ -220,52 +221,60 @@ pub fn derive_rotation_axis_angle(ax: f64, ay: f64, az: f64, angle: f64, vx: f64
 #[wasm_bindgen]
 #[allow(clippy::too_many_arguments)]
 pub fn derive_product(aw: f64, ax: f64, ay: f64, az: f64, bw: f64, bx: f64, by: f64, bz: f64) -> JsValue {
-    object(trace::trace_product(q(aw, ax, ay, az), q(bw, bx, by, bz)))
+    traced(|| trace::trace_product(q(aw, ax, ay, az), q(bw, bx, by, bz)))
 }
 
-/// Allocates `len` zeroed f32 in wasm memory for a JS-side buffer.
-#[wasm_bindgen]
-pub fn buffer_alloc(len: usize) -> *mut f32 {
-    bulk::alloc_f32(len)
+thread_local! {
+    static BUFFERS: std::cell::RefCell<Buffers> = std::cell::RefCell::new(Buffers::default());
 }
 
-/// Frees a buffer from [`buffer_alloc`].
-///
-/// # Safety
-/// `ptr` and `len` must come from one `buffer_alloc` call, freed once (the JS class ensures it).
-#[wasm_bindgen]
-pub unsafe fn buffer_free(ptr: *mut f32, len: usize) {
-    unsafe { bulk::free_f32(ptr, len) }
+fn buffers<T>(f: impl FnOnce(&mut Buffers) -> Result<T>) -> Result<T> {
+    BUFFERS.with(|b| f(&mut b.borrow_mut()))
 }
 
-/// out_i = a_i b_i over `count` quaternions (x, y, z, w each).
-///
-/// # Safety
-/// Pointers from `buffer_alloc`, each of at least 4·count f32 (the JS API checks counts).
+/// A zeroed buffer of `count` elements of `stride` floats (3 or 4) in wasm memory; returns
+/// its handle, or 0 after recording the error (a size that overflows or does not fit).
 #[wasm_bindgen]
-pub unsafe fn multiply_buffers(a: *const f32, b: *const f32, out: *mut f32, count: usize) {
-    unsafe { bulk::multiply_raw(a, b, out, count) }
+pub fn buffer_create(count: u32, stride: u32) -> u32 {
+    buffers(|b| b.create(count as usize, stride as usize)).unwrap_or_else(fail_zero)
 }
 
-/// out_i = q_i v_i q_i⁻¹ over `count` unit quaternions and vectors (x, y, z each).
-///
-/// # Safety
-/// As [`multiply_buffers`], with 3·count f32 for `v` and `out`.
-#[wasm_bindgen]
-pub unsafe fn rotate_buffer(q: *const f32, v: *const f32, out: *mut f32, count: usize) {
-    unsafe { bulk::rotate_raw(q, v, out, count) }
-}
-
-/// out_i = slerp(a_i, b_i, u), shortest path, for unit quaternions; returns a status (u is
-/// checked here).
-///
-/// # Safety
-/// As [`multiply_buffers`].
-#[wasm_bindgen]
-pub unsafe fn slerp_buffers(a: *const f32, b: *const f32, u: f64, out: *mut f32, count: usize) -> u32 {
-    if let Err(e) = slerp::check_u(u) {
-        return fail(e);
-    }
-    unsafe { bulk::slerp_raw(a, b, u as f32, out, count) };
+fn fail_zero(e: crate::error::Error) -> u32 {
+    fail(e);
     0
+}
+
+/// 0, or the code of the error recorded.
+fn done(r: Result<()>) -> u32 {
+    r.map_or_else(fail, |()| 0)
+}
+
+/// Where the buffer of `handle` starts in wasm memory (0 if it is not live).
+#[wasm_bindgen]
+pub fn buffer_address(handle: u32) -> usize {
+    BUFFERS.with(|b| b.borrow().address(handle).map_or(0, |p| p as usize))
+}
+
+/// Frees a buffer; a dead handle does nothing.
+#[wasm_bindgen]
+pub fn buffer_release(handle: u32) {
+    BUFFERS.with(|b| b.borrow_mut().release(handle));
+}
+
+/// out_i = a_i b_i over the quaternions of three buffers (handles); returns a status.
+#[wasm_bindgen]
+pub fn multiply_buffers(a: u32, b: u32, out: u32) -> u32 {
+    done(buffers(|bs| bs.multiply(a, b, out)))
+}
+
+/// out_i = q_i v_i q_i⁻¹ over unit quaternions and vectors (handles); returns a status.
+#[wasm_bindgen]
+pub fn rotate_buffer(q: u32, v: u32, out: u32) -> u32 {
+    done(buffers(|bs| bs.rotate(q, v, out)))
+}
+
+/// out_i = slerp(a_i, b_i, u), shortest path, for unit quaternions (handles); returns a status.
+#[wasm_bindgen]
+pub fn slerp_buffers(a: u32, b: u32, u: f64, out: u32) -> u32 {
+    done(buffers(|bs| bs.slerp(a, b, u, out)))
 }

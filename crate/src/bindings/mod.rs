@@ -56,6 +56,23 @@ pub(crate) fn object<T: serde::Serialize>(r: Result<T>) -> JsValue {
     }
 }
 
+/// How much free memory a trace must find before it starts: far more than any trace needs,
+/// so that its own allocations do not fail. A failed allocation would abort the module,
+/// leaving a trap and a heap mid-update behind; this fails softly instead.
+const TRACE_HEADROOM: usize = 256 * 1024;
+
+/// [`object`] of `f()`, or `OUT_OF_RANGE` when wasm memory is nearly full.
+#[cfg_attr(not(feature = "core-exports"), allow(dead_code))]
+pub(crate) fn traced<T: serde::Serialize>(f: impl FnOnce() -> Result<T>) -> JsValue {
+    let mut probe: Vec<u8> = Vec::new();
+    if probe.try_reserve_exact(TRACE_HEADROOM).is_err() {
+        let message = "wasm memory is full (free some quaternion or vector buffers): no room for the derivation";
+        return object::<()>(Err(Error::new(ErrorCode::OutOfRange, message)));
+    }
+    drop(probe);
+    object(f())
+}
+
 /// Address of the f64 scratch area in wasm memory (16 values).
 #[wasm_bindgen]
 pub fn scratch_ptr() -> *const f64 {

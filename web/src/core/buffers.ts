@@ -1,62 +1,104 @@
 // WASM-resident f32 storage for bulk operations: the data never crosses the boundary.
+//
+// Rust owns each buffer and its length (crate/src/buffers.rs); this side holds a handle, so
+// no size or pointer computed here is trusted by the kernels.
+//
+// Memory and views: a buffer's memory goes back to the core when the buffer is freed and
+// no `Float32Array` from `array()` is reachable any more. A view kept by mistake after
+// `free()` (or after the buffer was collected) therefore still shows the old, now unused,
+// data, never another buffer's. Buffers never viewed are returned at `free()` at once.
 import { QuatError } from './errors.js';
-import { check, core } from './wasm.js';
+import { check, core, coreGeneration } from './wasm.js';
 
-// A buffer dropped without free() is freed when collected (free() is still the way:
-// collection may come late, or never).
-const finalizer = new FinalizationRegistry<{ ptr: number; len: number }>(({ ptr, len }) => {
-  core().buffer_free(ptr, len);
+/** What holds a buffer's memory: the buffer itself, and every view made of it. */
+interface Lease {
+  readonly handle: number;
+  readonly generation: number;
+}
+
+// A lease dropped by its buffer and all its views returns the memory (to the core instance
+// it came from: after a reset the old instance is gone, and so is the memory).
+const finalizer = new FinalizationRegistry<Lease>(({ handle, generation }) => {
+  if (generation === coreGeneration()) core().buffer_release(handle);
 });
+const leaseOfView = new WeakMap<Float32Array, Lease>();
+
+// The largest count the core can be asked for (a u32); larger ones cannot fit anyway.
+const MAX_COUNT = 0xffff_ffff;
 
 abstract class WasmBuffer {
   /** How many quaternions or vectors the buffer holds. */
   readonly count: number;
-  #ptr: number;
-  #len: number;
+  #lease: Lease | undefined;
+  #address: number;
+  #length: number;
+  #viewed = false;
   #view = new Float32Array(0);
-  #token = {};
 
-  protected constructor(count: number, stride: number, what: string) {
-    if (!Number.isSafeInteger(count) || count < 0) {
-      throw new QuatError('INVALID_ARGUMENT', `${what} count must be a non-negative integer, got ${String(count)}`);
+  protected constructor(count: unknown, stride: 3 | 4) {
+    const what = new.target.name;
+    if (typeof count !== 'number' || !Number.isSafeInteger(count) || count < 0) {
+      throw new QuatError('INVALID_ARGUMENT', `${what} count must be a non-negative integer, got ${describeCount(count)}`);
     }
+    if (count > MAX_COUNT) throw new QuatError('OUT_OF_RANGE', `${what} of ${count} elements does not fit in wasm memory`);
+    const wasm = core();
+    const handle = wasm.buffer_create(count, stride);
+    check(handle === 0 ? wasm.last_error_code() : 0);
     this.count = count;
-    this.#len = count * stride;
-    this.#ptr = core().buffer_alloc(this.#len);
-    if (this.#ptr === 0) {
-      throw new QuatError('OUT_OF_RANGE', `${what} of ${count} elements does not fit in wasm memory`);
-    }
-    finalizer.register(this, { ptr: this.#ptr, len: this.#len }, this.#token);
+    this.#length = count * stride;
+    this.#address = wasm.buffer_address(handle);
+    this.#lease = { handle, generation: coreGeneration() };
+    finalizer.register(this.#lease, { ...this.#lease }, this.#lease);
   }
 
   /**
    * The contents as a `Float32Array` view into wasm memory. Re-acquire it after any call
    * that may grow memory (allocating another buffer): a view made before growth is detached.
-   * @throws QuatError `INVALID_ARGUMENT` after {@link free}.
+   * @throws QuatError `INVALID_ARGUMENT` after {@link free}; `CORE_RESET` if the core was
+   *   restarted after a crash since the buffer was made.
    */
   array(): Float32Array {
+    const lease = this.live();
     const memory = core().memory;
     if (this.#view.buffer !== memory.buffer) {
-      this.#view = new Float32Array(memory.buffer, this.pointer(), this.#len);
+      this.#view = new Float32Array(memory.buffer, this.#address, this.#length);
+      leaseOfView.set(this.#view, lease);
+      this.#viewed = true;
     }
     return this.#view;
   }
 
-  /** @internal The address in wasm memory. */
-  pointer(): number {
-    if (this.#ptr === 0) {
-      throw new QuatError('INVALID_ARGUMENT', `${this.constructor.name} was freed`);
-    }
-    return this.#ptr;
+  /** @internal The handle the core knows the buffer by. */
+  handle(): number {
+    return this.live().handle;
   }
 
-  /** Releases the wasm memory; the buffer cannot be used afterwards. Calling it twice is harmless. */
+  private live(): Lease {
+    const lease = this.#lease;
+    if (lease === undefined) throw new QuatError('INVALID_ARGUMENT', `${this.constructor.name} was freed`);
+    if (lease.generation !== coreGeneration()) {
+      throw new QuatError(
+        'CORE_RESET',
+        `${this.constructor.name} is gone: the core was restarted after a crash since it was made; make a new one`,
+      );
+    }
+    return lease;
+  }
+
+  /**
+   * Ends the buffer: it cannot be used afterwards (calling free() twice is harmless). Its
+   * memory is reused once no view of it from {@link array} is reachable, so a view kept by
+   * mistake never shows another buffer's data.
+   */
   free(): void {
-    if (this.#ptr === 0) return;
-    finalizer.unregister(this.#token);
-    core().buffer_free(this.#ptr, this.#len);
-    this.#ptr = 0;
+    const lease = this.#lease;
+    if (lease === undefined) return;
+    this.#lease = undefined;
     this.#view = new Float32Array(0);
+    if (!this.#viewed) {
+      finalizer.unregister(lease);
+      if (lease.generation === coreGeneration()) core().buffer_release(lease.handle);
+    }
   }
 
   /** Frees the buffer at the end of a `using` block. */
@@ -65,69 +107,71 @@ abstract class WasmBuffer {
   }
 }
 
+function describeCount(count: unknown): string {
+  return typeof count === 'bigint' ? `${count}n` : typeof count === 'symbol' ? 'a Symbol' : typeof count === 'string' ? JSON.stringify(count) : String(count as never);
+}
+
 /** `count` quaternions in wasm memory, f32, stored x, y, z, w (three.js and GPU order). */
 export class QuaternionBuffer extends WasmBuffer {
-  /** @throws QuatError `INVALID_ARGUMENT` if count is not a non-negative integer. */
+  /**
+   * @throws QuatError `INVALID_ARGUMENT` if count is not a non-negative integer;
+   *   `OUT_OF_RANGE` if it does not fit in wasm memory.
+   */
   constructor(count: number) {
-    super(count, 4, 'QuaternionBuffer');
+    super(count, 4);
   }
 }
 
 /** `count` 3D vectors in wasm memory, f32, stored x, y, z. */
 export class Vector3Buffer extends WasmBuffer {
-  /** @throws QuatError `INVALID_ARGUMENT` if count is not a non-negative integer. */
+  /**
+   * @throws QuatError `INVALID_ARGUMENT` if count is not a non-negative integer;
+   *   `OUT_OF_RANGE` if it does not fit in wasm memory.
+   */
   constructor(count: number) {
-    super(count, 3, 'Vector3Buffer');
+    super(count, 3);
   }
 }
 
-function sameCount(buffers: [string, WasmBuffer, new (n: number) => WasmBuffer][]): number {
-  for (const [name, buffer, kind] of buffers) {
-    if (!(buffer instanceof kind)) {
-      throw new QuatError('INVALID_ARGUMENT', `${name} must be a ${kind.name}, got ${String(buffer)}`);
-    }
+/** The handle of argument `name`, which must be a live buffer of class `kind`. */
+function handleOf(name: string, buffer: unknown, kind: typeof QuaternionBuffer | typeof Vector3Buffer): number {
+  if (!(buffer instanceof kind)) {
+    const got = buffer instanceof WasmBuffer ? `a ${buffer.constructor.name}` : typeof buffer === 'object' ? String(buffer && buffer.constructor?.name) : typeof buffer;
+    throw new QuatError('INVALID_ARGUMENT', `${name} must be a ${kind.name}, got ${got}`);
   }
-  const count = buffers[0][1].count;
-  const other = buffers.find(([, b]) => b.count !== count);
-  if (other) {
-    throw new QuatError(
-      'INVALID_ARGUMENT',
-      `buffer counts differ: ${buffers[0][0]} holds ${count}, ${other[0]} holds ${other[1].count}`,
-    );
-  }
-  return count;
+  return buffer.handle();
 }
 
 /**
  * out_i = a_i · b_i (Hamilton product) for every i. `out` may be `a` or `b` (in place).
- * @throws QuatError `INVALID_ARGUMENT` for buffers of other kinds or counts, or freed.
+ * @throws QuatError `INVALID_ARGUMENT` for buffers of other kinds or counts, or freed;
+ *   `CORE_RESET` for buffers lost in a restart of the core.
  */
 export function multiplyBuffers(a: QuaternionBuffer, b: QuaternionBuffer, out: QuaternionBuffer): void {
-  const count = sameCount([['a', a, QuaternionBuffer], ['b', b, QuaternionBuffer], ['out', out, QuaternionBuffer]]);
-  core().multiply_buffers(a.pointer(), b.pointer(), out.pointer(), count);
+  const handles = [handleOf('a', a, QuaternionBuffer), handleOf('b', b, QuaternionBuffer), handleOf('out', out, QuaternionBuffer)];
+  check(core().multiply_buffers(handles[0], handles[1], handles[2]));
 }
 
 /**
  * out_i = q_i v_i q_i⁻¹: q_i applied to v_i, for unit quaternions q_i (as in GPU buffers;
  * normalize them first otherwise). `out` may be `v`.
- * @throws QuatError `INVALID_ARGUMENT` for buffers of other kinds or counts, or freed.
+ * @throws QuatError `INVALID_ARGUMENT` for buffers of other kinds or counts, or freed;
+ *   `CORE_RESET` for buffers lost in a restart of the core.
  */
 export function rotateBuffer(q: QuaternionBuffer, v: Vector3Buffer, out: Vector3Buffer): void {
-  const count = sameCount([['v', v, Vector3Buffer], ['out', out, Vector3Buffer]]);
-  sameCount([['q', q, QuaternionBuffer]]);
-  if (q.count !== count) {
-    throw new QuatError('INVALID_ARGUMENT', `buffer counts differ: q holds ${q.count}, v holds ${count}`);
-  }
-  core().rotate_buffer(q.pointer(), v.pointer(), out.pointer(), count);
+  const handles = [handleOf('q', q, QuaternionBuffer), handleOf('v', v, Vector3Buffer), handleOf('out', out, Vector3Buffer)];
+  check(core().rotate_buffer(handles[0], handles[1], handles[2]));
 }
 
 /**
  * out_i = slerp(a_i, b_i, u) on the short way, for unit quaternions, with a trig-free
  * polynomial (Eberly 2011) accurate to 1e-6. `out` may be `a` or `b`.
  * @param u - in the closed interval [0, 1], the same for every pair.
- * @throws QuatError `OUT_OF_RANGE` / `NOT_FINITE` for u; `INVALID_ARGUMENT` for buffers.
+ * @throws QuatError `OUT_OF_RANGE` / `NOT_FINITE` for u; `INVALID_ARGUMENT` for buffers
+ *   (or a u that is not a number); `CORE_RESET` for buffers lost in a restart of the core.
  */
 export function slerpBuffers(a: QuaternionBuffer, b: QuaternionBuffer, u: number, out: QuaternionBuffer): void {
-  const count = sameCount([['a', a, QuaternionBuffer], ['b', b, QuaternionBuffer], ['out', out, QuaternionBuffer]]);
-  check(core().slerp_buffers(a.pointer(), b.pointer(), u, out.pointer(), count));
+  const handles = [handleOf('a', a, QuaternionBuffer), handleOf('b', b, QuaternionBuffer), handleOf('out', out, QuaternionBuffer)];
+  if (typeof u !== 'number') throw new QuatError('INVALID_ARGUMENT', `u must be a number, got ${typeof u}`);
+  check(core().slerp_buffers(handles[0], handles[1], u, handles[2]));
 }

@@ -1,8 +1,13 @@
-import { derive_product, derive_rotation_axis_angle, derive_rotation_quaternion } from '../generated/quatlab.js';
+import * as glue from '../generated/quatlab.js';
+import { describe, finite, quat } from './args.js';
 import { QuatError } from './errors.js';
 import type { Wxyz } from './interpolate.js';
 import { type AngleUnit, Quaternion, type Vec3, toRadians, vec3 } from './quaternion.js';
-import { core, lastError } from './wasm.js';
+import { core, coreCall, lastError } from './wasm.js';
+
+const derive_product = coreCall(glue.derive_product);
+const derive_rotation_axis_angle = coreCall(glue.derive_rotation_axis_angle);
+const derive_rotation_quaternion = coreCall(glue.derive_rotation_quaternion);
 
 type V3 = [number, number, number];
 
@@ -87,14 +92,14 @@ export function deriveRotation(rotation: Quaternion | AxisAngleInput, v: Vec3): 
     derivation = derive_rotation_quaternion(q.w, q.x, q.y, q.z, v[0], v[1], v[2]);
   } else {
     if (typeof rotation !== 'object' || rotation === null) {
-      throw new QuatError('INVALID_ARGUMENT', `rotation must be a Quaternion or { axis, angle }, got ${String(rotation)}`);
+      throw new QuatError('INVALID_ARGUMENT', `rotation must be a Quaternion or { axis, angle }, got ${describe(rotation)}`);
     }
     const { axis, angle, unit = 'rad' } = rotation;
     vec3('axis', axis);
     derivation = derive_rotation_axis_angle(axis[0], axis[1], axis[2], toRadians(angle, unit), v[0], v[1], v[2]);
   }
   if (derivation === undefined) throw lastError();
-  return derivation as RotationDerivation;
+  return finite('the derivation of q p q⁻¹', derivation as RotationDerivation);
 }
 
 /**
@@ -105,11 +110,10 @@ export function deriveRotation(rotation: Quaternion | AxisAngleInput, v: Vec3): 
  * @throws QuatError `NOT_FINITE` (a non-finite component or an overflowing product), `INVALID_ARGUMENT`.
  */
 export function deriveProduct(a: Quaternion, b: Quaternion): HamiltonTerms {
-  if (!(a instanceof Quaternion) || !(b instanceof Quaternion)) {
-    throw new QuatError('INVALID_ARGUMENT', `deriveProduct takes two Quaternions, got ${String(a)} and ${String(b)}`);
-  }
+  quat('a', a);
+  quat('b', b);
   core();
   const terms: unknown = derive_product(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z);
   if (terms === undefined) throw lastError();
-  return terms as HamiltonTerms;
+  return finite('the product', terms as HamiltonTerms);
 }

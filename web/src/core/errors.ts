@@ -1,6 +1,7 @@
 /**
  * The stable error codes of quatlab. The Rust core defines them (crate/src/error.rs);
- * `NOT_INITIALIZED` is raised by this layer only.
+ * `NOT_INITIALIZED` and `CORE_RESET` (the wasm crashed and was restarted) are raised by this
+ * layer only.
  */
 export type QuatErrorCode =
   | 'ZERO_QUATERNION'
@@ -10,7 +11,8 @@ export type QuatErrorCode =
   | 'NOT_A_ROTATION'
   | 'PARSE'
   | 'NOT_INITIALIZED'
-  | 'INVALID_ARGUMENT';
+  | 'INVALID_ARGUMENT'
+  | 'CORE_RESET';
 
 /** Every error code, in the core's numeric order (code n is `ERROR_CODES[n - 1]`). */
 export const ERROR_CODES: readonly QuatErrorCode[] = [
@@ -22,6 +24,7 @@ export const ERROR_CODES: readonly QuatErrorCode[] = [
   'PARSE',
   'NOT_INITIALIZED',
   'INVALID_ARGUMENT',
+  'CORE_RESET',
 ];
 
 /**

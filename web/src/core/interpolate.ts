@@ -1,6 +1,17 @@
-import { trace_slerp } from '../generated/quatlab.js';
+import { trace_slerp as rawTraceSlerp } from '../generated/quatlab.js';
+import { finite, flag, num, options as optionsOf, quat } from './args.js';
 import { type Quaternion, resultQuaternion } from './quaternion.js';
-import { core, lastError } from './wasm.js';
+import { core, coreCall, lastError } from './wasm.js';
+
+const trace_slerp = coreCall(rawTraceSlerp);
+
+/** The checked arguments of slerp, nlerp and traceSlerp. */
+function args(from: Quaternion, to: Quaternion, u: number, options: InterpolationOptions | undefined): boolean {
+  quat('from', from);
+  quat('to', to);
+  num('u', u);
+  return flag('options.shortest', optionsOf('options', options).shortest, true);
+}
 
 /** A quaternion as plain data, in display order. */
 export interface Wxyz {
@@ -58,8 +69,8 @@ export interface SlerpTrace {
  * @param u - in the closed interval [0, 1]; 0 gives `from`, 1 gives `to` (or −`to` on the short way).
  * @throws QuatError `OUT_OF_RANGE` for u outside [0, 1]; `ZERO_QUATERNION`; `NOT_FINITE`.
  */
-export function slerp(from: Quaternion, to: Quaternion, u: number, options: InterpolationOptions = {}): Quaternion {
-  const { shortest = true } = options;
+export function slerp(from: Quaternion, to: Quaternion, u: number, options?: InterpolationOptions): Quaternion {
+  const shortest = args(from, to, u, options);
   return resultQuaternion(
     core().q_slerp(from.w, from.x, from.y, from.z, to.w, to.x, to.y, to.z, u, shortest ? 1 : 0),
   );
@@ -72,8 +83,8 @@ export function slerp(from: Quaternion, to: Quaternion, u: number, options: Inte
  * @throws QuatError `OUT_OF_RANGE`; `ZERO_QUATERNION` (also where the line passes through 0,
  *   q₂ = −q₁ on the long way at u = ½); `NOT_FINITE`.
  */
-export function nlerp(from: Quaternion, to: Quaternion, u: number, options: InterpolationOptions = {}): Quaternion {
-  const { shortest = true } = options;
+export function nlerp(from: Quaternion, to: Quaternion, u: number, options?: InterpolationOptions): Quaternion {
+  const shortest = args(from, to, u, options);
   return resultQuaternion(
     core().q_nlerp(from.w, from.x, from.y, from.z, to.w, to.x, to.y, to.z, u, shortest ? 1 : 0),
   );
@@ -83,10 +94,10 @@ export function nlerp(from: Quaternion, to: Quaternion, u: number, options: Inte
  * {@link slerp} with every intermediate value, for views that explain it.
  * @throws QuatError as {@link slerp}.
  */
-export function traceSlerp(from: Quaternion, to: Quaternion, u: number, options: InterpolationOptions = {}): SlerpTrace {
-  const { shortest = true } = options;
+export function traceSlerp(from: Quaternion, to: Quaternion, u: number, options?: InterpolationOptions): SlerpTrace {
+  const shortest = args(from, to, u, options);
   core();
   const trace: unknown = trace_slerp(from.w, from.x, from.y, from.z, to.w, to.x, to.y, to.z, u, shortest);
   if (trace === undefined) throw lastError();
-  return trace as SlerpTrace;
+  return finite('the slerp trace', trace as SlerpTrace);
 }

@@ -1,17 +1,18 @@
 // Reading numbers, angles, lists, vectors, quaternions and matrices from text (element
 // attributes, students' answers). The reading is done by the core (crate/src/parse.rs);
 // this layer checks argument types and shapes the results.
-import {
-  parse_angle,
-  parse_list,
-  parse_matrix,
-  parse_number,
-  parse_quaternion,
-  parse_vector,
-} from '../generated/quatlab_text.js';
+import * as glue from '../generated/quatlab_text.js';
+import { describe } from './args.js';
 import { QuatError } from './errors.js';
 import { type AngleUnit, type ComponentOrder, Quaternion } from './quaternion.js';
 import { textModule } from './wasm.js';
+
+const parse_angle = textModule.guard(glue.parse_angle);
+const parse_list = textModule.guard(glue.parse_list);
+const parse_matrix = textModule.guard(glue.parse_matrix);
+const parse_number = textModule.guard(glue.parse_number);
+const parse_quaternion = textModule.guard(glue.parse_quaternion);
+const parse_vector = textModule.guard(glue.parse_vector);
 
 /** The most numbers {@link parseNumbers} reads at once. */
 const MAX_NUMBERS = 16;
@@ -24,15 +25,6 @@ export interface ParsedAngle {
   readonly value: number;
   /** The unit written, or the default unit when none was. */
   readonly unit: AngleUnit;
-}
-
-function describe(value: unknown): string {
-  if (typeof value === 'string') return JSON.stringify(value);
-  try {
-    return JSON.stringify(value) ?? String(value);
-  } catch {
-    return String(value);
-  }
 }
 
 /** Checks that the core is loaded and that `text` is a string. */

@@ -1,6 +1,10 @@
-import { q_from_euler, q_to_euler } from '../generated/quatlab.js';
+import { q_from_euler as rawFromEuler, q_to_euler as rawToEuler } from '../generated/quatlab.js';
+import { describe, num, quat, tolerance as checkTolerance } from './args.js';
 import { QuatError } from './errors.js';
-import { check, core, results } from './wasm.js';
+import { check, core, coreCall, results } from './wasm.js';
+
+const q_from_euler = coreCall(rawFromEuler);
+const q_to_euler = coreCall(rawToEuler);
 
 /** A 3D vector `[x, y, z]`. */
 export type Vec3 = readonly [number, number, number];
@@ -40,14 +44,6 @@ function components(w: unknown, x: unknown, y: unknown, z: unknown): void {
   }
 }
 
-function describe(value: unknown): string {
-  try {
-    return JSON.stringify(value) ?? String(value);
-  } catch {
-    return String(value);
-  }
-}
-
 /** Checks that an Euler order and frame are strings (the core checks the names). */
 function names(order: unknown, frame: unknown): void {
   core();
@@ -58,6 +54,7 @@ function names(order: unknown, frame: unknown): void {
 
 /** Converts an angle to radians. */
 export function toRadians(angle: number, unit: AngleUnit): number {
+  num('angle', angle);
   if (unit === 'rad') return angle;
   if (unit === 'deg') return (angle * Math.PI) / 180;
   throw new QuatError('INVALID_ARGUMENT', `angle unit must be 'rad' or 'deg', got ${describe(unit)}`);
@@ -89,12 +86,20 @@ export class Quaternion {
   /** The k component. */
   readonly z: number;
 
-  /** @internal Use the named constructors; this one does not validate. */
+  /**
+   * @internal Use the named constructors. Takes finite numbers only (the core's results);
+   * the instance is frozen, so that no script can make a quaternion NaN after the fact.
+   */
   constructor(w: number, x: number, y: number, z: number) {
+    if (!(Number.isFinite(w) && Number.isFinite(x) && Number.isFinite(y) && Number.isFinite(z))) {
+      components(w, x, y, z);
+      throw new QuatError('NOT_FINITE', `quaternion components must be finite, got (${[w, x, y, z].join(', ')})`);
+    }
     this.w = w;
     this.x = x;
     this.y = y;
     this.z = z;
+    Object.freeze(this);
   }
 
   /**
@@ -120,6 +125,7 @@ export class Quaternion {
    * @throws QuatError `NOT_FINITE`, or `INVALID_ARGUMENT` if v is not `[x, y, z]`.
    */
   static fromScalarVector(s: number, v: Vec3): Quaternion {
+    num('scalar part', s);
     vec3('vector part', v);
     return resultQuaternion(core().q_new(s, v[0], v[1], v[2]));
   }
@@ -138,6 +144,7 @@ export class Quaternion {
    */
   static fromAxisAngle(axis: Vec3, angle: number, unit: AngleUnit = 'rad'): Quaternion {
     vec3('axis', axis);
+    num('angle', angle);
     return resultQuaternion(core().q_from_axis_angle(axis[0], axis[1], axis[2], toRadians(angle, unit)));
   }
 
@@ -153,7 +160,7 @@ export class Quaternion {
     }
     const wasm = core();
     const r = results();
-    for (let i = 0; i < 16; i++) r[i] = Number(m16[i]);
+    for (let i = 0; i < 16; i++) r[i] = num(`matrix element ${i}`, m16[i]);
     return resultQuaternion(wasm.q_from_matrix4());
   }
 
@@ -178,6 +185,7 @@ export class Quaternion {
    * @throws QuatError `NOT_FINITE` on overflow.
    */
   add(other: Quaternion): Quaternion {
+    quat('other', other);
     return resultQuaternion(core().q_add(this.w, this.x, this.y, this.z, other.w, other.x, other.y, other.z));
   }
 
@@ -186,6 +194,7 @@ export class Quaternion {
    * @throws QuatError `NOT_FINITE` on overflow.
    */
   sub(other: Quaternion): Quaternion {
+    quat('other', other);
     return resultQuaternion(core().q_sub(this.w, this.x, this.y, this.z, other.w, other.x, other.y, other.z));
   }
 
@@ -195,6 +204,7 @@ export class Quaternion {
    * @throws QuatError `NOT_FINITE` on overflow.
    */
   mul(other: Quaternion): Quaternion {
+    quat('other', other);
     return resultQuaternion(core().q_mul(this.w, this.x, this.y, this.z, other.w, other.x, other.y, other.z));
   }
 
@@ -203,6 +213,7 @@ export class Quaternion {
    * @throws QuatError `NOT_FINITE` for a non-finite k or on overflow.
    */
   scale(k: number): Quaternion {
+    num('k', k);
     return resultQuaternion(core().q_scale(this.w, this.x, this.y, this.z, k));
   }
 
@@ -221,9 +232,14 @@ export class Quaternion {
     return n;
   }
 
-  /** The norm ‖q‖ = √(s² + v·v). */
+  /**
+   * The norm ‖q‖ = √(s² + v·v).
+   * @throws QuatError `NOT_FINITE` when it overflows (components near the largest double).
+   */
   norm(): number {
-    return core().q_norm(this.w, this.x, this.y, this.z);
+    const n = core().q_norm(this.w, this.x, this.y, this.z);
+    if (n === Infinity) throw new QuatError('NOT_FINITE', `‖q‖ of ${this.toString()} overflows`);
+    return n;
   }
 
   /**
@@ -242,13 +258,20 @@ export class Quaternion {
     return resultQuaternion(core().q_inverse(this.w, this.x, this.y, this.z));
   }
 
-  /** The 4D dot product s s′ + v·v′. */
+  /**
+   * The 4D dot product s s′ + v·v′.
+   * @throws QuatError `NOT_FINITE` when it overflows; `INVALID_ARGUMENT` if other is no quaternion.
+   */
   dot(other: Quaternion): number {
-    return core().q_dot(this.w, this.x, this.y, this.z, other.w, other.x, other.y, other.z);
+    quat('other', other);
+    const d = core().q_dot(this.w, this.x, this.y, this.z, other.w, other.x, other.y, other.z);
+    if (!Number.isFinite(d)) throw new QuatError('NOT_FINITE', `the dot product of ${this.toString()} and ${describe(other)} overflows`);
+    return d;
   }
 
   /** Whether |‖q‖ − 1| ≤ tolerance (default 1e-9). */
   isUnit(tolerance: number = DEFAULT_TOLERANCE): boolean {
+    checkTolerance('tolerance', tolerance);
     return core().q_is_unit(this.w, this.x, this.y, this.z, tolerance) !== 0;
   }
 
@@ -302,6 +325,8 @@ export class Quaternion {
 
   /** Whether every component differs from `other`'s by at most `tolerance` (default 0). */
   equals(other: Quaternion, tolerance = 0): boolean {
+    quat('other', other);
+    checkTolerance('tolerance', tolerance);
     return (
       Math.abs(this.w - other.w) <= tolerance &&
       Math.abs(this.x - other.x) <= tolerance &&
@@ -316,6 +341,8 @@ export class Quaternion {
    * @throws QuatError `ZERO_QUATERNION` if either is zero.
    */
   sameRotation(other: Quaternion, tolerance: number = DEFAULT_TOLERANCE): boolean {
+    quat('other', other);
+    checkTolerance('tolerance', tolerance);
     check(core().q_same_rotation(this.w, this.x, this.y, this.z, other.w, other.x, other.y, other.z, tolerance));
     return results()[0] === 1;
   }

@@ -2,8 +2,12 @@
 // wasm-bindgen glue's loaders. The core (math, traces, bulk buffers) is what a JS developer
 // needs; the text module (reading typed text, exercises) is what the elements add. Two
 // files, so that the core stays small (crate/src/bindings/mod.rs).
-import initCoreGlue, { type InitOutput, last_error_message as coreErrorMessage } from '../generated/quatlab.js';
-import initTextGlue, { type InitOutput as TextOutput, last_error_message as textErrorMessage } from '../generated/quatlab_text.js';
+import initCoreGlue, { type InitOutput, __quatlab_reinit as reinitCore, last_error_message as coreErrorMessage } from '../generated/quatlab.js';
+import initTextGlue, {
+  type InitOutput as TextOutput,
+  __quatlab_reinit as reinitText,
+  last_error_message as textErrorMessage,
+} from '../generated/quatlab_text.js';
 import { ERROR_CODES, QuatError } from './errors.js';
 import { wasmFiles } from './wasm-files.js';
 
@@ -33,22 +37,63 @@ interface RawModule {
   last_error_position(): number;
 }
 
-/** One loaded wasm module: its exports, its f64 scratch area and its last error. */
+/**
+ * One loaded wasm module: its exports, its f64 scratch area and its last error.
+ *
+ * A trap (out of memory, a bug) leaves a wasm instance broken for good: its stack pointer
+ * and heap are wherever the trap left them. So every call goes through a guard that, on a
+ * trap, replaces the instance with a fresh one of the same compiled module and throws
+ * `CORE_RESET`; the next call works, and no widget on the page stays broken. Buffers of the
+ * old instance are gone ({@link Module.generation} tells them so).
+ */
 class Module<E extends RawModule> {
   exports: E | undefined;
   loading: Promise<void> | undefined;
+  /** How many times the instance was replaced after a crash. */
+  generation = 0;
   #scratch = new Float64Array(0);
   #scratchPtr = 0;
 
   constructor(
+    readonly name: string,
     readonly notLoaded: string,
     readonly errorMessage: () => string,
+    readonly reinit: () => E,
   ) {}
 
   set(exports: E): void {
     this.#scratchPtr = exports.scratch_ptr();
     this.#scratch = new Float64Array(0);
-    this.exports = exports;
+    this.exports = guardAll(exports, this);
+  }
+
+  /**
+   * Turns what a wasm call threw into the error to throw: a trap (or a stack overflow)
+   * replaces the instance and becomes `CORE_RESET`; anything else, `INVALID_ARGUMENT`.
+   */
+  crashed(error: unknown): QuatError {
+    if (error instanceof QuatError) return error;
+    const detail = error instanceof Error ? `${error.name}: ${error.message}` : 'an unknown error';
+    if (!(error instanceof WebAssembly.RuntimeError || error instanceof RangeError)) {
+      return new QuatError('INVALID_ARGUMENT', `quatlab's ${this.name} could not take the arguments (${detail})`);
+    }
+    this.generation++;
+    this.set(this.reinit());
+    return new QuatError(
+      'CORE_RESET',
+      `quatlab's ${this.name} crashed (${detail}) and was restarted: try again; quaternion and vector buffers made before are gone`,
+    );
+  }
+
+  /** `f` (a function of the wasm-bindgen glue) behind the guard. */
+  guard<A extends unknown[], R>(f: (...args: A) => R): (...args: A) => R {
+    return (...args) => {
+      try {
+        return f(...args);
+      } catch (error) {
+        throw this.crashed(error);
+      }
+    };
   }
 
   /** The raw exports; throws `NOT_INITIALIZED` before the module is loaded. */
@@ -68,7 +113,7 @@ class Module<E extends RawModule> {
   /** The error the module recorded with status `code` (with its position in the text read, if any). */
   error(code: number = this.get().last_error_code()): QuatError {
     const position = this.get().last_error_position();
-    return new QuatError(ERROR_CODES[code - 1] ?? 'INVALID_ARGUMENT', showNumbers(this.errorMessage()), position >= 0 ? position : undefined);
+    return new QuatError(ERROR_CODES[code - 1] ?? 'INVALID_ARGUMENT', showNumbers(this.guard(this.errorMessage)()), position >= 0 ? position : undefined);
   }
 
   /** Throws the module's error unless `status` is 0 (success). */
@@ -77,13 +122,46 @@ class Module<E extends RawModule> {
   }
 }
 
-const coreModule = new Module<InitOutput>('quatlab is not initialized: call and await init() first', coreErrorMessage);
+// The raw exports behind the guard: a function per export that passes its arguments on
+// (wasm ignores the extra undefined ones; a fixed list, not ...rest, keeps calls cheap).
+function guardAll<E extends RawModule>(raw: E, module: Module<E>): E {
+  const guarded: Record<string, unknown> = {};
+  for (const [name, value] of Object.entries(raw)) {
+    if (typeof value !== 'function') {
+      guarded[name] = value;
+      continue;
+    }
+    const f = value as (...args: unknown[]) => unknown;
+    guarded[name] = (a: unknown, b: unknown, c: unknown, d: unknown, e: unknown, g: unknown, h: unknown, i: unknown, j: unknown, k: unknown) => {
+      try {
+        return f(a, b, c, d, e, g, h, i, j, k);
+      } catch (error) {
+        throw module.crashed(error);
+      }
+    };
+  }
+  return guarded as E;
+}
+
+const coreModule = new Module<InitOutput>('core', 'quatlab is not initialized: call and await init() first', coreErrorMessage, reinitCore);
 
 /** The text module: the parsers and the exercises. */
 export const textModule = new Module<TextOutput>(
+  'text module',
   "quatlab's text module (the parsers and the exercises) is not loaded: call and await init() first (it loads unless init({ text: false }))",
   textErrorMessage,
+  reinitText,
 );
+
+/** A function of the core's wasm-bindgen glue behind the crash guard (see {@link Module}). */
+export function coreCall<A extends unknown[], R>(f: (...args: A) => R): (...args: A) => R {
+  return coreModule.guard(f);
+}
+
+/** How many times the core was restarted after a crash (buffers remember theirs). */
+export function coreGeneration(): number {
+  return coreModule.generation;
+}
 
 let simdLoaded = false;
 

@@ -1,0 +1,101 @@
+// Argument checks of the public API: whatever a script passes (null, a BigInt, a Symbol, a
+// string for a number, an object whose toString throws) becomes a QuatError naming the
+// argument, before anything reaches wasm (which would coerce it, or throw a TypeError).
+import { QuatError } from './errors.js';
+
+/** A short description of any value for a message; never throws. */
+export function describe(value: unknown): string {
+  switch (typeof value) {
+    case 'string':
+      return JSON.stringify(value.length > 40 ? `${value.slice(0, 40)}…` : value);
+    case 'bigint':
+      return `${value}n (a BigInt)`;
+    case 'symbol':
+      return 'a Symbol';
+    case 'function':
+      return 'a function';
+    case 'object':
+      if (value === null) return 'null';
+      try {
+        const json = JSON.stringify(value);
+        if (json !== undefined) return json.length > 80 ? `${json.slice(0, 80)}…` : json;
+      } catch {
+        // cyclic, or holding a BigInt: fall through to its kind
+      }
+      return Array.isArray(value) ? `an array of ${value.length}` : 'an object';
+    default:
+      return String(value);
+  }
+}
+
+/** `value` if it is a number (NaN and ±∞ included: the core names those); else INVALID_ARGUMENT. */
+export function num(name: string, value: unknown): number {
+  if (typeof value !== 'number') throw new QuatError('INVALID_ARGUMENT', `${name} must be a number, got ${describe(value)}`);
+  return value;
+}
+
+/** A finite number ≥ 0 (tolerances). */
+export function tolerance(name: string, value: unknown): number {
+  if (typeof value !== 'number' || !(value >= 0) || value === Infinity) {
+    throw new QuatError('INVALID_ARGUMENT', `${name} must be a finite number ≥ 0, got ${describe(value)}`);
+  }
+  return value;
+}
+
+/** An options object: undefined gives `{}`; anything but a plain object is INVALID_ARGUMENT. */
+export function options<T extends object>(name: string, value: T | undefined): Partial<T> {
+  if (value === undefined) return {};
+  if (typeof value !== 'object' || value === null || Array.isArray(value)) {
+    throw new QuatError('INVALID_ARGUMENT', `${name} must be an object or left out, got ${describe(value)}`);
+  }
+  return value;
+}
+
+/** An optional boolean option: `fallback` when undefined. */
+export function flag(name: string, value: unknown, fallback: boolean): boolean {
+  if (value === undefined) return fallback;
+  if (typeof value !== 'boolean') throw new QuatError('INVALID_ARGUMENT', `${name} must be true or false, got ${describe(value)}`);
+  return value;
+}
+
+/** The components of something quaternion-shaped (a Quaternion, or { w, x, y, z } numbers). */
+export interface Wxyz {
+  readonly w: number;
+  readonly x: number;
+  readonly y: number;
+  readonly z: number;
+}
+
+/** `value` if it has number components w, x, y, z; else INVALID_ARGUMENT naming the argument. */
+export function quat(name: string, value: unknown): Wxyz {
+  const q = value as Wxyz | null | undefined;
+  if (
+    typeof q !== 'object' || q === null ||
+    typeof q.w !== 'number' || typeof q.x !== 'number' || typeof q.y !== 'number' || typeof q.z !== 'number'
+  ) {
+    throw new QuatError('INVALID_ARGUMENT', `${name} must be a Quaternion, got ${describe(value)}`);
+  }
+  return q;
+}
+
+/**
+ * `result` if every number in it is finite; else NOT_FINITE naming where (a trace of huge
+ * inputs can overflow in a step, e.g. ‖v‖ of v = (1e200, 1e200, 1e200)).
+ */
+export function finite<T>(what: string, result: T): T {
+  const bad = nonFinite(result, '');
+  if (bad !== undefined) {
+    throw new QuatError('NOT_FINITE', `${what} overflows: ${bad[0] || 'the result'} is ${bad[1]} (the inputs are too large or too small to compute with)`);
+  }
+  return result;
+}
+
+function nonFinite(value: unknown, path: string): [string, number] | undefined {
+  if (typeof value === 'number') return Number.isFinite(value) ? undefined : [path, value];
+  if (typeof value !== 'object' || value === null) return undefined;
+  for (const [key, item] of Object.entries(value)) {
+    const found = nonFinite(item, Array.isArray(value) ? `${path}[${key}]` : path ? `${path}.${key}` : key);
+    if (found) return found;
+  }
+  return undefined;
+}
