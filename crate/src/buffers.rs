@@ -20,6 +20,8 @@ const INDEX_BITS: u32 = 20;
 const INDEX_MASK: u32 = (1 << INDEX_BITS) - 1;
 /// The most buffers alive at once (the handle's index bits, 0 meaning "no buffer").
 const MAX_BUFFERS: usize = INDEX_MASK as usize;
+/// Memory that buffers leave free, for error messages and traces.
+const RESERVE: usize = 64 * 1024;
 /// The most bytes a buffer can have: a wasm32 memory is at most 4 GiB (also natively, so
 /// that the crate behaves the same in tests).
 const MAX_BYTES: usize = u32::MAX as usize;
@@ -53,6 +55,20 @@ fn kind(stride: usize) -> &'static str {
     }
 }
 
+/// `len` zeroed floats, or `None` if the allocator has no room: never an abort. Zeroed by
+/// the allocator, which skips the writes for fresh pages of a grown wasm memory.
+fn zeroed(len: usize) -> Option<Box<[f32]>> {
+    if len == 0 {
+        return Some(Box::new([]));
+    }
+    let layout = std::alloc::Layout::array::<f32>(len).ok()?;
+    // SAFETY: the layout's size is not zero.
+    let p = unsafe { std::alloc::alloc_zeroed(layout) }.cast::<f32>();
+    // SAFETY: `p` holds `len` zeroed f32 from the global allocator with the layout of a
+    // `[f32]` of that length, which is what `Box<[f32]>` frees.
+    (!p.is_null()).then(|| unsafe { Box::from_raw(std::ptr::slice_from_raw_parts_mut(p, len)) })
+}
+
 impl Buffers {
     /// A zeroed buffer of `count` elements of `stride` floats (3 or 4); its handle.
     ///
@@ -78,10 +94,15 @@ impl Buffers {
             .checked_mul(stride)
             .filter(|l| l.checked_mul(4).is_some_and(|b| b <= MAX_BYTES))
             .ok_or_else(too_big)?;
-        let mut data: Vec<f32> = Vec::new();
-        data.try_reserve_exact(len).map_err(|_| too_big())?;
-        data.resize(len, 0.0);
-        let data = data.into_boxed_slice();
+        let data = zeroed(len).ok_or_else(too_big)?;
+        // Leave room for what must not fail later: error messages, traces (a failed
+        // allocation aborts the module). With less than this left, the buffer is refused.
+        let mut reserve: Vec<u8> = Vec::new();
+        if reserve.try_reserve_exact(RESERVE).is_err() {
+            drop(data);
+            return Err(too_big());
+        }
+        drop(reserve);
         let index = match self.free.pop() {
             Some(i) => i,
             None if self.slots.len() < MAX_BUFFERS => {

@@ -101,6 +101,11 @@ abstract class WasmBuffer {
     }
   }
 
+  /** @internal Whether `value` was made by this class (not merely given its prototype). */
+  static made(value: unknown): value is WasmBuffer {
+    return typeof value === 'object' && value !== null && #lease in value;
+  }
+
   /** Frees the buffer at the end of a `using` block. */
   [Symbol.dispose](): void {
     this.free();
@@ -135,7 +140,7 @@ export class Vector3Buffer extends WasmBuffer {
 
 /** The handle of argument `name`, which must be a live buffer of class `kind`. */
 function handleOf(name: string, buffer: unknown, kind: typeof QuaternionBuffer | typeof Vector3Buffer): number {
-  if (!(buffer instanceof kind)) {
+  if (!(buffer instanceof kind) || !WasmBuffer.made(buffer)) {
     const got = buffer instanceof WasmBuffer ? `a ${buffer.constructor.name}` : typeof buffer === 'object' ? String(buffer && buffer.constructor?.name) : typeof buffer;
     throw new QuatError('INVALID_ARGUMENT', `${name} must be a ${kind.name}, got ${got}`);
   }
