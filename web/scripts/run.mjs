@@ -1,5 +1,5 @@
 #!/usr/bin/env node
-// quatlab's one orchestrator:  node web/scripts/run.mjs <setup|build|test|start|bench> [args]
+// quatlab's one orchestrator:  node web/scripts/run.mjs <setup|build|test|start|bench|fuzz> [args]
 //
 // Plain Node with no dependencies, because `setup` is what runs `npm install`.
 // Extra arguments go to the last tool of the command (vitest for `test`, vite for `start`).
@@ -360,9 +360,17 @@ function bench(extra) {
   run(process.execPath, ['web/bench/bench.mjs', ...extra]);
 }
 
+/** The API fuzz suite at length: 1,000,000 calls (QUATLAB_FUZZ_CALLS, QUATLAB_FUZZ_SEED to change). */
+function fuzz(extra) {
+  build({ site: false });
+  const calls = process.env.QUATLAB_FUZZ_CALLS ?? '1000000';
+  step(`fuzz: ${calls} calls (tests/node/fuzz.test.ts)`);
+  run(npmBin('vitest'), ['run', '--project', 'node', 'tests/node/fuzz.test.ts', ...extra], { env: { QUATLAB_FUZZ_CALLS: calls } });
+}
+
 // ---------------------------------------------------------------------------------------
 
-const COMMANDS = { setup, build, test, start, bench };
+const COMMANDS = { setup, build, test, start, bench, fuzz };
 const [cmd, ...extra] = process.argv.slice(2);
 if (!COMMANDS[cmd]) {
   console.error(`usage: node web/scripts/run.mjs <${Object.keys(COMMANDS).join('|')}> [args for vitest/vite/bench]`);
