@@ -46,6 +46,8 @@ const $ = <T extends Element = HTMLElement>(el: Element, selector: string) => sh
 const alertText = (el: Element) => $(el, '[role="alert"]').textContent ?? '';
 const noteText = (el: Element) => $(el, 'p.note').textContent ?? '';
 const formulaText = (el: Element) => $(el, '.formula').textContent ?? '';
+const lostDigitsNote = (el: Element) =>
+  [...shadow(el).querySelectorAll('.formula [data-term="note"]')].find((p) => p.textContent!.includes('digits')) ?? null;
 
 /** Sum of the view's pixels: changes when what it shows changes. */
 function pixels(el: Element): number {
@@ -152,7 +154,35 @@ describe('<quatlab-slerp> orientation', () => {
     el.setAttribute('path', 'long');
     for (const u of sampleU) expectSlerp(el, el.from, el.to, u, false);
     expect(el.trace!.method).toBe('slerp');
-    expect(formulaText(el)).toMatch(/digits are lost/);
+    // sin ω ≈ 10⁻⁴: halfway the weights are ≈ 2·10⁴, and about 4 digits go; the ends are exact.
+    el.u = 0.5;
+    expect(formulaText(el)).toMatch(/about 4 of the 16 digits are lost/);
+    for (const u of [0, 1]) {
+      el.u = u;
+      expect(lostDigitsNote(el), `u = ${u} is an end, returned exactly`).toBeNull();
+    }
+  });
+
+  it('says digits are lost only where the weights are large: not for nearby orientations, and from 10 on the long way', async () => {
+    // Orientations 0.01°–0.1° apart: sin ω < 10⁻³, yet the weights are ≈ 1 − u and u.
+    for (const degrees of [0.01, 0.05, 0.1]) {
+      const el = await widget({ from: '1 0 0 0', to: `axis 1 2 2 angle ${degrees}deg` });
+      for (const u of sampleU) {
+        el.u = u;
+        expect(el.trace!.method, `${degrees}° apart is plain slerp`).toBe('slerp');
+        expect(el.trace!.sinOmega, `${degrees}° apart: sin ω is small`).toBeLessThan(1e-3);
+        expect(lostDigitsNote(el), `${degrees}° apart, u = ${u}: nothing is lost`).toBeNull();
+      }
+    }
+    // The long way from 1 to θ about z: ω = θ/2, and at u = ½ both weights are 1/(2 cos(ω/2)),
+    // so |w₁| + |w₂| = 1/cos(θ/4) crosses 10 between θ = 336° (9.57) and 338° (10.4).
+    for (const [degrees, noted] of [[336, false], [338, true]] as const) {
+      const el = await widget({ from: '1 0 0 0', to: `axis 0 0 1 angle ${degrees}deg`, path: 'long', u: '0.5' });
+      const growth = 1 / Math.cos((degrees * Math.PI) / 720);
+      expect(Math.abs(el.trace!.weightFrom) + Math.abs(el.trace!.weightTo)).toBeCloseTo(growth, 9);
+      expect(lostDigitsNote(el) !== null, `${degrees}° the long way: |w₁| + |w₂| = ${growth.toFixed(2)}`).toBe(noted);
+      if (noted) expect(lostDigitsNote(el)!.textContent).toContain('about 1 of the 16 digits is lost');
+    }
   });
 
   it('non-unit inputs are normalized, with a visible note', async () => {

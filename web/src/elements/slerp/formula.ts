@@ -45,18 +45,23 @@ export function formulaHtml(t: SlerpTrace, n: Numbers): string {
       `w_1 = \\frac{\\sin((1-${u})\\,\\omega)}{\\sin\\omega} = ${num(t.weightFrom)},\\quad w_2 = \\frac{\\sin(${u}\\,\\omega)}{\\sin\\omega} = ${num(t.weightTo)}`,
     );
     row('result', `q(${u}) = w_1\\,q_1 + w_2\\,${q2} = ${n.quat(t.result)}`);
-    if (t.sinOmega < 1e-3) {
+    // w₁q₁ + w₂q₂ is unit, so its rounding errors grow by |w₁| + |w₂| (as checked against
+    // 50-digit arithmetic). Near ω = 0 the weights are about 1 − u and u and nothing is lost;
+    // only near ω = π (the long way) do they grow like 1/sin ω. Said from one whole digit on.
+    const growth = Math.abs(t.weightFrom) + Math.abs(t.weightTo);
+    if (growth >= 10) {
+      const digits = Math.round(Math.log10(growth));
       note(
-        'ω is close to π (q₂ ≈ −q₁ on the long way): sin ω is small, both weights are large and nearly cancel, ' +
-          `so about ${Math.round(-Math.log10(t.sinOmega))} of the 16 digits are lost.`,
+        `ω is close to π (q₂ ≈ −q₁ on the long way): sin ω is small, both weights are large (|w₁| + |w₂| = ${n.num(growth)}) ` +
+          `and nearly cancel, so about ${digits} of the 16 digits ${digits === 1 ? 'is' : 'are'} lost.`,
       );
     }
   } else if (t.method === 'nlerp-fallback') {
     row('weights', `w_1 = 1-u = ${num(t.weightFrom)},\\quad w_2 = u = ${num(t.weightTo)}`);
     row('result', `q(${u}) = \\frac{w_1\\,q_1 + w_2\\,${q2}}{\\lVert w_1\\,q_1 + w_2\\,${q2}\\rVert} = ${n.quat(t.result)}`);
     note(
-      'ω ≈ 0: q₁ and q₂ are (almost) the same orientation, so sin ω ≈ 0 and the formula divides one tiny number by another, ' +
-        'losing every digit (at ω = 0 it is 0/0). The core replaces the division by nlerp, normalize((1−u) q₁ + u q₂), ' +
+      'ω ≈ 0: q₁ and q₂ are (almost) the same orientation, so sin ω ≈ 0 and the formula divides one tiny number by another: ' +
+        '0/0 at ω = 0, and arccos(q₁·q₂) is already 0 below ω ≈ 10⁻⁸, where q₁·q₂ rounds to 1. The core replaces the division by nlerp, normalize((1−u) q₁ + u q₂), ' +
         'which differs from slerp by less than ω³ there (ω < 10⁻⁶): nothing a double can show.',
     );
   } else {
