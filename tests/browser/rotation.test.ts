@@ -163,6 +163,32 @@ describe('<quatlab-rotation>', () => {
     expect(alertText(el)).toBe('');
   });
 
+  it('the notes say what is true: θ/2 for the part of v perpendicular to n, q p has a real part, a non-unit q is ‖q‖ times (cos θ/2, sin θ/2 · n)', async () => {
+    const note = (el: Element, id: string) => steps(el).find((s) => s.dataset.step === id)!.querySelector('.note')!.textContent!;
+    const tex = (el: Element, id: string, part: string) =>
+      steps(el).find((s) => s.dataset.step === id)!.querySelector(`.${part} annotation`)!.textContent!;
+    // v = (1, 0, 1) has a part along n = z: q p = (−sin 45° · n·v, …) is not a pure quaternion.
+    const el = await widget({ axis: '0 0 1', angle: '90deg', vector: '1 0 1' });
+    expect(note(el, 'half-angle')).toContain('each turn the part of v perpendicular to n by θ/2');
+    expect(note(el, 'half-angle')).not.toMatch(/so each turns by half/);
+    const qp = el.derivation!.steps.find((s) => s.id === 'qp')!;
+    expect(qp.id === 'qp' && qp.product.w, 'the core: real part of q p = −sin(θ/2) n·v').toBeCloseTo(-Math.SQRT1_2, 15);
+    expect(note(el, 'qp')).toContain('q p is not a pure quaternion: its real part is −sin(θ/2) n·v = −0.7071 · 1 = −0.7071.');
+    // v ⊥ n: the real part is 0 here, and the note says that is not the rule.
+    el.setAttribute('vector', '1 0 0');
+    expect(note(el, 'qp')).toContain('−sin(θ/2) n·v = −0.7071 · 0 = 0, is 0 here; in general q p is not a pure quaternion');
+    // A typed q = 2 + 2k is not unit: the formula that holds has ‖q‖ in front.
+    el.setAttribute('quaternion', '2 0 0 2');
+    el.setAttribute('vector', '1 0 1');
+    expect(tex(el, 'q', 'formula')).toMatch(/^q = \\lVert q \\rVert\\,\\left\(\\cos/);
+    expect(note(el, 'q')).toMatch(/^Not a unit quaternion, so not \(cos θ\/2, sin θ\/2 · n\) itself but ‖q‖ = 2\.8284 times it\. It is used as typed/);
+    expect(note(el, 'qp')).toContain('its real part is −(x, y, z)·v = −2 = −2');
+    // A unit q is (cos θ/2, sin θ/2 · n) itself.
+    el.setAttribute('quaternion', `${Math.SQRT1_2} 0 0 ${Math.SQRT1_2}`);
+    expect(tex(el, 'q', 'formula')).toMatch(/^q = \\left\(\\cos/);
+    expect(note(el, 'q')).toBe('A unit quaternion.');
+  });
+
   it('an alert about a control goes when the control is filled again', async () => {
     const el = await widget({ axis: '0 0 1', angle: '90deg', vector: '1 0 0' });
     const number = shadow(el).querySelector<HTMLInputElement>('input[name="angle-number"]')!;

@@ -40,6 +40,24 @@ export function productContent(t: HamiltonTerms, n: Numbers, left: string, right
   };
 }
 
+/** A number for a plain-text note, with a true minus sign. */
+const words = (x: number, n: Numbers) => n.num(x).replace('-', '−');
+
+/** What q p's real part is, −(vector part of q)·v, with the numbers: q p is not a pure quaternion. */
+function qpReal(qp: HamiltonTerms, d: RotationDerivation, n: Numbers): string {
+  const real = words(qp.product.w, n);
+  const axis = d.steps.find((s) => s.id === 'axis');
+  const half = d.steps.find((s) => s.id === 'half-angle');
+  const factor = (x: number) => (x < 0 ? `(${words(x, n)})` : words(x, n));
+  const value =
+    axis && half
+      ? `−sin(θ/2) n·v = −${factor(half.sin)} · ${factor(axis.unit.reduce((sum, c, i) => sum + c * d.vector[i], 0))} = ${real}`
+      : `−(x, y, z)·v = −${factor(qp.dot)} = ${real} (for a unit q = (cos θ/2, sin θ/2 · n), −sin(θ/2) n·v)`;
+  return real === '0'
+    ? `Its real part, ${value}, is 0 here; in general q p is not a pure quaternion, and only the second product brings its real part back to 0.`
+    : `q p is not a pure quaternion: its real part is ${value}. Only the second product brings it back to 0.`;
+}
+
 /** The content of one step, from the core's values (`d` gives the other steps' values). */
 export function stepContent(step: RotationStep, d: RotationDerivation, n: Numbers): StepContent {
   switch (step.id) {
@@ -59,21 +77,28 @@ export function stepContent(step: RotationStep, d: RotationDerivation, n: Number
         formula: `\\tfrac{\\theta}{2},\\quad \\cos\\tfrac{\\theta}{2},\\quad \\sin\\tfrac{\\theta}{2}`,
         substituted: `\\tfrac{\\theta}{2} = \\tfrac{${n.num((step.angle * 180) / Math.PI)}^\\circ}{2} = ${n.num(step.half)}\\ \\text{rad}`,
         result: `\\cos\\tfrac{\\theta}{2} = ${n.num(step.cos)},\\quad \\sin\\tfrac{\\theta}{2} = ${n.num(step.sin)}`,
-        note: 'q appears twice in q p q⁻¹, so each turns by half the angle. The trigonometry takes radians.',
+        note:
+          'q appears twice in q p q⁻¹: q and q⁻¹ each turn the part of v perpendicular to n by θ/2, θ in all. ' +
+          'The part along n is not turned: q p gives it a real part, and q⁻¹ takes that away again. ' +
+          'The trigonometry takes radians.',
       };
-    case 'q':
+    case 'q': {
+      // A typed q that is not unit is no (cos θ/2, sin θ/2 · n); it is ‖q‖ times one, used as typed.
+      const scaled = !step.unit && !unitUpToRounding(step.norm);
       return {
         id: step.id,
         title: 'The rotation quaternion',
-        formula: `q = \\left(\\cos\\tfrac{\\theta}{2},\\ \\sin\\tfrac{\\theta}{2}\\,\\hat n\\right)`,
+        formula: `q = ${scaled ? '\\lVert q \\rVert\\,' : ''}\\left(\\cos\\tfrac{\\theta}{2},\\ \\sin\\tfrac{\\theta}{2}\\,\\hat n\\right)`,
         substituted: `q = ${n.quat(step.q)}`,
         result: `\\lVert q \\rVert = ${n.num(step.norm)}`,
         note: step.unit
           ? 'A unit quaternion.'
-          : unitUpToRounding(step.norm)
-            ? `Unit up to the rounding of the digits given (‖q‖ = ${Number(step.norm.toPrecision(8))}); q p q⁻¹ divides by ‖q‖², so the rotation is exact anyway.`
-            : 'Not a unit quaternion: q p q⁻¹ still rotates without scaling.',
+          : scaled
+            ? `Not a unit quaternion, so not (cos θ/2, sin θ/2 · n) itself but ‖q‖ = ${words(step.norm, n)} times it. It is used as typed, ` +
+              'not normalized: q p q⁻¹ divides by ‖q‖², so it rotates as q/‖q‖ does, without scaling.'
+            : `Unit up to the rounding of the digits given (‖q‖ = ${Number(step.norm.toPrecision(8))}); q p q⁻¹ divides by ‖q‖², so the rotation is exact anyway.`,
       };
+    }
     case 'p':
       return {
         id: step.id,
@@ -108,7 +133,7 @@ export function stepContent(step: RotationStep, d: RotationDerivation, n: Number
         result: `q^{-1} = ${n.quat(step.inverse)}`,
       };
     case 'qp':
-      return { id: step.id, title: 'First product: q p', ...productContent(step, n, 'q', 'p', 'Here (s, v) is q and (s′, v′) is p.') };
+      return { id: step.id, title: 'First product: q p', ...productContent(step, n, 'q', 'p', `Here (s, v) is q and (s′, v′) is p. ${qpReal(step, d, n)}`) };
     case 'qpq-inverse':
       return { id: step.id, title: 'Second product: (q p) q⁻¹', ...productContent(step, n, '(q\\,p)', 'q^{-1}', 'Here (s, v) is q p and (s′, v′) is q⁻¹.') };
     case 'result':
