@@ -106,6 +106,38 @@ console.log('ok');`;
   });
 });
 
+describe('the conventions page', () => {
+  const page = readFileSync(join(siteDir, 'conventions.html'), 'utf8');
+  const section = (id: string) => new RegExp(`<section aria-labelledby="${id}">([\\s\\S]*?)</section>`).exec(page)?.[1] ?? '';
+
+  it("says what the source's matrix gives for a non-unit q, with the core's numbers", async () => {
+    const { init, Quaternion } = await import(dist);
+    await init();
+    const q = Quaternion.fromWXYZ(0, 0, 0, 2);
+    const { w: s, x, y, z } = q;
+    // The source's diagonal, 1 − 2(y² + z²) …, is not ‖q‖² times the rotation's (from the core).
+    const source = [1 - 2 * (y * y + z * z), 1 - 2 * (x * x + z * z), 1 - 2 * (x * x + y * y)];
+    const m = q.toMatrix4();
+    const scaled = [m[0], m[5], m[10]].map((c: number) => c * q.normSquared());
+    const diag = (v: number[]) => `diag(${v.map((c) => String(c).replace('-', '−')).join(', ')})`;
+    const text = section('matrix').replace(/\s+/g, ' ');
+    expect(text, 'the source matrix of (0, 0, 0, 2)').toContain(`gives ${diag(source)}`);
+    expect(text, '‖q‖² R from the core').toContain(`‖q‖² R = ${diag(scaled)}`);
+    expect(source, 'the two differ').not.toEqual(scaled);
+    expect(text).not.toMatch(/also scales/);
+  });
+
+  it("corrects the source's words for what quaternions are", () => {
+    expect(section('dimensions')).toMatch(/four-dimensional/);
+    expect(section('real-vector')).toMatch(/v is a real 3-vector/);
+    expect(section('three-sphere')).toMatch(/3-sphere S³ in ℝ⁴/);
+  });
+
+  it('states the one order convention of q₁ and q₂', () => {
+    expect(section('conventions').replace(/\s+/g, ' ')).toContain('<strong>q = q₁ q₂, q₂ is applied first, then q₁</strong> (r = q₁ (q₂ v q₂⁻¹) q₁⁻¹)');
+  });
+});
+
 describe('site structure', () => {
   const navPages = NAV.map((entry: string[]) => entry[0]);
 
