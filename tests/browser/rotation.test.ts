@@ -225,6 +225,11 @@ describe('<quatlab-rotation>', () => {
     // q₁ = 90° about z (applied second), q₂ = 90° about x (applied first), v = y.
     const el = await widget({ mode: 'compose', axis: '0 0 1', angle: '90deg', axis2: '1 0 0', angle2: '90deg', vector: '0 1 0' });
     const ids = steps(el).map((s) => s.dataset.step);
+    // The convention is said where the subscripts are: beside the inputs, and in their legends.
+    const form = shadow(el).querySelector<HTMLElement>('form')!;
+    const legends = () => [...form.querySelectorAll('fieldset')].filter((f) => !f.hidden).map((f) => f.querySelector('legend')!.innerText);
+    expect(form.innerText).toContain('q = q₁ q₂: q₂ is applied first, then q₁ (r = q₁ (q₂ v q₂⁻¹) q₁⁻¹).');
+    expect(legends()).toEqual(expect.arrayContaining(['Axis n₁ of q₁ (applied second)', 'Angle θ₁ of q₁', 'Axis n₂ of q₂ (applied first)', 'Angle θ₂ of q₂']));
     expect(ids.slice(0, 2)).toEqual(['compose-factors', 'compose']);
     expect(ids.at(-1)).toBe('compose-check');
     expect(ids).toContain('qpq-inverse');
@@ -246,6 +251,8 @@ describe('<quatlab-rotation>', () => {
     el.setAttribute('mode', 'rotate');
     expect(steps(el).map((s) => s.dataset.step)).toEqual(STEP_IDS);
     expect(angle2.closest('fieldset')!.hidden).toBe(true);
+    expect(form.innerText, 'no subscripts without a second rotation').not.toMatch(/q₁|q₂/);
+    expect(legends()).toContain('Axis n');
     el.setAttribute('mode', 'both');
     expect(alertText(el)).toContain('mode="both"');
   });

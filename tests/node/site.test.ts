@@ -134,7 +134,23 @@ describe('the conventions page', () => {
   });
 
   it('states the one order convention of q₁ and q₂', () => {
-    expect(section('conventions').replace(/\s+/g, ' ')).toContain('<strong>q = q₁ q₂, q₂ is applied first, then q₁</strong> (r = q₁ (q₂ v q₂⁻¹) q₁⁻¹)');
+    expect(section('conventions').replace(/\s+/g, ' ')).toContain('<strong>q = q₁ q₂: q₂ is applied first, then q₁</strong> (r = q₁ (q₂ v q₂⁻¹) q₁⁻¹)');
+  });
+});
+
+describe('site pages', () => {
+  it('state the order convention beside every composition widget and exercise', () => {
+    const checked = new Set<string>();
+    for (const page of pages) {
+      const html = readFileSync(join(siteDir, page), 'utf8');
+      for (const [, body] of html.matchAll(/<section[^>]*>([\s\S]*?)<\/section>/g)) {
+        if (!/<quatlab-(rotation|exercise)[^>]*(mode|type)="compose"/.test(body)) continue;
+        checked.add(page);
+        const heading = /<h2[^>]*>(.*?)<\/h2>/.exec(body)?.[1];
+        expect(body.replace(/\s+/g, ' '), `${page}, "${heading}"`).toContain('q = q₁ q₂: q₂ is applied first, then q₁ (r = q₁ (q₂ v q₂⁻¹) q₁⁻¹)');
+      }
+    }
+    expect([...checked].sort(), 'the pages with a composition').toEqual(['course.html', 'exercises.html', 'rotation.html']);
   });
 });
 

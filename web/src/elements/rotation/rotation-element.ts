@@ -60,19 +60,20 @@ const STEP_TARGETS: Record<RotationStepId | ComposeStepId, readonly ViewKey[]> =
 const TEMPLATE = `
 <div class="layout" part="layout">
   <form class="inputs" part="inputs" novalidate>
+    <p class="convention" data-mode="compose" hidden>q = q₁ q₂: q₂ is applied first, then q₁ (r = q₁ (q₂ v q₂⁻¹) q₁⁻¹).</p>
     <fieldset class="kind">
       <legend>Rotation given as</legend>
       <label><input type="radio" name="kind" value="axis-angle" checked /> axis and angle</label>
       <label><input type="radio" name="kind" value="quaternion" /> quaternion</label>
     </fieldset>
     <fieldset class="axis-angle" data-for="axis-angle">
-      <legend>Axis <span class="math">n</span></legend>
+      <legend>Axis <span class="math">n<span data-mode="compose" hidden>₁</span></span><span data-mode="compose" hidden> of q₁ (applied second)</span></legend>
       <label>x <input type="number" name="axis-x" step="0.1" /></label>
       <label>y <input type="number" name="axis-y" step="0.1" /></label>
       <label>z <input type="number" name="axis-z" step="0.1" /></label>
     </fieldset>
     <fieldset class="angle" data-for="axis-angle">
-      <legend>Angle <span class="math">θ</span></legend>
+      <legend>Angle <span class="math">θ<span data-mode="compose" hidden>₁</span></span><span data-mode="compose" hidden> of q₁</span></legend>
       <input type="range" name="angle-slider" aria-label="angle θ" />
       <label class="sr-only" for="angle-number">angle θ, value</label>
       <input type="number" name="angle-number" id="angle-number" step="any" />
@@ -83,7 +84,7 @@ const TEMPLATE = `
       <output name="angle-other" class="muted"></output>
     </fieldset>
     <fieldset class="quaternion" data-for="quaternion" hidden>
-      <legend>Quaternion <span class="math">q = w + xi + yj + zk</span></legend>
+      <legend>Quaternion <span class="math">q<span data-mode="compose" hidden>₁</span> = w + xi + yj + zk</span><span data-mode="compose" hidden> (applied second)</span></legend>
       <label>w <input type="number" name="q-w" step="0.1" /></label>
       <label>x <input type="number" name="q-x" step="0.1" /></label>
       <label>y <input type="number" name="q-y" step="0.1" /></label>
@@ -603,7 +604,7 @@ export class QuatlabRotation extends HTMLElement {
       set('angle-slider', shown);
     }
     this.#vector.forEach((c, i) => set(`v-${'xyz'[i]}`, c));
-    for (const fs of this.#form.querySelectorAll<HTMLFieldSetElement>('[data-mode]')) fs.hidden = !this.#compose;
+    for (const el of this.#form.querySelectorAll<HTMLElement>('[data-mode]')) el.hidden = !this.#compose;
     this.#axis2.forEach((c, i) => set(`axis2-${'xyz'[i]}`, c));
     set('angle2-number', this.#angle.unit === 'deg' ? (this.#angle2 * 180) / Math.PI : this.#angle2);
     set('angle2-unit', this.#angle.unit === 'deg' ? '°' : 'rad');

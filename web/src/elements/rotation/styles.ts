@@ -38,6 +38,7 @@ fieldset label { display: inline-flex; align-items: center; gap: 0.25rem; color:
 input[type='number'] { width: 5rem; color: var(--quatlab-fg); }
 .angle input[type='range'] { width: 9rem; accent-color: var(--quatlab-accent); }
 .kind label { color: var(--quatlab-fg); }
+.convention { flex-basis: 100%; margin: 0; }
 .compare { display: inline-flex; gap: 0.35rem; align-items: center; padding-bottom: 0.5rem; }
 .muted, output { color: var(--quatlab-muted); font-size: 0.9rem; }
 .math { font-family: 'KaTeX_Math', 'Times New Roman', serif; font-style: italic; }
