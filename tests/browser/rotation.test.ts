@@ -182,7 +182,7 @@ describe('<quatlab-rotation>', () => {
     el.setAttribute('vector', '1 0 1');
     expect(tex(el, 'q', 'formula')).toMatch(/^q = \\lVert q \\rVert\\,\\left\(\\cos/);
     expect(note(el, 'q')).toMatch(/^Not a unit quaternion, so not \(cos θ\/2, sin θ\/2 · n\) itself but ‖q‖ = 2\.8284 times it\. It is used as typed/);
-    expect(note(el, 'qp')).toContain('its real part is −(x, y, z)·v = −2 = −2');
+    expect(note(el, 'qp')).toContain('its real part is −(x, y, z)·v = −(0, 0, 2)·(1, 0, 1) = −2 (with q = ‖q‖ (cos θ/2, sin θ/2 · n), −‖q‖ sin(θ/2) n·v).');
     // A unit q is (cos θ/2, sin θ/2 · n) itself.
     el.setAttribute('quaternion', `${Math.SQRT1_2} 0 0 ${Math.SQRT1_2}`);
     expect(tex(el, 'q', 'formula')).toMatch(/^q = \\left\(\\cos/);

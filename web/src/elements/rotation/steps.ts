@@ -46,16 +46,19 @@ const words = (x: number, n: Numbers) => n.num(x).replace('-', '−');
 /** What q p's real part is, −(vector part of q)·v, with the numbers: q p is not a pure quaternion. */
 function qpReal(qp: HamiltonTerms, d: RotationDerivation, n: Numbers): string {
   const real = words(qp.product.w, n);
+  const factor = (x: number) => (x < 0 ? `(${words(x, n)})` : words(x, n));
+  const vec = (v: readonly number[]) => `(${v.map((c) => words(c, n)).join(', ')})`;
   const axis = d.steps.find((s) => s.id === 'axis');
   const half = d.steps.find((s) => s.id === 'half-angle');
-  const factor = (x: number) => (x < 0 ? `(${words(x, n)})` : words(x, n));
+  const q = find(d, 'q');
   const value =
     axis && half
       ? `−sin(θ/2) n·v = −${factor(half.sin)} · ${factor(axis.unit.reduce((sum, c, i) => sum + c * d.vector[i], 0))} = ${real}`
-      : `−(x, y, z)·v = −${factor(qp.dot)} = ${real} (for a unit q = (cos θ/2, sin θ/2 · n), −sin(θ/2) n·v)`;
+      : `−(x, y, z)·v = −${vec([qp.left.x, qp.left.y, qp.left.z])}·${vec(d.vector)} = ${real}`;
+  const angle = axis ? '' : ` (with q = ${q.unit ? '' : '‖q‖ '}(cos θ/2, sin θ/2 · n), −${q.unit ? '' : '‖q‖ '}sin(θ/2) n·v)`;
   return real === '0'
-    ? `Its real part, ${value}, is 0 here; in general q p is not a pure quaternion, and only the second product brings its real part back to 0.`
-    : `q p is not a pure quaternion: its real part is ${value}. Only the second product brings it back to 0.`;
+    ? `Its real part, ${value}${angle}, is 0 here; in general q p is not a pure quaternion, and only the second product brings its real part back to 0.`
+    : `q p is not a pure quaternion: its real part is ${value}${angle}. Only the second product brings it back to 0.`;
 }
 
 /** The content of one step, from the core's values (`d` gives the other steps' values). */
