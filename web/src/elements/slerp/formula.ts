@@ -52,7 +52,7 @@ export function formulaHtml(t: SlerpTrace, n: Numbers): string {
     if (growth >= 10) {
       const digits = Math.round(Math.log10(growth));
       note(
-        `ω is close to π (q₂ ≈ −q₁ on the long way): sin ω is small, both weights are large (|w₁| + |w₂| = ${n.num(growth)}) ` +
+        `ω is close to π (q₂ ≈ −q₁ on the long way): sin ω is small, both weights are large (|w₁| + |w₂| = ${Number(growth.toPrecision(3))}) ` +
           `and nearly cancel, so about ${digits} of the 16 digits ${digits === 1 ? 'is' : 'are'} lost.`,
       );
     }
