@@ -458,7 +458,8 @@ export class QuatlabRotation extends HTMLElement {
       const v = numbers(['v-x', 'v-y', 'v-z'], 'vector');
       if (v) this.#vector = v as V3;
     } else if (target.name === 'compare') {
-      this.#update({ animate: false });
+      // keepForm: the box holds the state; refilling the form from the attribute undid the click.
+      this.#update({ animate: false, user: true, keepForm: true });
       return;
     }
     this.#update({ animate: target.name !== 'angle-slider', user: true, keepForm: true });
