@@ -79,7 +79,8 @@ pub enum RotationStep {
     Axis { given: [f64; 3], length: f64, unit: [f64; 3] },
     /// θ/2 and its cosine and sine (axis–angle input only). Radians.
     HalfAngle { angle: f64, half: f64, cos: f64, sin: f64 },
-    /// q = (cos θ/2, sin θ/2 · n), or the quaternion given.
+    /// q = (cos θ/2, sin θ/2 · n), or the quaternion given, as given (not normalized: a
+    /// non-unit q is ‖q‖ times such a unit quaternion).
     Q { q: Wxyz, norm: f64, unit: bool },
     /// p = (0, v).
     P { p: Wxyz },
@@ -89,7 +90,8 @@ pub enum RotationStep {
     NormSquared { squares: [f64; 4], norm_squared: f64, norm: f64 },
     /// q⁻¹ = q* / ‖q‖².
     Inverse { inverse: Wxyz },
-    /// q p, expanded.
+    /// q p, expanded. Not a pure quaternion in general: its real part is −(vector of q)·v,
+    /// −sin(θ/2) n·v for a unit q.
     Qp(HamiltonTerms),
     /// (q p) q⁻¹, expanded.
     QpqInverse(HamiltonTerms),

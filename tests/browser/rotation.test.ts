@@ -231,6 +231,7 @@ describe('<quatlab-rotation>', () => {
     expect(form.innerText).toContain('q = q₁ q₂: q₂ is applied first, then q₁ (r = q₁ (q₂ v q₂⁻¹) q₁⁻¹).');
     expect(legends()).toEqual(expect.arrayContaining(['Axis n₁ of q₁ (applied second)', 'Angle θ₁ of q₁', 'Axis n₂ of q₂ (applied first)', 'Angle θ₂ of q₂']));
     expect(ids.slice(0, 2)).toEqual(['compose-factors', 'compose']);
+    expect(steps(el)[0].querySelector('.note')!.textContent).toMatch(/^q = q₁ q₂: q₂ is applied first, then q₁\./);
     expect(ids.at(-1)).toBe('compose-check');
     expect(ids).toContain('qpq-inverse');
     const q1 = Quaternion.fromAxisAngle([0, 0, 1], 90, 'deg');

@@ -33,7 +33,7 @@ export type RotationStep =
   | { id: 'axis'; given: V3; length: number; unit: V3 }
   /** θ/2, cos θ/2, sin θ/2, radians (axis–angle input only). */
   | { id: 'half-angle'; angle: number; half: number; cos: number; sin: number }
-  /** q = (cos θ/2, sin θ/2 · n), or the quaternion given. */
+  /** q = (cos θ/2, sin θ/2 · n), or the quaternion given, not normalized (a non-unit q is ‖q‖ times such a unit quaternion). */
   | { id: 'q'; q: Wxyz; norm: number; unit: boolean }
   /** p = (0, v). */
   | { id: 'p'; p: Wxyz }
@@ -43,7 +43,7 @@ export type RotationStep =
   | { id: 'norm-squared'; squares: [number, number, number, number]; normSquared: number; norm: number }
   /** q⁻¹ = q* / ‖q‖². */
   | { id: 'inverse'; inverse: Wxyz }
-  /** q p, expanded. */
+  /** q p, expanded: not a pure quaternion in general (its real part is −(vector of q)·v, −sin(θ/2) n·v for a unit q). */
   | ({ id: 'qp' } & HamiltonTerms)
   /** (q p) q⁻¹, expanded. */
   | ({ id: 'qpq-inverse' } & HamiltonTerms)

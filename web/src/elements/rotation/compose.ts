@@ -53,7 +53,7 @@ export function composeBefore(c: Composition, n: Numbers): StepContent[] {
       formula: `q_k = \\left(\\cos\\tfrac{\\theta_k}{2},\\ \\sin\\tfrac{\\theta_k}{2}\\,\\hat n_k\\right)`,
       substituted: `q_1 = ${n.quat(c.q1)},\\qquad q_2 = ${n.quat(c.q2)}`,
       result: `q = q_1\\,q_2`,
-      note: 'In q₁ q₂ the right-hand factor acts first: q₂ turns v, then q₁ turns the result.',
+      note: 'q = q₁ q₂: q₂ is applied first, then q₁. The right-hand factor acts first: q₂ turns v, then q₁ turns the result.',
     },
     {
       id: 'compose',
