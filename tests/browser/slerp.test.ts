@@ -154,6 +154,8 @@ describe('<quatlab-slerp> orientation', () => {
     el.setAttribute('path', 'long');
     for (const u of sampleU) expectSlerp(el, el.from, el.to, u, false);
     expect(el.trace!.method).toBe('slerp');
+    // q₁·q₂ = −(1 − 5·10⁻⁹) is not −1 (that would be q₂ = −q₁): it is shown with the digits that say so.
+    expect($(el, '.formula [data-term="dot"] annotation').textContent).toMatch(/^q_1\\cdot q_2 = -0\.9999999950 < 0/);
     // sin ω ≈ 10⁻⁴: halfway the weights are ≈ 2·10⁴, and about 4 digits go; the ends are exact.
     el.u = 0.5;
     expect(formulaText(el)).toMatch(/about 4 of the 16 digits are lost/);

@@ -30,7 +30,10 @@ export function formulaHtml(t: SlerpTrace, n: Numbers): string {
       : t.shortest
         ? 'negative: −q₂ is the same rotation as q₂ and nearer to q₁, so the short way uses −q₂.'
         : 'negative, and the raw formula keeps q₂: it turns the long way round.';
-  row('dot', `q_1\\cdot q_2 = ${num(t.dot)} ${sign}`, dotAside);
+  // A dot that rounds to ±1 without being ±1 gets the digits that tell it from ±1 (q₂ = −q₁ is another case).
+  const gap = 1 - Math.abs(t.dot);
+  const dot = gap > 0 && n.num(Math.abs(t.dot)) === '1' ? t.dot.toFixed(Math.ceil(-Math.log10(gap)) + 1) : num(t.dot);
+  row('dot', `q_1\\cdot q_2 = ${dot} ${sign}`, dotAside);
   if (t.negated) row('negated', `q_2 \\to -q_2 = ${n.quat(t.toUsed)}`);
   row(
     'omega',
