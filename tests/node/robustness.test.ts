@@ -203,11 +203,12 @@ describe('no NaN or ∞ comes back silently', () => {
 
   it('quaternions are immutable: a write is refused and changes nothing', () => {
     const q = Quaternion.fromWXYZ(1, 0, 0, 0);
-    expect(Object.isFrozen(q)).toBe(true);
     expect(() => {
       (q as { w: number }).w = NaN;
     }).toThrow(TypeError);
+    expect(() => Object.assign(q, { x: 5 })).toThrow(TypeError);
     expect(q.norm()).toBe(1);
+    expect(q.toArray('wxyz')).toEqual([1, 0, 0, 0]);
     expect(JSON.parse(JSON.stringify(q)), 'still plain data').toEqual({ w: 1, x: 0, y: 0, z: 0 });
   });
 });

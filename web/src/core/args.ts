@@ -69,13 +69,15 @@ export interface Wxyz {
 /** `value` if it has number components w, x, y, z; else INVALID_ARGUMENT naming the argument. */
 export function quat(name: string, value: unknown): Wxyz {
   const q = value as Wxyz | null | undefined;
-  if (
-    typeof q !== 'object' || q === null ||
-    typeof q.w !== 'number' || typeof q.x !== 'number' || typeof q.y !== 'number' || typeof q.z !== 'number'
-  ) {
-    throw new QuatError('INVALID_ARGUMENT', `${name} must be a Quaternion, got ${describe(value)}`);
+  let ok = false;
+  try {
+    // A getter may throw (a Quaternion's, called on an object that only has its prototype).
+    ok = typeof q === 'object' && q !== null && typeof q.w === 'number' && typeof q.x === 'number' && typeof q.y === 'number' && typeof q.z === 'number';
+  } catch {
+    ok = false;
   }
-  return q;
+  if (!ok) throw new QuatError('INVALID_ARGUMENT', `${name} must be a Quaternion, got ${describe(value)}`);
+  return q as Wxyz;
 }
 
 /**

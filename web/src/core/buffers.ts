@@ -7,6 +7,7 @@
 // no `Float32Array` from `array()` is reachable any more. A view kept by mistake after
 // `free()` (or after the buffer was collected) therefore still shows the old, now unused,
 // data, never another buffer's. Buffers never viewed are returned at `free()` at once.
+import { describe } from './args.js';
 import { QuatError } from './errors.js';
 import { check, core, coreGeneration } from './wasm.js';
 
@@ -38,7 +39,7 @@ abstract class WasmBuffer {
   protected constructor(count: unknown, stride: 3 | 4) {
     const what = new.target.name;
     if (typeof count !== 'number' || !Number.isSafeInteger(count) || count < 0) {
-      throw new QuatError('INVALID_ARGUMENT', `${what} count must be a non-negative integer, got ${describeCount(count)}`);
+      throw new QuatError('INVALID_ARGUMENT', `${what} count must be a non-negative integer, got ${describe(count)}`);
     }
     if (count > MAX_COUNT) throw new QuatError('OUT_OF_RANGE', `${what} of ${count} elements does not fit in wasm memory`);
     const wasm = core();
@@ -112,10 +113,6 @@ abstract class WasmBuffer {
   }
 }
 
-function describeCount(count: unknown): string {
-  return typeof count === 'bigint' ? `${count}n` : typeof count === 'symbol' ? 'a Symbol' : typeof count === 'string' ? JSON.stringify(count) : String(count as never);
-}
-
 /** `count` quaternions in wasm memory, f32, stored x, y, z, w (three.js and GPU order). */
 export class QuaternionBuffer extends WasmBuffer {
   /**
@@ -141,7 +138,7 @@ export class Vector3Buffer extends WasmBuffer {
 /** The handle of argument `name`, which must be a live buffer of class `kind`. */
 function handleOf(name: string, buffer: unknown, kind: typeof QuaternionBuffer | typeof Vector3Buffer): number {
   if (!(buffer instanceof kind) || !WasmBuffer.made(buffer)) {
-    const got = buffer instanceof WasmBuffer ? `a ${buffer.constructor.name}` : typeof buffer === 'object' ? String(buffer && buffer.constructor?.name) : typeof buffer;
+    const got = buffer instanceof WasmBuffer ? `a ${buffer.constructor.name}${WasmBuffer.made(buffer) ? '' : ' not made by its constructor'}` : describe(buffer);
     throw new QuatError('INVALID_ARGUMENT', `${name} must be a ${kind.name}, got ${got}`);
   }
   return buffer.handle();

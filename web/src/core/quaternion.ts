@@ -77,29 +77,62 @@ export function resultQuaternion(status: number): Quaternion {
  * {@link Quaternion.fromScalarVector}, {@link Quaternion.fromAxisAngle}, …
  */
 export class Quaternion {
-  /** The real (scalar) part s. */
-  readonly w: number;
-  /** The i component. */
-  readonly x: number;
-  /** The j component. */
-  readonly y: number;
-  /** The k component. */
-  readonly z: number;
+  // Private fields behind getters: no script can make a quaternion NaN after the fact
+  // (Object.freeze does the same, at 3× the cost of a whole mul).
+  readonly #w: number;
+  readonly #x: number;
+  readonly #y: number;
+  readonly #z: number;
 
   /**
-   * @internal Use the named constructors. Takes finite numbers only (the core's results);
-   * the instance is frozen, so that no script can make a quaternion NaN after the fact.
+   * @internal Use the named constructors. Takes finite numbers only (the core's results).
    */
   constructor(w: number, x: number, y: number, z: number) {
     if (!(Number.isFinite(w) && Number.isFinite(x) && Number.isFinite(y) && Number.isFinite(z))) {
       components(w, x, y, z);
       throw new QuatError('NOT_FINITE', `quaternion components must be finite, got (${[w, x, y, z].join(', ')})`);
     }
-    this.w = w;
-    this.x = x;
-    this.y = y;
-    this.z = z;
-    Object.freeze(this);
+    this.#w = w;
+    this.#x = x;
+    this.#y = y;
+    this.#z = z;
+  }
+
+  /** The real (scalar) part s. */
+  get w(): number {
+    return this.#w;
+  }
+
+  /** The i component. */
+  get x(): number {
+    return this.#x;
+  }
+
+  /** The j component. */
+  get y(): number {
+    return this.#y;
+  }
+
+  /** The k component. */
+  get z(): number {
+    return this.#z;
+  }
+
+  /** `{ w, x, y, z }`, for JSON.stringify (the components are getters, not own properties). */
+  toJSON(): { w: number; x: number; y: number; z: number } {
+    return { w: this.#w, x: this.#x, y: this.#y, z: this.#z };
+  }
+
+  /** @internal Whether `value` was made by this class's constructor (not merely given its prototype). */
+  static made(value: unknown): value is Quaternion {
+    return typeof value === 'object' && value !== null && #w in value;
+  }
+
+  /** The quaternion argument `other`: a Quaternion, or { w, x, y, z } numbers made one. */
+  static #of(other: unknown): Quaternion {
+    if (Quaternion.made(other)) return other;
+    const q = quat('other', other);
+    return new Quaternion(q.w, q.x, q.y, q.z);
   }
 
   /**
@@ -185,8 +218,8 @@ export class Quaternion {
    * @throws QuatError `NOT_FINITE` on overflow.
    */
   add(other: Quaternion): Quaternion {
-    quat('other', other);
-    return resultQuaternion(core().q_add(this.w, this.x, this.y, this.z, other.w, other.x, other.y, other.z));
+    const o = Quaternion.#of(other);
+    return resultQuaternion(core().q_add(this.#w, this.#x, this.#y, this.#z, o.#w, o.#x, o.#y, o.#z));
   }
 
   /**
@@ -194,8 +227,8 @@ export class Quaternion {
    * @throws QuatError `NOT_FINITE` on overflow.
    */
   sub(other: Quaternion): Quaternion {
-    quat('other', other);
-    return resultQuaternion(core().q_sub(this.w, this.x, this.y, this.z, other.w, other.x, other.y, other.z));
+    const o = Quaternion.#of(other);
+    return resultQuaternion(core().q_sub(this.#w, this.#x, this.#y, this.#z, o.#w, o.#x, o.#y, o.#z));
   }
 
   /**
@@ -204,8 +237,8 @@ export class Quaternion {
    * @throws QuatError `NOT_FINITE` on overflow.
    */
   mul(other: Quaternion): Quaternion {
-    quat('other', other);
-    return resultQuaternion(core().q_mul(this.w, this.x, this.y, this.z, other.w, other.x, other.y, other.z));
+    const o = Quaternion.#of(other);
+    return resultQuaternion(core().q_mul(this.#w, this.#x, this.#y, this.#z, o.#w, o.#x, o.#y, o.#z));
   }
 
   /**
@@ -214,12 +247,12 @@ export class Quaternion {
    */
   scale(k: number): Quaternion {
     num('k', k);
-    return resultQuaternion(core().q_scale(this.w, this.x, this.y, this.z, k));
+    return resultQuaternion(core().q_scale(this.#w, this.#x, this.#y, this.#z, k));
   }
 
   /** The conjugate q* = (s, −v). */
   conjugate(): Quaternion {
-    return resultQuaternion(core().q_conjugate(this.w, this.x, this.y, this.z));
+    return resultQuaternion(core().q_conjugate(this.#w, this.#x, this.#y, this.#z));
   }
 
   /**
@@ -227,8 +260,8 @@ export class Quaternion {
    * @throws QuatError `NOT_FINITE` when it overflows (components beyond ~1e154).
    */
   normSquared(): number {
-    const n = core().q_norm_squared(this.w, this.x, this.y, this.z);
-    if (n === Infinity) throw new QuatError('NOT_FINITE', `‖q‖² of ${this.toString()} overflows: ‖q‖ = ${this.norm()}`);
+    const n = core().q_norm_squared(this.#w, this.#x, this.#y, this.#z);
+    if (!Number.isFinite(n)) throw new QuatError('NOT_FINITE', `‖q‖² of ${this.toString()} overflows`);
     return n;
   }
 
@@ -237,8 +270,8 @@ export class Quaternion {
    * @throws QuatError `NOT_FINITE` when it overflows (components near the largest double).
    */
   norm(): number {
-    const n = core().q_norm(this.w, this.x, this.y, this.z);
-    if (n === Infinity) throw new QuatError('NOT_FINITE', `‖q‖ of ${this.toString()} overflows`);
+    const n = core().q_norm(this.#w, this.#x, this.#y, this.#z);
+    if (!Number.isFinite(n)) throw new QuatError('NOT_FINITE', `‖q‖ of ${this.toString()} overflows`);
     return n;
   }
 
@@ -247,7 +280,7 @@ export class Quaternion {
    * @throws QuatError `ZERO_QUATERNION` for q = 0.
    */
   normalize(): Quaternion {
-    return resultQuaternion(core().q_normalize(this.w, this.x, this.y, this.z));
+    return resultQuaternion(core().q_normalize(this.#w, this.#x, this.#y, this.#z));
   }
 
   /**
@@ -255,7 +288,7 @@ export class Quaternion {
    * @throws QuatError `ZERO_QUATERNION` for q = 0.
    */
   inverse(): Quaternion {
-    return resultQuaternion(core().q_inverse(this.w, this.x, this.y, this.z));
+    return resultQuaternion(core().q_inverse(this.#w, this.#x, this.#y, this.#z));
   }
 
   /**
@@ -263,8 +296,8 @@ export class Quaternion {
    * @throws QuatError `NOT_FINITE` when it overflows; `INVALID_ARGUMENT` if other is no quaternion.
    */
   dot(other: Quaternion): number {
-    quat('other', other);
-    const d = core().q_dot(this.w, this.x, this.y, this.z, other.w, other.x, other.y, other.z);
+    const o = Quaternion.#of(other);
+    const d = core().q_dot(this.#w, this.#x, this.#y, this.#z, o.#w, o.#x, o.#y, o.#z);
     if (!Number.isFinite(d)) throw new QuatError('NOT_FINITE', `the dot product of ${this.toString()} and ${describe(other)} overflows`);
     return d;
   }
@@ -272,7 +305,7 @@ export class Quaternion {
   /** Whether |‖q‖ − 1| ≤ tolerance (default 1e-9). */
   isUnit(tolerance: number = DEFAULT_TOLERANCE): boolean {
     checkTolerance('tolerance', tolerance);
-    return core().q_is_unit(this.w, this.x, this.y, this.z, tolerance) !== 0;
+    return core().q_is_unit(this.#w, this.#x, this.#y, this.#z, tolerance) !== 0;
   }
 
   /**
@@ -283,7 +316,7 @@ export class Quaternion {
    */
   rotate(v: Vec3): [number, number, number] {
     vec3('vector', v);
-    check(core().q_rotate(this.w, this.x, this.y, this.z, v[0], v[1], v[2]));
+    check(core().q_rotate(this.#w, this.#x, this.#y, this.#z, v[0], v[1], v[2]));
     const r = results();
     return [r[0], r[1], r[2]];
   }
@@ -294,7 +327,7 @@ export class Quaternion {
    * @throws QuatError `ZERO_QUATERNION` for q = 0.
    */
   toAxisAngle(): { axis: [number, number, number]; angle: number } {
-    check(core().q_to_axis_angle(this.w, this.x, this.y, this.z));
+    check(core().q_to_axis_angle(this.#w, this.#x, this.#y, this.#z));
     const r = results();
     return { axis: [r[0], r[1], r[2]], angle: r[3] };
   }
@@ -306,7 +339,7 @@ export class Quaternion {
    * @throws QuatError `ZERO_QUATERNION` for q = 0.
    */
   toMatrix4(): number[] {
-    check(core().q_to_matrix4(this.w, this.x, this.y, this.z));
+    check(core().q_to_matrix4(this.#w, this.#x, this.#y, this.#z));
     return Array.from(results());
   }
 
@@ -318,20 +351,20 @@ export class Quaternion {
    */
   toEuler(order: EulerOrder = 'XYZ', frame: EulerFrame = 'intrinsic'): [number, number, number] {
     names(order, frame);
-    check(q_to_euler(this.w, this.x, this.y, this.z, order, frame));
+    check(q_to_euler(this.#w, this.#x, this.#y, this.#z, order, frame));
     const r = results();
     return [r[0], r[1], r[2]];
   }
 
   /** Whether every component differs from `other`'s by at most `tolerance` (default 0). */
   equals(other: Quaternion, tolerance = 0): boolean {
-    quat('other', other);
+    const o = Quaternion.#of(other);
     checkTolerance('tolerance', tolerance);
     return (
-      Math.abs(this.w - other.w) <= tolerance &&
-      Math.abs(this.x - other.x) <= tolerance &&
-      Math.abs(this.y - other.y) <= tolerance &&
-      Math.abs(this.z - other.z) <= tolerance
+      Math.abs(this.#w - o.#w) <= tolerance &&
+      Math.abs(this.#x - o.#x) <= tolerance &&
+      Math.abs(this.#y - o.#y) <= tolerance &&
+      Math.abs(this.#z - o.#z) <= tolerance
     );
   }
 
@@ -341,15 +374,15 @@ export class Quaternion {
    * @throws QuatError `ZERO_QUATERNION` if either is zero.
    */
   sameRotation(other: Quaternion, tolerance: number = DEFAULT_TOLERANCE): boolean {
-    quat('other', other);
+    const o = Quaternion.#of(other);
     checkTolerance('tolerance', tolerance);
-    check(core().q_same_rotation(this.w, this.x, this.y, this.z, other.w, other.x, other.y, other.z, tolerance));
+    check(core().q_same_rotation(this.#w, this.#x, this.#y, this.#z, o.#w, o.#x, o.#y, o.#z, tolerance));
     return results()[0] === 1;
   }
 
   /** The four components in the given order: 'wxyz' (display) or 'xyzw' (storage). */
   toArray(order: ComponentOrder): [number, number, number, number] {
-    if (order === 'wxyz') return [this.w, this.x, this.y, this.z];
+    if (order === 'wxyz') return [this.#w, this.#x, this.#y, this.#z];
     if (order === 'xyzw') return [this.x, this.y, this.z, this.w];
     throw new QuatError('INVALID_ARGUMENT', `component order must be 'wxyz' or 'xyzw', got ${describe(order)}`);
   }
