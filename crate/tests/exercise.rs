@@ -151,7 +151,7 @@ fn every_type_generates_solvable_problems() {
             }
             let verdicts = run(&ex, &solution_texts(&ex, seed as usize));
             for v in &verdicts {
-                assert!(v.correct && v.diagnosis.is_none(), "{what}: its own solution is right: {v:?}");
+                assert!(v.correct && v.diagnoses.is_empty() && v.credit == 1.0, "{what}: its own solution is right: {v:?}");
             }
             // The mistakes the generator promises to keep apart from the right answer.
             for (k, part) in ex.parts.iter().enumerate() {
@@ -164,29 +164,45 @@ fn every_type_generates_solvable_problems() {
     }
 }
 
+/// Whether `value` is one of the right answers of part `k`.
+fn right_answer(ex: &Exercise, k: usize, value: &[f64]) -> bool {
+    let part = &ex.parts[k];
+    std::iter::once(part.solution.clone()).chain(ex.other_solutions(k)).any(|s| apart(value, &s, part.rotation) <= 2.0 * TOLERANCE)
+}
+
 #[test]
 fn every_diagnosis_code_is_produced_by_its_mistake() {
     let mut produced: HashSet<Mistake> = HashSet::new();
+    let mut by_kind: HashSet<(Kind, Mistake)> = HashSet::new();
     for (kind, level, steps) in variants() {
-        for seed in 0..200 {
+        for seed in 0..SEEDS {
             let ex = Exercise::new(kind, seed, level, steps);
             let right = solution_texts(&ex, 0);
             for (k, part) in ex.parts.iter().enumerate() {
-                for c in ex.mistakes(k) {
-                    if apart(&c.value, &part.solution, part.rotation) <= 2.0 * TOLERANCE {
-                        continue; // coincides with the right answer here: "correct" wins
+                let mistakes = ex.mistakes(k);
+                for c in &mistakes {
+                    if right_answer(&ex, k, &c.value) {
+                        continue; // coincides with a right answer here: "correct" wins
                     }
                     let mut answers = right.clone();
                     answers[k] = text(part, &c.value, seed as usize);
                     let verdict = &run(&ex, &answers)[k];
-                    assert!(!verdict.correct, "{} seed {seed}: {} answer {:?} is wrong", kind.name(), c.mistake.code(), answers[k]);
-                    let found = verdict.diagnosis.as_ref().map(|d| d.code);
-                    // An earlier mistake may give the same value; then that one is named.
-                    let same = ex.mistakes(k).into_iter().find(|o| apart(&c.value, &o.value, part.rotation) <= 2.0 * TOLERANCE);
-                    assert_eq!(found, same.map(|o| o.mistake), "{} seed {seed}: {:?}", kind.name(), answers[k]);
-                    if found == Some(c.mistake) {
-                        produced.insert(c.mistake);
+                    let what = format!("{} level {level} seed {seed}: {} answer {:?}", kind.name(), c.mistake.code(), answers[k]);
+                    assert!(!verdict.correct && verdict.credit < 1.0, "{what} is wrong");
+                    // Every mistake that gives the same value is named, each once, in the
+                    // order of the list (the most specific first).
+                    let mut same: Vec<Mistake> = Vec::new();
+                    // (component-order is also read from the text: a list may read both ways.)
+                    for o in mistakes.iter().filter(|o| o.mistake != Mistake::ComponentOrder && apart(&c.value, &o.value, part.rotation) <= 2.0 * TOLERANCE) {
+                        if !same.contains(&o.mistake) {
+                            same.push(o.mistake);
+                        }
                     }
+                    let found: Vec<Mistake> = verdict.diagnoses.iter().map(|d| d.code).filter(|m| *m != Mistake::ComponentOrder).collect();
+                    assert_eq!(found, same, "{what}");
+                    assert!(verdict.diagnoses.iter().any(|d| d.code == c.mistake), "{what}: {:?}", verdict.diagnoses);
+                    produced.insert(c.mistake);
+                    by_kind.insert((kind, c.mistake));
                 }
                 if part.answer == AnswerKind::Quaternion {
                     // The list written in the other order.
@@ -199,7 +215,7 @@ fn every_diagnosis_code_is_produced_by_its_mistake() {
                     let mut answers = right.clone();
                     answers[k] = swapped;
                     let verdict = &run(&ex, &answers)[k];
-                    if !verdict.correct && verdict.diagnosis.as_ref().map(|d| d.code) == Some(Mistake::ComponentOrder) {
+                    if !verdict.correct && verdict.diagnoses.iter().any(|d| d.code == Mistake::ComponentOrder) {
                         produced.insert(Mistake::ComponentOrder);
                     }
                 }
@@ -211,6 +227,10 @@ fn every_diagnosis_code_is_produced_by_its_mistake() {
     }
     let missing: Vec<&str> = Mistake::ALL.iter().filter(|m| !produced.contains(m)).map(|m| m.code()).collect();
     assert!(missing.is_empty(), "codes never produced by their mistake: {missing:?}");
+    // Every slerp mistake can fire, swapped weights included (u ≠ ½).
+    for m in [Mistake::LerpForSlerp, Mistake::LongWay, Mistake::SwappedWeights, Mistake::FullAngle, Mistake::DegreesInWeights] {
+        assert!(by_kind.contains(&(Kind::Slerp, m)), "slerp never diagnoses {}", m.code());
+    }
 }
 
 /// The angle–axis mistakes of quaternion-to-axis-angle, built from the solution.
@@ -227,6 +247,13 @@ fn axis_angle_mistakes(ex: &Exercise, produced: &mut HashSet<Mistake>) {
         (format!("{}°", 360.0 - deg), axis(-1.0), None, 0),
         (format!("{}°", -deg), axis(-1.0), None, 0),
     ];
+    let q = &ex.given[0].values;
+    let norm = q.iter().map(|c| c * c).sum::<f64>().sqrt();
+    let raw = 2.0 * q[0].acos(); // 2 arccos w of q as given
+    let cases = cases.into_iter().chain(
+        ((norm - 1.0).abs() > 1e-9 && q[0].abs() <= 1.0 && (raw - theta).abs() > 0.05 && (raw - theta.mul_add(-1.0, 2.0 * std::f64::consts::PI)).abs() > 0.05)
+            .then(|| (format!("{raw}"), axis(1.0), Some(Mistake::UnnormalizedQuaternion), 0)),
+    );
     for (angle, axis, expected, part) in cases {
         let verdicts = run(ex, &[angle.clone(), axis.clone()]);
         let what = format!("seed {} level {} ({angle}, {axis}), solution ({deg}°, {n:?})", ex.seed, ex.level);
@@ -238,7 +265,7 @@ fn axis_angle_mistakes(ex: &Exercise, produced: &mut HashSet<Mistake>) {
             None => assert!(verdicts.iter().all(|v| v.correct), "{what}: the same rotation: {verdicts:?}"),
             Some(m) => {
                 assert!(!verdicts[part].correct, "{what}: {verdicts:?}");
-                assert_eq!(verdicts[part].diagnosis.as_ref().map(|d| d.code), Some(m), "{what}");
+                assert!(verdicts[part].diagnoses.iter().any(|d| d.code == m), "{what}: {verdicts:?}");
                 produced.insert(m);
             }
         }
@@ -256,7 +283,7 @@ fn find(kind: &str, level: u32, mode: &str, wanted: impl Fn(&Exercise) -> bool) 
 
 fn verdict(ex: &Exercise, answer: &str) -> (bool, Option<&'static str>) {
     let v = check(ex, &[answer]).unwrap_or_else(|e| panic!("{answer:?}: {e}"));
-    (v[0].correct, v[0].diagnosis.as_ref().map(|d| d.code.code()))
+    (v[0].correct, v[0].diagnosis().map(|d| d.code.code()))
 }
 
 #[test]
@@ -378,12 +405,12 @@ fn inverse_parts_are_checked_separately() {
     let v = check(&ex, &["1 - i", "√2", "1/2 - 1/2 i"]).unwrap();
     assert!(v.iter().all(|p| p.correct), "{v:?}");
     let v = check(&ex, &["-1 - i", "2", "1 - i"]).unwrap();
-    let codes: Vec<_> = v.iter().map(|p| p.diagnosis.as_ref().map(|d| d.code.code())).collect();
+    let codes: Vec<_> = v.iter().map(|p| p.diagnosis().map(|d| d.code.code())).collect();
     assert_eq!(codes, [Some("sign-of-conjugate"), Some("norm-squared-for-norm"), Some("conjugate-for-inverse")]);
     // q*/‖q‖ instead of q*/‖q‖², written divided or expanded: the source document's slip.
     for inverse in ["(1 - i)/√2", "√2/2 - √2/2 i"] {
         let v = check(&ex, &["1 - i", "√2", inverse]).unwrap();
-        assert_eq!(v[2].diagnosis.as_ref().map(|d| d.code), Some(Mistake::NormForNormSquared), "{inverse}");
+        assert_eq!(v[2].diagnosis().map(|d| d.code), Some(Mistake::NormForNormSquared), "{inverse}");
     }
     assert!(check(&ex, &["1 - i", "√2", "(1 - i)/2"]).unwrap()[2].correct, "q*/‖q‖² written divided");
     let e = check(&ex, &["1 - i", "√2", "(1 - i)/"]).unwrap_err();
@@ -439,4 +466,167 @@ proptest! {
         let v = check(&ex, &refs);
         prop_assert!(v.is_ok(), "{:?}: {:?}", answers, v);
     }
+}
+
+/// The distinct problems (given values) of a type and level over `seeds` seeds.
+fn pool(kind: Kind, level: u8, seeds: u32) -> usize {
+    let shown: HashSet<String> = (0..seeds).map(|s| serde_json::to_string(&Exercise::new(kind, s, level, false).given).unwrap()).collect();
+    shown.len()
+}
+
+#[test]
+fn every_type_has_a_large_pool_of_problems() {
+    for kind in Kind::ALL {
+        for level in 1..=3 {
+            let (n, least) = (pool(kind, level, 5000), if level == 1 { 60 } else { 200 });
+            assert!(n >= least, "{} level {level}: {n} distinct problems over 5000 seeds, want {least}", kind.name());
+        }
+    }
+}
+
+#[test]
+fn slerp_problems_need_slerp() {
+    for level in 1..=3 {
+        let (mut rejected, mut axes_differ) = (0, 0);
+        for seed in 0..SEEDS {
+            let ex = Exercise::new(Kind::Slerp, seed, level, false);
+            let g = |k: usize| glam::DQuat::from_xyzw(ex.given[k].values[1], ex.given[k].values[2], ex.given[k].values[3], ex.given[k].values[0]);
+            let (a, b, u) = (g(0), g(1), ex.given[2].values[0]);
+            assert!((u - 0.5).abs() > 0.1, "level {level} seed {seed}: u = {u}");
+            let nlerp = quatlab::slerp::nlerp(a, b, u, true).unwrap();
+            let nlerp = [nlerp.w, nlerp.x, nlerp.y, nlerp.z];
+            let right = std::iter::once(ex.parts[0].solution.clone()).chain(ex.other_solutions(0));
+            if right.into_iter().all(|s| apart(&nlerp, &s, true) > TOLERANCE) {
+                rejected += 1;
+            }
+            if a.xyz().cross(b.xyz()).length() > 1e-6 {
+                axes_differ += 1;
+            }
+        }
+        assert!(rejected * 10 >= SEEDS * 9, "level {level}: nlerp is wrong in only {rejected} of {SEEDS} problems");
+        assert_eq!(axes_differ, SEEDS, "level {level}: q₁ and q₂ turn about different axes");
+    }
+}
+
+#[test]
+fn the_long_way_leads_where_it_equals_a_straight_line() {
+    // At level 3 every problem needs the negation; the long-way answer is named long-way
+    // first, whatever else (a long-way nlerp at u = ½) gives the same value.
+    for seed in 0..SEEDS {
+        let ex = Exercise::new(Kind::Slerp, seed, 3, false);
+        let long = ex.mistakes(0).into_iter().find(|c| c.mistake == Mistake::LongWay).expect("level 3 needs the negation");
+        let v = run(&ex, &[text(&ex.parts[0], &long.value, 0)]);
+        assert_eq!(v[0].diagnosis().map(|d| (d.code, d.step)), Some((Mistake::LongWay, "dot")), "seed {seed}: {:?}", v[0]);
+    }
+}
+
+#[test]
+fn equal_arcs_are_both_accepted_and_said_so() {
+    let ex = find("slerp", 2, "", Exercise::equal_arcs);
+    let other = ex.other_solutions(0);
+    assert_eq!(other.len(), 1, "the other arc");
+    assert!(apart(&other[0], &ex.parts[0].solution, true) > 0.1, "the two arcs end at different values");
+    for value in [&ex.parts[0].solution, &other[0]] {
+        let v = run(&ex, &[text(&ex.parts[0], value, 0)]);
+        assert!(v[0].correct, "{value:?}: {:?}", v[0]);
+        assert!(v[0].remarks.iter().any(|r| r.code == exercise::RemarkCode::EqualArcs), "{:?}", v[0]);
+    }
+    assert!(!Exercise::new(Kind::Slerp, 1, 1, false).equal_arcs(), "level 1 has one shortest arc");
+}
+
+fn given_q(ex: &Exercise, name: &str) -> glam::DQuat {
+    let v = &ex.given.iter().find(|g| g.name == name).unwrap().values;
+    glam::DQuat::from_xyzw(v[1], v[2], v[3], v[0])
+}
+
+#[test]
+fn compose_means_q1_q2_with_q2_applied_first() {
+    for seed in 0..100 {
+        let ex = Exercise::new(Kind::Compose, seed, 3, false);
+        let (q1, q2) = (given_q(&ex, "q1"), given_q(&ex, "q2"));
+        let q = q1 * q2;
+        assert!(close(&ex.parts[0].solution, &[q.w, q.x, q.y, q.z]), "seed {seed}: q = q₁q₂");
+        let r = q2 * q1;
+        let v = run(&ex, &[text(&ex.parts[0], &[r.w, r.x, r.y, r.z], 0)]);
+        assert_eq!(v[0].diagnosis().map(|d| d.code), Some(Mistake::ReversedOrder), "seed {seed}: q₂q₁ is the reversed order");
+    }
+}
+
+fn codes(v: &exercise::PartCheck) -> Vec<&'static str> {
+    v.diagnoses.iter().map(|d| d.code.code()).collect()
+}
+
+#[test]
+fn mistakes_that_give_the_same_value_are_all_named() {
+    // 60° about z: the full angle (cos 60°, sin 60° k) is (sin 30°, cos 30° k).
+    let ex = find("axis-angle-to-quaternion", 1, "", |e| e.given[0].values == [0.0, 0.0, 1.0] && e.given[1].values[1] == 60.0);
+    let v = check(&ex, &["1/2 + √3/2 k"]).unwrap();
+    assert_eq!(codes(&v[0]), ["full-angle", "sin-cos-swapped"]);
+    // 120° about z: the full angle (240°) is −120°, the reversed order.
+    let ex = find("rotate-vector", 2, "", |e| e.given[0].values == [0.0, 0.0, 1.0] && e.given[1].values[1] == 120.0 && e.given[2].values == [1.0, 0.0, 0.0]);
+    let h = 3f64.sqrt() / 2.0;
+    let v = run(&ex, &[format!("(-0.5, {}, 0)", -h)]);
+    assert_eq!(codes(&v[0]), ["reversed-order", "full-angle"]);
+}
+
+#[test]
+fn missing_inverse_leads_where_q_p_q_leaves_v_alone() {
+    // v ⊥ n: q p q = p, so the answer v is both "missing inverse" and "unchanged".
+    let ex = find("rotate-vector", 1, "", |e| e.given[0].values == [0.0, 0.0, 1.0] && e.given[2].values[2] == 0.0);
+    let v = &ex.given[2].values;
+    let verdict = run(&ex, &[format!("({}, {}, 0)", v[0], v[1])]);
+    assert_eq!(codes(&verdict[0]), ["missing-inverse", "unchanged"]);
+    // v not ⊥ n: q p q differs from v.
+    let ex = find("rotate-vector", 1, "", |e| e.given[0].values == [0.0, 0.0, 1.0] && e.given[1].values[1] == 90.0 && e.given[2].values == [1.0, 0.0, 1.0]);
+    // q = (√2/2)(1 + k), p = i + k: q p q = ½ (1 + k)(i + k)(1 + k) = −1 + i, vector part (1, 0, 0).
+    assert_eq!(codes(&run(&ex, &["(1, 0, 0)".to_owned()])[0]), ["missing-inverse"]);
+}
+
+#[test]
+fn remarks_negated_and_follow_through() {
+    let ex = exercise::generate("compose", 5, 1, "").unwrap();
+    let minus: Vec<f64> = ex.parts[0].solution.iter().map(|x| -x).collect();
+    let v = run(&ex, &[text(&ex.parts[0], &minus, 0)]);
+    assert!(v[0].correct && v[0].remarks.iter().any(|r| r.code == exercise::RemarkCode::Negated), "{:?}", v[0]);
+    assert!(run(&ex, &solution_texts(&ex, 0))[0].remarks.is_empty(), "q itself needs no remark");
+    // q = 1 + i: ‖q‖ given as 2 (the square), and q⁻¹ = q*/2² from it.
+    let ex = find("inverse", 1, "", |e| e.given[0].values == [1.0, 1.0, 0.0, 0.0]);
+    let v = check(&ex, &["1 - i", "2", "(1 - i)/4"]).unwrap();
+    assert!(!v[2].correct && v[2].credit == 0.5, "{:?}", v[2]);
+    let follow = v[2].remarks.iter().find(|r| r.code == exercise::RemarkCode::FollowThrough).expect("follow-through");
+    assert_eq!(follow.parts, ["norm"]);
+    // Its own conjugate with the wrong sign, and its own norm: both named.
+    let v = check(&ex, &["-1 - i", "2", "(-1 - i)/4"]).unwrap();
+    assert_eq!(v[2].remarks.iter().map(|r| r.parts.clone()).collect::<Vec<_>>(), [vec!["conjugate", "norm"]]);
+    // An unrelated wrong inverse earns nothing.
+    assert_eq!(check(&ex, &["1 - i", "2", "7"]).unwrap()[2].credit, 0.0);
+    // rotate-vector in steps: the result from the student's own (full-angle) q p.
+    for seed in 0..50 {
+        let ex = Exercise::new(Kind::RotateVector, seed, 2, true);
+        let wrong = ex.mistakes(0).into_iter().find(|c| c.mistake == Mistake::FullAngle).unwrap();
+        let p = glam::DQuat::from_xyzw(wrong.value[1], wrong.value[2], wrong.value[3], wrong.value[0]);
+        let q = given_q_or_axis(&ex);
+        let r = (p * q.inverse()).xyz();
+        let v = run(&ex, &[text(&ex.parts[0], &wrong.value, 0), format!("({}, {}, {})", r.x, r.y, r.z)]);
+        if v[1].correct {
+            continue; // the full angle happens to give the right vector
+        }
+        assert_eq!(v[1].credit, 0.5, "seed {seed}: {:?}", v[1]);
+        assert_eq!(v[1].remarks[0].parts, ["qp"]);
+    }
+}
+
+fn given_q_or_axis(ex: &Exercise) -> glam::DQuat {
+    let (a, t) = (&ex.given[0].values, ex.given[1].values[0]);
+    glam::DQuat::from_axis_angle(glam::DVec3::new(a[0], a[1], a[2]).normalize(), t)
+}
+
+#[test]
+fn verdicts_serialize_with_diagnoses_remarks_and_credit() {
+    let ex = find("inverse", 1, "", |e| e.given[0].values == [1.0, 1.0, 0.0, 0.0]);
+    let v = serde_json::to_value(check(&ex, &["1 - i", "2", "(1 - i)/4"]).unwrap()).unwrap();
+    assert_eq!(v[1]["diagnoses"], serde_json::json!([{ "code": "norm-squared-for-norm", "step": "norm" }]));
+    assert_eq!(v[2]["remarks"], serde_json::json!([{ "code": "follow-through", "parts": ["norm"] }]));
+    assert_eq!(v[2]["credit"], 0.5);
+    assert_eq!(v[0]["remarks"], serde_json::json!([]));
 }
