@@ -12,6 +12,7 @@ import {
   generateExercise,
   init,
   previewAnswer,
+  randomSeed,
   type Exercise,
   type ExercisePart,
   type MistakeCode,
@@ -113,22 +114,27 @@ describe('checkAnswer', () => {
   });
 
   it('names each classic mistake with its code, words and step', () => {
-    const cases: [string, Record<string, unknown>, (ex: Exercise) => string[], MistakeCode][] = [
-      // 90° about z, v = x: full angle turns by 180°, reversed order by −90°.
-      ['rotate-vector', { level: 1 }, () => ['(-1, 0, 0)'], 'full-angle'],
-      ['rotate-vector', { level: 1 }, () => ['(0, -1, 0)'], 'reversed-order'],
-      ['rotate-vector', { level: 1 }, () => ['(1, 0, 0)'], 'unchanged'],
+    const cases: [string, Record<string, unknown>, (ex: Exercise) => string[], MistakeCode, MistakeCode[]][] = [
+      // 90° about z, v = x: full angle turns by 180°, reversed order by −90°; v ⊥ z, so
+      // q p q gives v back: "missing inverse" and "unchanged" both fit, the first leads.
+      ['rotate-vector', { level: 1 }, () => ['(-1, 0, 0)'], 'full-angle', ['full-angle']],
+      ['rotate-vector', { level: 1 }, () => ['(0, -1, 0)'], 'reversed-order', ['reversed-order']],
+      ['rotate-vector', { level: 1 }, () => ['(1, 0, 0)'], 'missing-inverse', ['missing-inverse', 'unchanged']],
     ];
     let found: Exercise | undefined;
     for (let seed = 0; !found; seed++) {
       const e = generateExercise('rotate-vector', { seed, level: 1 });
       if (e.given[0].values.join() === '0,0,1' && e.given[1].values[1] === 90 && e.given[2].values.join() === '1,0,0') found = e;
     }
-    for (const [, , answer, code] of cases) {
+    for (const [, , answer, code, all] of cases) {
       const r = checkAnswer(found, answer(found));
       expect(r.correct).toBe(false);
       expect(r.diagnosis?.code, answer(found)[0]).toBe(code);
-      expect(r.diagnosis?.message).toBe(explain(code, found));
+      expect(r.diagnoses.map((d) => d.code)).toEqual(all);
+      expect(r.diagnosis, 'diagnosis is diagnoses[0]').toEqual(r.diagnoses[0]);
+      expect(r.parts[0].diagnoses).toEqual(r.diagnoses);
+      expect(r.diagnosis?.message.startsWith(explain(code, found)), 'its own words first').toBe(true);
+      for (const other of all.slice(1)) expect(r.diagnosis?.message, 'names every mistake that fits').toContain(explain(other, found));
       expect(r.diagnosis?.step, 'points at a step').toMatch(/half-angle|qp|result/);
     }
     // inverse of q = w + xi (level 1): every part's mistake.
@@ -192,5 +198,164 @@ describe('previewAnswer', () => {
     const m = generateExercise('to-matrix', { seed: 1, level: 1 });
     const rows = previewAnswer(m, '1 0 0; 0 1 0; 0 0 1');
     expect(rows.ok && rows.text).toBe('1  0  0 ; 0  1  0 ; 0  0  1');
+  });
+});
+
+/** The first seed whose problem `wanted` accepts. */
+function find(type: Exercise['type'], level: number, wanted: (ex: Exercise) => boolean, mode: 'final' | 'steps' = 'final'): Exercise {
+  for (let seed = 0; seed < 10_000; seed++) {
+    const ex = generateExercise(type, { seed, level, mode });
+    if (wanted(ex)) return ex;
+  }
+  throw new Error(`no ${type} problem of that kind`);
+}
+
+describe('diagnoses and remarks', () => {
+  it('follows through: a wrong part right for the own earlier answer earns half its credit', () => {
+    // q = 1 + i: ‖q‖ given as 2 (the square), and q⁻¹ = q*/2² computed from it.
+    const ex = find('inverse', 1, (e) => e.given[0].values.join() === '1,1,0,0');
+    const r = checkAnswer(ex, ['1 - i', '2', '(1 - i)/4']);
+    expect(r.parts.map((p) => p.credit)).toEqual([1, 0, 0.5]);
+    expect(r.score).toBeCloseTo(1.5 / 3, 12);
+    expect(r.correct).toBe(false);
+    const follow = r.parts[2].remarks[0];
+    expect(follow.code).toBe('follow-through');
+    expect(follow.parts).toEqual(['norm']);
+    expect(follow.message).toMatch(/the norm ‖q‖/);
+    expect(r.remarks).toEqual([follow]);
+  });
+
+  it('says −q is the same rotation when it accepts it', () => {
+    const ex = generateExercise('compose', { seed: 2, level: 1 });
+    const r = checkAnswer(ex, write(ex.parts[0], ex.parts[0].solution.map((x) => -x)));
+    expect(r.correct).toBe(true);
+    expect(r.remarks.map((m) => m.code)).toEqual(['negated']);
+    expect(r.remarks[0].message).toMatch(/q and −q are the two quaternions of every rotation/);
+    expect(checkAnswer(ex, solution(ex)).remarks).toEqual([]);
+  });
+
+  it('accepts both arcs where q₁·q₂ = 0, and says so', () => {
+    const ex = find('slerp', 2, (e) => {
+      const [a, b] = [e.given[0].values, e.given[1].values];
+      return Math.abs(a.reduce((s, x, k) => s + x * b[k], 0)) < 1e-9;
+    });
+    const q = (k: number) => Quaternion.fromWXYZ(...(ex.given[k].values as [number, number, number, number]));
+    const u = ex.given[2].values[0];
+    for (const negate of [1, -1]) {
+      // slerp toward q₂ or −q₂, with the seed's own formula (no shortest-path flip)
+      const a = q(0).toArray('wxyz');
+      const b = q(1).toArray('wxyz').map((x) => negate * x);
+      const omega = Math.acos(Math.max(-1, Math.min(1, a.reduce((s, x, k) => s + x * b[k], 0))));
+      const value = a.map((x, k) => (x * Math.sin((1 - u) * omega) + b[k] * Math.sin(u * omega)) / Math.sin(omega));
+      const r = checkAnswer(ex, write(ex.parts[0], value));
+      expect(r.correct, `toward ${negate > 0 ? '' : '−'}q₂`).toBe(true);
+      expect(r.remarks.map((m) => m.code)).toContain('equal-arcs');
+    }
+  });
+
+  it('names the convention a reversed order, a transpose or a reversed cross product amounts to', () => {
+    expect(explain('reversed-order', { type: 'rotate-vector' })).toMatch(/passive/);
+    expect(explain('reversed-order', { type: 'compose' })).toMatch(/q = q₁q₂: q₂ is applied first, then q₁/);
+    expect(explain('transpose')).toMatch(/transposed matrix.*passive/);
+    expect(explain('cross-sign')).toMatch(/JPL/);
+    expect(explain('full-angle', { type: 'slerp' }), 'slerp has its own words').toMatch(/ω = arccos\(q₁·q₂\) is already/);
+    expect(explain('full-angle', { type: 'slerp' })).not.toMatch(/q p q⁻¹/);
+  });
+
+  it('states the compose convention in the prompt and checks q₁q₂', () => {
+    const ex = generateExercise('compose', { seed: 3, level: 3 });
+    expect(ex.prompt.text).toMatch(/q₂ is applied first, then q₁.*q = q₁q₂/);
+    const [q1, q2] = [0, 1].map((k) => Quaternion.fromWXYZ(...(ex.given[k].values as [number, number, number, number])));
+    const right = q1.mul(q2).toArray('wxyz');
+    expect(checkAnswer(ex, write(ex.parts[0], right)).correct).toBe(true);
+    const reversed = checkAnswer(ex, write(ex.parts[0], q2.mul(q1).toArray('wxyz')));
+    expect(reversed.diagnosis?.code).toBe('reversed-order');
+  });
+});
+
+describe('forged and revived exercises (issue 11.3)', () => {
+  const codeOf = (f: () => unknown) => thrown(f).code;
+
+  it('refuses a forged exercise with INVALID_ARGUMENT naming the field, and the core still works', () => {
+    const forged = { type: 5, seed: 1, level: 1, mode: 'final', parts: [] } as unknown as Exercise;
+    const e = thrown(() => checkAnswer(forged, []));
+    expect(e.code).toBe('INVALID_ARGUMENT');
+    expect(e.message).toMatch(/exercise\.type/);
+    const p = thrown(() => previewAnswer({ parts: [{ answer: 7 }] } as unknown as Exercise, '1'));
+    expect(p.code).toBe('INVALID_ARGUMENT');
+    expect(p.message).toMatch(/exercise\.type/);
+    const big = thrown(() => checkAnswer({ type: { length: 1e8 }, seed: 1, level: 1, mode: 'final', parts: [] } as unknown as Exercise, '1'));
+    expect(big.message).toMatch(/exercise\.type must be one of .*got an object/);
+    for (const [field, patch] of [
+      ['seed', { seed: 1.5 }],
+      ['seed', { seed: -1 }],
+      ['seed', { seed: 2n }],
+      ['level', { level: 4 }],
+      ['level', { level: '1' }],
+      ['mode', { mode: 'steps' }],
+      ['mode', { mode: Symbol('final') }],
+    ] as const) {
+      const ex = { ...generateExercise('slerp', { seed: 1 }), ...patch } as unknown as Exercise;
+      const err = thrown(() => checkAnswer(ex, '1'));
+      expect([err.code, err.message.includes(`exercise.${field}`)], `${field}: ${err.message}`).toEqual(['INVALID_ARGUMENT', true]);
+    }
+    const ex = generateExercise('rotate-vector', { seed: 7, level: 1 });
+    expect(checkAnswer(ex, solution(ex)).correct, 'the core still checks').toBe(true);
+  });
+
+  it('checks a JSON-revived exercise as the real one, and never against solutions it carries', () => {
+    const ex = generateExercise('multiply', { seed: 9, level: 2 });
+    const revived = JSON.parse(JSON.stringify(ex)) as Exercise;
+    expect(checkAnswer(revived, solution(ex))).toEqual(checkAnswer(ex, solution(ex)));
+    const forged = { ...revived, parts: revived.parts.map((p) => ({ ...p, solution: [9, 9, 9, 9], answer: 'number' as const })) };
+    expect(checkAnswer(forged, '9 + 9i + 9j + 9k').correct, 'a forged solution is not the solution').toBe(false);
+    expect(checkAnswer(forged, solution(ex)).correct).toBe(true);
+    expect(previewAnswer(forged, '1 + i').ok, 'read as the real part (a quaternion), not as the forged kind').toBe(true);
+  });
+});
+
+describe('argument types of the exercise functions (issue 11.4)', () => {
+  const cyclic: Record<string, unknown> = Object.create(null) as Record<string, unknown>;
+  cyclic.self = cyclic;
+  const bad = [null, 2n, Symbol('x'), Object.create(null), cyclic];
+
+  it('throws INVALID_ARGUMENT naming the argument, never a TypeError', () => {
+    const ex = generateExercise('slerp', { seed: 1 });
+    for (const value of bad) {
+      const what = typeof value === 'symbol' ? 'a Symbol' : typeof value;
+      const calls: [string, () => unknown][] = [
+        ['exercise type', () => generateExercise(value as never)],
+        ['seed', () => generateExercise('multiply', { seed: value as never })],
+        ['level', () => generateExercise('multiply', { level: value as never })],
+        ['mode', () => generateExercise('multiply', { mode: value as never })],
+        ['exercise', () => checkAnswer(value as never, '1')],
+        ['the answer', () => checkAnswer(ex, value as never)],
+        ['exercise', () => previewAnswer(value as never, '1')],
+        ['the answer', () => previewAnswer(ex, value as never)],
+        ['part', () => previewAnswer(ex, '1', value as never)],
+        ['the mistake code', () => explain(value as never)],
+        ['exercise', () => explain('full-angle', value as never)],
+      ];
+      // Any object is options (its missing fields take their defaults).
+      if (typeof value !== 'object' || value === null) calls.push(['options', () => generateExercise('multiply', value as never)]);
+      for (const [name, call] of calls) {
+        const e = thrown(call);
+        expect(e, `${name} = ${what}`).toBeInstanceOf(QuatError);
+        expect([e.code, e.message.includes(name)], `${name} = ${what}: ${e.message}`).toEqual(['INVALID_ARGUMENT', true]);
+      }
+    }
+    for (const [name, call] of [
+      ['exercise type', () => generateExercise(undefined as never)],
+      ['exercise', () => checkAnswer(undefined as never, '1')],
+      ['the answer', () => checkAnswer(ex, undefined as never)],
+      ['the answer', () => previewAnswer(ex, undefined as never)],
+      ['the mistake code', () => explain(undefined as never)],
+    ] as [string, () => unknown][]) {
+      const e = thrown(call);
+      expect([e.code, e.message.includes(name)], `${name} = undefined: ${e.message}`).toEqual(['INVALID_ARGUMENT', true]);
+    }
+    expect(thrown(() => explain('no-such-code' as MistakeCode)).code).toBe('INVALID_ARGUMENT');
+    expect(thrown(() => generateExercise('multiply', { level: 7 })).code, 'a number out of range').toBe('OUT_OF_RANGE');
+    expect(Number.isInteger(randomSeed())).toBe(true);
   });
 });

@@ -55,5 +55,7 @@ export {
   type CheckResult,
   type PartResult,
   type Diagnosis,
+  type Remark,
+  type RemarkCode,
   type MistakeCode,
 } from './core/exercise.js';

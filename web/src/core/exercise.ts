@@ -54,7 +54,21 @@ export type MistakeCode =
   | 'long-way'
   | 'swapped-weights'
   | 'opposite-sense'
-  | 'unchanged';
+  | 'unchanged'
+  | 'missing-inverse'
+  | 'componentwise-product'
+  | 'degrees-in-weights'
+  | 'unnormalized-quaternion'
+  | 'added-instead-of-multiplied'
+  | 'norm-without-scalar'
+  | 'componentwise-reciprocal';
+
+/**
+ * The stable codes of remarks: `negated` (−q accepted for q: the same rotation),
+ * `equal-arcs` (slerp with q₁·q₂ = 0: both arcs are equally short, both accepted),
+ * `follow-through` (wrong, but right for the student's own wrong earlier answer: half credit).
+ */
+export type RemarkCode = 'negated' | 'equal-arcs' | 'follow-through';
 
 /** One given value of a problem. */
 export interface GivenValue {
@@ -112,11 +126,30 @@ export interface Diagnosis {
   step: string;
 }
 
+/** A note on a part that is not a mistake of its own (see {@link RemarkCode}). */
+export interface Remark {
+  code: RemarkCode;
+  /** What it means, in words. */
+  message: string;
+  /** For `follow-through`: the ids of the earlier parts whose wrong answers this part follows. */
+  parts?: string[];
+}
+
 /** The verdict on one part. */
 export interface PartResult {
   part: string;
   correct: boolean;
+  /** 1 when right, ½ for follow-through (wrong, but right for the student's own earlier answer), else 0. */
+  credit: number;
+  /**
+   * Every mistake that reproduces the answer, the most specific first; empty when the part
+   * is right or no known mistake fits. Where several fit, the first one's message names
+   * them all.
+   */
+  diagnoses: Diagnosis[];
+  /** `diagnoses[0]`. */
   diagnosis?: Diagnosis;
+  remarks: Remark[];
   /** The answer as read (see {@link previewAnswer}). */
   parsed: number[];
 }
@@ -125,10 +158,14 @@ export interface PartResult {
 export interface CheckResult {
   /** Every part right. */
   correct: boolean;
-  /** The fraction of parts right, 0–1. */
+  /** The mean credit of the parts, 0–1 (a follow-through part counts ½). */
   score: number;
-  /** The first mistake recognized, if any. */
+  /** The diagnoses of every part, in part order. */
+  diagnoses: Diagnosis[];
+  /** `diagnoses[0]`: the first mistake recognized, if any. */
   diagnosis?: Diagnosis;
+  /** The remarks of every part, in part order. */
+  remarks: Remark[];
   /** The first part's answer as read (for single-part exercises). */
   parsed?: number[];
   parts: PartResult[];
@@ -167,7 +204,9 @@ interface CoreExercise {
 interface CorePart {
   part: string;
   correct: boolean;
-  diagnosis?: { code: MistakeCode; step: string };
+  credit: number;
+  diagnoses: { code: MistakeCode; step: string }[];
+  remarks: { code: RemarkCode; parts?: string[] }[];
   parsed: number[];
 }
 
@@ -178,6 +217,31 @@ export function randomSeed(): number {
   return Math.floor(Math.random() * 2 ** 32);
 }
 
+/** A value as a message shows it, whatever it is (a Symbol, a BigInt, a cyclic or prototype-less object). */
+function shown(value: unknown): string {
+  switch (typeof value) {
+    case 'string':
+      return JSON.stringify(value.length > 40 ? `${value.slice(0, 40)}…` : value);
+    case 'bigint':
+      return `${value}n (a BigInt)`;
+    case 'symbol':
+      return 'a Symbol';
+    case 'function':
+      return 'a function';
+    case 'object':
+      return value === null ? 'null' : Array.isArray(value) ? `an array of length ${value.length}` : 'an object';
+    default:
+      return String(value);
+  }
+}
+
+function invalid(name: string, expected: string, value: unknown): QuatError {
+  return new QuatError('INVALID_ARGUMENT', `${name} must be ${expected}, got ${shown(value)}`);
+}
+
+const isType = (t: unknown): t is ExerciseType => typeof t === 'string' && (EXERCISE_TYPES as readonly string[]).includes(t);
+const isSeed = (s: unknown): s is number => typeof s === 'number' && Number.isInteger(s) && s >= 0 && s <= 0xffffffff;
+
 /**
  * Generates a problem of a type, reproducibly: the same `type`, `seed`, `level` and
  * `mode` give the same problem on every machine. Numbers are "nice": angles are
@@ -185,29 +249,65 @@ export function randomSeed(): number {
  * ½, √2/2, √3/2.
  *
  * @example generateExercise('rotate-vector', { seed: 7, level: 1 })
- * @throws QuatError `INVALID_ARGUMENT` for an unknown type or mode (`steps` is for
- *   rotate-vector only) or a seed that is not a whole number 0 – 4294967295;
- *   `OUT_OF_RANGE` for a level other than 1, 2, 3.
+ * @throws QuatError `INVALID_ARGUMENT` naming the argument for a type that is not one of
+ *   {@link EXERCISE_TYPES}, options that are not an object, an unknown mode (`steps` is
+ *   for rotate-vector only), a seed that is not a whole number 0 – 4294967295 or a level
+ *   that is not a number; `OUT_OF_RANGE` for a level other than 1, 2, 3.
  */
 export function generateExercise(type: ExerciseType, options: ExerciseOptions = {}): Exercise {
   textModule.get();
+  if (!isType(type)) throw invalid('exercise type', `one of ${EXERCISE_TYPES.join(', ')}`, type);
+  if (typeof options !== 'object' || options === null) throw invalid('options', 'an object { seed?, level?, mode? }', options);
   const { seed = randomSeed(), level = 1, mode = 'final' } = options;
-  if (typeof type !== 'string') throw new QuatError('INVALID_ARGUMENT', `exercise type must be a string, got ${String(type)}`);
-  if (!Number.isInteger(seed) || seed < 0 || seed > 0xffffffff) {
-    throw new QuatError('INVALID_ARGUMENT', `seed must be a whole number from 0 to 4294967295, got ${String(seed)}`);
-  }
-  if (!Number.isInteger(level)) throw new QuatError('OUT_OF_RANGE', `level must be 1, 2 or 3, got ${String(level)}`);
-  if (typeof mode !== 'string') throw new QuatError('INVALID_ARGUMENT', `mode must be a string, got ${String(mode)}`);
-  const data = exercise_generate(type, seed, Math.max(0, Math.min(level, 99)), mode) as CoreExercise | undefined;
+  if (!isSeed(seed)) throw invalid('seed', 'a whole number from 0 to 4294967295', seed);
+  if (typeof level !== 'number') throw invalid('level', 'the number 1, 2 or 3', level);
+  if (!Number.isInteger(level) || level < 1 || level > 3) throw new QuatError('OUT_OF_RANGE', `level must be 1, 2 or 3, got ${shown(level)}`);
+  if (typeof mode !== 'string') throw invalid('mode', '"final" or "steps"', mode);
+  const data = exercise_generate(type, seed, level, mode) as CoreExercise | undefined;
   if (data === undefined) throw textModule.error();
   const parts = data.parts.map((p) => ({ ...p, ...describePart(data, p.id, p.order) }));
   return { ...data, parts, prompt: promptOf(data) };
 }
 
-function checkExercise(exercise: Exercise): void {
-  if (typeof exercise !== 'object' || exercise === null || !Array.isArray(exercise.parts)) {
-    throw new QuatError('INVALID_ARGUMENT', 'expected an exercise from generateExercise()');
+/** The last problems regenerated for checking, by `type seed level mode` (a few: a page has few exercises). */
+const regenerated = new Map<string, CoreExercise>();
+
+/**
+ * The problem an exercise object names, regenerated from its type, seed, level and mode:
+ * what the caller passes is validated and never trusted (its parts and solutions are not
+ * read), so a forged or JSON-revived exercise checks as the real one or is refused.
+ */
+function problemOf(exercise: unknown): CoreExercise {
+  textModule.get();
+  if (typeof exercise !== 'object' || exercise === null) throw invalid('exercise', 'an exercise from generateExercise()', exercise);
+  const { type, seed, level, mode } = exercise as Record<string, unknown>;
+  if (!isType(type)) throw invalid('exercise.type', `one of ${EXERCISE_TYPES.join(', ')}`, type);
+  if (!isSeed(seed)) throw invalid('exercise.seed', 'a whole number from 0 to 4294967295', seed);
+  if (level !== 1 && level !== 2 && level !== 3) throw invalid('exercise.level', '1, 2 or 3', level);
+  if (mode !== 'final' && !(mode === 'steps' && type === 'rotate-vector')) {
+    throw invalid('exercise.mode', type === 'rotate-vector' ? '"final" or "steps"' : '"final"', mode);
   }
+  const key = `${type} ${seed} ${level} ${mode}`;
+  let data = regenerated.get(key);
+  if (!data) {
+    data = exercise_generate(type, seed, level, mode) as CoreExercise | undefined;
+    if (data === undefined) throw textModule.error();
+    if (regenerated.size >= 16) regenerated.clear();
+    regenerated.set(key, data);
+  }
+  return data;
+}
+
+/** Reads one answer of a regenerated problem. */
+function preview(data: CoreExercise, text: string, part: number): AnswerPreview {
+  const p = data.parts[part];
+  const status = exercise_read(p.answer, p.order === 'xyzw', text);
+  if (status !== 0) {
+    const e = textModule.error(status);
+    return { ok: false, message: e.message, position: e.position };
+  }
+  const values = Array.from(textModule.results().subarray(0, textModule.get().parsed_list_len()));
+  return { ok: true, values, text: showValues(p.answer, values) };
 }
 
 /**
@@ -218,108 +318,160 @@ function checkExercise(exercise: Exercise): void {
  *
  * @param part - the index of the part (default 0).
  * @returns the values read and a plain-text rendering, or the error message and position.
- * @throws QuatError `INVALID_ARGUMENT` for a non-exercise, a part that does not exist, or a non-string text.
+ * @throws QuatError `INVALID_ARGUMENT` naming the argument (or the field of the exercise)
+ *   for a non-exercise, a part that does not exist, or a text that is not a string.
  */
 export function previewAnswer(exercise: Exercise, text: string, part = 0): AnswerPreview {
-  checkExercise(exercise);
-  const p = exercise.parts[part];
-  if (p === undefined) throw new QuatError('INVALID_ARGUMENT', `the exercise has no part ${String(part)}`);
-  if (typeof text !== 'string') throw new QuatError('INVALID_ARGUMENT', `the answer must be a string, got ${String(text)}`);
-  const status = exercise_read(p.answer, p.order === 'xyzw', text);
-  if (status !== 0) {
-    const e = textModule.error(status);
-    return { ok: false, message: e.message, position: e.position };
+  const data = problemOf(exercise);
+  if (typeof part !== 'number' || !Number.isInteger(part) || part < 0 || part >= data.parts.length) {
+    throw invalid('part', `a part index from 0 to ${data.parts.length - 1}`, part);
   }
-  const values = Array.from(textModule.results().subarray(0, textModule.get().parsed_list_len()));
-  return { ok: true, values, text: showValues(p, values) };
+  if (typeof text !== 'string') throw invalid('the answer', 'a string', text);
+  return preview(data, text, part);
 }
 
 /**
  * Checks an answer: reads it (as {@link previewAnswer}), compares it with the solution
  * within a tolerance of 0.006 × max(1, |value|), accepting −q for q where the part is
- * about a rotation, and when it is wrong, recomputes the classic mistakes and names the
- * one it matches ({@link Diagnosis}).
+ * about a rotation, and when it is wrong, recomputes the classic mistakes and names every
+ * one it matches, the most specific first ({@link Diagnosis}). Remarks ({@link Remark})
+ * say when −q was accepted, when both slerp arcs are right, and when a wrong part is
+ * right for the student's own wrong earlier answer (half credit).
+ *
+ * The problem is regenerated from the exercise's `type`, `seed`, `level` and `mode`; its
+ * `parts` and solutions are never read, so an edited or forged exercise cannot change the
+ * verdict.
  *
  * @param answer - the text, or one text per part for exercises of several parts.
  * @returns the verdict; with `parseError` (and no verdict) when an answer cannot be read.
- * @throws QuatError `INVALID_ARGUMENT` for a non-exercise, answers that are not strings, or an array of answers whose length is not the number of parts.
+ * @throws QuatError `INVALID_ARGUMENT` naming the argument (or the field of the exercise)
+ *   for a non-exercise, answers that are not strings, or an array of answers whose length
+ *   is not the number of parts.
  */
 export function checkAnswer(exercise: Exercise, answer: string | readonly string[]): CheckResult {
-  checkExercise(exercise);
-  const texts = typeof answer === 'string' ? [answer] : answer;
-  if (!Array.isArray(texts) || texts.some((t) => typeof t !== 'string')) {
-    throw new QuatError('INVALID_ARGUMENT', 'the answer must be a string or an array of strings');
+  const data = problemOf(exercise);
+  const texts: readonly unknown[] = typeof answer === 'string' ? [answer] : Array.isArray(answer) ? answer : [];
+  if (texts.length === 0 || texts.some((t) => typeof t !== 'string')) {
+    throw invalid('the answer', 'a string or an array of strings', Array.isArray(answer) ? texts.find((t) => typeof t !== 'string') : answer);
   }
-  if (Array.isArray(answer) && texts.length !== exercise.parts.length) {
-    throw new QuatError('INVALID_ARGUMENT', `the exercise has ${exercise.parts.length} part(s), got ${texts.length} answers`);
+  if (Array.isArray(answer) && texts.length !== data.parts.length) {
+    throw new QuatError('INVALID_ARGUMENT', `the exercise has ${data.parts.length} part(s), got ${texts.length} answers`);
   }
-  for (let k = 0; k < exercise.parts.length; k++) {
-    const preview = previewAnswer(exercise, texts[k] ?? '', k);
-    if (!preview.ok) {
-      return { correct: false, score: 0, parts: [], parseError: { part: k, message: preview.message, position: preview.position } };
+  const strings = texts as readonly string[];
+  for (let k = 0; k < data.parts.length; k++) {
+    const read = preview(data, strings[k] ?? '', k);
+    if (!read.ok) {
+      return { correct: false, score: 0, diagnoses: [], remarks: [], parts: [], parseError: { part: k, message: read.message, position: read.position } };
     }
   }
-  const { type, seed, level, mode } = exercise;
-  const raw = exercise_check(type, seed, level, mode, texts.join('\u001e')) as CorePart[] | undefined;
+  const raw = exercise_check(data.type, data.seed, data.level, data.mode, strings.join('\u001e')) as CorePart[] | undefined;
   if (raw === undefined) throw textModule.error();
-  const parts: PartResult[] = raw.map((r) => ({
-    part: r.part,
-    correct: r.correct,
-    parsed: r.parsed,
-    ...(r.diagnosis ? { diagnosis: { ...r.diagnosis, message: explain(r.diagnosis.code, exercise) } } : {}),
-  }));
-  const right = parts.filter((p) => p.correct).length;
-  const diagnosis = parts.find((p) => p.diagnosis)?.diagnosis;
+  const parts: PartResult[] = raw.map((r) => {
+    const diagnoses = described(r.diagnoses, data.type);
+    const remarks = r.remarks.map((m) => ({ ...m, message: remarkMessage(m, data) }));
+    return { part: r.part, correct: r.correct, credit: r.credit, diagnoses, ...(diagnoses[0] ? { diagnosis: diagnoses[0] } : {}), remarks, parsed: r.parsed };
+  });
+  const diagnoses = parts.flatMap((p) => p.diagnoses);
   return {
-    correct: right === parts.length,
-    score: parts.length ? right / parts.length : 0,
-    ...(diagnosis ? { diagnosis } : {}),
+    correct: parts.every((p) => p.correct),
+    score: parts.length ? parts.reduce((sum, p) => sum + p.credit, 0) / parts.length : 0,
+    diagnoses,
+    ...(diagnoses[0] ? { diagnosis: diagnoses[0] } : {}),
+    remarks: parts.flatMap((p) => p.remarks),
     parsed: parts[0]?.parsed,
     parts,
   };
 }
 
+/** The words of a part's diagnoses: where several mistakes fit, the first message names them all. */
+function described(found: readonly { code: MistakeCode; step: string }[], type: ExerciseType): Diagnosis[] {
+  const out = found.map((d) => ({ ...d, message: explain(d.code, { type }) }));
+  if (out.length > 1) {
+    const others = out.slice(1).map((d) => `${d.code}: ${d.message}`);
+    out[0] = { ...out[0], message: `${out[0].message} This answer also fits ${others.length === 1 ? 'another mistake' : `${others.length} other mistakes`}: ${others.join(' ')}` };
+  }
+  return out;
+}
+
+function remarkMessage(r: { code: RemarkCode; parts?: string[] }, data: CoreExercise): string {
+  switch (r.code) {
+    case 'negated':
+      return 'The same rotation: q and −q are the two quaternions of every rotation, so −q is right too.';
+    case 'equal-arcs':
+      return 'q₁·q₂ = 0: the arcs to q₂ and to −q₂ are equally short (90° on the sphere each), so both are right.';
+    case 'follow-through': {
+      const names = (r.parts ?? []).map((id) => partWords(data.type, id).name).join(' and ');
+      return `Right for your own ${names}: this part follows from it and earns half its credit. Fix ${names} first.`;
+    }
+  }
+}
+
 // ---------------------------------------------------------------------------------------
 // Words
 
+/** The active-rotation convention of this project, named where an answer amounts to another one. */
+const CONVENTION = 'quatlab uses Hamilton quaternions (ij = k) and active rotations: q = q₁q₂ applies q₂ first, then q₁, and v turns by q v q⁻¹.';
+
 const MESSAGES: Record<MistakeCode, string> = {
-  'full-angle': 'You used the full angle θ where the formula takes θ/2: q = (cos θ/2, sin θ/2 · n). q appears twice in q p q⁻¹, so each half turns by θ/2.',
+  'full-angle': 'You used the full angle θ where the formula takes θ/2: q = (cos θ/2, sin θ/2 · n). q appears twice in q p q⁻¹, which turns the part of v perpendicular to n by θ/2 + θ/2 = θ.',
   'half-angle': 'This is θ/2, not θ: w = cos(θ/2), so the angle is θ = 2·arccos(w) (or 2·atan2(‖v‖, w)). Double it.',
   'degrees-as-radians': 'The degrees went in as radians. sin and cos take radians: convert θ° to θ·π/180 first (and write a unit, 90° or π/2, when you answer an angle: a bare number is radians).',
   'unnormalized-axis': 'The axis is not a unit vector. Divide it by its length first: n = a/‖a‖. q = (cos θ/2, sin θ/2 · n) is only a rotation of θ for a unit n.',
-  'reversed-order': 'The order is reversed. Quaternion products do not commute: q₂q₁ applies q₁ first, then q₂, and a vector is rotated by q p q⁻¹, not q⁻¹ p q (which turns the other way).',
+  'reversed-order': `The order is reversed: quaternion products do not commute. ${CONVENTION} The other order is what the passive convention (turning the frame, not the vector) gives.`,
   'conjugate-for-inverse': 'You used the conjugate q* where the inverse q⁻¹ = q*/‖q‖² belongs. They differ unless ‖q‖ = 1: q p q* scales the vector by ‖q‖².',
   'component-order': 'The components are in the wrong order: this list reads as the right answer in the other order. Check whether w comes first or last.',
-  'cross-sign': 'The cross product has the wrong sign: the product is (s s′ − v·v′, v × v′ + s v′ + s′ v), with v × v′, not v′ × v. (v′ × v gives the product in the other order.)',
+  'cross-sign': 'The cross product has the wrong sign: the product is (s s′ − v·v′, v × v′ + s v′ + s′ v), with v × v′, not v′ × v. With v′ × v you computed the JPL (Shuster) product, the left-handed convention where ij = −k; in Hamilton\'s it is the product in the other order.',
   'sin-cos-swapped': 'cos and sin are swapped: the real part is cos θ/2 and the vector part sin θ/2 · n.',
   'missing-cross': 'The cross product v × v′ is missing: quaternions do not commute, and that term is what makes q q′ differ from q′ q.',
   'dot-sign': 'The sign of v·v′ is wrong: the real part is s s′ − v·v′, because i² = j² = k² = −1.',
   'sign-of-conjugate': 'The signs of the conjugate are wrong: q* = (s, −v) keeps the real part and negates only the vector part.',
   'norm-squared-for-norm': 'This is ‖q‖² = s² + x² + y² + z²; the norm is its square root, ‖q‖ = √(s² + x² + y² + z²).',
   'norm-for-norm-squared': 'You divided by ‖q‖; the inverse divides by the squared norm: q⁻¹ = q*/‖q‖² (q q* = ‖q‖², which the source calls the magnitude).',
-  transpose: 'This is the transpose: rows and columns are exchanged (the matrix of q*, the inverse rotation). Row 1 is (1 − 2(y² + z²), 2xy − 2sz, 2xz + 2sy).',
-  'lerp-for-slerp': 'This is a straight-line blend (1 − u)q₁ + u q₂; slerp moves along the arc: q₁ sin((1−u)ω)/sin ω + q₂ sin(uω)/sin ω with ω = arccos(q₁·q₂).',
+  transpose: 'This is the transposed matrix (rows and columns exchanged): the matrix of q*, the inverse rotation. That is the matrix of the passive convention (turning the frame), or a column-major matrix (three.js, WebGL) read as rows. Row 1 is (1 − 2(y² + z²), 2xy − 2sz, 2xz + 2sy).',
+  'lerp-for-slerp': 'This is a straight-line blend (1 − u)q₁ + u q₂ (normalized or not); slerp moves along the arc: q₁ sin((1−u)ω)/sin ω + q₂ sin(uω)/sin ω with ω = arccos(q₁·q₂).',
   'long-way': 'This goes the long way round: q₁·q₂ < 0, so negate q₂ first (−q₂ is the same rotation) and take ω from the new dot product.',
   'swapped-weights': 'The weights are swapped: q₁ gets sin((1−u)ω)/sin ω and q₂ gets sin(uω)/sin ω, so u = 0 gives q₁.',
   'opposite-sense': 'The angle and the axis do not match: θ about −n (or −θ about n) is the inverse rotation. Flip the sign of one of them.',
   unchanged: 'This is the value you were given, unchanged: the step that transforms it is missing.',
+  'missing-inverse': 'This is q p q: the rotation is q p q⁻¹, with the inverse on the right (for a unit q, q⁻¹ = q* = (s, −v)).',
+  'componentwise-product': 'You multiplied component by component; the Hamilton product mixes them: q q′ = (s s′ − v·v′, v × v′ + s v′ + s′ v).',
+  'degrees-in-weights': 'ω went into sin in degrees: the weights sin((1−u)ω)/sin ω and sin(uω)/sin ω take ω in radians (ω° · π/180).',
+  'unnormalized-quaternion': 'q is not a unit quaternion, so w is not cos(θ/2): divide q by ‖q‖ first (or use θ = 2·atan2(‖v‖, w), which does not need it).',
+  'added-instead-of-multiplied': 'Rotations compose by multiplying their quaternions, not by adding them (nor by adding the axis–angle vectors): q = q₁q₂.',
+  'norm-without-scalar': 'The real part is missing from the norm: ‖q‖² = s² + x² + y² + z², with s².',
+  'componentwise-reciprocal': 'The inverse is not the reciprocal of each component: q⁻¹ = q*/‖q‖² = (s, −v)/(s² + x² + y² + z²).',
 };
 
-/** The explanation of a mistake, in words (for the exercise's type where it matters). */
+/** Words that depend on the exercise's type. */
+const TYPE_MESSAGES: Partial<Record<ExerciseType, Partial<Record<MistakeCode, string>>>> = {
+  compose: {
+    'reversed-order': `This is q₂q₁, the other order. Here q = q₁q₂: q₂ is applied first, then q₁, r = q₁(q₂ v q₂⁻¹)q₁⁻¹ (the right factor acts first). q₂q₁ is what a left-to-right reading or the passive convention (turning the frame) gives.`,
+  },
+  'rotate-vector': {
+    'reversed-order': `This is q⁻¹ p q: the passive rotation (the frame turned by q, the vector held still), which turns v the other way. ${CONVENTION}`,
+    'cross-sign': 'This is p q, not q p: the cross product in the Hamilton product has the wrong sign (v′ × v instead of v × v′, the JPL left-handed product, where ij = −k).',
+    'conjugate-for-inverse': 'You used q p q*: with ‖q‖ ≠ 1 that scales the vector by ‖q‖². Rotate with q p q⁻¹, where q⁻¹ = q*/‖q‖² (or normalize q first).',
+  },
+  slerp: {
+    'full-angle': 'You doubled ω: ω = arccos(q₁·q₂) is already the angle on the sphere, half the turn between the two orientations. Use it as it is in sin((1−u)ω)/sin ω and sin(uω)/sin ω.',
+  },
+};
+
+const isMistake = (c: unknown): c is MistakeCode => typeof c === 'string' && Object.prototype.hasOwnProperty.call(MESSAGES, c);
+
+/**
+ * The explanation of a mistake, in words (for the exercise's type where it matters).
+ *
+ * @throws QuatError `INVALID_ARGUMENT` for a code that is not a {@link MistakeCode}, or an
+ *   exercise that is not an object with one of the {@link EXERCISE_TYPES}.
+ */
 export function explain(code: MistakeCode, exercise?: Pick<Exercise, 'type'>): string {
-  if (code === 'reversed-order' && exercise?.type === 'compose') {
-    return 'The order is reversed: "first q₁, then q₂" is q₂ q₁ (the right factor acts first), not q₁ q₂.';
-  }
-  if (code === 'reversed-order' && exercise?.type === 'rotate-vector') {
-    return 'This is q⁻¹ p q, the rotation the other way: the rotated vector is q p q⁻¹.';
-  }
-  if (code === 'cross-sign' && exercise?.type === 'rotate-vector') {
-    return 'This is p q, not q p: the cross product in the Hamilton product has the wrong sign (v′ × v instead of v × v′).';
-  }
-  if (code === 'conjugate-for-inverse' && exercise?.type === 'rotate-vector') {
-    return 'You used q p q*: with ‖q‖ ≠ 1 that scales the vector by ‖q‖². Rotate with q p q⁻¹, where q⁻¹ = q*/‖q‖² (or normalize q first).';
-  }
-  return MESSAGES[code] ?? code;
+  if (!isMistake(code)) throw invalid('the mistake code', 'one of the MistakeCode strings', code);
+  if (exercise === undefined) return MESSAGES[code];
+  if (typeof exercise !== 'object' || exercise === null) throw invalid('exercise', 'an exercise (or undefined)', exercise);
+  const type: unknown = exercise.type;
+  if (!isType(type)) throw invalid('exercise.type', `one of ${EXERCISE_TYPES.join(', ')}`, type);
+  return TYPE_MESSAGES[type]?.[code] ?? MESSAGES[code];
 }
 
 function partWords(type: ExerciseType, id: string): { label: string; name: string } {
@@ -516,8 +668,8 @@ function promptOf(data: CoreExercise): { text: string; tex: string } {
       break;
     case 'compose':
       text = has('q1')
-        ? 'First rotate by q₁, then by q₂. Write the single quaternion of the combined rotation.'
-        : 'First rotate by θ₁ about a₁, then by θ₂ about a₂. Write the single unit quaternion of the combined rotation.';
+        ? 'q₂ is applied first, then q₁. Write the single quaternion q = q₁q₂ of the combined rotation.'
+        : 'Rotate first by q₂ (θ₂ about a₂), then by q₁ (θ₁ about a₁): q₂ is applied first, then q₁. Write the single unit quaternion q = q₁q₂ of the combined rotation.';
       break;
     case 'to-matrix':
       text = 'Write the 3×3 rotation matrix M of q (so that M v = q v q⁻¹), row by row.';
@@ -534,8 +686,8 @@ function promptOf(data: CoreExercise): { text: string; tex: string } {
 }
 
 /** The values read, in plain text, as the preview shows them (4 decimals). */
-function showValues(p: ExercisePart, v: number[]): string {
-  switch (p.answer) {
+function showValues(answer: AnswerKind, v: number[]): string {
+  switch (answer) {
     case 'quaternion': {
       const [w, x, y, z] = v.map(decimal);
       return `${w} + ${x}i + ${y}j + ${z}k`.replace(/\+ -/g, '− ');

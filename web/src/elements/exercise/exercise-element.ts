@@ -5,7 +5,9 @@ import {
   type Exercise,
   type ExerciseMode,
   type ExerciseType,
+  type Remark,
   checkAnswer,
+  explain,
   generateExercise,
   init,
   previewAnswer,
@@ -28,11 +30,16 @@ export interface ExerciseAnswerDetail {
   score: number;
   /** Checked attempts at this problem so far (unreadable answers do not count). */
   attempts: number;
+  /** Every mistake that fits, per part in order, the most specific first (see `CheckResult.diagnoses`). */
+  diagnoses: Diagnosis[];
+  /** `diagnoses[0]`. */
   diagnosis?: Diagnosis;
+  /** The remarks: `negated`, `equal-arcs`, `follow-through` (see `CheckResult.remarks`). */
+  remarks: Remark[];
 }
 
 /** What {@link QuatlabExercise.submit} returns. */
-export type SubmitResult = Pick<CheckResult, 'correct' | 'score' | 'diagnosis' | 'parseError'>;
+export type SubmitResult = Pick<CheckResult, 'correct' | 'score' | 'diagnosis' | 'parseError'> & Partial<Pick<CheckResult, 'diagnoses' | 'remarks'>>;
 
 const ATTRIBUTES = ['type', 'seed', 'level', 'mode', 'storage-key'] as const;
 type Attribute = (typeof ATTRIBUTES)[number];
@@ -97,9 +104,10 @@ interface Progress {
  * @attr storage-key - when set, progress (attempts, solved, the seed drawn) is kept in localStorage under it.
  *
  * @prop exercise - the problem as data (see `generateExercise`), undefined until the core is loaded.
- * @method submit(answer) - checks a text (or one per part) as if typed and submitted; returns `{ correct, score, diagnosis?, parseError? }`.
+ * @method submit(answer) - checks a text (or one per part) as if typed and submitted; returns
+ *   `{ correct, score, diagnoses, diagnosis?, remarks, parseError? }` (no diagnoses or remarks with a parse error).
  *
- * @event quatlab-answer - after each checked answer; detail `{ type, seed, level, mode, correct, score, attempts, diagnosis }`.
+ * @event quatlab-answer - after each checked answer; detail `{ type, seed, level, mode, correct, score, attempts, diagnoses, diagnosis?, remarks }`.
  *   Inside an iframe the same detail is posted to the parent: `{ source: 'quatlab', type: 'quatlab-answer', detail }`.
  *
  * @csspart exercise, title, meta, alert, question, given, form, input, preview, check, hint-button, solution-button,
@@ -225,8 +233,8 @@ export class QuatlabExercise extends HTMLElement {
     });
     const r = this.#check();
     if (!r) return { correct: false, score: 0, parseError: { part: 0, message: this.#alert.textContent || 'no exercise', position: undefined } };
-    const { correct, score, diagnosis, parseError } = r;
-    return { correct, score, ...(diagnosis ? { diagnosis } : {}), ...(parseError ? { parseError } : {}) };
+    const { correct, score, diagnosis, diagnoses, remarks, parseError } = r;
+    return { correct, score, ...(parseError ? { parseError } : { diagnoses, remarks }), ...(diagnosis ? { diagnosis } : {}) };
   }
 
   #inputs(): HTMLInputElement[] {
@@ -378,16 +386,9 @@ export class QuatlabExercise extends HTMLElement {
       const lead = document.createElement('strong');
       lead.textContent = ex.parts.length > 1 ? `Not yet: ${wrongParts.join(', ')}. ` : 'Not right. ';
       this.#feedback.append(lead);
-      if (r.diagnosis) {
-        this.#feedback.append(document.createTextNode(`${r.diagnosis.message} `));
-        const code = document.createElement('span');
-        code.className = 'code';
-        code.textContent = `(${r.diagnosis.code})`;
-        this.#feedback.append(code);
-      } else {
-        this.#feedback.append(document.createTextNode('Compare with the hints, or show the solution.'));
-      }
+      if (!r.diagnosis) this.#feedback.append(document.createTextNode('Compare with the hints, or show the solution.'));
     }
+    this.#feedback.append(...this.#explanations(ex, r));
     const meta = this.#root.querySelector('.meta') as HTMLElement;
     meta.textContent = `level ${ex.level} · seed ${ex.seed} · ${this.#attempts} attempt${this.#attempts === 1 ? '' : 's'}`;
     if (r.correct || !this.#solution.hidden) this.#showSolution(true);
@@ -400,13 +401,43 @@ export class QuatlabExercise extends HTMLElement {
       correct: r.correct,
       score: r.score,
       attempts: this.#attempts,
+      diagnoses: r.diagnoses,
       ...(r.diagnosis ? { diagnosis: r.diagnosis } : {}),
+      remarks: r.remarks,
     };
     this.dispatchEvent(new CustomEvent<ExerciseAnswerDetail>('quatlab-answer', { bubbles: true, composed: true, detail }));
     if (typeof window !== 'undefined' && window.parent && window.parent !== window) {
       window.parent.postMessage({ source: 'quatlab', type: 'quatlab-answer', detail }, '*');
     }
     return r;
+  }
+
+  /**
+   * Every mistake that fits each wrong part (each in its own words, with its code), then the
+   * remarks: one list each, the part named where the exercise has several.
+   */
+  #explanations(ex: Exercise, r: CheckResult): HTMLElement[] {
+    const name = (id: string) => ex.parts.find((p) => p.id === id)?.name ?? id;
+    const many = ex.parts.length > 1;
+    const list = (className: string, items: [string, string, string?][]) => {
+      const ul = document.createElement('ul');
+      ul.className = className;
+      for (const [part, text, code] of items) {
+        const li = document.createElement('li');
+        li.textContent = `${many ? `${name(part)}: ` : ''}${text}${code ? ' ' : ''}`;
+        if (code) {
+          const span = document.createElement('span');
+          span.className = 'code';
+          span.textContent = `(${code})`;
+          li.append(span);
+        }
+        ul.append(li);
+      }
+      return ul;
+    };
+    const mistakes = r.parts.flatMap((p) => p.diagnoses.map((d): [string, string, string] => [p.part, explain(d.code, ex), d.code]));
+    const remarks = r.parts.flatMap((p) => p.remarks.map((m): [string, string, string] => [p.part, m.message, m.code]));
+    return [...(mistakes.length ? [list('diagnoses', mistakes)] : []), ...(remarks.length ? [list('remarks', remarks)] : [])];
   }
 
   #nextHint(): void {
@@ -474,14 +505,17 @@ export class QuatlabExercise extends HTMLElement {
         return li;
       });
     }
-    const wrong = this.#last?.diagnosis?.step;
+    // Each step a diagnosis points at, with the codes of every mistake made there.
+    const wrong = new Map<string, string[]>();
+    for (const d of this.#last?.correct ? [] : (this.#last?.diagnoses ?? [])) wrong.set(d.step, [...(wrong.get(d.step) ?? []), d.code]);
     for (const li of items) {
       li.setAttribute('part', 'step');
-      if (wrong && li.dataset.step === wrong && !this.#last?.correct) {
+      const codes = wrong.get(li.dataset.step ?? '');
+      if (codes) {
         li.classList.add('wrong');
         const note = document.createElement('p');
         note.className = 'wrong-note';
-        note.textContent = `Your answer went wrong here (${this.#last?.diagnosis?.code}).`;
+        note.textContent = `Your answer ${codes.length > 1 ? 'may have gone' : 'went'} wrong here (${codes.join(', ')}).`;
         li.append(note);
       }
     }

@@ -83,16 +83,16 @@ export function solutionSteps(ex: Exercise): SolutionStep[] {
       ];
     }
     case 'compose': {
-      const first = ex.given.some((g) => g.name === 'q1')
-        ? q4(given(ex, 'q1'))
-        : Quaternion.fromAxisAngle(given(ex, 'axis1') as [number, number, number], given(ex, 'angle1')[0]);
-      const second = ex.given.some((g) => g.name === 'q2')
-        ? q4(given(ex, 'q2'))
-        : Quaternion.fromAxisAngle(given(ex, 'axis2') as [number, number, number], given(ex, 'angle2')[0]);
+      // q = q₁q₂: q₂ is applied first, then q₁.
+      const rot = (n: '1' | '2') =>
+        ex.given.some((g) => g.name === `q${n}`)
+          ? q4(given(ex, `q${n}`))
+          : Quaternion.fromAxisAngle(given(ex, `axis${n}`) as [number, number, number], given(ex, `angle${n}`)[0]);
+      const [q1, q2] = [rot('1'), rot('2')];
       return [
-        { id: 'q1', title: 'The first rotation', tex: `q_1 = ${quaternionTex(first.toArray('wxyz'))}` },
-        { id: 'q2', title: 'The second rotation', tex: `q_2 = ${quaternionTex(second.toArray('wxyz'))}` },
-        { ...productStep('product', 'Compose: the second on the left', second, first, 'q_2', 'q_1'), note: 'q₂q₁ rotates by q₁ first: q₂(q₁ p q₁⁻¹)q₂⁻¹.' },
+        { id: 'q1', title: 'q₁, the rotation applied second', tex: `q_1 = ${quaternionTex(q1.toArray('wxyz'))}` },
+        { id: 'q2', title: 'q₂, the rotation applied first', tex: `q_2 = ${quaternionTex(q2.toArray('wxyz'))}` },
+        { ...productStep('product', 'Compose: q = q₁q₂', q1, q2, 'q_1', 'q_2'), note: 'q₁q₂ applies q₂ first, then q₁: q₁(q₂ p q₂⁻¹)q₁⁻¹. The right factor acts first.' },
       ];
     }
     case 'to-matrix': {
@@ -118,7 +118,7 @@ export function solutionSteps(ex: Exercise): SolutionStep[] {
           tex: `q_1\\cdot q_2 = ${numberTex(t.dot)}${t.negated ? `\\ < 0 \\Rightarrow q_2 \\to -q_2 = ${quaternionTex(arr(t.toUsed))}` : ''}`,
           note: t.negated ? 'Negative: −q₂ is the same rotation and takes the short way.' : 'Not negative: the short way as it is.',
         },
-        { id: 'omega', title: 'The angle on the sphere', tex: `\\omega = \\arccos(q_1\\cdot q_2) = ${deg((t.omega * 180) / Math.PI)},\\quad \\sin\\omega = ${numberTex(t.sinOmega)}`, note: 'ω is half the rotation angle between the two orientations.' },
+        { id: 'omega', title: 'The angle on the sphere', tex: `\\omega = \\arccos(q_1\\cdot q_2) = ${deg((t.omega * 180) / Math.PI)},\\quad \\sin\\omega = ${numberTex(t.sinOmega)}`, note: 'ω is the angle on the sphere, already half the rotation angle between the two orientations: use it as it is.' },
         { id: 'weights', title: 'The weights', tex: `\\frac{\\sin((1-u)\\omega)}{\\sin\\omega} = ${numberTex(t.weightFrom)},\\quad \\frac{\\sin(u\\omega)}{\\sin\\omega} = ${numberTex(t.weightTo)}` },
         { id: 'result', title: 'The value', tex: `\\operatorname{slerp}(q_1, q_2, u) = ${quaternionTex(sol(0))}` },
       ];
@@ -168,7 +168,7 @@ export function hints(ex: Exercise): string[] {
     case 'rotate-vector':
       return ['Write v as p = (0, v) and build q from the axis and half the angle.', 'Compute q p first, then (q p) q⁻¹; for a unit q, q⁻¹ = q*.', 'The result has real part 0; its vector part is v′, as long as v.'];
     case 'compose':
-      return ['Build q₁ and q₂ from their axes and half angles.', 'The rotation applied first goes on the right: q = q₂ q₁.', 'Multiply with (s s′ − v·v′, v × v′ + s v′ + s′ v).'];
+      return ['Build q₁ and q₂ from their axes and half angles.', 'q₂ is applied first, so it goes on the right: q = q₁q₂.', 'Multiply with (s s′ − v·v′, v × v′ + s v′ + s′ v), v from q₁ and v′ from q₂.'];
     case 'to-matrix':
       return ['Read s (= w), x, y, z from q.', 'The diagonal is 1 − 2(y² + z²), 1 − 2(x² + z²), 1 − 2(x² + y²).', 'Row 1 is (1 − 2(y² + z²), 2xy − 2sz, 2xz + 2sy).'];
     case 'slerp':

@@ -25,6 +25,8 @@ button:disabled { opacity: 0.55; cursor: default; }
 .feedback { margin: 0; padding: 0.5rem 0.75rem; border-radius: 6px; background: var(--quatlab-panel); border-left: 4px solid var(--quatlab-border); }
 .feedback.right { border-left-color: #2e9e4f; }
 .feedback.wrong { border-left-color: var(--quatlab-error); }
+.feedback ul { margin: 0.35rem 0 0; padding-left: 1.2rem; }
+.feedback .remarks { color: var(--quatlab-muted); }
 .feedback .code { font-family: ui-monospace, Menlo, Consolas, monospace; font-size: 0.85rem; color: var(--quatlab-muted); }
 .hints:empty { display: none; }
 .hints { margin: 0; padding-left: 1.3rem; color: var(--quatlab-fg); }
