@@ -98,7 +98,7 @@ describe('<quatlab-exercise>', () => {
         answer: (e) => {
           const q1 = Quaternion.fromAxisAngle(v3(given(e, 'axis1')), given(e, 'angle1')[0]);
           const q2 = Quaternion.fromAxisAngle(v3(given(e, 'axis2')), given(e, 'angle2')[0]);
-          return [hamilton(q1.mul(q2))];
+          return [hamilton(q2.mul(q1))]; // q = q₁q₂ applies q₂ first
         },
       },
       {
@@ -177,8 +177,10 @@ describe('<quatlab-exercise>', () => {
     });
     const [w, x, y, z] = el.exercise!.parts[0].solution;
     const r = el.submit(`${-w} + ${-x}i + ${-y}j + ${-z}k`);
-    expect(r, '−q is the same rotation').toEqual({ correct: true, score: 1 });
-    expect(seen).toEqual([{ type: 'compose', seed: 5, level: 1, mode: 'final', correct: true, score: 1, attempts: 1 }]);
+    const remarks = [{ code: 'negated', message: 'The same rotation: q and −q are the two quaternions of every rotation, so −q is right too.' }];
+    expect(r, '−q is the same rotation, and the remark says so').toEqual({ correct: true, score: 1, diagnoses: [], remarks });
+    expect(seen).toEqual([{ type: 'compose', seed: 5, level: 1, mode: 'final', correct: true, score: 1, attempts: 1, diagnoses: [], remarks }]);
+    expect(feedback(el)).toContain('q and −q are the two quaternions of every rotation');
     expect(await posted).toEqual({ source: 'quatlab', type: 'quatlab-answer', detail: seen[0] });
   });
 
@@ -193,6 +195,31 @@ describe('<quatlab-exercise>', () => {
     expect(steps.map((s) => s.dataset.step)).toEqual(['axis', 'half-angle', 'q', 'p', 'conjugate', 'norm-squared', 'inverse', 'qp', 'qpq-inverse', 'result']);
     expect(steps.filter((s) => s.classList.contains('wrong')).map((s) => s.dataset.step), 'only the step of the mistake').toEqual(['qp']);
     expect(shadow(el).querySelector('.steps .wrong .wrong-note')!.textContent).toContain('reversed-order');
+  });
+
+  it('shows every mistake that fits and marks the step of each, and the remarks', async () => {
+    // 120° about z: the full angle (240°) and the reversed order (−120°) give the same v′.
+    const seed = seedFor('rotate-vector', 2, (e) => given(e, 'axis').join() === '0,0,1' && given(e, 'angle')[1] === 120);
+    const el = await widget({ type: 'rotate-vector', seed: String(seed), level: '2' });
+    const v = Quaternion.fromAxisAngle([0, 0, 1], (-2 * Math.PI) / 3).rotate(v3(given(el.exercise!, 'v')));
+    const r = el.submit(`(${v.join(', ')})`);
+    expect(r.diagnoses?.map((d) => [d.code, d.step])).toEqual([['reversed-order', 'qp'], ['full-angle', 'half-angle']]);
+    const items = [...shadow(el).querySelectorAll('.feedback .diagnoses li')].map((li) => li.textContent);
+    expect(items).toHaveLength(2);
+    expect(items[0]).toContain('(reversed-order)');
+    expect(items[1]).toContain('(full-angle)');
+    shadow(el).querySelector<HTMLButtonElement>('button.show')!.click();
+    const wrong = [...shadow(el).querySelectorAll<HTMLElement>('.steps .wrong')];
+    expect(wrong.map((s) => s.dataset.step), 'the step of each mistake').toEqual(['half-angle', 'qp']);
+    expect(wrong.map((s) => s.querySelector('.wrong-note')!.textContent)).toEqual(['Your answer went wrong here (full-angle).', 'Your answer went wrong here (reversed-order).']);
+    el.remove();
+    // Follow-through: q⁻¹ from the student's own (squared) norm earns half its credit.
+    const inverse = await widget({ type: 'inverse', seed: String(seedFor('inverse', 1, (e) => given(e, 'q').join() === '1,1,0,0')) });
+    const f = inverse.submit(['1 - i', '2', '(1 - i)/4']);
+    expect(f.score).toBeCloseTo(0.5, 12);
+    expect(f.remarks?.map((m) => [m.code, m.parts])).toEqual([['follow-through', ['norm']]]);
+    const remark = shadow(inverse).querySelector('.feedback .remarks li')!.textContent;
+    expect(remark).toMatch(/^the inverse q⁻¹: Right for your own answer for the norm ‖q‖, so half its credit/);
   });
 
   it('does not count an unreadable answer, and points at where it failed', async () => {

@@ -401,7 +401,7 @@ function remarkMessage(r: { code: RemarkCode; parts?: string[] }, data: CoreExer
       return 'q₁·q₂ = 0: the arcs to q₂ and to −q₂ are equally short (90° on the sphere each), so both are right.';
     case 'follow-through': {
       const names = (r.parts ?? []).map((id) => partWords(data.type, id).name).join(' and ');
-      return `Right for your own ${names}: this part follows from it and earns half its credit. Fix ${names} first.`;
+      return `Right for your own answer for ${names}, so half its credit: fix ${names} and this part follows.`;
     }
   }
 }
