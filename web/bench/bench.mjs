@@ -154,6 +154,32 @@ console.log('Ratios < 1 mean quatlab is faster. Bulk targets: multiply and rotat
     `multiply 1M moves 48 MB (≥ ${floor(48 * M)}), rotate 1M 40 MB (≥ ${floor(40 * M)}), slerp 1M 48 MB (≥ ${floor(48 * M)}).`);
 }
 
+// ---- exercises: generateExercise + checkAnswer of a wrong answer (so that every mistake is
+// recomputed and compared), per call, over the three levels ----
+{
+  const E = 300;
+  const written = (part, v) => {
+    switch (part.answer) {
+      case 'quaternion': return `${v[0]} + ${v[1]}i + ${v[2]}j + ${v[3]}k`;
+      case 'number': return String(v[0]);
+      case 'angle': return `${v[0]} rad`;
+      case 'matrix': return [0, 1, 2].map((r) => v.slice(3 * r, 3 * r + 3).join(' ')).join('; ');
+      default: return `(${v.join(', ')})`;
+    }
+  };
+  const exerciseRows = quatlab.EXERCISE_TYPES.map((type) => {
+    const ms = time(() => {
+      for (let i = 0; i < E; i++) {
+        const ex = quatlab.generateExercise(type, { seed: i, level: 1 + (i % 3) });
+        sink += quatlab.checkAnswer(ex, ex.parts.map((p) => written(p, p.solution.map((x) => x + 0.5)))).score;
+      }
+    });
+    return { exercise: type, 'generateExercise + checkAnswer': `${((ms * 1000) / E).toFixed(1)} µs` };
+  });
+  console.table(exerciseRows);
+  console.log('Target: generateExercise + checkAnswer under 1 ms (1000 µs) per call.');
+}
+
 const sizes = [];
 const generated = new URL('../../dist/generated/', import.meta.url);
 for (const file of readdirSync(generated).filter((f) => f.endsWith('.wasm') || f.endsWith('.js'))) {
