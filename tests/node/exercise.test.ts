@@ -359,3 +359,22 @@ describe('argument types of the exercise functions (issue 11.4)', () => {
     expect(Number.isInteger(randomSeed())).toBe(true);
   });
 });
+
+describe('the exercises page', () => {
+  it('documents every mistake code, every remark code and the fields of a verdict', async () => {
+    const { readFileSync } = await import('node:fs');
+    const page = readFileSync(new URL('../../web/site/exercises.html', import.meta.url), 'utf8');
+    const codes: MistakeCode[] = [
+      'full-angle', 'half-angle', 'degrees-as-radians', 'unnormalized-axis', 'reversed-order', 'conjugate-for-inverse',
+      'component-order', 'cross-sign', 'sin-cos-swapped', 'missing-cross', 'dot-sign', 'sign-of-conjugate',
+      'norm-squared-for-norm', 'norm-for-norm-squared', 'transpose', 'lerp-for-slerp', 'long-way', 'swapped-weights',
+      'opposite-sense', 'unchanged', 'missing-inverse', 'componentwise-product', 'degrees-in-weights',
+      'unnormalized-quaternion', 'added-instead-of-multiplied', 'norm-without-scalar', 'componentwise-reciprocal',
+    ];
+    for (const code of codes) {
+      expect(explain(code).length, `${code} has words`).toBeGreaterThan(20);
+      expect(page, `${code} on the page`).toContain(`<code>${code}</code>`);
+    }
+    for (const field of ['negated', 'equal-arcs', 'follow-through', 'diagnoses', 'remarks', 'parts[k].credit']) expect(page).toContain(`<code>${field}</code>`);
+  });
+});
