@@ -3,6 +3,7 @@
 // unreadable answers are parse errors with a position, and bad arguments are typed errors.
 import { beforeAll, describe, expect, it } from 'vitest';
 import { thrown } from './thrown.js';
+import { textModule } from '../../web/src/core/wasm.js';
 import {
   EXERCISE_TYPES,
   QuatError,
@@ -301,6 +302,15 @@ describe('forged and revived exercises (issue 11.3)', () => {
     }
     const ex = generateExercise('rotate-vector', { seed: 7, level: 1 });
     expect(checkAnswer(ex, solution(ex)).correct, 'the core still checks').toBe(true);
+  });
+
+  it('does not grow the text module\'s memory for a type that claims a length of 1e8', () => {
+    const memory = () => textModule.get().memory.buffer.byteLength;
+    const before = memory();
+    const forged = { type: { length: 1e8 }, seed: 1, level: 1, mode: 'final', parts: [] } as unknown as Exercise;
+    for (let k = 0; k < 50; k++) expect(thrown(() => checkAnswer(forged, '1')).code).toBe('INVALID_ARGUMENT');
+    for (let k = 0; k < 50; k++) expect(thrown(() => previewAnswer(forged, '1')).code).toBe('INVALID_ARGUMENT');
+    expect(memory(), 'nothing reached wasm').toBe(before);
   });
 
   it('checks a JSON-revived exercise as the real one, and never against solutions it carries', () => {

@@ -11,7 +11,11 @@
 //!
 //! ## Nice numbers
 //! Angles are multiples of 30°, 45°, 60° or 90°; axes are coordinate axes or small integer
-//! directions such as (1, 1, 0) and (1, 1, 1), so that exact answers involve ½, √2/2, √3/2.
+//! directions such as (1, 1, 0), (1, 1, 1) and (1, 2, 2), so that exact answers involve ½,
+//! √2/2, √3/2, ⅓. Every type has at least 60 distinct problems at level 1 and 200 at levels
+//! 2 and 3 (tested), with the coincidences where a mistake would give the right answer
+//! ruled out. Slerp problems have u ≠ ½ and ends about different axes, so that nlerp and
+//! swapped weights are wrong.
 //!
 //! ## Checking
 //! An answer is read with [`crate::parse`] in the notation of its part ([`AnswerKind`]);
