@@ -468,9 +468,13 @@ proptest! {
     }
 }
 
-/// The distinct problems (given values) of a type and level over `seeds` seeds.
+/// The distinct problems (given values, to 1e-9, −0 counted as 0) of a type and level over
+/// `seeds` seeds.
 fn pool(kind: Kind, level: u8, seeds: u32) -> usize {
-    let shown: HashSet<String> = (0..seeds).map(|s| serde_json::to_string(&Exercise::new(kind, s, level, false).given).unwrap()).collect();
+    let key = |ex: Exercise| -> Vec<(&str, Vec<i64>)> {
+        ex.given.iter().map(|g| (g.name, g.values.iter().map(|v| (v * 1e9).round() as i64).collect())).collect()
+    };
+    let shown: HashSet<_> = (0..seeds).map(|s| key(Exercise::new(kind, s, level, false))).collect();
     shown.len()
 }
 

@@ -183,7 +183,7 @@ fn verdict(ex: &Exercise, k: usize, part: &Part, value: Vec<f64>, text: &str) ->
 fn follow_through(ex: &Exercise, out: &mut [PartCheck]) {
     let wrong: Vec<bool> = out.iter().map(|c| !c.correct).collect();
     let quaternion = |v: &[f64]| (v.len() == 4).then(|| DQuat::from_xyzw(v[1], v[2], v[3], v[0]));
-    let (k, expected, from): (usize, Option<Vec<f64>>, Vec<&'static str>) = match (ex.problem, &mut *out) {
+    let (k, expected, from): (usize, Option<Vec<f64>>, Vec<&'static str>) = match (ex.problem, &*out) {
         (Problem::Inverse(_), [conj, norm, _]) if wrong[2] && (wrong[0] || wrong[1]) => {
             let n2 = norm.parsed.first().map_or(0.0, |n| n * n);
             let own = quaternion(&conj.parsed).filter(|_| n2 != 0.0).map(|c| wxyz(c / n2));

@@ -350,11 +350,11 @@ export function previewAnswer(exercise: Exercise, text: string, part = 0): Answe
  */
 export function checkAnswer(exercise: Exercise, answer: string | readonly string[]): CheckResult {
   const data = problemOf(exercise);
-  const texts: readonly unknown[] = typeof answer === 'string' ? [answer] : Array.isArray(answer) ? answer : [];
-  if (texts.length === 0 || texts.some((t) => typeof t !== 'string')) {
-    throw invalid('the answer', 'a string or an array of strings', Array.isArray(answer) ? texts.find((t) => typeof t !== 'string') : answer);
-  }
-  if (Array.isArray(answer) && texts.length !== data.parts.length) {
+  const texts: readonly unknown[] | undefined = typeof answer === 'string' ? [answer] : Array.isArray(answer) ? answer : undefined;
+  if (!texts) throw invalid('the answer', 'a string or an array of strings', answer);
+  const bad = texts.findIndex((t) => typeof t !== 'string');
+  if (bad >= 0) throw invalid(`the answer [${bad}]`, 'a string', texts[bad]);
+  if (texts.length !== data.parts.length && Array.isArray(answer)) {
     throw new QuatError('INVALID_ARGUMENT', `the exercise has ${data.parts.length} part(s), got ${texts.length} answers`);
   }
   const strings = texts as readonly string[];
