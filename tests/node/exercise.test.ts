@@ -4,6 +4,7 @@
 import { beforeAll, describe, expect, it } from 'vitest';
 import { thrown } from './thrown.js';
 import { textModule } from '../../web/src/core/wasm.js';
+import { numberTex } from '../../web/src/core/exercise.js';
 import {
   EXERCISE_TYPES,
   QuatError,
@@ -76,6 +77,8 @@ describe('generateExercise', () => {
     expect(ex.prompt.tex, 'unit quaternions with √2/2, √3/2 or ½').toMatch(/\\sqrt\{[23]\}|\\tfrac\{1\}\{2\}/);
     const inRadians = generateExercise('axis-angle-to-quaternion', { seed: 3, level: 3 });
     expect(inRadians.prompt.tex, 'level 3 gives the angle in radians').toMatch(/\\pi/);
+    // Axes (1, 2, 2)/3 give ninths in the matrices of the worked solutions.
+    expect([5 / 9, -1 / 9, Math.sqrt(3) / 9, Math.sqrt(2) / 18].map(numberTex)).toEqual(['\\tfrac{5}{9}', '-\\tfrac{1}{9}', '\\tfrac{\\sqrt{3}}{9}', '\\tfrac{\\sqrt{2}}{18}']);
   });
 
   it('rejects bad arguments with typed errors', () => {

@@ -528,7 +528,7 @@ function describePart(data: CoreExercise, id: string, order: string): Pick<Exerc
 // Exact numbers: the problems use ½, √2/2, √3/2 and the like, shown as such.
 
 const ROOTS = [1, 2, 3, 6];
-const DENOMINATORS = [1, 2, 3, 4, 6, 8, 12];
+const DENOMINATORS = [1, 2, 3, 4, 6, 8, 9, 12, 18];
 
 /** x as (sign, numerator, root, denominator) when it is a small multiple of √1, √2, √3 or √6. */
 function exact(x: number): { sign: number; num: number; root: number; den: number } | undefined {
