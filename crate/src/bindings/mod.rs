@@ -62,7 +62,6 @@ pub(crate) fn object<T: serde::Serialize>(r: Result<T>) -> JsValue {
 const TRACE_HEADROOM: usize = 256 * 1024;
 
 /// [`object`] of `f()`, or `OUT_OF_RANGE` when wasm memory is nearly full.
-#[cfg_attr(not(feature = "core-exports"), allow(dead_code))]
 pub(crate) fn traced<T: serde::Serialize>(f: impl FnOnce() -> Result<T>) -> JsValue {
     let mut probe: Vec<u8> = Vec::new();
     if probe.try_reserve_exact(TRACE_HEADROOM).is_err() {

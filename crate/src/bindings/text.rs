@@ -2,7 +2,7 @@
 //! (crate::exercise). Each reader writes its values into the scratch area and returns a
 //! status; on ErrorCode::Parse, `last_error_position` says where in the text.
 
-use super::{fail, object, write};
+use super::{fail, traced, write};
 use crate::error::{Error, ErrorCode, Result};
 use wasm_bindgen::prelude::*;
 
@@ -93,7 +93,7 @@ pub fn parse_matrix(text: &str, size: u32) -> u32 {
 /// outside 1–3).
 #[wasm_bindgen]
 pub fn exercise_generate(kind: &str, seed: u32, level: u32, mode: &str) -> JsValue {
-    object(crate::exercise::generate(kind, seed, level, mode))
+    traced(|| crate::exercise::generate(kind, seed, level, mode))
 }
 
 /// Checks the answers, one per part, separated by U+001E (record separator); returns the
@@ -111,7 +111,7 @@ pub fn exercise_check(kind: &str, seed: u32, level: u32, mode: &str, answers: &s
     }
     parts.push(answers.get(start..).unwrap_or(""));
     let answers = parts;
-    object(crate::exercise::generate(kind, seed, level, mode).and_then(|ex| crate::exercise::check(&ex, &answers)))
+    traced(|| crate::exercise::generate(kind, seed, level, mode).and_then(|ex| crate::exercise::check(&ex, &answers)))
 }
 
 /// Reads one answer as the checker reads it (`answer`: quaternion, vector, axis, number,

@@ -87,7 +87,7 @@ export function deriveRotation(rotation: Quaternion | AxisAngleInput, v: Vec3): 
   vec3('vector', v);
   core();
   let derivation: unknown;
-  if (rotation instanceof Quaternion) {
+  if (Quaternion.made(rotation)) {
     const q = rotation;
     derivation = derive_rotation_quaternion(q.w, q.x, q.y, q.z, v[0], v[1], v[2]);
   } else {

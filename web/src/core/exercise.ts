@@ -1,8 +1,12 @@
 // Exercises: generation, checking and diagnosis run in the core (crate/src/exercise.rs);
 // this layer adds the words: the prompt, the labels, and the explanation of each mistake.
-import { exercise_check, exercise_generate, exercise_read } from '../generated/quatlab_text.js';
+import * as glue from '../generated/quatlab_text.js';
 import { QuatError } from './errors.js';
 import { textModule } from './wasm.js';
+
+const exercise_check = textModule.guard(glue.exercise_check);
+const exercise_generate = textModule.guard(glue.exercise_generate);
+const exercise_read = textModule.guard(glue.exercise_read);
 
 /** The exercise types. */
 export type ExerciseType =

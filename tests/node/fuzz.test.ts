@@ -1,0 +1,241 @@
+// The API's own fuzz suite (issue 11): every public function called with random and
+// adversarial arguments. Each call must give a result of finite numbers or a QuatError with
+// a documented code, never another exception; after each call the core still computes a
+// known rotation. `npm test` runs 50,000 calls; `npm run fuzz` runs 1,000,000
+// (QUATLAB_FUZZ_CALLS), both seeded (QUATLAB_FUZZ_SEED) so that a failure can be replayed.
+import fc from 'fast-check';
+import { beforeAll, expect, it } from 'vitest';
+import * as quatlab from '../../web/src/index.js';
+import { ERROR_CODES, EXERCISE_TYPES, Quaternion, QuatError, QuaternionBuffer, Vector3Buffer, init } from '../../web/src/index.js';
+
+const CALLS = Number(process.env.QUATLAB_FUZZ_CALLS ?? 50_000);
+const SEED = Number(process.env.QUATLAB_FUZZ_SEED ?? 20261215);
+
+beforeAll(() => init());
+
+// ---------------------------------------------------------------------------------------
+// Arguments
+
+const specialNumbers = [
+  NaN, Infinity, -Infinity, -0, 0, 1, -1, 0.5, 2, 3, 90, 180, 360, Math.PI,
+  1e308, -1e308, Number.MAX_VALUE, -Number.MAX_VALUE, Number.MIN_VALUE, -Number.MIN_VALUE,
+  2.2250738585072014e-308, 1e-300, 1e-200, 1e154, 1e170, 1e200, 1e300,
+  2 ** 30, 2 ** 31, 2 ** 32, 2 ** 53, 1431655766, -(2 ** 31), 1e-7, 1 + 1e-12,
+];
+
+/** Built once: texts too long to draw each time. */
+const longTexts = [
+  '1'.repeat(1_000_000),
+  `${'('.repeat(100_000)}1${')'.repeat(100_000)}`,
+  '('.repeat(100_000),
+  `${'1 + '.repeat(50_000)}i`,
+  `${'√'.repeat(100_000)}2`,
+  '-'.repeat(200_000),
+  `${'1e'.repeat(50_000)}`,
+];
+
+const textPieces = ['1', '0', '.5', '-', '−', '+', '*', '/', '(', ')', 'i', 'j', 'k', ' ', ',', '√', 'sqrt', 'π', 'pi', 'e', 'E', '°', 'deg', 'rad', 'x', '\u0000', '\u001e', '😀', '[', ']', '1e400', '1e-400', 'NaN', 'Infinity'];
+
+function cyclicWithoutPrototype(): object {
+  const o = Object.create(null) as Record<string, unknown>;
+  o.self = o;
+  o.w = o;
+  return o;
+}
+
+function hostileValues(): unknown[] {
+  const freed = new QuaternionBuffer(2);
+  freed.free();
+  const genuine = quatlab.generateExercise('multiply', { seed: 1 });
+  return [
+    null, undefined, Symbol('s'), 2n, -1n, true, false, '', ' ', {}, [], [[]], () => 1, new Date(0),
+    cyclicWithoutPrototype(), Object.create(null), new Proxy({}, {}), new Map(), new Float32Array(16),
+    new Float64Array(3), new ArrayBuffer(8), /x/, new Error('x'),
+    Object.create(QuaternionBuffer.prototype), Object.create(Quaternion.prototype), freed,
+    { w: 1, x: 0, y: 0, z: 0 }, { w: '1', x: 0, y: 0, z: 0 }, { w: NaN, x: 0, y: 0, z: 0 },
+    { axis: [0, 0, 1], angle: 1 }, { axis: [0, 0, 0], angle: 1, unit: 'deg' }, { axis: 'z', angle: 1 },
+    { shortest: false }, { shortest: 'yes' }, { seed: 1, level: 2 }, { seed: -1 }, { level: 9 }, { mode: 'steps' },
+    { seed: 2 ** 40 }, { seed: 1.5 }, { level: '2' }, { length: 1e8 },
+    // forged and JSON-revived exercises
+    { type: 5, seed: 1, level: 1, mode: 'final', parts: [] },
+    { parts: [{ answer: 7 }] },
+    { type: { length: 1e8 }, seed: 1, level: 1, mode: 'final', parts: [] },
+    { type: 'multiply', seed: 'x', level: 1, mode: 'final', parts: [] },
+    { type: 'multiply', seed: 1, level: 1, mode: 'sideways', parts: [] },
+    { type: 'rotate-vector', seed: 3, level: 2, mode: 'steps', parts: [{ answer: 'vector' }] },
+    JSON.parse(JSON.stringify(genuine)),
+    { ...genuine, parts: genuine.parts.map((p) => ({ ...p, solution: [0, 0, 0, 0] })) },
+    genuine,
+    ['1', '2'], ['1 + i', 5], Array(10_000).fill('1'),
+    ...EXERCISE_TYPES, 'multiply', 'nope', 'wxyz', 'xyzw', 'XYZ', 'ZYZ', 'intrinsic', 'extrinsic', 'rad', 'deg',
+    'negated', 'full-angle', 'cross-sign', 'constructor', '__proto__', 'toString',
+  ];
+}
+
+const liveBuffers = () => [new QuaternionBuffer(0), new QuaternionBuffer(1), new QuaternionBuffer(3), new Vector3Buffer(1), new Vector3Buffer(3)];
+
+/** What a parameter usually takes; a call draws that most of the time, and anything else otherwise. */
+type Kind = 'num' | 'quat' | 'vec' | 'text' | 'unit' | 'order' | 'frame' | 'matrix' | 'options' | 'qbuffer' | 'vbuffer' | 'exercise' | 'answers' | 'type' | 'code' | 'count';
+
+function kinds(hostile: unknown[], buffers: unknown[], exercises: unknown[]): Record<Kind | 'any', fc.Arbitrary<unknown>> {
+  const num = fc.oneof(fc.constantFrom(...specialNumbers), fc.double(), fc.integer({ min: -5, max: 400 }));
+  const small = fc.constantFrom(-1, 0, 1, 2, 0.5, Math.SQRT1_2);
+  const text = fc.oneof(
+    { weight: 6, arbitrary: fc.array(fc.constantFrom(...textPieces), { maxLength: 12 }).map((p) => p.join('')) },
+    { weight: 2, arbitrary: fc.string({ maxLength: 30 }) },
+    { weight: 1, arbitrary: fc.constantFrom(...longTexts) },
+  );
+  const component = fc.oneof(num, small);
+  const quat = fc.tuple(component, component, component, component).map(([w, x, y, z]) => {
+    try {
+      return Quaternion.fromWXYZ(w, x, y, z);
+    } catch {
+      return Quaternion.fromWXYZ(0.5, 0.5, 0.5, 0.5);
+    }
+  });
+  const typical: Record<Kind, fc.Arbitrary<unknown>> = {
+    num: component,
+    quat,
+    vec: fc.oneof(fc.array(num, { minLength: 3, maxLength: 3 }), fc.array(small, { minLength: 3, maxLength: 3 })),
+    text,
+    unit: fc.constantFrom('rad', 'deg', undefined),
+    order: fc.constantFrom('XYZ', 'ZYX', 'XYX', 'ZYZ', 'YXZ', undefined),
+    frame: fc.constantFrom('intrinsic', 'extrinsic', undefined),
+    matrix: fc.oneof(fc.array(component, { minLength: 16, maxLength: 16 }), quat.map((q) => q.toMatrix4())),
+    options: fc.oneof(
+      fc.constant(undefined),
+      fc.record({ shortest: fc.boolean() }),
+      fc.record({ seed: fc.integer(), level: fc.integer({ min: 0, max: 4 }), mode: fc.constantFrom('final', 'steps') }, { requiredKeys: [] }),
+    ),
+    qbuffer: fc.constantFrom(...buffers.filter((b) => b instanceof QuaternionBuffer)),
+    vbuffer: fc.constantFrom(...buffers.filter((b) => b instanceof Vector3Buffer)),
+    exercise: fc.constantFrom(...exercises),
+    answers: fc.oneof(text, fc.array(text, { maxLength: 4 })),
+    type: fc.constantFrom(...EXERCISE_TYPES),
+    code: fc.constantFrom('full-angle', 'cross-sign', 'reversed-order', 'transpose', 'negated', 'sin-cos-swapped', 'nope'),
+    count: fc.oneof(fc.integer({ min: 0, max: 64 }), num),
+  };
+  const any = fc.oneof(
+    { weight: 3, arbitrary: fc.constantFrom(...hostile) },
+    { weight: 3, arbitrary: fc.oneof(...Object.values(typical)) },
+    { weight: 1, arbitrary: fc.anything({ maxDepth: 2 }) },
+  );
+  return { ...typical, any };
+}
+
+// ---------------------------------------------------------------------------------------
+// What is called: every public function and method (on real quaternions), with the kinds
+// of its parameters.
+
+type Target = [name: string, params: Kind[], call: (a: unknown[]) => unknown];
+const call4 = (f: unknown) => (a: unknown[]) => (f as (...x: unknown[]) => unknown)(a[0], a[1], a[2], a[3]);
+const fn = (name: keyof typeof quatlab, params: Kind[]): Target => [name, params, call4(quatlab[name])];
+const method = ([name, params]: [string, Kind[]]): Target => [
+  `q.${name}`,
+  ['quat', ...params],
+  (a) => {
+    const q = Quaternion.made(a[0]) ? a[0] : Quaternion.fromWXYZ(0.5, -0.5, 0.5, 0.5);
+    return (q as unknown as Record<string, (...x: unknown[]) => unknown>)[name](a[1], a[2], a[3]);
+  },
+];
+const statics: [string, Kind[]][] = [
+  ['fromWXYZ', ['num', 'num', 'num', 'num']], ['fromXYZW', ['num', 'num', 'num', 'num']], ['fromScalarVector', ['num', 'vec']],
+  ['fromAxisAngle', ['vec', 'num', 'unit']], ['fromMatrix4', ['matrix']], ['fromEuler', ['vec', 'order', 'frame']], ['identity', []],
+];
+const methods: [string, Kind[]][] = [
+  ['add', ['quat']], ['sub', ['quat']], ['mul', ['quat']], ['scale', ['num']], ['conjugate', []], ['normSquared', []], ['norm', []],
+  ['normalize', []], ['inverse', []], ['dot', ['quat']], ['isUnit', ['num']], ['rotate', ['vec']], ['toAxisAngle', []],
+  ['toMatrix4', []], ['toEuler', ['order', 'frame']], ['equals', ['quat', 'num']], ['sameRotation', ['quat', 'num']],
+  ['toArray', ['text']], ['toString', ['num']],
+];
+
+const targets: Target[] = [
+  ...statics.map(([name, params]): Target => [`Quaternion.${name}`, params, call4((Quaternion as unknown as Record<string, unknown>)[name])]),
+  ...methods.map(method),
+  ['new Quaternion', ['num', 'num', 'num', 'num'], (a) => new Quaternion(a[0] as number, a[1] as number, a[2] as number, a[3] as number)],
+  ['new QuaternionBuffer', ['count'], (a) => new QuaternionBuffer(a[0] as number).free()],
+  ['new Vector3Buffer', ['count'], (a) => new Vector3Buffer(a[0] as number).free()],
+  fn('slerp', ['quat', 'quat', 'num', 'options']),
+  fn('nlerp', ['quat', 'quat', 'num', 'options']),
+  fn('traceSlerp', ['quat', 'quat', 'num', 'options']),
+  fn('deriveRotation', ['quat', 'vec']),
+  fn('deriveProduct', ['quat', 'quat']),
+  fn('multiplyBuffers', ['qbuffer', 'qbuffer', 'qbuffer']),
+  fn('rotateBuffer', ['qbuffer', 'vbuffer', 'vbuffer']),
+  fn('slerpBuffers', ['qbuffer', 'qbuffer', 'num', 'qbuffer']),
+  fn('parseNumber', ['text']),
+  fn('parseAngle', ['text', 'unit']),
+  fn('parseNumbers', ['text', 'count']),
+  fn('parseVector', ['text']),
+  fn('parseQuaternion', ['text', 'text']),
+  fn('parseMatrix', ['text', 'count']),
+  fn('generateExercise', ['type', 'options']),
+  fn('checkAnswer', ['exercise', 'answers']),
+  fn('previewAnswer', ['exercise', 'text', 'count']),
+  fn('explain', ['code', 'exercise']),
+  fn('randomSeed', []),
+  fn('buildInfo', []),
+  fn('simdSupported', []),
+];
+
+/** The arguments of a call: each its kind 6 times in 7, anything otherwise; now and then one too few or one more. */
+function argumentsFor(params: Kind[], kind: Record<Kind | 'any', fc.Arbitrary<unknown>>): fc.Arbitrary<unknown[]> {
+  const each = params.map((p) => fc.oneof({ weight: 6, arbitrary: kind[p] }, { weight: 1, arbitrary: kind.any }));
+  return fc.tuple(fc.tuple(...each), fc.integer({ min: 0, max: 19 }), kind.any).map(([args, shape, extra]) =>
+    shape === 0 ? args.slice(0, -1) : shape === 1 ? [...args, extra] : args,
+  );
+}
+
+// ---------------------------------------------------------------------------------------
+// What must come back
+
+/** Where a result holds a number that is not finite ('' if none). */
+function nonFinite(value: unknown, depth = 0): string {
+  if (value instanceof Quaternion) return nonFinite(value.toArray('wxyz'));
+  if (typeof value === 'number') return Number.isFinite(value) ? '' : String(value);
+  if (typeof value !== 'object' || value === null || depth > 6) return '';
+  for (const [key, item] of Object.entries(value)) {
+    const bad = nonFinite(item, depth + 1);
+    if (bad) return `${key}: ${bad}`;
+  }
+  return '';
+}
+
+function coreHealthy(): boolean {
+  const [x, y, z] = Quaternion.fromAxisAngle([0, 0, 1], Math.PI / 2).rotate([1, 0, 0]);
+  return Math.abs(x) < 1e-12 && Math.abs(y - 1) < 1e-12 && z === 0;
+}
+
+it(`${CALLS} calls with random and adversarial arguments: finite results or documented QuatErrors, and a working core after each`, { timeout: 3_600_000 }, () => {
+  const outcomes = new Map<string, number>();
+  const count = (key: string) => outcomes.set(key, (outcomes.get(key) ?? 0) + 1);
+  const buffers = liveBuffers();
+  const exercises = EXERCISE_TYPES.flatMap((type) => [1, 2, 3].map((level) => quatlab.generateExercise(type, { seed: level * 7, level })));
+  const hostile = hostileValues();
+  const kind = kinds(hostile, buffers, [...exercises, ...hostile.filter((h) => typeof h === 'object')]);
+  const call = fc.constantFrom(...targets).chain((target) => fc.tuple(fc.constant(target), argumentsFor(target[1], kind)));
+  fc.assert(
+    fc.property(call, ([[name, , call], args]) => {
+      let result: unknown;
+      try {
+        result = call(args);
+      } catch (error) {
+        if (!(error instanceof QuatError)) throw new Error(`${name} threw ${String(error)}`);
+        if (!ERROR_CODES.includes(error.code)) throw new Error(`${name} threw the undocumented code ${error.code}`);
+        if (error.code === 'CORE_RESET') throw new Error(`${name} crashed the core: ${error.message}`);
+        count(error.code);
+        if (!coreHealthy()) throw new Error(`after ${name}, the core no longer computes`);
+        return;
+      }
+      const bad = nonFinite(result);
+      if (bad) throw new Error(`${name} returned a non-finite number (${bad})`);
+      if (!coreHealthy()) throw new Error(`after ${name}, the core no longer computes`);
+      count('result');
+    }),
+    { numRuns: CALLS, seed: SEED },
+  );
+  for (const b of buffers) b.free();
+  const summary = [...outcomes].sort((a, b) => b[1] - a[1]).map(([k, n]) => `${k} ${n}`).join(', ');
+  console.log(`fuzz: ${CALLS} calls (seed ${SEED}) over ${targets.length} functions: ${summary}`);
+  expect([...outcomes.values()].reduce((a, b) => a + b, 0)).toBe(CALLS);
+});
