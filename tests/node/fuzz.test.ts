@@ -101,7 +101,13 @@ function kinds(hostile: unknown[], buffers: unknown[], exercises: unknown[]): Re
     unit: fc.constantFrom('rad', 'deg', undefined),
     order: fc.constantFrom('XYZ', 'ZYX', 'XYX', 'ZYZ', 'YXZ', undefined),
     frame: fc.constantFrom('intrinsic', 'extrinsic', undefined),
-    matrix: fc.oneof(fc.array(component, { minLength: 16, maxLength: 16 }), quat.map((q) => q.toMatrix4())),
+    matrix: fc.oneof(fc.array(component, { minLength: 16, maxLength: 16 }), quat.map((q) => {
+      try {
+        return q.toMatrix4();
+      } catch {
+        return [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]; // q = 0 has no matrix
+      }
+    })),
     options: fc.oneof(
       fc.constant(undefined),
       fc.record({ shortest: fc.boolean() }),
