@@ -2,8 +2,11 @@
 // `new URL(…, import.meta.url)` so that bundlers see both files and emit them. The embed
 // bundle replaces this module with embed-wasm-files.ts (see web/scripts/build-elements.mjs).
 
-/** The default .wasm files: the core's builds (`simd` is absent where only the scalar build ships) and the text module. */
-export const wasmFiles: { scalar: () => URL; simd?: () => URL; text: () => URL } = {
+/**
+ * The default .wasm files: the core's builds (`simd` is absent where only the scalar build
+ * ships) and the text module, as URLs or (the embed's) bytes.
+ */
+export const wasmFiles: { scalar: () => URL | Uint8Array; simd?: () => URL | Uint8Array; text: () => URL | Uint8Array } = {
   scalar: () => new URL('../generated/quatlab_bg.wasm', import.meta.url),
   simd: () => new URL('../generated/quatlab_simd_bg.wasm', import.meta.url),
   text: () => new URL('../generated/quatlab_text_bg.wasm', import.meta.url),

@@ -103,9 +103,9 @@ function isNode(): boolean {
   return typeof p?.versions?.node === 'string' && typeof (globalThis as { window?: unknown }).window === 'undefined';
 }
 
-/** A default .wasm URL, or in Node the file's bytes (Node's fetch cannot read file: URLs). */
-async function fromFile(url: URL): Promise<WasmSource> {
-  if (isNode() && url.protocol === 'file:') {
+/** A default .wasm (URL or bytes), or in Node a file: URL's bytes (Node's fetch cannot read file: URLs). */
+async function fromFile(url: URL | Uint8Array): Promise<WasmSource> {
+  if (isNode() && url instanceof URL && url.protocol === 'file:') {
     // The name is a variable so bundlers leave it alone.
     const fsName = 'node:fs/promises';
     const fs = (await import(/* @vite-ignore */ /* webpackIgnore: true */ fsName)) as {

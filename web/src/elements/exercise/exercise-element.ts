@@ -7,14 +7,17 @@ import {
   type ExerciseType,
   checkAnswer,
   generateExercise,
-  init,
   previewAnswer,
   randomSeed,
 } from '../../index.js';
 import { renderSteps } from '../rotation/steps.js';
+import { tooLong } from '../shared/attributes.js';
+import { Connection } from '../shared/lifecycle.js';
 import { Numbers, adoptMathStyles, tex } from '../shared/math.js';
 import { shareControls, shareSheet } from '../shared/share.js';
 import { themeSheet } from '../shared/theme.js';
+import { postToParent, readTargetOrigin } from './parent.js';
+import { ProgressStore } from './progress.js';
 import { hints, rotationDerivation, solutionSteps } from './solution.js';
 import { exerciseCss } from './styles.js';
 
@@ -34,7 +37,7 @@ export interface ExerciseAnswerDetail {
 /** What {@link QuatlabExercise.submit} returns. */
 export type SubmitResult = Pick<CheckResult, 'correct' | 'score' | 'diagnosis' | 'parseError'>;
 
-const ATTRIBUTES = ['type', 'seed', 'level', 'mode', 'storage-key'] as const;
+const ATTRIBUTES = ['type', 'seed', 'level', 'mode', 'storage-key', 'target-origin'] as const;
 type Attribute = (typeof ATTRIBUTES)[number];
 
 // The embed iframe's height: the problem (380–460 px tall at 400 px wide, measured) with room
@@ -78,13 +81,6 @@ const TEMPLATE = `
   </section>
 </div>`;
 
-interface Progress {
-  seed: number;
-  attempts: number;
-  correct: boolean;
-  score: number;
-}
-
 /**
  * `<quatlab-exercise>`: a randomized, auto-checked exercise that names the mistake.
  *
@@ -94,18 +90,21 @@ interface Progress {
  *   random one is drawn (and shown, so that a teacher can reproduce it).
  * @attr level - difficulty 1, 2 or 3. Default 1.
  * @attr mode - `final` (default) or, for rotate-vector, `steps` (q p first, then the result).
- * @attr storage-key - when set, progress (attempts, solved, the seed drawn) is kept in localStorage under it.
+ * @attr storage-key - when set, progress (attempts, solved, the seed drawn) is kept in localStorage, in the item
+ *   `quatlab:<storage-key>`; an item there that quatlab did not write is left alone (and progress not saved).
+ * @attr target-origin - inside an iframe, the origin the answers are posted to: `*` (default: any parent) or
+ *   e.g. `https://course.example.org`, so that no other page that frames the exercise receives them.
  *
  * @prop exercise - the problem as data (see `generateExercise`), undefined until the core is loaded.
  * @method submit(answer) - checks a text (or one per part) as if typed and submitted; returns `{ correct, score, diagnosis?, parseError? }`.
  *
  * @event quatlab-answer - after each checked answer; detail `{ type, seed, level, mode, correct, score, attempts, diagnosis }`.
- *   Inside an iframe the same detail is posted to the parent: `{ source: 'quatlab', type: 'quatlab-answer', detail }`.
+ *   Inside an iframe the same detail is posted to the parent (to `target-origin`): `{ source: 'quatlab', type: 'quatlab-answer', detail }`.
  *
  * @csspart exercise, title, meta, alert, question, given, form, input, preview, check, hint-button, solution-button,
  *   new-button, feedback, hints, solution, steps, step
  * @csspart share - the "Copy link" / "Copy embed code" buttons at the foot: the link opens embed.html with this
- *   problem (type, seed, level, mode, and storage-key if set), never the answer typed in.
+ *   problem (type, seed, level, mode, and storage-key and target-origin if set), never the answer typed in.
  * @cssproperty --quatlab-bg, --quatlab-fg, --quatlab-accent, --quatlab-error, --quatlab-panel, --quatlab-border (see the theme)
  */
 export class QuatlabExercise extends HTMLElement {
@@ -125,6 +124,9 @@ export class QuatlabExercise extends HTMLElement {
   #hintCount = 0;
   #last: CheckResult | undefined;
   #ready = false;
+  readonly #connection = new Connection();
+  /** Where answers are posted; undefined while `target-origin` is not valid (then they are not posted). */
+  #targetOrigin: string | undefined = '*';
 
   constructor() {
     super();
@@ -166,13 +168,14 @@ export class QuatlabExercise extends HTMLElement {
       level: String(ex.level),
       mode: ex.mode === 'final' ? null : ex.mode,
       'storage-key': attr('storage-key'),
+      'target-origin': attr('target-origin'),
     };
   }
 
   connectedCallback(): void {
-    init().then(
+    this.#connection.connect(
       () => {
-        if (!this.isConnected || this.#ready) return;
+        if (this.#ready) return; // reconnected: the problem shown stays
         this.#ready = true;
         this.#load();
       },
@@ -180,6 +183,10 @@ export class QuatlabExercise extends HTMLElement {
         this.#alert.textContent = `The quatlab core failed to load: ${String(error)}`;
       },
     );
+  }
+
+  disconnectedCallback(): void {
+    this.#connection.disconnect();
   }
 
   attributeChangedCallback(name: Attribute, old: string | null, value: string | null): void {
@@ -235,8 +242,17 @@ export class QuatlabExercise extends HTMLElement {
 
   /** Reads the attributes, reports bad ones, and shows the problem. */
   #load(): void {
-    const errors: string[] = [];
-    const attr = (name: Attribute) => this.getAttribute(name);
+    const errors = ATTRIBUTES.flatMap((name) => tooLong(name, this.getAttribute(name)) ?? []);
+    // A value too long is not read: as if absent.
+    const attr = (name: Attribute) => (tooLong(name, this.getAttribute(name)) ? null : this.getAttribute(name));
+    try {
+      this.#targetOrigin = readTargetOrigin(attr('target-origin'));
+    } catch (error) {
+      this.#targetOrigin = undefined;
+      errors.push((error as Error).message);
+    }
+    const storageProblem = this.#storage()?.problem();
+    if (storageProblem) errors.push(`storage-key="${attr('storage-key')}": ${storageProblem}`);
     let type = (attr('type') ?? 'rotate-vector').trim() as ExerciseType;
     if (!EXERCISE_TYPES.includes(type)) {
       errors.push(`type="${attr('type')}": expected one of ${EXERCISE_TYPES.join(', ')}`);
@@ -403,9 +419,7 @@ export class QuatlabExercise extends HTMLElement {
       ...(r.diagnosis ? { diagnosis: r.diagnosis } : {}),
     };
     this.dispatchEvent(new CustomEvent<ExerciseAnswerDetail>('quatlab-answer', { bubbles: true, composed: true, detail }));
-    if (typeof window !== 'undefined' && window.parent && window.parent !== window) {
-      window.parent.postMessage({ source: 'quatlab', type: 'quatlab-answer', detail }, '*');
-    }
+    if (this.#targetOrigin) postToParent(detail, this.#targetOrigin);
     return r;
   }
 
@@ -504,48 +518,28 @@ export class QuatlabExercise extends HTMLElement {
     this.#inputs()[0]?.focus();
   }
 
-  // Progress in localStorage, under the author's key: { "type:level:mode": Progress }.
-  #store(): Record<string, Progress> | undefined {
+  /** Where progress is kept: the storage-key's item (none without a key, or with one too long). */
+  #storage(): ProgressStore | undefined {
     const key = this.getAttribute('storage-key');
-    if (!key) return undefined;
-    try {
-      const value: unknown = JSON.parse(localStorage.getItem(key) ?? '{}');
-      return typeof value === 'object' && value !== null ? (value as Record<string, Progress>) : {};
-    } catch {
-      return {};
-    }
+    return key && !tooLong('storage-key', key) ? new ProgressStore(key) : undefined;
   }
 
-  #write(store: Record<string, Progress>): void {
-    const key = this.getAttribute('storage-key');
-    if (!key) return;
-    try {
-      localStorage.setItem(key, JSON.stringify(store));
-    } catch {
-      // storage full or blocked: progress is optional
-    }
-  }
-
-  #progress(type: string, level: number, mode: string): Progress | undefined {
-    const p = this.#store()?.[`${type}:${level}:${mode}`];
-    return p && Number.isInteger(p.seed) ? p : undefined;
+  #progress(type: string, level: number, mode: string) {
+    return this.#storage()?.get(`${type}:${level}:${mode}`);
   }
 
   #save(r: CheckResult): void {
     const ex = this.#exercise;
-    const store = this.#store();
-    if (!ex || !store) return;
-    const id = `${ex.type}:${ex.level}:${ex.mode}`;
-    const before = store[id]?.seed === ex.seed ? store[id] : undefined;
-    store[id] = { seed: ex.seed, attempts: this.#attempts, correct: r.correct || Boolean(before?.correct), score: Math.max(r.score, before?.score ?? 0) };
-    this.#write(store);
+    if (!ex) return;
+    this.#storage()?.update(`${ex.type}:${ex.level}:${ex.mode}`, (stored) => {
+      const before = stored?.seed === ex.seed ? stored : undefined;
+      return { seed: ex.seed, attempts: this.#attempts, correct: r.correct || Boolean(before?.correct), score: Math.max(r.score, before?.score ?? 0) };
+    });
   }
 
   #saveSeed(): void {
     const ex = this.#exercise;
-    const store = this.#store();
-    if (!ex || !store) return;
-    store[`${ex.type}:${ex.level}:${ex.mode}`] = { seed: ex.seed, attempts: 0, correct: false, score: 0 };
-    this.#write(store);
+    if (!ex) return;
+    this.#storage()?.update(`${ex.type}:${ex.level}:${ex.mode}`, () => ({ seed: ex.seed, attempts: 0, correct: false, score: 0 }));
   }
 }

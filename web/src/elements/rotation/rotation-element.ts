@@ -2,7 +2,6 @@ import {
   QuatError,
   Quaternion,
   deriveRotation,
-  init,
   parseAngle,
   parseQuaternion,
   parseVector,
@@ -10,6 +9,8 @@ import {
   type RotationStepId,
   type Vec3,
 } from '../../index.js';
+import { tooLong } from '../shared/attributes.js';
+import { Connection } from '../shared/lifecycle.js';
 import { type Notation, Numbers, adoptMathStyles } from '../shared/math.js';
 import { webglAvailable } from '../shared/renderer.js';
 import { Arrow, Axes, Path, Stage, prefersReducedMotion, readPalette } from '../shared/scene.js';
@@ -199,6 +200,7 @@ export class QuatlabRotation extends HTMLElement {
   #stage: Stage | undefined;
   #objects: { v: Arrow; r: Arrow; scaled: Arrow; mid: Arrow; axis: Path; axis2: Path; arc: Path } | undefined;
   #observer: IntersectionObserver | undefined;
+  readonly #connection = new Connection();
 
   // The last good state; bad input never replaces it. The rotation is the quaternion when
   // one is given, else axis and angle.
@@ -262,9 +264,8 @@ export class QuatlabRotation extends HTMLElement {
       }
     });
     this.#observer.observe(this);
-    init().then(
+    this.#connection.connect(
       () => {
-        if (!this.isConnected) return;
         this.#ready = true;
         for (const name of ATTRIBUTES) this.#readAttribute(name, this.getAttribute(name));
         this.#setupStage();
@@ -275,6 +276,7 @@ export class QuatlabRotation extends HTMLElement {
   }
 
   disconnectedCallback(): void {
+    this.#connection.disconnect();
     this.#observer?.disconnect();
     this.#observer = undefined;
     cancelAnimationFrame(this.#animation);
@@ -327,6 +329,8 @@ export class QuatlabRotation extends HTMLElement {
   #readAttribute(name: Attribute, value: string | null): void {
     const key = `attr:${name}`;
     this.#errors.delete(key);
+    const long = tooLong(name, value);
+    if (long) return void this.#errors.set(key, long);
     try {
       switch (name) {
         case 'axis': {

@@ -2,6 +2,8 @@
 // the element's whole state in the query (?widget=rotation&axis=0+0+1&…), and the embed
 // code is an <iframe> of that link. embed.html (web/src/embed-page.ts) sets the query's
 // values back as attributes, with setAttribute only.
+import { QuatError } from '../../index.js';
+import { tooLong } from './attributes.js';
 
 /** The query parameter that names the element (`rotation` → `<quatlab-rotation>`). */
 export const WIDGET_PARAM = 'widget';
@@ -23,18 +25,37 @@ export function embedPageUrl(): URL {
   return here.protocol === 'http:' || here.protocol === 'https:' ? here : new URL(EMBED_PAGE, document.baseURI);
 }
 
+/** A value as a message names it: a string quoted (and cut short), else its kind. */
+function describe(value: unknown): string {
+  if (typeof value === 'string') return JSON.stringify(value.length > 60 ? `${value.slice(0, 60)}…` : value);
+  if (typeof value === 'number' || value instanceof URL) return String(value);
+  return `a ${typeof value}`;
+}
+
 /** The widget name of a tag: `quatlab-rotation` → `rotation`. */
 export function widgetName(tag: string): string {
-  if (!/^quatlab-[a-z]+$/.test(tag)) throw new Error(`not a quatlab element tag: "${tag}"`);
+  if (typeof tag !== 'string' || !/^quatlab-[a-z]+$/.test(tag)) throw new QuatError('INVALID_ARGUMENT', `not a quatlab element tag: ${describe(tag)}`);
   return tag.slice('quatlab-'.length);
 }
 
 /**
  * The embed.html URL that shows `<tag>` with these attributes. Attributes whose value is
- * `null` are left out.
+ * `null` are left out. `base` (embed.html's URL) is an http(s) URL or one relative to the
+ * page.
+ *
+ * @throws QuatError `INVALID_ARGUMENT` for any other base (`javascript:`, `data:`, `file:` …)
+ *   or a tag that is not quatlab's.
  */
 export function embedUrl(tag: string, attributes: Record<string, string | null>, base: string | URL = embedPageUrl()): string {
-  const url = new URL(base);
+  let url: URL | undefined;
+  try {
+    url = new URL(base, document.baseURI);
+  } catch {
+    // reported below
+  }
+  if (url?.protocol !== 'https:' && url?.protocol !== 'http:') {
+    throw new QuatError('INVALID_ARGUMENT', `embed page base ${describe(base)}: expected an http(s) URL or a relative one`);
+  }
   url.search = '';
   url.searchParams.set(WIDGET_PARAM, widgetName(tag));
   for (const [name, value] of Object.entries(attributes)) {
@@ -56,16 +77,28 @@ export function mountEmbed(search: string, container: HTMLElement): HTMLElement 
   if (!element) {
     const message = document.createElement('p');
     message.setAttribute('role', 'alert');
-    message.textContent = `Unknown widget "${widget}". Use widget=rotation${customElements.get('quatlab-slerp') ? ', slerp' : ''}${customElements.get('quatlab-exercise') ? ', exercise' : ''}.`;
+    message.textContent = `Unknown widget "${widget.slice(0, 40)}". Use widget=rotation${customElements.get('quatlab-slerp') ? ', slerp' : ''}${customElements.get('quatlab-exercise') ? ', exercise' : ''}.`;
     container.replaceChildren(message);
     return undefined;
   }
   const observed: readonly string[] = (element as { observedAttributes?: readonly string[] }).observedAttributes ?? [];
   const node = document.createElement(tag);
+  // A value too long is not passed on (the element would refuse it too): said here, above it.
+  const refused: string[] = [];
   for (const [name, value] of params) {
-    if (name !== WIDGET_PARAM && observed.includes(name)) node.setAttribute(name, value);
+    if (name === WIDGET_PARAM || !observed.includes(name)) continue;
+    const long = tooLong(name, value);
+    if (long) refused.push(long);
+    else node.setAttribute(name, value);
   }
-  container.replaceChildren(node);
+  const nodes: Node[] = [node];
+  if (refused.length) {
+    const message = document.createElement('p');
+    message.setAttribute('role', 'alert');
+    message.textContent = `Not used from the link: ${refused.join(' · ')}`;
+    nodes.unshift(message);
+  }
+  container.replaceChildren(...nodes);
   document.title = `quatlab ${widget}`;
   return node;
 }
@@ -75,17 +108,27 @@ const escapeAttribute = (s: string) => s.replace(/&/g, '&amp;').replace(/"/g, '&
 /** Options of {@link embedCode}. */
 export interface EmbedCodeOptions {
   base?: string | URL;
-  /** The iframe's height in CSS pixels. Default 720 (the widget stacked at ~400 px wide). */
+  /** The iframe's height in CSS pixels, a whole number from 1 to 100000. Default 720 (the widget stacked at ~400 px wide). */
   height?: number;
   /** The iframe's accessible name. Default "quatlab <widget> widget". */
   title?: string;
 }
 
-/** An `<iframe>` snippet that embeds {@link embedUrl} on another page. */
+/**
+ * An `<iframe>` snippet that embeds {@link embedUrl} on another page; the URL and the title
+ * are escaped.
+ *
+ * @throws QuatError `INVALID_ARGUMENT` for a height that is not a whole number from 1 to
+ *   100000 (a string such as `'1" onload="…'` is refused, not written), and as {@link embedUrl}.
+ */
 export function embedCode(tag: string, attributes: Record<string, string | null>, options: EmbedCodeOptions = {}): string {
   const src = embedUrl(tag, attributes, options.base);
   const title = options.title ?? `quatlab ${widgetName(tag)} widget`;
   const height = options.height ?? 720;
+  if (!Number.isInteger(height) || height < 1 || height > 100_000) {
+    throw new QuatError('INVALID_ARGUMENT', `embed code height ${describe(height)}: expected a whole number of pixels from 1 to 100000`);
+  }
+  if (typeof title !== 'string') throw new QuatError('INVALID_ARGUMENT', `embed code title ${describe(title)}: expected a string`);
   return `<iframe src="${escapeAttribute(src)}" title="${escapeAttribute(title)}" width="100%" height="${height}" loading="lazy" style="border:0"></iframe>`;
 }
 
@@ -131,7 +174,15 @@ export function shareControls(state: ShareState): HTMLElement {
     b.type = 'button';
     b.textContent = label;
     b.addEventListener('click', async () => {
-      const value = make();
+      let value: string;
+      try {
+        value = make();
+      } catch (error) {
+        // e.g. a page opened from file:, whose embed.html no one else can open
+        text.hidden = true;
+        status.textContent = error instanceof Error ? error.message : String(error);
+        return;
+      }
       text.value = value;
       try {
         await navigator.clipboard.writeText(value);

@@ -1,8 +1,11 @@
 // The `from` and `to` attributes of <quatlab-slerp>: an orientation written three ways.
 import { type EulerFrame, type EulerOrder, QuatError, Quaternion, parseAngle, parseQuaternion, parseVector } from '../../index.js';
 
-const AXIS_ANGLE = /^\s*axis\s+(.+?)\s+angle\s+(.+?)\s*$/i;
-const EULER = /^\s*euler\s+(.+?)\s*$/i;
+// Linear in the text's length, on trimmed text: each [^]* is followed by a fixed word, so
+// backtracking tries each place once. (Lazy groups beside \s+ and \s*$ were quadratic on
+// long runs of spaces.)
+const AXIS_ANGLE = /^axis\s([^]*)\sangle\s([^]*)$/i;
+const EULER = /^euler\s([^]*)$/i;
 const ORDER = /^[XYZ]{3}$/i;
 
 /**
@@ -20,14 +23,12 @@ const ORDER = /^[XYZ]{3}$/i;
  * @throws QuatError `PARSE` for unreadable text; `ZERO_AXIS`, `ZERO_QUATERNION`, `NOT_FINITE`.
  */
 export function parseOrientation(text: string): Quaternion {
-  const axisAngle = AXIS_ANGLE.exec(text);
-  if (axisAngle) {
-    const axis = parseVector(axisAngle[1]);
-    return Quaternion.fromAxisAngle(axis, parseAngle(axisAngle[2]).radians);
-  }
-  const euler = EULER.exec(text);
+  const trimmed = text.trim();
+  const [, axis, angle] = AXIS_ANGLE.exec(trimmed) ?? [];
+  if (axis?.trim() && angle?.trim()) return Quaternion.fromAxisAngle(parseVector(axis.trim()), parseAngle(angle.trim()).radians);
+  const euler = EULER.exec(trimmed)?.[1].trim();
   if (euler) {
-    const words = euler[1].split(/[\s,]+/);
+    const words = euler.split(/[\s,]+/);
     let frame: EulerFrame = 'intrinsic';
     let order: EulerOrder = 'XYZ';
     const last = words[words.length - 1].toLowerCase();

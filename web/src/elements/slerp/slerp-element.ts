@@ -1,10 +1,12 @@
 import * as THREE from 'three';
-import { QuatError, Quaternion, type SlerpTrace, init, nlerp, parseNumber, slerp, traceSlerp } from '../../index.js';
+import { QuatError, Quaternion, type SlerpTrace, nlerp, parseNumber, slerp, traceSlerp } from '../../index.js';
 // The per-frame path calls the raw exports: they return a status and write the result into
 // the core's scratch area, so a frame allocates nothing (a Quaternion per call would).
 import { core, results } from '../../core/wasm.js';
 import { BODY_TIP, Body, type BodyColors } from '../shared/body.js';
+import { tooLong } from '../shared/attributes.js';
 import { FrameLoop } from '../shared/frame-loop.js';
+import { Connection } from '../shared/lifecycle.js';
 import { Numbers, adoptMathStyles, unitUpToRounding } from '../shared/math.js';
 import { webglAvailable } from '../shared/renderer.js';
 import { Axes, Path, Stage, prefersReducedMotion, readPalette, textSprite } from '../shared/scene.js';
@@ -154,6 +156,7 @@ export class QuatlabSlerp extends HTMLElement {
   readonly #plotFigure: HTMLElement;
   readonly #plot = new AnglePlot();
   readonly #loop: FrameLoop;
+  readonly #connection = new Connection();
   #stage: Stage | undefined;
   #scene:
     | { body: Body; nlerpBody: Body; ghosts: [Body, Body]; labels: [THREE.Sprite, THREE.Sprite]; path: Path; axis: Path; dots: THREE.Mesh[]; nlerpDots: THREE.Mesh[] }
@@ -241,9 +244,8 @@ export class QuatlabSlerp extends HTMLElement {
 
   connectedCallback(): void {
     this.#loop.connect();
-    init().then(
+    this.#connection.connect(
       () => {
-        if (!this.isConnected || this.#ready) return;
         this.#ready = true;
         for (const name of ATTRIBUTES) this.#readAttribute(name, this.getAttribute(name));
         this.#setupStage();
@@ -261,6 +263,7 @@ export class QuatlabSlerp extends HTMLElement {
   }
 
   disconnectedCallback(): void {
+    this.#connection.disconnect();
     this.#loop.disconnect();
     this.#stage?.dispose();
     this.#stage = undefined;
@@ -372,6 +375,11 @@ export class QuatlabSlerp extends HTMLElement {
   #readAttribute(name: Attribute, value: string | null): void {
     const key = `attr:${name}`;
     this.#errors.delete(key);
+    const long = tooLong(name, value);
+    if (long) {
+      this.#errors.set(key, long);
+      return this.#showErrors();
+    }
     try {
       switch (name) {
         case 'from':
@@ -785,11 +793,14 @@ export class QuatlabSlerp extends HTMLElement {
   };
 }
 
-/** Reads a duration: `"4s"`, `"2500ms"` or a number of seconds; 0.1 s to 10 min. */
-function parseDuration(text: string): number {
-  const m = /^\s*([0-9]*\.?[0-9]+)\s*(ms|s)?\s*$/.exec(text);
-  if (!m) throw new QuatError('PARSE', 'expected a time such as "4s" or "2500ms"');
-  const ms = Number(m[1]) * (m[2] === 'ms' ? 1 : 1000);
+/** Reads a duration: `"4s"`, `"2500ms"` or a number of seconds; 0.1 s to 10 min. Linear time. */
+export function parseDuration(text: string): number {
+  const t = text.trim();
+  const unit = t.endsWith('ms') ? 'ms' : t.endsWith('s') ? 's' : '';
+  const number = t.slice(0, t.length - unit.length).trimEnd();
+  // No nested or adjacent repeats over the same digits (as [0-9]*\.?[0-9]+ had): linear.
+  if (!/^(?:\d*\.)?\d+$/.test(number)) throw new QuatError('PARSE', 'expected a time such as "4s" or "2500ms"');
+  const ms = Number(number) * (unit === 'ms' ? 1 : 1000);
   if (!(ms >= 100 && ms <= 600_000)) throw new QuatError('OUT_OF_RANGE', 'the duration must be from 0.1 s to 10 min');
   return ms;
 }
