@@ -10,4 +10,10 @@
 // which registers the elements, and has no second copy of the helper.
 import { mountEmbed } from './embed.js';
 
+// The page's few styles as a constructed sheet, not a <style> element: CSP lets those in
+// without style-src 'unsafe-inline'.
+const sheet = new CSSStyleSheet();
+sheet.replaceSync('html { color-scheme: light dark; } body { margin: 0; } main > * { border: 0; border-radius: 0; }');
+document.adoptedStyleSheets = [...document.adoptedStyleSheets, sheet];
+
 mountEmbed(location.search, document.querySelector('main') ?? document.body);

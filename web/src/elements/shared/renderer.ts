@@ -47,6 +47,11 @@ export function addView(view: View): void {
   known.add(view);
 }
 
+/** How many views are registered: one per connected element with a 3D view (a leak shows here). */
+export function viewCount(): number {
+  return known.size;
+}
+
 /** Forgets a view (its element left the page). */
 export function removeView(view: View): void {
   known.delete(view);

@@ -1,0 +1,153 @@
+// Connect and disconnect: each element appended, removed and appended again, in one tick and
+// across ticks, sets up once per connection. It works again afterwards, holds one 3D view (no
+// second scene left registered with the shared renderer), the page has one WebGL context,
+// and once the elements are gone no animation frame is pending.
+import { afterEach, beforeAll, describe, expect, it, vi } from 'vitest';
+import { init } from '../../web/src/index.js';
+import '../../web/src/elements.js';
+import type { QuatlabExercise, QuatlabRotation, QuatlabSlerp } from '../../web/src/elements.js';
+import { viewCount } from '../../web/src/elements/shared/renderer.js';
+
+// WebGL contexts made, and animation frames asked for and not yet run or cancelled.
+const contexts: string[] = [];
+const getContext = HTMLCanvasElement.prototype.getContext;
+HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, kind: string, ...rest: unknown[]) {
+  if (kind.startsWith('webgl')) contexts.push(kind);
+  return (getContext as (...a: unknown[]) => unknown).call(this, kind, ...rest);
+} as typeof getContext;
+const pendingFrames = new Set<number>();
+const raf = window.requestAnimationFrame.bind(window);
+const caf = window.cancelAnimationFrame.bind(window);
+window.requestAnimationFrame = (callback) => {
+  const id = raf((now) => {
+    pendingFrames.delete(id);
+    callback(now);
+  });
+  pendingFrames.add(id);
+  return id;
+};
+window.cancelAnimationFrame = (id) => {
+  pendingFrames.delete(id);
+  caf(id);
+};
+
+const errors = vi.spyOn(console, 'error');
+beforeAll(() => init());
+afterEach(() => {
+  document.body.replaceChildren();
+  expect(errors, 'no console errors').not.toHaveBeenCalled();
+});
+
+const frames = (n = 2) => new Promise<void>((resolve) => {
+  const tick = (left: number) => (left === 0 ? resolve() : requestAnimationFrame(() => tick(left - 1)));
+  tick(n);
+});
+
+/** Lets every pending set-up run (the core is loaded: its promise settles in microtasks). */
+async function settle(): Promise<void> {
+  await init();
+  await frames(3);
+}
+
+const nodes = (el: Element) => el.shadowRoot!.querySelectorAll('*').length;
+const canvases = (el: Element) => el.shadowRoot!.querySelectorAll('canvas').length;
+
+interface Case {
+  attributes: Record<string, string>;
+  /** Whether it has a 3D view (a scene registered with the shared renderer). */
+  view: boolean;
+  /** Something the element computed, read after set-up. */
+  computed(el: HTMLElement): unknown;
+  /** Changes an attribute and returns what it computes then, to show it still works. */
+  change(el: HTMLElement): Promise<unknown>;
+  /** Puts the element in a state that a fresh one reaches too (the slerp plays). */
+  still?(el: HTMLElement): void;
+}
+
+const CASES: Record<'quatlab-rotation' | 'quatlab-slerp' | 'quatlab-exercise', Case> = {
+  'quatlab-rotation': {
+    attributes: { axis: '0 0 1', angle: '90deg', vector: '1 0 0' },
+    view: true,
+    computed: (el) => (el as QuatlabRotation).derivation?.result.map((c) => Math.round(c * 1e9) / 1e9 + 0),
+    change: async (el) => {
+      el.setAttribute('angle', '180deg');
+      return (el as QuatlabRotation).derivation?.result.map((c) => Math.round(c * 1e9) / 1e9 + 0);
+    },
+  },
+  'quatlab-slerp': {
+    // Playing, looping: the frame loop must stop when the element leaves.
+    attributes: { from: '1 0 0 0', to: 'axis 0 0 1 angle 90deg', autoplay: '', loop: '' },
+    view: true,
+    computed: (el) => (el as QuatlabSlerp).trace !== undefined,
+    change: async (el) => {
+      el.setAttribute('u', '1');
+      return Math.round((el as QuatlabSlerp).current.z * 1e6) / 1e6;
+    },
+    still: (el) => {
+      (el as QuatlabSlerp).pause();
+      (el as QuatlabSlerp).u = 0.5;
+      void (el as QuatlabSlerp).trace; // renders the formula of this u now
+    },
+  },
+  'quatlab-exercise': {
+    attributes: { type: 'multiply', seed: '3' },
+    view: false,
+    computed: (el) => (el as QuatlabExercise).exercise?.seed,
+    change: async (el) => {
+      el.setAttribute('seed', '4');
+      return (el as QuatlabExercise).exercise?.seed;
+    },
+  },
+};
+
+function make(tag: keyof typeof CASES): HTMLElement {
+  const el = document.createElement(tag);
+  for (const [k, v] of Object.entries(CASES[tag].attributes)) el.setAttribute(k, v);
+  return el;
+}
+
+describe('mounting, removing and re-adding', () => {
+  for (const [tag, c] of Object.entries(CASES) as [keyof typeof CASES, Case][]) {
+    it(`<${tag}>: 40 cycles in one tick and 10 across ticks set up once per connection and leak nothing`, async () => {
+      const viewsBefore = viewCount();
+      const el = make(tag);
+      for (let i = 0; i < 40; i++) {
+        document.body.append(el);
+        el.remove();
+        document.body.append(el);
+      }
+      await settle();
+      expect(c.computed(el), 'set up after the same-tick cycles').toBeTruthy();
+      expect(viewCount() - viewsBefore, 'one 3D view registered (no second scene)').toBe(c.view ? 1 : 0);
+      for (let i = 0; i < 10; i++) {
+        el.remove();
+        await frames(1);
+        document.body.append(el);
+        el.remove();
+        document.body.append(el);
+        await settle();
+        expect(viewCount() - viewsBefore, `one 3D view after cycle ${i + 1} across ticks`).toBe(c.view ? 1 : 0);
+      }
+      expect(canvases(el), 'one canvas').toBe(c.view ? 1 : 0);
+
+      // The same DOM as an element mounted once.
+      const fresh = make(tag);
+      document.body.append(fresh);
+      await settle();
+      c.still?.(el);
+      c.still?.(fresh);
+      expect(nodes(el), 'as many shadow DOM nodes as a fresh element').toBe(nodes(fresh));
+      expect(viewCount() - viewsBefore, 'one 3D view each').toBe(c.view ? 2 : 0);
+
+      // It still works: the same change computes the same in both.
+      expect(await c.change(el), 'the cycled element computes a change').toEqual(await c.change(fresh));
+
+      el.remove();
+      fresh.remove();
+      await frames(3);
+      expect(viewCount() - viewsBefore, 'no 3D view left once removed').toBe(0);
+      expect(pendingFrames.size, 'no animation frame pending once removed').toBe(0);
+      expect(contexts.length, 'at most one WebGL context for the page').toBeLessThanOrEqual(1);
+    });
+  }
+});
