@@ -288,8 +288,7 @@ export class QuatlabRotation extends HTMLElement {
   attributeChangedCallback(name: Attribute, _old: string | null, value: string | null): void {
     if (!this.#ready) return; // read all at once when the core is ready
     this.#readAttribute(name, value);
-    if (name === 'layout') return;
-    this.#update({ animate: true });
+    this.#update({ animate: name !== 'layout' }); // shows the alert, and the layout
   }
 
   /** The core's derivation of the current r = q p q⁻¹ (undefined until the core is loaded). */
