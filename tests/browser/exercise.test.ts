@@ -247,8 +247,8 @@ describe('<quatlab-exercise>', () => {
     const [w, x, y, z] = el.exercise!.parts[0].solution;
     el.submit('0');
     el.submit(`${w} + ${x}i + ${y}j + ${z}k`);
-    const stored = JSON.parse(localStorage.getItem('course-1') ?? '{}');
-    expect(stored['multiply:1:final']).toEqual({ seed, attempts: 2, correct: true, score: 1 });
+    const stored = JSON.parse(localStorage.getItem('quatlab:course-1') ?? '{}');
+    expect(stored.entries['multiply:1:final']).toEqual({ seed, attempts: 2, correct: true, score: 1 });
     el.remove();
     const again = await widget({ type: 'multiply', level: '1', 'storage-key': 'course-1' });
     expect(again.exercise!.seed, 'the same problem after a reload').toBe(seed);

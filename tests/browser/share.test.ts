@@ -6,6 +6,7 @@ import { init } from '../../web/src/index.js';
 import '../../web/src/elements.js';
 import type { QuatlabExercise, QuatlabRotation, QuatlabSlerp } from '../../web/src/elements.js';
 import { embedCode, embedUrl, mountEmbed } from '../../web/src/elements/shared/share.js';
+import { thrown } from '../node/thrown.js';
 
 const errors = vi.spyOn(console, 'error');
 beforeAll(() => init());
@@ -80,6 +81,31 @@ describe('share.ts', () => {
     expect(iframe.parentElement!.querySelectorAll('script'), 'no script element from the value').toHaveLength(0);
     expect(new URL(iframe.src).searchParams.get('axis')).toBe('"><script>alert(1)</script>');
     expect(iframe.title).toBe('a "b"');
+  });
+
+  it('embedCode refuses a height that is not a whole number of pixels, rather than write it into the snippet', () => {
+    for (const height of ['1" onload="alert(1)', 0, -5, 1.5, Number.NaN, Infinity, 1e6, 10n, {}] as unknown[]) {
+      const e = thrown(() => embedCode('quatlab-rotation', {}, { base: BASE, height: height as number }));
+      expect(e.code, `height ${String(height)}`).toBe('INVALID_ARGUMENT');
+      expect(e.message, 'the message names the option').toContain('height');
+    }
+    expect(thrown(() => embedCode('quatlab-rotation', {}, { base: BASE, height: '1" onload="alert(1)' as unknown as number })).message).toContain('"1\\" onload=');
+    expect(iframeOf(embedCode('quatlab-rotation', {}, { base: BASE, height: 480 })).getAttribute('height')).toBe('480');
+    expect(thrown(() => embedCode('quatlab-rotation', {}, { base: BASE, title: 5 as unknown as string })).code).toBe('INVALID_ARGUMENT');
+  });
+
+  it('embedUrl refuses a base that is not http(s) or relative, and a tag that is not quatlab\'s', () => {
+    for (const base of ['javascript:alert(1)', 'JavaScript:alert(1)//embed.html', 'data:text/html,<script>alert(1)</script>', 'file:///etc/embed.html', 'blob:https://example.org/x', 'ftp://example.org/embed.html']) {
+      const e = thrown(() => embedUrl('quatlab-rotation', {}, base));
+      expect(e.code, base).toBe('INVALID_ARGUMENT');
+      expect(e.message, 'the message names the base').toContain(JSON.stringify(base).slice(0, 20));
+      expect(thrown(() => embedCode('quatlab-rotation', {}, { base })).code, `embedCode with ${base}`).toBe('INVALID_ARGUMENT');
+    }
+    expect(thrown(() => embedUrl('quatlab-rotation', {}, new URL('javascript:alert(1)'))).code).toBe('INVALID_ARGUMENT');
+    // Relative to the page, as a link in its own markup would be.
+    expect(embedUrl('quatlab-rotation', {}, 'embed.html')).toBe(new URL('embed.html?widget=rotation', document.baseURI).href);
+    expect(new URL(embedUrl('quatlab-rotation', {}, 'http://example.org/e.html')).protocol).toBe('http:');
+    expect(thrown(() => embedUrl('script', {}, BASE)).code).toBe('INVALID_ARGUMENT');
   });
 
   it('mountEmbed sets observed parameters as attributes, never as HTML, and ignores others', async () => {
@@ -260,7 +286,7 @@ describe('share.ts', () => {
       expect(iframe.getAttribute('src'), 'the iframe shows the link').toBe(link);
       expect(iframe.title).toBe('quatlab exercise widget');
     });
-    localStorage.removeItem('share-test');
+    localStorage.removeItem('quatlab:share-test');
   });
 
   it("<quatlab-exercise>'s link keeps mode=steps and the seed given", async () => {
