@@ -1,0 +1,136 @@
+// <quatlab-exercise> embedded in someone else's page: progress in localStorage is kept under
+// "quatlab:" + storage-key, never overwrites a value quatlab did not write, and is checked
+// when read back; answers go to the parent window only at the target origin given, and the
+// parent can tell them apart by event.origin and event.source (the README's sample).
+import { afterEach, beforeAll, describe, expect, it, vi } from 'vitest';
+import { init } from '../../web/src/index.js';
+import '../../web/src/elements.js';
+import type { ExerciseAnswerDetail, QuatlabExercise } from '../../web/src/elements.js';
+import { readTargetOrigin } from '../../web/src/elements/exercise/parent.js';
+import { thrown } from '../node/thrown.js';
+
+const errors = vi.spyOn(console, 'error');
+beforeAll(() => init());
+afterEach(() => {
+  document.body.replaceChildren();
+  localStorage.clear();
+  expect(errors, 'no console errors').not.toHaveBeenCalled();
+});
+
+async function widget(attributes: Record<string, string>): Promise<QuatlabExercise> {
+  const el = document.createElement('quatlab-exercise');
+  for (const [k, v] of Object.entries(attributes)) el.setAttribute(k, v);
+  document.body.append(el);
+  await expect.poll(() => el.exercise, { timeout: 5000 }).toBeDefined();
+  return el;
+}
+
+const alertText = (el: Element) => el.shadowRoot!.querySelector('[role="alert"]')!.textContent ?? '';
+const right = (el: QuatlabExercise) => {
+  const [w, x, y, z] = el.exercise!.parts[0].solution;
+  return `${w} + ${x}i + ${y}j + ${z}k`;
+};
+
+/** The detail of the next quatlab-answer event after `act`. */
+function answerOf(el: HTMLElement, act: () => void): ExerciseAnswerDetail {
+  let detail: ExerciseAnswerDetail | undefined;
+  el.addEventListener('quatlab-answer', (e) => (detail = (e as CustomEvent<ExerciseAnswerDetail>).detail), { once: true });
+  act();
+  expect(detail, 'a quatlab-answer event').toBeDefined();
+  return detail!;
+}
+
+describe('storage-key', () => {
+  it('names an item of its own, "quatlab:" + the key, and leaves the page\'s item of that name alone', async () => {
+    localStorage.setItem('session-token', 'secret');
+    const el = await widget({ type: 'multiply', seed: '3', 'storage-key': 'session-token' });
+    el.submit(right(el));
+    expect(localStorage.getItem('session-token'), "the page's own item").toBe('secret');
+    const stored = JSON.parse(localStorage.getItem('quatlab:session-token')!);
+    expect(stored).toEqual({ quatlab: 'progress', entries: { 'multiply:1:final': { seed: 3, attempts: 1, correct: true, score: 1 } } });
+  });
+
+  it('never overwrites a "quatlab:" item that quatlab did not write, and says so', async () => {
+    for (const foreign of ['{"theme":"dark","attempts":99}', 'not json', '[1,2]', '{"quatlab":"progress"}', '"x"']) {
+      localStorage.setItem('quatlab:ps3', foreign);
+      const el = await widget({ type: 'multiply', seed: '3', 'storage-key': 'ps3' });
+      expect(alertText(el), foreign).toContain('storage-key="ps3": localStorage item "quatlab:ps3" holds a value quatlab did not write');
+      el.submit(right(el));
+      expect(localStorage.getItem('quatlab:ps3'), `${foreign}: left as it was`).toBe(foreign);
+      el.remove();
+    }
+  });
+
+  it('checks what it reads back: a forged entry counts for nothing, and what it reports are numbers', async () => {
+    const forged = { seed: 3, attempts: '41', correct: 'yes', score: 7 };
+    localStorage.setItem('quatlab:ps3', JSON.stringify({ quatlab: 'progress', entries: { 'multiply:1:final': forged, 'inverse:1:final': { seed: 1.5, attempts: 1, correct: true, score: 1 } } }));
+    const el = await widget({ type: 'multiply', seed: '3', 'storage-key': 'ps3' });
+    expect(alertText(el)).toBe('');
+    const detail = answerOf(el, () => el.submit('0'));
+    expect(detail.attempts, 'the forged attempts are not counted on').toBe(1);
+    const stored = JSON.parse(localStorage.getItem('quatlab:ps3')!);
+    expect(stored.entries, 'the forged entries are replaced or dropped').toEqual({ 'multiply:1:final': { seed: 3, attempts: 1, correct: false, score: 0 } });
+  });
+
+  it('reads back what it wrote', async () => {
+    localStorage.setItem('quatlab:ps3', JSON.stringify({ quatlab: 'progress', entries: { 'multiply:1:final': { seed: 3, attempts: 4, correct: false, score: 0.5 } } }));
+    const el = await widget({ type: 'multiply', seed: '3', 'storage-key': 'ps3' });
+    const detail = answerOf(el, () => el.submit(right(el)));
+    expect(detail).toMatchObject({ attempts: 5, correct: true, score: 1 });
+    expect(typeof detail.attempts).toBe('number');
+  });
+});
+
+describe('target-origin', () => {
+  it('reads "*" or an http(s) origin, and refuses anything else naming it', () => {
+    expect(readTargetOrigin(null)).toBe('*');
+    expect(readTargetOrigin(' * ')).toBe('*');
+    expect(readTargetOrigin('https://course.example.org')).toBe('https://course.example.org');
+    expect(readTargetOrigin('https://course.example.org/')).toBe('https://course.example.org');
+    expect(readTargetOrigin('http://localhost:8080')).toBe('http://localhost:8080');
+    for (const bad of ['', 'course.example.org', 'https://course.example.org/lms', 'javascript:alert(1)', 'null', 'file:///x', 'https://a.example?x']) {
+      const e = thrown(() => readTargetOrigin(bad));
+      expect(e.code, bad).toBe('INVALID_ARGUMENT');
+      expect(e.message).toContain(`target-origin="${bad}"`);
+    }
+  });
+
+  it('a bad value is shown inline, and the exercise keeps working', async () => {
+    const el = await widget({ type: 'multiply', seed: '3', 'target-origin': 'https://course.example.org/lms' });
+    expect(alertText(el)).toContain('target-origin="https://course.example.org/lms"');
+    expect(el.submit(right(el)).correct).toBe(true);
+    el.setAttribute('target-origin', 'https://course.example.org');
+    expect(alertText(el)).toBe('');
+  });
+
+  it('in embed.html in an iframe, answers reach the parent at the target origin only, from that frame', { timeout: 30_000 }, async () => {
+    const received: MessageEvent[] = [];
+    const listen = (e: MessageEvent) => received.push(e);
+    window.addEventListener('message', listen);
+    try {
+      const frame = document.createElement('iframe');
+      const elsewhere = 'https://course.example.org';
+      frame.src = `/web/site/embed.html?widget=exercise&type=multiply&seed=3&target-origin=${encodeURIComponent(elsewhere)}`;
+      document.body.append(frame);
+      const inner = await expect
+        .poll(() => (frame.contentDocument?.querySelector('quatlab-exercise') as QuatlabExercise | null)?.exercise && frame.contentDocument!.querySelector('quatlab-exercise'), { timeout: 20_000 })
+        .toBeTruthy()
+        .then(() => frame.contentDocument!.querySelector('quatlab-exercise') as QuatlabExercise);
+      // Posted to another origin: the browser does not deliver it here.
+      inner.submit('0');
+      // Then to this page's origin. Messages from one window arrive in order, so once the
+      // second is here the first would have been too.
+      inner.setAttribute('target-origin', location.origin);
+      inner.submit(right(inner));
+      await expect.poll(() => received.length, { timeout: 10_000 }).toBeGreaterThan(0);
+      expect(received, 'only the message for this origin').toHaveLength(1);
+      const [event] = received;
+      // What the README tells a parent to check.
+      expect(event.origin).toBe(location.origin);
+      expect(event.source, 'from the iframe').toBe(frame.contentWindow);
+      expect(event.data).toMatchObject({ source: 'quatlab', type: 'quatlab-answer', detail: { type: 'multiply', seed: 3, correct: true } });
+    } finally {
+      window.removeEventListener('message', listen);
+    }
+  });
+});
