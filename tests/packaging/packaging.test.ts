@@ -1,7 +1,8 @@
 // Packaging: `npm pack` the built repo, install the tarball into throwaway projects as a
 // user would (a Vite app, a webpack 5 app, a Node script, a plain HTML page), build them
 // and run them: in Node for the script, in headless Chromium for the pages. A strict-CSP
-// page must still work, and no page may request anything from another origin.
+// page must still work (the README's default-src policy: tests/packaging/csp.test.ts), and no
+// page may request anything from another origin.
 import { execFileSync } from 'node:child_process';
 import { readFileSync, readdirSync } from 'node:fs';
 import path from 'node:path';
@@ -203,6 +204,8 @@ document.getElementById('out').textContent = JSON.stringify(Quaternion.fromAxisA
         ),
         // The control: under the CSP this inline script must not run.
         'inline.html': page('<script>document.title = "inline ran"</script>'),
+        // The site's icon, which embed.html (having none) leaves the browser to ask for.
+        'favicon.ico': '',
       });
     });
 
@@ -258,20 +261,6 @@ document.getElementById('out').textContent = JSON.stringify(Quaternion.fromAxisA
         expect(await control.page.title()).toBe('t');
         await expectWidget(await visit(browser, `${server.url}/csp.html`), 'strict-CSP page');
         await expectWidget(await visit(browser, `${server.url}/node_modules/quatlab/dist/embed.html?axis=0+0+1&angle=90deg&vector=1+0+0`), 'embed.html under the CSP');
-      } finally {
-        await server.close();
-      }
-    });
-
-    it('works under the stricter default-src policy that the README gives', async () => {
-      const readme = readFileSync(path.join(ROOT, 'README.md'), 'utf8');
-      const policy = /Content-Security-Policy: (default-src [^`]+)`/.exec(readme)?.[1];
-      expect(policy, 'the README states a default-src policy').toBeTruthy();
-      // img-src: only for the test page's own data: favicon.
-      const server = await serve(dir, { 'content-security-policy': `${policy}; img-src 'self' data:` });
-      try {
-        await expectWidget(await visit(browser, `${server.url}/csp.html`), `page under ${policy}`);
-        await expectWidget(await visit(browser, `${server.url}/node_modules/quatlab/dist/embed.html?axis=0+0+1&angle=90deg&vector=1+0+0`), 'embed.html under it');
       } finally {
         await server.close();
       }

@@ -1,0 +1,146 @@
+// The embed bundle and embed.html under a strict Content-Security-Policy with default-src
+// 'self' and no connect-src: the inlined .wasm is instantiated from its bytes, never fetched
+// (a data: URL fetch would be refused), and nothing else is refused either. Then, what the
+// README claims about style-src without 'unsafe-inline'. Serves the built dist/ files as
+// shipped (the same files the package holds; tests/packaging/packaging.test.ts installs them).
+import { copyFileSync, existsSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import path from 'node:path';
+import type { Browser, Page } from 'playwright-core';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { ROOT, launch, rotationOn, round, serve, visit, type Server, type Visit } from './helpers.js';
+
+/** The policy the README gives, tested verbatim. */
+const POLICY = "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; style-src 'self' 'unsafe-inline'; img-src 'self' data:; font-src 'self' data:";
+const NO_INLINE_STYLE = POLICY.replace(" 'unsafe-inline'", '');
+
+const SCRIPT = '<script type="module" src="./quatlab-embed.js"></script>';
+const ALL = `<!doctype html>
+<html lang="en"><head><meta charset="utf-8"><title>csp</title>${SCRIPT}</head><body>
+<quatlab-rotation axis="0 0 1" angle="90deg" vector="1 0 0"></quatlab-rotation>
+<quatlab-slerp from="1 0 0 0" to="axis 0 0 1 angle 90deg" u="0.5" compare="nlerp"></quatlab-slerp>
+<quatlab-exercise type="multiply" seed="7"></quatlab-exercise>
+</body></html>
+`;
+const EMBEDS = ['widget=rotation&axis=0+0+1&angle=90deg&vector=1+0+0', 'widget=slerp&u=0.5&compare=nlerp', 'widget=exercise&type=multiply&seed=7'];
+
+let dir: string;
+let browser: Browser;
+
+beforeAll(async () => {
+  for (const f of ['quatlab-embed.js', 'embed.html', 'embed-page.js']) {
+    if (!existsSync(path.join(ROOT, 'dist', f))) throw new Error(`dist/${f} is missing: run \`npm run build\` before the packaging tests`);
+  }
+  dir = mkdtempSync(path.join(tmpdir(), 'quatlab-csp-'));
+  for (const f of ['quatlab-embed.js', 'embed.html', 'embed-page.js']) copyFileSync(path.join(ROOT, 'dist', f), path.join(dir, f));
+  writeFileSync(path.join(dir, 'all.html'), ALL);
+  // A site's own icon, which embed.html (having none of its own) leaves the browser to ask for.
+  writeFileSync(path.join(dir, 'favicon.ico'), '');
+  browser = await launch();
+});
+afterAll(async () => {
+  await browser?.close();
+  if (dir) rmSync(dir, { recursive: true, force: true });
+});
+
+async function withServer(policy: string, fn: (server: Server) => Promise<void>): Promise<void> {
+  const server = await serve(dir, { 'content-security-policy': policy });
+  try {
+    await fn(server);
+  } finally {
+    await server.close();
+  }
+}
+
+/** What each element on the page computed, once all three (or the one of an embed) are ready. */
+async function computed(page: Page): Promise<Record<string, unknown>> {
+  const handle = await page.waitForFunction(
+    () => {
+      type Any = HTMLElement & Record<string, any>;
+      const out: Record<string, unknown> = {};
+      for (const el of document.querySelectorAll<Any>('quatlab-rotation, quatlab-slerp, quatlab-exercise')) {
+        const alert = el.shadowRoot?.querySelector('[role="alert"]')?.textContent ?? '';
+        if (el.localName === 'quatlab-rotation') {
+          if (!el.derivation) return undefined;
+          out.rotation = { result: [...el.derivation.result], alert };
+        } else if (el.localName === 'quatlab-slerp') {
+          if (!el.trace) return undefined;
+          const q = el.current;
+          out.slerp = { current: [q.w, q.x, q.y, q.z], alert };
+        } else {
+          if (!el.exercise) return undefined;
+          const [w, x, y, z] = el.exercise.parts[0].solution;
+          out.exercise = { right: el.submit(`${w} + ${x}i + ${y}j + ${z}k`).correct, wrong: el.submit(`${w + 1} + ${x}i + ${y}j + ${z}k`).correct, alert };
+        }
+      }
+      return out;
+    },
+    undefined,
+    { timeout: 20_000 },
+  );
+  return (await handle.jsonValue()) as Record<string, unknown>;
+}
+
+const half = Math.PI / 8; // slerp from 1 to 90° about z at u = ½: 45° about z
+const expected = {
+  rotation: { result: [0, 1, 0], alert: '' },
+  slerp: { current: round([Math.cos(half), 0, 0, Math.sin(half)]), alert: '' },
+  exercise: { right: true, wrong: false, alert: '' },
+};
+
+function rounded(c: Record<string, unknown>): Record<string, unknown> {
+  const r = c.rotation as { result: number[] } | undefined;
+  const s = c.slerp as { current: number[] } | undefined;
+  return { ...c, ...(r ? { rotation: { ...r, result: round(r.result) } } : {}), ...(s ? { slerp: { ...s, current: round(s.current) } } : {}) };
+}
+
+/** The visit went cleanly: nothing refused, no console error, nothing asked of another origin. */
+function expectClean(v: Visit, what: string): void {
+  expect(v.violations, `${what}: CSP violations`).toEqual([]);
+  expect(v.errors, `${what}: console errors`).toEqual([]);
+  expect(v.foreignRequests, `${what}: requests to other origins`).toEqual([]);
+}
+
+describe(`under ${POLICY}`, () => {
+  it('is the policy the README gives', () => {
+    const readme = readFileSync(path.join(ROOT, 'README.md'), 'utf8');
+    expect(readme).toContain(`Content-Security-Policy: ${POLICY}`);
+  });
+
+  it('a page with the three elements from quatlab-embed.js works, with nothing refused (no connect-src needed)', async () => {
+    await withServer(POLICY, async (server) => {
+      const v = await visit(browser, `${server.url}/all.html`);
+      expect(rounded(await computed(v.page))).toEqual(expected);
+      const shown = await rotationOn(v.page);
+      expect(shown.canvas, 'the 3D view is shown').toBe(true);
+      expectClean(v, 'all.html');
+    });
+  });
+
+  it('embed.html shows each widget, with nothing refused', async () => {
+    await withServer(POLICY, async (server) => {
+      for (const query of EMBEDS) {
+        const v = await visit(browser, `${server.url}/embed.html?${query}`);
+        const widget = new URLSearchParams(query).get('widget')!;
+        expect(rounded(await computed(v.page)), query).toEqual({ [widget]: expected[widget as keyof typeof expected] });
+        expectClean(v, `embed.html?${query}`);
+      }
+    });
+  });
+});
+
+describe(`under ${NO_INLINE_STYLE} (no 'unsafe-inline' styles)`, () => {
+  it("the elements still load, compute and check answers; only KaTeX's inline style attributes are refused", async () => {
+    await withServer(NO_INLINE_STYLE, async (server) => {
+      for (const url of ['/all.html', ...EMBEDS.map((q) => `/embed.html?${q}`)]) {
+        const v = await visit(browser, `${server.url}${url}`);
+        const c = rounded(await computed(v.page));
+        for (const [name, value] of Object.entries(c)) expect(value, `${url}: ${name}`).toEqual(expected[name as keyof typeof expected]);
+        // The math's style="…" attributes, from KaTeX's HTML output: nothing else.
+        expect(v.violations.length, `${url}: the refused inline styles are reported`).toBeGreaterThan(0);
+        expect([...new Set(v.violations)], `${url}: only style attributes are refused`).toEqual(['style-src-attr inline']);
+        expect(v.errors.filter((e) => !e.startsWith('Applying inline style violates')), `${url}: no other console errors`).toEqual([]);
+      }
+    });
+  });
+});
