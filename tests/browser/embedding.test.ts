@@ -8,6 +8,7 @@ import '../../web/src/elements.js';
 import type { ExerciseAnswerDetail, QuatlabExercise } from '../../web/src/elements.js';
 import { readTargetOrigin } from '../../web/src/elements/exercise/parent.js';
 import { thrown } from '../node/thrown.js';
+import readme from '../../README.md?raw';
 
 const errors = vi.spyOn(console, 'error');
 beforeAll(() => init());
@@ -81,6 +82,17 @@ describe('storage-key', () => {
   });
 });
 
+/** embed.html (the site's copy, from source) in an iframe, with its exercise once ready. */
+async function embedFrame(query: string, id?: string): Promise<{ frame: HTMLIFrameElement; exercise: QuatlabExercise }> {
+  const frame = document.createElement('iframe');
+  if (id) frame.id = id;
+  frame.src = `/web/site/embed.html?widget=exercise&${query}`;
+  document.body.append(frame);
+  const exercise = () => frame.contentDocument?.querySelector('quatlab-exercise') as QuatlabExercise | null | undefined;
+  await expect.poll(() => exercise()?.exercise, { timeout: 20_000 }).toBeDefined();
+  return { frame, exercise: exercise()! };
+}
+
 describe('target-origin', () => {
   it('reads "*" or an http(s) origin, and refuses anything else naming it', () => {
     expect(readTargetOrigin(null)).toBe('*');
@@ -108,14 +120,7 @@ describe('target-origin', () => {
     const listen = (e: MessageEvent) => received.push(e);
     window.addEventListener('message', listen);
     try {
-      const frame = document.createElement('iframe');
-      const elsewhere = 'https://course.example.org';
-      frame.src = `/web/site/embed.html?widget=exercise&type=multiply&seed=3&target-origin=${encodeURIComponent(elsewhere)}`;
-      document.body.append(frame);
-      const inner = await expect
-        .poll(() => (frame.contentDocument?.querySelector('quatlab-exercise') as QuatlabExercise | null)?.exercise && frame.contentDocument!.querySelector('quatlab-exercise'), { timeout: 20_000 })
-        .toBeTruthy()
-        .then(() => frame.contentDocument!.querySelector('quatlab-exercise') as QuatlabExercise);
+      const { frame, exercise: inner } = await embedFrame(`type=multiply&seed=3&target-origin=${encodeURIComponent('https://course.example.org')}`);
       // Posted to another origin: the browser does not deliver it here.
       inner.submit('0');
       // Then to this page's origin. Messages from one window arrive in order, so once the
@@ -132,5 +137,24 @@ describe('target-origin', () => {
     } finally {
       window.removeEventListener('message', listen);
     }
+  });
+});
+
+describe("the README's sample for a parent page", () => {
+  const sample = /### What an embedded widget guarantees[\s\S]*?```js\n([\s\S]*?)```/.exec(readme)?.[1];
+
+  it('records the answers of its own iframe, and not those of another frame', { timeout: 30_000 }, async () => {
+    expect(sample, 'the README has the sample').toBeTruthy();
+    const { exercise: other } = await embedFrame('type=multiply&seed=4');
+    const { exercise: quiz } = await embedFrame(`type=multiply&seed=3&target-origin=${encodeURIComponent(location.origin)}`, 'quiz');
+    const recorded: ExerciseAnswerDetail[] = [];
+    // The sample as printed, with this page's origin for the widgets' one.
+    new Function('record', sample!.replaceAll("'https://widgets.example.org'", JSON.stringify(location.origin)))((d: ExerciseAnswerDetail) => recorded.push(d));
+    window.postMessage({ source: 'quatlab', type: 'quatlab-answer', detail: { forged: true } }, '*'); // not from the iframe
+    other.submit(right(other));
+    quiz.submit(right(quiz));
+    // Messages are delivered in the order posted: once the quiz's is in, the others were seen.
+    await expect.poll(() => recorded.length, { timeout: 10_000 }).toBeGreaterThan(0);
+    expect(recorded, "the quiz's answer only").toEqual([expect.objectContaining({ type: 'multiply', seed: 3, correct: true, attempts: 1 })]);
   });
 });
