@@ -7,6 +7,7 @@ import { init } from '../../web/src/index.js';
 import '../../web/src/elements.js';
 import type { ExerciseAnswerDetail, QuatlabExercise } from '../../web/src/elements.js';
 import { readTargetOrigin } from '../../web/src/elements/exercise/parent.js';
+import { mountEmbed } from '../../web/src/elements/shared/share.js';
 import { thrown } from '../node/thrown.js';
 import readme from '../../README.md?raw';
 
@@ -18,10 +19,11 @@ afterEach(() => {
   expect(errors, 'no console errors').not.toHaveBeenCalled();
 });
 
-async function widget(attributes: Record<string, string>): Promise<QuatlabExercise> {
-  const el = document.createElement('quatlab-exercise');
-  for (const [k, v] of Object.entries(attributes)) el.setAttribute(k, v);
-  document.body.append(el);
+/** The exercise an embed link shows (the values come from a URL, as in embed.html). */
+async function embedded(query: string): Promise<QuatlabExercise> {
+  const main = document.createElement('main');
+  document.body.append(main);
+  const el = mountEmbed(`?widget=exercise&type=multiply&seed=3&${query}`, main) as QuatlabExercise;
   await expect.poll(() => el.exercise, { timeout: 5000 }).toBeDefined();
   return el;
 }
@@ -44,7 +46,7 @@ function answerOf(el: HTMLElement, act: () => void): ExerciseAnswerDetail {
 describe('storage-key', () => {
   it('names an item of its own, "quatlab:" + the key, and leaves the page\'s item of that name alone', async () => {
     localStorage.setItem('session-token', 'secret');
-    const el = await widget({ type: 'multiply', seed: '3', 'storage-key': 'session-token' });
+    const el = await embedded('storage-key=session-token');
     el.submit(right(el));
     expect(localStorage.getItem('session-token'), "the page's own item").toBe('secret');
     const stored = JSON.parse(localStorage.getItem('quatlab:session-token')!);
@@ -54,18 +56,18 @@ describe('storage-key', () => {
   it('never overwrites a "quatlab:" item that quatlab did not write, and says so', async () => {
     for (const foreign of ['{"theme":"dark","attempts":99}', 'not json', '[1,2]', '{"quatlab":"progress"}', '"x"']) {
       localStorage.setItem('quatlab:ps3', foreign);
-      const el = await widget({ type: 'multiply', seed: '3', 'storage-key': 'ps3' });
+      const el = await embedded('storage-key=ps3');
       expect(alertText(el), foreign).toContain('storage-key="ps3": localStorage item "quatlab:ps3" holds a value quatlab did not write');
       el.submit(right(el));
       expect(localStorage.getItem('quatlab:ps3'), `${foreign}: left as it was`).toBe(foreign);
-      el.remove();
+      el.parentElement!.remove();
     }
   });
 
   it('checks what it reads back: a forged entry counts for nothing, and what it reports are numbers', async () => {
     const forged = { seed: 3, attempts: '41', correct: 'yes', score: 7 };
     localStorage.setItem('quatlab:ps3', JSON.stringify({ quatlab: 'progress', entries: { 'multiply:1:final': forged, 'inverse:1:final': { seed: 1.5, attempts: 1, correct: true, score: 1 } } }));
-    const el = await widget({ type: 'multiply', seed: '3', 'storage-key': 'ps3' });
+    const el = await embedded('storage-key=ps3');
     expect(alertText(el)).toBe('');
     const detail = answerOf(el, () => el.submit('0'));
     expect(detail.attempts, 'the forged attempts are not counted on').toBe(1);
@@ -75,7 +77,7 @@ describe('storage-key', () => {
 
   it('reads back what it wrote', async () => {
     localStorage.setItem('quatlab:ps3', JSON.stringify({ quatlab: 'progress', entries: { 'multiply:1:final': { seed: 3, attempts: 4, correct: false, score: 0.5 } } }));
-    const el = await widget({ type: 'multiply', seed: '3', 'storage-key': 'ps3' });
+    const el = await embedded('storage-key=ps3');
     const detail = answerOf(el, () => el.submit(right(el)));
     expect(detail).toMatchObject({ attempts: 5, correct: true, score: 1 });
     expect(typeof detail.attempts).toBe('number');
@@ -108,7 +110,7 @@ describe('target-origin', () => {
   });
 
   it('a bad value is shown inline, and the exercise keeps working', async () => {
-    const el = await widget({ type: 'multiply', seed: '3', 'target-origin': 'https://course.example.org/lms' });
+    const el = await embedded(`target-origin=${encodeURIComponent('https://course.example.org/lms')}`);
     expect(alertText(el)).toContain('target-origin="https://course.example.org/lms"');
     expect(el.submit(right(el)).correct).toBe(true);
     el.setAttribute('target-origin', 'https://course.example.org');

@@ -7,14 +7,9 @@ import { init } from '../../web/src/index.js';
 import '../../web/src/elements.js';
 import type { QuatlabExercise, QuatlabRotation, QuatlabSlerp } from '../../web/src/elements.js';
 import { viewCount } from '../../web/src/elements/shared/renderer.js';
+import { webglContexts as contexts, frames } from './page.js';
 
-// WebGL contexts made, and animation frames asked for and not yet run or cancelled.
-const contexts: string[] = [];
-const getContext = HTMLCanvasElement.prototype.getContext;
-HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, kind: string, ...rest: unknown[]) {
-  if (kind.startsWith('webgl')) contexts.push(kind);
-  return (getContext as (...a: unknown[]) => unknown).call(this, kind, ...rest);
-} as typeof getContext;
+// Animation frames asked for and not yet run or cancelled.
 const pendingFrames = new Set<number>();
 const raf = window.requestAnimationFrame.bind(window);
 const caf = window.cancelAnimationFrame.bind(window);
@@ -36,11 +31,6 @@ beforeAll(() => init());
 afterEach(() => {
   document.body.replaceChildren();
   expect(errors, 'no console errors').not.toHaveBeenCalled();
-});
-
-const frames = (n = 2) => new Promise<void>((resolve) => {
-  const tick = (left: number) => (left === 0 ? resolve() : requestAnimationFrame(() => tick(left - 1)));
-  tick(n);
 });
 
 /** Lets every pending set-up run (the core is loaded: its promise settles in microtasks). */

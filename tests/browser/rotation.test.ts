@@ -5,18 +5,12 @@ import { userEvent } from 'vitest/browser';
 import { afterEach, beforeAll, describe, expect, it, vi } from 'vitest';
 import { Quaternion, deriveRotation, init } from '../../web/src/index.js';
 import '../../web/src/elements.js';
+// Counts WebGL contexts from the start: the shared renderer must make exactly one.
+import { webglContexts as contexts, frames } from './page.js';
 import type { QuatlabRotation } from '../../web/src/elements.js';
 import { Numbers } from '../../web/src/elements/shared/math.js';
 
 const STEP_IDS = ['axis', 'half-angle', 'q', 'p', 'conjugate', 'norm-squared', 'inverse', 'qp', 'qpq-inverse', 'result', 'matrix-check'];
-
-// Count WebGL contexts from the start: the shared renderer must make exactly one.
-const contexts: string[] = [];
-const getContext = HTMLCanvasElement.prototype.getContext;
-HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, kind: string, ...rest: unknown[]) {
-  if (kind.startsWith('webgl')) contexts.push(kind);
-  return (getContext as (...a: unknown[]) => unknown).call(this, kind, ...rest);
-} as typeof getContext;
 
 const errors = vi.spyOn(console, 'error');
 const warnings = vi.spyOn(console, 'warn');
@@ -25,11 +19,6 @@ beforeAll(() => init());
 afterEach(() => {
   document.body.replaceChildren();
   expect(errors, 'no console errors').not.toHaveBeenCalled();
-});
-
-const frames = (n = 2) => new Promise<void>((resolve) => {
-  const tick = (left: number) => (left === 0 ? resolve() : requestAnimationFrame(() => tick(left - 1)));
-  tick(n);
 });
 
 async function widget(attributes: Record<string, string> = {}): Promise<QuatlabRotation> {

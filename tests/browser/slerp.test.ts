@@ -7,15 +7,9 @@ import { userEvent } from 'vitest/browser';
 import { afterEach, beforeAll, describe, expect, it, vi } from 'vitest';
 import { Quaternion, init, nlerp, slerp, traceSlerp } from '../../web/src/index.js';
 import '../../web/src/elements.js';
+// Counts WebGL contexts from the start: the shared renderer must make exactly one.
+import { webglContexts as contexts, frames } from './page.js';
 import type { QuatlabSlerp } from '../../web/src/elements.js';
-
-// Count WebGL contexts from the start: the shared renderer must make exactly one.
-const contexts: string[] = [];
-const getContext = HTMLCanvasElement.prototype.getContext;
-HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, kind: string, ...rest: unknown[]) {
-  if (kind.startsWith('webgl')) contexts.push(kind);
-  return (getContext as (...a: unknown[]) => unknown).call(this, kind, ...rest);
-} as typeof getContext;
 
 const errors = vi.spyOn(console, 'error');
 
@@ -24,11 +18,6 @@ afterEach(() => {
   document.body.replaceChildren();
   vi.restoreAllMocks();
   expect(errors, 'no console errors').not.toHaveBeenCalled();
-});
-
-const frames = (n = 2) => new Promise<void>((resolve) => {
-  const tick = (left: number) => (left === 0 ? resolve() : requestAnimationFrame(() => tick(left - 1)));
-  tick(n);
 });
 
 async function widget(attributes: Record<string, string> = {}, before?: HTMLElement): Promise<QuatlabSlerp> {
