@@ -1,8 +1,8 @@
 // The embed bundle and embed.html under a strict Content-Security-Policy with default-src
 // 'self' and no connect-src: the inlined .wasm is instantiated from its bytes, never fetched
-// (a data: URL fetch would be refused), and nothing else is refused either. Then, what the
-// README claims about style-src without 'unsafe-inline'. Serves the built dist/ files as
-// shipped (the same files the package holds; tests/packaging/packaging.test.ts installs them).
+// (a data: URL fetch would be refused), and nothing else is refused either. The same without
+// 'unsafe-inline' in style-src, with the formulas laid out as under the first policy. Serves
+// the built dist/ files as shipped (the files the package holds; packaging.test.ts installs them).
 import { copyFileSync, existsSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
@@ -129,18 +129,37 @@ describe(`under ${POLICY}`, () => {
   });
 });
 
-describe(`under ${NO_INLINE_STYLE} (no 'unsafe-inline' styles)`, () => {
-  it("the elements still load, compute and check answers; only KaTeX's inline style attributes are refused", async () => {
-    await withServer(NO_INLINE_STYLE, async (server) => {
-      for (const url of ['/all.html', ...EMBEDS.map((q) => `/embed.html?${q}`)]) {
-        const v = await visit(browser, `${server.url}${url}`);
-        const c = rounded(await computed(v.page));
-        for (const [name, value] of Object.entries(c)) expect(value, `${url}: ${name}`).toEqual(expected[name as keyof typeof expected]);
-        // The math's style="…" attributes, from KaTeX's HTML output: nothing else.
-        expect(v.violations.length, `${url}: the refused inline styles are reported`).toBeGreaterThan(0);
-        expect([...new Set(v.violations)], `${url}: only style attributes are refused`).toEqual(['style-src-attr inline']);
-        expect(v.errors.filter((e) => !e.startsWith('Applying inline style violates')), `${url}: no other console errors`).toEqual([]);
+/** Where every part of every formula on the page is (KaTeX places them with styles). */
+async function formulaLayout(page: Page): Promise<number[][]> {
+  return page.evaluate(() => {
+    const out: number[][] = [];
+    for (const el of document.querySelectorAll('quatlab-rotation, quatlab-slerp, quatlab-exercise')) {
+      for (const part of el.shadowRoot!.querySelectorAll('.katex-html, .katex-html *')) {
+        const r = part.getBoundingClientRect();
+        out.push([r.left, r.top, r.width, r.height].map((v) => Math.round(v * 10) / 10));
       }
-    });
+    }
+    return out;
+  });
+}
+
+describe(`under ${NO_INLINE_STYLE} (no 'unsafe-inline' styles)`, () => {
+  it('the three elements and embed.html work, with nothing refused, and the formulas are laid out as with it', async () => {
+    const layouts: Record<string, number[][]> = {};
+    for (const policy of [POLICY, NO_INLINE_STYLE]) {
+      await withServer(policy, async (server) => {
+        for (const url of ['/all.html', ...EMBEDS.map((q) => `/embed.html?${q}`)]) {
+          const v = await visit(browser, `${server.url}${url}`);
+          const c = rounded(await computed(v.page));
+          for (const [name, value] of Object.entries(c)) expect(value, `${url}: ${name}`).toEqual(expected[name as keyof typeof expected]);
+          await v.page.evaluate(() => document.fonts.ready);
+          const layout = await formulaLayout(v.page);
+          expect(layout.length, `${url}: formulas are shown`).toBeGreaterThan(10);
+          if (policy === POLICY) layouts[url] = layout;
+          else expect(layout, `${url}: the formulas' layout`).toEqual(layouts[url]);
+          expectClean(v, `${url} under ${policy}`);
+        }
+      });
+    }
   });
 });

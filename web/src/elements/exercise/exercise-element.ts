@@ -93,7 +93,7 @@ const TEMPLATE = `
  * @attr storage-key - when set, progress (attempts, solved, the seed drawn) is kept in localStorage, in the item
  *   `quatlab:<storage-key>`; an item there that quatlab did not write is left alone (and progress not saved).
  * @attr target-origin - inside an iframe, the origin the answers are posted to: `*` (default: any parent) or
- *   e.g. `https://course.example.org`, so that no other page that frames the exercise receives them.
+ *   the course page's, e.g. `https://lms.example`, so that no other page framing the exercise receives them.
  *
  * @prop exercise - the problem as data (see `generateExercise`), undefined until the core is loaded.
  * @method submit(answer) - checks a text (or one per part) as if typed and submitted; returns `{ correct, score, diagnosis?, parseError? }`.

@@ -26,6 +26,33 @@ const FONTS: Record<string, string> = {
 
 let shadowSheet: CSSStyleSheet | undefined;
 
+// KaTeX's HTML places the parts of a formula with style="…" attributes, which a
+// Content-Security-Policy without style-src 'unsafe-inline' refuses (and the formula falls
+// apart). tex() turns each distinct one into a rule of this constructed sheet, which CSP
+// allows, keyed by a data attribute; !important keeps an inline style's precedence.
+let placementSheet: CSSStyleSheet | undefined;
+const placements = new Map<string, string>();
+const INLINE_STYLE = / style="([^"]*)"/g;
+
+function placementStyles(): CSSStyleSheet {
+  placementSheet ??= new CSSStyleSheet();
+  return placementSheet;
+}
+
+/** `html` with each style attribute replaced by a data-katex-style key of a rule. */
+function withoutInlineStyles(html: string): string {
+  return html.replace(INLINE_STYLE, (_, style: string) => {
+    let key = placements.get(style);
+    if (key === undefined) {
+      key = String(placements.size);
+      placements.set(style, key);
+      const declarations = style.split(';').filter((d) => d.trim()).map((d) => `${d} !important`).join('; ');
+      placementStyles().insertRule(`[data-katex-style="${key}"] { ${declarations} }`, placementStyles().cssRules.length);
+    }
+    return ` data-katex-style="${key}"`;
+  });
+}
+
 /**
  * Gives a shadow root KaTeX's styles. Fonts declared inside a shadow root are ignored by
  * browsers, so the fonts are added to the document once, through the FontFace API (with
@@ -47,15 +74,16 @@ export function adoptMathStyles(root: ShadowRoot): void {
       document.fonts.add(face);
     }
   }
-  root.adoptedStyleSheets = [...root.adoptedStyleSheets, shadowSheet];
+  root.adoptedStyleSheets = [...root.adoptedStyleSheets, shadowSheet, placementStyles()];
 }
 
 /**
- * TeX → HTML with MathML for screen readers. Only TeX built here from numbers is ever
- * rendered, never text from attributes or students.
+ * TeX → HTML with MathML for screen readers, with no style attributes (for a shadow root that
+ * {@link adoptMathStyles} gave the rules they became). Only TeX built here from numbers is
+ * ever rendered, never text from attributes or students.
  */
 export function tex(source: string, display = false): string {
-  return katex.renderToString(source, { output: 'htmlAndMathml', displayMode: display, throwOnError: false, strict: false });
+  return withoutInlineStyles(katex.renderToString(source, { output: 'htmlAndMathml', displayMode: display, throwOnError: false, strict: false }));
 }
 
 /**
