@@ -1,0 +1,60 @@
+// A crash of the wasm core (a trap) on a course page: the core restarts, and every widget
+// on the page keeps working (issue 11: one broken call must not break the page).
+import { afterEach, beforeAll, describe, expect, it } from 'vitest';
+import { Quaternion, QuatError, init, traceSlerp } from '../../web/src/index.js';
+import { core, textModule } from '../../web/src/core/wasm.js';
+import '../../web/src/elements.js';
+import { frames } from './page.js';
+import type { QuatlabExercise, QuatlabRotation, QuatlabSlerp } from '../../web/src/elements.js';
+
+beforeAll(() => init());
+afterEach(() => document.body.replaceChildren());
+
+/** A genuine trap: wasm-bindgen's allocator aborts ('unreachable') on an impossible size. */
+function trap(module: { __wbindgen_malloc(size: number, align: number): number }): QuatError {
+  try {
+    module.__wbindgen_malloc(2 ** 32 - 8, 8);
+  } catch (e) {
+    return e as QuatError;
+  }
+  throw new Error('no trap');
+}
+
+/** Mounts an element and waits until `loaded(el)` says its core computed. */
+async function mount<T extends HTMLElement>(tag: string, attributes: Record<string, string>, loaded: (el: T) => unknown): Promise<T> {
+  const el = document.createElement(tag) as T;
+  for (const [k, v] of Object.entries(attributes)) el.setAttribute(k, v);
+  document.body.append(el);
+  await expect.poll(() => loaded(el), { timeout: 5000 }).toBeDefined();
+  await frames();
+  return el;
+}
+
+describe('a trap in the core', () => {
+  it('restarts it, and every widget on the page keeps computing', async () => {
+    const rotation = await mount<QuatlabRotation>('quatlab-rotation', { axis: '0 0 1', angle: '90deg', vector: '1 0 0' }, (el) => el.derivation);
+    const slerp = await mount<QuatlabSlerp>('quatlab-slerp', { from: '1 0 0 0', to: 'axis 0 0 1 angle 90deg', u: '0.5' }, (el) => el.trace);
+    const exercise = await mount<QuatlabExercise>('quatlab-exercise', { type: 'multiply', seed: '4' }, (el) => el.exercise);
+
+    for (const module of [core(), textModule.get()] as unknown as { __wbindgen_malloc(size: number, align: number): number }[]) {
+      const error = trap(module);
+      expect(error).toBeInstanceOf(QuatError);
+      expect(error.code).toBe('CORE_RESET');
+    }
+
+    // The API computes again at once …
+    expect(traceSlerp(Quaternion.identity(), Quaternion.fromAxisAngle([0, 0, 1], Math.PI / 2), 0.5).result.z).toBeCloseTo(Math.sin(Math.PI / 8), 12);
+    // … and so does every widget, on its next input.
+    rotation.setAttribute('angle', '180deg');
+    await expect.poll(() => rotation.derivation?.result[0]).toBeCloseTo(-1, 12);
+    expect(rotation.shadowRoot!.querySelector('[role="alert"]')!.textContent).toBe('');
+    slerp.setAttribute('u', '1');
+    await expect.poll(() => slerp.trace?.u).toBe(1);
+    expect(Math.abs(slerp.trace!.result.z)).toBeCloseTo(Math.SQRT1_2, 12);
+    expect(slerp.shadowRoot!.querySelector('[role="alert"]')!.textContent).toBe('');
+    const data = exercise.exercise!;
+    const right = exercise.submit(data.parts.map(() => 'nonsense'));
+    expect(right.correct).toBe(false);
+    expect(right.parseError, 'the text module reads answers again').toBeDefined();
+  });
+});
