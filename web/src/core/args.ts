@@ -85,19 +85,22 @@ export function quat(name: string, value: unknown): Wxyz {
  * inputs can overflow in a step, e.g. ‖v‖ of v = (1e200, 1e200, 1e200)).
  */
 export function finite<T>(what: string, result: T): T {
-  const bad = nonFinite(result, '');
-  if (bad !== undefined) {
-    throw new QuatError('NOT_FINITE', `${what} overflows: ${bad[0] || 'the result'} is ${bad[1]} (the inputs are too large or too small to compute with)`);
+  const where = nonFinite(result, '');
+  if (where !== undefined) {
+    throw new QuatError('NOT_FINITE', `${what} overflows${where ? ` at ${where}` : ''}: the inputs are too large or too small to compute with`);
   }
   return result;
 }
 
-function nonFinite(value: unknown, path: string): [string, number] | undefined {
-  if (typeof value === 'number') return Number.isFinite(value) ? undefined : [path, value];
+/** Where in `value` a number is NaN or ±∞ ('' for the value itself), or undefined if nowhere. */
+function nonFinite(value: unknown, path: string): string | undefined {
+  if (typeof value === 'number') return Number.isFinite(value) ? undefined : path;
   if (typeof value !== 'object' || value === null) return undefined;
   for (const [key, item] of Object.entries(value)) {
-    const found = nonFinite(item, Array.isArray(value) ? `${path}[${key}]` : path ? `${path}.${key}` : key);
-    if (found) return found;
+    // A trace's steps are named by their id: 'the step "norm-squared".normSquared'.
+    const id = (item as { id?: unknown } | null)?.id;
+    const found = nonFinite(item, typeof id === 'string' ? `the step "${id}"` : path ? `${path}.${key}` : key);
+    if (found !== undefined) return found;
   }
   return undefined;
 }

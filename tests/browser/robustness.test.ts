@@ -1,5 +1,6 @@
-// A crash of the wasm core (a trap) on a course page: the core restarts, and every widget
-// on the page keeps working (issue 11: one broken call must not break the page).
+// What no script or attribute can do to a course page (issue 11): a crash of the wasm core
+// (a trap) restarts it and every widget keeps working; numbers too large to compute with
+// are an alert, never "Infinity" in a derivation.
 import { afterEach, beforeAll, describe, expect, it } from 'vitest';
 import { Quaternion, QuatError, init, traceSlerp } from '../../web/src/index.js';
 import { core, textModule } from '../../web/src/core/wasm.js';
@@ -56,5 +57,23 @@ describe('a trap in the core', () => {
     const right = exercise.submit(data.parts.map(() => 'nonsense'));
     expect(right.correct).toBe(false);
     expect(right.parseError, 'the text module reads answers again').toBeDefined();
+  });
+});
+
+describe('numbers too large to compute with', () => {
+  it('<quatlab-rotation vector="1e200 1e200 1e200"> shows the alert, not ‖q‖² = Infinity, and recovers', async () => {
+    const el = await mount<QuatlabRotation>('quatlab-rotation', { axis: '0 0 1', angle: '90deg', vector: '1 0 0' }, (e) => e.derivation);
+    const good = el.derivation;
+    for (const [name, value] of [['vector', '1e200 1e200 1e200'], ['quaternion', '1e170 0 0 0']]) {
+      el.setAttribute(name, value);
+      await frames();
+      const alert = el.shadowRoot!.querySelector('[role="alert"]')!.textContent!;
+      expect(alert, `${name}="${value}"`).toMatch(/overflow/);
+      expect(el.shadowRoot!.textContent, 'no step shows ∞').not.toMatch(/Infinity|∞/);
+      expect(el.derivation, 'the last good derivation is kept').toEqual(good);
+      el.removeAttribute(name);
+      if (name === 'vector') el.setAttribute('vector', '1 0 0');
+    }
+    await expect.poll(() => el.shadowRoot!.querySelector('[role="alert"]')!.textContent).toBe('');
   });
 });
