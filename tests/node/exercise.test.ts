@@ -289,7 +289,7 @@ describe('forged and revived exercises (issue 11.3)', () => {
     expect(p.code).toBe('INVALID_ARGUMENT');
     expect(p.message).toMatch(/exercise\.type/);
     const big = thrown(() => checkAnswer({ type: { length: 1e8 }, seed: 1, level: 1, mode: 'final', parts: [] } as unknown as Exercise, '1'));
-    expect(big.message).toMatch(/exercise\.type must be one of .*got an object/);
+    expect(big.message).toMatch(/exercise\.type must be one of .*got \{"length":100000000\}/);
     for (const [field, patch] of [
       ['seed', { seed: 1.5 }],
       ['seed', { seed: -1 }],
