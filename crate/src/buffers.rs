@@ -69,7 +69,29 @@ fn zeroed(len: usize) -> Option<Box<[f32]>> {
     (!p.is_null()).then(|| unsafe { Box::from_raw(std::ptr::slice_from_raw_parts_mut(p, len)) })
 }
 
+/// Whether the allocator can give `bytes` more (it is asked, and given them back at once).
+#[must_use]
+pub fn room_for(bytes: usize) -> bool {
+    let Ok(layout) = std::alloc::Layout::from_size_align(bytes.max(1), 1) else { return false };
+    // SAFETY: the layout's size is not zero; what is allocated is freed with the same layout.
+    unsafe {
+        // black_box: else the optimizer may drop an allocation that is freed unused.
+        let p = std::hint::black_box(std::alloc::alloc(layout));
+        if p.is_null() {
+            return false;
+        }
+        std::alloc::dealloc(p, layout);
+    }
+    true
+}
+
 impl Buffers {
+    /// No buffers (const, for a static).
+    #[must_use]
+    pub const fn new() -> Self {
+        Buffers { slots: Vec::new(), free: Vec::new() }
+    }
+
     /// A zeroed buffer of `count` elements of `stride` floats (3 or 4); its handle.
     ///
     /// # Errors
@@ -92,17 +114,15 @@ impl Buffers {
         // Checked: stride · count must not wrap, nor the size in bytes pass wasm32's 4 GiB.
         let len = count
             .checked_mul(stride)
-            .filter(|l| l.checked_mul(4).is_some_and(|b| b <= MAX_BYTES))
+            .filter(|&l| l <= MAX_BYTES / 4)
             .ok_or_else(too_big)?;
         let data = zeroed(len).ok_or_else(too_big)?;
         // Leave room for what must not fail later: error messages, traces (a failed
         // allocation aborts the module). With less than this left, the buffer is refused.
-        let mut reserve: Vec<u8> = Vec::new();
-        if reserve.try_reserve_exact(RESERVE).is_err() {
+        if !room_for(RESERVE) {
             drop(data);
             return Err(too_big());
         }
-        drop(reserve);
         let index = match self.free.pop() {
             Some(i) => i,
             None if self.slots.len() < MAX_BUFFERS => {

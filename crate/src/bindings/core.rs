@@ -224,12 +224,13 @@ pub fn derive_product(aw: f64, ax: f64, ay: f64, az: f64, bw: f64, bx: f64, by: 
     traced(|| trace::trace_product(q(aw, ax, ay, az), q(bw, bx, by, bz)))
 }
 
-thread_local! {
-    static BUFFERS: std::cell::RefCell<Buffers> = std::cell::RefCell::new(Buffers::default());
-}
+/// Every bulk buffer. A plain static, as [`SCRATCH`]: wasm is single-threaded and no call
+/// re-enters another (a RefCell would add its panic paths to the module).
+static mut BUFFERS: Buffers = Buffers::new();
 
-fn buffers<T>(f: impl FnOnce(&mut Buffers) -> Result<T>) -> Result<T> {
-    BUFFERS.with(|b| f(&mut b.borrow_mut()))
+fn buffers<T>(f: impl FnOnce(&mut Buffers) -> T) -> T {
+    // SAFETY: single-threaded, and `f` never calls back into these exports.
+    f(unsafe { &mut *std::ptr::addr_of_mut!(BUFFERS) })
 }
 
 /// A zeroed buffer of `count` elements of `stride` floats (3 or 4) in wasm memory; returns
@@ -252,13 +253,13 @@ fn done(r: Result<()>) -> u32 {
 /// Where the buffer of `handle` starts in wasm memory (0 if it is not live).
 #[wasm_bindgen]
 pub fn buffer_address(handle: u32) -> usize {
-    BUFFERS.with(|b| b.borrow().address(handle).map_or(0, |p| p as usize))
+    buffers(|b| b.address(handle).map_or(0, |p| p as usize))
 }
 
 /// Frees a buffer; a dead handle does nothing.
 #[wasm_bindgen]
 pub fn buffer_release(handle: u32) {
-    BUFFERS.with(|b| b.borrow_mut().release(handle));
+    buffers(|b| b.release(handle));
 }
 
 /// out_i = a_i b_i over the quaternions of three buffers (handles); returns a status.

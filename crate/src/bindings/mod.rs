@@ -63,12 +63,10 @@ const TRACE_HEADROOM: usize = 256 * 1024;
 
 /// [`object`] of `f()`, or `OUT_OF_RANGE` when wasm memory is nearly full.
 pub(crate) fn traced<T: serde::Serialize>(f: impl FnOnce() -> Result<T>) -> JsValue {
-    let mut probe: Vec<u8> = Vec::new();
-    if probe.try_reserve_exact(TRACE_HEADROOM).is_err() {
+    if !crate::buffers::room_for(TRACE_HEADROOM) {
         let message = "wasm memory is full (free some quaternion or vector buffers): no room for the derivation";
         return object::<()>(Err(Error::new(ErrorCode::OutOfRange, message)));
     }
-    drop(probe);
     object(f())
 }
 

@@ -71,9 +71,9 @@ class Module<E extends RawModule> {
    * Turns what a wasm call threw into the error to throw: a trap (or a stack overflow)
    * replaces the instance and becomes `CORE_RESET`; anything else, `INVALID_ARGUMENT`.
    */
-  crashed(error: unknown): QuatError {
+  crashed(error: unknown, where = 'a call'): QuatError {
     if (error instanceof QuatError) return error;
-    const detail = error instanceof Error ? `${error.name}: ${error.message}` : 'an unknown error';
+    const detail = `${error instanceof Error ? `${error.name}: ${error.message}` : 'an unknown error'}, in ${where}`;
     if (!(error instanceof WebAssembly.RuntimeError || error instanceof RangeError)) {
       return new QuatError('INVALID_ARGUMENT', `quatlab's ${this.name} could not take the arguments (${detail})`);
     }
@@ -91,7 +91,7 @@ class Module<E extends RawModule> {
       try {
         return f(...args);
       } catch (error) {
-        throw this.crashed(error);
+        throw this.crashed(error, f.name || 'a call');
       }
     };
   }
@@ -136,7 +136,7 @@ function guardAll<E extends RawModule>(raw: E, module: Module<E>): E {
       try {
         return f(a, b, c, d, e, g, h, i, j, k);
       } catch (error) {
-        throw module.crashed(error);
+        throw module.crashed(error, name);
       }
     };
   }
