@@ -1,4 +1,4 @@
-// The text reader (crate/src/parse.rs) through the TS API: every notation, errors with
+// The text reader (crate/src/parse/) through the TS API: every notation, errors with
 // their position, round trips of random values through each notation, and random text.
 import fc from 'fast-check';
 import { beforeAll, describe, expect, it } from 'vitest';

@@ -1,5 +1,5 @@
 // Reading numbers, angles, lists, vectors, quaternions and matrices from text (element
-// attributes, students' answers). The reading is done by the core (crate/src/parse.rs);
+// attributes, students' answers). The reading is done by the core (crate/src/parse/);
 // this layer checks argument types and shapes the results.
 import * as glue from '../generated/quatlab_text.js';
 import { describe } from './args.js';

@@ -1,0 +1,269 @@
+//! Reading numbers, angles, lists, vectors, quaternions and matrices from text: element
+//! attributes, and the answers students type.
+//!
+//! ## Notation
+//! - A number is an expression: decimals (`0.5`, `.5`, `1.`, `1e-3`, `2E+5`), the operators
+//!   `+ - * / × · ÷`, unary signs, parentheses, `π` or `pi`, and square roots `√2`, `√(…)`,
+//!   `sqrt(…)`. The minus sign `−` (U+2212) is accepted wherever `-` is.
+//! - Precedence, tightest first: `√`, which takes the one number, constant, root or
+//!   parenthesis after it (`√2/2` is (√2)/2, `√2π` is (√2)·π); implicit multiplication
+//!   (`2π`, `3√3`, `2(1+1)`: a number may only come first), which binds tighter than the
+//!   written operators (`2π/3` is (2π)/3, `1/2π` is 1/(2π)); unary signs; `* / × · ÷`; `+ -`.
+//! - Whitespace may stand between any two tokens, except in whitespace-separated lists,
+//!   where it separates the numbers (so there `1 / 2` is three elements: use commas).
+//! - Values are finite: division by zero, overflow and √ of a negative number are errors.
+//! - An angle is a number with an optional unit `deg`, `°` or `rad`, in any case, with or
+//!   without a space: `90deg`, `90 °`, `π/2`, `1.57 rad`. Without a unit a default applies.
+//! - A list is numbers separated by commas or, when there is no comma, by whitespace, in at
+//!   most one pair of `[ ]` or `( )`: `0 0 1`, `[0, 0, 1]`, `(1/√2, 0, 1/√2)`.
+//! - A quaternion is `w + xi + yj + zk` (terms in any order, each at most once, missing ones
+//!   0; `i`, `-k`, `√2/2 k`, `√2/2k`, `(√2/2)i`, `0.5*j`, `k/2`), also in parentheses with a
+//!   number before and/or a divisor after (`(1 + i + j + k)/2`, `(√2/2)(1 + k)`), or
+//!   `(s, [x, y, z])` with `[ ]` or `( )` around the vector, or a list of 4 in a stated
+//!   [`ComponentOrder`].
+//! - A matrix is rows separated by `;` or line breaks, or bracketed rows
+//!   (`[[1, 0, 0], [0, 1, 0], [0, 0, 1]]`, `[1 0 0] [0 1 0] [0 0 1]`), or all size² numbers
+//!   in one list; it is read row-major, as written.
+//!
+//! ## Errors
+//! Every failure to read is an [`ErrorCode::Parse`] error whose [`Error::position`] is the
+//! 0-based offset, in `char`s, of the offending character (the text's length at an
+//! unexpected end); the message names the 1-based column and what was expected. No input
+//! panics: text is read as `char`s (never split inside a UTF-8 sequence) and nesting is
+//! limited to [`MAX_DEPTH`].
+//!
+//! ## Layout
+//! This file holds the readers of each form; `span` (trimming, brackets, splitting),
+//! `errors`, `list`, `hamilton`, `expr` (the expression reader) and `decimal` (decimal → f64)
+//! the parts they share.
+
+use crate::error::{Error, ErrorCode, Result};
+use glam::{DQuat, DVec3};
+use std::f64::consts::PI;
+
+mod decimal;
+mod errors;
+mod expr;
+mod hamilton;
+mod list;
+mod span;
+#[cfg(test)]
+mod tests;
+
+use self::{decimal::*, errors::*, expr::*, hamilton::*, list::*, span::*};
+
+/// The deepest nesting of parentheses and roots in one expression.
+pub const MAX_DEPTH: usize = 64;
+
+/// The unit an angle is written in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum AngleUnit {
+    Radians,
+    Degrees,
+}
+
+/// An angle as read: `value` in `unit` as written (90 for `90deg`), and the same in radians.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Angle {
+    pub radians: f64,
+    pub unit: AngleUnit,
+    pub value: f64,
+}
+
+/// The order of the components of a quaternion written as a plain list of four numbers.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ComponentOrder {
+    /// Display order: w (the real part) first.
+    Wxyz,
+    /// Storage order (glam, three.js, GPU buffers): w last.
+    Xyzw,
+}
+
+/// Reads a number expression: `0.5`, `-1e-3`, `√2/2`, `2π/3`, `(1 + √5)/2`.
+///
+/// # Errors
+/// [`ErrorCode::Parse`] at the offending character (see the [module docs](self)).
+pub fn number(text: &str) -> Result<f64> {
+    read(text, Form::Number).map(|v| get(&v, 0))
+}
+
+/// Reads an angle: a number and an optional unit (`90deg`, `90°`, `π/2 rad`); a number
+/// without a unit is in `default_unit`.
+///
+/// # Errors
+/// [`ErrorCode::Parse`] at the offending character, e.g. at an unknown unit.
+pub fn angle(text: &str, default_unit: AngleUnit) -> Result<Angle> {
+    let v = read(text, Form::Angle(default_unit))?;
+    let unit = if get(&v, 2) == 1.0 { AngleUnit::Degrees } else { AngleUnit::Radians };
+    Ok(Angle { radians: get(&v, 0), unit, value: get(&v, 1) })
+}
+
+/// Reads a list of one or more numbers: `0 0 1`, `0, 0, 1`, `[0, 0, 1]`, `(1/√2, 0, 1/√2)`.
+///
+/// # Errors
+/// [`ErrorCode::Parse`] at the offending character; an empty list is an error.
+pub fn list(text: &str) -> Result<Vec<f64>> {
+    list_at_most(text, usize::MAX)
+}
+
+/// Reads a list of one to `max` numbers, as [`list`].
+///
+/// # Errors
+/// As [`list`], and for more than `max` numbers (at the first extra one).
+pub fn list_at_most(text: &str, max: usize) -> Result<Vec<f64>> {
+    read(text, Form::List(Count::AtMost(max), "the list"))
+}
+
+/// Reads a list of exactly `count` numbers, as [`list`]; `what` names it in messages, as a
+/// noun phrase: "the axis", "row 2".
+///
+/// # Errors
+/// As [`list`], and for a wrong count: the message names `what`, the count expected and the
+/// count found (with a hint to use commas when numbers were separated by spaces).
+pub fn list_of(text: &str, count: usize, what: &str) -> Result<Vec<f64>> {
+    read(text, Form::List(Count::Exactly(count), what))
+}
+
+/// Reads a vector: a list of three numbers (x, y, z).
+///
+/// # Errors
+/// As [`list_of`].
+pub fn vector(text: &str) -> Result<DVec3> {
+    let v = list_of(text, 3, "the vector")?;
+    Ok(DVec3::new(get(&v, 0), get(&v, 1), get(&v, 2)))
+}
+
+/// Reads a quaternion: `w + xi + yj + zk`, `(s, [x, y, z])`, or a list of four numbers in
+/// `list_order`.
+///
+/// # Errors
+/// [`ErrorCode::Parse`] at the offending character, e.g. at a unit written twice (`i + i`).
+pub fn quaternion(text: &str, list_order: ComponentOrder) -> Result<DQuat> {
+    let v = read(text, Form::Quaternion(list_order))?;
+    Ok(DQuat::from_xyzw(get(&v, 1), get(&v, 2), get(&v, 3), get(&v, 0)))
+}
+
+/// Reads a `size` × `size` matrix (3 or 4) and returns its values row-major, as written.
+///
+/// # Errors
+/// [`ErrorCode::OutOfRange`] for another size; [`ErrorCode::Parse`] at the offending
+/// character, e.g. for a ragged row (naming the row) or a wrong number of rows.
+pub fn matrix(text: &str, size: usize) -> Result<Vec<f64>> {
+    read(text, Form::Matrix(size))
+}
+
+#[derive(Clone, Copy)]
+pub(crate) enum Count {
+    Exactly(usize),
+    AtMost(usize),
+}
+
+
+/// What a text is read as.
+#[derive(Clone, Copy)]
+pub(crate) enum Form<'a> {
+    Number,
+    Angle(AngleUnit),
+    List(Count, &'a str),
+    Quaternion(ComponentOrder),
+    Matrix(usize),
+}
+
+/// Reads `text` as `form` and returns its numbers: the number; (radians, value, unit as 0
+/// for rad, 1 for deg); the list; (w, x, y, z); the matrix row-major. One function for all,
+/// so that the wasm holds one copy of the plumbing.
+#[inline(never)]
+pub(crate) fn read(text: &str, form: Form) -> Result<Vec<f64>> {
+    let s = chars(text);
+    let whole = trim(&s, (0, s.len()));
+    let mut out = Vec::with_capacity(16);
+    match form {
+        Form::Number => out.push(expression(&s, whole, true, "an operator or the end")?),
+        Form::Angle(unit) => read_angle(&s, whole, unit, &mut out)?,
+        Form::List(count, what) => read_into(&s, whole, count, what, &mut out)?,
+        Form::Quaternion(order) => out.extend(read_quaternion(&s, whole, order)?),
+        Form::Matrix(size) => read_matrix(&s, whole, size, &mut out)?,
+    }
+    Ok(out)
+}
+
+fn read_angle(s: &[char], whole: Span, default_unit: AngleUnit, out: &mut Vec<f64>) -> Result<()> {
+    let mut r = Reader::new(s, whole, true);
+    let value = r.sum();
+    let value = r.check(value)?;
+    r.skip_ws();
+    let at = r.pos;
+    let word = slice(s, (at, whole.1)).iter().take_while(|c| c.is_ascii_alphabetic()).count();
+    let degrees = match r.peek() {
+        None => default_unit == AngleUnit::Degrees,
+        Some('°') => true,
+        Some(_) if is_name(slice(s, (at, at + word)), "deg") => true,
+        Some(_) if is_name(slice(s, (at, at + word)), "rad") => false,
+        Some(_) if word > 0 => return Err(unexpected(s, at, "a unit (deg, ° or rad) or the end")),
+        Some(_) => return Err(r.fail("an operator, a unit (deg, ° or rad) or the end")),
+    };
+    r.pos += if r.peek() == Some('°') { 1 } else { word };
+    r.skip_ws();
+    r.end("the end")?;
+    let radians = if degrees { value * PI / 180.0 } else { value };
+    if !radians.is_finite() {
+        return Err(error_at(0, "the angle", " is too large to convert to radians"));
+    }
+    out.extend([radians, value, f64::from(u8::from(degrees))]);
+    Ok(())
+}
+
+/// (w, x, y, z)
+fn read_quaternion(s: &[char], whole: Span, order: ComponentOrder) -> Result<[f64; 4]> {
+    let inner = strip(s, whole)?;
+    let parts = split(s, inner, Sep::Comma, true);
+    let mut v = Vec::new();
+    if parts.len() > 1 {
+        if let [scalar, vector] = parts[..] {
+            if is_group(s, vector) {
+                v.push(expression(s, scalar, true, "an operator or \",\"")?);
+                read_into(s, vector, Count::Exactly(3), "the vector part", &mut v)?;
+                return Ok([get(&v, 0), get(&v, 1), get(&v, 2), get(&v, 3)]);
+            }
+        }
+    } else {
+        if let Some(q) = scaled(s, inner) {
+            return q;
+        }
+        // Without commas: numbers separated by spaces are a list, unless one has i, j, k
+        // or a word is an operator (`0.5 + 0.5i`, `√2 / 2`).
+        let words = words(s, inner, false);
+        if words.len() < 2 || has_units(s, inner) || words.iter().any(|&w| looks_split(slice(s, w))) {
+            return hamilton(s, inner);
+        }
+    }
+    read_into(s, whole, Count::Exactly(4), "the quaternion", &mut v)?;
+    Ok(match order {
+        ComponentOrder::Wxyz => [get(&v, 0), get(&v, 1), get(&v, 2), get(&v, 3)],
+        ComponentOrder::Xyzw => [get(&v, 3), get(&v, 0), get(&v, 1), get(&v, 2)],
+    })
+}
+
+fn get(v: &[f64], k: usize) -> f64 {
+    v.get(k).copied().unwrap_or(0.0)
+}
+
+fn read_matrix(s: &[char], whole: Span, size: usize, out: &mut Vec<f64>) -> Result<()> {
+    let name = match size {
+        3 => "a 3×3 matrix",
+        4 => "a 4×4 matrix",
+        _ => return Err(Error::new(ErrorCode::OutOfRange, format!("a matrix must be 3×3 or 4×4, got size {size}"))),
+    };
+    let inner = strip(s, whole)?;
+    let Some(rows) = rows(s, inner) else {
+        return read_into(s, whole, Count::Exactly(size * size), name, out);
+    };
+    if rows.len() != size {
+        return Err(wrong_count(&rows, Count::Exactly(size), "row", name, inner.1, false));
+    }
+    for (k, &row) in rows.iter().enumerate() {
+        let what = ["row 1", "row 2", "row 3", "row 4"].get(k).copied().unwrap_or("a row");
+        read_into(s, row, Count::Exactly(size), what, out)?;
+    }
+    Ok(())
+}
