@@ -1,20 +1,132 @@
-//! The parse errors: an unexpected character, a wrong count, the hint to use commas.
+//! The parse errors: an unexpected character, a wrong count, the hint to use commas, and
+//! the [`Reason`] of each.
 
 use super::*;
 use std::fmt::Write as _;
 
-/// The error for an unexpected character (or end) at `pos`.
+/// Why a text could not be read: a stable name (`Reason::name`) that crosses to JavaScript
+/// as `QuatError.reason`, so that a page can say it in its own words.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Reason {
+    /// Nothing but whitespace.
+    Empty,
+    /// The text ends where more is needed (`1 +`).
+    UnexpectedEnd,
+    /// A character that cannot stand there.
+    UnexpectedCharacter,
+    /// A word that is no number, constant, function or unit (`abc`, `90 degrees`).
+    UnknownWord,
+    /// A `(` or `[` that is not closed (or closed by the other kind).
+    Unclosed,
+    /// Too many or too few numbers or rows ([`Error::counts`] says how many).
+    WrongCount,
+    /// Four numbers where a vector (three) is asked.
+    QuaternionForVector,
+    /// Three numbers where a quaternion (four) is asked.
+    VectorForQuaternion,
+    /// Numbers separated by spaces that look like one expression (`1 / 2 0`).
+    SpacesInList,
+    /// A comma between digits where commas separate the numbers (`(0,5, 1)`).
+    DecimalComma,
+    /// The real part, i, j or k written twice.
+    RepeatedTerm,
+    DivisionByZero,
+    /// A value beyond ±1.8e308.
+    TooLarge,
+    /// √ of a negative number.
+    NegativeRoot,
+    /// asin or acos of a number outside [−1, 1], tan of 90°.
+    OutOfDomain,
+    /// A function whose argument needs parentheses (`sqrt 2`, `cos π/4`).
+    NeedsParentheses,
+    /// An angle function or unit where no angle is asked (`acos` in a vector, `acos(x)°`).
+    MisplacedAngle,
+    /// Nested deeper than [`MAX_DEPTH`].
+    TooDeep,
+    /// UTF-8 text read in another encoding (`45Â°` for `45°`).
+    Encoding,
+}
+
+impl Reason {
+    /// Every reason, in the order of [`Reason::name`]'s table.
+    pub const ALL: [Reason; 19] = [
+        Reason::Empty,
+        Reason::UnexpectedEnd,
+        Reason::UnexpectedCharacter,
+        Reason::UnknownWord,
+        Reason::Unclosed,
+        Reason::WrongCount,
+        Reason::QuaternionForVector,
+        Reason::VectorForQuaternion,
+        Reason::SpacesInList,
+        Reason::DecimalComma,
+        Reason::RepeatedTerm,
+        Reason::DivisionByZero,
+        Reason::TooLarge,
+        Reason::NegativeRoot,
+        Reason::OutOfDomain,
+        Reason::NeedsParentheses,
+        Reason::MisplacedAngle,
+        Reason::TooDeep,
+        Reason::Encoding,
+    ];
+
+    /// The stable name, as JavaScript sees it: `unexpected-end`, `wrong-count`, …
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        REASON_NAMES[self as usize]
+    }
+}
+
+const REASON_NAMES: [&str; 19] = [
+    "empty",
+    "unexpected-end",
+    "unexpected-character",
+    "unknown-word",
+    "unclosed",
+    "wrong-count",
+    "quaternion-for-vector",
+    "vector-for-quaternion",
+    "spaces-in-list",
+    "decimal-comma",
+    "repeated-term",
+    "division-by-zero",
+    "too-large",
+    "negative-root",
+    "out-of-domain",
+    "needs-parentheses",
+    "misplaced-angle",
+    "too-deep",
+    "encoding",
+];
+
+const ENCODING_HINT: &str =
+    " — this looks like UTF-8 text read in another encoding: is the page missing <meta charset=\"utf-8\">?";
+
+/// The error for an unexpected character (or end) at `pos`, with its reason: the end, a
+/// word, UTF-8 read as Latin-1 (`Â°`), or another character.
 #[cold]
 #[inline(never)]
 pub(super) fn unexpected(s: &[char], pos: usize, expected: &str) -> Error {
-    Error::parse_at(pos, format!("unexpected {} at column {}: expected {expected}", Shown(s, pos), pos + 1))
+    let rest = slice(s, (pos, s.len()));
+    let reason = match rest {
+        _ if s.iter().copied().all(space) => Reason::Empty,
+        _ if rest.iter().copied().all(space) => Reason::UnexpectedEnd,
+        // The lead byte of a 2- or 3-byte UTF-8 sequence shown as Latin-1, then another.
+        ['\u{c2}'..='\u{ef}', next, ..] if !next.is_ascii() => Reason::Encoding,
+        [c, ..] if c.is_alphabetic() => Reason::UnknownWord,
+        _ => Reason::UnexpectedCharacter,
+    };
+    let hint = if reason == Reason::Encoding { ENCODING_HINT } else { "" };
+    Error::parse_at(pos, format!("unexpected {} at column {}: expected {expected}{hint}", Shown(s, pos), pos + 1))
+        .because(reason)
 }
 
 /// The error at `pos` that reads `{what} at column N{why}`.
 #[cold]
 #[inline(never)]
-pub(super) fn error_at(pos: usize, what: &str, why: &str) -> Error {
-    Error::parse_at(pos, format!("{what} at column {}{why}", pos + 1))
+pub(super) fn error_at(pos: usize, what: &str, why: &str, reason: Reason) -> Error {
+    Error::parse_at(pos, format!("{what} at column {}{why}", pos + 1)).because(reason)
 }
 
 /// The character at a position as a message shows it: `"x"`, a word `"abc"`, `space`,
@@ -61,7 +173,7 @@ pub(super) const HINT: &str = " — separate numbers with commas if they contain
 pub(super) fn with_hint(e: Error) -> Error {
     let mut message = e.marked_message().to_owned();
     message.push_str(HINT);
-    Error::parse_at(e.position.unwrap_or(0), message)
+    Error::parse_at(e.position.unwrap_or(0), message).because(Reason::SpacesInList)
 }
 
 /// `expected [at most ]3 numbers for {what}, got N (extra from column C)`, at the first
@@ -86,5 +198,13 @@ pub(super) fn wrong_count(items: &[Span], count: Count, noun: &str, what: &str, 
     if hint {
         message.push_str(HINT);
     }
-    Error::parse_at(pos, message)
+    let reason = match (hint, noun, limit, items.len(), at_most) {
+        (true, ..) => Reason::SpacesInList,
+        (_, "number", 3, 4, "") => Reason::QuaternionForVector,
+        (_, "number", 4, 3, "") => Reason::VectorForQuaternion,
+        _ => Reason::WrongCount,
+    };
+    let mut e = Error::parse_at(pos, message).because(reason);
+    e.counts = Some((limit, items.len()));
+    e
 }

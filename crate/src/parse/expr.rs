@@ -2,10 +2,49 @@
 
 use super::*;
 
+/// The functions: the inverse ones first (`arcsin` before `asin`), then sin, cos, tan; the
+/// index mod 3 says which of sin, cos, tan. Then the constants, for [`has_units`].
+pub(super) const NAMES: [&str; 11] = ["arcsin", "arccos", "arctan", "asin", "acos", "atan", "sin", "cos", "tan", "sqrt", "pi"];
+
+/// The first function of [`NAMES`] that is not an inverse one.
+const SIN: usize = 6;
+
+/// sin and cos at multiples of 30° and 45°, as the nearest f64: a computed value within
+/// 1e-15 of one is taken as it (π/6 is not exact, so sin(π/6) computes as
+/// 0.49999999999999994), so that `sin 30°` reads as 0.5 and `cos 45° + sin 45° k` has
+/// equal parts.
+const EXACT: [f64; 5] = [0.0, 0.5, std::f64::consts::FRAC_1_SQRT_2, 0.866_025_403_784_438_6, 1.0];
+
+fn snap(v: f64) -> f64 {
+    match EXACT.iter().find(|&&e| (v.abs() - e).abs() <= 1e-15) {
+        Some(&e) if e > 0.0 => e.copysign(v),
+        Some(_) => 0.0,
+        None => v,
+    }
+}
+
+/// The function `k` of [`NAMES`] at `x` (radians for sin, cos, tan); NaN outside its domain.
+fn evaluate(k: usize, x: f64) -> f64 {
+    let (sin, cos) = (snap(x.sin()), snap(x.cos()));
+    match k {
+        0 | 3 => x.asin(),
+        1 | 4 => x.acos(),
+        2 | 5 => x.atan(),
+        SIN => sin,
+        7 => cos,
+        _ if cos == 0.0 => f64::NAN,
+        _ => sin / cos,
+    }
+}
+
 /// Reads one expression that must fill the span (whitespace around it aside).
 #[inline(never)]
 pub(super) fn expression(s: &[char], span: Span, spaces: bool, expected: &str) -> Result<f64> {
-    let mut r = Reader::new(s, span, spaces);
+    filled(Reader::new(s, span, spaces), expected)
+}
+
+/// The expression of `r`, which must fill its span.
+pub(super) fn filled(mut r: Reader, expected: &str) -> Result<f64> {
     r.skip_ws();
     let v = r.sum();
     let v = r.check(v)?;
@@ -28,12 +67,22 @@ pub(super) struct Reader<'a> {
     /// i, j, k end a product (Hamilton form), and so does a `*` before one.
     pub(super) units: bool,
     pub(super) depth: usize,
+    /// A comma between digits is a decimal point (`0,5`): where no comma separates numbers.
+    pub(super) commas: bool,
+    /// Inverse functions may stand outside the argument of sin, cos or tan: an angle is read.
+    pub(super) angles: bool,
+    /// How many arguments of sin, cos or tan enclose the position.
+    pub(super) trig: usize,
+    /// Where the first inverse function outside those arguments is: it makes an angle
+    /// radians.
+    pub(super) inverse_at: Option<usize>,
     pub(super) error: Option<Error>,
 }
 
 impl<'a> Reader<'a> {
     pub(super) fn new(s: &'a [char], (start, end): Span, spaces: bool) -> Self {
-        Reader { s, pos: start, end: end.min(s.len()), spaces, units: false, depth: 0, error: None }
+        let end = end.min(s.len());
+        Reader { s, pos: start, end, spaces, units: false, depth: 0, commas: false, angles: false, trig: 0, inverse_at: None, error: None }
     }
 
     pub(super) fn at(&self, i: usize) -> Option<char> {
@@ -114,7 +163,7 @@ impl<'a> Reader<'a> {
     pub(super) fn nest(&mut self, at: usize) -> bool {
         self.depth += 1;
         if self.depth > MAX_DEPTH {
-            self.failed(error_at(at, "too deeply nested", ": at most 64 levels of parentheses and roots"));
+            self.failed(error_at(at, "too deeply nested", ": at most 64 levels of parentheses and roots", Reason::TooDeep));
             return false;
         }
         true
@@ -124,7 +173,7 @@ impl<'a> Reader<'a> {
     #[inline(never)]
     pub(super) fn finite(&mut self, at: usize, v: f64) -> f64 {
         if v.is_infinite() {
-            return self.failed(error_at(at, "a result too large", ": the largest is about 1.8e308"));
+            return self.failed(error_at(at, "a result too large", ": the largest is about 1.8e308", Reason::TooLarge));
         }
         v
     }
@@ -133,9 +182,83 @@ impl<'a> Reader<'a> {
         matches!(self.peek(), Some('0'..='9' | '.')) || self.starts_factor()
     }
 
-    /// Whether an implicit factor starts here: `π`, `pi`, `√`, `sqrt` or `(`.
+    /// Whether an implicit factor starts here: `π`, `√`, `(`, a function or a constant's name.
     pub(super) fn starts_factor(&self) -> bool {
-        matches!(self.peek(), Some('(' | 'π' | '√')) || self.looks("pi") || self.looks("sqrt")
+        matches!(self.peek(), Some('(' | 'π' | '√')) || NAMES.iter().any(|n| self.looks(n))
+    }
+
+    /// The unit of an angle here, consumed: `Some(true)` for `°` or `deg`, `Some(false)` for
+    /// `rad` (whole words, any case, after optional whitespace); `None` if there is none.
+    pub(super) fn angle_unit(&mut self) -> Option<bool> {
+        let before = self.pos;
+        self.skip_ws();
+        let word = slice(self.s, (self.pos, self.end)).iter().take_while(|c| c.is_ascii_alphabetic()).count();
+        let degrees = match self.peek() {
+            Some('°') => Some(true),
+            _ if word == 3 && self.looks("deg") => Some(true),
+            _ if word == 3 && self.looks("rad") => Some(false),
+            _ => None,
+        };
+        match degrees {
+            Some(_) => self.pos += if word == 3 { 3 } else { 1 },
+            None => self.pos = before,
+        }
+        degrees
+    }
+
+    /// `x` in radians, after its unit if one is written.
+    fn in_radians(&mut self, x: f64) -> f64 {
+        if self.angle_unit() == Some(true) { x * PI / 180.0 } else { x }
+    }
+
+    /// function := name "(" sum [unit] ")" | name signed [unit], the function `k` of
+    /// [`NAMES`]. sin, cos and tan take an angle: radians unless a unit is written. The
+    /// inverse functions give radians, and stand only where an angle is read (or inside an
+    /// argument of sin, cos or tan). Without parentheses the argument is one number or
+    /// product without a function (`sin 30°`, `cos 2π`); an operator after it other than
+    /// + and − is an error, since `cos π/4` may mean cos(π/4) or (cos π)/4.
+    fn function(&mut self, k: usize) -> f64 {
+        let at = self.pos;
+        let inverse = k < SIN;
+        if inverse && !self.angles && self.trig == 0 {
+            let e = error_at(at, "an inverse function", ": it gives an angle, and no angle is asked here", Reason::MisplacedAngle);
+            return self.failed(e);
+        }
+        self.pos += NAMES.get(k).map_or(0, |n| n.len());
+        if !self.nest(at) {
+            return f64::NAN;
+        }
+        self.trig += usize::from(!inverse);
+        self.skip_ws();
+        let parenthesized = self.peek() == Some('(');
+        let mut x = if parenthesized { self.group(!inverse) } else { self.signed_with(false) };
+        if x.is_nan() {
+            return x;
+        }
+        if !parenthesized {
+            if !inverse {
+                x = self.in_radians(x);
+            }
+            let before = self.pos;
+            self.skip_ws();
+            if matches!(self.peek(), Some('*' | '×' | '·' | '⋅' | '/' | '÷' | '∕')) {
+                let name = NAMES.get(k).copied().unwrap_or("sin");
+                let e = self.fail(&format!("the end of the argument: write it in parentheses, {name}(…)"));
+                return self.failed(e.because(Reason::NeedsParentheses));
+            }
+            self.pos = before;
+        }
+        self.trig -= usize::from(!inverse);
+        self.depth -= 1;
+        if inverse && self.trig == 0 {
+            self.inverse_at.get_or_insert(at);
+        }
+        let v = evaluate(k, x);
+        if v.is_nan() {
+            let why = if inverse { ": asin and acos take a number from -1 to 1" } else { ": tan is not defined at 90° (cos is 0)" };
+            return self.failed(error_at(at, "a value outside the function's domain", why, Reason::OutOfDomain));
+        }
+        v
     }
 
     /// sum := product (("+" | "-") product)*
@@ -191,7 +314,7 @@ impl<'a> Reader<'a> {
             let operand = self.pos;
             let r = self.signed();
             if divide && r == 0.0 {
-                return self.failed(error_at(operand, "division by zero", ": the divisor is 0"));
+                return self.failed(error_at(operand, "division by zero", ": the divisor is 0", Reason::DivisionByZero));
             }
             v = self.finite(at, if divide { v / r } else { v * r });
         }
@@ -199,18 +322,24 @@ impl<'a> Reader<'a> {
 
     /// signed := ("+" | "-")* juxtaposition
     pub(super) fn signed(&mut self) -> f64 {
+        self.signed_with(true)
+    }
+
+    /// [`Reader::signed`], with functions among the implicit factors or not.
+    fn signed_with(&mut self, functions: bool) -> f64 {
         let mut negative = false;
         while let Some(c @ ('+' | '-' | '−')) = self.peek() {
             negative ^= c != '+';
             self.pos += 1;
             self.skip_ws();
         }
-        let v = self.juxtaposition();
+        let v = self.juxtaposition(functions);
         if negative { -v } else { v }
     }
 
-    /// juxtaposition := primary factor*, where a factor is a primary that is not a number.
-    pub(super) fn juxtaposition(&mut self) -> f64 {
+    /// juxtaposition := primary factor*, where a factor is a primary that is not a number
+    /// (nor a function, without `functions`).
+    pub(super) fn juxtaposition(&mut self, functions: bool) -> f64 {
         let mut v = self.primary();
         loop {
             if v.is_nan() {
@@ -218,7 +347,8 @@ impl<'a> Reader<'a> {
             }
             let before = self.pos;
             self.skip_ws();
-            if !self.starts_factor() {
+            let function = NAMES.get(..SIN + 3).is_some_and(|f| f.iter().any(|n| self.looks(n)));
+            if !self.starts_factor() || (function && !functions) {
                 self.pos = before;
                 return v;
             }
@@ -228,16 +358,18 @@ impl<'a> Reader<'a> {
         }
     }
 
-    /// primary := decimal | π | pi | √ primary | sqrt "(" sum ")" | "(" sum ")"
+    /// primary := decimal | π | pi | √ primary | sqrt "(" sum ")" | "(" sum ")" | function
     pub(super) fn primary(&mut self) -> f64 {
         let at = self.pos;
+        let function = NAMES.get(..SIN + 3).and_then(|f| f.iter().position(|n| self.looks(n)));
         let root = match self.peek() {
             Some('0'..='9' | '.') => return self.decimal(),
             Some('π') => {
                 self.pos += 1;
                 return PI;
             }
-            Some('(') => return self.group(),
+            Some('(') => return self.group(false),
+            _ if function.is_some() => return self.function(function.unwrap_or(SIN)),
             Some('√') => {
                 self.pos += 1;
                 if !self.nest(at) {
@@ -252,34 +384,38 @@ impl<'a> Reader<'a> {
             _ if self.name("sqrt") => {
                 self.skip_ws();
                 if self.peek() != Some('(') {
-                    return self.expect("\"(\" after sqrt");
+                    let e = self.fail("\"(\" after sqrt").because(Reason::NeedsParentheses);
+                    return self.failed(e);
                 }
-                self.group()
+                self.group(false)
             }
             _ => return self.expect("a number"),
         };
         if root < 0.0 {
-            return self.failed(error_at(at, "the square root of a negative number", ": √ needs a number ≥ 0"));
+            return self.failed(error_at(at, "the square root of a negative number", ": √ needs a number ≥ 0", Reason::NegativeRoot));
         }
         root.sqrt()
     }
 
-    /// "(" sum ")"
-    pub(super) fn group(&mut self) -> f64 {
+    /// "(" sum ")", or "(" sum [unit] ")" with `unit` (the argument of sin, cos, tan).
+    pub(super) fn group(&mut self, unit: bool) -> f64 {
         let open = self.pos;
         self.pos += 1;
         if !self.nest(open) {
             return f64::NAN;
         }
         self.skip_ws();
-        let v = self.sum();
+        let mut v = self.sum();
         if v.is_nan() {
             return v;
         }
+        if unit {
+            v = self.in_radians(v);
+        }
         self.skip_ws();
         if self.peek() != Some(')') {
-            let expected = close_message(self.s, open, "an operator or ");
-            return self.expect(&expected);
+            let e = unclosed(self.s, self.pos, open, "an operator or ");
+            return self.failed(e);
         }
         self.pos += 1;
         self.depth -= 1;
@@ -310,6 +446,10 @@ impl<'a> Reader<'a> {
                     }
                 }
                 Some('.') if !fraction => fraction = true,
+                // A decimal comma, where commas separate nothing: `0,5`.
+                Some(',') if !fraction && self.commas && any && self.at(self.pos + 1).is_some_and(|c| c.is_ascii_digit()) => {
+                    fraction = true;
+                }
                 _ => break,
             }
             self.pos += 1;
@@ -344,7 +484,7 @@ impl<'a> Reader<'a> {
         }
         let v = decimal_to_f64(digits.get(..n).unwrap_or(&[]), exp10);
         if v.is_infinite() {
-            return self.failed(error_at(at, "a number too large", ": the largest is about 1.8e308"));
+            return self.failed(error_at(at, "a number too large", ": the largest is about 1.8e308", Reason::TooLarge));
         }
         v
     }

@@ -2,17 +2,16 @@
 
 use super::*;
 
-/// Whether a span has a quaternion unit i, j or k outside the names `pi` and `sqrt`.
+/// Whether a span has a quaternion unit i, j or k outside the names of constants and
+/// functions (`pi`, `sqrt`, `sin`, …).
 #[inline(never)]
 pub(super) fn has_units(s: &[char], span: Span) -> bool {
     let t = slice(s, span);
     let mut k = 0;
     while let Some(&c) = t.get(k) {
         let rest = t.get(k..).unwrap_or(&[]);
-        if starts_with_name(rest, "pi") {
-            k += 2;
-        } else if starts_with_name(rest, "sqrt") {
-            k += 4;
+        if let Some(name) = NAMES.iter().find(|n| starts_with_name(rest, n)) {
+            k += name.len();
         } else if matches!(c, 'i' | 'j' | 'k') {
             return true;
         } else {
@@ -28,62 +27,23 @@ pub(super) fn starts_with_name(t: &[char], name: &str) -> bool {
     name.bytes().enumerate().all(|(k, n)| t.get(k).is_some_and(|&c| c.to_ascii_lowercase() == char::from(n)))
 }
 
-pub(super) fn is_name(t: &[char], name: &str) -> bool {
-    t.len() == name.len() && starts_with_name(t, name)
-}
-
 /// A Hamilton quaternion in parentheses with a number before it and/or a divisor after it,
 /// as students write them: `(1 + i + j + k)/2`, `½(1 + i)`, `(√2/2)(1 + k)`, `0.5·(1 − j)`.
-/// `None` when the span has no parenthesized group with i, j or k in it.
+/// `None` when the span has no bracketed group with i, j or k in it.
 pub(super) fn scaled(s: &[char], span: Span) -> Option<Result<[f64; 4]>> {
-    let (a, b) = trim(s, span);
-    let mut i = a;
-    let (open, close) = loop {
-        // The first top-level group holding a unit; groups before it are the factor's.
-        let open = (i..b).find(|&k| s.get(k) == Some(&'('))?;
-        let close = matching(s, open, b)?;
-        if has_units(s, (open + 1, close)) {
-            break (open, close);
-        }
-        i = close + 1;
-    };
-    Some((|| {
-        let mut factor = 1.0;
-        let (pa, mut pb) = trim(s, (a, open));
-        if let Some('*' | '×' | '·' | '⋅') = s.get(pb.wrapping_sub(1)).filter(|_| pb > pa) {
-            pb -= 1;
-        }
-        match slice(s, (pa, pb)) {
-            [] | ['+'] => {}
-            ['-' | '−'] => factor = -1.0,
-            _ => factor = expression(s, (pa, pb), true, "an operator or \"(\"")?,
-        }
-        let (sa, sb) = trim(s, (close + 1, b));
-        let mut divisor_at = sb;
-        if sa < sb {
-            let divide = match s.get(sa) {
-                Some('/' | '÷') => true,
-                Some('*' | '×' | '·' | '⋅') => false,
-                _ => return Err(unexpected(s, sa, "\"/\", \"*\" or the end")),
-            };
-            divisor_at = trim(s, (sa + 1, sb)).0;
-            let k = expression(s, (sa + 1, sb), true, "an operator or the end")?;
-            factor = if divide { factor / k } else { factor * k };
-        }
-        let q = hamilton(s, (open + 1, close))?;
-        let out = q.map(|c| c * factor);
-        if out.iter().all(|c| c.is_finite()) {
-            Ok(out)
-        } else {
-            Err(error_at(divisor_at, "a divisor of 0 or a factor too large", ": the quaternion would not be finite"))
-        }
-    })())
+    around_group(s, span, has_units).map(|r| {
+        let (factor, inner, at) = r?;
+        let mut q = hamilton(s, inner, false)?;
+        scale(&mut q, factor, at)?;
+        Ok(q)
+    })
 }
 
 /// `w + xi + yj + zk`: terms in any order, each unit at most once.
-pub(super) fn hamilton(s: &[char], span: Span) -> Result<[f64; 4]> {
+pub(super) fn hamilton(s: &[char], span: Span, commas: bool) -> Result<[f64; 4]> {
     let mut r = Reader::new(s, span, true);
     r.units = true;
+    r.commas = commas;
     let mut seen = [false; 4];
     let mut parts = [0.0; 4];
     r.skip_ws();
@@ -134,7 +94,7 @@ pub(super) fn hamilton(s: &[char], span: Span) -> Result<[f64; 4]> {
                 let d = r.signed();
                 let d = r.check(d)?;
                 if d == 0.0 {
-                    return Err(error_at(operand, "division by zero", ": the divisor is 0"));
+                    return Err(error_at(operand, "division by zero", ": the divisor is 0", Reason::DivisionByZero));
                 }
                 coefficient /= d;
             } else {
@@ -150,7 +110,7 @@ pub(super) fn hamilton(s: &[char], span: Span) -> Result<[f64; 4]> {
         };
         if seen[slot] {
             let what = ["a second real part", "a second \"i\"", "a second \"j\"", "a second \"k\""];
-            return Err(error_at(at, what[slot], ": write each of the real part, i, j and k at most once"));
+            return Err(error_at(at, what[slot], ": write each of the real part, i, j and k at most once", Reason::RepeatedTerm));
         }
         seen[slot] = true;
         parts[slot] = if negative { -coefficient } else { coefficient };

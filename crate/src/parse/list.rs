@@ -2,10 +2,27 @@
 
 use super::*;
 
+/// Reads a list as [`list`] and appends its numbers to `out`; a bracketed list may have a
+/// number before it or a divisor after it: `(1, -1, 1)/√3`.
 #[inline(never)]
 pub(super) fn read_into(s: &[char], span: Span, count: Count, what: &str, out: &mut Vec<f64>) -> Result<()> {
     let inner = strip(s, trim(s, span))?;
     let commas = split(s, inner, Sep::Comma, true);
+    // Only with something around the group: `[[0, 0, 1]]` is no vector.
+    if commas.len() < 2 && !is_group(s, inner) {
+        if let Some(r) = around_group(s, inner, |s, g| split(s, g, Sep::Comma, true).len() > 1) {
+            let (factor, group, at) = r?;
+            let start = out.len();
+            read_items(s, group, split(s, group, Sep::Comma, true), count, what, out)?;
+            return scale(out.get_mut(start..).unwrap_or(&mut []), factor, at);
+        }
+    }
+    read_items(s, inner, commas, count, what, out)
+}
+
+/// The items of a list (inside its brackets), split at `commas` when there are several.
+fn read_items(s: &[char], inner: Span, commas: Vec<Span>, count: Count, what: &str, out: &mut Vec<f64>) -> Result<()> {
+    decimal_commas(s, inner, &commas)?;
     let spaced = commas.len() < 2;
     let items = if spaced { words(s, inner, false) } else { commas };
     let hint = spaced && items.iter().any(|&item| looks_split(slice(s, item)));
@@ -54,4 +71,89 @@ pub(super) fn rows(s: &[char], inner: Span) -> Option<Vec<Span>> {
     }
     let lines = parts(s, inner, Sep::Row, true);
     (lines.len() > 1).then_some(lines)
+}
+
+/// A bracketed group with a number before it and/or a divisor (or factor) after it:
+/// `(1 + i)/2`, `½(1 + i)`, `(√2/2)(1 + k)`, `(1, -1, 1)/√3`. The group is the first
+/// top-level one for which `holds` is true (groups before it are the factor's). Returns
+/// the factor, the span inside the group and where the divisor starts; `None` without
+/// such a group.
+pub(super) fn around_group(s: &[char], span: Span, holds: fn(&[char], Span) -> bool) -> Option<Result<(f64, Span, usize)>> {
+    let (a, b) = trim(s, span);
+    let mut i = a;
+    let (open, close) = loop {
+        let open = (i..b).find(|&k| matches!(s.get(k), Some('(' | '[')))?;
+        let close = matching(s, open, b)?;
+        if holds(s, (open + 1, close)) {
+            break (open, close);
+        }
+        i = close + 1;
+    };
+    Some((|| {
+        let mut factor = 1.0;
+        let (pa, mut pb) = trim(s, (a, open));
+        if let Some('*' | '×' | '·' | '⋅') = s.get(pb.wrapping_sub(1)).filter(|_| pb > pa) {
+            pb -= 1;
+        }
+        match slice(s, (pa, pb)) {
+            [] | ['+'] => {}
+            ['-' | '−'] => factor = -1.0,
+            _ => factor = expression(s, (pa, pb), true, "an operator or \"(\"")?,
+        }
+        let (sa, sb) = trim(s, (close + 1, b));
+        let mut divisor_at = sb;
+        if sa < sb {
+            let divide = match s.get(sa) {
+                Some('/' | '÷' | '∕') => true,
+                Some('*' | '×' | '·' | '⋅') => false,
+                _ => return Err(unexpected(s, sa, "\"/\", \"*\" or the end")),
+            };
+            divisor_at = trim(s, (sa + 1, sb)).0;
+            let k = expression(s, (sa + 1, sb), true, "an operator or the end")?;
+            if divide && k == 0.0 {
+                return Err(error_at(divisor_at, "division by zero", ": the divisor is 0", Reason::DivisionByZero));
+            }
+            factor = if divide { factor / k } else { factor * k };
+        }
+        Ok((factor, (open + 1, close), divisor_at))
+    })())
+}
+
+/// Multiplies `values` by `factor`; an error at `at` if one is no longer finite.
+pub(super) fn scale(values: &mut [f64], factor: f64, at: usize) -> Result<()> {
+    for v in values.iter_mut() {
+        *v *= factor;
+        if !v.is_finite() {
+            return Err(error_at(at, "a factor too large", ": the values would not be finite", Reason::TooLarge));
+        }
+    }
+    Ok(())
+}
+
+/// Whether the comma at `k` stands between two digits, as a decimal comma does (`0,5`).
+pub(super) fn tight(s: &[char], k: usize) -> bool {
+    let digit = |i: usize| s.get(i).is_some_and(char::is_ascii_digit);
+    s.get(k) == Some(&',') && k > 0 && digit(k - 1) && digit(k + 1)
+}
+
+/// The first decimal comma in `span`, if any.
+fn first_tight(s: &[char], (a, b): Span) -> Option<usize> {
+    (a..b).find(|&k| tight(s, k))
+}
+
+/// An error where commas separate the numbers, some with a space after them and some
+/// between digits (`(0,5, 1)`): the latter are decimal commas, so say to use a point.
+fn decimal_commas(s: &[char], (a, b): Span, commas: &[Span]) -> Result<()> {
+    let loose = (a..b).any(|k| s.get(k) == Some(&',') && s.get(k + 1).copied().is_some_and(space));
+    match first_tight(s, (a, b)) {
+        Some(k) if loose && commas.len() > 1 => Err(decimal_comma(k)),
+        _ => Ok(()),
+    }
+}
+
+#[cold]
+#[inline(never)]
+fn decimal_comma(k: usize) -> Error {
+    let why = ": commas separate the numbers here, so write decimals with a point (0.5)";
+    error_at(k, "a comma between digits", why, Reason::DecimalComma)
 }

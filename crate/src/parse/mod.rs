@@ -50,6 +50,7 @@ mod span;
 #[cfg(test)]
 mod tests;
 
+pub use self::errors::Reason;
 use self::{decimal::*, errors::*, expr::*, hamilton::*, list::*, span::*};
 
 /// The deepest nesting of parentheses and roots in one expression.
@@ -178,7 +179,11 @@ pub(crate) fn read(text: &str, form: Form) -> Result<Vec<f64>> {
     let whole = trim(&s, (0, s.len()));
     let mut out = Vec::with_capacity(16);
     match form {
-        Form::Number => out.push(expression(&s, whole, true, "an operator or the end")?),
+        Form::Number => {
+            let mut r = Reader::new(&s, whole, true);
+            r.commas = true;
+            out.push(filled(r, "an operator or the end")?);
+        }
         Form::Angle(unit) => read_angle(&s, whole, unit, &mut out)?,
         Form::List(count, what) => read_into(&s, whole, count, what, &mut out)?,
         Form::Quaternion(order) => out.extend(read_quaternion(&s, whole, order)?),
@@ -189,25 +194,29 @@ pub(crate) fn read(text: &str, form: Form) -> Result<Vec<f64>> {
 
 fn read_angle(s: &[char], whole: Span, default_unit: AngleUnit, out: &mut Vec<f64>) -> Result<()> {
     let mut r = Reader::new(s, whole, true);
+    (r.commas, r.angles) = (true, true);
     let value = r.sum();
     let value = r.check(value)?;
     r.skip_ws();
     let at = r.pos;
-    let word = slice(s, (at, whole.1)).iter().take_while(|c| c.is_ascii_alphabetic()).count();
-    let degrees = match r.peek() {
-        None => default_unit == AngleUnit::Degrees,
-        Some('°') => true,
-        Some(_) if is_name(slice(s, (at, at + word)), "deg") => true,
-        Some(_) if is_name(slice(s, (at, at + word)), "rad") => false,
-        Some(_) if word > 0 => return Err(unexpected(s, at, "a unit (deg, ° or rad) or the end")),
-        Some(_) => return Err(r.fail("an operator, a unit (deg, ° or rad) or the end")),
+    let degrees = match r.angle_unit() {
+        // asin, acos and atan give radians: a unit after them would say otherwise.
+        Some(_) if r.inverse_at.is_some() => {
+            let why = ": asin, acos and atan give radians, so write no unit after them";
+            return Err(error_at(at, "a unit after an inverse function", why, Reason::MisplacedAngle));
+        }
+        Some(degrees) => degrees,
+        None if r.peek().is_some_and(|c| c.is_ascii_alphabetic()) => {
+            return Err(unexpected(s, r.pos, "a unit (deg, ° or rad) or the end"));
+        }
+        None if r.peek().is_some() => return Err(r.fail("an operator, a unit (deg, ° or rad) or the end")),
+        None => default_unit == AngleUnit::Degrees && r.inverse_at.is_none(),
     };
-    r.pos += if r.peek() == Some('°') { 1 } else { word };
     r.skip_ws();
     r.end("the end")?;
     let radians = if degrees { value * PI / 180.0 } else { value };
     if !radians.is_finite() {
-        return Err(error_at(0, "the angle", " is too large to convert to radians"));
+        return Err(error_at(0, "the angle", " is too large to convert to radians", Reason::TooLarge));
     }
     out.extend([radians, value, f64::from(u8::from(degrees))]);
     Ok(())
@@ -226,6 +235,10 @@ fn read_quaternion(s: &[char], whole: Span, order: ComponentOrder) -> Result<[f6
                 return Ok([get(&v, 0), get(&v, 1), get(&v, 2), get(&v, 3)]);
             }
         }
+        // Hamilton form with decimal commas (`0,7071 - 0,7071j`): no list has i, j or k.
+        if has_units(s, inner) && (inner.0..inner.1).all(|k| s.get(k) != Some(&',') || tight(s, k)) {
+            return hamilton(s, inner, true);
+        }
     } else {
         if let Some(q) = scaled(s, inner) {
             return q;
@@ -234,7 +247,7 @@ fn read_quaternion(s: &[char], whole: Span, order: ComponentOrder) -> Result<[f6
         // or a word is an operator (`0.5 + 0.5i`, `√2 / 2`).
         let words = words(s, inner, false);
         if words.len() < 2 || has_units(s, inner) || words.iter().any(|&w| looks_split(slice(s, w))) {
-            return hamilton(s, inner);
+            return hamilton(s, inner, false);
         }
     }
     read_into(s, whole, Count::Exactly(4), "the quaternion", &mut v)?;

@@ -53,10 +53,13 @@ pub(super) fn closer(open: char) -> char {
     if open == '[' { ']' } else { ')' }
 }
 
-/// `{before}")" to close the "(" at column N`
-pub(super) fn close_message(s: &[char], open: usize, before: &str) -> String {
+/// The error at `pos` that expects `{before}")" to close the "(" at column N`.
+#[cold]
+#[inline(never)]
+pub(super) fn unclosed(s: &[char], pos: usize, open: usize, before: &str) -> Error {
     let o = s.get(open).copied().unwrap_or('(');
-    format!("{before}\"{}\" to close the \"{o}\" at column {}", closer(o), open + 1)
+    let expected = format!("{before}\"{}\" to close the \"{o}\" at column {}", closer(o), open + 1);
+    unexpected(s, pos, &expected).because(Reason::Unclosed)
 }
 
 /// The span inside one pair of enclosing brackets, or the span itself if it has none.
@@ -64,12 +67,12 @@ pub(super) fn close_message(s: &[char], open: usize, before: &str) -> String {
 pub(super) fn strip(s: &[char], (a, b): Span) -> Result<Span> {
     match s.get(a) {
         Some(&o @ ('(' | '[')) if a < b => match matching(s, a, b) {
-            None => Err(unexpected(s, b, &close_message(s, a, ""))),
+            None => Err(unclosed(s, b, a, "")),
             Some(m) if m + 1 == b => {
                 if s.get(m) == Some(&closer(o)) {
                     Ok((a + 1, m))
                 } else {
-                    Err(unexpected(s, m, &close_message(s, a, "")))
+                    Err(unclosed(s, m, a, ""))
                 }
             }
             Some(_) => Ok((a, b)),
