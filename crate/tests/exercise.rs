@@ -307,13 +307,13 @@ fn notation_table_for_a_quarter_turn_about_z() {
         ("0.7 + 0.7k", false, None),     // beyond the tolerance, and no known mistake
         ("k", false, Some("full-angle")), // cos 90°, sin 90°
         ("[0, 0, √2/2, √2/2]", false, Some("component-order")), // w last, but the order is w first
-        ("cos(45) + sin(45)k", false, None), // not a notation: fails to read, see below
+        ("cos(45°) + sin(45°)k", true, None),
+        ("cos 45° + sin 45° k", true, None),
+        ("cos(pi/4) + sin(pi/4)k", true, None),
+        ("0,7071 + 0,7071k", true, None), // decimal commas, where no comma separates numbers
+        ("(1 + k)/√2", true, None),
+        ("cos(45) + sin(45)k", false, Some("degrees-as-radians")), // no unit: cos 45 rad
     ] {
-        if answer.starts_with("cos") {
-            let e = check(&ex, &[answer]).unwrap_err();
-            assert_eq!((e.code, e.position), (ErrorCode::Parse, Some(0)), "{answer}: {e}");
-            continue;
-        }
         assert_eq!(verdict(&ex, answer), (correct, code), "{answer}");
     }
 }
@@ -354,6 +354,10 @@ fn notation_table_for_angles_vectors_and_matrices() {
         ("270°", "(0, 0, -1)", [true, true]),
         ("-90°", "(0, 0, −1)", [true, true]),
         ("90", "(0, 0, 1)", [false, true]),
+        ("2acos(√2/2)", "(0, 0, 1)", [true, true]),
+        ("2 arccos(0.7071)", "(0, 0, 1)", [true, true]),
+        ("2·atan(1)", "[0, 0, 1]", [true, true]),
+        ("90,0°", "(0, 0, 2)/2", [true, true]),
     ] {
         let v = check(&ex, &[angle, axis]).unwrap();
         assert_eq!([v[0].correct, v[1].correct], correct, "({angle}, {axis}): {v:?}");
@@ -377,9 +381,17 @@ fn notation_table_for_angles_vectors_and_matrices() {
         ("(0, 1, 0)", true, None),
         ("0 1 0", true, None),
         ("[0, 1, 0]", true, None),
+        ("(0, sin 90°, cos 90°)", true, None),
+        ("(0, 2, 0)/2", true, None),
+        ("(0, 0,5, 0)", false, None), // a decimal comma among separators: not read, see below
         ("(0, -1, 0)", false, Some("reversed-order")),
         ("(-1, 0, 0)", false, Some("full-angle")),
     ] {
+        if answer.contains("0,5") {
+            let e = check(&ex, &[answer]).unwrap_err();
+            assert_eq!((e.position, e.reason), (Some(5), Some(quatlab::parse::Reason::DecimalComma)), "{answer}: {e}");
+            continue;
+        }
         assert_eq!(verdict(&ex, answer), (correct, code), "{answer}");
     }
     let e = check(&ex, &["(0, 1"]).unwrap_err();

@@ -114,7 +114,7 @@ pub(super) fn unexpected(s: &[char], pos: usize, expected: &str) -> Error {
         _ if rest.iter().copied().all(space) => Reason::UnexpectedEnd,
         // The lead byte of a 2- or 3-byte UTF-8 sequence shown as Latin-1, then another.
         ['\u{c2}'..='\u{ef}', next, ..] if !next.is_ascii() => Reason::Encoding,
-        [c, ..] if c.is_alphabetic() => Reason::UnknownWord,
+        [c, ..] if c.is_ascii_alphabetic() => Reason::UnknownWord,
         _ => Reason::UnexpectedCharacter,
     };
     let hint = if reason == Reason::Encoding { ENCODING_HINT } else { "" };

@@ -8,6 +8,8 @@ pub(super) const NAMES: [&str; 11] = ["arcsin", "arccos", "arctan", "asin", "aco
 
 /// The first function of [`NAMES`] that is not an inverse one.
 const SIN: usize = 6;
+/// Where the constants start in [`NAMES`].
+const SQRT: usize = 9;
 
 /// sin and cos at multiples of 30° and 45°, as the nearest f64: a computed value within
 /// 1e-15 of one is taken as it (π/6 is not exact, so sin(π/6) computes as
@@ -15,6 +17,7 @@ const SIN: usize = 6;
 /// equal parts.
 const EXACT: [f64; 5] = [0.0, 0.5, std::f64::consts::FRAC_1_SQRT_2, 0.866_025_403_784_438_6, 1.0];
 
+#[inline(never)]
 fn snap(v: f64) -> f64 {
     match EXACT.iter().find(|&&e| (v.abs() - e).abs() <= 1e-15) {
         Some(&e) if e > 0.0 => e.copysign(v),
@@ -24,6 +27,7 @@ fn snap(v: f64) -> f64 {
 }
 
 /// The function `k` of [`NAMES`] at `x` (radians for sin, cos, tan); NaN outside its domain.
+#[inline(never)]
 fn evaluate(k: usize, x: f64) -> f64 {
     let (sin, cos) = (snap(x.sin()), snap(x.cos()));
     match k {
@@ -139,13 +143,10 @@ impl<'a> Reader<'a> {
         starts_with_name(slice(self.s, (self.pos, self.end)), name)
     }
 
-    /// Consumes `name` (ASCII, any case) if the text continues with it.
-    pub(super) fn name(&mut self, name: &str) -> bool {
-        let found = self.looks(name);
-        if found {
-            self.pos += name.len();
-        }
-        found
+    /// The index in [`NAMES`] of the function or constant here.
+    #[inline(never)]
+    fn name_here(&self) -> Option<usize> {
+        NAMES.iter().position(|n| self.looks(n))
     }
 
     /// The quaternion unit here (0, 1, 2 for i, j, k) in Hamilton form.
@@ -184,11 +185,12 @@ impl<'a> Reader<'a> {
 
     /// Whether an implicit factor starts here: `π`, `√`, `(`, a function or a constant's name.
     pub(super) fn starts_factor(&self) -> bool {
-        matches!(self.peek(), Some('(' | 'π' | '√')) || NAMES.iter().any(|n| self.looks(n))
+        matches!(self.peek(), Some('(' | 'π' | '√')) || self.name_here().is_some()
     }
 
     /// The unit of an angle here, consumed: `Some(true)` for `°` or `deg`, `Some(false)` for
     /// `rad` (whole words, any case, after optional whitespace); `None` if there is none.
+    #[inline(never)]
     pub(super) fn angle_unit(&mut self) -> Option<bool> {
         let before = self.pos;
         self.skip_ws();
@@ -207,6 +209,7 @@ impl<'a> Reader<'a> {
     }
 
     /// `x` in radians, after its unit if one is written.
+    #[inline(never)]
     fn in_radians(&mut self, x: f64) -> f64 {
         if self.angle_unit() == Some(true) { x * PI / 180.0 } else { x }
     }
@@ -217,6 +220,7 @@ impl<'a> Reader<'a> {
     /// argument of sin, cos or tan). Without parentheses the argument is one number or
     /// product without a function (`sin 30°`, `cos 2π`); an operator after it other than
     /// + and − is an error, since `cos π/4` may mean cos(π/4) or (cos π)/4.
+    #[inline(never)]
     fn function(&mut self, k: usize) -> f64 {
         let at = self.pos;
         let inverse = k < SIN;
@@ -326,6 +330,7 @@ impl<'a> Reader<'a> {
     }
 
     /// [`Reader::signed`], with functions among the implicit factors or not.
+    #[inline(never)]
     fn signed_with(&mut self, functions: bool) -> f64 {
         let mut negative = false;
         while let Some(c @ ('+' | '-' | '−')) = self.peek() {
@@ -347,7 +352,7 @@ impl<'a> Reader<'a> {
             }
             let before = self.pos;
             self.skip_ws();
-            let function = NAMES.get(..SIN + 3).is_some_and(|f| f.iter().any(|n| self.looks(n)));
+            let function = self.name_here().is_some_and(|k| k < SQRT);
             if !self.starts_factor() || (function && !functions) {
                 self.pos = before;
                 return v;
@@ -361,7 +366,7 @@ impl<'a> Reader<'a> {
     /// primary := decimal | π | pi | √ primary | sqrt "(" sum ")" | "(" sum ")" | function
     pub(super) fn primary(&mut self) -> f64 {
         let at = self.pos;
-        let function = NAMES.get(..SIN + 3).and_then(|f| f.iter().position(|n| self.looks(n)));
+        let name = self.name_here();
         let root = match self.peek() {
             Some('0'..='9' | '.') => return self.decimal(),
             Some('π') => {
@@ -369,7 +374,7 @@ impl<'a> Reader<'a> {
                 return PI;
             }
             Some('(') => return self.group(false),
-            _ if function.is_some() => return self.function(function.unwrap_or(SIN)),
+            _ if name.is_some_and(|k| k < SQRT) => return self.function(name.unwrap_or(SIN)),
             Some('√') => {
                 self.pos += 1;
                 if !self.nest(at) {
@@ -380,8 +385,12 @@ impl<'a> Reader<'a> {
                 self.depth -= 1;
                 x
             }
-            _ if self.name("pi") => return PI,
-            _ if self.name("sqrt") => {
+            _ if name == Some(SQRT + 1) => {
+                self.pos += 2;
+                return PI;
+            }
+            _ if name == Some(SQRT) => {
+                self.pos += 4;
                 self.skip_ws();
                 if self.peek() != Some('(') {
                     let e = self.fail("\"(\" after sqrt").because(Reason::NeedsParentheses);

@@ -32,9 +32,9 @@ pub(super) fn starts_with_name(t: &[char], name: &str) -> bool {
 /// `None` when the span has no bracketed group with i, j or k in it.
 pub(super) fn scaled(s: &[char], span: Span) -> Option<Result<[f64; 4]>> {
     around_group(s, span, has_units).map(|r| {
-        let (factor, inner, at) = r?;
-        let mut q = hamilton(s, inner, false)?;
-        scale(&mut q, factor, at)?;
+        let scaling = r?;
+        let mut q = hamilton(s, scaling.inner, false)?;
+        scale(&mut q, &scaling)?;
         Ok(q)
     })
 }

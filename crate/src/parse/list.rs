@@ -11,16 +11,19 @@ pub(super) fn read_into(s: &[char], span: Span, count: Count, what: &str, out: &
     // Only with something around the group: `[[0, 0, 1]]` is no vector.
     if commas.len() < 2 && !is_group(s, inner) {
         if let Some(r) = around_group(s, inner, |s, g| split(s, g, Sep::Comma, true).len() > 1) {
-            let (factor, group, at) = r?;
-            let start = out.len();
+            let scaling = r?;
+            let (start, group) = (out.len(), scaling.inner);
             read_items(s, group, split(s, group, Sep::Comma, true), count, what, out)?;
-            return scale(out.get_mut(start..).unwrap_or(&mut []), factor, at);
+            return scale(out.get_mut(start..).unwrap_or(&mut []), &scaling);
         }
     }
-    read_items(s, inner, commas, count, what, out)
+    // i, j or k where three numbers are asked: a quaternion written for a vector.
+    let vector = matches!(count, Count::Exactly(3)) && has_units(s, inner);
+    read_items(s, inner, commas, count, what, out).map_err(|e| if vector { e.because(Reason::QuaternionForVector) } else { e })
 }
 
 /// The items of a list (inside its brackets), split at `commas` when there are several.
+#[inline(never)]
 fn read_items(s: &[char], inner: Span, commas: Vec<Span>, count: Count, what: &str, out: &mut Vec<f64>) -> Result<()> {
     decimal_commas(s, inner, &commas)?;
     let spaced = commas.len() < 2;
@@ -76,9 +79,10 @@ pub(super) fn rows(s: &[char], inner: Span) -> Option<Vec<Span>> {
 /// A bracketed group with a number before it and/or a divisor (or factor) after it:
 /// `(1 + i)/2`, `½(1 + i)`, `(√2/2)(1 + k)`, `(1, -1, 1)/√3`. The group is the first
 /// top-level one for which `holds` is true (groups before it are the factor's). Returns
-/// the factor, the span inside the group and where the divisor starts; `None` without
-/// such a group.
-pub(super) fn around_group(s: &[char], span: Span, holds: fn(&[char], Span) -> bool) -> Option<Result<(f64, Span, usize)>> {
+/// the factor and the divisor (divided by last, so that `(1, 1)/√2` is exactly √½), the span
+/// inside the group and where the divisor starts; `None` without such a group.
+#[inline(never)]
+pub(super) fn around_group(s: &[char], span: Span, holds: fn(&[char], Span) -> bool) -> Option<Result<Scaling>> {
     let (a, b) = trim(s, span);
     let mut i = a;
     let (open, close) = loop {
@@ -90,7 +94,7 @@ pub(super) fn around_group(s: &[char], span: Span, holds: fn(&[char], Span) -> b
         i = close + 1;
     };
     Some((|| {
-        let mut factor = 1.0;
+        let (mut factor, mut divisor) = (1.0, 1.0);
         let (pa, mut pb) = trim(s, (a, open));
         if let Some('*' | '×' | '·' | '⋅') = s.get(pb.wrapping_sub(1)).filter(|_| pb > pa) {
             pb -= 1;
@@ -113,16 +117,26 @@ pub(super) fn around_group(s: &[char], span: Span, holds: fn(&[char], Span) -> b
             if divide && k == 0.0 {
                 return Err(error_at(divisor_at, "division by zero", ": the divisor is 0", Reason::DivisionByZero));
             }
-            factor = if divide { factor / k } else { factor * k };
+            if divide { divisor = k } else { factor *= k }
         }
-        Ok((factor, (open + 1, close), divisor_at))
+        Ok(Scaling { factor, divisor, inner: (open + 1, close), at: divisor_at })
     })())
 }
 
-/// Multiplies `values` by `factor`; an error at `at` if one is no longer finite.
-pub(super) fn scale(values: &mut [f64], factor: f64, at: usize) -> Result<()> {
+/// A group with a factor before it and a divisor after it, and where the divisor is.
+pub(super) struct Scaling {
+    factor: f64,
+    divisor: f64,
+    pub(super) inner: Span,
+    at: usize,
+}
+
+/// Multiplies `values` by the factor and divides them by the divisor; an error at the
+/// divisor if one is no longer finite.
+#[inline(never)]
+pub(super) fn scale(values: &mut [f64], &Scaling { factor, divisor, at, .. }: &Scaling) -> Result<()> {
     for v in values.iter_mut() {
-        *v *= factor;
+        *v = *v * factor / divisor;
         if !v.is_finite() {
             return Err(error_at(at, "a factor too large", ": the values would not be finite", Reason::TooLarge));
         }
@@ -131,6 +145,7 @@ pub(super) fn scale(values: &mut [f64], factor: f64, at: usize) -> Result<()> {
 }
 
 /// Whether the comma at `k` stands between two digits, as a decimal comma does (`0,5`).
+#[inline(never)]
 pub(super) fn tight(s: &[char], k: usize) -> bool {
     let digit = |i: usize| s.get(i).is_some_and(char::is_ascii_digit);
     s.get(k) == Some(&',') && k > 0 && digit(k - 1) && digit(k + 1)
@@ -143,6 +158,7 @@ fn first_tight(s: &[char], (a, b): Span) -> Option<usize> {
 
 /// An error where commas separate the numbers, some with a space after them and some
 /// between digits (`(0,5, 1)`): the latter are decimal commas, so say to use a point.
+#[inline(never)]
 fn decimal_commas(s: &[char], (a, b): Span, commas: &[Span]) -> Result<()> {
     let loose = (a..b).any(|k| s.get(k) == Some(&',') && s.get(k + 1).copied().is_some_and(space));
     match first_tight(s, (a, b)) {

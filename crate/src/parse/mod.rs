@@ -11,11 +11,29 @@
 //!   written operators (`2π/3` is (2π)/3, `1/2π` is 1/(2π)); unary signs; `* / × · ÷`; `+ -`.
 //! - Whitespace may stand between any two tokens, except in whitespace-separated lists,
 //!   where it separates the numbers (so there `1 / 2` is three elements: use commas).
+//! - Functions `sin`, `cos`, `tan` (any case) take an angle: radians, or a unit inside the
+//!   argument (`cos(45°)`, `sin(π/6)`, `cos(90 deg)`). With parentheses the argument is
+//!   anything; without them (`sin 30°`, `cos 2π`) it is one signed number or implicit product
+//!   with its unit, and only `+` or `-` may follow it: `cos π/4` is an error (cos(π/4) or
+//!   (cos π)/4?), so is `sin 30° * 2`. They bind like `√`: `2 sin 30°` is 2·sin(30°), and
+//!   `cos 45° + sin 45° k` is a quaternion. Values within 1e-15 of 0, ±½, ±√½, ±√3/2, ±1
+//!   are those (`sin 30°` is 0.5, though π/6 is not exact in binary).
+//! - The inverse functions `asin` `acos` `atan` (or `arcsin` `arccos` `arctan`) give an
+//!   angle in radians, so they stand only where an angle is read (or inside the argument of
+//!   sin, cos, tan): `2acos(0.7071)` is an angle in radians whatever the default unit, and
+//!   degrees after it are an error.
+//! - A decimal comma (`0,5`: a comma between digits) is read as a point where no comma can
+//!   separate numbers: in a number, an angle, and a quaternion in Hamilton form
+//!   (`0,7071 - 0,7071j`). In lists commas separate the numbers: a list where some commas
+//!   have a space after them and others stand between digits (`(0,5, 1)`) is an error that
+//!   says to write a point; `0,0,1` is three numbers.
 //! - Values are finite: division by zero, overflow and √ of a negative number are errors.
 //! - An angle is a number with an optional unit `deg`, `°` or `rad`, in any case, with or
 //!   without a space: `90deg`, `90 °`, `π/2`, `1.57 rad`. Without a unit a default applies.
 //! - A list is numbers separated by commas or, when there is no comma, by whitespace, in at
-//!   most one pair of `[ ]` or `( )`: `0 0 1`, `[0, 0, 1]`, `(1/√2, 0, 1/√2)`.
+//!   most one pair of `[ ]` or `( )`: `0 0 1`, `[0, 0, 1]`, `(1/√2, 0, 1/√2)`; a bracketed
+//!   list with commas may have a number before it and/or a divisor after it:
+//!   `(1, -1, 1)/√3`, `1/√3 (1, -1, 1)`, `2·(0.5, 0, 0)`.
 //! - A quaternion is `w + xi + yj + zk` (terms in any order, each at most once, missing ones
 //!   0; `i`, `-k`, `√2/2 k`, `√2/2k`, `(√2/2)i`, `0.5*j`, `k/2`), also in parentheses with a
 //!   number before and/or a divisor after (`(1 + i + j + k)/2`, `(√2/2)(1 + k)`), or
@@ -28,7 +46,9 @@
 //! ## Errors
 //! Every failure to read is an [`ErrorCode::Parse`] error whose [`Error::position`] is the
 //! 0-based offset, in `char`s, of the offending character (the text's length at an
-//! unexpected end); the message names the 1-based column and what was expected. No input
+//! unexpected end); the message names the 1-based column and what was expected, and
+//! [`Error::reason`] says why as a stable [`Reason`] (with [`Error::counts`] for a wrong
+//! count), for pages that say it in their own words. No input
 //! panics: text is read as `char`s (never split inside a UTF-8 sequence) and nesting is
 //! limited to [`MAX_DEPTH`].
 //!
@@ -200,10 +220,10 @@ fn read_angle(s: &[char], whole: Span, default_unit: AngleUnit, out: &mut Vec<f6
     r.skip_ws();
     let at = r.pos;
     let degrees = match r.angle_unit() {
-        // asin, acos and atan give radians: a unit after them would say otherwise.
-        Some(_) if r.inverse_at.is_some() => {
-            let why = ": asin, acos and atan give radians, so write no unit after them";
-            return Err(error_at(at, "a unit after an inverse function", why, Reason::MisplacedAngle));
+        // asin, acos and atan give radians: degrees after them would say otherwise.
+        Some(true) if r.inverse_at.is_some() => {
+            let why = ": asin, acos and atan give radians, so write no degrees after them";
+            return Err(error_at(at, "degrees after an inverse function", why, Reason::MisplacedAngle));
         }
         Some(degrees) => degrees,
         None if r.peek().is_some_and(|c| c.is_ascii_alphabetic()) => {

@@ -320,6 +320,208 @@ fn nesting_is_bounded() {
         let _ = matrix(&text, 4);
     }
     assert_eq!(number(&format!("{}1", "-".repeat(100_001))), Ok(-1.0));
+    for text in [format!("{}1", "sin ".repeat(100_000)), format!("{}0", "acos(".repeat(100_000))] {
+        let e = angle(&text, AngleUnit::Radians).expect_err("too deep");
+        assert_eq!(e.reason, Some(Reason::TooDeep), "{}", e.message());
+    }
+}
+
+#[test]
+fn notation_of_functions_with_exact_values() {
+    let (h, r3) = (FRAC_1_SQRT_2, 3f64.sqrt());
+    for (text, value) in [
+        ("sin(30°)", 0.5),
+        ("sin 30°", 0.5),
+        ("sin30°", 0.5),
+        ("SIN(30 DEG)", 0.5),
+        ("sin(π/6)", 0.5),
+        ("cos(60°)", 0.5),
+        ("cos(pi/3)", 0.5),
+        ("cos(90°)", 0.0),
+        ("cos(π/2)", 0.0),
+        ("cos 180°", -1.0),
+        ("cos(π rad)", -1.0),
+        ("sin(-30°)", -0.5),
+        ("sin -30°", -0.5),
+        ("-sin 30°", -0.5),
+        ("cos(45°)", h),
+        ("sin(45°)", h),
+        ("sin(π/4)", h),
+        ("cos(pi/4)", h),
+        ("cos 30°", r3 / 2.0),
+        ("sin(60°)", r3 / 2.0),
+        ("tan(45°)", 1.0),
+        ("tan 60°", r3),
+        ("tan(-45°)", -1.0),
+        ("tan(0)", 0.0),
+        ("2sin(30°)", 1.0),
+        ("2 cos 60°", 1.0),
+        ("sin(30°)/2", 0.25),
+        ("sin 30° + 1", 1.5),
+        ("sin 30° - cos 60°", 0.0),
+        ("(sin 30°)/2", 0.25),
+        ("sin(1)", 1f64.sin()),
+        ("cos 1.5", 1.5f64.cos()),
+        ("sin 2π", 0.0),
+        ("cos(acos(0.25))", 0.25f64.acos().cos()),
+        ("0,5", 0.5),
+        ("-0,25", -0.25),
+        ("1,5e2", 150.0),
+        ("(0,5 + 1)", 1.5),
+    ] {
+        assert_eq!(n(text).to_bits(), value.to_bits(), "{text:?}: {}", n(text));
+    }
+}
+
+#[test]
+fn inverse_functions_give_angles_in_radians() {
+    for (text, radians) in [
+        ("acos(0.5)", 0.5f64.acos()),
+        ("arccos(0.5)", 0.5f64.acos()),
+        ("2acos(√2/2)", FRAC_PI_2),
+        ("2 arccos(0,7071)", 2.0 * 0.7071f64.acos()),
+        ("asin(1)", FRAC_PI_2),
+        ("arcsin 1", FRAC_PI_2),
+        ("atan(1)", FRAC_PI_4),
+        ("ARCTAN(1) + atan(1)", FRAC_PI_2),
+        ("2atan(1) rad", FRAC_PI_2),
+        ("2atan(1)rad", FRAC_PI_2),
+    ] {
+        for default in [AngleUnit::Radians, AngleUnit::Degrees] {
+            let a = angle(text, default).unwrap_or_else(|e| panic!("{text:?}: {e}"));
+            assert_eq!((a.radians, a.value, a.unit), (radians, radians, AngleUnit::Radians), "{text:?}");
+        }
+    }
+    let a = angle("22,5°", AngleUnit::Radians).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!((a.value, a.unit), (22.5, AngleUnit::Degrees), "a decimal comma in an angle");
+}
+
+#[test]
+fn notation_of_trigonometric_quaternions_and_scaled_vectors() {
+    let (h, r3) = (FRAC_1_SQRT_2, 1.0 / 3f64.sqrt());
+    for (text, value) in [
+        ("cos(45°) - sin(45°)j", q(h, 0.0, -h, 0.0)),
+        ("cos(pi/4) - sin(pi/4)j", q(h, 0.0, -h, 0.0)),
+        ("cos 45° + sin 45° k", q(h, 0.0, 0.0, h)),
+        ("cos(30°) + sin(30°)i", q(3f64.sqrt() / 2.0, 0.5, 0.0, 0.0)),
+        ("cos(60°) + sin(60°)·k", q(0.5, 0.0, 0.0, 3f64.sqrt() / 2.0)),
+        ("sin(30°) + sin(30°)i + sin(30°)j + sin(30°)k", q(0.5, 0.5, 0.5, 0.5)),
+        ("0,7071 - 0,7071j", q(0.7071, 0.0, -0.7071, 0.0)),
+        ("0,5 + 0,5i + 0,5j + 0,5k", q(0.5, 0.5, 0.5, 0.5)),
+        ("(1, 1, 1, 1)/2", q(0.5, 0.5, 0.5, 0.5)),
+        ("[1, 0, 0, 1]/√2", q(1.0 / 2f64.sqrt(), 0.0, 0.0, 1.0 / 2f64.sqrt())),
+        ("(cos 45°, [0, 0, sin 45°])", q(h, 0.0, 0.0, h)),
+    ] {
+        let got = quaternion(text, ComponentOrder::Wxyz).unwrap_or_else(|e| panic!("{text:?}: {e}"));
+        assert_eq!(got, value, "{text:?}");
+    }
+    for (text, value) in [
+        ("(1, -1, 1)/√3", DVec3::new(r3, -r3, r3)),
+        ("(1, -1, 1) / sqrt(3)", DVec3::new(r3, -r3, r3)),
+        ("[1, 1, 0]/√2", DVec3::new(1.0 / 2f64.sqrt(), 1.0 / 2f64.sqrt(), 0.0)),
+        ("(1,2,2)/3", DVec3::new(1.0 / 3.0, 2.0 / 3.0, 2.0 / 3.0)),
+        ("1/√3 (1, -1, 1)", DVec3::new(r3, -r3, r3)),
+        ("(1/√3)(1, -1, 1)", DVec3::new(r3, -r3, r3)),
+        ("2·(0.5, 0, 0)", DVec3::new(1.0, 0.0, 0.0)),
+        ("-(1, 0, 0)", DVec3::new(-1.0, 0.0, 0.0)),
+        ("(2, 0, 0)*0.5", DVec3::new(1.0, 0.0, 0.0)),
+        ("((3, 0, 4)/5)", DVec3::new(0.6, 0.0, 0.8)),
+        ("(sin 30°, cos 60°, cos(90°))", DVec3::new(0.5, 0.5, 0.0)),
+        ("0,0,1", DVec3::new(0.0, 0.0, 1.0)),
+    ] {
+        assert_eq!(vector(text), Ok(value), "{text:?}");
+    }
+}
+
+/// (text, position, reason)
+fn expect_reason(result: Result<impl std::fmt::Debug>, text: &str, position: usize, reason: Reason) {
+    match result {
+        Ok(v) => panic!("{text:?} read as {v:?}"),
+        Err(e) => {
+            assert_eq!((e.code, e.position, e.reason), (ErrorCode::Parse, Some(position), Some(reason)), "{text:?}: {}", e.message());
+            assert!(e.message().contains(&format!("column {}", position + 1)), "{text:?}: {}", e.message());
+        }
+    }
+}
+
+#[test]
+fn every_parse_error_has_a_reason() {
+    use Reason::*;
+    for (text, position, reason) in [
+        ("cos(", 4, UnexpectedEnd),
+        ("cos 45°)", 7, UnexpectedCharacter),
+        ("sin()", 4, UnexpectedCharacter),
+        ("cos(45°", 7, Unclosed),
+        ("cos π/4", 5, NeedsParentheses),
+        ("sin 30° * 2", 8, NeedsParentheses),
+        ("sqrt 2", 5, NeedsParentheses),
+        ("tan(90°)", 0, OutOfDomain),
+        ("2 tan 270°", 2, OutOfDomain),
+        ("acos(0.5)", 0, MisplacedAngle),
+        ("sinh(1)", 3, UnknownWord),
+        ("abc", 0, UnknownWord),
+        ("1 +", 3, UnexpectedEnd),
+        ("1 +  ", 3, UnexpectedEnd),
+        ("", 0, Empty),
+        ("   ", 3, Empty),
+        ("1/0", 2, DivisionByZero),
+        ("√(0-1)", 0, NegativeRoot),
+        ("1e400", 0, TooLarge),
+        ("0,5, 1", 3, UnexpectedCharacter),
+        ("1 #", 2, UnexpectedCharacter),
+    ] {
+        expect_reason(number(text), text, position, reason);
+    }
+    for (text, position, reason) in [
+        ("asin(2)", 0, OutOfDomain),
+        ("acos(0.5)°", 9, MisplacedAngle),
+        ("2 acos(0.5) deg", 12, MisplacedAngle),
+        ("sin(90°/3)", 7, Unclosed),
+        ("45Â°", 2, Encoding),
+        ("90 degrees", 3, UnknownWord),
+    ] {
+        expect_reason(angle(text, AngleUnit::Degrees), text, position, reason);
+    }
+    assert!(angle("45Â°", AngleUnit::Degrees).is_err_and(|e| e.message().contains("<meta charset=\"utf-8\">")));
+    for (text, position, reason) in [
+        ("(0,5, 1)", 2, DecimalComma),
+        ("0,7071, 0, 0,7071", 1, DecimalComma),
+        ("(1, -1, 1)/0", 11, DivisionByZero),
+        ("(1, -1, 1)/", 11, UnexpectedEnd),
+        ("(1, -1, 1) 3", 11, UnexpectedCharacter),
+        ("(1, 0, 0)/1e-320", 10, TooLarge),
+        ("(acos(1), 0, 0)", 1, MisplacedAngle),
+        ("1 / 2 0", 6, SpacesInList),
+        ("1 / 2", 2, SpacesInList),
+        ("[1, 2", 5, Unclosed),
+        ("√2/2 + √2/2k", 6, QuaternionForVector),
+        ("(0.5, 0.5i, 0)", 9, QuaternionForVector),
+    ] {
+        expect_reason(vector(text), text, position, reason);
+    }
+    for (text, position, reason) in [
+        ("i + i", 4, RepeatedTerm),
+        ("1 + 2i + 3", 9, RepeatedTerm),
+        ("0,5, 0,5, 0,5, 0,5", 1, DecimalComma),
+        ("cos(45°) - sin(45°)q", 19, UnknownWord),
+        ("(1 + i)/0", 8, DivisionByZero),
+    ] {
+        expect_reason(quaternion(text, ComponentOrder::Wxyz), text, position, reason);
+    }
+    let counts = |r: Result<Vec<f64>>| r.map_err(|e| (e.reason, e.counts));
+    assert_eq!(counts(list_of("1, 2, 3, 4", 3, "the vector")), Err((Some(QuaternionForVector), Some((3, 4)))));
+    assert_eq!(counts(list_of("1 2", 3, "the axis")), Err((Some(WrongCount), Some((3, 2)))));
+    assert_eq!(counts(read("1, 2, 3", Form::Quaternion(ComponentOrder::Wxyz))), Err((Some(VectorForQuaternion), Some((4, 3)))));
+    assert_eq!(counts(matrix("1 0 0; 0 1 0", 3)), Err((Some(WrongCount), Some((3, 2)))));
+}
+
+#[test]
+fn reasons_have_distinct_stable_names() {
+    for (k, r) in Reason::ALL.iter().enumerate() {
+        assert_eq!(*r as usize, k, "in order");
+        assert!(Reason::ALL.iter().filter(|o| o.name() == r.name()).count() == 1, "{}", r.name());
+    }
+    assert_eq!((Reason::UnexpectedEnd.name(), Reason::WrongCount.name()), ("unexpected-end", "wrong-count"));
 }
 
 #[test]
@@ -405,7 +607,7 @@ proptest! {
 
     #[test]
     fn grammar_like_text_reads_or_fails_cleanly(
-        text in "[0-9.eE+\\-−*/×·÷()\\[\\],; \n√πpisqrtdegradijk°]{0,40}"
+        text in "[0-9.eE+\\-−*/×·÷()\\[\\],; \n√πpisqrtdegradijk°cosntahÂ]{0,40}"
     ) {
         all_readers(&text)?;
     }
@@ -426,6 +628,43 @@ proptest! {
             Ok(v) => prop_assert_eq!(v.to_bits(), expected.to_bits(), "{}", text),
             Err(_) => prop_assert!(expected.is_infinite(), "{}", text),
         }
+    }
+
+    #[test]
+    fn sin_and_cos_of_angles_written_as_text(d in -720.0f64..720.0, x in -10.0f64..10.0) {
+        for (unit, radians) in [("°", d.to_radians()), (" deg", d.to_radians()), ("", x), (" rad", x)] {
+            let v = if unit.is_empty() || unit == " rad" { x } else { d };
+            let (c, s) = (number(&format!("cos({v}{unit})")), number(&format!("sin {v}{unit}")));
+            prop_assert!(c.is_ok() && s.is_ok(), "{} {}: {:?} {:?}", v, unit, c, s);
+            let (c, s) = (c.unwrap_or_default(), s.unwrap_or_default());
+            prop_assert!((c * c + s * s - 1.0).abs() <= 4e-15, "cos² + sin² of {}{}: {}", v, unit, c * c + s * s);
+            prop_assert!((c - radians.cos()).abs() <= 1e-14 && (s - radians.sin()).abs() <= 1e-14, "{}{}", v, unit);
+        }
+        // The rotation by d about z, as students write it, is a unit quaternion.
+        let q = quaternion(&format!("cos({}°) + sin({}°)k", d / 2.0, d / 2.0), ComponentOrder::Wxyz);
+        prop_assert!(q.is_ok_and(|q| (q.length() - 1.0).abs() <= 4e-15));
+    }
+
+    #[test]
+    fn inverse_functions_undo_the_functions(d in -89.0f64..89.0) {
+        let a = angle(&format!("asin(sin({d}°))"), AngleUnit::Degrees);
+        prop_assert!(a.is_ok_and(|a| (a.radians - d.to_radians()).abs() <= 1e-14 && a.unit == AngleUnit::Radians), "{}", d);
+        let a = angle(&format!("2 atan(tan {}°)", d / 2.0), AngleUnit::Degrees);
+        prop_assert!(a.is_ok_and(|a| (a.radians - d.to_radians()).abs() <= 1e-14), "{}", d);
+    }
+
+    #[test]
+    fn scaled_vectors_and_decimal_commas_read_as_the_plain_ones(v in prop::array::uniform3(-1e3f64..1e3), k in 1e-3f64..1e3, int in 0u32..1000, frac in "[0-9]{1,8}") {
+        let text = format!("({}, {}, {})/{k}", v[0], v[1], v[2]);
+        let got = vector(&text);
+        prop_assert!(got.is_ok(), "{}: {:?}", text, got);
+        let expected = DVec3::from_array(v) / k;
+        prop_assert!((got.unwrap_or_default() - expected).length() <= 1e-15 * expected.length().max(1.0), "{}", text);
+        prop_assert_eq!(number(&format!("{int},{frac}")), number(&format!("{int}.{frac}")));
+        prop_assert_eq!(number(&format!("-{int},{frac}i")).is_err(), true, "no unit in a number");
+        let hamilton = format!("{int},{frac} - {int},{frac}k");
+        let point = format!("{int}.{frac} - {int}.{frac}k");
+        prop_assert_eq!(quaternion(&hamilton, ComponentOrder::Wxyz), quaternion(&point, ComponentOrder::Wxyz));
     }
 
     #[test]
