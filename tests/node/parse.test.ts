@@ -6,6 +6,9 @@ import { thrown } from './thrown.js';
 import {
   QuatError,
   Quaternion,
+  PARSE_REASONS,
+  checkAnswer,
+  generateExercise,
   init,
   parseAngle,
   parseMatrix,
@@ -13,6 +16,7 @@ import {
   parseNumbers,
   parseQuaternion,
   parseVector,
+  type ParseReason,
   type QuatErrorCode,
 } from '../../web/src/index.js';
 
@@ -159,8 +163,94 @@ describe('notations', () => {
   });
 });
 
+describe('notations students write', () => {
+  beforeAll(() => init());
+
+  it('sin, cos and tan of angles with units, with the values a student means', () => {
+    const table: [string, number][] = [
+      ['sin(30°)', 0.5],
+      ['sin 30°', 0.5],
+      ['cos(pi/3)', 0.5],
+      ['cos(90deg)', 0],
+      ['cos(45°)', Math.SQRT1_2],
+      ['sin(π/4)', Math.SQRT1_2],
+      ['tan 45°', 1],
+      ['2 sin 30°', 1],
+      ['sin(1)', Math.sin(1)],
+      ['0,5', 0.5],
+    ];
+    for (const [text, value] of table) expect(parseNumber(text), text).toBe(value);
+    const q = parseQuaternion('cos(45°) - sin(45°)j');
+    expect([q.w, q.x, q.y, q.z]).toEqual([Math.SQRT1_2, 0, -Math.SQRT1_2, 0]);
+    expect(parseQuaternion('cos(pi/4) - sin(pi/4)j').equals(q)).toBe(true);
+    const comma = parseQuaternion('0,7071 - 0,7071j');
+    expect([comma.w, comma.y]).toEqual([0.7071, -0.7071]);
+    const third = 1 / Math.sqrt(3);
+    expect(parseVector('(1, -1, 1)/√3')).toEqual([third, -third, third]);
+    expect(parseAngle('2acos(0.5)', 'deg')).toEqual({ radians: 2 * Math.acos(0.5), value: 2 * Math.acos(0.5), unit: 'rad' });
+  });
+
+  it('reach the exercise checker', () => {
+    // 90° about z: q = √2/2 + √2/2 k; and 90° about z turns (1, 0, 0) into (0, 1, 0).
+    let seed = 0;
+    const find = (type: 'axis-angle-to-quaternion' | 'rotate-vector', wanted: (values: number[][]) => boolean) => {
+      for (seed = 0; seed < 5000; seed++) {
+        const ex = generateExercise(type, { seed, level: 1 });
+        if (wanted(ex.given.map((g) => g.values))) return ex;
+      }
+      throw new Error(`no ${type} problem found`);
+    };
+    const q = find('axis-angle-to-quaternion', ([axis, angle]) => axis.join() === '0,0,1' && angle[1] === 90);
+    for (const answer of ['cos(45°) + sin(45°)k', 'cos(pi/4) + sin(pi/4) k', 'cos 45° + sin 45° k', '0,7071 + 0,7071k', '(1 + k)/√2']) {
+      expect(checkAnswer(q, answer).correct, answer).toBe(true);
+    }
+    expect(checkAnswer(q, 'cos(45) + sin(45)k').diagnosis?.code, 'no unit: radians').toBe('degrees-as-radians');
+    const unreadable = checkAnswer(q, 'cos(45°');
+    expect(unreadable.parseError).toMatchObject({ part: 0, position: 7, reason: 'unclosed' });
+    const v = find('rotate-vector', ([axis, angle, p]) => axis.join() === '0,0,1' && angle[1] === 90 && p.join() === '1,0,0');
+    expect(checkAnswer(v, '(0, sin 90°, cos 90°)').correct).toBe(true);
+    expect(checkAnswer(v, '(0, 0,5, 0)').parseError?.reason).toBe('decimal-comma');
+  });
+});
+
 describe('errors', () => {
   beforeAll(() => init());
+
+  it('have a stable reason for every kind of failure, and counts for a wrong count', () => {
+    const table: [() => unknown, string, number, ParseReason][] = [
+      [() => parseNumber(''), 'empty', 0, 'empty'],
+      [() => parseNumber('1 +'), '1 +', 3, 'unexpected-end'],
+      [() => parseNumber('cos('), 'cos(', 4, 'unexpected-end'],
+      [() => parseNumber('cos 45°)'), 'cos 45°)', 7, 'unexpected-character'],
+      [() => parseNumber('sin()'), 'sin()', 4, 'unexpected-character'],
+      [() => parseNumber('abc'), 'abc', 0, 'unknown-word'],
+      [() => parseNumber('cos(45°'), 'cos(45°', 7, 'unclosed'],
+      [() => parseVector('1 2'), '1 2', 3, 'wrong-count'],
+      [() => parseVector('1, 0, 0, 0'), '1, 0, 0, 0', 9, 'quaternion-for-vector'],
+      [() => parseQuaternion('1, 0, 0'), '1, 0, 0', 7, 'vector-for-quaternion'],
+      [() => parseVector('1 / 2 0'), '1 / 2 0', 6, 'spaces-in-list'],
+      [() => parseVector('(0,5, 1)'), '(0,5, 1)', 2, 'decimal-comma'],
+      [() => parseQuaternion('i + i'), 'i + i', 4, 'repeated-term'],
+      [() => parseVector('(1, 1, 1)/0'), '(1, 1, 1)/0', 10, 'division-by-zero'],
+      [() => parseNumber('1e400'), '1e400', 0, 'too-large'],
+      [() => parseNumber('√(0-1)'), '√(0-1)', 0, 'negative-root'],
+      [() => parseAngle('acos(2)'), 'acos(2)', 0, 'out-of-domain'],
+      [() => parseNumber('cos π/4'), 'cos π/4', 5, 'needs-parentheses'],
+      [() => parseNumber('acos(0.5)'), 'acos(0.5)', 0, 'misplaced-angle'],
+      [() => parseNumber(`${'('.repeat(65)}1${')'.repeat(65)}`), '65 levels', 64, 'too-deep'],
+      [() => parseAngle('45Â°', 'deg'), '45Â°', 2, 'encoding'],
+    ];
+    expect(new Set(table.map((t) => t[3])), 'every reason is tested').toEqual(new Set(PARSE_REASONS));
+    for (const [read, text, position, reason] of table) {
+      const e = thrown(read);
+      expect([e.code, e.position, e.reason], `${text}: ${e.message}`).toEqual(['PARSE', position, reason]);
+    }
+    expect(thrown(() => parseVector('1 2')), 'counts').toMatchObject({ expected: 3, got: 2 });
+    expect(thrown(() => parseQuaternion('1, 0, 0'))).toMatchObject({ expected: 4, got: 3 });
+    expect(thrown(() => parseNumber('1 +')).expected, 'no counts without a wrong count').toBeUndefined();
+    expect(thrown(() => parseAngle('45Â°', 'deg')).message).toContain('<meta charset="utf-8">');
+    expect(thrown(() => Quaternion.fromWXYZ(0, 0, 0, 0).inverse()).reason, 'not a parse error').toBeUndefined();
+  });
 
   it('carry code PARSE, the position, and the column and what was expected in words', () => {
     const table: [() => unknown, string, number, string][] = [
@@ -296,13 +386,14 @@ describe('round trips and random text', () => {
         expect(e, JSON.stringify(text)).toBeInstanceOf(QuatError);
         expect((e as QuatError).code, JSON.stringify(text)).toBe('PARSE');
         expect((e as QuatError).position, JSON.stringify(text)).toBeLessThanOrEqual(length);
+        expect(PARSE_REASONS, JSON.stringify(text)).toContain((e as QuatError).reason);
       }
     }
   }
 
   it('random strings never throw anything but a QuatError PARSE', () => {
     fc.assert(fc.property(fc.string({ unit: 'binary', maxLength: 40 }), readsCleanly), { numRuns: 500 });
-    const grammar = fc.constantFrom(...'0123456789.eE+-−*/×·÷()[],; \n√πpisqrtdegradijk°'.split(''));
+    const grammar = fc.constantFrom(...'0123456789.eE+-−*/×·÷()[],; \n√πpisqrtdegradijk°cosntahÂ'.split(''));
     fc.assert(fc.property(fc.string({ unit: grammar, maxLength: 40 }), readsCleanly), { numRuns: 1000 });
   });
 });

@@ -14,7 +14,7 @@
  *
  * @packageDocumentation
  */
-export { QuatError, type QuatErrorCode, ERROR_CODES } from './core/errors.js';
+export { QuatError, type QuatErrorCode, ERROR_CODES, PARSE_REASONS, type ParseReason, type ParseDetail } from './core/errors.js';
 export { init, buildInfo, simdSupported, type InitOptions, type WasmSource } from './core/wasm.js';
 export {
   Quaternion,

@@ -57,6 +57,23 @@ pub fn parse_list(text: &str, count: u32) -> u32 {
     parsed(crate::parse::read(text, crate::parse::Form::List(count, "the list")))
 }
 
+/// The reason of the last parse error: 1 + its index in `crate::parse::Reason::ALL` (the
+/// order of `PARSE_REASONS` in JavaScript), or 0 if it has none.
+#[wasm_bindgen]
+pub fn last_error_reason() -> u32 {
+    super::LAST_ERROR.with(|l| l.borrow().as_ref().and_then(|e| e.reason).map_or(0, |r| r as u32 + 1))
+}
+
+/// For a wrong count in the last parse error: the count expected (`found` false) or the
+/// count found (`found` true); -1 for other errors.
+#[wasm_bindgen]
+pub fn last_error_count(found: bool) -> i32 {
+    super::LAST_ERROR.with(|l| {
+        let counts = l.borrow().as_ref().and_then(|e| e.counts);
+        counts.map_or(-1, |(expected, got)| i32::try_from(if found { got } else { expected }).unwrap_or(i32::MAX))
+    })
+}
+
 /// How many numbers the last successful `parse_*` call wrote (for `parse_list`).
 #[wasm_bindgen]
 pub fn parsed_list_len() -> u32 {

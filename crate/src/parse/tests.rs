@@ -570,6 +570,7 @@ fn well_behaved<T>(text: &str, r: Result<T>) -> std::result::Result<(), TestCase
         prop_assert_eq!(e.code, ErrorCode::Parse, "{:?}: {}", text, e);
         let len = text.chars().count();
         prop_assert!(e.position.is_some_and(|p| p <= len), "{:?}: position {:?} > {}", text, e.position, len);
+        prop_assert!(e.reason.is_some(), "{:?}: a reason for {}", text, e);
     }
     Ok(())
 }

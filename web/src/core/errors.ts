@@ -28,6 +28,63 @@ export const ERROR_CODES: readonly QuatErrorCode[] = [
 ];
 
 /**
+ * Why a text could not be read (`QuatError.reason` of a `PARSE` error), so that a page can
+ * say it in its own words; the message stays the precise one. Defined by the core
+ * (crate/src/parse/errors.rs `Reason`):
+ * - `'empty'`: nothing but whitespace;
+ * - `'unexpected-end'`: the text ends where more is needed (`'1 +'`);
+ * - `'unexpected-character'`: a character that cannot stand there;
+ * - `'unknown-word'`: a word that is no number, constant, function or unit (`'90 degrees'`);
+ * - `'unclosed'`: a `(` or `[` that is not closed;
+ * - `'wrong-count'`: too many or too few numbers or rows (`expected` and `got` say how many);
+ * - `'quaternion-for-vector'`: four numbers, or i, j, k, where a vector is asked;
+ * - `'vector-for-quaternion'`: three numbers where a quaternion is asked;
+ * - `'spaces-in-list'`: numbers separated by spaces that look like one expression (`'1 / 2 0'`);
+ * - `'decimal-comma'`: a comma between digits where commas separate the numbers (`'(0,5, 1)'`);
+ * - `'repeated-term'`: the real part, i, j or k written twice;
+ * - `'division-by-zero'`, `'too-large'` (beyond ±1.8e308), `'negative-root'` (√ of a negative number);
+ * - `'out-of-domain'`: asin or acos of a number outside [−1, 1], tan of 90°;
+ * - `'needs-parentheses'`: a function whose argument needs them (`'sqrt 2'`, `'cos π/4'`);
+ * - `'misplaced-angle'`: an inverse function where no angle is asked, or degrees after one;
+ * - `'too-deep'`: more than 64 levels of parentheses, roots and functions;
+ * - `'encoding'`: UTF-8 text read in another encoding (`'45Â°'` for `'45°'`: a page without
+ *   `<meta charset="utf-8">`).
+ */
+export type ParseReason = (typeof PARSE_REASONS)[number];
+
+/** Every {@link ParseReason}, in the core's order. */
+export const PARSE_REASONS = [
+  'empty',
+  'unexpected-end',
+  'unexpected-character',
+  'unknown-word',
+  'unclosed',
+  'wrong-count',
+  'quaternion-for-vector',
+  'vector-for-quaternion',
+  'spaces-in-list',
+  'decimal-comma',
+  'repeated-term',
+  'division-by-zero',
+  'too-large',
+  'negative-root',
+  'out-of-domain',
+  'needs-parentheses',
+  'misplaced-angle',
+  'too-deep',
+  'encoding',
+] as const;
+
+/** The machine-readable detail of a `PARSE` error: its reason and, for a wrong count, the counts. */
+export interface ParseDetail {
+  readonly reason: ParseReason;
+  /** For a wrong count: how many numbers (or rows) were expected. */
+  readonly expected?: number;
+  /** For a wrong count: how many were found. */
+  readonly got?: number;
+}
+
+/**
  * The one error type of quatlab: `code` is stable (switch on it), `message` names the bad
  * value.
  *
@@ -47,10 +104,20 @@ export class QuatError extends Error {
    */
   declare readonly position?: number;
 
-  constructor(code: QuatErrorCode, message: string, position?: number) {
+  /** For `PARSE` errors: why the text could not be read (see {@link ParseReason}). Absent for other errors. */
+  declare readonly reason?: ParseReason;
+
+  /** For a `'wrong-count'` (or `'quaternion-for-vector'` …) `PARSE` error: how many numbers were expected. */
+  declare readonly expected?: number;
+
+  /** For a `'wrong-count'` (or `'quaternion-for-vector'` …) `PARSE` error: how many were found. */
+  declare readonly got?: number;
+
+  constructor(code: QuatErrorCode, message: string, position?: number, detail?: ParseDetail) {
     super(message);
     this.name = 'QuatError';
     this.code = code;
     if (position !== undefined) this.position = position;
+    if (detail) Object.assign(this, detail);
   }
 }

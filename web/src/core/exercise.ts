@@ -1,7 +1,7 @@
 // Exercises: generation, checking and diagnosis run in the core (crate/src/exercise.rs);
 // this layer adds the words: the prompt, the labels, and the explanation of each mistake.
 import * as glue from '../generated/quatlab_text.js';
-import { QuatError } from './errors.js';
+import { type ParseDetail, QuatError } from './errors.js';
 import { textModule } from './wasm.js';
 
 const exercise_check = textModule.guard(glue.exercise_check);
@@ -176,15 +176,16 @@ export interface CheckResult {
   /**
    * Set when an answer could not be read: nothing was checked, and it should not count
    * as an attempt. `part` is the index of the answer; `position` the 0-based code point
-   * offset in it.
+   * offset in it; `reason` (and `expected`, `got` for a wrong count) say why, for messages
+   * in other words.
    */
-  parseError?: { part: number; message: string; position?: number };
+  parseError?: { part: number; message: string; position?: number } & Partial<ParseDetail>;
 }
 
 /** How an answer was read: its values and a plain-text rendering, or where reading failed. */
 export type AnswerPreview =
   | { ok: true; values: number[]; text: string }
-  | { ok: false; message: string; position?: number };
+  | ({ ok: false; message: string; position?: number } & Partial<ParseDetail>);
 
 /** Options of {@link generateExercise}. */
 export interface ExerciseOptions {
@@ -308,7 +309,7 @@ function preview(data: CoreExercise, text: string, part: number): AnswerPreview 
   const status = exercise_read(p.answer, p.order === 'xyzw', text);
   if (status !== 0) {
     const e = textModule.error(status);
-    return { ok: false, message: e.message, position: e.position };
+    return { ok: false, message: e.message, position: e.position, reason: e.reason, expected: e.expected, got: e.got };
   }
   const values = Array.from(textModule.results().subarray(0, textModule.get().parsed_list_len()));
   return { ok: true, values, text: showValues(p.answer, values) };
@@ -365,7 +366,7 @@ export function checkAnswer(exercise: Exercise, answer: string | readonly string
   for (let k = 0; k < data.parts.length; k++) {
     const read = preview(data, strings[k] ?? '', k);
     if (!read.ok) {
-      return { correct: false, score: 0, diagnoses: [], remarks: [], parts: [], parseError: { part: k, message: read.message, position: read.position } };
+      return { correct: false, score: 0, diagnoses: [], remarks: [], parts: [], parseError: { part: k, message: read.message, position: read.position, reason: read.reason, expected: read.expected, got: read.got } };
     }
   }
   const raw = exercise_check(data.type, data.seed, data.level, data.mode, strings.join('\u001e')) as CorePart[] | undefined;

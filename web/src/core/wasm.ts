@@ -8,7 +8,7 @@ import initTextGlue, {
   __quatlab_reinit as reinitText,
   last_error_message as textErrorMessage,
 } from '../generated/quatlab_text.js';
-import { ERROR_CODES, QuatError } from './errors.js';
+import { ERROR_CODES, PARSE_REASONS, type ParseDetail, QuatError } from './errors.js';
 import { wasmFiles } from './wasm-files.js';
 
 /** Where a .wasm comes from: a URL, a fetch `Response`, bytes, or a compiled module. */
@@ -35,6 +35,9 @@ interface RawModule {
   scratch_ptr(): number;
   last_error_code(): number;
   last_error_position(): number;
+  /** The text module only: the reason of a parse error (1 + its index in PARSE_REASONS, 0 for none), and its counts. */
+  last_error_reason?(): number;
+  last_error_count?(found: number): number;
 }
 
 /**
@@ -112,8 +115,10 @@ class Module<E extends RawModule> {
 
   /** The error the module recorded with status `code` (with its position in the text read, if any). */
   error(code: number = this.get().last_error_code()): QuatError {
-    const position = this.get().last_error_position();
-    return new QuatError(ERROR_CODES[code - 1] ?? 'INVALID_ARGUMENT', showNumbers(this.guard(this.errorMessage)()), position >= 0 ? position : undefined);
+    const raw = this.get();
+    const position = raw.last_error_position();
+    const message = showNumbers(this.guard(this.errorMessage)());
+    return new QuatError(ERROR_CODES[code - 1] ?? 'INVALID_ARGUMENT', message, position >= 0 ? position : undefined, parseDetail(raw));
   }
 
   /** Throws the module's error unless `status` is 0 (success). */
@@ -266,6 +271,14 @@ export function core(): InitOutput {
 /** The core's f64 results area of the last operation. */
 export function results(): Float64Array {
   return coreModule.results();
+}
+
+/** The reason (and counts) of the module's last error, if it is a parse error with one. */
+function parseDetail(raw: RawModule): ParseDetail | undefined {
+  const reason = PARSE_REASONS[(raw.last_error_reason?.() ?? 0) - 1];
+  if (!reason) return undefined;
+  const [expected, got] = [raw.last_error_count?.(0) ?? -1, raw.last_error_count?.(1) ?? -1];
+  return { reason, ...(expected >= 0 ? { expected, got } : {}) };
 }
 
 // The core writes each number of a message as \u0001 + the f64's 16 hex bits + \u0001, so

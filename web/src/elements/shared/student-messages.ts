@@ -1,0 +1,96 @@
+// Why a typed answer or attribute could not be read, in words a student understands: no
+// column numbers and no codes (the element highlights the place from `position`). The
+// core's messages stay precise for developers; this reads the stable `reason` of a PARSE
+// error (crate/src/parse/errors.rs) and the text itself, never the message's wording.
+import type { ParseReason } from '../../core/errors.js';
+
+/** What a failed read says: a `QuatError`, an `AnswerPreview` with `ok: false`, or a `CheckResult.parseError`. */
+export interface ReadFailure {
+  readonly message: string;
+  /** 0-based code point offset in the text. */
+  readonly position?: number;
+  readonly reason?: ParseReason;
+  readonly expected?: number;
+  readonly got?: number;
+}
+
+const FUNCTION = /(sqrt|a(?:rc)?(?:sin|cos|tan)|sin|cos|tan)\s*$/i;
+const INVISIBLE = /[\p{Cc}\p{Cf}\p{Z}]/u;
+
+/** The message for each reason, from the text (as code points) and where reading stopped. */
+const MESSAGES: Record<ParseReason, (chars: string[], at: number, e: ReadFailure) => string> = {
+  empty: () => 'Type an answer first.',
+  'unexpected-end': (chars, at) => {
+    const last = chars.slice(0, at).join('').trimEnd().slice(-1);
+    return last ? `Looks unfinished after '${last}'.` : 'Type an answer first.';
+  },
+  'unexpected-character': (chars, at) => {
+    const c = chars[at] ?? '';
+    if (INVISIBLE.test(c)) return 'There is an invisible character here: delete it and type that part again.';
+    return `'${c}' does not belong here.`;
+  },
+  'unknown-word': (chars, at) => {
+    const word = /^\p{L}+/u.exec(chars.slice(at).join(''))?.[0] ?? chars[at] ?? '';
+    return `“${word}” is not something I can read. Use numbers, π, √, sin, cos, tan, ° or rad, and i, j, k in a quaternion.`;
+  },
+  unclosed: (chars, at) => `A '${opener(chars, at)}' is not closed: add '${opener(chars, at) === '[' ? ']' : ')'}'.`,
+  'wrong-count': (chars, _at, e) => {
+    const what = / rows? for /.test(e.message) ? 'rows' : 'numbers';
+    const counts = e.expected !== undefined ? ` This has ${e.got}, and ${e.expected} are needed.` : '';
+    const comma = (e.got ?? 0) > (e.expected ?? 0) && /\d,\d/.test(chars.join('')) ? ' Write decimals with a point (0.5, not 0,5).' : '';
+    return `The number of ${what} is not right.${counts}${comma}`;
+  },
+  'quaternion-for-vector': () => 'A vector has three numbers: this looks like a quaternion.',
+  'vector-for-quaternion': () => 'A quaternion has four numbers (w, x, y, z): this looks like a vector.',
+  'spaces-in-list': () => 'Separate the numbers with commas: with only spaces between them, 1 / 2 would be three numbers.',
+  'decimal-comma': () => 'Write decimals with a point (0.5, not 0,5): here commas separate the numbers.',
+  'repeated-term': (chars, at) => {
+    const unit = chars[at];
+    return unit === 'i' || unit === 'j' || unit === 'k'
+      ? `'${unit}' appears twice: add those terms into one.`
+      : 'The real part appears twice: add those numbers into one.';
+  },
+  'division-by-zero': () => 'This divides by zero.',
+  'too-large': () => 'This number is too large.',
+  'negative-root': () => 'This takes the square root of a negative number.',
+  'out-of-domain': (chars, at) =>
+    /^tan/i.test(chars.slice(at).join(''))
+      ? 'tan is not defined at 90° (where cos is 0).'
+      : 'asin and acos take a number from −1 to 1.',
+  'needs-parentheses': (chars, at) => {
+    const name = FUNCTION.exec(chars.slice(0, at).join('').replace(/[^a-z\s]+$/i, ''))?.[1]?.toLowerCase();
+    return name === 'sqrt'
+      ? 'Put what sqrt takes in parentheses: sqrt(2).'
+      : 'Put the angle in parentheses: cos(π/4), not cos π/4, which could also mean (cos π)/4.';
+  },
+  'misplaced-angle': () => 'asin, acos and atan give an angle in radians: use them only where an angle is asked, and without °.',
+  'too-deep': () => 'Too many brackets inside each other.',
+  encoding: (chars, at) =>
+    `“${chars.slice(at, at + 2).join('')}” is text read in the wrong encoding: the page is probably missing <meta charset="utf-8">. Writing deg instead of ° avoids it.`,
+};
+
+/** The bracket that is still open at `at`. */
+function opener(chars: string[], at: number): string {
+  const open: string[] = [];
+  for (const c of chars.slice(0, at)) {
+    if (c === '(' || c === '[') open.push(c);
+    else if (c === ')' || c === ']') open.pop();
+  }
+  return open.at(-1) ?? '(';
+}
+
+/**
+ * Says why `text` could not be read in plain words, for the element to show instead of the
+ * precise message (which names columns): e.g. "Looks unfinished after '+'.", "A vector
+ * has three numbers: this looks like a quaternion.", "Type an answer first.". Keep
+ * highlighting `failure.position` beside it.
+ *
+ * @param failure - the error of reading `text`: a `QuatError` of code `PARSE`, an
+ *   `AnswerPreview` with `ok: false`, or `CheckResult.parseError`.
+ * @param text - the text that was read.
+ */
+export function studentMessage(failure: ReadFailure, text: string): string {
+  const chars = [...text];
+  const say = failure.reason && MESSAGES[failure.reason];
+  return say ? say(chars, Math.min(failure.position ?? chars.length, chars.length), failure) : 'This cannot be read here: check what you typed.';
+}
