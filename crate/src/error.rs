@@ -77,11 +77,9 @@ pub struct Error {
     /// Unicode scalar values (`char`s, not bytes), equal to the length at an unexpected end.
     /// `None` for errors that are not about a text.
     pub position: Option<usize>,
-    /// Why a [`ErrorCode::Parse`] error happened, for messages in other words (`None` for
-    /// other errors).
-    pub reason: Option<crate::parse::Reason>,
-    /// For a wrong count: the count expected and the count found.
-    pub counts: Option<(usize, usize)>,
+    /// Why a [`ErrorCode::Parse`] error happened, and the counts of a wrong count (`None` for
+    /// other errors); see [`Error::reason`]. Boxed, so that every `Result` stays as small.
+    pub detail: Option<Box<crate::parse::Detail>>,
     text: String,
 }
 
@@ -89,21 +87,14 @@ impl Error {
     /// An error with a message; numbers in it should be formatted as [`Num`].
     #[must_use]
     pub fn new(code: ErrorCode, message: impl Into<String>) -> Self {
-        Error { code, position: None, reason: None, counts: None, text: message.into() }
+        Error { code, position: None, detail: None, text: message.into() }
     }
 
     /// A [`ErrorCode::Parse`] error at `position` (0-based, in `char`s) of the text read;
     /// the message should name the place in words too (its 1-based column).
     #[must_use]
     pub fn parse_at(position: usize, message: impl Into<String>) -> Self {
-        Error { code: ErrorCode::Parse, position: Some(position), reason: None, counts: None, text: message.into() }
-    }
-
-    /// The same error with a [`Error::reason`].
-    #[must_use]
-    pub fn because(mut self, reason: crate::parse::Reason) -> Self {
-        self.reason = Some(reason);
-        self
+        Error { code: ErrorCode::Parse, position: Some(position), detail: None, text: message.into() }
     }
 
     /// The message, with every number shown as JavaScript shows it.

@@ -389,7 +389,7 @@ fn notation_table_for_angles_vectors_and_matrices() {
     ] {
         if answer.contains("0,5") {
             let e = check(&ex, &[answer]).unwrap_err();
-            assert_eq!((e.position, e.reason), (Some(5), Some(quatlab::parse::Reason::DecimalComma)), "{answer}: {e}");
+            assert_eq!((e.position, e.reason()), (Some(5), Some(quatlab::parse::Reason::DecimalComma)), "{answer}: {e}");
             continue;
         }
         assert_eq!(verdict(&ex, answer), (correct, code), "{answer}");

@@ -61,7 +61,7 @@ pub fn parse_list(text: &str, count: u32) -> u32 {
 /// order of `PARSE_REASONS` in JavaScript), or 0 if it has none.
 #[wasm_bindgen]
 pub fn last_error_reason() -> u32 {
-    super::LAST_ERROR.with(|l| l.borrow().as_ref().and_then(|e| e.reason).map_or(0, |r| r as u32 + 1))
+    super::LAST_ERROR.with(|l| l.borrow().as_ref().and_then(Error::reason).map_or(0, |r| r as u32 + 1))
 }
 
 /// For a wrong count in the last parse error: the count expected (`found` false) or the
@@ -69,7 +69,7 @@ pub fn last_error_reason() -> u32 {
 #[wasm_bindgen]
 pub fn last_error_count(found: bool) -> i32 {
     super::LAST_ERROR.with(|l| {
-        let counts = l.borrow().as_ref().and_then(|e| e.counts);
+        let counts = l.borrow().as_ref().and_then(Error::counts);
         counts.map_or(-1, |(expected, got)| i32::try_from(if found { got } else { expected }).unwrap_or(i32::MAX))
     })
 }

@@ -100,6 +100,34 @@ const REASON_NAMES: [&str; 19] = [
     "encoding",
 ];
 
+/// Why a text could not be read, and for a wrong count the counts (expected, found).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Detail {
+    pub reason: Reason,
+    pub counts: Option<(usize, usize)>,
+}
+
+impl Error {
+    /// Why a [`ErrorCode::Parse`] error happened, for messages in other words.
+    #[must_use]
+    pub fn reason(&self) -> Option<Reason> {
+        self.detail.as_ref().map(|d| d.reason)
+    }
+
+    /// For a wrong count: the count expected and the count found.
+    #[must_use]
+    pub fn counts(&self) -> Option<(usize, usize)> {
+        self.detail.as_ref().and_then(|d| d.counts)
+    }
+
+    /// The same error with `reason` (and the counts it had).
+    #[must_use]
+    pub(crate) fn because(mut self, reason: Reason) -> Self {
+        self.detail = Some(Box::new(Detail { reason, counts: self.counts() }));
+        self
+    }
+}
+
 const ENCODING_HINT: &str =
     " — this looks like UTF-8 text read in another encoding: is the page missing <meta charset=\"utf-8\">?";
 
@@ -204,7 +232,7 @@ pub(super) fn wrong_count(items: &[Span], count: Count, noun: &str, what: &str, 
         (_, "number", 4, 3, "") => Reason::VectorForQuaternion,
         _ => Reason::WrongCount,
     };
-    let mut e = Error::parse_at(pos, message).because(reason);
-    e.counts = Some((limit, items.len()));
+    let mut e = Error::parse_at(pos, message);
+    e.detail = Some(Box::new(Detail { reason, counts: Some((limit, items.len())) }));
     e
 }

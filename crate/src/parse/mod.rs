@@ -70,7 +70,7 @@ mod span;
 #[cfg(test)]
 mod tests;
 
-pub use self::errors::Reason;
+pub use self::errors::{Detail, Reason};
 use self::{decimal::*, errors::*, expr::*, hamilton::*, list::*, span::*};
 
 /// The deepest nesting of parentheses and roots in one expression.

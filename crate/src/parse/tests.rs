@@ -322,7 +322,7 @@ fn nesting_is_bounded() {
     assert_eq!(number(&format!("{}1", "-".repeat(100_001))), Ok(-1.0));
     for text in [format!("{}1", "sin ".repeat(100_000)), format!("{}0", "acos(".repeat(100_000))] {
         let e = angle(&text, AngleUnit::Radians).expect_err("too deep");
-        assert_eq!(e.reason, Some(Reason::TooDeep), "{}", e.message());
+        assert_eq!(e.reason(), Some(Reason::TooDeep), "{}", e.message());
     }
 }
 
@@ -438,7 +438,7 @@ fn expect_reason(result: Result<impl std::fmt::Debug>, text: &str, position: usi
     match result {
         Ok(v) => panic!("{text:?} read as {v:?}"),
         Err(e) => {
-            assert_eq!((e.code, e.position, e.reason), (ErrorCode::Parse, Some(position), Some(reason)), "{text:?}: {}", e.message());
+            assert_eq!((e.code, e.position, e.reason()), (ErrorCode::Parse, Some(position), Some(reason)), "{text:?}: {}", e.message());
             assert!(e.message().contains(&format!("column {}", position + 1)), "{text:?}: {}", e.message());
         }
     }
@@ -508,7 +508,7 @@ fn every_parse_error_has_a_reason() {
     ] {
         expect_reason(quaternion(text, ComponentOrder::Wxyz), text, position, reason);
     }
-    let counts = |r: Result<Vec<f64>>| r.map_err(|e| (e.reason, e.counts));
+    let counts = |r: Result<Vec<f64>>| r.map_err(|e| (e.reason(), e.counts()));
     assert_eq!(counts(list_of("1, 2, 3, 4", 3, "the vector")), Err((Some(QuaternionForVector), Some((3, 4)))));
     assert_eq!(counts(list_of("1 2", 3, "the axis")), Err((Some(WrongCount), Some((3, 2)))));
     assert_eq!(counts(read("1, 2, 3", Form::Quaternion(ComponentOrder::Wxyz))), Err((Some(VectorForQuaternion), Some((4, 3)))));
@@ -570,7 +570,7 @@ fn well_behaved<T>(text: &str, r: Result<T>) -> std::result::Result<(), TestCase
         prop_assert_eq!(e.code, ErrorCode::Parse, "{:?}: {}", text, e);
         let len = text.chars().count();
         prop_assert!(e.position.is_some_and(|p| p <= len), "{:?}: position {:?} > {}", text, e.position, len);
-        prop_assert!(e.reason.is_some(), "{:?}: a reason for {}", text, e);
+        prop_assert!(e.reason().is_some(), "{:?}: a reason for {}", text, e);
     }
     Ok(())
 }

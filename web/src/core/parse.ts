@@ -50,10 +50,18 @@ function values(status: number, n: number): number[] {
  * `√` takes the one number or parenthesis after it (`√2/2` is (√2)/2), and implicit
  * multiplication binds tighter than `/` (`2π/3` is (2π)/3, `1/2π` is 1/(2π)).
  *
+ * `sin`, `cos` and `tan` take an angle, in radians unless the argument has a unit:
+ * `cos(45°)`, `sin(π/6)`, `cos(90 deg)`. Without parentheses the argument is one number
+ * with its unit (`sin 30°`, `2 cos 60°`), and only `+` or `-` may follow it (`cos π/4` is an
+ * error: cos(π/4) or (cos π)/4?). Results within 1e-15 of 0, ±½, ±√½, ±√3/2 or ±1 are those
+ * exactly (`sin 30°` is 0.5). A decimal comma is a point here: `0,5` is 0.5. The inverse
+ * functions (`asin`, `acos`, `atan`) give angles: see {@link parseAngle}.
+ *
  * @example parseNumber('√2/2') // 0.7071067811865476
  * @throws QuatError `PARSE` (with `position`, the 0-based code point offset of the offending
- *   character; the message names its column) for text that is not a number, a division by
- *   zero or a result beyond ±1.8e308; `INVALID_ARGUMENT` if `text` is not a string.
+ *   character, the message naming its column, and `reason`, a stable `ParseReason`)
+ *   for text that is not a number, a division by zero or a result beyond ±1.8e308;
+ *   `INVALID_ARGUMENT` if `text` is not a string.
  */
 export function parseNumber(text: string): number {
   return values(parse_number(asText(text)), 1)[0];
@@ -62,7 +70,9 @@ export function parseNumber(text: string): number {
 /**
  * Reads an angle: a number (as {@link parseNumber}) with an optional unit `deg`, `°` or
  * `rad`, in any case, with or without a space: `'90deg'`, `'90 °'`, `'π/2'`, `'1.57 rad'`.
- * A number without a unit is in `defaultUnit`.
+ * A number without a unit is in `defaultUnit`. `asin`, `acos`, `atan` (or `arcsin` …) give
+ * radians, so an angle with one of them is in radians whatever `defaultUnit` is:
+ * `'2acos(0.7071)'`; degrees written after one are an error.
  *
  * @example parseAngle('90°') // { radians: 1.5707963267948966, value: 90, unit: 'deg' }
  * @throws QuatError `PARSE` (with `position`) for an unreadable number or an unknown unit;
@@ -81,7 +91,10 @@ export function parseAngle(text: string, defaultUnit: AngleUnit = 'rad'): Parsed
  * Reads a list of numbers (each as {@link parseNumber}) separated by commas or, when there
  * is no comma, by whitespace, in at most one pair of `[ ]` or `( )`: `'0 0 1'`,
  * `'[0, 0, 1]'`, `'(1/√2, 0, 1/√2)'`. Numbers separated by whitespace cannot contain
- * spaces (`'1 / 2'` is three elements there); use commas for those.
+ * spaces (`'1 / 2'` is three elements there); use commas for those. A bracketed list with
+ * commas may have a number before it and/or a divisor after it: `'(1, -1, 1)/√3'`. Commas
+ * separate the numbers, so a decimal comma among them (`'(0,5, 1)'`) is an error with
+ * reason `'decimal-comma'`; `'0,0,1'` is three numbers.
  *
  * @param count - how many numbers the text must hold (1–16); by default any count from 1 to 16.
  * @throws QuatError `PARSE` (with `position`) for an unreadable number or a wrong count
@@ -116,6 +129,8 @@ export function parseVector(text: string): [number, number, number] {
  *   `'-k'`, `'√2/2 + √2/2 k'`, `'(√2/2)i'`, `'0.5*j'`, `'√3/2 + k/2'`;
  * - the same in parentheses, times a number before it and/or divided after it:
  *   `'(1 + i + j + k)/2'`, `'(√2/2)(1 + k)'`, `'0.5(1 - j)'`;
+ * - with sin and cos of angles and decimal commas: `'cos(45°) - sin(45°)j'`,
+ *   `'cos 45° + sin 45° k'`, `'0,7071 - 0,7071j'`;
  * - `(s, [x, y, z])` or `(s, (x, y, z))`: the scalar and the vector part;
  * - a plain list of four numbers, read in `listOrder` (`'wxyz'`: w first, display order;
  *   `'xyzw'`: w last, three.js and buffer order): `'1 0 0 0'`, `'[0.5, 0.5, -0.5, 0.5]'`.
