@@ -383,15 +383,16 @@ describe('round trips and random text', () => {
       try {
         read();
       } catch (e) {
-        expect(e, JSON.stringify(text)).toBeInstanceOf(QuatError);
-        expect((e as QuatError).code, JSON.stringify(text)).toBe('PARSE');
-        expect((e as QuatError).position, JSON.stringify(text)).toBeLessThanOrEqual(length);
-        expect(PARSE_REASONS, JSON.stringify(text)).toContain((e as QuatError).reason);
+        // Plain comparisons: an expect() per field made the 12,000 reads slow.
+        const { code, position, reason } = e instanceof QuatError ? e : ({} as Partial<QuatError>);
+        if (code !== 'PARSE' || !(position !== undefined && position <= length) || !PARSE_REASONS.some((r) => r === reason)) {
+          throw new Error(`${JSON.stringify(text)}: expected a QuatError PARSE with a position within the text and a reason, got ${String(e)} (${code}, ${position}, ${reason})`);
+        }
       }
     }
   }
 
-  it('random strings never throw anything but a QuatError PARSE', () => {
+  it('random strings never throw anything but a QuatError PARSE', { timeout: 30_000 }, () => {
     fc.assert(fc.property(fc.string({ unit: 'binary', maxLength: 40 }), readsCleanly), { numRuns: 500 });
     const grammar = fc.constantFrom(...'0123456789.eE+-−*/×·÷()[],; \n√πpisqrtdegradijk°cosntahÂ'.split(''));
     fc.assert(fc.property(fc.string({ unit: grammar, maxLength: 40 }), readsCleanly), { numRuns: 1000 });
