@@ -31,7 +31,9 @@ fn snap(v: f64) -> f64 {
 fn evaluate(k: usize, x: f64) -> f64 {
     let (sin, cos) = (snap(x.sin()), snap(x.cos()));
     match k {
-        0 | 3 => x.asin(),
+        // asin through atan2, which the text module has already (libm's asin would add
+        // 0.3 KB gzipped); (1 − x)(1 + x) keeps 1 − x² exact near ±1.
+        0 | 3 => x.atan2(((1.0 - x) * (1.0 + x)).sqrt()),
         1 | 4 => x.acos(),
         2 | 5 => x.atan(),
         SIN => sin,

@@ -647,7 +647,11 @@ proptest! {
     }
 
     #[test]
-    fn inverse_functions_undo_the_functions(d in -89.0f64..89.0) {
+    fn inverse_functions_undo_the_functions(d in -89.0f64..89.0, x in -1.0f64..=1.0) {
+        for (name, expected) in [("asin", x.asin()), ("acos", x.acos()), ("atan", x.atan())] {
+            let a = angle(&format!("{name}({x})"), AngleUnit::Radians);
+            prop_assert!(a.as_ref().is_ok_and(|a| (a.radians - expected).abs() <= 4e-16 * expected.abs().max(1.0)), "{}({}): {:?}", name, x, a);
+        }
         let a = angle(&format!("asin(sin({d}°))"), AngleUnit::Degrees);
         prop_assert!(a.is_ok_and(|a| (a.radians - d.to_radians()).abs() <= 1e-14 && a.unit == AngleUnit::Radians), "{}", d);
         let a = angle(&format!("2 atan(tan {}°)", d / 2.0), AngleUnit::Degrees);
