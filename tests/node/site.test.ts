@@ -55,7 +55,7 @@ describe('site code samples', () => {
   });
 
   it('the script tags in the html samples load a file that the package ships', () => {
-    const shipped = new Set(['quatlab-embed.js']);
+    const shipped = new Set(['quatlab-embed.js', 'quatlab-embed-classic.js']);
     for (const s of samples.filter((x) => x.lang === 'html')) {
       for (const m of s.code.matchAll(/<script[^>]*src="([^"]+)"/g)) {
         expect(shipped.has(m[1]) && existsSync(join(root, 'dist', m[1])), `${s.page}: <script src="${m[1]}"> is dist/${m[1]}`).toBe(true);

@@ -5,7 +5,10 @@
 //                          fonts the derivations use) and the core, the .wasm inlined;
 //   dist/embed.html        the iframe embed page (state in the query), with
 //   dist/embed-page.js     its script, which imports ./quatlab-embed.js (no inline script,
-//                          so the page works under a strict Content-Security-Policy).
+//                          so the page works under a strict Content-Security-Policy);
+//   dist/quatlab-embed-classic.js  the same bundle as a classic script (global `quatlab`),
+//                          for a page opened from disk: browsers refuse module scripts
+//                          from file: URLs, not classic ones (the course kit's template).
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -38,18 +41,28 @@ await build({
   },
 });
 
-await build({
-  ...common,
-  build: {
-    outDir: 'dist',
-    emptyOutDir: false,
-    minify: true,
-    sourcemap: true,
-    lib: { entry: 'web/src/embed.ts', formats: ['es'], fileName: () => 'quatlab-embed.js' },
-  },
-  // Library builds inline every asset: let the embed carry one .wasm, not both.
-  resolve: { alias: [{ find: /^\.\/wasm-files\.js$/, replacement: path.join(root, 'web/src/embed-wasm-files.ts') }] },
-});
+// A classic script has no import.meta: its URL is document.currentScript's while it first
+// runs (share.ts looks for embed.html beside it; the .wasm is inlined and needs no URL).
+// And it is decoded in the page's encoding (a module is always UTF-8): all ASCII, it reads
+// the same on a page saved without <meta charset>.
+const classicIntro = 'var __quatlab_script_url = document.currentScript && document.currentScript.src || document.baseURI;';
+for (const [format, fileName] of [['es', 'quatlab-embed.js'], ['iife', 'quatlab-embed-classic.js']]) {
+  const classic = format === 'iife';
+  await build({
+    ...common,
+    define: classic ? { 'import.meta.url': '__quatlab_script_url' } : {},
+    build: {
+      outDir: 'dist',
+      emptyOutDir: false,
+      minify: true,
+      sourcemap: true,
+      lib: { entry: 'web/src/embed.ts', formats: [format], name: 'quatlab', fileName: () => fileName },
+      rollupOptions: { output: classic ? { intro: classicIntro, charset: 'ascii' } : {} },
+    },
+    // Library builds inline every asset: let the embed carry one .wasm, not both.
+    resolve: { alias: [{ find: /^\.\/wasm-files\.js$/, replacement: path.join(root, 'web/src/embed-wasm-files.ts') }] },
+  });
+}
 
 await build({
   ...common,

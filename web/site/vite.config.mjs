@@ -6,6 +6,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { defineConfig } from 'vite';
+import { KIT_NAME, courseKitZip } from '../scripts/course-kit.mjs';
 import { fillReferences } from '../scripts/reference.mjs';
 import { navHtml } from './nav.mjs';
 
@@ -44,12 +45,28 @@ function sitePages() {
   };
 }
 
+/** The course kit (web/scripts/course-kit.mjs), offered on Get started: built with the site, served by `npm start`. */
+function courseKit() {
+  return {
+    name: 'quatlab-course-kit',
+    configureServer(server) {
+      server.middlewares.use(`/${KIT_NAME}`, (_req, res) => {
+        res.setHeader('content-type', 'application/zip');
+        res.end(courseKitZip());
+      });
+    },
+    generateBundle() {
+      this.emitFile({ type: 'asset', fileName: KIT_NAME, source: courseKitZip() });
+    },
+  };
+}
+
 export default defineConfig({
   root: site,
   // Relative asset URLs: the built site works from any folder (a GitHub Pages project site).
   base: './',
   publicDir: false,
-  plugins: [sitePages()],
+  plugins: [sitePages(), courseKit()],
   server: { fs: { allow: [root] } },
   build: {
     outDir: path.join(root, 'dist-site'),
