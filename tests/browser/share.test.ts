@@ -50,6 +50,9 @@ async function copied(el: HTMLElement, label: 'Copy link' | 'Copy embed code'): 
   return text;
 }
 
+/** What the element's share controls say. */
+const statusOf = (el: HTMLElement) => el.shadowRoot!.querySelector('.share-status')!.textContent;
+
 /** The iframe of an embed code: its src, title and height (parsed, not pattern-matched). */
 function iframeOf(code: string): HTMLIFrameElement {
   const doc = new DOMParser().parseFromString(code, 'text/html');
@@ -164,16 +167,19 @@ describe('share.ts', () => {
   });
 
   it('falls back to a selected read-only field when the clipboard is refused', async () => {
-    const el = document.createElement('quatlab-rotation');
-    document.body.append(el);
-    await ready(el);
-    const spy = vi.spyOn(navigator.clipboard, 'writeText').mockRejectedValue(new DOMException('denied', 'NotAllowedError'));
-    const button = [...el.shadowRoot!.querySelectorAll('button')].find((b) => b.textContent === 'Copy embed code')!;
-    button.click();
-    const text = el.shadowRoot!.querySelector<HTMLInputElement>('.share-text')!;
-    await expect.poll(() => text.hidden).toBe(false);
-    spy.mockRestore();
-    expect(text.value).toMatch(/^<iframe src="[^"]*embed\.html\?widget=rotation&amp;axis=0\+0\+1&amp;angle=90deg/);
+    // (embed.html is not beside share.ts in the source tree: name one, as a page would.)
+    await withEmbedPage(async () => {
+      const el = document.createElement('quatlab-rotation');
+      document.body.append(el);
+      await ready(el);
+      const spy = vi.spyOn(navigator.clipboard, 'writeText').mockRejectedValue(new DOMException('denied', 'NotAllowedError'));
+      const button = [...el.shadowRoot!.querySelectorAll('button')].find((b) => b.textContent === 'Copy embed code')!;
+      button.click();
+      const text = el.shadowRoot!.querySelector<HTMLInputElement>('.share-text')!;
+      await expect.poll(() => text.hidden).toBe(false);
+      spy.mockRestore();
+      expect(text.value).toMatch(/^<iframe src="[^"]*embed\.html\?widget=rotation&amp;axis=0\+0\+1&amp;angle=90deg/);
+    });
   });
   it("<quatlab-slerp>'s Copy link carries u, the path, compare, loop, duration and a dragged end; the link shows the same q(u)", async () => {
     await withEmbedPage(async () => {
@@ -282,11 +288,56 @@ describe('share.ts', () => {
       expect(el.exercise!.seed).not.toBe(drawn);
       const link = await check(el.exercise!.seed);
 
+      // The embed code is for a page of students: the page set no seed, so it has none either.
       const iframe = iframeOf(await copied(el, 'Copy embed code'));
-      expect(iframe.getAttribute('src'), 'the iframe shows the link').toBe(link);
+      const withoutSeed = new URL(link);
+      withoutSeed.searchParams.delete('seed');
+      expect(iframe.getAttribute('src'), 'the iframe shows the link without the seed drawn here').toBe(withoutSeed.href);
       expect(iframe.title).toBe('quatlab exercise widget');
+      expect(statusOf(el), 'it says so, and which seed this one is').toContain(`without a seed: each student gets a problem of their own (this one is seed ${el.exercise!.seed}`);
     });
     localStorage.removeItem('quatlab:share-test');
+  });
+
+  it("<quatlab-exercise>'s embed code keeps the seed the page pinned, also after New problem, and says so", async () => {
+    await withEmbedPage(async () => {
+      const el = document.createElement('quatlab-exercise') as QuatlabExercise;
+      el.setAttribute('type', 'compose');
+      el.setAttribute('seed', '11');
+      document.body.append(el);
+      await expect.poll(() => el.exercise, { timeout: 5000 }).toBeDefined();
+      el.shadowRoot!.querySelector<HTMLButtonElement>('button.new')!.click();
+      const shown = el.exercise!.seed;
+      expect(shown).not.toBe(11);
+      expect(new URL(await copied(el, 'Copy link')).searchParams.get('seed'), 'the link: the problem shown').toBe(String(shown));
+      const iframe = iframeOf(await copied(el, 'Copy embed code'));
+      expect(new URL(iframe.getAttribute('src')!).searchParams.get('seed'), 'the embed code: the seed pinned').toBe('11');
+      expect(statusOf(el)).toBe('Embed code copied, with seed="11" as set on this page: every student gets the same problem.');
+    });
+  });
+
+  it('says where embed.html is missing instead of copying a link that would not open, and copies where it is', async () => {
+    const el = await ready(document.body.appendChild(document.createElement('quatlab-rotation')));
+    const meta = document.createElement('meta');
+    meta.name = 'quatlab-embed-page';
+    document.head.append(meta);
+    const writeText = vi.spyOn(navigator.clipboard, 'writeText').mockImplementation(async () => {});
+    try {
+      meta.content = '/no-such-folder/embed.html';
+      for (const label of ['Copy link', 'Copy embed code']) {
+        [...el.shadowRoot!.querySelectorAll('button')].find((b) => b.textContent === label)!.click();
+        await expect.poll(() => statusOf(el), { message: label }).toContain(`there is no embed page at ${location.origin}/no-such-folder/embed.html (the server answers 404)`);
+      }
+      expect(writeText, 'nothing copied').not.toHaveBeenCalled();
+      // The embed page of the source tree, which this test server serves.
+      meta.content = '/web/src/embed.html';
+      [...el.shadowRoot!.querySelectorAll('button')].find((b) => b.textContent === 'Copy link')!.click();
+      await expect.poll(() => statusOf(el)).toBe('Link copied.');
+      expect(new URL(writeText.mock.calls[0][0]).pathname).toBe('/web/src/embed.html');
+    } finally {
+      writeText.mockRestore();
+      meta.remove();
+    }
   });
 
   it("<quatlab-exercise>'s link keeps mode=steps and the seed given", async () => {

@@ -88,6 +88,9 @@ describe('the course kit', () => {
       await widgetsReady(v.page);
       for (const tag of TAGS) expect(await fallbackShown(v.page, tag), `<${tag}> hides its fallback text`).toBe(false);
       expect(await v.page.textContent('#progress')).toBe('0 of 1');
+      // A link to a page on this computer would open nowhere else: said, not copied.
+      await v.page.locator('quatlab-rotation button', { hasText: 'Copy embed code' }).click();
+      await expect.poll(() => v.page.locator('quatlab-rotation .share-status').textContent()).toContain('This page is opened from a file on this computer');
       expect(v.errors, 'no console errors').toEqual([]);
       expect(v.foreignRequests, 'nothing loaded from elsewhere').toEqual([]);
     } finally {

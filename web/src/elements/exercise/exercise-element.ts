@@ -159,7 +159,7 @@ export class QuatlabExercise extends HTMLElement {
     $('.show').addEventListener('click', () => this.#toggleSolution());
     $('.new').addEventListener('click', () => this.#newProblem());
     // Outside the form: Enter in the fallback text field must not check the answer.
-    $('.exercise').append(shareControls(() => ({ tag: 'quatlab-exercise', attributes: this.#shareAttributes(), height: EMBED_HEIGHT })));
+    $('.exercise').append(shareControls(() => ({ tag: 'quatlab-exercise', attributes: this.#shareAttributes(), height: EMBED_HEIGHT, pinnedSeed: this.getAttribute('seed') })));
   }
 
   /**

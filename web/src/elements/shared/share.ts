@@ -150,7 +150,45 @@ export function shareSheet(): CSSStyleSheet {
 }
 
 /** What the share controls copy: the element's tag and its current state as attributes. */
-export type ShareState = () => { tag: string; attributes: Record<string, string | null>; height?: number };
+export type ShareState = () => {
+  tag: string;
+  attributes: Record<string, string | null>;
+  height?: number;
+  /**
+   * An exercise's seed as the page set it (its `seed` attribute, or null): Copy embed code
+   * writes it instead of the seed shown, so that without one each student draws a problem
+   * of their own. Copy link keeps the problem shown.
+   */
+  pinnedSeed?: string | null;
+};
+
+/** What Copy embed code says it copied: for an exercise, whether every student gets the same problem. */
+function embedCopied(pinned: string | null | undefined, shown: string | null): string {
+  if (pinned === undefined) return 'Embed code copied.';
+  if (pinned === null) {
+    return `Embed code copied, without a seed: each student gets a problem of their own (this one is seed ${shown}; add seed="${shown}" to the element to give everyone this one).`;
+  }
+  return `Embed code copied, with seed="${pinned}" as set on this page: every student gets the same problem.`;
+}
+
+/**
+ * Why the embed page at `url` would not open, or undefined. Only a page of this origin is
+ * asked (a request elsewhere may be refused by the page's Content-Security-Policy, and
+ * another origin's answer cannot be read); a failed request (offline) says nothing.
+ */
+async function embedPageProblem(url: string): Promise<string | undefined> {
+  const page = new URL(url);
+  page.search = '';
+  if (page.origin !== location.origin) return undefined;
+  try {
+    const response = await fetch(page, { method: 'HEAD', cache: 'no-store' });
+    if (response.ok) return undefined;
+    return `Not copied: there is no embed page at ${page.href} (the server answers ${response.status}), so the link would not open. ` +
+      'Put embed.html, embed-page.js and quatlab-embed.js there (they are in the course kit), or give embed.html\'s address with <meta name="quatlab-embed-page" content="…">.';
+  } catch {
+    return undefined;
+  }
+}
 
 /**
  * Two buttons, "Copy link" and "Copy embed code", and a status line. `state` is read at
@@ -169,25 +207,34 @@ export function shareControls(state: ShareState): HTMLElement {
   text.readOnly = true;
   text.hidden = true;
   text.setAttribute('aria-label', 'text to copy');
-  const button = (label: string, make: () => string, done: string) => {
+  // `make` gives the text to copy, the embed page it links to, and what to say once copied.
+  const button = (label: string, make: () => { value: string; page: string; done: string }) => {
     const b = document.createElement('button');
     b.type = 'button';
     b.textContent = label;
     b.addEventListener('click', async () => {
-      let value: string;
+      let copy: { value: string; page: string; done: string };
       try {
-        value = make();
+        if (embedPageUrl().protocol === 'file:') {
+          throw new Error('This page is opened from a file on this computer, so a link to it would open nowhere else: put the page on a web server (with embed.html beside the script) to copy links and embed code.');
+        }
+        copy = make();
       } catch (error) {
-        // e.g. a page opened from file:, whose embed.html no one else can open
         text.hidden = true;
         status.textContent = error instanceof Error ? error.message : String(error);
         return;
       }
-      text.value = value;
-      try {
-        await navigator.clipboard.writeText(value);
+      const problem = await embedPageProblem(copy.page);
+      if (problem) {
         text.hidden = true;
-        status.textContent = done;
+        status.textContent = problem;
+        return;
+      }
+      text.value = copy.value;
+      try {
+        await navigator.clipboard.writeText(copy.value);
+        text.hidden = true;
+        status.textContent = copy.done;
       } catch {
         text.hidden = false;
         text.select();
@@ -197,8 +244,16 @@ export function shareControls(state: ShareState): HTMLElement {
     return b;
   };
   box.append(
-    button('Copy link', () => { const s = state(); return embedUrl(s.tag, s.attributes); }, 'Link copied.'),
-    button('Copy embed code', () => { const s = state(); return embedCode(s.tag, s.attributes, { height: s.height }); }, 'Embed code copied.'),
+    button('Copy link', () => {
+      const s = state();
+      const link = embedUrl(s.tag, s.attributes);
+      return { value: link, page: link, done: 'Link copied.' };
+    }),
+    button('Copy embed code', () => {
+      const s = state();
+      const attributes = s.pinnedSeed === undefined ? s.attributes : { ...s.attributes, seed: s.pinnedSeed };
+      return { value: embedCode(s.tag, attributes, { height: s.height }), page: embedUrl(s.tag, attributes), done: embedCopied(s.pinnedSeed, s.attributes.seed ?? null) };
+    }),
     status,
     text,
   );
