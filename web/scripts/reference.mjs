@@ -77,7 +77,8 @@ function namedEntries(text) {
   for (const raw of namesPart.split(',').map((s) => s.trim()).filter(Boolean)) {
     const name = /^(--)?[\w-]+(\([^)]*\))?$/.test(raw) ? raw : undefined;
     if (name) entries.push({ name, description });
-    else notes.push(raw);
+    // The list's own "and" would read "also and …" in the note.
+    else notes.push(raw.replace(/^and\s+/, ''));
   }
   return { entries, note: notes.join(', ') };
 }
