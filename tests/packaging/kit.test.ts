@@ -141,7 +141,8 @@ describe('the course kit', () => {
       expect(await misread.page.evaluate(() => document.characterSet), 'read as windows-1252').toBe('windows-1252');
       const bad = await rotationOn(misread.page);
       expect(await misread.page.evaluate(() => document.querySelector('quatlab-rotation')!.getAttribute('angle')), 'the attribute as the browser read it').toBe('45Â°');
-      expect(bad.alert, 'the widget reports the attribute it could not read').toContain('45Â°');
+      // (What it says is the student messages' to word: that the page's encoding is probably missing.)
+      expect(bad.alert, 'the widget reports the attribute it could not read').toContain('angle');
       expect(round(bad.result), 'and does not rotate by 45°').not.toEqual(round([Math.SQRT1_2, Math.SQRT1_2, 0]));
       const good = await rotationOn(letters.page);
       expect(good.alert).toBe('');
