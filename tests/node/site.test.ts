@@ -8,13 +8,16 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 import { describe, expect, it } from 'vitest';
-import { apiReference, elementsManifest } from '../../web/scripts/reference.mjs';
+import { apiReference, elementsManifest, renderElementHtml } from '../../web/scripts/reference.mjs';
 import { NAV } from '../../web/site/nav.mjs';
 
 const root = fileURLToPath(new URL('../../', import.meta.url));
 const siteDir = join(root, 'web/site');
 const pages = readdirSync(siteDir).filter((f) => f.endsWith('.html')).sort();
 const dist = pathToFileURL(join(root, 'dist/index.js')).href;
+let manifest: ReturnType<typeof elementsManifest> | undefined;
+/** The elements manifest, built once for the tests that read it. */
+const siteManifest = () => (manifest ??= elementsManifest());
 const unescape = (s: string) => s.replace(/&lt;/g, '<').replace(/&gt;/g, '>').replace(/&quot;/g, '"').replace(/&amp;/g, '&');
 
 interface Sample { page: string; lang: string; attrs: string; code: string }
@@ -169,13 +172,21 @@ describe('site structure', () => {
     expect(navPages.filter((p: string) => !pages.includes(p)), 'navigation links to missing pages').toEqual([]);
   });
 
-  it('every reference marker names a registered element', () => {
-    const tags = elementsManifest().modules.map((m: { declarations: { tagName: string }[] }) => m.declarations[0].tagName);
+  // Building the manifest compiles the elements with TypeScript: seconds on a busy machine.
+  it('every reference marker names a registered element', { timeout: 30_000 }, () => {
+    const tags = siteManifest().modules.map((m: { declarations: { tagName: string }[] }) => m.declarations[0].tagName);
     for (const page of pages) {
       for (const m of readFileSync(join(siteDir, page), 'utf8').matchAll(/<!--\s*reference:element\s+([a-z-]+)\s*-->/g)) {
         expect(tags, `${page} refers to ${m[1]}`).toContain(m[1]);
       }
     }
+  });
+
+  // The words of a TSDoc list that are not names ("and the shared theme's properties") become a note.
+  it.each(['quatlab-rotation', 'quatlab-slerp', 'quatlab-exercise'])('the %s reference notes read as a sentence (no "also and")', { timeout: 30_000 }, (tag) => {
+    const notes = [...renderElementHtml(tag, siteManifest()).matchAll(/<p class="reference-note">([^<]*)<\/p>/g)].map((m) => m[1]);
+    for (const note of notes) expect(note, `${tag}: ${note}`).toMatch(/^[A-Z][\w ]+: also (?!and |or )/);
+    if (tag === 'quatlab-slerp') expect(notes).toContain("CSS custom properties: also the shared theme's properties.");
   });
 
   it.runIf(existsSync(join(root, 'dist-site/index.html')))('npm run build built every page into dist-site/, with the navigation and the references filled in', () => {
