@@ -3,7 +3,7 @@
 // and run them: in Node for the script, in headless Chromium for the pages. A strict-CSP
 // page must still work, and no page may request anything from another origin.
 import { execFileSync } from 'node:child_process';
-import { readFileSync, readdirSync } from 'node:fs';
+import { existsSync, readFileSync, readdirSync, writeFileSync } from 'node:fs';
 import path from 'node:path';
 import type { Browser } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
@@ -26,13 +26,7 @@ const sample = (attrs: string) => {
 };
 const BUNDLER_SAMPLE = sample('class="language-js" data-sample="bundler"');
 const INSTALL = sample('class="language-sh"').trim().split(/\s+/);
-// Versions for the names the install sample lists, pinned to what the repo builds with.
-const repoPackage = JSON.parse(readFileSync(path.join(ROOT, 'package.json'), 'utf8')) as { devDependencies: Record<string, string> };
-function installDeps(versions: Record<string, string> = {}): Record<string, string> {
-  expect(INSTALL.slice(0, 2), 'the install sample is `npm install …`').toEqual(['npm', 'install']);
-  expect(INSTALL, 'the install sample installs quatlab').toContain('quatlab');
-  return Object.fromEntries(INSTALL.slice(2).filter((n) => n !== 'quatlab').map((n) => [n, versions[n] ?? repoPackage.devDependencies[n]]));
-}
+
 // After the sample: is what the element hands out the app's own Quaternion class (one core)?
 const SAME_CORE = `\nwindow.sameCore = () => document.querySelector('quatlab-rotation').quaternion instanceof Quaternion;\n`;
 
@@ -62,6 +56,22 @@ async function expectWidget(v: Visit, what: string): Promise<void> {
   expect(v.foreignRequests, `${what}: requests to other origins`).toEqual([]);
 }
 
+/** A production webpack 5 build of `entry` in `dir` into `outDir`/main.js; fails on any error. */
+async function webpackBuild(dir: string, entry: string, outDir: string): Promise<import('webpack').Stats> {
+  const { default: webpack } = await import('webpack');
+  const stats = await new Promise<import('webpack').Stats>((resolve, reject) =>
+    webpack({
+      mode: 'production',
+      context: dir,
+      entry,
+      output: { path: path.join(dir, outDir), filename: 'main.js' },
+      performance: { hints: false },
+    }, (error, result) => (error ? reject(error) : resolve(result!))),
+  );
+  expect(stats.hasErrors(), stats.toString('errors-only')).toBe(false);
+  return stats;
+}
+
 function filesBelow(dir: string): string[] {
   return readdirSync(dir, { recursive: true, withFileTypes: true }).filter((d) => d.isFile()).map((d) => path.join(d.parentPath, d.name));
 }
@@ -79,7 +89,7 @@ describe('the npm package', () => {
     expect(files.filter((f) => f.endsWith('.map')), 'no source maps (they point at sources not shipped)').toEqual([]);
   });
 
-  it('works in Node (core only, no three.js or KaTeX installed), with its types', () => {
+  it('works in Node (core only, installed with --omit=peer: no three.js or KaTeX), with its types', () => {
     const dir = project('node', tarball, {}, {
       'main.mjs': `import { init, Quaternion, buildInfo } from 'quatlab';
 await init();
@@ -107,7 +117,8 @@ export const url: string = embedUrl('quatlab-rotation', {}, 'https://example.org
 // @ts-expect-error: fromAxisAngle needs an axis and an angle
 Quaternion.fromAxisAngle([0, 0, 1]);`,
       'tsconfig.json': JSON.stringify({ compilerOptions: { module: 'nodenext', moduleResolution: 'nodenext', target: 'es2022', strict: true, noEmit: true, skipLibCheck: true, lib: ['es2022', 'dom'], types: [] }, files: ['typed.ts'] }),
-    });
+    }, ['--omit=peer']);
+    for (const name of ['three', 'katex']) expect(existsSync(path.join(dir, 'node_modules', name)), `${name} is not installed`).toBe(false);
     const run = (file: string) => JSON.parse(execFileSync(process.execPath, [file], { cwd: dir, encoding: 'utf8' }));
     expect(run('main.mjs'), 'default init (reads the .wasm beside the module)').toEqual({ r: [0, 1, 0], simd: true });
     expect(run('asset.mjs'), 'init with quatlab/wasm/quatlab_bg.wasm: 180° about x takes y to −y').toEqual({ r: [0, -1, 0], simd: false });
@@ -116,8 +127,9 @@ Quaternion.fromAxisAngle([0, 0, 1]);`,
     execFileSync(path.join(ROOT, 'node_modules/.bin/tsc'), ['-p', dir], { cwd: dir, encoding: 'utf8' });
   });
 
-  it('works in a Vite app, and a core-only Vite app bundles no three.js or KaTeX', async () => {
-    const dir = project('vite', tarball, installDeps(), {
+  it('works in a Vite app and a webpack app made by `npm install quatlab` alone, and a core-only Vite app bundles no three.js or KaTeX', async () => {
+    expect(INSTALL, 'the install sample is `npm install quatlab` alone: npm installs the peer dependencies').toEqual(['npm', 'install', 'quatlab']);
+    const dir = project('vite', tarball, {}, {
       'index.html': page('', '<script type="module" src="./main.js"></script>'),
       'main.js': BUNDLER_SAMPLE + SAME_CORE,
       'core.html': page('<output id="out"></output>', '<script type="module" src="./core.js"></script>'),
@@ -132,6 +144,12 @@ document.getElementById('out').textContent = JSON.stringify(Quaternion.fromAxisA
     });
     await build(options('index.html', 'dist'));
     await build(options('core.html', 'dist-core'));
+    // The same app through webpack, from the same install.
+    await webpackBuild(dir, './main.js', 'dist-webpack');
+    writeFileSync(path.join(dir, 'dist-webpack/index.html'), page('', '<script defer src="./main.js"></script>'));
+    for (const name of ['three', 'katex']) {
+      expect(existsSync(path.join(dir, 'node_modules', name, 'package.json')), `npm installed the peer dependency ${name}`).toBe(true);
+    }
 
     const coreJs = filesBelow(path.join(dir, 'dist-core')).filter((f) => f.endsWith('.js')).map((f) => readFileSync(f, 'utf8')).join('\n');
     expect(coreJs.length, 'the core app has JavaScript').toBeGreaterThan(1000);
@@ -142,10 +160,13 @@ document.getElementById('out').textContent = JSON.stringify(Quaternion.fromAxisA
 
     const server = await serve(path.join(dir, 'dist'));
     const coreServer = await serve(path.join(dir, 'dist-core'));
+    const webpackServer = await serve(path.join(dir, 'dist-webpack'));
     try {
-      const v = await visit(browser, `${server.url}/`);
-      await expectWidget(v, 'Vite app');
-      expect(await v.page.evaluate(() => (window as unknown as { sameCore(): boolean }).sameCore()), 'elements and app share one core').toBe(true);
+      for (const [what, url] of [['Vite app', server.url], ['webpack app', webpackServer.url]]) {
+        const v = await visit(browser, `${url}/`);
+        await expectWidget(v, what);
+        expect(await v.page.evaluate(() => (window as unknown as { sameCore(): boolean }).sameCore()), `${what}: elements and app share one core`).toBe(true);
+      }
       const c = await visit(browser, `${coreServer.url}/core.html`);
       await c.page.waitForFunction(() => document.getElementById('out')?.textContent, undefined, { timeout: 20_000 });
       expect(await c.page.textContent('#out'), 'core-only app computes x → y').toBe('[0,1,0]');
@@ -153,26 +174,17 @@ document.getElementById('out').textContent = JSON.stringify(Quaternion.fromAxisA
     } finally {
       await server.close();
       await coreServer.close();
+      await webpackServer.close();
     }
   });
 
   it("works in a webpack 5 app that has its own three.js, at the peer ranges' lowest versions, with one copy of three", async () => {
-    const dir = project('webpack', tarball, installDeps({ three: '0.180.0', katex: '0.16.22' }), {
+    const dir = project('webpack', tarball, { three: '0.180.0', katex: '0.16.22' }, {
       // The app's own use of three.js, which the elements must share.
       'src/main.js': `import * as THREE from 'three';\nwindow.appThree = THREE.REVISION;\n${BUNDLER_SAMPLE}${SAME_CORE}`,
       'dist/index.html': page('', '<script defer src="./main.js"></script>'),
     });
-    const { default: webpack } = await import('webpack');
-    const stats = await new Promise<import('webpack').Stats>((resolve, reject) =>
-      webpack({
-        mode: 'production',
-        context: dir,
-        entry: './src/main.js',
-        output: { path: path.join(dir, 'dist'), filename: 'main.js' },
-        performance: { hints: false },
-      }, (error, result) => (error ? reject(error) : resolve(result!))),
-    );
-    expect(stats.hasErrors(), stats.toString('errors-only')).toBe(false);
+    const stats = await webpackBuild(dir, './src/main.js', 'dist');
     const modules = (stats.toJson({ modules: true, nestedModules: true }).modules ?? []).flatMap((m) => [m, ...(m.modules ?? [])]);
     const threeCores = new Set(modules.map((m) => m.nameForCondition ?? '').filter((n) => /three[\\/]build[\\/]three\.(core|module)\.js$/.test(n)));
     expect([...threeCores].every((n) => n.startsWith(path.join(dir, 'node_modules', 'three'))), `three.js comes from the app's node_modules: ${[...threeCores]}`).toBe(true);
