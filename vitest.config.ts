@@ -27,6 +27,18 @@ export default defineConfig({
         },
       },
       {
+        // The checks that matter most in Firefox ESR, driven by puppeteer-core (tests/firefox/),
+        // from the built bundle; run.mjs runs it under xvfb-run when there is no display.
+        extends: true,
+        test: {
+          name: 'firefox',
+          include: ['tests/firefox/**/*.test.ts'],
+          environment: 'node',
+          testTimeout: 120_000,
+          hookTimeout: 120_000,
+        },
+      },
+      {
         // Vite's dev server serves the repo, so web/src code can load its .wasm with
         // new URL('./generated/quatlab_bg.wasm', import.meta.url) (served as application/wasm).
         extends: true,

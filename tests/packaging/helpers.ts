@@ -6,16 +6,23 @@ import http from 'node:http';
 import type { AddressInfo } from 'node:net';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
+import { createRequire } from 'node:module';
 import { fileURLToPath } from 'node:url';
 import { chromium, type Browser, type Page } from 'playwright-core';
 import { CHROMIUM_ARGS, chromiumPath } from '../../web/scripts/chromium.mjs';
 
 export const ROOT = fileURLToPath(new URL('../../', import.meta.url));
+
+// The known value every page checks: 90° about z takes x to y, through these steps.
+export const WIDGET = '<quatlab-rotation axis="0 0 1" angle="90deg" vector="1 0 0"></quatlab-rotation>';
+export const STEPS = ['axis', 'half-angle', 'q', 'p', 'conjugate', 'norm-squared', 'inverse', 'qp', 'qpq-inverse', 'result', 'matrix-check'];
+export const page = (body: string, head = '') =>
+  `<!doctype html>\n<html lang="en"><head><meta charset="utf-8"><title>t</title><link rel="icon" href="data:,">${head}</head><body>${body}</body></html>\n`;
 const npm = process.platform === 'win32' ? 'npm.cmd' : 'npm';
 
 // Every temp folder made here, removed by cleanUp() (each holds a node_modules with three.js).
 const made: string[] = [];
-const temp = (prefix: string) => {
+export const temp = (prefix: string) => {
   const dir = mkdtempSync(path.join(tmpdir(), prefix));
   made.push(dir);
   return dir;
@@ -48,9 +55,9 @@ export function packedFiles(tarball: string): string[] {
 
 /**
  * A throwaway project in the temp folder with `files` written and the tarball installed
- * with `deps`, by `npm install` as a user would run it (from npm's cache when it can).
+ * with `deps`, by `npm install` (with `flags`) as a user would run it (from npm's cache when it can).
  */
-export function project(name: string, tarball: string, deps: Record<string, string>, files: Record<string, string>): string {
+export function project(name: string, tarball: string, deps: Record<string, string>, files: Record<string, string>, flags: string[] = []): string {
   const dir = temp(`quatlab-${name}-`);
   const pkg = { name: `quatlab-test-${name}`, private: true, type: 'module', dependencies: { quatlab: `file:${tarball}`, ...deps } };
   writeFileSync(path.join(dir, 'package.json'), JSON.stringify(pkg, null, 2));
@@ -58,7 +65,7 @@ export function project(name: string, tarball: string, deps: Record<string, stri
     mkdirSync(path.dirname(path.join(dir, file)), { recursive: true });
     writeFileSync(path.join(dir, file), text);
   }
-  execFileSync(npm, ['install', '--prefer-offline', '--no-audit', '--no-fund', '--ignore-scripts', '--loglevel=error'], {
+  execFileSync(npm, ['install', '--prefer-offline', '--no-audit', '--no-fund', '--ignore-scripts', '--loglevel=error', ...flags], {
     cwd: dir,
     stdio: ['ignore', 'pipe', 'pipe'],
     timeout: 120_000, // a stuck install fails the test instead of hanging it
@@ -124,27 +131,54 @@ export async function visit(browser: Browser, url: string): Promise<Visit> {
   return visit;
 }
 
+/** What a `<quatlab-rotation>` shows once it has rendered. */
+export interface ShownRotation { steps: string[]; result: number[]; alert: string; canvas: boolean }
+
 /**
- * Waits for the page's `<quatlab-rotation>` number `index` to render and returns what its
- * shadow root shows: the step ids, the result it computed, and the alert text.
+ * Runs in the page: what its `<quatlab-rotation>` number `i` shows (the step ids, the result
+ * it computed, the alert text, whether the 3D view is shown), or undefined before it renders.
  */
-export async function rotationOn(page: Page, index = 0): Promise<{ steps: string[]; result: number[]; alert: string; canvas: boolean }> {
-  const handle = await page.waitForFunction(
-    (i) => {
-      const el = document.querySelectorAll('quatlab-rotation')[i] as (HTMLElement & { derivation?: { result: number[] } }) | undefined;
-      const steps = el?.shadowRoot?.querySelectorAll('[data-step]');
-      if (!el?.derivation || !steps?.length) return undefined;
-      return {
-        steps: [...steps].map((s) => (s as HTMLElement).dataset.step!),
-        result: [...el.derivation.result],
-        alert: el.shadowRoot!.querySelector('[role="alert"]')?.textContent ?? '',
-        canvas: !!el.shadowRoot!.querySelector('canvas:not([hidden])'),
-      };
-    },
-    index,
-    { timeout: 20_000 },
-  );
-  return (await handle.jsonValue()) as { steps: string[]; result: number[]; alert: string; canvas: boolean };
+export function shownRotation(i: number): ShownRotation | undefined {
+  const el = document.querySelectorAll('quatlab-rotation')[i] as (HTMLElement & { derivation?: { result: number[] } }) | undefined;
+  const steps = el?.shadowRoot?.querySelectorAll('[data-step]');
+  if (!el?.derivation || !steps?.length) return undefined;
+  return {
+    steps: [...steps].map((s) => (s as HTMLElement).dataset.step!),
+    result: [...el.derivation.result],
+    alert: el.shadowRoot!.querySelector('[role="alert"]')?.textContent ?? '',
+    canvas: !!el.shadowRoot!.querySelector('canvas:not([hidden])'),
+  };
+}
+
+/** Waits for the page's `<quatlab-rotation>` number `index` to render; what it shows. */
+export async function rotationOn(page: Page, index = 0): Promise<ShownRotation> {
+  const handle = await page.waitForFunction(shownRotation, index, { timeout: 20_000 });
+  return (await handle.jsonValue()) as ShownRotation;
 }
 
 export const round = (v: number[]) => v.map((c) => Math.round(c * 1e9) / 1e9 + 0);
+
+/** The WCAG 2.1 A and AA rules of axe-core (pinned in package.json). */
+export const AXE_TAGS = ['wcag2a', 'wcag2aa', 'wcag21a', 'wcag21aa'];
+export const AXE_SOURCE = readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');
+
+/** What `axe.run` runs in the page: each violation as "rule-id: target (summary)". */
+export const AXE_RUN = `(async () => {
+  const { violations } = await axe.run(document, { runOnly: { type: 'tag', values: ${JSON.stringify(AXE_TAGS)} }, resultTypes: ['violations'] });
+  return violations.flatMap((v) => v.nodes.map((n) => v.id + ': ' + JSON.stringify(n.target) + ' (' + n.failureSummary.replace(/\\s+/g, ' ') + ')'));
+})()`;
+
+/** axe-core's WCAG 2.1 AA violations on the page as it is now (shadow roots included). */
+export async function axeViolations(page: Page): Promise<string[]> {
+  await page.addScriptTag({ content: AXE_SOURCE });
+  return page.evaluate(AXE_RUN) as Promise<string[]>;
+}
+
+/** Waits until every quatlab element on the page has computed (or shows its alert). */
+export async function widgetsReady(page: Page): Promise<void> {
+  await page.waitForFunction(() =>
+    [...document.querySelectorAll('quatlab-rotation, quatlab-slerp, quatlab-exercise')].every((e) => {
+      const el = e as unknown as { derivation?: unknown; trace?: unknown; exercise?: unknown };
+      return el.derivation ?? el.trace ?? el.exercise ?? e.shadowRoot?.querySelector('[role="alert"]')?.textContent;
+    }), undefined, { timeout: 20_000 });
+}

@@ -7,13 +7,8 @@ import { existsSync, readFileSync, readdirSync, writeFileSync } from 'node:fs';
 import path from 'node:path';
 import type { Browser } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { ROOT, cleanUp, launch, pack, packedFiles, project, rotationOn, round, serve, visit, type Visit } from './helpers.js';
+import { ROOT, STEPS, WIDGET, cleanUp, launch, pack, packedFiles, page, project, rotationOn, round, serve, visit, type Visit } from './helpers.js';
 
-// The known value every page checks: 90° about z takes x to y.
-const WIDGET = '<quatlab-rotation axis="0 0 1" angle="90deg" vector="1 0 0"></quatlab-rotation>';
-const STEPS = ['axis', 'half-angle', 'q', 'p', 'conjugate', 'norm-squared', 'inverse', 'qp', 'qpq-inverse', 'result', 'matrix-check'];
-const page = (body: string, head = '') =>
-  `<!doctype html>\n<html lang="en"><head><meta charset="utf-8"><title>t</title><link rel="icon" href="data:,">${head}</head><body>${body}</body></html>\n`;
 
 // The site's "Get started" page shows the install command and the bundler code: the Vite and
 // webpack apps below are made of exactly those samples.

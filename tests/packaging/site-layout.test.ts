@@ -5,7 +5,7 @@ import { readdirSync } from 'node:fs';
 import path from 'node:path';
 import type { Browser } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { ROOT, launch, serve, type Server } from './helpers.js';
+import { ROOT, launch, serve, widgetsReady, type Server } from './helpers.js';
 
 const SITE = path.join(ROOT, 'dist-site');
 const PAGES = readdirSync(SITE).filter((f) => f.endsWith('.html') && f !== 'embed.html');
@@ -35,13 +35,7 @@ describe('the docs site', () => {
           page.on('pageerror', (e) => problems.push(`uncaught: ${e.message}`));
           page.on('request', (r) => !r.url().startsWith(server.url) && !/^(data|blob):/.test(r.url()) && problems.push(`request: ${r.url()}`));
           await page.goto(`${server.url}/dist-site/${name}`, { waitUntil: 'networkidle' });
-          // The widgets render after the wasm loads: wait until each has computed (or shows its alert).
-          await page.waitForFunction(() =>
-            [...document.querySelectorAll('quatlab-rotation, quatlab-slerp, quatlab-exercise')].every((e) => {
-              const el = e as unknown as { derivation?: unknown; trace?: unknown; exercise?: unknown };
-              return el.derivation ?? el.trace ?? el.exercise ?? e.shadowRoot?.querySelector('[role="alert"]')?.textContent;
-            }),
-          );
+          await widgetsReady(page);
           const overflow = await page.evaluate(() => document.documentElement.scrollWidth - innerWidth);
           expect(overflow, `${name}: sideways overflow at ${width} px`).toBeLessThanOrEqual(0);
           expect(problems, name).toEqual([]);

@@ -33,6 +33,9 @@ function sitePages() {
           out = fillReferences(html);
           cache.set(html, out);
         }
+        // A code sample may scroll sideways: keyboard users scroll it once it can take focus.
+        // (Signatures wrap instead, so they are no tab stops.)
+        out = out.replace(/<pre(?![^>]*(?:tabindex|class="signature"))/g, '<pre tabindex="0"');
         // The embed page is the widget alone, inside someone else's page.
         if (page === 'embed.html') return out;
         // Copy link / Copy embed code point at the site's own embed page.

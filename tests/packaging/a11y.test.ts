@@ -1,0 +1,107 @@
+// axe-core (WCAG 2.1 A and AA rules) over every page of the built docs site and over each
+// element in each of its states, in light and dark: no violation is allowed, so a new one
+// fails the run. The element states are set by attributes (every mode, compare, bad input
+// shown inline) and by use (answers checked, solutions shown, steps picked, playing).
+import { copyFileSync, readdirSync, writeFileSync } from 'node:fs';
+import path from 'node:path';
+import type { Browser, Page } from 'playwright-core';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { ROOT, axeViolations, cleanUp, launch, serve, temp, widgetsReady, type Server } from './helpers.js';
+
+const SITE = path.join(ROOT, 'dist-site');
+const PAGES = readdirSync(SITE).filter((f) => f.endsWith('.html')).map((f) => (f === 'embed.html' ? `${f}?widget=slerp&u=0.5` : f));
+
+const EXERCISE_TYPES = ['axis-angle-to-quaternion', 'multiply', 'inverse', 'rotate-vector', 'compose', 'to-matrix', 'slerp', 'quaternion-to-axis-angle'];
+/** Every element in every mode and with bad attributes (shown inline), on one page. */
+export const STATES_HTML = `<!doctype html>
+<html lang="en"><head><meta charset="utf-8"><title>quatlab element states</title><link rel="icon" href="data:,">
+<script type="module" src="./quatlab-embed.js"></script></head>
+<body><main>
+<h1>Element states</h1>
+<quatlab-rotation axis="0 0 1" angle="90deg" vector="1 0 0"></quatlab-rotation>
+<quatlab-rotation mode="compose" axis="0 1 0" angle="60deg" axis2="1 0 0" angle2="90deg" vector="1 0 1" layout="stacked"></quatlab-rotation>
+<quatlab-rotation quaternion="2 0 0 2" vector="1 0 1" compare="conjugate" notation="scalar-vector" layout="wide"></quatlab-rotation>
+<quatlab-rotation axis="0 0 0" angle="abc" vector="x"></quatlab-rotation>
+<quatlab-slerp from="1 0 0 0" to="axis 0 0 1 angle 120deg" u="0.5"></quatlab-slerp>
+<quatlab-slerp from="1 0 0 0" to="-0.5 0 0.866 0" u="0.3" path="long" compare="nlerp"></quatlab-slerp>
+<quatlab-slerp from="nope" u="2" duration="x"></quatlab-slerp>
+${EXERCISE_TYPES.map((t, i) => `<quatlab-exercise type="${t}" seed="${i + 3}" level="${(i % 3) + 1}"></quatlab-exercise>`).join('\n')}
+<quatlab-exercise type="rotate-vector" seed="5" mode="steps"></quatlab-exercise>
+<quatlab-exercise type="nope" seed="-1"></quatlab-exercise>
+</main></body></html>
+`;
+
+/** Uses every element the way that shows its other states: verdicts, solutions, a picked step, playing. */
+async function useElements(page: Page): Promise<void> {
+  await page.evaluate(async () => {
+    type Exercise = HTMLElement & { exercise?: { parts: unknown[] }; submit(a: string | string[]): unknown };
+    const exercises = [...document.querySelectorAll<Exercise>('quatlab-exercise')].filter((e) => e.exercise);
+    exercises.forEach((el, i) => {
+      // A wrong answer on most (feedback, diagnosis, hints), something unreadable on one.
+      const answer = i === 1 ? 'not a number' : '1';
+      el.submit(el.exercise!.parts.map(() => answer));
+      el.shadowRoot!.querySelector<HTMLButtonElement>('button.show')?.click();
+    });
+    for (const el of document.querySelectorAll('quatlab-rotation')) el.shadowRoot!.querySelector<HTMLButtonElement>('.step-title')?.click();
+    document.querySelector('quatlab-slerp')!.shadowRoot!.querySelector<HTMLButtonElement>('button.play')!.click();
+    await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+  });
+}
+
+let browser: Browser;
+let server: Server;
+let states: Server;
+beforeAll(async () => {
+  const dir = temp('quatlab-a11y-');
+  copyFileSync(path.join(ROOT, 'dist/quatlab-embed.js'), path.join(dir, 'quatlab-embed.js'));
+  writeFileSync(path.join(dir, 'states.html'), STATES_HTML);
+  [browser, server, states] = await Promise.all([launch(), serve(SITE), serve(dir)]);
+});
+afterAll(async () => {
+  await browser?.close();
+  await server?.close();
+  await states?.close();
+  cleanUp();
+});
+
+for (const colorScheme of ['light', 'dark'] as const) {
+  describe(`axe-core, WCAG 2.1 AA, ${colorScheme}`, () => {
+    it('finds no violation on any page of the docs site', async () => {
+      expect(PAGES.length, 'the site has its pages').toBeGreaterThan(8);
+      const context = await browser.newContext({ colorScheme, viewport: { width: 1100, height: 900 } });
+      try {
+        const found: string[] = [];
+        for (const name of PAGES) {
+          const page = await context.newPage();
+          await page.goto(`${server.url}/${name}`, { waitUntil: 'networkidle' });
+          await widgetsReady(page);
+          found.push(...(await axeViolations(page)).map((v) => `${name}: ${v}`));
+          await page.close();
+        }
+        expect(found, 'axe violations on the site').toEqual([]);
+      } finally {
+        await context.close();
+      }
+    });
+
+    it('finds no violation in any element state (every mode, errors shown, answers checked, solutions shown, playing)', async () => {
+      const context = await browser.newContext({ colorScheme, viewport: { width: 1100, height: 900 } });
+      try {
+        const page = await context.newPage();
+        await page.goto(`${states.url}/states.html`);
+        await widgetsReady(page);
+        const alerts = await page.evaluate(() =>
+          [...document.querySelectorAll('quatlab-rotation, quatlab-slerp, quatlab-exercise')].filter((e) => e.shadowRoot!.querySelector('[role="alert"]')!.textContent).length);
+        expect(alerts, 'the elements given bad attributes show their errors').toBeGreaterThanOrEqual(3);
+        expect(await axeViolations(page), 'as loaded').toEqual([]);
+        await useElements(page);
+        const verdicts = await page.evaluate(() =>
+          [...document.querySelectorAll('quatlab-exercise')].map((e) => !!e.shadowRoot!.querySelector('.feedback')!.textContent));
+        expect(verdicts, 'every exercise shows a verdict').toEqual(verdicts.map(() => true));
+        expect(await axeViolations(page), 'after use').toEqual([]);
+      } finally {
+        await context.close();
+      }
+    });
+  });
+}
