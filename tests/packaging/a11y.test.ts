@@ -48,6 +48,24 @@ async function useElements(page: Page): Promise<void> {
   });
 }
 
+// The colours of what carries meaning in the 3D views, drawn on --quatlab-panel.
+const VIEW_COLORS = {
+  'quatlab-rotation': ['v', 'r', 'axis', 'arc', 'scaled', 'mid', 'x', 'y', 'z'],
+  'quatlab-slerp': ['body', 'nlerp', 'arc', 'axis', 'x', 'y', 'z'],
+};
+
+/** WCAG's contrast ratio of two colours given as rgb(…) or #rrggbb. */
+function contrast(a: string, b: string): number {
+  const luminance = (c: string) => {
+    const hex = /^#([0-9a-f]{6})$/i.exec(c)?.[1];
+    const rgb = hex ? [0, 2, 4].map((i) => parseInt(hex.slice(i, i + 2), 16)) : c.match(/\d+(\.\d+)?/g)!.slice(0, 3).map(Number);
+    const [r, g, b2] = rgb.map((v) => v / 255).map((v) => (v <= 0.03928 ? v / 12.92 : ((v + 0.055) / 1.055) ** 2.4));
+    return 0.2126 * r + 0.7152 * g + 0.0722 * b2;
+  };
+  const [hi, lo] = [luminance(a), luminance(b)].sort((x, y) => y - x);
+  return (hi + 0.05) / (lo + 0.05);
+}
+
 let browser: Browser;
 let server: Server;
 let states: Server;
@@ -99,6 +117,14 @@ for (const colorScheme of ['light', 'dark'] as const) {
           [...document.querySelectorAll('quatlab-exercise')].map((e) => !!e.shadowRoot!.querySelector('.feedback')!.textContent));
         expect(verdicts, 'every exercise shows a verdict').toEqual(verdicts.map(() => true));
         expect(await axeViolations(page), 'after use').toEqual([]);
+        const colors = await page.evaluate((wanted) => Object.entries(wanted).flatMap(([tag, names]) => {
+          const style = getComputedStyle(document.querySelector(tag)!);
+          const panel = style.getPropertyValue('--quatlab-panel').trim();
+          return names.map((n) => [`${tag} --quatlab-${n}-color`, style.getPropertyValue(`--quatlab-${n}-color`).trim(), panel]);
+        }), VIEW_COLORS);
+        const low = colors.map(([what, c, bg]) => `${what} ${c} on ${bg}: ${contrast(c, bg).toFixed(2)}:1`).filter((_, i) => contrast(colors[i][1], colors[i][2]) < 3);
+        expect(colors.length, 'the colours were read').toBe(16);
+        expect(low, 'arrows and paths below 3:1 against the view background').toEqual([]);
       } finally {
         await context.close();
       }

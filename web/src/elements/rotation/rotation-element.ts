@@ -12,7 +12,7 @@ import {
 } from '../../index.js';
 import { type Notation, Numbers, adoptMathStyles } from '../shared/math.js';
 import { webglAvailable } from '../shared/renderer.js';
-import { Arrow, Axes, Path, Stage, prefersReducedMotion, readPalette } from '../shared/scene.js';
+import { Arrow, Axes, Path, Stage, describeView, prefersReducedMotion, readPalette } from '../shared/scene.js';
 import { shareControls, shareSheet } from '../shared/share.js';
 import { themeSheet } from '../shared/theme.js';
 import { type ComposeStepId, type Composition, compose, composeAfter, composeBefore } from './compose.js';
@@ -81,7 +81,7 @@ const TEMPLATE = `
         <option value="deg">°</option>
         <option value="rad">rad</option>
       </select>
-      <output name="angle-other" class="muted"></output>
+      <output name="angle-other" class="muted" aria-live="off"></output>
     </fieldset>
     <fieldset class="quaternion" data-for="quaternion" hidden>
       <legend>Quaternion <span class="math">q<span data-mode="compose" hidden>₁</span> = w + xi + yj + zk</span><span data-mode="compose" hidden> (applied second)</span></legend>
@@ -99,7 +99,7 @@ const TEMPLATE = `
     <fieldset class="angle second" data-mode="compose" hidden>
       <legend>Angle <span class="math">θ₂</span> of q₂</legend>
       <label>θ₂ <input type="number" name="angle2-number" step="any" /></label>
-      <output name="angle2-unit" class="muted"></output>
+      <output name="angle2-unit" class="muted" aria-live="off"></output>
     </fieldset>
     <fieldset class="vector">
       <legend>Vector <span class="math">v</span></legend>
@@ -650,7 +650,7 @@ export class QuatlabRotation extends HTMLElement {
     // What the view shows, in words, for screen readers (the canvas is an image to them).
     const n = (v: readonly number[]) => `(${v.map((c) => String(Number(c.toFixed(3)) + 0)).join(', ')})`;
     const turns = legs.map((l) => `${Number(((l.angle * 180) / Math.PI).toFixed(1))}° about ${n(l.axis)}`).join(', then ');
-    this.#canvas.setAttribute('aria-label', `3D view: v = ${n(d.vector)} turned ${turns} to r = ${n(d.result)}. Arrow keys turn the view.`);
+    describeView(this.#canvas, `3D view: v = ${n(d.vector)} turned ${turns} to r = ${n(d.result)}. Arrow keys turn the view.`);
     const scaled = d.steps.find((s) => s.id === 'qpq-conjugate');
     objects.scaled.set(scaled && scaled.id === 'qpq-conjugate' ? scaled.vector : [0, 0, 0]);
     objects.scaled.object.visible &&= this.#compare();

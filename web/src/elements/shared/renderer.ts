@@ -64,6 +64,15 @@ export function requestRender(view: View): void {
   frame ||= requestAnimationFrame(flush);
 }
 
+// A printed page (or a PDF) shows every view, also those never scrolled into sight, which
+// wait undrawn: draw them before the page is laid out for print.
+addEventListener('beforeprint', () => {
+  const gl = shared();
+  if (!gl) return;
+  for (const view of pending) draw(gl, view);
+  pending.clear();
+});
+
 function flush(): void {
   frame = 0;
   const gl = shared();

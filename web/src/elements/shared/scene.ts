@@ -39,6 +39,26 @@ export function readPalette(host: Element): Palette {
   return Object.fromEntries(Object.entries(PALETTE_PROPERTIES).map(([k, p]) => [k, read(p)])) as unknown as Palette;
 }
 
+const DESCRIBE_MS = 1000;
+const described = new WeakMap<HTMLCanvasElement, { at: number; timer: ReturnType<typeof setTimeout> | undefined }>();
+
+/**
+ * Sets a 3D view's text description (its canvas's aria-label) at most once a second, so
+ * that a screen reader is not flooded while the view animates; the last text always lands.
+ */
+export function describeView(canvas: HTMLCanvasElement, text: string): void {
+  let state = described.get(canvas);
+  if (!state) described.set(canvas, (state = { at: -Infinity, timer: undefined }));
+  clearTimeout(state.timer);
+  const set = () => {
+    state.at = performance.now();
+    canvas.setAttribute('aria-label', text);
+  };
+  const wait = state.at + DESCRIBE_MS - performance.now();
+  if (wait <= 0) set();
+  else state.timer = setTimeout(set, wait);
+}
+
 /** A view with a camera looking at the origin and orbit controls on its canvas. */
 export class Stage implements View {
   readonly scene = new THREE.Scene();

@@ -15,9 +15,9 @@ export const themeCss = `
   --quatlab-y-color: #2e9e4f;
   --quatlab-z-color: #3a6fd8;
   --quatlab-v-color: #7b4fd6;
-  --quatlab-r-color: #e8850c;
+  --quatlab-r-color: #c26100;
   --quatlab-axis-color: #5b6070;
-  --quatlab-arc-color: #e8850c;
+  --quatlab-arc-color: #c26100;
   --quatlab-scaled-color: #c2185b;
   --quatlab-mid-color: #0f8a80;
   --quatlab-radius: 10px;

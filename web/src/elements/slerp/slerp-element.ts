@@ -7,7 +7,7 @@ import { BODY_TIP, Body, type BodyColors } from '../shared/body.js';
 import { FrameLoop } from '../shared/frame-loop.js';
 import { Numbers, adoptMathStyles, unitUpToRounding } from '../shared/math.js';
 import { webglAvailable } from '../shared/renderer.js';
-import { Axes, Path, Stage, prefersReducedMotion, readPalette, textSprite } from '../shared/scene.js';
+import { Axes, Path, Stage, describeView, prefersReducedMotion, readPalette, textSprite } from '../shared/scene.js';
 import { shareControls, shareSheet } from '../shared/share.js';
 import { themeSheet } from '../shared/theme.js';
 import { formulaHtml } from './formula.js';
@@ -757,6 +757,9 @@ export class QuatlabSlerp extends HTMLElement {
       return;
     }
     this.#formula.innerHTML = formulaHtml(this.#trace, new Numbers(4, 'hamilton'));
+    const { angle, axis } = this.current.mul(this.#from.inverse()).toAxisAngle();
+    const turned = angle > 1e-9 ? `${Number(((angle * 180) / Math.PI).toFixed(1))}° about (${axis.map((c) => Number(c.toFixed(3)) + 0).join(', ')})` : '0°';
+    describeView(this.#canvas, `3D view: the body at slerp(q₁, q₂, u) for u = ${this.#u.toFixed(2)}, turned ${turned} from q₁; ghosts at q₁ and q₂, and the path of its x axis tip. Arrow keys turn the view, Space plays.`);
   }
 
   #showPlaying(): void {
