@@ -26,18 +26,19 @@ export default defineConfig({
           hookTimeout: 180_000,
         },
       },
-      {
-        // The checks that matter most in Firefox ESR, driven by puppeteer-core (tests/firefox/),
-        // from the built bundle; run.mjs runs it under xvfb-run when there is no display.
-        extends: true,
+      // The checks that matter most in Firefox ESR (puppeteer-core) and WebKitGTK (WebKitWebDriver),
+      // from the built bundle (tests/other-browsers/); run.mjs runs them under xvfb-run when
+      // there is no display.
+      ...(['firefox', 'webkit'] as const).map((name) => ({
+        extends: true as const,
         test: {
-          name: 'firefox',
-          include: ['tests/firefox/**/*.test.ts'],
-          environment: 'node',
+          name,
+          include: [`tests/other-browsers/${name}.test.ts`],
+          environment: 'node' as const,
           testTimeout: 120_000,
           hookTimeout: 120_000,
         },
-      },
+      })),
       {
         // Vite's dev server serves the repo, so web/src code can load its .wasm with
         // new URL('./generated/quatlab_bg.wasm', import.meta.url) (served as application/wasm).

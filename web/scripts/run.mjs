@@ -12,6 +12,7 @@ import zlib from 'node:zlib';
 import { fileURLToPath } from 'node:url';
 import { chromiumPath } from './chromium.mjs';
 import { FIREFOX_HINT, firefoxPath } from './firefox.mjs';
+import { WEBKIT_HINT, webkitInstalled } from './webkit.mjs';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const GENERATED = 'web/src/generated';
@@ -334,30 +335,35 @@ function test(extra) {
   // cores shared with the browser tests would make both slow and flaky.
   step('test: vitest run --project packaging (npm pack -> Vite, webpack, Node, plain HTML, strict CSP)');
   const packOk = run(npmBin('vitest'), ['run', '--project', 'packaging', ...filter], { allowFail: true });
-  const firefoxOk = testFirefox(filter);
-  const failed = [!rustOk && 'cargo test', !typesOk && 'tsc', !jsOk && 'vitest', !packOk && 'packaging tests', !firefoxOk && 'Firefox tests'].filter(Boolean);
+  const othersOk = testOtherBrowsers(filter);
+  const failed = [!rustOk && 'cargo test', !typesOk && 'tsc', !jsOk && 'vitest', !packOk && 'packaging tests', !othersOk && 'Firefox/WebKit tests'].filter(Boolean);
   if (failed.length) stop(`${failed.join(', ')} failed (see above).`);
   step('test: all passed');
 }
 
 /**
- * The firefox project (tests/firefox/), headful under xvfb-run when there is no display.
- * Without Firefox it is skipped loudly, unless QUATLAB_REQUIRE_FIREFOX is set (CI sets it).
+ * The firefox and webkit projects (tests/other-browsers/), headful under xvfb-run when there
+ * is no display. A browser that is missing is skipped loudly, unless QUATLAB_REQUIRE_BROWSERS
+ * is set (CI sets it): then it fails the run.
  */
-function testFirefox(filter) {
+function testOtherBrowsers(filter) {
   const noDisplay = process.platform === 'linux' && !process.env.DISPLAY;
   const xvfb = noDisplay && capture('sh', ['-c', 'command -v xvfb-run']);
-  const missing = !firefoxPath() ? 'Firefox ESR is not installed' : noDisplay && !xvfb ? 'there is no display and no xvfb-run' : null;
-  if (missing) {
-    if (process.env.QUATLAB_REQUIRE_FIREFOX) stop(`${missing}, and QUATLAB_REQUIRE_FIREFOX is set. ${FIREFOX_HINT}`);
-    step(`test: SKIPPED the Firefox tests: ${missing}.\n    ${FIREFOX_HINT}\n    (CI runs them: QUATLAB_REQUIRE_FIREFOX=1 makes a missing Firefox fail npm test.)`);
-    return true;
+  let ok = true;
+  for (const [project, name, installed, hint] of [['firefox', 'Firefox ESR', !!firefoxPath(), FIREFOX_HINT], ['webkit', 'WebKitGTK', webkitInstalled(), WEBKIT_HINT]]) {
+    const missing = !installed ? `${name} is not installed` : noDisplay && !xvfb ? `there is no display and no xvfb-run for ${name}` : null;
+    if (missing) {
+      if (process.env.QUATLAB_REQUIRE_BROWSERS) stop(`${missing}, and QUATLAB_REQUIRE_BROWSERS is set. ${hint}`);
+      step(`test: SKIPPED the ${name} tests: ${missing}.\n    ${hint}\n    (CI runs them: QUATLAB_REQUIRE_BROWSERS=1 makes a missing browser fail npm test.)`);
+      continue;
+    }
+    step(`test: vitest run --project ${project} (${name}: derivation, 3D view pixels, exercise check, embed page, strict CSP)`);
+    const vitest = [npmBin('vitest'), 'run', '--project', project, ...filter];
+    ok = (xvfb
+      ? run('xvfb-run', ['-a', '-s', '-screen 0 1280x1024x24', ...vitest], { allowFail: true })
+      : run(vitest[0], vitest.slice(1), { allowFail: true })) && ok;
   }
-  step('test: vitest run --project firefox (Firefox ESR: derivation, 3D view pixels, exercise check, embed page, strict CSP)');
-  const vitest = [npmBin('vitest'), 'run', '--project', 'firefox', ...filter];
-  return xvfb
-    ? run('xvfb-run', ['-a', '-s', '-screen 0 1280x1024x24', ...vitest], { allowFail: true })
-    : run(vitest[0], vitest.slice(1), { allowFail: true });
+  return ok;
 }
 
 function start(extra) {
