@@ -5,7 +5,8 @@
 import { afterEach, beforeAll, describe, expect, it, vi } from 'vitest';
 import { init } from '../../web/src/index.js';
 import '../../web/src/elements.js';
-import { describeView } from '../../web/src/elements/shared/scene.js';
+import * as THREE from 'three';
+import { Arrow, describeView } from '../../web/src/elements/shared/scene.js';
 
 const errors = vi.spyOn(console, 'error');
 
@@ -121,5 +122,23 @@ describe('motion and print', () => {
     expect(pixels(canvas), 'off-screen, the view is not drawn').toBe(0);
     dispatchEvent(new Event('beforeprint'));
     expect(pixels(canvas), 'before printing, it is').toBeGreaterThan(0);
+  });
+});
+
+describe('colour is not the only cue', () => {
+  it('an arrow with a label carries it at its tip, redrawn when its colour changes', () => {
+    const arrow = new Arrow('#7b4fd6', undefined, 'v');
+    arrow.set([0, 0, 2]);
+    const sprites = () => arrow.object.children.filter((c): c is THREE.Sprite => c instanceof THREE.Sprite);
+    expect(sprites(), 'one label').toHaveLength(1);
+    const tip = sprites()[0].getWorldPosition(new THREE.Vector3());
+    expect(tip.z, 'just past the tip of an arrow of length 2').toBeGreaterThan(2);
+    const before = sprites()[0];
+    arrow.setColor('#7b4fd6');
+    expect(sprites()[0], 'the same colour keeps the label').toBe(before);
+    arrow.setColor('#b69cff');
+    expect(sprites(), 'a new colour replaces the label, not adds one').toHaveLength(1);
+    expect(sprites()[0]).not.toBe(before);
+    expect(new Arrow('#000000').object.children.some((c) => c instanceof THREE.Sprite), 'no label unless asked').toBe(false);
   });
 });

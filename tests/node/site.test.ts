@@ -50,7 +50,7 @@ describe('site code samples', () => {
 
   it('the shell samples are the install command that the packaging tests run', () => {
     for (const s of samples.filter((x) => x.lang === 'sh')) {
-      expect(`${s.page}: ${s.code.trim()}`).toBe('start.html: npm install quatlab three katex');
+      expect(`${s.page}: ${s.code.trim()}`).toBe('start.html: npm install quatlab');
     }
   });
 

@@ -2,11 +2,11 @@
 // element in each of its states, in light and dark: no violation is allowed, so a new one
 // fails the run. The element states are set by attributes (every mode, compare, bad input
 // shown inline) and by use (answers checked, solutions shown, steps picked, playing).
-import { copyFileSync, readdirSync, writeFileSync } from 'node:fs';
+import { copyFileSync, readFileSync, readdirSync, writeFileSync } from 'node:fs';
 import path from 'node:path';
 import type { Browser, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { ROOT, axeViolations, cleanUp, launch, serve, temp, widgetsReady, type Server } from './helpers.js';
+import { ROOT, WIDGET, axeViolations, cleanUp, launch, page as html, serve, temp, widgetsReady, type Server } from './helpers.js';
 
 const SITE = path.join(ROOT, 'dist-site');
 const PAGES = readdirSync(SITE).filter((f) => f.endsWith('.html')).map((f) => (f === 'embed.html' ? `${f}?widget=slerp&u=0.5` : f));
@@ -73,6 +73,7 @@ beforeAll(async () => {
   const dir = temp('quatlab-a11y-');
   copyFileSync(path.join(ROOT, 'dist/quatlab-embed.js'), path.join(dir, 'quatlab-embed.js'));
   writeFileSync(path.join(dir, 'states.html'), STATES_HTML);
+  writeFileSync(path.join(dir, "hear.html"), html(`${WIDGET}<quatlab-exercise type="rotate-vector" seed="7"></quatlab-exercise>`, '<script type="module" src="./quatlab-embed.js"></script>'));
   [browser, server, states] = await Promise.all([launch(), serve(SITE), serve(dir)]);
 });
 afterAll(async () => {
@@ -131,3 +132,31 @@ for (const colorScheme of ['light', 'dark'] as const) {
     });
   });
 }
+
+describe('what a screen reader hears, from the accessibility tree', () => {
+  // The accessibility page quotes these: <pre data-aria="…"><code>…</code></pre>.
+  const doc = readFileSync(path.join(ROOT, 'web/site/accessibility.html'), 'utf8');
+  const quoted = (name: string) => {
+    const m = new RegExp(`<pre data-aria="${name}"><code>([\\s\\S]*?)</code></pre>`).exec(doc);
+    return m?.[1].replace(/&lt;/g, '<').replace(/&gt;/g, '>').replace(/&quot;/g, '"').replace(/&amp;/g, '&');
+  };
+
+  it('for one derivation step and one exercise check, as web/site/accessibility.html quotes them', async () => {
+    const tab = await browser.newPage();
+    try {
+      await tab.goto(`${states.url}/hear.html`);
+      await widgetsReady(tab);
+      const step = await tab.locator('quatlab-rotation [data-step="q"]').ariaSnapshot();
+      // v itself as the answer: the vector not turned at all.
+      await tab.locator('quatlab-exercise .part input').first().fill('(1, 0, 0)');
+      await tab.locator('quatlab-exercise button', { hasText: /^Check$/ }).click();
+      await tab.waitForFunction(() => document.querySelector('quatlab-exercise')!.shadowRoot!.querySelector('.feedback')!.textContent);
+      const check = await tab.locator('quatlab-exercise .feedback').ariaSnapshot();
+      expect(step, 'the step q').toMatch(/math/);
+      expect(quoted('step'), 'the page quotes the step as the tree has it').toBe(step);
+      expect(quoted('check'), 'the page quotes the verdict as the tree has it').toBe(check);
+    } finally {
+      await tab.close();
+    }
+  });
+});

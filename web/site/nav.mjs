@@ -9,6 +9,7 @@ export const NAV = [
   ['conventions.html', 'Conventions & the source’s slips'],
   ['reference.html', 'API reference'],
   ['api.html', 'The API, live'],
+  ['accessibility.html', 'Accessibility'],
 ];
 
 const escapeHtml = (s) => s.replace(/&/g, '&amp;').replace(/</g, '&lt;');

@@ -501,8 +501,8 @@ export class QuatlabRotation extends HTMLElement {
       axis2: new Path(palette.mid, true),
       arc: new Path(palette.arc, true),
       mid: new Arrow(palette.mid, 0.028),
-      v: new Arrow(palette.v),
-      r: new Arrow(palette.r),
+      v: new Arrow(palette.v, undefined, 'v'),
+      r: new Arrow(palette.r, undefined, 'r'),
       scaled: new Arrow(palette.scaled, 0.025),
     };
     stage.scene.add(new Axes(palette).object, ...Object.values(objects).map((o) => o.object));

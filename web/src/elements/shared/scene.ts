@@ -146,19 +146,41 @@ function material(color: string): THREE.MeshBasicMaterial {
 
 const Y = new THREE.Vector3(0, 1, 0);
 
-/** A thick arrow from the origin: a cylinder shaft and a cone head. */
+/**
+ * A thick arrow from the origin: a cylinder shaft and a cone head, and a `label` at its tip
+ * when given (so that arrows differ by more than colour).
+ */
 export class Arrow implements Highlightable {
   readonly object = new THREE.Group();
   readonly #shaft: THREE.Mesh;
   readonly #head: THREE.Mesh;
   readonly #material: THREE.MeshBasicMaterial;
   readonly #direction = new THREE.Vector3();
+  #sprite: THREE.Sprite | undefined;
 
-  constructor(color: string, readonly radius = 0.035) {
+  constructor(color: string, readonly radius = 0.035, readonly label?: string) {
     this.#material = material(color);
     this.#shaft = new THREE.Mesh(new THREE.CylinderGeometry(radius, radius, 1, 16), this.#material);
     this.#head = new THREE.Mesh(new THREE.ConeGeometry(radius * 3, 1, 20), this.#material);
     this.object.add(this.#shaft, this.#head);
+    this.#labelIn(color);
+  }
+
+  #labelColor = '';
+
+  /** Draws the label in `color` (again only when the colour changed: it is a texture). */
+  #labelIn(color: string): void {
+    if (this.label === undefined || color === this.#labelColor) return;
+    this.#labelColor = color;
+    const old = this.#sprite;
+    this.#sprite = textSprite(this.label, color, 0.3);
+    if (old) {
+      this.#sprite.position.copy(old.position);
+      this.object.remove(old);
+      old.material.map?.dispose();
+      old.material.dispose();
+    }
+    this.object.add(this.#sprite);
   }
 
   /** Points the arrow at `v` (hidden for a zero vector). */
@@ -172,11 +194,13 @@ export class Arrow implements Highlightable {
     this.#shaft.position.set(0, (length - head) / 2, 0);
     this.#head.scale.set(1, head, 1);
     this.#head.position.set(0, length - head / 2, 0);
+    this.#sprite?.position.set(0, length + 0.16, 0);
     this.object.quaternion.setFromUnitVectors(Y, d.divideScalar(length));
   }
 
   setColor(color: string): void {
     this.#material.color.set(color);
+    this.#labelIn(color);
   }
 
   setDimmed(dimmed: boolean): void {
@@ -226,7 +250,9 @@ export function textSprite(text: string, color: string, size = 0.3): THREE.Sprit
     context.textBaseline = 'middle';
     context.fillText(text, 64, 34);
   }
-  const sprite = new THREE.Sprite(new THREE.SpriteMaterial({ map: new THREE.CanvasTexture(canvas), transparent: true, depthTest: false }));
+  const map = new THREE.CanvasTexture(canvas);
+  map.colorSpace = THREE.SRGBColorSpace; // else the letters are drawn lighter than their colour
+  const sprite = new THREE.Sprite(new THREE.SpriteMaterial({ map, transparent: true, depthTest: false }));
   sprite.scale.set(size * 2, size, 1);
   sprite.renderOrder = 2;
   return sprite;
