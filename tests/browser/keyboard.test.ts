@@ -5,6 +5,7 @@ import { userEvent } from 'vitest/browser';
 import { afterEach, beforeAll, describe, expect, it, vi } from 'vitest';
 import { init } from '../../web/src/index.js';
 import '../../web/src/elements.js';
+import { canvasPixels, frames } from './helpers.js';
 
 const errors = vi.spyOn(console, 'error');
 
@@ -12,11 +13,6 @@ beforeAll(() => init());
 afterEach(() => {
   document.body.replaceChildren();
   expect(errors, 'no console errors').not.toHaveBeenCalled();
-});
-
-const frames = (n = 2) => new Promise<void>((resolve) => {
-  const tick = (left: number) => (left === 0 ? resolve() : requestAnimationFrame(() => tick(left - 1)));
-  tick(n);
 });
 
 const ELEMENTS: [string, Record<string, string>, (el: HTMLElement) => unknown][] = [
@@ -77,14 +73,6 @@ function ringShown(e: Element): boolean {
   return (s.outlineStyle !== 'none' && parseFloat(s.outlineWidth) >= 2) || s.boxShadow !== 'none';
 }
 
-/** Sum of the view's pixels: changes when what it shows changes. */
-function pixels(canvas: HTMLCanvasElement): number {
-  const data = canvas.getContext('2d')!.getImageData(0, 0, canvas.width, canvas.height).data;
-  let sum = 0;
-  for (let i = 0; i < data.length; i += 7) sum += data[i] * ((i % 13) + 1);
-  return sum;
-}
-
 const described = (tag: string, attributes: Record<string, string>) =>
   `<${tag} ${Object.entries(attributes).map(([k, v]) => `${k}="${v}"`).join(' ')}>`;
 
@@ -122,9 +110,9 @@ describe('the keyboard walk', () => {
       const canvas = el.shadowRoot!.querySelector('canvas')!;
       canvas.focus();
       for (const key of ['{ArrowLeft}', '{ArrowUp}', '+', '-']) {
-        const shown = pixels(canvas);
+        const shown = canvasPixels(canvas);
         await userEvent.keyboard(key);
-        await expect.poll(() => pixels(canvas), { message: `${tag}: ${key} changes the view` }).not.toBe(shown);
+        await expect.poll(() => canvasPixels(canvas), { message: `${tag}: ${key} changes the view` }).not.toBe(shown);
       }
       expect(focused(), 'the view keeps the focus').toBe(canvas);
     });

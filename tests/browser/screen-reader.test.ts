@@ -5,6 +5,7 @@
 import { afterEach, beforeAll, describe, expect, it, vi } from 'vitest';
 import { init } from '../../web/src/index.js';
 import '../../web/src/elements.js';
+import { canvasPixels, frames } from './helpers.js';
 import * as THREE from 'three';
 import { Arrow, describeView } from '../../web/src/elements/shared/scene.js';
 
@@ -16,11 +17,6 @@ afterEach(() => {
   vi.restoreAllMocks();
   document.body.replaceChildren();
   expect(errors, 'no console errors').not.toHaveBeenCalled();
-});
-
-const frames = (n = 2) => new Promise<void>((resolve) => {
-  const tick = (left: number) => (left === 0 ? resolve() : requestAnimationFrame(() => tick(left - 1)));
-  tick(n);
 });
 
 type Started = HTMLElement & { derivation?: unknown; trace?: unknown; exercise?: unknown; submit?(a: string): unknown };
@@ -39,14 +35,6 @@ const ALL = `
 <quatlab-rotation mode="compose" axis="0 0 0"></quatlab-rotation>
 <quatlab-slerp from="1 0 0 0" to="axis 0 0 1 angle 120deg" u="0.5" compare="nlerp"></quatlab-slerp>
 <quatlab-exercise type="multiply" seed="7"></quatlab-exercise>`;
-
-/** Sum of a canvas's pixels: 0 while nothing is drawn. */
-function pixels(canvas: HTMLCanvasElement): number {
-  const data = canvas.getContext('2d')!.getImageData(0, 0, canvas.width, canvas.height).data;
-  let sum = 0;
-  for (let i = 0; i < data.length; i += 7) sum += data[i] * ((i % 13) + 1);
-  return sum;
-}
 
 describe('for assistive technology', () => {
   it('every formula is MathML, with KaTeX’s HTML copy hidden from it', async () => {
@@ -119,9 +107,9 @@ describe('motion and print', () => {
   it('a view never scrolled into sight is drawn for print', async () => {
     const [el] = await mount('<div style="height: 300vh"></div><quatlab-rotation axis="0 0 1" angle="90deg" vector="1 0 0"></quatlab-rotation>');
     const canvas = el.shadowRoot!.querySelector('canvas')!;
-    expect(pixels(canvas), 'off-screen, the view is not drawn').toBe(0);
+    expect(canvasPixels(canvas), 'off-screen, the view is not drawn').toBe(0);
     dispatchEvent(new Event('beforeprint'));
-    expect(pixels(canvas), 'before printing, it is').toBeGreaterThan(0);
+    expect(canvasPixels(canvas), 'before printing, it is').toBeGreaterThan(0);
   });
 });
 

@@ -169,7 +169,8 @@ describe('site structure', () => {
     expect(navPages.filter((p: string) => !pages.includes(p)), 'navigation links to missing pages').toEqual([]);
   });
 
-  it('every reference marker names a registered element', () => {
+  // elementsManifest() parses the element sources with TypeScript: seconds on a busy machine.
+  it('every reference marker names a registered element', { timeout: 60_000 }, () => {
     const tags = elementsManifest().modules.map((m: { declarations: { tagName: string }[] }) => m.declarations[0].tagName);
     for (const page of pages) {
       for (const m of readFileSync(join(siteDir, page), 'utf8').matchAll(/<!--\s*reference:element\s+([a-z-]+)\s*-->/g)) {

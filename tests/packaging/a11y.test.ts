@@ -134,10 +134,11 @@ for (const colorScheme of ['light', 'dark'] as const) {
 }
 
 describe('what a screen reader hears, from the accessibility tree', () => {
-  // The accessibility page quotes these: <pre data-aria="…"><code>…</code></pre>.
+  // The accessibility page quotes these: <pre data-aria="…"><code class="language-yaml">…</code></pre>
+  // (Playwright writes the accessibility tree as YAML).
   const doc = readFileSync(path.join(ROOT, 'web/site/accessibility.html'), 'utf8');
   const quoted = (name: string) => {
-    const m = new RegExp(`<pre data-aria="${name}"><code>([\\s\\S]*?)</code></pre>`).exec(doc);
+    const m = new RegExp(`<pre data-aria="${name}"><code class="language-yaml">([\\s\\S]*?)</code></pre>`).exec(doc);
     return m?.[1].replace(/&lt;/g, '<').replace(/&gt;/g, '>').replace(/&quot;/g, '"').replace(/&amp;/g, '&');
   };
 
