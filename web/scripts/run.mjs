@@ -335,26 +335,28 @@ function test(extra) {
   // cores shared with the browser tests would make both slow and flaky.
   step('test: vitest run --project packaging (npm pack -> Vite, webpack, Node, plain HTML, strict CSP)');
   const packOk = run(npmBin('vitest'), ['run', '--project', 'packaging', ...filter], { allowFail: true });
-  const othersOk = testOtherBrowsers(filter);
-  const failed = [!rustOk && 'cargo test', !typesOk && 'tsc', !jsOk && 'vitest', !packOk && 'packaging tests', !othersOk && 'Firefox/WebKit tests'].filter(Boolean);
+  const others = testOtherBrowsers(filter);
+  const failed = [!rustOk && 'cargo test', !typesOk && 'tsc', !jsOk && 'vitest', !packOk && 'packaging tests', !others.ok && 'Firefox/WebKit tests'].filter(Boolean);
   if (failed.length) stop(`${failed.join(', ')} failed (see above).`);
-  step('test: all passed');
+  step(`test: all passed${others.skipped.length ? `, but the ${others.skipped.join(' and ')} tests were SKIPPED (see above)` : ''}`);
 }
 
 /**
  * The firefox and webkit projects (tests/other-browsers/), headful under xvfb-run when there
  * is no display. A browser that is missing is skipped loudly, unless QUATLAB_REQUIRE_BROWSERS
- * is set (CI sets it): then it fails the run.
+ * is set (CI sets it): then it fails the run. Returns whether the runs passed, and what was skipped.
  */
 function testOtherBrowsers(filter) {
   const noDisplay = process.platform === 'linux' && !process.env.DISPLAY;
   const xvfb = noDisplay && capture('sh', ['-c', 'command -v xvfb-run']);
   let ok = true;
+  const skipped = [];
   for (const [project, name, installed, hint] of [['firefox', 'Firefox ESR', !!firefoxPath(), FIREFOX_HINT], ['webkit', 'WebKitGTK', webkitInstalled(), WEBKIT_HINT]]) {
     const missing = !installed ? `${name} is not installed` : noDisplay && !xvfb ? `there is no display and no xvfb-run for ${name}` : null;
     if (missing) {
       if (process.env.QUATLAB_REQUIRE_BROWSERS) stop(`${missing}, and QUATLAB_REQUIRE_BROWSERS is set. ${hint}`);
       step(`test: SKIPPED the ${name} tests: ${missing}.\n    ${hint}\n    (CI runs them: QUATLAB_REQUIRE_BROWSERS=1 makes a missing browser fail npm test.)`);
+      skipped.push(name);
       continue;
     }
     step(`test: vitest run --project ${project} (${name}: derivation, 3D view pixels, exercise check, embed page, strict CSP)`);
@@ -363,7 +365,7 @@ function testOtherBrowsers(filter) {
       ? run('xvfb-run', ['-a', '-s', '-screen 0 1280x1024x24', ...vitest], { allowFail: true })
       : run(vitest[0], vitest.slice(1), { allowFail: true })) && ok;
   }
-  return ok;
+  return { ok, skipped };
 }
 
 function start(extra) {
