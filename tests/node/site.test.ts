@@ -53,7 +53,7 @@ describe('site code samples', () => {
 
   it('the shell samples are the install command that the packaging tests run', () => {
     for (const s of samples.filter((x) => x.lang === 'sh')) {
-      expect(`${s.page}: ${s.code.trim()}`).toBe('start.html: npm install quatlab three katex');
+      expect(`${s.page}: ${s.code.trim()}`).toBe('start.html: npm install quatlab');
     }
   });
 
@@ -173,7 +173,7 @@ describe('site structure', () => {
   });
 
   // Building the manifest compiles the elements with TypeScript: seconds on a busy machine.
-  it('every reference marker names a registered element', { timeout: 30_000 }, () => {
+  it('every reference marker names a registered element', { timeout: 60_000 }, () => {
     const tags = siteManifest().modules.map((m: { declarations: { tagName: string }[] }) => m.declarations[0].tagName);
     for (const page of pages) {
       for (const m of readFileSync(join(siteDir, page), 'utf8').matchAll(/<!--\s*reference:element\s+([a-z-]+)\s*-->/g)) {

@@ -1,0 +1,163 @@
+// axe-core (WCAG 2.1 A and AA rules) over every page of the built docs site and over each
+// element in each of its states, in light and dark: no violation is allowed, so a new one
+// fails the run. The element states are set by attributes (every mode, compare, bad input
+// shown inline) and by use (answers checked, solutions shown, steps picked, playing).
+import { copyFileSync, readFileSync, readdirSync, writeFileSync } from 'node:fs';
+import path from 'node:path';
+import type { Browser, Page } from 'playwright-core';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { ROOT, WIDGET, axeViolations, cleanUp, launch, page as html, serve, temp, widgetsReady, type Server } from './helpers.js';
+
+const SITE = path.join(ROOT, 'dist-site');
+const PAGES = readdirSync(SITE).filter((f) => f.endsWith('.html')).map((f) => (f === 'embed.html' ? `${f}?widget=slerp&u=0.5` : f));
+
+const EXERCISE_TYPES = ['axis-angle-to-quaternion', 'multiply', 'inverse', 'rotate-vector', 'compose', 'to-matrix', 'slerp', 'quaternion-to-axis-angle'];
+/** Every element in every mode and with bad attributes (shown inline), on one page. */
+export const STATES_HTML = `<!doctype html>
+<html lang="en"><head><meta charset="utf-8"><title>quatlab element states</title><link rel="icon" href="data:,">
+<script type="module" src="./quatlab-embed.js"></script></head>
+<body><main>
+<h1>Element states</h1>
+<quatlab-rotation axis="0 0 1" angle="90deg" vector="1 0 0"></quatlab-rotation>
+<quatlab-rotation mode="compose" axis="0 1 0" angle="60deg" axis2="1 0 0" angle2="90deg" vector="1 0 1" layout="stacked"></quatlab-rotation>
+<quatlab-rotation quaternion="2 0 0 2" vector="1 0 1" compare="conjugate" notation="scalar-vector" layout="wide"></quatlab-rotation>
+<quatlab-rotation axis="0 0 0" angle="abc" vector="x"></quatlab-rotation>
+<quatlab-slerp from="1 0 0 0" to="axis 0 0 1 angle 120deg" u="0.5"></quatlab-slerp>
+<quatlab-slerp from="1 0 0 0" to="-0.5 0 0.866 0" u="0.3" path="long" compare="nlerp"></quatlab-slerp>
+<quatlab-slerp from="nope" u="2" duration="x"></quatlab-slerp>
+${EXERCISE_TYPES.map((t, i) => `<quatlab-exercise type="${t}" seed="${i + 3}" level="${(i % 3) + 1}"></quatlab-exercise>`).join('\n')}
+<quatlab-exercise type="rotate-vector" seed="5" mode="steps"></quatlab-exercise>
+<quatlab-exercise type="nope" seed="-1"></quatlab-exercise>
+</main></body></html>
+`;
+
+/** Uses every element the way that shows its other states: verdicts, solutions, a picked step, playing. */
+async function useElements(page: Page): Promise<void> {
+  await page.evaluate(async () => {
+    type Exercise = HTMLElement & { exercise?: { parts: unknown[] }; submit(a: string | string[]): unknown };
+    const exercises = [...document.querySelectorAll<Exercise>('quatlab-exercise')].filter((e) => e.exercise);
+    exercises.forEach((el, i) => {
+      // A wrong answer on most (feedback, diagnosis, hints), something unreadable on one.
+      const answer = i === 1 ? 'not a number' : '1';
+      el.submit(el.exercise!.parts.map(() => answer));
+      el.shadowRoot!.querySelector<HTMLButtonElement>('button.show')?.click();
+    });
+    for (const el of document.querySelectorAll('quatlab-rotation')) el.shadowRoot!.querySelector<HTMLButtonElement>('.step-title')?.click();
+    document.querySelector('quatlab-slerp')!.shadowRoot!.querySelector<HTMLButtonElement>('button.play')!.click();
+    await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+  });
+}
+
+// The colours of what carries meaning in the 3D views, drawn on --quatlab-panel.
+const VIEW_COLORS = {
+  'quatlab-rotation': ['v', 'r', 'axis', 'arc', 'scaled', 'mid', 'x', 'y', 'z'],
+  'quatlab-slerp': ['body', 'nlerp', 'arc', 'axis', 'x', 'y', 'z'],
+};
+
+/** WCAG's contrast ratio of two colours given as rgb(…) or #rrggbb. */
+function contrast(a: string, b: string): number {
+  const luminance = (c: string) => {
+    const hex = /^#([0-9a-f]{6})$/i.exec(c)?.[1];
+    const rgb = hex ? [0, 2, 4].map((i) => parseInt(hex.slice(i, i + 2), 16)) : c.match(/\d+(\.\d+)?/g)!.slice(0, 3).map(Number);
+    const [r, g, b2] = rgb.map((v) => v / 255).map((v) => (v <= 0.03928 ? v / 12.92 : ((v + 0.055) / 1.055) ** 2.4));
+    return 0.2126 * r + 0.7152 * g + 0.0722 * b2;
+  };
+  const [hi, lo] = [luminance(a), luminance(b)].sort((x, y) => y - x);
+  return (hi + 0.05) / (lo + 0.05);
+}
+
+let browser: Browser;
+let server: Server;
+let states: Server;
+beforeAll(async () => {
+  const dir = temp('quatlab-a11y-');
+  copyFileSync(path.join(ROOT, 'dist/quatlab-embed.js'), path.join(dir, 'quatlab-embed.js'));
+  writeFileSync(path.join(dir, 'states.html'), STATES_HTML);
+  writeFileSync(path.join(dir, "hear.html"), html(`${WIDGET}<quatlab-exercise type="rotate-vector" seed="7"></quatlab-exercise>`, '<script type="module" src="./quatlab-embed.js"></script>'));
+  [browser, server, states] = await Promise.all([launch(), serve(SITE), serve(dir)]);
+});
+afterAll(async () => {
+  await browser?.close();
+  await server?.close();
+  await states?.close();
+  cleanUp();
+});
+
+for (const colorScheme of ['light', 'dark'] as const) {
+  describe(`axe-core, WCAG 2.1 AA, ${colorScheme}`, () => {
+    it('finds no violation on any page of the docs site', async () => {
+      expect(PAGES.length, 'the site has its pages').toBeGreaterThan(8);
+      const context = await browser.newContext({ colorScheme, viewport: { width: 1100, height: 900 } });
+      try {
+        const found: string[] = [];
+        for (const name of PAGES) {
+          const page = await context.newPage();
+          await page.goto(`${server.url}/${name}`, { waitUntil: 'networkidle' });
+          await widgetsReady(page);
+          found.push(...(await axeViolations(page)).map((v) => `${name}: ${v}`));
+          await page.close();
+        }
+        expect(found, 'axe violations on the site').toEqual([]);
+      } finally {
+        await context.close();
+      }
+    });
+
+    it('finds no violation in any element state (every mode, errors shown, answers checked, solutions shown, playing)', async () => {
+      const context = await browser.newContext({ colorScheme, viewport: { width: 1100, height: 900 } });
+      try {
+        const page = await context.newPage();
+        await page.goto(`${states.url}/states.html`);
+        await widgetsReady(page);
+        const alerts = await page.evaluate(() =>
+          [...document.querySelectorAll('quatlab-rotation, quatlab-slerp, quatlab-exercise')].filter((e) => e.shadowRoot!.querySelector('[role="alert"]')!.textContent).length);
+        expect(alerts, 'the elements given bad attributes show their errors').toBeGreaterThanOrEqual(3);
+        expect(await axeViolations(page), 'as loaded').toEqual([]);
+        await useElements(page);
+        const verdicts = await page.evaluate(() =>
+          [...document.querySelectorAll('quatlab-exercise')].map((e) => !!e.shadowRoot!.querySelector('.feedback')!.textContent));
+        expect(verdicts, 'every exercise shows a verdict').toEqual(verdicts.map(() => true));
+        expect(await axeViolations(page), 'after use').toEqual([]);
+        const colors = await page.evaluate((wanted) => Object.entries(wanted).flatMap(([tag, names]) => {
+          const style = getComputedStyle(document.querySelector(tag)!);
+          const panel = style.getPropertyValue('--quatlab-panel').trim();
+          return names.map((n) => [`${tag} --quatlab-${n}-color`, style.getPropertyValue(`--quatlab-${n}-color`).trim(), panel]);
+        }), VIEW_COLORS);
+        const low = colors.map(([what, c, bg]) => `${what} ${c} on ${bg}: ${contrast(c, bg).toFixed(2)}:1`).filter((_, i) => contrast(colors[i][1], colors[i][2]) < 3);
+        expect(colors.length, 'the colours were read').toBe(16);
+        expect(low, 'arrows and paths below 3:1 against the view background').toEqual([]);
+      } finally {
+        await context.close();
+      }
+    });
+  });
+}
+
+describe('what a screen reader hears, from the accessibility tree', () => {
+  // The accessibility page quotes these: <pre data-aria="…"><code class="language-yaml">…</code></pre>
+  // (Playwright writes the accessibility tree as YAML).
+  const doc = readFileSync(path.join(ROOT, 'web/site/accessibility.html'), 'utf8');
+  const quoted = (name: string) => {
+    const m = new RegExp(`<pre data-aria="${name}"><code class="language-yaml">([\\s\\S]*?)</code></pre>`).exec(doc);
+    return m?.[1].replace(/&lt;/g, '<').replace(/&gt;/g, '>').replace(/&quot;/g, '"').replace(/&amp;/g, '&');
+  };
+
+  it('for one derivation step and one exercise check, as web/site/accessibility.html quotes them', async () => {
+    const tab = await browser.newPage();
+    try {
+      await tab.goto(`${states.url}/hear.html`);
+      await widgetsReady(tab);
+      const step = await tab.locator('quatlab-rotation [data-step="q"]').ariaSnapshot();
+      // v itself as the answer: the vector not turned at all.
+      await tab.locator('quatlab-exercise .part input').first().fill('(1, 0, 0)');
+      await tab.locator('quatlab-exercise button', { hasText: /^Check$/ }).click();
+      await tab.waitForFunction(() => document.querySelector('quatlab-exercise')!.shadowRoot!.querySelector('.feedback')!.textContent);
+      const check = await tab.locator('quatlab-exercise .feedback').ariaSnapshot();
+      expect(step, 'the step q').toMatch(/math/);
+      expect(quoted('step'), 'the page quotes the step as the tree has it').toBe(step);
+      expect(quoted('check'), 'the page quotes the verdict as the tree has it').toBe(check);
+    } finally {
+      await tab.close();
+    }
+  });
+});
