@@ -1,4 +1,4 @@
-// The elements ship only some of KaTeX's fonts (inlined, web/src/elements/shared/math.ts):
+// The elements ship only some of KaTeX's fonts (inlined, web/src/elements/shared/tex.ts):
 // every font family the rendered math asks for must be one of them, or it would fall back
 // to a system font. Renders each element in the modes with the most math.
 import { afterEach, beforeAll, expect, it } from 'vitest';

@@ -4,7 +4,7 @@
 // own inline-styled output is.
 import katex from 'katex';
 import { afterEach, describe, expect, it } from 'vitest';
-import { adoptMathStyles, tex } from '../../web/src/elements/shared/math.js';
+import { adoptMathStyles, tex } from '../../web/src/elements/shared/tex.js';
 
 afterEach(() => document.body.replaceChildren());
 

@@ -14,10 +14,9 @@ import {
 } from '../../index.js';
 import { renderSteps } from '../rotation/steps.js';
 import { tooLong } from '../shared/attributes.js';
-import { Connection } from '../shared/lifecycle.js';
-import { Numbers, adoptMathStyles, tex } from '../shared/math.js';
-import { shareControls, shareSheet } from '../shared/share.js';
-import { themeSheet } from '../shared/theme.js';
+import { QuatlabElement, messageOf } from '../shared/quatlab-element.js';
+import { shareControls } from '../shared/share.js';
+import { Numbers, tex } from '../shared/tex.js';
 import { postToParent, readTargetOrigin } from './parent.js';
 import { ProgressStore } from './progress.js';
 import { hints, rotationDerivation, solutionSteps } from './solution.js';
@@ -115,12 +114,10 @@ const TEMPLATE = `
  *   problem (type, seed, level, mode, and storage-key and target-origin if set), never the answer typed in.
  * @cssproperty --quatlab-bg, --quatlab-fg, --quatlab-accent, --quatlab-error, --quatlab-panel, --quatlab-border (see the theme)
  */
-export class QuatlabExercise extends HTMLElement {
+export class QuatlabExercise extends QuatlabElement<{ 'quatlab-answer': ExerciseAnswerDetail }> {
   static readonly observedAttributes = ATTRIBUTES;
 
-  readonly #root: ShadowRoot;
   readonly #form: HTMLFormElement;
-  readonly #alert: HTMLElement;
   readonly #parts: HTMLElement;
   readonly #feedback: HTMLElement;
   readonly #hints: HTMLOListElement;
@@ -131,35 +128,29 @@ export class QuatlabExercise extends HTMLElement {
   #attempts = 0;
   #hintCount = 0;
   #last: CheckResult | undefined;
-  #ready = false;
-  readonly #connection = new Connection();
+  // The attributes the problem shown was made from: a reconnection with the same ones keeps it.
+  #loadedFrom: string | undefined;
   /** Where answers are posted; undefined while `target-origin` is not valid (then they are not posted). */
   #targetOrigin: string | undefined = '*';
 
   constructor() {
-    super();
-    this.#root = this.attachShadow({ mode: 'open' });
-    this.#root.adoptedStyleSheets = [themeSheet(), exerciseCss(), shareSheet()];
-    adoptMathStyles(this.#root);
-    this.#root.innerHTML = TEMPLATE;
-    const $ = <T extends Element>(s: string) => this.#root.querySelector(s) as T;
-    this.#form = $('form');
-    this.#alert = $('.alert');
-    this.#parts = $('.parts');
-    this.#feedback = $('.feedback');
-    this.#hints = $('.hints');
-    this.#solution = $('.solution');
-    this.#steps = $('.steps');
+    super(TEMPLATE, exerciseCss());
+    this.#form = this.$('form');
+    this.#parts = this.$('.parts');
+    this.#feedback = this.$('.feedback');
+    this.#hints = this.$('.hints');
+    this.#solution = this.$('.solution');
+    this.#steps = this.$('.steps');
     this.#form.addEventListener('submit', (e) => {
       e.preventDefault();
       this.#check();
     });
     this.#form.addEventListener('input', (e) => this.#preview(e.target as HTMLInputElement));
-    $('.hint').addEventListener('click', () => this.#nextHint());
-    $('.show').addEventListener('click', () => this.#toggleSolution());
-    $('.new').addEventListener('click', () => this.#newProblem());
+    this.$('.hint').addEventListener('click', () => this.#nextHint());
+    this.$('.show').addEventListener('click', () => this.#toggleSolution());
+    this.$('.new').addEventListener('click', () => this.#newProblem());
     // Outside the form: Enter in the fallback text field must not check the answer.
-    $('.exercise').append(shareControls(() => ({ tag: 'quatlab-exercise', attributes: this.#shareAttributes(), height: EMBED_HEIGHT })));
+    this.$('.exercise').append(shareControls(() => ({ tag: 'quatlab-exercise', attributes: this.#shareAttributes(), height: EMBED_HEIGHT })));
   }
 
   /**
@@ -180,27 +171,18 @@ export class QuatlabExercise extends HTMLElement {
     };
   }
 
-  connectedCallback(): void {
-    this.#connection.connect(
-      () => {
-        if (this.#ready) return; // reconnected: the problem shown stays
-        this.#ready = true;
-        this.#load();
-      },
-      (error: unknown) => {
-        this.#alert.textContent = `The quatlab core failed to load: ${String(error)}`;
-      },
-    );
+  protected setUp(): void {
+    if (this.#loadedFrom !== this.#attributeText()) this.#load(); // else the problem shown stays
   }
 
-  disconnectedCallback(): void {
-    this.#connection.disconnect();
-  }
-
-  attributeChangedCallback(name: Attribute, old: string | null, value: string | null): void {
-    if (!this.#ready || old === value) return;
+  protected attributeChanged(name: Attribute, old: string | null, value: string | null): void {
+    if (old === value) return;
     if (name === 'seed') this.#drawnSeed = undefined;
     this.#load();
+  }
+
+  #attributeText(): string {
+    return JSON.stringify(ATTRIBUTES.map((name) => this.getAttribute(name)));
   }
 
   /** The problem as data (undefined until the core is loaded, or when `type` is not valid). */
@@ -239,7 +221,7 @@ export class QuatlabExercise extends HTMLElement {
       this.#preview(input);
     });
     const r = this.#check();
-    if (!r) return { correct: false, score: 0, parseError: { part: 0, message: this.#alert.textContent || 'no exercise', position: undefined } };
+    if (!r) return { correct: false, score: 0, parseError: { part: 0, message: this.errorText || 'no exercise', position: undefined } };
     const { correct, score, diagnosis, diagnoses, remarks, parseError } = r;
     return { correct, score, ...(parseError ? { parseError } : { diagnoses, remarks }), ...(diagnosis ? { diagnosis } : {}) };
   }
@@ -250,6 +232,7 @@ export class QuatlabExercise extends HTMLElement {
 
   /** Reads the attributes, reports bad ones, and shows the problem. */
   #load(): void {
+    this.#loadedFrom = this.#attributeText();
     const errors = ATTRIBUTES.flatMap((name) => tooLong(name, this.getAttribute(name)) ?? []);
     // A value too long is not read: as if absent.
     const attr = (name: Attribute) => (tooLong(name, this.getAttribute(name)) ? null : this.getAttribute(name));
@@ -291,11 +274,12 @@ export class QuatlabExercise extends HTMLElement {
       seed = this.#drawnSeed ?? stored?.seed ?? randomSeed();
       this.#drawnSeed = seed;
     }
-    this.#alert.textContent = errors.join(' · ');
+    this.clearErrors('');
+    errors.forEach((message, k) => this.setError(`attr:${k}`, message));
     try {
       this.#exercise = generateExercise(type, { seed, level, mode });
     } catch (error) {
-      this.#alert.textContent = [...errors, error instanceof Error ? error.message : String(error)].join(' · ');
+      this.setError('compute', messageOf(error));
       this.#exercise = undefined;
       return;
     }
@@ -307,7 +291,7 @@ export class QuatlabExercise extends HTMLElement {
   #render(solvedBefore = false): void {
     const ex = this.#exercise;
     if (!ex) return;
-    const $ = (s: string) => this.#root.querySelector(s) as HTMLElement;
+    const $ = (s: string) => this.$(s);
     $('h3').textContent = TITLES[ex.type];
     $('.meta').textContent = `level ${ex.level} · seed ${ex.seed}${this.#attempts ? ` · ${this.#attempts} attempt${this.#attempts === 1 ? '' : 's'}` : ''}`;
     $('.question').textContent = ex.prompt.text;
@@ -344,7 +328,7 @@ export class QuatlabExercise extends HTMLElement {
     );
     this.#hintCount = 0;
     this.#hints.replaceChildren();
-    (this.#root.querySelector('.hint') as HTMLButtonElement).disabled = false;
+    this.$<HTMLButtonElement>('.hint').disabled = false;
     this.#last = undefined;
     this.#feedback.className = 'feedback';
     this.#feedback.textContent = solvedBefore ? 'You solved this one before.' : '';
@@ -405,7 +389,7 @@ export class QuatlabExercise extends HTMLElement {
       if (!r.diagnosis) this.#feedback.append(document.createTextNode('Compare with the hints, or show the solution.'));
     }
     this.#feedback.append(...this.#explanations(ex, r));
-    const meta = this.#root.querySelector('.meta') as HTMLElement;
+    const meta = this.$('.meta');
     meta.textContent = `level ${ex.level} · seed ${ex.seed} · ${this.#attempts} attempt${this.#attempts === 1 ? '' : 's'}`;
     if (r.correct || !this.#solution.hidden) this.#showSolution(true);
     this.#save(r);
@@ -421,7 +405,7 @@ export class QuatlabExercise extends HTMLElement {
       ...(r.diagnosis ? { diagnosis: r.diagnosis } : {}),
       remarks: r.remarks,
     };
-    this.dispatchEvent(new CustomEvent<ExerciseAnswerDetail>('quatlab-answer', { bubbles: true, composed: true, detail }));
+    this.emit('quatlab-answer', detail);
     if (this.#targetOrigin) postToParent(detail, this.#targetOrigin);
     return r;
   }
@@ -462,10 +446,10 @@ export class QuatlabExercise extends HTMLElement {
     const li = document.createElement('li');
     li.textContent = all[this.#hintCount++];
     this.#hints.append(li);
-    const button = this.#root.querySelector('.hint') as HTMLButtonElement;
+    const button = this.$<HTMLButtonElement>('.hint');
     button.textContent = this.#hintCount >= all.length ? 'No more hints' : 'Another hint';
     button.disabled = this.#hintCount >= all.length;
-    if (button.disabled) (this.#root.querySelector('.show') as HTMLButtonElement).focus();
+    if (button.disabled) this.$<HTMLButtonElement>('.show').focus();
   }
 
   #toggleSolution(): void {
@@ -474,11 +458,11 @@ export class QuatlabExercise extends HTMLElement {
 
   /** Renders the worked solution, marking the step a diagnosed mistake points at. */
   #showSolution(show: boolean): void {
-    const button = this.#root.querySelector('.show') as HTMLButtonElement;
+    const button = this.$<HTMLButtonElement>('.show');
     button.setAttribute('aria-expanded', String(show));
     button.textContent = show ? 'Hide solution' : 'Show solution';
     this.#solution.hidden = !show;
-    const hintButton = this.#root.querySelector('.hint') as HTMLButtonElement;
+    const hintButton = this.$<HTMLButtonElement>('.hint');
     if (!show) {
       this.#steps.replaceChildren();
       hintButton.textContent = 'Hint';
@@ -543,7 +527,7 @@ export class QuatlabExercise extends HTMLElement {
     try {
       this.#exercise = generateExercise(ex.type, { seed: this.#drawnSeed, level: ex.level, mode: ex.mode });
     } catch (error) {
-      this.#alert.textContent = error instanceof Error ? error.message : String(error);
+      this.setError('compute', messageOf(error));
       return;
     }
     this.#attempts = 0;

@@ -1,4 +1,6 @@
 // Styles of <quatlab-exercise> (colours come from the shared theme).
+import { constructedSheet } from '../shared/sheet.js';
+
 const css = `
 .exercise { padding: 0.9rem 1rem; display: grid; gap: 0.6rem; min-width: 0; }
 header { display: flex; flex-wrap: wrap; align-items: baseline; justify-content: space-between; gap: 0.25rem 1rem; }
@@ -60,13 +62,5 @@ button:disabled { opacity: 0.55; cursor: default; }
 }
 `;
 
-let sheet: CSSStyleSheet | undefined;
-
 /** The element's sheet, made once per page. */
-export function exerciseCss(): CSSStyleSheet {
-  if (!sheet) {
-    sheet = new CSSStyleSheet();
-    sheet.replaceSync(css);
-  }
-  return sheet;
-}
+export const exerciseCss = constructedSheet(css);

@@ -10,12 +10,10 @@ import {
   type Vec3,
 } from '../../index.js';
 import { tooLong } from '../shared/attributes.js';
-import { Connection } from '../shared/lifecycle.js';
-import { type Notation, Numbers, adoptMathStyles } from '../shared/math.js';
-import { webglAvailable } from '../shared/renderer.js';
-import { Arrow, Axes, Path, Stage, prefersReducedMotion, readPalette } from '../shared/scene.js';
-import { shareControls, shareSheet } from '../shared/share.js';
-import { themeSheet } from '../shared/theme.js';
+import { QuatlabElement, messageOf } from '../shared/quatlab-element.js';
+import { Arrow, Axes, Path, prefersReducedMotion, readPalette } from '../shared/scene.js';
+import { shareControls } from '../shared/share.js';
+import { type Notation, Numbers } from '../shared/tex.js';
 import { type ComposeStepId, type Composition, compose, composeAfter, composeBefore } from './compose.js';
 import { renderStep, renderSteps } from './steps.js';
 import { rotationCss } from './styles.js';
@@ -190,18 +188,13 @@ const TEMPLATE = `
  * @cssproperty --quatlab-radius - corner radius of the widget.
  * @cssproperty --quatlab-font - font family.
  */
-export class QuatlabRotation extends HTMLElement {
+export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': RotationChangeDetail }> {
   static readonly observedAttributes = ATTRIBUTES;
 
-  readonly #root: ShadowRoot;
   readonly #form: HTMLFormElement;
-  readonly #alert: HTMLElement;
   readonly #steps: HTMLOListElement;
   readonly #canvas: HTMLCanvasElement;
-  #stage: Stage | undefined;
   #objects: { v: Arrow; r: Arrow; scaled: Arrow; mid: Arrow; axis: Path; axis2: Path; arc: Path } | undefined;
-  #observer: IntersectionObserver | undefined;
-  readonly #connection = new Connection();
 
   // The last good state; bad input never replaces it. The rotation is the quaternion when
   // one is given, else axis and angle.
@@ -214,23 +207,16 @@ export class QuatlabRotation extends HTMLElement {
   #angle2 = Math.PI / 2;
   #derivation: RotationDerivation | undefined;
   #composition: Composition | undefined;
-  #errors = new Map<string, string>();
   #selected: RotationStepId | undefined;
-  #ready = false;
-  #animation = 0;
+  // The sweep of r being animated: the point at t in [0, 1], and the time into it.
+  #animation: { along: (t: number) => V3; result: V3; ms: number } | undefined;
   #shownResult: V3 | undefined;
 
   constructor() {
-    super();
-    this.#root = this.attachShadow({ mode: 'open' });
-    this.#root.adoptedStyleSheets = [themeSheet(), rotationCss(), shareSheet()];
-    adoptMathStyles(this.#root);
-    this.#root.innerHTML = TEMPLATE;
-    const $ = <T extends Element>(s: string) => this.#root.querySelector(s) as T;
-    this.#form = $('form');
-    this.#alert = $('.alert');
-    this.#steps = $('.steps');
-    this.#canvas = $('canvas');
+    super(TEMPLATE, rotationCss(), true);
+    this.#form = this.$('form');
+    this.#steps = this.$('.steps');
+    this.#canvas = this.$('canvas');
     this.#form.addEventListener('input', this.#onInput);
     this.#form.addEventListener('submit', (e) => e.preventDefault());
     this.#steps.addEventListener('click', this.#onStepClick);
@@ -256,38 +242,18 @@ export class QuatlabRotation extends HTMLElement {
     };
   }
 
-  connectedCallback(): void {
-    this.#observer = new IntersectionObserver((entries) => {
-      const visible = entries.some((e) => e.isIntersecting);
-      if (this.#stage) {
-        this.#stage.visible = visible;
-        if (visible) this.#stage.render();
-      }
-    });
-    this.#observer.observe(this);
-    this.#connection.connect(
-      () => {
-        this.#ready = true;
-        for (const name of ATTRIBUTES) this.#readAttribute(name, this.getAttribute(name));
-        this.#setupStage();
-        this.#update({ animate: false });
-      },
-      (error: unknown) => this.#showErrors(new Map([['init', `The quatlab core failed to load: ${String(error)}`]])),
-    );
+  protected setUp(): void {
+    for (const name of ATTRIBUTES) this.#readAttribute(name, this.getAttribute(name));
+    this.#setupStage();
+    this.#update({ animate: false });
   }
 
-  disconnectedCallback(): void {
-    this.#connection.disconnect();
-    this.#observer?.disconnect();
-    this.#observer = undefined;
-    cancelAnimationFrame(this.#animation);
-    this.#stage?.dispose();
-    this.#stage = undefined;
+  protected override tearDown(): void {
+    this.#animation = undefined;
     this.#objects = undefined;
   }
 
-  attributeChangedCallback(name: Attribute, _old: string | null, value: string | null): void {
-    if (!this.#ready) return; // read all at once when the core is ready
+  protected attributeChanged(name: Attribute, _old: string | null, value: string | null): void {
     this.#readAttribute(name, value);
     this.#update({ animate: name !== 'layout' }); // shows the alert, and the layout
   }
@@ -328,9 +294,9 @@ export class QuatlabRotation extends HTMLElement {
   /** Parses one attribute into the state; a bad value is reported and changes nothing. */
   #readAttribute(name: Attribute, value: string | null): void {
     const key = `attr:${name}`;
-    this.#errors.delete(key);
     const long = tooLong(name, value);
-    if (long) return void this.#errors.set(key, long);
+    this.setError(key, long);
+    if (long) return;
     try {
       switch (name) {
         case 'axis': {
@@ -344,7 +310,7 @@ export class QuatlabRotation extends HTMLElement {
           this.#angle = { radians, unit };
           // angle="90" is 90 radians: applied, but said, as it is most likely meant as degrees.
           if (value !== null && Math.abs(radians) > 2 * Math.PI && !/deg|°|rad/i.test(value)) {
-            this.#errors.set(key, `angle="${value}": read as ${value.trim()} rad, since a number without a unit is in radians; write ${value.trim()}deg for degrees`);
+            this.setError(key, `angle="${value}": read as ${value.trim()} rad, since a number without a unit is in radians; write ${value.trim()}deg for degrees`);
           }
           break;
         }
@@ -386,8 +352,7 @@ export class QuatlabRotation extends HTMLElement {
           break;
       }
     } catch (error) {
-      const message = error instanceof Error ? error.message : String(error);
-      this.#errors.set(key, `${name}="${value ?? ''}": ${message}`);
+      this.attributeError(name, value, error);
     }
   }
 
@@ -399,10 +364,10 @@ export class QuatlabRotation extends HTMLElement {
     const numbers = (names: string[], what: string): V3 | number[] | undefined => {
       const values = names.map((n) => field(n).valueAsNumber);
       const bad = values.findIndex((v) => !Number.isFinite(v));
-      this.#errors.delete(`form:${what}`);
+      this.setError(`form:${what}`, undefined);
       if (bad >= 0) {
         const raw = field(names[bad]).value; // "" when the browser could not read what was typed
-        this.#errors.set(`form:${what}`, `${what} ${names[bad].split('-')[1]}: ${raw ? `"${raw}" is not a number` : 'empty, or not a number'}`);
+        this.setError(`form:${what}`, `${what} ${names[bad].split('-')[1]}: ${raw ? `"${raw}" is not a number` : 'empty, or not a number'}`);
         return undefined;
       }
       return values;
@@ -411,7 +376,7 @@ export class QuatlabRotation extends HTMLElement {
       try {
         apply();
       } catch (error) {
-        this.#errors.set(`form:${what}`, `${what}: ${error instanceof Error ? error.message : String(error)}`);
+        this.setError(`form:${what}`, `${what}: ${messageOf(error)}`);
       }
     };
     if (target.name === 'kind') {
@@ -487,17 +452,12 @@ export class QuatlabRotation extends HTMLElement {
     for (const [key, object] of Object.entries(this.#objects)) {
       object.setDimmed(targets !== undefined && !targets.includes(key as 'v'));
     }
-    this.#stage?.render();
+    this.stage?.render();
   }
 
   #setupStage(): void {
-    const noWebgl = this.#root.querySelector('.no-webgl') as HTMLElement;
-    if (!webglAvailable()) {
-      noWebgl.hidden = false;
-      this.#canvas.hidden = true;
-      return;
-    }
-    const stage = new Stage(this.#canvas);
+    const stage = this.makeStage();
+    if (!stage) return;
     const palette = readPalette(this);
     const objects = {
       axis: new Path(palette.axis, true),
@@ -509,19 +469,12 @@ export class QuatlabRotation extends HTMLElement {
       scaled: new Arrow(palette.scaled, 0.025),
     };
     stage.scene.add(new Axes(palette).object, ...Object.values(objects).map((o) => o.object));
-    this.#stage = stage;
     this.#objects = objects;
-    stage.visible = this.#isOnScreen();
-  }
-
-  #isOnScreen(): boolean {
-    const r = this.getBoundingClientRect();
-    return r.bottom > 0 && r.top < innerHeight && r.width > 0;
   }
 
   /** Recomputes everything from the state through the core, and redraws. */
   #update({ animate, user = false, keepForm = false }: { animate: boolean; user?: boolean; keepForm?: boolean }): void {
-    if (!this.#ready) return;
+    if (!this.ready) return;
     let derivation: RotationDerivation;
     let composition: Composition | undefined;
     try {
@@ -533,16 +486,14 @@ export class QuatlabRotation extends HTMLElement {
       } else {
         derivation = deriveRotation(rotation, this.#vector);
       }
-      this.#errors.delete('compute');
+      this.setError('compute', undefined);
     } catch (error) {
-      this.#errors.set('compute', error instanceof Error ? error.message : String(error));
-      this.#showErrors(this.#errors);
+      this.setError('compute', messageOf(error));
       return;
     }
     this.#derivation = derivation;
     // The controls are about to show the state: what was wrong in them is gone.
-    if (!keepForm) for (const key of [...this.#errors.keys()]) if (key.startsWith('form:')) this.#errors.delete(key);
-    this.#showErrors(this.#errors);
+    if (!keepForm) this.clearErrors('form:');
     if (!keepForm) this.#fillForm();
     this.#fillAngleOther();
     const compare = this.#compare();
@@ -555,33 +506,23 @@ export class QuatlabRotation extends HTMLElement {
     }
     this.#steps.replaceChildren(...steps);
     this.#composition = composition;
-    const legend = (key: string) => this.#root.querySelector(`[data-key="${key}"]`) as HTMLElement;
+    const legend = (key: string) => this.$(`[data-key="${key}"]`);
     legend('scaled').hidden = !compare;
     legend('mid').hidden = legend('axis2').hidden = !composition;
     legend('r').querySelector('.math')!.textContent = composition ? 'r = q v q⁻¹, q = q₁ q₂' : 'r = q v q⁻¹';
     legend('axis').lastElementChild!.textContent = composition ? 'n₁' : 'n';
-    this.#root.querySelector('.layout')?.setAttribute('data-layout', this.getAttribute('layout') ?? 'auto');
+    this.$('.layout').setAttribute('data-layout', this.getAttribute('layout') ?? 'auto');
     this.#showSelection();
     this.#draw(derivation, animate);
     if (user) {
       const { w, x, y, z } = derivation.q;
-      this.dispatchEvent(
-        new CustomEvent<RotationChangeDetail>('quatlab-change', {
-          bubbles: true,
-          composed: true,
-          detail: { quaternion: Quaternion.fromWXYZ(w, x, y, z), vector: [...derivation.vector], result: [...derivation.result] },
-        }),
-      );
+      this.emit('quatlab-change', { quaternion: Quaternion.fromWXYZ(w, x, y, z), vector: [...derivation.vector], result: [...derivation.result] });
     }
   }
 
   #compare(): boolean {
     const box = this.#form.elements.namedItem('compare') as HTMLInputElement;
     return box.checked;
-  }
-
-  #showErrors(errors: Map<string, string>): void {
-    this.#alert.textContent = [...errors.values()].join(' · ');
   }
 
   /** Puts the state into the controls (after attribute changes and on start). */
@@ -627,7 +568,7 @@ export class QuatlabRotation extends HTMLElement {
   /** Points the 3D objects at the new values; animates r from v along the sweep. */
   #draw(d: RotationDerivation, animate: boolean): void {
     const objects = this.#objects;
-    const stage = this.#stage;
+    const stage = this.stage;
     if (!objects || !stage) return;
     const palette = readPalette(this);
     objects.v.setColor(palette.v);
@@ -659,24 +600,37 @@ export class QuatlabRotation extends HTMLElement {
     objects.scaled.object.visible &&= this.#compare();
     const extent = Math.max(1.2, Math.hypot(...d.vector), Math.hypot(...d.result));
     stage.camera.position.setLength(Math.max(stage.camera.position.length(), 4 * extent));
-    cancelAnimationFrame(this.#animation);
     const changed = !this.#shownResult || this.#shownResult.some((c, i) => Math.abs(c - d.result[i]) > 1e-9);
     this.#shownResult = [...d.result];
     if (!animate || !changed || prefersReducedMotion()) {
-      objects.r.set(d.result);
-      stage.render();
+      this.#finishAnimation(d.result);
       return;
     }
-    const start = performance.now();
-    const step = (now: number) => {
-      const t = Math.min(1, (now - start) / ANIMATION_MS);
-      const eased = t * t * (3 - 2 * t);
-      objects.r.set(eased === 1 ? d.result : along(eased));
-      stage.render();
-      // Stops when done or when the element is off-screen (the final state is drawn later).
-      if (t < 1 && stage.visible) this.#animation = requestAnimationFrame(step);
-      else objects.r.set(d.result);
-    };
-    this.#animation = requestAnimationFrame(step);
+    this.#animation = { along, result: [...d.result], ms: 0 };
+    this.frames.wanted = true;
+  }
+
+  /** One frame of the sweep of r from v. */
+  protected override tick(ms: number): void {
+    const a = this.#animation;
+    if (!a) return void (this.frames.wanted = false);
+    a.ms += ms;
+    const t = Math.min(1, a.ms / ANIMATION_MS);
+    if (t === 1) return this.#finishAnimation(a.result);
+    this.#objects?.r.set(a.along(t * t * (3 - 2 * t)));
+    this.stage?.render();
+  }
+
+  /** Off-screen, a sweep in progress ends: the final state is what is drawn when it is back. */
+  protected override onScreenChange(onScreen: boolean): void {
+    if (!onScreen && this.#animation) this.#finishAnimation(this.#animation.result);
+    super.onScreenChange(onScreen);
+  }
+
+  #finishAnimation(result: V3): void {
+    this.#animation = undefined;
+    this.frames.wanted = false;
+    this.#objects?.r.set(result);
+    this.stage?.render();
   }
 }

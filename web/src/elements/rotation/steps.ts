@@ -1,7 +1,7 @@
 // The derivation of r = q p q⁻¹ as blocks: for each step of the core's trace, the formula,
 // the formula with the numbers put in, and the result. Reused for worked solutions.
 import type { HamiltonTerms, RotationDerivation, RotationStep, RotationStepId } from '../../index.js';
-import { type Numbers, tex, unitUpToRounding } from '../shared/math.js';
+import { type Numbers, tex, unitUpToRounding } from '../shared/tex.js';
 
 /** One rendered step: what it shows, as TeX, and a short note in words. */
 export interface StepContent {

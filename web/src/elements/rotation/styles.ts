@@ -1,4 +1,6 @@
 // Styles of <quatlab-rotation> (the theme's custom properties come from shared/theme.ts).
+import { constructedSheet } from '../shared/sheet.js';
+
 const css = `
 .layout {
   display: grid;
@@ -84,13 +86,5 @@ input[type='number'] { width: 5rem; color: var(--quatlab-fg); }
 }
 `;
 
-let sheet: CSSStyleSheet | undefined;
-
 /** The element's sheet, made once per page. */
-export function rotationCss(): CSSStyleSheet {
-  if (!sheet) {
-    sheet = new CSSStyleSheet();
-    sheet.replaceSync(css);
-  }
-  return sheet;
-}
+export const rotationCss = constructedSheet(css);

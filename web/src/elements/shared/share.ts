@@ -4,6 +4,7 @@
 // values back as attributes, with setAttribute only.
 import { QuatError } from '../../index.js';
 import { tooLong } from './attributes.js';
+import { constructedSheet } from './sheet.js';
 
 /** The query parameter that names the element (`rotation` → `<quatlab-rotation>`). */
 export const WIDGET_PARAM = 'widget';
@@ -138,16 +139,8 @@ const css = `
 .share-text { font: 0.8rem ui-monospace, monospace; width: 100%; max-width: 28rem; }
 .share-text[hidden] { display: none; }
 `;
-let sheet: CSSStyleSheet | undefined;
-
 /** The share controls' styles, to adopt in the element's shadow root. */
-export function shareSheet(): CSSStyleSheet {
-  if (!sheet) {
-    sheet = new CSSStyleSheet();
-    sheet.replaceSync(css);
-  }
-  return sheet;
-}
+export const shareSheet = constructedSheet(css);
 
 /** What the share controls copy: the element's tag and its current state as attributes. */
 export type ShareState = () => { tag: string; attributes: Record<string, string | null>; height?: number };

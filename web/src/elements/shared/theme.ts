@@ -1,5 +1,7 @@
 // The look every quatlab element shares: colours as CSS custom properties (override them
 // on the element or any ancestor), light and dark following prefers-color-scheme.
+import { constructedSheet } from './sheet.js';
+
 export const themeCss = `
 :host {
   --quatlab-bg: #ffffff;
@@ -101,13 +103,5 @@ button {
 }
 `;
 
-let sheet: CSSStyleSheet | undefined;
-
 /** The shared theme as a constructed sheet (one per page, adopted by every element). */
-export function themeSheet(): CSSStyleSheet {
-  if (!sheet) {
-    sheet = new CSSStyleSheet();
-    sheet.replaceSync(themeCss);
-  }
-  return sheet;
-}
+export const themeSheet = constructedSheet(themeCss);

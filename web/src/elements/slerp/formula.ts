@@ -2,7 +2,7 @@
 // one evaluation, all read from the core's trace. Only TeX built here from numbers and
 // fixed text is rendered (never attribute text).
 import type { SlerpTrace } from '../../index.js';
-import { type Numbers, tex } from '../shared/math.js';
+import { type Numbers, tex } from '../shared/tex.js';
 
 const DEG = 180 / Math.PI;
 

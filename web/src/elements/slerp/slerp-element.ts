@@ -5,13 +5,10 @@ import { QuatError, Quaternion, type SlerpTrace, nlerp, parseNumber, slerp, trac
 import { core, results } from '../../core/wasm.js';
 import { BODY_TIP, Body, type BodyColors } from '../shared/body.js';
 import { tooLong } from '../shared/attributes.js';
-import { FrameLoop } from '../shared/frame-loop.js';
-import { Connection } from '../shared/lifecycle.js';
-import { Numbers, adoptMathStyles, unitUpToRounding } from '../shared/math.js';
-import { webglAvailable } from '../shared/renderer.js';
-import { Axes, Path, Stage, prefersReducedMotion, readPalette, textSprite } from '../shared/scene.js';
-import { shareControls, shareSheet } from '../shared/share.js';
-import { themeSheet } from '../shared/theme.js';
+import { QuatlabElement, messageOf } from '../shared/quatlab-element.js';
+import { Axes, Path, prefersReducedMotion, readPalette, textSprite } from '../shared/scene.js';
+import { shareControls } from '../shared/share.js';
+import { Numbers, unitUpToRounding } from '../shared/tex.js';
 import { formulaHtml } from './formula.js';
 import { parseOrientation } from './orientation.js';
 import { AnglePlot, type Samples } from './plot.js';
@@ -141,23 +138,18 @@ const TEMPLATE = `
  * @cssproperty --quatlab-body-color, --quatlab-nlerp-color, --quatlab-arc-color, --quatlab-axis-color,
  *   --quatlab-x-color, --quatlab-y-color, --quatlab-z-color, and the shared theme's properties
  */
-export class QuatlabSlerp extends HTMLElement {
+export class QuatlabSlerp extends QuatlabElement<{ 'quatlab-change': SlerpChangeDetail }> {
   static readonly observedAttributes = ATTRIBUTES;
 
-  readonly #root: ShadowRoot;
   readonly #form: HTMLFormElement;
   readonly #play: HTMLButtonElement;
   readonly #slider: HTMLInputElement;
   readonly #uOut: HTMLOutputElement;
-  readonly #alert: HTMLElement;
   readonly #note: HTMLElement;
   readonly #canvas: HTMLCanvasElement;
   readonly #formula: HTMLElement;
   readonly #plotFigure: HTMLElement;
   readonly #plot = new AnglePlot();
-  readonly #loop: FrameLoop;
-  readonly #connection = new Connection();
-  #stage: Stage | undefined;
   #scene:
     | { body: Body; nlerpBody: Body; ghosts: [Body, Body]; labels: [THREE.Sprite, THREE.Sprite]; path: Path; axis: Path; dots: THREE.Mesh[]; nlerpDots: THREE.Mesh[] }
     | undefined;
@@ -172,8 +164,6 @@ export class QuatlabSlerp extends HTMLElement {
   #direction = 1;
   #speed = 1;
   #trace: SlerpTrace | undefined;
-  #errors = new Map<string, string>();
-  #ready = false;
   #drag: Drag = 'view';
   #formulaAt = 0;
   #formulaStale = false;
@@ -186,33 +176,22 @@ export class QuatlabSlerp extends HTMLElement {
   readonly #arcball = { pointer: -1, from: new THREE.Vector3(), to: new THREE.Vector3() };
 
   constructor() {
-    super();
-    this.#root = this.attachShadow({ mode: 'open' });
-    this.#root.adoptedStyleSheets = [themeSheet(), slerpCss(), shareSheet()];
-    adoptMathStyles(this.#root);
-    this.#root.innerHTML = TEMPLATE;
-    const $ = <T extends Element>(s: string) => this.#root.querySelector(s) as T;
-    this.#form = $('form');
-    this.#play = $('.play');
-    this.#slider = $('input[name="u"]');
-    this.#uOut = $('.u-value');
-    this.#alert = $('.alert');
-    this.#note = $('p.note');
-    this.#canvas = $('canvas');
-    this.#formula = $('.formula');
-    this.#plotFigure = $('.plot');
+    super(TEMPLATE, slerpCss(), true);
+    this.#form = this.$('form');
+    this.#play = this.$('.play');
+    this.#slider = this.$('input[name="u"]');
+    this.#uOut = this.$('.u-value');
+    this.#note = this.$('p.note');
+    this.#canvas = this.$('canvas');
+    this.#formula = this.$('.formula');
+    this.#plotFigure = this.$('.plot');
     this.#plotFigure.prepend(this.#plot.svg);
-    this.#loop = new FrameLoop(this, this.#tick, (onScreen) => {
-      if (!this.#stage) return;
-      this.#stage.visible = onScreen;
-      if (onScreen) this.#stage.render();
-    });
     this.#play.addEventListener('click', () => (this.playing ? this.pause() : this.play()));
     this.#slider.addEventListener('input', this.#onSlider);
     this.#form.addEventListener('change', this.#onOption);
     this.#form.addEventListener('submit', (e) => e.preventDefault());
     // Capture on the shadow root runs before the stage's own key handler on the canvas.
-    this.#root.addEventListener('keydown', (e) => this.#onKey(e as KeyboardEvent), { capture: true });
+    this.root.addEventListener('keydown', (e) => this.#onKey(e as KeyboardEvent), { capture: true });
     this.#canvas.addEventListener('pointerdown', this.#onPointerDown);
     this.#canvas.addEventListener('pointermove', this.#onPointerMove);
     this.#canvas.addEventListener('pointerup', this.#onPointerUp);
@@ -224,7 +203,7 @@ export class QuatlabSlerp extends HTMLElement {
   #shareAttributes(): Record<string, string | null> {
     const attr = (name: Attribute) => this.getAttribute(name);
     // Before the core has loaded nothing has been read or changed: the attributes are the state.
-    if (!this.#ready) return Object.fromEntries(ATTRIBUTES.map((name) => [name, attr(name)]));
+    if (!this.ready) return Object.fromEntries(ATTRIBUTES.map((name) => [name, attr(name)]));
     // String(x) is the shortest text that reads back as the same double: the copy shows the same q(u).
     const end = (name: 'from' | 'to', q: Quaternion) => {
       const text = this.#endText[name];
@@ -242,37 +221,21 @@ export class QuatlabSlerp extends HTMLElement {
     };
   }
 
-  connectedCallback(): void {
-    this.#loop.connect();
-    this.#connection.connect(
-      () => {
-        this.#ready = true;
-        for (const name of ATTRIBUTES) this.#readAttribute(name, this.getAttribute(name));
-        this.#setupStage();
-        this.#rebuild();
-        if (this.hasAttribute('autoplay')) {
-          if (prefersReducedMotion()) this.#setNote('reduced-motion', 'Autoplay is off because your system asks for reduced motion; press Play to run the animation.');
-          else this.play();
-        }
-      },
-      (error: unknown) => {
-        this.#errors.set('init', `The quatlab core failed to load: ${String(error)}`);
-        this.#showErrors();
-      },
-    );
+  protected setUp(): void {
+    for (const name of ATTRIBUTES) this.#readAttribute(name, this.getAttribute(name));
+    this.#setupStage();
+    this.#rebuild();
+    if (this.hasAttribute('autoplay')) {
+      if (prefersReducedMotion()) this.#setNote('reduced-motion', 'Autoplay is off because your system asks for reduced motion; press Play to run the animation.');
+      else this.play();
+    }
   }
 
-  disconnectedCallback(): void {
-    this.#connection.disconnect();
-    this.#loop.disconnect();
-    this.#stage?.dispose();
-    this.#stage = undefined;
+  protected override tearDown(): void {
     this.#scene = undefined;
-    this.#ready = false;
   }
 
-  attributeChangedCallback(name: Attribute, _old: string | null, value: string | null): void {
-    if (!this.#ready) return; // all are read at once when the core is ready
+  protected attributeChanged(name: Attribute, _old: string | null, value: string | null): void {
     this.#readAttribute(name, value);
     if (name === 'autoplay') return;
     if (name === 'u') this.#show(true);
@@ -326,7 +289,7 @@ export class QuatlabSlerp extends HTMLElement {
 
   /** Whether the animation is on (it waits while the element is off-screen or the tab hidden). */
   get playing(): boolean {
-    return this.#loop.wanted;
+    return this.frames.wanted;
   }
 
   set playing(on: boolean) {
@@ -336,7 +299,7 @@ export class QuatlabSlerp extends HTMLElement {
 
   /** Whether animation frames are being computed right now. */
   get animating(): boolean {
-    return this.#loop.running;
+    return this.frames.running;
   }
 
   get path(): 'shortest' | 'long' {
@@ -352,20 +315,20 @@ export class QuatlabSlerp extends HTMLElement {
    * it runs back and forth (from the end: backwards first).
    */
   play(): void {
-    if (!this.#loop.wanted && !this.#loopOn() && this.#u >= 1) {
+    if (!this.frames.wanted && !this.#loopOn() && this.#u >= 1) {
       this.#u = 0;
       this.#direction = 1;
     }
     if (!this.#loopOn()) this.#direction = 1;
     else if (this.#u >= 1) this.#direction = -1; // looping from the end: back first
     else if (this.#u <= 0) this.#direction = 1;
-    this.#loop.wanted = true;
+    this.frames.wanted = true;
     this.#showPlaying();
   }
 
   /** Stops the animation where it is. */
   pause(): void {
-    this.#loop.wanted = false;
+    this.frames.wanted = false;
     this.#showPlaying();
     if (this.#formulaStale) this.#renderFormula();
   }
@@ -373,13 +336,9 @@ export class QuatlabSlerp extends HTMLElement {
   // ---- attributes ----
 
   #readAttribute(name: Attribute, value: string | null): void {
-    const key = `attr:${name}`;
-    this.#errors.delete(key);
     const long = tooLong(name, value);
-    if (long) {
-      this.#errors.set(key, long);
-      return this.#showErrors();
-    }
+    this.setError(`attr:${name}`, long);
+    if (long) return;
     try {
       switch (name) {
         case 'from':
@@ -417,10 +376,8 @@ export class QuatlabSlerp extends HTMLElement {
           break;
       }
     } catch (error) {
-      const message = error instanceof Error ? error.message : String(error);
-      this.#errors.set(key, `${name}="${value ?? ''}": ${message}`);
+      this.attributeError(name, value, error);
     }
-    this.#showErrors();
   }
 
   #field(name: string): HTMLInputElement {
@@ -429,11 +386,6 @@ export class QuatlabSlerp extends HTMLElement {
 
   #loopOn(): boolean {
     return this.#field('loop').checked;
-  }
-
-  #showErrors(): void {
-    // textContent: attribute text is never parsed as HTML.
-    this.#alert.textContent = [...this.#errors.values()].join(' · ');
   }
 
   #notes = new Map<string, string>();
@@ -471,7 +423,7 @@ export class QuatlabSlerp extends HTMLElement {
         break;
       case 'drag':
         this.#drag = target.value as Drag;
-        if (this.#stage) this.#stage.controls.enabled = this.#drag === 'view';
+        if (this.stage) this.stage.controls.enabled = this.#drag === 'view';
         this.#canvas.style.cursor = this.#drag === 'view' ? '' : 'move';
         break;
     }
@@ -485,14 +437,14 @@ export class QuatlabSlerp extends HTMLElement {
       else this.play();
       return;
     }
-    if (this.#drag === 'view' || !this.#stage) return; // the stage orbits
+    if (this.#drag === 'view' || !this.stage) return; // the stage orbits
     const turns: Record<string, [number, number]> = { ArrowLeft: [0, -1], ArrowRight: [0, 1], ArrowUp: [-1, 0], ArrowDown: [1, 0] };
     const t = turns[event.key];
     if (!t) return;
     event.preventDefault();
     event.stopPropagation();
     // About the camera's right axis (up/down) or its up axis (left/right), as a drag would.
-    const camera = this.#stage.camera;
+    const camera = this.stage.camera;
     const axis = new THREE.Vector3(t[1] ? 0 : 1, t[1] ? 1 : 0, 0).applyQuaternion(camera.quaternion);
     this.#turnEnd(axis, (t[0] + t[1]) * KEY_TURN * (event.shiftKey ? 3 : 1));
   };
@@ -505,11 +457,11 @@ export class QuatlabSlerp extends HTMLElement {
     const y = -(event.clientY - rect.top - rect.height / 2) / r;
     const d = x * x + y * y;
     out.set(x, y, d < 1 ? Math.sqrt(1 - d) : 0).normalize();
-    return out.applyQuaternion(this.#stage!.camera.quaternion);
+    return out.applyQuaternion(this.stage!.camera.quaternion);
   }
 
   #onPointerDown = (event: PointerEvent) => {
-    if (this.#drag === 'view' || !this.#stage) return;
+    if (this.#drag === 'view' || !this.stage) return;
     this.#arcball.pointer = event.pointerId;
     try {
       this.#canvas.setPointerCapture(event.pointerId); // keep the drag when the pointer leaves the canvas
@@ -521,7 +473,7 @@ export class QuatlabSlerp extends HTMLElement {
 
   #onPointerMove = (event: PointerEvent) => {
     const a = this.#arcball;
-    if (event.pointerId !== a.pointer || !this.#stage) return;
+    if (event.pointerId !== a.pointer || !this.stage) return;
     this.#arcballPoint(event, a.to);
     const angle = a.from.angleTo(a.to);
     if (angle < 1e-6) return;
@@ -546,13 +498,7 @@ export class QuatlabSlerp extends HTMLElement {
   }
 
   #changed(): void {
-    this.dispatchEvent(
-      new CustomEvent<SlerpChangeDetail>('quatlab-change', {
-        bubbles: true,
-        composed: true,
-        detail: { u: this.#u, current: this.current, from: this.#from, to: this.#to, path: this.path, compare: this.#compare },
-      }),
-    );
+    this.emit('quatlab-change', { u: this.#u, current: this.current, from: this.#from, to: this.#to, path: this.path, compare: this.#compare });
   }
 
   // ---- drawing ----
@@ -571,12 +517,8 @@ export class QuatlabSlerp extends HTMLElement {
   }
 
   #setupStage(): void {
-    if (!webglAvailable()) {
-      (this.#root.querySelector('.no-webgl') as HTMLElement).hidden = false;
-      this.#canvas.hidden = true;
-      return;
-    }
-    const stage = new Stage(this.#canvas);
+    const stage = this.makeStage();
+    if (!stage) return;
     const { palette, body, nlerp: nlerpColors, nlerpColor } = this.#colors();
     // World axes in one muted colour, so that the coloured axes are the body's.
     const world = new Axes({ ...palette, x: palette.axis, y: palette.axis, z: palette.axis });
@@ -613,35 +555,26 @@ export class QuatlabSlerp extends HTMLElement {
     );
     stage.controls.enabled = this.#drag === 'view';
     stage.camera.position.setLength(4.6); // closer than the default: the body is the subject
-    stage.visible = this.#loop.onScreen || this.#isOnScreen();
-    this.#stage = stage;
     this.#scene = scene;
-  }
-
-  #isOnScreen(): boolean {
-    const r = this.getBoundingClientRect();
-    return r.bottom > 0 && r.top < innerHeight && r.width > 0;
   }
 
   /** Recomputes what depends on the ends, the path and compare (not on u), then shows u. */
   #rebuild(): void {
-    if (!this.#ready) return;
+    if (!this.ready) return;
     const from = this.#from;
     const to = this.#to;
     const options = { shortest: this.#shortest };
     let trace: SlerpTrace;
     try {
       trace = traceSlerp(from, to, this.#u, options);
-      this.#errors.delete('compute');
+      this.setError('compute', undefined);
     } catch (error) {
-      this.#errors.set('compute', error instanceof Error ? error.message : String(error));
-      this.#showErrors();
+      this.setError('compute', messageOf(error));
       return;
     }
-    this.#showErrors();
     const shown = new Numbers(4, 'hamilton');
     // The dot product's sign, next to the toggle it decides about.
-    const dotSign = this.#root.querySelector('.dot-sign') as HTMLElement;
+    const dotSign = this.$('.dot-sign');
     dotSign.dataset.sign = trace.dot < 0 ? 'negative' : 'positive';
     dotSign.textContent = `q₁·q₂ = ${shown.num(trace.dot).replace('-', '−')} ${trace.dot < 0 ? '< 0' : '≥ 0'}${trace.negated ? ': q₂ negated' : trace.dot < 0 ? ': the long way' : ''}`;
     // Which inputs were not unit (as the core decided), with enough digits to see why.
@@ -657,7 +590,7 @@ export class QuatlabSlerp extends HTMLElement {
           : `Not unit: ${notUnit.join(', ')}. Slerp works on unit quaternions, so ${notUnit.length > 1 ? 'each is' : 'it is'} ` +
             'divided by its norm first (the rotation it stands for is unchanged).',
     );
-    (this.#root.querySelector('[data-key="nlerp"]') as HTMLElement).hidden = !this.#compare;
+    this.$('[data-key="nlerp"]').hidden = !this.#compare;
     this.#plotFigure.hidden = !this.#compare;
 
     // Samples of u for the plot and the path, through the core.
@@ -717,7 +650,7 @@ export class QuatlabSlerp extends HTMLElement {
 
   /** Shows u: the body, the nlerp body, the slider, the plot marker; the formula now or soon. */
   #show(formulaNow: boolean): void {
-    if (!this.#ready) return;
+    if (!this.ready) return;
     const wasm = core();
     const r = results();
     const a = this.#from;
@@ -737,7 +670,7 @@ export class QuatlabSlerp extends HTMLElement {
       const nb = scene.nlerpBody.object;
       nb.visible = this.#compare && wasm.q_nlerp(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z, u, shortest) === 0;
       if (nb.visible) scene.nlerpBody.setQuaternion(r[0], r[1], r[2], r[3]);
-      this.#stage?.render();
+      this.stage?.render();
     }
     this.#slider.valueAsNumber = u;
     const shown = Math.round(u * 100);
@@ -760,21 +693,20 @@ export class QuatlabSlerp extends HTMLElement {
     try {
       this.#trace = traceSlerp(this.#from, this.#to, this.#u, { shortest: this.#shortest });
     } catch (error) {
-      this.#errors.set('compute', error instanceof Error ? error.message : String(error));
-      this.#showErrors();
+      this.setError('compute', messageOf(error));
       return;
     }
     this.#formula.innerHTML = formulaHtml(this.#trace, new Numbers(4, 'hamilton'));
   }
 
   #showPlaying(): void {
-    const on = this.#loop.wanted;
+    const on = this.frames.wanted;
     this.#play.setAttribute('aria-pressed', String(on));
     this.#play.textContent = on ? '❚❚ Pause' : '▶ Play';
   }
 
   /** One animation frame: advance u (back and forth when looping) and show it. */
-  #tick = (ms: number): void => {
+  protected override tick(ms: number): void {
     let u = this.#u + (this.#direction * this.#speed * ms) / this.#durationMs;
     // Only the end it is moving towards counts (u = 0 at the start of a forward run is not an end).
     if (this.#direction > 0 ? u >= 1 : u <= 0) {
@@ -784,13 +716,13 @@ export class QuatlabSlerp extends HTMLElement {
         this.#direction = -this.#direction;
       } else {
         u = end;
-        this.#loop.wanted = false;
+        this.frames.wanted = false;
         this.#showPlaying();
       }
     }
     this.#u = Math.min(1, Math.max(0, u));
-    this.#show(!this.#loop.wanted);
-  };
+    this.#show(!this.frames.wanted);
+  }
 }
 
 /** Reads a duration: `"4s"`, `"2500ms"` or a number of seconds; 0.1 s to 10 min. Linear time. */

@@ -1,4 +1,6 @@
 // Styles of <quatlab-slerp> (the theme's custom properties come from shared/theme.ts).
+import { constructedSheet } from '../shared/sheet.js';
+
 const css = `
 :host {
   --quatlab-body-color: #6b7385;
@@ -86,13 +88,5 @@ fieldset.drag legend { float: left; padding: 0 0.4rem 0 0; color: var(--quatlab-
 }
 `;
 
-let sheet: CSSStyleSheet | undefined;
-
 /** The element's sheet, made once per page. */
-export function slerpCss(): CSSStyleSheet {
-  if (!sheet) {
-    sheet = new CSSStyleSheet();
-    sheet.replaceSync(css);
-  }
-  return sheet;
-}
+export const slerpCss = constructedSheet(css);

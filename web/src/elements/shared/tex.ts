@@ -1,4 +1,4 @@
-// Math on screen: KaTeX rendering inside shadow roots, and numbers formatted for students.
+// TeX on screen: KaTeX rendering inside shadow roots, and numbers formatted as TeX for students.
 import katex from 'katex';
 // The stylesheet as text (`?raw`: its font URLs untouched); the fonts the derivations use,
 // as data URLs, so the elements need no asset set-up in any bundler and work offline.
@@ -13,6 +13,7 @@ import size2 from 'katex/dist/fonts/KaTeX_Size2-Regular.woff2?inline';
 import size3 from 'katex/dist/fonts/KaTeX_Size3-Regular.woff2?inline';
 import size4 from 'katex/dist/fonts/KaTeX_Size4-Regular.woff2?inline';
 import type { Wxyz } from '../../index.js';
+import { constructedSheet } from './sheet.js';
 
 const FONTS: Record<string, string> = {
   'KaTeX_Main-Bold': mainBold,
@@ -24,20 +25,16 @@ const FONTS: Record<string, string> = {
   'KaTeX_Size4-Regular': size4,
 };
 
-let shadowSheet: CSSStyleSheet | undefined;
+const katexSheet = constructedSheet(katexCss.replace(/@font-face\s*\{[^}]*\}/g, ''));
+let fontsAdded = false;
 
 // KaTeX's HTML places the parts of a formula with style="…" attributes, which a
 // Content-Security-Policy without style-src 'unsafe-inline' refuses (and the formula falls
 // apart). tex() turns each distinct one into a rule of this constructed sheet, which CSP
 // allows, keyed by a data attribute; !important keeps an inline style's precedence.
-let placementSheet: CSSStyleSheet | undefined;
+const placementStyles = constructedSheet('');
 const placements = new Map<string, string>();
 const INLINE_STYLE = / style="([^"]*)"/g;
-
-function placementStyles(): CSSStyleSheet {
-  placementSheet ??= new CSSStyleSheet();
-  return placementSheet;
-}
 
 /** `html` with each style attribute replaced by a data-katex-style key of a rule. */
 function withoutInlineStyles(html: string): string {
@@ -59,9 +56,8 @@ function withoutInlineStyles(html: string): string {
  * the family, style and weight KaTeX's own @font-face rules give them).
  */
 export function adoptMathStyles(root: ShadowRoot): void {
-  if (!shadowSheet) {
-    shadowSheet = new CSSStyleSheet();
-    shadowSheet.replaceSync(katexCss.replace(/@font-face\s*\{[^}]*\}/g, ''));
+  if (!fontsAdded) {
+    fontsAdded = true;
     for (const rule of katexCss.match(/@font-face\s*\{[^}]*\}/g) ?? []) {
       const file = /fonts\/(KaTeX_[\w-]+)\.woff2/.exec(rule)?.[1];
       const family = /font-family:\s*([\w-]+)/.exec(rule)?.[1];
@@ -74,7 +70,7 @@ export function adoptMathStyles(root: ShadowRoot): void {
       document.fonts.add(face);
     }
   }
-  root.adoptedStyleSheets = [...root.adoptedStyleSheets, shadowSheet, placementStyles()];
+  root.adoptedStyleSheets = [...root.adoptedStyleSheets, katexSheet(), placementStyles()];
 }
 
 /**

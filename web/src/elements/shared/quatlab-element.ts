@@ -1,0 +1,161 @@
+// The one base of every quatlab element (as ModelViewerElementBase and ShoelaceElement are):
+// the shadow root and its sheets, the template, loading the core on connect, the inline
+// alert, events, and for elements with a 3D view the stage and the frame loop. Each element
+// keeps only what it shows.
+import { init } from '../../index.js';
+import { FrameLoop } from './frame-loop.js';
+import { adoptMathStyles } from './tex.js';
+import { webglAvailable } from './renderer.js';
+import { Stage } from './scene.js';
+import { shareSheet } from './share.js';
+import { themeSheet } from './theme.js';
+
+/** An error's message (a thrown non-Error as text). */
+export function messageOf(error: unknown): string {
+  return error instanceof Error ? error.message : String(error);
+}
+
+/**
+ * The base class. `Events` maps each `quatlab-*` event the element fires to its detail.
+ *
+ * Lifecycle, one rule for every element: on each connection the core is loaded, then
+ * {@link setUp} runs, once, if the element is still connected then (an element appended,
+ * removed and appended again in one tick is connected twice before the core's promise
+ * resolves: only the set-up of the connection still current runs, or two scenes are built
+ * and the first never disposed). {@link ready} is true from that set-up to the disconnect;
+ * attribute changes before it are read by the set-up, after it by {@link attributeChanged}.
+ */
+export abstract class QuatlabElement<Events extends Record<string, unknown> = Record<string, never>> extends HTMLElement {
+  protected readonly root: ShadowRoot;
+  /** The 3D view, while connected (none without WebGL or for elements with no view). */
+  protected stage: Stage | undefined;
+  /** Animation frames, drawn only while wanted, on screen and in a visible tab. */
+  protected readonly frames: FrameLoop;
+  readonly #view: boolean;
+  readonly #alert: HTMLElement;
+  readonly #errors = new Map<string, string>();
+  #connection = 0;
+  #ready = false;
+
+  /**
+   * @param template - the shadow DOM's HTML: it holds one `[role="alert"]`; with a view, a
+   *   `canvas` and a `.no-webgl` note.
+   * @param sheet - the element's own styles (after the theme's, before KaTeX's and the share controls').
+   * @param view - whether it has a 3D view (then it gets a frame loop calling {@link tick}).
+   */
+  constructor(template: string, sheet: CSSStyleSheet, view = false) {
+    super();
+    this.root = this.attachShadow({ mode: 'open' });
+    this.root.adoptedStyleSheets = [themeSheet(), sheet, shareSheet()];
+    adoptMathStyles(this.root);
+    this.root.innerHTML = template;
+    this.#alert = this.$('[role="alert"]');
+    this.#view = view;
+    this.frames = new FrameLoop(this, (ms) => this.tick(ms), (onScreen) => this.onScreenChange(onScreen));
+  }
+
+  /** The first element of the shadow DOM that matches `selector` (the template has it). */
+  protected $<T extends Element = HTMLElement>(selector: string): T {
+    return this.root.querySelector(selector) as T;
+  }
+
+  /** Whether the core is loaded and this connection is set up. */
+  protected get ready(): boolean {
+    return this.#ready;
+  }
+
+  connectedCallback(): void {
+    if (this.#view) this.frames.connect(); // an element with no view need not watch the viewport
+    const id = ++this.#connection;
+    init().then(
+      () => {
+        if (id !== this.#connection) return; // a later connection sets up instead
+        this.#ready = true;
+        this.setUp();
+      },
+      (error: unknown) => id === this.#connection && this.setError('init', `The quatlab core failed to load: ${String(error)}`),
+    );
+  }
+
+  disconnectedCallback(): void {
+    this.#connection++; // a set-up still waiting for the core will not run
+    this.#ready = false;
+    this.frames.disconnect();
+    this.stage?.dispose();
+    this.stage = undefined;
+    this.tearDown();
+  }
+
+  attributeChangedCallback(name: string, old: string | null, value: string | null): void {
+    if (this.#ready) this.attributeChanged(name, old, value);
+  }
+
+  /** Reads every attribute and shows the element (the core is loaded). */
+  protected abstract setUp(): void;
+
+  /** Lets go of what {@link setUp} made beyond the stage (which the base disposes). */
+  protected tearDown(): void {}
+
+  /** An observed attribute changed while {@link ready}. */
+  protected abstract attributeChanged(name: string, old: string | null, value: string | null): void;
+
+  /** One animation frame, `ms` after the last one (elements with a view). */
+  protected tick(_ms: number): void {}
+
+  /** The host entered or left the viewport: the stage draws only while on screen. */
+  protected onScreenChange(onScreen: boolean): void {
+    if (!this.stage) return;
+    this.stage.visible = onScreen;
+    if (onScreen) this.stage.render();
+  }
+
+  /** Whether the host is in the viewport now (before the first report of the frame loop too). */
+  protected isOnScreen(): boolean {
+    const r = this.getBoundingClientRect();
+    return this.frames.onScreen || (r.bottom > 0 && r.top < innerHeight && r.width > 0);
+  }
+
+  /** Makes the 3D view on the template's canvas, or shows the no-WebGL note instead. */
+  protected makeStage(): Stage | undefined {
+    const canvas = this.$<HTMLCanvasElement>('canvas');
+    if (!webglAvailable()) {
+      this.$('.no-webgl').hidden = false;
+      canvas.hidden = true;
+      return undefined;
+    }
+    this.stage = new Stage(canvas);
+    this.stage.visible = this.isOnScreen();
+    return this.stage;
+  }
+
+  // ---- the inline alert: every problem at once, each under its own key ----
+
+  /** Sets (or, with undefined, clears) the problem under `key`, and shows them all. */
+  protected setError(key: string, message: string | undefined): void {
+    if (message === undefined) this.#errors.delete(key);
+    else this.#errors.set(key, message);
+    // textContent: attribute text is never parsed as HTML.
+    this.#alert.textContent = [...this.#errors.values()].join(' · ');
+  }
+
+  /** Reports a bad attribute value as `name="value": message` (under the key `attr:name`). */
+  protected attributeError(name: string, value: string | null, error: unknown): void {
+    this.setError(`attr:${name}`, `${name}="${value ?? ''}": ${messageOf(error)}`);
+  }
+
+  /** Clears every problem whose key starts with `prefix`. */
+  protected clearErrors(prefix: string): void {
+    for (const key of [...this.#errors.keys()]) if (key.startsWith(prefix)) this.#errors.delete(key);
+    this.setError(prefix, undefined);
+  }
+
+  /** The alert's text (what the user reads). */
+  protected get errorText(): string {
+    return this.#alert.textContent ?? '';
+  }
+
+  /** Fires a `quatlab-*` event: bubbling and composed, out of the shadow root. */
+  protected emit<K extends keyof Events & string>(type: K, detail: Events[K]): void {
+    this.dispatchEvent(new CustomEvent(type, { bubbles: true, composed: true, detail }));
+  }
+}
