@@ -11,8 +11,10 @@ import {
   deriveProduct,
   deriveRotation,
   init,
+  interpolateInto,
   nlerp,
   slerp,
+  toDegrees,
   traceSlerp,
   type EulerOrder,
   type QuatErrorCode,
@@ -115,6 +117,49 @@ describe('operations against three.js', () => {
     const q = Quaternion.fromAxisAngle([0, 0, 1], 90, 'deg');
     expect(q.equals(Quaternion.fromAxisAngle([0, 0, 1], Math.PI / 2), 1e-15)).toBe(true);
     expectClose(q.rotate([1, 0, 0]), [0, 1, 0], 1e-15, '90° about z takes x to y');
+  });
+
+  it('toDegrees undoes the degree conversion; NaN, ±∞ and an overflow are NOT_FINITE', () => {
+    for (const degrees of [0, 90, -45, 359.5, 1e300]) expect(toDegrees((degrees * Math.PI) / 180), `${degrees}°`).toBeCloseTo(degrees, 9);
+    for (const bad of [NaN, Infinity, 1e307]) expect(() => toDegrees(bad), String(bad)).toThrow(expect.objectContaining({ code: 'NOT_FINITE' }));
+    expect(() => toDegrees('1' as unknown as number)).toThrow(expect.objectContaining({ code: 'INVALID_ARGUMENT' }));
+  });
+
+  it('angleTo is the angle of the turn between two rotations, and matches three.js angleTo', () => {
+    fc.assert(
+      fc.property(quat, quat, (a, b) => {
+        const angle = a.angleTo(b);
+        expect(angle).toBeGreaterThanOrEqual(0);
+        expect(angle).toBeLessThanOrEqual(Math.PI);
+        // three.js: 2·acos(|a·b|) of unit inputs, which keeps ~8 digits near 0 and π.
+        expect(Math.abs(angle - three(a.normalize()).angleTo(three(b.normalize()))), `${a} to ${b}`).toBeLessThan(1e-6);
+        // By a second route: the angle of the turn b a⁻¹ itself.
+        expect(Math.abs(angle - b.mul(a.inverse()).toAxisAngle().angle)).toBeLessThan(1e-9);
+      }),
+    );
+    const z = (deg: number) => Quaternion.fromAxisAngle([0, 0, 1], deg, 'deg');
+    expect(z(0).angleTo(z(270)), '270° is 90° the short way').toBeCloseTo(Math.PI / 2, 14);
+    expect(z(30).angleTo(z(30).scale(-2)), 'q and −2q are the same rotation').toBe(0);
+    expect(() => z(0).angleTo(Quaternion.fromWXYZ(0, 0, 0, 0))).toThrow(expect.objectContaining({ code: 'ZERO_QUATERNION' }));
+    expect(() => z(0).angleTo(null as unknown as Quaternion)).toThrow(expect.objectContaining({ code: 'INVALID_ARGUMENT' }));
+  });
+
+  it('interpolateInto writes slerp and nlerp into a Float64Array without making a quaternion', () => {
+    fc.assert(
+      fc.property(quat, quat, unitInterval, fc.boolean(), (a, b, u, shortest) => {
+        const out = new Float64Array(4);
+        expect(interpolateInto(out, 'slerp', a, b, u, { shortest })).toBe(out);
+        expect([...out]).toEqual(slerp(a, b, u, { shortest }).toArray('wxyz'));
+        interpolateInto(out, 'nlerp', a, b, u, { shortest });
+        expect([...out]).toEqual(nlerp(a, b, u, { shortest }).toArray('wxyz'));
+      }),
+    );
+    const out = new Float64Array([9, 9, 9, 9]);
+    const q = Quaternion.identity();
+    expect(() => interpolateInto(out, 'slerp', q, q, 2)).toThrow(expect.objectContaining({ code: 'OUT_OF_RANGE' }));
+    expect([...out], 'left as it was on an error').toEqual([9, 9, 9, 9]);
+    expect(() => interpolateInto(new Float64Array(3), 'slerp', q, q, 0)).toThrow(expect.objectContaining({ code: 'INVALID_ARGUMENT' }));
+    expect(() => interpolateInto(out, 'lerp' as 'slerp', q, q, 0)).toThrow(expect.objectContaining({ code: 'INVALID_ARGUMENT' }));
   });
 
   it('slerp matches three.js slerpQuaternions (short way), nlerp stays unit', () => {

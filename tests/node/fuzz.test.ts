@@ -151,7 +151,7 @@ const statics: [string, Kind[]][] = [
 const methods: [string, Kind[]][] = [
   ['add', ['quat']], ['sub', ['quat']], ['mul', ['quat']], ['scale', ['num']], ['conjugate', []], ['normSquared', []], ['norm', []],
   ['normalize', []], ['inverse', []], ['dot', ['quat']], ['isUnit', ['num']], ['rotate', ['vec']], ['toAxisAngle', []],
-  ['toMatrix4', []], ['toEuler', ['order', 'frame']], ['equals', ['quat', 'num']], ['sameRotation', ['quat', 'num']],
+  ['toMatrix4', []], ['toEuler', ['order', 'frame']], ['equals', ['quat', 'num']], ['sameRotation', ['quat', 'num']], ['angleTo', ['quat']],
   ['toArray', ['text']], ['toString', ['num']],
 ];
 
@@ -164,6 +164,8 @@ const targets: Target[] = [
   fn('slerp', ['quat', 'quat', 'num', 'options']),
   fn('nlerp', ['quat', 'quat', 'num', 'options']),
   fn('traceSlerp', ['quat', 'quat', 'num', 'options']),
+  ['interpolateInto', ['quat', 'quat', 'num', 'options'], (a) => quatlab.interpolateInto(new Float64Array(4), 'slerp', a[0] as Quaternion, a[1] as Quaternion, a[2] as number, a[3] as never)[0]],
+  fn('toDegrees', ['num']),
   fn('deriveRotation', ['quat', 'vec']),
   fn('deriveProduct', ['quat', 'quat']),
   fn('multiplyBuffers', ['qbuffer', 'qbuffer', 'qbuffer']),

@@ -92,6 +92,14 @@ describe('notations', () => {
     expect(parseAngle('90deg').radians).toBe((90 * Math.PI) / 180);
   });
 
+  it('angles say whether a unit was written', () => {
+    const table: [string, 'rad' | 'deg' | undefined, boolean][] = [
+      ['90°', undefined, true], ['90deg', 'deg', true], ['1.57 rad', undefined, true], ['π/2 rad', 'deg', true],
+      ['90', undefined, false], ['90', 'deg', false], ['π/2', 'rad', false], [' -45 ', 'deg', false],
+    ];
+    for (const [text, unit, written] of table) expect(parseAngle(text, unit).unitWritten, `${text} (default ${unit ?? 'rad'})`).toBe(written);
+  });
+
   it('lists and vectors', () => {
     const h = 1 / SQRT2;
     const table: [string, number[]][] = [

@@ -24,8 +24,9 @@ export {
   type EulerOrder,
   type EulerFrame,
   type ComponentOrder,
+  toDegrees,
 } from './core/quaternion.js';
-export { slerp, nlerp, traceSlerp, type SlerpTrace, type InterpolationOptions, type Wxyz } from './core/interpolate.js';
+export { slerp, nlerp, interpolateInto, traceSlerp, type SlerpTrace, type InterpolationOptions, type Wxyz } from './core/interpolate.js';
 export {
   deriveRotation,
   deriveProduct,

@@ -1,7 +1,8 @@
 import { trace_slerp as rawTraceSlerp } from '../generated/quatlab.js';
-import { finite, flag, num, options as optionsOf, quat } from './args.js';
+import { describe, finite, flag, num, options as optionsOf, quat } from './args.js';
 import { type Quaternion, resultQuaternion } from './quaternion.js';
-import { core, coreCall, lastError } from './wasm.js';
+import { QuatError } from './errors.js';
+import { check, core, coreCall, lastError, results } from './wasm.js';
 
 const trace_slerp = coreCall(rawTraceSlerp);
 
@@ -88,6 +89,29 @@ export function nlerp(from: Quaternion, to: Quaternion, u: number, options?: Int
   return resultQuaternion(
     core().q_nlerp(from.w, from.x, from.y, from.z, to.w, to.x, to.y, to.z, u, shortest ? 1 : 0),
   );
+}
+
+/**
+ * {@link slerp} or {@link nlerp} written into `out` as w, x, y, z: no object is made, so an
+ * animation can call it every frame. `out` is returned; on an error it is left as it was.
+ * @param out - a Float64Array of at least 4 numbers.
+ * @throws QuatError as {@link slerp}; `INVALID_ARGUMENT` for an `out` that is no such array.
+ */
+export function interpolateInto(
+  out: Float64Array,
+  method: 'slerp' | 'nlerp',
+  from: Quaternion,
+  to: Quaternion,
+  u: number,
+  options?: InterpolationOptions,
+): Float64Array {
+  if (!(out instanceof Float64Array) || out.length < 4) throw new QuatError('INVALID_ARGUMENT', `out must be a Float64Array of at least 4 numbers, got ${describe(out)}`);
+  if (method !== 'slerp' && method !== 'nlerp') throw new QuatError('INVALID_ARGUMENT', `method must be 'slerp' or 'nlerp', got ${describe(method)}`);
+  const shortest = args(from, to, u, options) ? 1 : 0;
+  const c = core();
+  check((method === 'slerp' ? c.q_slerp : c.q_nlerp)(from.w, from.x, from.y, from.z, to.w, to.x, to.y, to.z, u, shortest));
+  out.set(results().subarray(0, 4));
+  return out;
 }
 
 /**

@@ -25,6 +25,8 @@ export interface ParsedAngle {
   readonly value: number;
   /** The unit written, or the default unit when none was. */
   readonly unit: AngleUnit;
+  /** Whether a unit was written (`'90deg'`, `'1.5 rad'`, `'90°'`), not taken from the default. */
+  readonly unitWritten: boolean;
 }
 
 /** Checks that the core is loaded and that `text` is a string. */
@@ -64,7 +66,7 @@ export function parseNumber(text: string): number {
  * `rad`, in any case, with or without a space: `'90deg'`, `'90 °'`, `'π/2'`, `'1.57 rad'`.
  * A number without a unit is in `defaultUnit`.
  *
- * @example parseAngle('90°') // { radians: 1.5707963267948966, value: 90, unit: 'deg' }
+ * @example parseAngle('90°') // { radians: 1.5707963267948966, value: 90, unit: 'deg', unitWritten: true }
  * @throws QuatError `PARSE` (with `position`) for an unreadable number or an unknown unit;
  *   `INVALID_ARGUMENT` for a non-string `text` or a `defaultUnit` other than 'rad' or 'deg'.
  */
@@ -74,7 +76,10 @@ export function parseAngle(text: string, defaultUnit: AngleUnit = 'rad'): Parsed
     throw new QuatError('INVALID_ARGUMENT', `angle unit must be 'rad' or 'deg', got ${describe(defaultUnit)}`);
   }
   const [radians, value, unit] = values(parse_angle(t, defaultUnit === 'deg'), 3);
-  return { radians, value, unit: unit === 1 ? 'deg' : 'rad' };
+  // The core reads the text's unit, else the default: a unit that follows the default was
+  // not written, so read again with the other default to tell (the text parses: same cost).
+  const written = unit !== (defaultUnit === 'deg' ? 1 : 0) || values(parse_angle(t, defaultUnit !== 'deg'), 3)[2] === unit;
+  return { radians, value, unit: unit === 1 ? 'deg' : 'rad', unitWritten: written };
 }
 
 /**

@@ -60,6 +60,16 @@ export function toRadians(angle: number, unit: AngleUnit): number {
   throw new QuatError('INVALID_ARGUMENT', `angle unit must be 'rad' or 'deg', got ${describe(unit)}`);
 }
 
+/**
+ * Converts radians to degrees (what people read; every trigonometric function takes radians).
+ * @throws QuatError `NOT_FINITE` for NaN, ±∞ or an angle whose degrees overflow (beyond ~3e306 rad).
+ */
+export function toDegrees(radians: number): number {
+  const degrees = (num('radians', radians) * 180) / Math.PI;
+  if (!Number.isFinite(degrees)) throw new QuatError('NOT_FINITE', `radians ${radians}: not a finite number of degrees`);
+  return degrees;
+}
+
 /** The quaternion the last core operation wrote. */
 export function resultQuaternion(status: number): Quaternion {
   check(status);
@@ -378,6 +388,18 @@ export class Quaternion {
     checkTolerance('tolerance', tolerance);
     check(core().q_same_rotation(this.#w, this.#x, this.#y, this.#z, o.#w, o.#x, o.#y, o.#z, tolerance));
     return results()[0] === 1;
+  }
+
+  /**
+   * The angle of the rotation that turns this one into `other` (the turn other · this⁻¹), in
+   * radians in the closed interval [0, π]: 0 for the same rotation (q and −q included). Neither
+   * need be unit. As three.js `angleTo`, but exact near 0 and π (the core uses atan2, not acos).
+   * @throws QuatError `ZERO_QUATERNION` if either is zero; `NOT_FINITE`.
+   */
+  angleTo(other: Quaternion): number {
+    const o = Quaternion.#of(other);
+    check(core().q_angle_between(this.#w, this.#x, this.#y, this.#z, o.#w, o.#x, o.#y, o.#z));
+    return results()[0];
   }
 
   /** The four components in the given order: 'wxyz' (display) or 'xyzw' (storage). */

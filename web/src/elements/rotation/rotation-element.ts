@@ -5,10 +5,12 @@ import {
   parseAngle,
   parseQuaternion,
   parseVector,
+  toDegrees,
   type RotationDerivation,
   type RotationStepId,
   type Vec3,
 } from '../../index.js';
+import { toRadians } from '../../core/quaternion.js';
 import { tooLong } from '../shared/attributes.js';
 import { QuatlabElement, messageOf } from '../shared/quatlab-element.js';
 import { Arrow, Axes, Path, prefersReducedMotion, readPalette } from '../shared/scene.js';
@@ -232,9 +234,9 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
     return {
       ...(this.#q
         ? { quaternion: list(this.#q.toArray('wxyz')) }
-        : { axis: list(this.#axis), angle: unit === 'deg' ? `${n((radians * 180) / Math.PI)}deg` : `${n(radians)}rad` }),
+        : { axis: list(this.#axis), angle: unit === 'deg' ? `${n(toDegrees(radians))}deg` : `${n(radians)}rad` }),
       vector: list(this.#vector),
-      ...(this.#compose ? { mode: 'compose', axis2: list(this.#axis2), angle2: `${n((this.#angle2 * 180) / Math.PI)}deg` } : {}),
+      ...(this.#compose ? { mode: 'compose', axis2: list(this.#axis2), angle2: `${n(toDegrees(this.#angle2))}deg` } : {}),
       notation: attr('notation'),
       precision: attr('precision'),
       compare: this.#compare() ? 'conjugate' : null,
@@ -306,10 +308,11 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
           break;
         }
         case 'angle': {
-          const { radians, unit } = value === null ? { radians: Math.PI / 2, unit: 'deg' as const } : parseAngle(value);
+          const { radians, unit, unitWritten } = value === null ? { radians: Math.PI / 2, unit: 'deg' as const, unitWritten: true } : parseAngle(value);
+          toDegrees(radians); // shown in degrees too: NOT_FINITE past ~3e306 rad
           this.#angle = { radians, unit };
           // angle="90" is 90 radians: applied, but said, as it is most likely meant as degrees.
-          if (value !== null && Math.abs(radians) > 2 * Math.PI && !/deg|°|rad/i.test(value)) {
+          if (value !== null && !unitWritten && Math.abs(radians) > 2 * Math.PI) {
             this.setError(key, `angle="${value}": read as ${value.trim()} rad, since a number without a unit is in radians; write ${value.trim()}deg for degrees`);
           }
           break;
@@ -333,9 +336,12 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
           this.#axis2 = axis;
           break;
         }
-        case 'angle2':
-          this.#angle2 = value === null ? Math.PI / 2 : parseAngle(value).radians;
+        case 'angle2': {
+          const radians = value === null ? Math.PI / 2 : parseAngle(value).radians;
+          toDegrees(radians);
+          this.#angle2 = radians;
           break;
+        }
         case 'notation':
           if (value !== null && value !== 'hamilton' && value !== 'scalar-vector') {
             throw new QuatError('INVALID_ARGUMENT', 'expected "hamilton" or "scalar-vector"');
@@ -409,12 +415,20 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
       });
     } else if (target.name === 'angle2-number') {
       const value = numbers(['angle2-number'], 'angle2');
-      if (value) this.#angle2 = this.#angle.unit === 'deg' ? (value[0] * Math.PI) / 180 : value[0];
+      if (value) attempt('angle2', () => {
+        const radians = toRadians(value[0], this.#angle.unit);
+        toDegrees(radians); // shown in degrees too
+        this.#angle2 = radians;
+      });
     } else if (target.name.startsWith('angle-')) {
       if (target.name === 'angle-slider') field('angle-number').value = field('angle-slider').value;
       else field('angle-slider').value = field('angle-number').value;
       const value = numbers(['angle-number'], 'angle');
-      if (value) this.#angle = { radians: this.#angle.unit === 'deg' ? (value[0] * Math.PI) / 180 : value[0], unit: this.#angle.unit };
+      if (value) attempt('angle', () => {
+        const radians = toRadians(value[0], this.#angle.unit);
+        toDegrees(radians);
+        this.#angle = { radians, unit: this.#angle.unit };
+      });
     } else if (target.name.startsWith('q-')) {
       const c = numbers(['q-w', 'q-x', 'q-y', 'q-z'], 'quaternion');
       if (c) attempt('quaternion', () => {
@@ -539,7 +553,7 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
     } else {
       this.#axis.forEach((c, i) => set(`axis-${'xyz'[i]}`, c));
       const { radians, unit } = this.#angle;
-      const shown = unit === 'deg' ? (radians * 180) / Math.PI : radians;
+      const shown = unit === 'deg' ? toDegrees(radians) : radians;
       const slider = f.namedItem('angle-slider') as HTMLInputElement;
       slider.min = unit === 'deg' ? '-360' : String(-2 * Math.PI);
       slider.max = unit === 'deg' ? '360' : String(2 * Math.PI);
@@ -551,7 +565,7 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
     this.#vector.forEach((c, i) => set(`v-${'xyz'[i]}`, c));
     for (const el of this.#form.querySelectorAll<HTMLElement>('[data-mode]')) el.hidden = !this.#compose;
     this.#axis2.forEach((c, i) => set(`axis2-${'xyz'[i]}`, c));
-    set('angle2-number', this.#angle.unit === 'deg' ? (this.#angle2 * 180) / Math.PI : this.#angle2);
+    set('angle2-number', this.#angle.unit === 'deg' ? toDegrees(this.#angle2) : this.#angle2);
     set('angle2-unit', this.#angle.unit === 'deg' ? '°' : 'rad');
     const compare = f.namedItem('compare') as HTMLInputElement;
     compare.checked = this.getAttribute('compare') === 'conjugate' || this.getAttribute('compare') === '';
@@ -562,7 +576,7 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
     const { radians, unit } = this.#angle;
     const n = (x: number) => String(Number(x.toFixed(4)));
     // Both units, always: the trigonometry takes radians, people think in degrees.
-    out.value = unit === 'deg' ? `= ${n(radians)} rad` : `= ${n((radians * 180) / Math.PI)}°`;
+    out.value = unit === 'deg' ? `= ${n(radians)} rad` : `= ${n(toDegrees(radians))}°`;
   }
 
   /** Points the 3D objects at the new values; animates r from v along the sweep. */
@@ -593,7 +607,7 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
     objects.v.set(d.vector);
     // What the view shows, in words, for screen readers (the canvas is an image to them).
     const n = (v: readonly number[]) => `(${v.map((c) => String(Number(c.toFixed(3)) + 0)).join(', ')})`;
-    const turns = legs.map((l) => `${Number(((l.angle * 180) / Math.PI).toFixed(1))}° about ${n(l.axis)}`).join(', then ');
+    const turns = legs.map((l) => `${Number(toDegrees(l.angle).toFixed(1))}° about ${n(l.axis)}`).join(', then ');
     this.#canvas.setAttribute('aria-label', `3D view: v = ${n(d.vector)} turned ${turns} to r = ${n(d.result)}. Arrow keys turn the view.`);
     const scaled = d.steps.find((s) => s.id === 'qpq-conjugate');
     objects.scaled.set(scaled && scaled.id === 'qpq-conjugate' ? scaled.vector : [0, 0, 0]);

@@ -1,8 +1,5 @@
 import * as THREE from 'three';
-import { QuatError, Quaternion, type SlerpTrace, nlerp, parseNumber, slerp, traceSlerp } from '../../index.js';
-// The per-frame path calls the raw exports: they return a status and write the result into
-// the core's scratch area, so a frame allocates nothing (a Quaternion per call would).
-import { core, results } from '../../core/wasm.js';
+import { QuatError, Quaternion, type SlerpTrace, interpolateInto, nlerp, parseNumber, slerp, traceSlerp } from '../../index.js';
 import { BODY_TIP, Body, type BodyColors } from '../shared/body.js';
 import { tooLong } from '../shared/attributes.js';
 import { QuatlabElement, messageOf } from '../shared/quatlab-element.js';
@@ -158,7 +155,8 @@ export class QuatlabSlerp extends QuatlabElement<{ 'quatlab-change': SlerpChange
   #from = Quaternion.identity();
   #to = Quaternion.identity();
   #u = 0;
-  #shortest = true;
+  // The interpolation options, one object for the life of the element: a frame allocates nothing.
+  readonly #path = { shortest: true };
   #compare = false;
   #durationMs = DEFAULT_DURATION_MS;
   #direction = 1;
@@ -171,8 +169,9 @@ export class QuatlabSlerp extends QuatlabElement<{ 'quatlab-change': SlerpChange
   // drag has turned it, so that Copy link keeps the author's notation where it still holds.
   readonly #endText: Record<'from' | 'to', string | null | undefined> = { from: null, to: null };
   #durationText: string | null = null; // likewise: the last duration attribute that read
-  // The current orientation (w, x, y, z), written each frame without allocating.
+  // The current orientations (w, x, y, z) of slerp and nlerp, written each frame without allocating.
   readonly #current = new Float64Array([1, 0, 0, 0]);
+  readonly #nlerpCurrent = new Float64Array(4);
   readonly #arcball = { pointer: -1, from: new THREE.Vector3(), to: new THREE.Vector3() };
 
   constructor() {
@@ -213,7 +212,7 @@ export class QuatlabSlerp extends QuatlabElement<{ 'quatlab-change': SlerpChange
       from: end('from', this.#from),
       to: end('to', this.#to),
       u: String(this.#u),
-      path: this.#shortest ? null : 'long',
+      path: this.#path.shortest ? null : 'long',
       compare: this.#compare ? 'nlerp' : null,
       duration: this.#durationText,
       loop: this.#loopOn() ? '' : null,
@@ -303,7 +302,7 @@ export class QuatlabSlerp extends QuatlabElement<{ 'quatlab-change': SlerpChange
   }
 
   get path(): 'shortest' | 'long' {
-    return this.#shortest ? 'shortest' : 'long';
+    return this.#path.shortest ? 'shortest' : 'long';
   }
 
   set path(v: 'shortest' | 'long') {
@@ -361,8 +360,8 @@ export class QuatlabSlerp extends QuatlabElement<{ 'quatlab-change': SlerpChange
           break;
         case 'path':
           if (value !== null && value !== 'shortest' && value !== 'long') throw new QuatError('INVALID_ARGUMENT', 'expected "shortest" or "long"');
-          this.#shortest = value !== 'long';
-          this.#field('shortest').checked = this.#shortest;
+          this.#path.shortest = value !== 'long';
+          this.#field('shortest').checked = this.#path.shortest;
           break;
         case 'compare':
           if (value !== null && value !== 'nlerp' && value !== '') throw new QuatError('INVALID_ARGUMENT', 'expected "nlerp"');
@@ -409,7 +408,7 @@ export class QuatlabSlerp extends QuatlabElement<{ 'quatlab-change': SlerpChange
     const target = event.target as HTMLInputElement;
     switch (target.name) {
       case 'shortest':
-        this.#shortest = target.checked;
+        this.#path.shortest = target.checked;
         this.#rebuild();
         this.#changed();
         break;
@@ -563,7 +562,7 @@ export class QuatlabSlerp extends QuatlabElement<{ 'quatlab-change': SlerpChange
     if (!this.ready) return;
     const from = this.#from;
     const to = this.#to;
-    const options = { shortest: this.#shortest };
+    const options = this.#path;
     let trace: SlerpTrace;
     try {
       trace = traceSlerp(from, to, this.#u, options);
@@ -651,25 +650,24 @@ export class QuatlabSlerp extends QuatlabElement<{ 'quatlab-change': SlerpChange
   /** Shows u: the body, the nlerp body, the slider, the plot marker; the formula now or soon. */
   #show(formulaNow: boolean): void {
     if (!this.ready) return;
-    const wasm = core();
-    const r = results();
-    const a = this.#from;
-    const b = this.#to;
     const u = this.#u;
-    const shortest = this.#shortest ? 1 : 0;
     const c = this.#current;
-    if (wasm.q_slerp(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z, u, shortest) === 0) {
-      c[0] = r[0];
-      c[1] = r[1];
-      c[2] = r[2];
-      c[3] = r[3];
+    try {
+      interpolateInto(c, 'slerp', this.#from, this.#to, u, this.#path);
+    } catch {
+      // c keeps the last orientation shown; the formula, rendered from the trace, says why
     }
     const scene = this.#scene;
     if (scene) {
       scene.body.setQuaternion(c[0], c[1], c[2], c[3]);
       const nb = scene.nlerpBody.object;
-      nb.visible = this.#compare && wasm.q_nlerp(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z, u, shortest) === 0;
-      if (nb.visible) scene.nlerpBody.setQuaternion(r[0], r[1], r[2], r[3]);
+      const n = this.#nlerpCurrent;
+      try {
+        nb.visible = this.#compare && interpolateInto(n, 'nlerp', this.#from, this.#to, u, this.#path) === n;
+      } catch {
+        nb.visible = false; // the line passes through 0 (q₂ = −q₁ the long way, at u = ½)
+      }
+      if (nb.visible) scene.nlerpBody.setQuaternion(n[0], n[1], n[2], n[3]);
       this.stage?.render();
     }
     this.#slider.valueAsNumber = u;
@@ -691,7 +689,7 @@ export class QuatlabSlerp extends QuatlabElement<{ 'quatlab-change': SlerpChange
     this.#formulaStale = false;
     this.#formulaAt = performance.now();
     try {
-      this.#trace = traceSlerp(this.#from, this.#to, this.#u, { shortest: this.#shortest });
+      this.#trace = traceSlerp(this.#from, this.#to, this.#u, this.#path);
     } catch (error) {
       this.setError('compute', messageOf(error));
       return;
