@@ -4,6 +4,7 @@ import {
   EXERCISE_TYPES,
   type Exercise,
   type ExerciseMode,
+  type ExerciseOptions,
   type ExerciseType,
   type Remark,
   checkAnswer,
@@ -249,18 +250,23 @@ export class QuatlabExercise extends QuatlabElement<{ 'quatlab-answer': Exercise
       errors.push(`type="${attr('type')}": expected one of ${EXERCISE_TYPES.join(', ')}`);
       type = 'rotate-vector';
     }
-    let level = 1;
+    // The core checks level and mode (the modes a type has): a value it refuses is reported,
+    // and the default used. The progress item, and so the seed, depend on them.
+    const refused = (name: Attribute, options: ExerciseOptions) => {
+      try {
+        generateExercise(type, { ...options, seed: 0 });
+        return false;
+      } catch (error) {
+        errors.push(`${name}="${attr(name)}": ${messageOf(error)}`);
+        return true;
+      }
+    };
     const levelText = attr('level');
-    if (levelText !== null) {
-      if (/^\s*[123]\s*$/.test(levelText)) level = Number(levelText);
-      else errors.push(`level="${levelText}": expected 1, 2 or 3`);
-    }
-    let mode: ExerciseMode = 'final';
+    let level = levelText === null ? 1 : Number(levelText.trim() || NaN);
+    if (levelText !== null && refused('level', { level })) level = 1;
     const modeText = attr('mode');
-    if (modeText !== null && modeText !== '' && modeText !== 'final') {
-      if (modeText === 'steps' && type === 'rotate-vector') mode = 'steps';
-      else errors.push(`mode="${modeText}": expected "final"${type === 'rotate-vector' ? ' or "steps"' : ' ("steps" is for rotate-vector)'}`);
-    }
+    let mode = (modeText || 'final') as ExerciseMode;
+    if (mode !== 'final' && refused('mode', { level, mode })) mode = 'final';
     let seed: number | undefined;
     const seedText = attr('seed');
     if (seedText !== null) {
