@@ -580,11 +580,14 @@ export function numberText(x: number): string {
   return `${e.sign < 0 ? '−' : ''}${e.den === 1 ? top : `${top}/${e.den}`}`;
 }
 
-/** w + xi + yj + zk as TeX, exact where possible. */
-export function quaternionTex(q: readonly number[]): string {
+/**
+ * w + xi + yj + zk as TeX, each number written by `number` (exact where possible by default):
+ * zero terms left out, a coefficient 1 not written. The one quaternion writer of the TeX shown.
+ */
+export function quaternionTex(q: readonly number[], number: (x: number) => string = numberTex): string {
   const terms: string[] = [];
   ['', 'i', 'j', 'k'].forEach((unit, k) => {
-    const t = numberTex(q[k]);
+    const t = number(q[k]);
     if (t === '0') return;
     const negative = t.startsWith('-');
     const magnitude = negative ? t.slice(1) : t;

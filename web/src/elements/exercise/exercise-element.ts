@@ -13,7 +13,7 @@ import {
   previewAnswer,
   randomSeed,
 } from '../../index.js';
-import { renderSteps } from '../rotation/steps.js';
+import { renderSteps, stepItem } from '../shared/steps.js';
 import { tooLong } from '../shared/attributes.js';
 import { QuatlabElement, messageOf } from '../shared/quatlab-element.js';
 import { shareControls } from '../shared/share.js';
@@ -480,40 +480,14 @@ export class QuatlabExercise extends QuatlabElement<{ 'quatlab-answer': Exercise
     if (ex.type === 'rotate-vector') {
       const d = rotationDerivation(ex);
       const unit = d.steps.some((s) => s.id === 'q' && s.unit);
-      items = renderSteps(d, new Numbers(4, 'hamilton'), (id) => id !== 'matrix-check' && (id !== 'qpq-conjugate' || !unit));
-      for (const li of items) {
-        // A heading, not a button: here the steps are read, not selected.
-        const button = li.querySelector('button.step-title');
-        if (button) {
-          const h = document.createElement('h5');
-          h.textContent = button.textContent;
-          button.replaceWith(h);
-        }
-      }
+      items = renderSteps(d, new Numbers(4, 'hamilton'), (id) => id !== 'matrix-check' && (id !== 'qpq-conjugate' || !unit), 'heading');
     } else {
-      items = solutionSteps(ex).map((s) => {
-        const li = document.createElement('li');
-        li.dataset.step = s.id;
-        const h = document.createElement('h5');
-        h.textContent = s.title;
-        const body = document.createElement('div');
-        body.className = 'tex';
-        body.innerHTML = tex(s.tex, true);
-        li.append(h, body);
-        if (s.note) {
-          const p = document.createElement('p');
-          p.className = 'note';
-          p.textContent = s.note;
-          li.append(p);
-        }
-        return li;
-      });
+      items = solutionSteps(ex).map((s) => stepItem(s.id, s.title, 'heading', [['tex', s.tex, true]], s.note));
     }
     // Each step a diagnosis points at, with the codes of every mistake made there.
     const wrong = new Map<string, string[]>();
     for (const d of this.#last?.correct ? [] : (this.#last?.diagnoses ?? [])) wrong.set(d.step, [...(wrong.get(d.step) ?? []), d.code]);
     for (const li of items) {
-      li.setAttribute('part', 'step');
       const codes = wrong.get(li.dataset.step ?? '');
       if (codes) {
         li.classList.add('wrong');

@@ -1,6 +1,7 @@
-// Worked solutions, step by step, from the core's values; each step has the id that a
-// diagnosis points at (`data-step`), so the student's wrong step can be marked.
-import { type Exercise, Quaternion, type RotationDerivation, deriveProduct, deriveRotation, traceSlerp } from '../../index.js';
+// Worked solutions, step by step, every value from the core (its traces, the parts'
+// solutions): nothing is computed here but TeX. Each step has the id that a diagnosis points
+// at (`data-step`), so the student's wrong step can be marked.
+import { type Exercise, Quaternion, type RotationDerivation, type RotationStep, deriveProduct, deriveRotation, toDegrees, traceSlerp } from '../../index.js';
 import { matrixTex, numberTex, quaternionTex, vectorTex } from '../../core/exercise.js';
 
 /** One step of a worked solution, as TeX. */
@@ -15,12 +16,17 @@ type V = readonly number[];
 const q4 = (v: V) => Quaternion.fromWXYZ(v[0], v[1], v[2], v[3]);
 const arr = (q: { w: number; x: number; y: number; z: number }) => [q.w, q.x, q.y, q.z];
 const given = (ex: Exercise, name: string) => ex.given.find((g) => g.name === name)?.values ?? [];
-const deg = (x: number) => `${numberTex(Math.round(x * 1e6) / 1e6)}^\\circ`;
+const deg = (radians: number) => `${numberTex(Math.round(toDegrees(radians) * 1e6) / 1e6)}^\\circ`;
+
+/** A step of the core's derivation of q p q⁻¹ (any v: the steps taken are about q alone). */
+function derivationStep<I extends RotationStep['id']>(rotation: Parameters<typeof deriveRotation>[0], id: I): Extract<RotationStep, { id: I }> {
+  return deriveRotation(rotation, [1, 0, 0]).steps.find((s) => s.id === id) as Extract<RotationStep, { id: I }>;
+}
 
 function axisSteps(axis: V, angle: V, suffix = ''): SolutionStep[] {
-  const length = Math.hypot(axis[0], axis[1], axis[2]);
-  const n = axis.map((c) => c / length);
-  const half = angle[0] / 2;
+  const rotation = { axis: axis as [number, number, number], angle: angle[0] };
+  const { length, unit: n } = derivationStep(rotation, 'axis');
+  const { half, cos, sin } = derivationStep(rotation, 'half-angle');
   return [
     {
       id: 'axis',
@@ -31,7 +37,7 @@ function axisSteps(axis: V, angle: V, suffix = ''): SolutionStep[] {
     {
       id: 'half-angle',
       title: `Half the angle${suffix}`,
-      tex: `\\tfrac{\\theta}{2} = ${deg((half * 180) / Math.PI)},\\quad \\cos\\tfrac{\\theta}{2} = ${numberTex(Math.cos(half))},\\quad \\sin\\tfrac{\\theta}{2} = ${numberTex(Math.sin(half))}`,
+      tex: `\\tfrac{\\theta}{2} = ${deg(half)},\\quad \\cos\\tfrac{\\theta}{2} = ${numberTex(cos)},\\quad \\sin\\tfrac{\\theta}{2} = ${numberTex(sin)}`,
       note: 'sin and cos take radians: θ/2 here is ' + `${(Math.round(half * 1e4) / 1e4).toString()} rad.`,
     },
   ];
@@ -73,11 +79,10 @@ export function solutionSteps(ex: Exercise): SolutionStep[] {
       ];
     }
     case 'inverse': {
-      const q = q4(given(ex, 'q'));
-      const n2 = q.normSquared();
+      const { squares, normSquared: n2 } = derivationStep(q4(given(ex, 'q')), 'norm-squared');
       return [
         { id: 'conjugate', title: 'The conjugate', tex: `q^* = (s,\\ -\\mathbf v) = ${quaternionTex(sol(0))}` },
-        { id: 'norm-squared', title: 'The squared norm', tex: `\\lVert q \\rVert^2 = q\\,q^* = ${[q.w, q.x, q.y, q.z].map((c) => `${numberTex(c * c)}`).join(' + ')} = ${numberTex(n2)}` },
+        { id: 'norm-squared', title: 'The squared norm', tex: `\\lVert q \\rVert^2 = q\\,q^* = ${squares.map((c) => numberTex(c)).join(' + ')} = ${numberTex(n2)}` },
         { id: 'norm', title: 'The norm', tex: `\\lVert q \\rVert = \\sqrt{${numberTex(n2)}} = ${numberTex(sol(1)[0])}` },
         { id: 'inverse', title: 'The inverse', tex: `q^{-1} = \\frac{q^*}{\\lVert q \\rVert^2} = \\frac{${quaternionTex(sol(0))}}{${numberTex(n2)}} = ${quaternionTex(sol(2))}`, note: 'Divide by ‖q‖², not ‖q‖: then q q⁻¹ = 1.' },
       ];
@@ -118,7 +123,7 @@ export function solutionSteps(ex: Exercise): SolutionStep[] {
           tex: `q_1\\cdot q_2 = ${numberTex(t.dot)}${t.negated ? `\\ < 0 \\Rightarrow q_2 \\to -q_2 = ${quaternionTex(arr(t.toUsed))}` : ''}`,
           note: t.negated ? 'Negative: −q₂ is the same rotation and takes the short way.' : 'Not negative: the short way as it is.',
         },
-        { id: 'omega', title: 'The angle on the sphere', tex: `\\omega = \\arccos(q_1\\cdot q_2) = ${deg((t.omega * 180) / Math.PI)},\\quad \\sin\\omega = ${numberTex(t.sinOmega)}`, note: 'ω is the angle on the sphere, already half the rotation angle between the two orientations: use it as it is.' },
+        { id: 'omega', title: 'The angle on the sphere', tex: `\\omega = \\arccos(q_1\\cdot q_2) = ${deg(t.omega)},\\quad \\sin\\omega = ${numberTex(t.sinOmega)}`, note: 'ω is the angle on the sphere, already half the rotation angle between the two orientations: use it as it is.' },
         { id: 'weights', title: 'The weights', tex: `\\frac{\\sin((1-u)\\omega)}{\\sin\\omega} = ${numberTex(t.weightFrom)},\\quad \\frac{\\sin(u\\omega)}{\\sin\\omega} = ${numberTex(t.weightTo)}` },
         { id: 'result', title: 'The value', tex: `\\operatorname{slerp}(q_1, q_2, u) = ${quaternionTex(sol(0))}` },
       ];
@@ -130,7 +135,7 @@ export function solutionSteps(ex: Exercise): SolutionStep[] {
       // −q is the same rotation; with w ≥ 0 the angle comes out in [0°, 180°].
       const flip = normalized.w < 0;
       const unit = flip ? normalized.scale(-1) : normalized;
-      const v = Math.hypot(unit.x, unit.y, unit.z);
+      const v = Quaternion.fromWXYZ(0, unit.x, unit.y, unit.z).norm(); // ‖v‖
       const shown = n === 1 ? '' : `,\\quad \\hat q = \\frac{q}{\\lVert q \\rVert} = ${quaternionTex(normalized.toArray('wxyz'))}`;
       const flipped = flip ? `,\\quad w < 0:\\ -\\hat q = ${quaternionTex(unit.toArray('wxyz'))}` : '';
       return [
@@ -140,7 +145,7 @@ export function solutionSteps(ex: Exercise): SolutionStep[] {
           tex: `\\lVert q \\rVert = ${numberTex(n)}${shown}${flipped}`,
           ...(flip ? { note: 'w < 0: −q is the same rotation, and with w ≥ 0 the angle comes out between 0° and 180°.' } : {}),
         },
-        { id: 'angle', title: 'The angle', tex: `\\theta = 2\\operatorname{atan2}(\\lVert\\mathbf v\\rVert,\\ w) = 2\\operatorname{atan2}(${numberTex(v)},\\ ${numberTex(unit.w)}) = ${deg(sol(0)[1])}`, note: 'Twice the angle of w = cos(θ/2).' },
+        { id: 'angle', title: 'The angle', tex: `\\theta = 2\\operatorname{atan2}(\\lVert\\mathbf v\\rVert,\\ w) = 2\\operatorname{atan2}(${numberTex(v)},\\ ${numberTex(unit.w)}) = ${deg(sol(0)[0])}`, note: 'Twice the angle of w = cos(θ/2).' },
         { id: 'axis', title: 'The axis', tex: `\\hat n = \\frac{\\mathbf v}{\\lVert\\mathbf v\\rVert} = ${vectorTex(sol(1))}`, note: 'θ about n and −θ (or 360° − θ) about −n are the same rotation.' },
       ];
     }

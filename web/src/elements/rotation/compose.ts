@@ -2,7 +2,7 @@
 // and the check that q₁ q₂ applies q₂ first. Every value comes from the core.
 import { type HamiltonTerms, Quaternion, deriveProduct } from '../../index.js';
 import type { Numbers } from '../shared/tex.js';
-import { type StepContent, productContent } from './steps.js';
+import { type StepContent, productContent } from '../shared/steps.js';
 
 type V3 = [number, number, number];
 

@@ -17,7 +17,7 @@ import { Arrow, Axes, Path, prefersReducedMotion, readPalette } from '../shared/
 import { shareControls } from '../shared/share.js';
 import { type Notation, Numbers } from '../shared/tex.js';
 import { type ComposeStepId, type Composition, compose, composeAfter, composeBefore } from './compose.js';
-import { renderStep, renderSteps } from './steps.js';
+import { renderStep, renderSteps } from '../shared/steps.js';
 import { rotationCss } from './styles.js';
 
 type V3 = [number, number, number];
@@ -515,7 +515,7 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
     const steps = renderSteps(derivation, numbers, (id) => id !== 'qpq-conjugate' || compare);
     if (composition) {
       const tolerance = 10 ** -numbers.precision / 2;
-      steps.unshift(...composeBefore(composition, numbers).map(renderStep));
+      steps.unshift(...composeBefore(composition, numbers).map((c) => renderStep(c)));
       steps.push(renderStep(composeAfter(composition, numbers, tolerance)));
     }
     this.#steps.replaceChildren(...steps);

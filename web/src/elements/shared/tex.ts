@@ -12,6 +12,7 @@ import size1 from 'katex/dist/fonts/KaTeX_Size1-Regular.woff2?inline';
 import size2 from 'katex/dist/fonts/KaTeX_Size2-Regular.woff2?inline';
 import size3 from 'katex/dist/fonts/KaTeX_Size3-Regular.woff2?inline';
 import size4 from 'katex/dist/fonts/KaTeX_Size4-Regular.woff2?inline';
+import { quaternionTex } from '../../core/exercise.js';
 import type { Wxyz } from '../../index.js';
 import { constructedSheet } from './sheet.js';
 
@@ -119,16 +120,7 @@ export class Numbers {
   /** A quaternion in the chosen notation. */
   quat(q: Wxyz): string {
     if (this.notation === 'scalar-vector') return `\\left(${this.num(q.w)},\\ ${this.vec([q.x, q.y, q.z])}\\right)`;
-    const terms: string[] = [];
-    for (const [value, unit] of [[q.w, ''], [q.x, 'i'], [q.y, 'j'], [q.z, 'k']] as const) {
-      const text = this.num(value);
-      if (text === '0') continue;
-      const magnitude = text.replace(/^-/, '');
-      const coefficient = unit && magnitude === '1' ? '' : magnitude;
-      const sign = text.startsWith('-') ? '-' : '+';
-      terms.push(terms.length === 0 ? `${sign === '-' ? '-' : ''}${coefficient}${unit}` : `${sign} ${coefficient}${unit}`);
-    }
-    return terms.length ? terms.join(' ') : '0';
+    return quaternionTex([q.w, q.x, q.y, q.z], (x) => this.num(x));
   }
 
   /** A column vector. */

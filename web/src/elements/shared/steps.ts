@@ -1,7 +1,8 @@
-// The derivation of r = q p q⁻¹ as blocks: for each step of the core's trace, the formula,
-// the formula with the numbers put in, and the result. Reused for worked solutions.
-import type { HamiltonTerms, RotationDerivation, RotationStep, RotationStepId } from '../../index.js';
-import { type Numbers, tex, unitUpToRounding } from '../shared/tex.js';
+// Derivations as list items: for each step of the core's trace of r = q p q⁻¹, the formula,
+// the formula with the numbers put in, and the result; and the one <li> builder of every
+// step list (the rotation element's derivation, the exercise's worked solutions).
+import { type HamiltonTerms, type RotationDerivation, type RotationStep, type RotationStepId, toDegrees } from '../../index.js';
+import { type Numbers, tex, unitUpToRounding } from './tex.js';
 
 /** One rendered step: what it shows, as TeX, and a short note in words. */
 export interface StepContent {
@@ -78,7 +79,7 @@ export function stepContent(step: RotationStep, d: RotationDerivation, n: Number
         id: step.id,
         title: 'Half the angle',
         formula: `\\tfrac{\\theta}{2},\\quad \\cos\\tfrac{\\theta}{2},\\quad \\sin\\tfrac{\\theta}{2}`,
-        substituted: `\\tfrac{\\theta}{2} = \\tfrac{${n.num((step.angle * 180) / Math.PI)}^\\circ}{2} = ${n.num(step.half)}\\ \\text{rad}`,
+        substituted: `\\tfrac{\\theta}{2} = \\tfrac{${n.num(toDegrees(step.angle))}^\\circ}{2} = ${n.num(step.half)}\\ \\text{rad}`,
         result: `\\cos\\tfrac{\\theta}{2} = ${n.num(step.cos)},\\quad \\sin\\tfrac{\\theta}{2} = ${n.num(step.sin)}`,
         note:
           'q appears twice in q p q⁻¹: q and q⁻¹ each turn the part of v perpendicular to n by θ/2, θ in all. ' +
@@ -175,32 +176,45 @@ export function stepContent(step: RotationStep, d: RotationDerivation, n: Number
   }
 }
 
+/**
+ * How a step's title is shown: a button where steps are selected (the rotation element's
+ * view follows the selected step), a heading where they are only read (worked solutions).
+ */
+export type StepTitle = 'button' | 'heading';
+
 /** Renders the steps as list items with `data-step` ids (text only through KaTeX or textContent). */
-export function renderSteps(derivation: RotationDerivation, n: Numbers, include: (id: RotationStepId) => boolean): HTMLLIElement[] {
-  return derivation.steps.filter((s) => include(s.id)).map((s) => renderStep(stepContent(s, derivation, n)));
+export function renderSteps(derivation: RotationDerivation, n: Numbers, include: (id: RotationStepId) => boolean, title: StepTitle = 'button'): HTMLLIElement[] {
+  return derivation.steps.filter((s) => include(s.id)).map((s) => renderStep(stepContent(s, derivation, n), title));
 }
 
 /** One step as a list item: a title button (selects it), formula, substitution, result, note. */
-export function renderStep(c: StepContent): HTMLLIElement {
+export function renderStep(c: StepContent, title: StepTitle = 'button'): HTMLLIElement {
+  return stepItem(c.id, c.title, title, [['formula', c.formula, true], ['substituted', c.substituted, true], ['result', c.result, false]], c.note);
+}
+
+/** A list item `data-step="id"` `part="step"`: the title, each block of TeX (class, TeX, display), a note. */
+export function stepItem(id: string, heading: string, title: StepTitle, blocks: readonly (readonly [string, string, boolean])[], note?: string): HTMLLIElement {
   const li = document.createElement('li');
-  li.dataset.step = c.id;
+  li.dataset.step = id;
   li.setAttribute('part', 'step');
-  const title = document.createElement('button');
-  title.type = 'button';
-  title.className = 'step-title';
-  title.setAttribute('aria-pressed', 'false');
-  title.textContent = c.title;
-  li.append(title);
-  for (const [cls, source] of [['formula', c.formula], ['substituted', c.substituted], ['result', c.result]] as const) {
+  const t = document.createElement(title === 'button' ? 'button' : 'h5');
+  if (t instanceof HTMLButtonElement) {
+    t.type = 'button';
+    t.className = 'step-title';
+    t.setAttribute('aria-pressed', 'false');
+  }
+  t.textContent = heading;
+  li.append(t);
+  for (const [cls, source, display] of blocks) {
     const div = document.createElement('div');
     div.className = cls;
-    div.innerHTML = tex(source, cls !== 'result');
+    div.innerHTML = tex(source, display);
     li.append(div);
   }
-  if (c.note) {
+  if (note) {
     const p = document.createElement('p');
     p.className = 'note';
-    p.textContent = c.note;
+    p.textContent = note;
     li.append(p);
   }
   return li;
