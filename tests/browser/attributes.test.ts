@@ -3,7 +3,7 @@
 // duration and orientations) take time linear in the text's length. Linearity is tested by
 // size, not by a clock: 1e6 characters, which the old patterns would have taken hours over,
 // must come back (with a PARSE error) within the generous timeouts below.
-import { afterEach, beforeAll, describe, expect, it, vi } from 'vitest';
+import { beforeAll, describe, expect, it } from 'vitest';
 import { Quaternion, init } from '../../web/src/index.js';
 import '../../web/src/elements.js';
 import type { QuatlabExercise, QuatlabRotation, QuatlabSlerp } from '../../web/src/elements.js';
@@ -12,13 +12,10 @@ import { mountEmbed } from '../../web/src/elements/shared/share.js';
 import { parseOrientation } from '../../web/src/elements/slerp/orientation.js';
 import { parseDuration } from '../../web/src/elements/slerp/slerp-element.js';
 import { thrown } from '../node/thrown.js';
+import { elementTests } from './page.js';
 
-const errors = vi.spyOn(console, 'error');
+elementTests();
 beforeAll(() => init());
-afterEach(() => {
-  document.body.replaceChildren();
-  expect(errors, 'no console errors').not.toHaveBeenCalled();
-});
 
 const MILLION = 1_000_000;
 const alertOf = (el: Element) => el.shadowRoot!.querySelector('[role="alert"]')!.textContent ?? '';

@@ -2,7 +2,7 @@
 // "quatlab:" + storage-key, never overwrites a value quatlab did not write, and is checked
 // when read back; answers go to the parent window only at the target origin given, and the
 // parent can tell them apart by event.origin and event.source (the README's sample).
-import { afterEach, beforeAll, describe, expect, it, vi } from 'vitest';
+import { beforeAll, describe, expect, it } from 'vitest';
 import { init } from '../../web/src/index.js';
 import '../../web/src/elements.js';
 import type { ExerciseAnswerDetail, QuatlabExercise } from '../../web/src/elements.js';
@@ -10,14 +10,10 @@ import { readTargetOrigin } from '../../web/src/elements/exercise/parent.js';
 import { mountEmbed } from '../../web/src/elements/shared/share.js';
 import { thrown } from '../node/thrown.js';
 import readme from '../../README.md?raw';
+import { elementTests } from './page.js';
 
-const errors = vi.spyOn(console, 'error');
+elementTests();
 beforeAll(() => init());
-afterEach(() => {
-  document.body.replaceChildren();
-  localStorage.clear();
-  expect(errors, 'no console errors').not.toHaveBeenCalled();
-});
 
 /** The exercise an embed link shows (the values come from a URL, as in embed.html). */
 async function embedded(query: string): Promise<QuatlabExercise> {

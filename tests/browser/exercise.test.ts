@@ -3,19 +3,13 @@
 // event and its detail, the worked solution with the wrong step marked, parse errors that
 // do not count, bad attributes, keyboard use, and saved progress.
 import { userEvent } from 'vitest/browser';
-import { afterEach, beforeAll, describe, expect, it, vi } from 'vitest';
-import { type Exercise, type ExerciseType, Quaternion, generateExercise, init } from '../../web/src/index.js';
+import { describe, expect, it } from 'vitest';
+import { type Exercise, type ExerciseType, Quaternion, generateExercise } from '../../web/src/index.js';
 import '../../web/src/elements.js';
 import type { ExerciseAnswerDetail, QuatlabExercise } from '../../web/src/elements.js';
+import { elementTests } from './page.js';
 
-const errors = vi.spyOn(console, 'error');
-
-beforeAll(() => init());
-afterEach(() => {
-  document.body.replaceChildren();
-  localStorage.clear();
-  expect(errors, 'no console errors').not.toHaveBeenCalled();
-});
+const errors = elementTests();
 
 async function widget(attributes: Record<string, string>): Promise<QuatlabExercise> {
   const el = document.createElement('quatlab-exercise');

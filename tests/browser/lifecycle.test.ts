@@ -2,12 +2,12 @@
 // across ticks, sets up once per connection. It works again afterwards, holds one 3D view (no
 // second scene left registered with the shared renderer), the page has one WebGL context,
 // and once the elements are gone no animation frame is pending.
-import { afterEach, beforeAll, describe, expect, it, vi } from 'vitest';
+import { beforeAll, describe, expect, it } from 'vitest';
 import { init } from '../../web/src/index.js';
 import '../../web/src/elements.js';
 import type { QuatlabExercise, QuatlabRotation, QuatlabSlerp } from '../../web/src/elements.js';
 import { viewCount } from '../../web/src/elements/shared/renderer.js';
-import { webglContexts as contexts, frames } from './page.js';
+import { webglContexts as contexts, frames, elementTests } from './page.js';
 
 // Animation frames asked for and not yet run or cancelled.
 const pendingFrames = new Set<number>();
@@ -26,12 +26,8 @@ window.cancelAnimationFrame = (id) => {
   caf(id);
 };
 
-const errors = vi.spyOn(console, 'error');
+elementTests();
 beforeAll(() => init());
-afterEach(() => {
-  document.body.replaceChildren();
-  expect(errors, 'no console errors').not.toHaveBeenCalled();
-});
 
 /** Lets every pending set-up run (the core is loaded: its promise settles in microtasks). */
 async function settle(): Promise<void> {
@@ -65,10 +61,10 @@ const CASES: Record<'quatlab-rotation' | 'quatlab-slerp' | 'quatlab-exercise', C
     },
   },
   'quatlab-slerp': {
-    // Playing, looping: the frame loop must stop when the element leaves.
+    // Playing, looping: the frame loop must stop when the element leaves, and run again.
     attributes: { from: '1 0 0 0', to: 'axis 0 0 1 angle 90deg', autoplay: '', loop: '' },
     view: true,
-    computed: (el) => (el as QuatlabSlerp).trace !== undefined,
+    computed: (el) => (el as QuatlabSlerp).trace !== undefined && (el as QuatlabSlerp).animating,
     change: async (el) => {
       el.setAttribute('u', '1');
       return Math.round((el as QuatlabSlerp).current.z * 1e6) / 1e6;
@@ -135,6 +131,7 @@ describe('mounting, removing and re-adding', () => {
       el.remove();
       fresh.remove();
       await frames(3);
+      for (const e of [el, fresh]) expect((e as { animating?: boolean }).animating ?? false, 'no frame loop running once removed').toBe(false);
       expect(viewCount() - viewsBefore, 'no 3D view left once removed').toBe(0);
       expect(pendingFrames.size, 'no animation frame pending once removed').toBe(0);
       expect(contexts.length, 'at most one WebGL context for the page').toBeLessThanOrEqual(1);

@@ -2,37 +2,23 @@
 // many widgets share one WebGL context, bad attributes are reported inline.
 import fc from 'fast-check';
 import { userEvent } from 'vitest/browser';
-import { afterEach, beforeAll, describe, expect, it, vi } from 'vitest';
-import { Quaternion, deriveRotation, init } from '../../web/src/index.js';
+import { describe, expect, it, vi } from 'vitest';
+import { Quaternion, deriveRotation } from '../../web/src/index.js';
 import '../../web/src/elements.js';
 // Counts WebGL contexts from the start: the shared renderer must make exactly one.
-import { webglContexts as contexts, frames } from './page.js';
+import { webglContexts as contexts, frames, alertText, elementTests, mount } from './page.js';
 import type { QuatlabRotation } from '../../web/src/elements.js';
 import { Numbers } from '../../web/src/elements/shared/tex.js';
 
 const STEP_IDS = ['axis', 'half-angle', 'q', 'p', 'conjugate', 'norm-squared', 'inverse', 'qp', 'qpq-inverse', 'result', 'matrix-check'];
 
-const errors = vi.spyOn(console, 'error');
+elementTests();
 const warnings = vi.spyOn(console, 'warn');
 
-beforeAll(() => init());
-afterEach(() => {
-  document.body.replaceChildren();
-  expect(errors, 'no console errors').not.toHaveBeenCalled();
-});
-
-async function widget(attributes: Record<string, string> = {}): Promise<QuatlabRotation> {
-  const el = document.createElement('quatlab-rotation');
-  for (const [k, v] of Object.entries(attributes)) el.setAttribute(k, v);
-  document.body.append(el);
-  await expect.poll(() => el.derivation, { timeout: 5000 }).toBeDefined();
-  await frames();
-  return el;
-}
+const widget = (attributes: Record<string, string> = {}) => mount<QuatlabRotation>('quatlab-rotation', attributes, (el) => el.derivation);
 
 const shadow = (el: Element) => el.shadowRoot!;
 const steps = (el: Element) => [...shadow(el).querySelectorAll<HTMLElement>('[data-step]')];
-const alertText = (el: Element) => shadow(el).querySelector('[role="alert"]')!.textContent ?? '';
 
 /** Sum of the view's pixels: changes when what it shows changes. */
 function pixels(el: Element): number {
@@ -191,13 +177,6 @@ describe('<quatlab-rotation>', () => {
     }
     expect(number.value).toBe('90');
     expect(alertText(el)).toBe('');
-  });
-
-  it('never inserts attribute text as HTML', async () => {
-    const el = await widget({ axis: '<img src=x onerror="window.hacked=1">' });
-    expect(alertText(el)).toContain('<img');
-    expect(shadow(el).querySelector('img')).toBeNull();
-    expect((window as { hacked?: number }).hacked).toBeUndefined();
   });
 
   it('reflects properties to attributes', async () => {

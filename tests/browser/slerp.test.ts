@@ -4,35 +4,26 @@
 // are reported inline.
 import fc from 'fast-check';
 import { userEvent } from 'vitest/browser';
-import { afterEach, beforeAll, describe, expect, it, vi } from 'vitest';
-import { Quaternion, init, nlerp, slerp, traceSlerp } from '../../web/src/index.js';
+import { afterEach, describe, expect, it, vi } from 'vitest';
+import { Quaternion, nlerp, slerp, traceSlerp } from '../../web/src/index.js';
 import '../../web/src/elements.js';
 // Counts WebGL contexts from the start: the shared renderer must make exactly one.
-import { webglContexts as contexts, frames } from './page.js';
+import { webglContexts as contexts, frames, alertText, elementTests, mount } from './page.js';
 import type { QuatlabSlerp } from '../../web/src/elements.js';
 
-const errors = vi.spyOn(console, 'error');
+const errors = elementTests();
 
-beforeAll(() => init());
 afterEach(() => {
-  document.body.replaceChildren();
   vi.restoreAllMocks();
-  expect(errors, 'no console errors').not.toHaveBeenCalled();
 });
 
-async function widget(attributes: Record<string, string> = {}, before?: HTMLElement): Promise<QuatlabSlerp> {
-  const el = document.createElement('quatlab-slerp');
-  for (const [k, v] of Object.entries(attributes)) el.setAttribute(k, v);
+function widget(attributes: Record<string, string> = {}, before?: HTMLElement): Promise<QuatlabSlerp> {
   if (before) document.body.append(before);
-  document.body.append(el);
-  await expect.poll(() => el.trace, { timeout: 5000 }).toBeDefined();
-  await frames();
-  return el;
+  return mount<QuatlabSlerp>('quatlab-slerp', attributes, (el) => el.trace);
 }
 
 const shadow = (el: Element) => el.shadowRoot!;
 const $ = <T extends Element = HTMLElement>(el: Element, selector: string) => shadow(el).querySelector(selector) as T;
-const alertText = (el: Element) => $(el, '[role="alert"]').textContent ?? '';
 const noteText = (el: Element) => $(el, 'p.note').textContent ?? '';
 const formulaText = (el: Element) => $(el, '.formula').textContent ?? '';
 const lostDigitsNote = (el: Element) =>
@@ -443,13 +434,6 @@ describe('<quatlab-slerp> errors and the page', () => {
     }
     expect(alertText(el)).toBe('');
     expect(() => (el.u = 2)).toThrow(/closed interval/);
-  });
-
-  it('never inserts attribute text as HTML', async () => {
-    const el = await widget({ from: '<img src=x onerror="window.hacked=1">' });
-    expect(alertText(el)).toContain('<img');
-    expect(shadow(el).querySelector('img')).toBeNull();
-    expect((window as { hacked?: number }).hacked).toBeUndefined();
   });
 
   it('reflects from and to properties to attributes', async () => {

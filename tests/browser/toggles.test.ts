@@ -2,23 +2,11 @@
 // box, and on its label) and by keyboard (Space; Enter too for buttons). Each use flips the
 // state, the state stays flipped after the element has redrawn, and the element acts on it.
 import { userEvent } from 'vitest/browser';
-import { afterEach, beforeAll, describe, expect, it, vi } from 'vitest';
-import { init } from '../../web/src/index.js';
+import { describe, expect, it } from 'vitest';
 import '../../web/src/elements.js';
+import { elementTests, frames, mount } from './page.js';
 
-const errors = vi.spyOn(console, 'error');
-
-beforeAll(() => init());
-afterEach(() => {
-  document.body.replaceChildren();
-  localStorage.clear();
-  expect(errors, 'no console errors').not.toHaveBeenCalled();
-});
-
-const frames = (n = 2) => new Promise<void>((resolve) => {
-  const tick = (left: number) => (left === 0 ? resolve() : requestAnimationFrame(() => tick(left - 1)));
-  tick(n);
-});
+elementTests();
 
 /** The elements, each with what shows that it has started. */
 const ELEMENTS: [string, Record<string, string>, (el: HTMLElement) => unknown][] = [
@@ -27,15 +15,6 @@ const ELEMENTS: [string, Record<string, string>, (el: HTMLElement) => unknown][]
   ['quatlab-slerp', { from: '1 0 0 0', to: 'axis 0 0 1 angle 120deg', u: '0.5' }, (el) => (el as HTMLElement & { trace?: unknown }).trace],
   ['quatlab-exercise', { type: 'rotate-vector', seed: '7' }, (el) => (el as HTMLElement & { exercise?: unknown }).exercise],
 ];
-
-async function mount(tag: string, attributes: Record<string, string>, started: (el: HTMLElement) => unknown): Promise<HTMLElement> {
-  const el = document.createElement(tag);
-  for (const [k, v] of Object.entries(attributes)) el.setAttribute(k, v);
-  document.body.append(el);
-  await expect.poll(() => started(el), { timeout: 5000 }).toBeDefined();
-  await frames();
-  return el;
-}
 
 const visible = (e: Element) => (e as HTMLElement).offsetParent !== null;
 
