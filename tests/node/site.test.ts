@@ -157,10 +157,10 @@ describe('site pages', () => {
 describe('site structure', () => {
   const navPages = NAV.map((entry: string[]) => entry[0]);
 
-  it("the site's embed page is the package's, loading its script from source", () => {
-    // Two copies because Vite builds the site from .ts; they must not drift apart.
+  it("the package's embed page is built from the site's, loading the built script", () => {
+    // One source, web/site/embed.html: the site loads its script from source (Vite builds .ts).
     const site = readFileSync(join(siteDir, 'embed.html'), 'utf8');
-    const shipped = readFileSync(join(root, 'web/src/embed.html'), 'utf8');
+    const shipped = readFileSync(join(root, 'dist/embed.html'), 'utf8');
     expect(site.replace('./embed-page.ts', './embed-page.js')).toBe(shipped);
   });
 

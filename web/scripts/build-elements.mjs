@@ -66,4 +66,6 @@ await build({
     },
   },
 });
-fs.copyFileSync(path.join(root, 'web/src/embed.html'), path.join(root, 'dist/embed.html'));
+// The iframe page has one source, the site's, which loads its script from source.
+const page = fs.readFileSync(path.join(root, 'web/site/embed.html'), 'utf8');
+fs.writeFileSync(path.join(root, 'dist/embed.html'), page.replace('./embed-page.ts', './embed-page.js'));

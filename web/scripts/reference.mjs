@@ -5,7 +5,7 @@
 //                       dist/custom-elements.json (package.json "customElements");
 //   apiReference()      every export of web/src/index.ts: kind, signature, doc, @param,
 //                       @returns, @throws, @example, and the members of classes/interfaces;
-//   render*Html()       HTML for the docs site (web/site/vite.config.ts puts it into pages).
+//   render*Html()       HTML for the docs site (web/site/vite.config.mjs puts it into pages).
 //
 // TypeDoc does not support TypeScript 7 (the compiler here), whose compiler API is not a
 // JavaScript library; so this reads the sources with the TypeScript 6 compiler API

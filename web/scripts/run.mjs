@@ -271,10 +271,6 @@ function buildWasm() {
 /** tsc: web/src/**.ts -> dist/ (JS + .d.ts), then copy the generated glue and .wasm. */
 function buildTs() {
   step('ts: tsc -p tsconfig.build.json -> dist/');
-  if (!exists('web/src/index.ts')) {
-    stop('web/src/index.ts does not exist yet, so there is no core API to compile into dist/.\n' +
-      `    (The wasm part of the build is done: see ${GENERATED}/.) Write web/src/index.ts, then build again.`);
-  }
   fs.rmSync(abs('dist'), { recursive: true, force: true }); // no stale outputs of deleted sources
   run(npmBin('tsc'), ['-p', 'tsconfig.build.json']);
   // tsc does not copy the generated glue (it is excluded: index.ts resolves it through its .d.ts).
@@ -340,13 +336,6 @@ function test(extra) {
 
 function start(extra) {
   build({ site: false });
-  if (!exists(`${SITE}/index.html`)) {
-    step(`start: ${SITE}/index.html is missing; writing a placeholder`);
-    fs.mkdirSync(abs(SITE), { recursive: true });
-    fs.writeFileSync(abs(`${SITE}/index.html`),
-      '<!doctype html>\n<html lang="en">\n<head><meta charset="utf-8"><title>quatlab</title></head>\n' +
-      '<body><h1>quatlab</h1><p>Placeholder: the demo site is not written yet.</p></body>\n</html>\n');
-  }
   const port = process.env.PORT ?? '5173';
   step(`start: serving ${SITE}/ at http://localhost:${port}/ (Ctrl+C to stop)`);
   // --strictPort: fail rather than silently move to another port than the one printed.
@@ -355,7 +344,6 @@ function start(extra) {
 
 function bench(extra) {
   build();
-  if (!exists('web/bench/bench.mjs')) stop('web/bench/bench.mjs does not exist yet.');
   step('bench: node web/bench/bench.mjs');
   run(process.execPath, ['web/bench/bench.mjs', ...extra]);
 }

@@ -3,8 +3,11 @@
 // argument, before anything reaches wasm (which would coerce it, or throw a TypeError).
 import { QuatError } from './errors.js';
 
-/** A short description of any value for a message; never throws. */
-export function describe(value: unknown): string {
+/**
+ * A short description of any value for a message; never throws. `opaque`: an object is named
+ * by its kind only, not shown as JSON (a forged exercise's fields are not echoed).
+ */
+export function describe(value: unknown, opaque = false): string {
   switch (typeof value) {
     case 'string':
       return JSON.stringify(value.length > 40 ? `${value.slice(0, 40)}…` : value);
@@ -16,11 +19,13 @@ export function describe(value: unknown): string {
       return 'a function';
     case 'object':
       if (value === null) return 'null';
-      try {
-        const json = JSON.stringify(value);
-        if (json !== undefined) return json.length > 80 ? `${json.slice(0, 80)}…` : json;
-      } catch {
-        // cyclic, or holding a BigInt: fall through to its kind
+      if (!opaque) {
+        try {
+          const json = JSON.stringify(value);
+          if (json !== undefined) return json.length > 80 ? `${json.slice(0, 80)}…` : json;
+        } catch {
+          // cyclic, or holding a BigInt: fall through to its kind
+        }
       }
       return Array.isArray(value) ? `an array of ${value.length}` : 'an object';
     default:

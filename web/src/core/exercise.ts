@@ -1,6 +1,7 @@
 // Exercises: generation, checking and diagnosis run in the core (crate/src/exercise.rs);
 // this layer adds the words: the prompt, the labels, and the explanation of each mistake.
 import * as glue from '../generated/quatlab_text.js';
+import { describe } from './args.js';
 import { QuatError } from './errors.js';
 import { textModule } from './wasm.js';
 
@@ -221,26 +222,8 @@ export function randomSeed(): number {
   return Math.floor(Math.random() * 2 ** 32);
 }
 
-/** A value as a message shows it, whatever it is (a Symbol, a BigInt, a cyclic or prototype-less object). */
-function shown(value: unknown): string {
-  switch (typeof value) {
-    case 'string':
-      return JSON.stringify(value.length > 40 ? `${value.slice(0, 40)}…` : value);
-    case 'bigint':
-      return `${value}n (a BigInt)`;
-    case 'symbol':
-      return 'a Symbol';
-    case 'function':
-      return 'a function';
-    case 'object':
-      return value === null ? 'null' : Array.isArray(value) ? `an array of length ${value.length}` : 'an object';
-    default:
-      return String(value);
-  }
-}
-
 function invalid(name: string, expected: string, value: unknown): QuatError {
-  return new QuatError('INVALID_ARGUMENT', `${name} must be ${expected}, got ${shown(value)}`);
+  return new QuatError('INVALID_ARGUMENT', `${name} must be ${expected}, got ${describe(value, true)}`);
 }
 
 const isType = (t: unknown): t is ExerciseType => typeof t === 'string' && (EXERCISE_TYPES as readonly string[]).includes(t);
@@ -265,7 +248,7 @@ export function generateExercise(type: ExerciseType, options: ExerciseOptions = 
   const { seed = randomSeed(), level = 1, mode = 'final' } = options;
   if (!isSeed(seed)) throw invalid('seed', 'a whole number from 0 to 4294967295', seed);
   if (typeof level !== 'number') throw invalid('level', 'the number 1, 2 or 3', level);
-  if (!Number.isInteger(level) || level < 1 || level > 3) throw new QuatError('OUT_OF_RANGE', `level must be 1, 2 or 3, got ${shown(level)}`);
+  if (!Number.isInteger(level) || level < 1 || level > 3) throw new QuatError('OUT_OF_RANGE', `level must be 1, 2 or 3, got ${describe(level, true)}`);
   if (typeof mode !== 'string') throw invalid('mode', '"final" or "steps"', mode);
   const data = exercise_generate(type, seed, level, mode) as CoreExercise | undefined;
   if (data === undefined) throw textModule.error();

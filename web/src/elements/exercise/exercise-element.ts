@@ -109,8 +109,24 @@ const TEMPLATE = `
  * @event quatlab-answer - after each checked answer; detail `{ type, seed, level, mode, correct, score, attempts, diagnoses, diagnosis?, remarks }`.
  *   Inside an iframe the same detail is posted to the parent (to `target-origin`): `{ source: 'quatlab', type: 'quatlab-answer', detail }`.
  *
- * @csspart exercise, title, meta, alert, question, given, form, input, preview, check, hint-button, solution-button,
- *   new-button, feedback, hints, solution, steps, step
+ * @csspart exercise - the whole widget.
+ * @csspart title - the exercise's title (its type in words).
+ * @csspart meta - level, seed and the attempts so far.
+ * @csspart alert - the inline message about a bad attribute (`role="alert"`).
+ * @csspart question - the task in words.
+ * @csspart given - the given values, as formulas.
+ * @csspart form - the answer fields and the buttons.
+ * @csspart input - one answer field (one per part of the exercise).
+ * @csspart preview - how an answer field reads, or where reading failed.
+ * @csspart check - the "Check" button.
+ * @csspart hint-button - "Hint" / "Another hint".
+ * @csspart solution-button - "Show solution" / "Hide solution".
+ * @csspart new-button - "New problem".
+ * @csspart feedback - the verdict, the mistakes named (with their codes) and the remarks.
+ * @csspart hints - the list of the hints shown.
+ * @csspart solution - the section with the worked solution.
+ * @csspart steps - the ordered list of its steps.
+ * @csspart step - one step (each also carries `data-step` with the core's step id; a wrong one the class `wrong`).
  * @csspart share - the "Copy link" / "Copy embed code" buttons at the foot: the link opens embed.html with this
  *   problem (type, seed, level, mode, and storage-key and target-origin if set), never the answer typed in.
  * @cssproperty --quatlab-bg, --quatlab-fg, --quatlab-accent, --quatlab-error, --quatlab-panel, --quatlab-border (see the theme)

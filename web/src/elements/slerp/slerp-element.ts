@@ -128,8 +128,19 @@ const TEMPLATE = `
  *   end orientation); not for programmatic changes or animation frames. Detail
  *   `{ u, current, from, to, path, compare }`.
  *
- * @csspart layout, controls, play-button, slider, options, dot-sign, alert, note, view, canvas,
- *   legend, plot, formula
+ * @csspart layout - the grid of the whole widget.
+ * @csspart controls - the row with the play button, the u slider and its value.
+ * @csspart play-button - "▶ Play" / "❚❚ Pause" (`aria-pressed` says which).
+ * @csspart slider - the range input for u.
+ * @csspart options - the form with loop, speed, shortest path, compare and what dragging turns.
+ * @csspart dot-sign - q₁·q₂ and its sign, next to the shortest-path box it decides about.
+ * @csspart alert - the inline message about a bad attribute (`role="alert"`).
+ * @csspart note - what was done to the inputs (normalized, autoplay off for reduced motion).
+ * @csspart view - the figure holding the 3D view and its legend.
+ * @csspart canvas - the 3D view.
+ * @csspart legend - the colour key of the 3D view.
+ * @csspart plot - the angle-against-u plot of compare mode.
+ * @csspart formula - the slerp formula with the current values.
  * @csspart share - the "Copy link" / "Copy embed code" buttons (at the end of the options row): the
  *   link opens embed.html with the current state (ends, u, path, compare, duration, loop, autoplay).
  * @cssproperty --quatlab-body-color, --quatlab-nlerp-color, --quatlab-arc-color, --quatlab-axis-color,
