@@ -461,29 +461,22 @@ export function explain(code: MistakeCode, exercise?: Pick<Exercise, 'type'>): s
   return TYPE_MESSAGES[type]?.[code] ?? MESSAGES[code];
 }
 
+// Each part's label (TeX) and name (words), by part id; a part named for its type otherwise.
+const PART_WORDS: Record<string, { label: string; name: string }> = {
+  product: { label: 'q_1 q_2', name: 'the product q₁q₂' },
+  conjugate: { label: 'q^*', name: 'the conjugate q*' },
+  norm: { label: '\\lVert q \\rVert', name: 'the norm ‖q‖' },
+  inverse: { label: 'q^{-1}', name: 'the inverse q⁻¹' },
+  qp: { label: 'q\\,p', name: 'the product q p' },
+  result: { label: "\\mathbf v'", name: 'the rotated vector v′' },
+  matrix: { label: 'M', name: 'the 3×3 rotation matrix M' },
+  angle: { label: '\\theta', name: 'the angle θ' },
+  axis: { label: '\\hat n', name: 'the unit axis n' },
+};
+
 function partWords(type: ExerciseType, id: string): { label: string; name: string } {
-  switch (id) {
-    case 'product':
-      return { label: 'q_1 q_2', name: 'the product q₁q₂' };
-    case 'conjugate':
-      return { label: 'q^*', name: 'the conjugate q*' };
-    case 'norm':
-      return { label: '\\lVert q \\rVert', name: 'the norm ‖q‖' };
-    case 'inverse':
-      return { label: 'q^{-1}', name: 'the inverse q⁻¹' };
-    case 'qp':
-      return { label: 'q\\,p', name: 'the product q p' };
-    case 'result':
-      return { label: "\\mathbf v'", name: 'the rotated vector v′' };
-    case 'matrix':
-      return { label: 'M', name: 'the 3×3 rotation matrix M' };
-    case 'angle':
-      return { label: '\\theta', name: 'the angle θ' };
-    case 'axis':
-      return { label: '\\hat n', name: 'the unit axis n' };
-    default:
-      return type === 'slerp' ? { label: '\\operatorname{slerp}', name: 'the interpolated quaternion' } : { label: 'q', name: 'the quaternion q' };
-  }
+  if (Object.hasOwn(PART_WORDS, id)) return PART_WORDS[id];
+  return type === 'slerp' ? { label: '\\operatorname{slerp}', name: 'the interpolated quaternion' } : { label: 'q', name: 'the quaternion q' };
 }
 
 function describePart(data: CoreExercise, id: string, order: string): Pick<ExercisePart, 'label' | 'name' | 'format'> {

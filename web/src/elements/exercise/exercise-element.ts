@@ -134,12 +134,13 @@ const TEMPLATE = `
 export class QuatlabExercise extends QuatlabElement<{ 'quatlab-answer': ExerciseAnswerDetail }> {
   static readonly observedAttributes = ATTRIBUTES;
 
-  readonly #form: HTMLFormElement;
-  readonly #parts: HTMLElement;
-  readonly #feedback: HTMLElement;
-  readonly #hints: HTMLOListElement;
-  readonly #solution: HTMLElement;
-  readonly #steps: HTMLOListElement;
+  // Field initializers run after super(), which has put the template in the shadow root.
+  readonly #form = this.$<HTMLFormElement>('form');
+  readonly #parts = this.$('.parts');
+  readonly #feedback = this.$('.feedback');
+  readonly #hints = this.$<HTMLOListElement>('.hints');
+  readonly #solution = this.$('.solution');
+  readonly #steps = this.$<HTMLOListElement>('.steps');
   #exercise: Exercise | undefined;
   #drawnSeed: number | undefined;
   #attempts = 0;
@@ -152,12 +153,6 @@ export class QuatlabExercise extends QuatlabElement<{ 'quatlab-answer': Exercise
 
   constructor() {
     super(TEMPLATE, exerciseCss());
-    this.#form = this.$('form');
-    this.#parts = this.$('.parts');
-    this.#feedback = this.$('.feedback');
-    this.#hints = this.$('.hints');
-    this.#solution = this.$('.solution');
-    this.#steps = this.$('.steps');
     this.#form.addEventListener('submit', (e) => {
       e.preventDefault();
       this.#check();

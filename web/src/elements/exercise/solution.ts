@@ -162,23 +162,18 @@ export function rotationDerivation(ex: Exercise): RotationDerivation {
 }
 
 /** Progressive hints, from a nudge to most of the way. */
-export function hints(ex: Exercise): string[] {
-  switch (ex.type) {
-    case 'axis-angle-to-quaternion':
-      return ['q = (cos θ/2, sin θ/2 · n), with n a unit vector.', 'First divide the axis by its length; then take half the angle.', 'cos and sin of 30°, 45°, 60°, 90° are ½, √2/2, √3/2, 1 (and 0).'];
-    case 'multiply':
-      return ['q q′ = (s s′ − v·v′, v × v′ + s v′ + s′ v).', 'The real part has a minus: i² = j² = k² = −1.', 'Keep the order: v × v′, with v from q₁.'];
-    case 'inverse':
-      return ['The conjugate negates only the vector part.', '‖q‖ = √(s² + x² + y² + z²).', 'q⁻¹ = q*/‖q‖²: divide by the squared norm.'];
-    case 'rotate-vector':
-      return ['Write v as p = (0, v) and build q from the axis and half the angle.', 'Compute q p first, then (q p) q⁻¹; for a unit q, q⁻¹ = q*.', 'The result has real part 0; its vector part is v′, as long as v.'];
-    case 'compose':
-      return ['Build q₁ and q₂ from their axes and half angles.', 'q₂ is applied first, so it goes on the right: q = q₁q₂.', 'Multiply with (s s′ − v·v′, v × v′ + s v′ + s′ v), v from q₁ and v′ from q₂.'];
-    case 'to-matrix':
-      return ['Read s (= w), x, y, z from q.', 'The diagonal is 1 − 2(y² + z²), 1 − 2(x² + z²), 1 − 2(x² + y²).', 'Row 1 is (1 − 2(y² + z²), 2xy − 2sz, 2xz + 2sy).'];
-    case 'slerp':
-      return ['Compute q₁·q₂ first; if it is negative, negate q₂.', 'ω = arccos(q₁·q₂) is the angle between them on the unit sphere.', 'slerp = q₁ sin((1−u)ω)/sin ω + q₂ sin(uω)/sin ω.'];
-    case 'quaternion-to-axis-angle':
-      return ['If q is not unit, normalize it first.', 'w = cos(θ/2), so θ = 2·arccos(w).', 'n = v/‖v‖; write the angle with a unit (120° or 2π/3).'];
-  }
+const HINTS: Record<Exercise['type'], readonly string[]> = {
+  'axis-angle-to-quaternion': ['q = (cos θ/2, sin θ/2 · n), with n a unit vector.', 'First divide the axis by its length; then take half the angle.', 'cos and sin of 30°, 45°, 60°, 90° are ½, √2/2, √3/2, 1 (and 0).'],
+  'multiply': ['q q′ = (s s′ − v·v′, v × v′ + s v′ + s′ v).', 'The real part has a minus: i² = j² = k² = −1.', 'Keep the order: v × v′, with v from q₁.'],
+  'inverse': ['The conjugate negates only the vector part.', '‖q‖ = √(s² + x² + y² + z²).', 'q⁻¹ = q*/‖q‖²: divide by the squared norm.'],
+  'rotate-vector': ['Write v as p = (0, v) and build q from the axis and half the angle.', 'Compute q p first, then (q p) q⁻¹; for a unit q, q⁻¹ = q*.', 'The result has real part 0; its vector part is v′, as long as v.'],
+  'compose': ['Build q₁ and q₂ from their axes and half angles.', 'q₂ is applied first, so it goes on the right: q = q₁q₂.', 'Multiply with (s s′ − v·v′, v × v′ + s v′ + s′ v), v from q₁ and v′ from q₂.'],
+  'to-matrix': ['Read s (= w), x, y, z from q.', 'The diagonal is 1 − 2(y² + z²), 1 − 2(x² + z²), 1 − 2(x² + y²).', 'Row 1 is (1 − 2(y² + z²), 2xy − 2sz, 2xz + 2sy).'],
+  'slerp': ['Compute q₁·q₂ first; if it is negative, negate q₂.', 'ω = arccos(q₁·q₂) is the angle between them on the unit sphere.', 'slerp = q₁ sin((1−u)ω)/sin ω + q₂ sin(uω)/sin ω.'],
+  'quaternion-to-axis-angle': ['If q is not unit, normalize it first.', 'w = cos(θ/2), so θ = 2·arccos(w).', 'n = v/‖v‖; write the angle with a unit (120° or 2π/3).'],
+};
+
+/** The hints of an exercise's type, in the order they are shown. */
+export function hints(ex: Exercise): readonly string[] {
+  return HINTS[ex.type];
 }
