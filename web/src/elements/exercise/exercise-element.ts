@@ -20,7 +20,7 @@ import { shareControls } from '../shared/share.js';
 import { Numbers, tex } from '../shared/tex.js';
 import { postToParent, readTargetOrigin } from './parent.js';
 import { ProgressStore } from './progress.js';
-import { hints, rotationDerivation, solutionSteps } from './solution.js';
+import { EXERCISE_WORDS, rotationDerivation, solutionSteps } from './solution.js';
 import { exerciseCss } from './styles.js';
 
 /** Detail of the `quatlab-answer` event (also posted to the parent window inside an iframe). */
@@ -50,17 +50,6 @@ type Attribute = (typeof ATTRIBUTES)[number];
 // The embed iframe's height: the problem (380–460 px tall at 400 px wide, measured) with room
 // for feedback and hints; the worked solution scrolls inside.
 const EMBED_HEIGHT = 640;
-
-const TITLES: Record<ExerciseType, string> = {
-  'axis-angle-to-quaternion': 'Axis and angle to a quaternion',
-  multiply: 'Multiply two quaternions',
-  inverse: 'Conjugate, norm and inverse',
-  'rotate-vector': 'Rotate a vector',
-  compose: 'Compose two rotations',
-  'to-matrix': 'Quaternion to rotation matrix',
-  slerp: 'Slerp between two rotations',
-  'quaternion-to-axis-angle': 'Quaternion to axis and angle',
-};
 
 const TEMPLATE = `
 <div class="exercise" part="exercise">
@@ -309,7 +298,7 @@ export class QuatlabExercise extends QuatlabElement<{ 'quatlab-answer': Exercise
     const ex = this.#exercise;
     if (!ex) return;
     const $ = (s: string) => this.$(s);
-    $('h3').textContent = TITLES[ex.type];
+    $('h3').textContent = EXERCISE_WORDS[ex.type].title;
     $('.meta').textContent = `level ${ex.level} · seed ${ex.seed}${this.#attempts ? ` · ${this.#attempts} attempt${this.#attempts === 1 ? '' : 's'}` : ''}`;
     $('.question').textContent = ex.prompt.text;
     $('.given').innerHTML = tex(ex.prompt.tex, true);
@@ -458,7 +447,7 @@ export class QuatlabExercise extends QuatlabElement<{ 'quatlab-answer': Exercise
   #nextHint(): void {
     const ex = this.#exercise;
     if (!ex) return;
-    const all = hints(ex);
+    const all = EXERCISE_WORDS[ex.type].hints;
     if (this.#hintCount >= all.length) return;
     const li = document.createElement('li');
     li.textContent = all[this.#hintCount++];

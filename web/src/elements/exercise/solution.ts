@@ -1,3 +1,5 @@
+// What the element shows of each exercise type besides the core's prompt and part words:
+// its title, hints and worked solution (adding a type: crate/src/exercise and this file).
 // Worked solutions, step by step, every value from the core (its traces, the parts'
 // solutions): nothing is computed here but TeX. Each step has the id that a diagnosis points
 // at (`data-step`), so the student's wrong step can be marked.
@@ -161,19 +163,14 @@ export function rotationDerivation(ex: Exercise): RotationDerivation {
   return deriveRotation({ axis: given(ex, 'axis') as [number, number, number], angle: given(ex, 'angle')[0] }, v);
 }
 
-/** Progressive hints, from a nudge to most of the way. */
-const HINTS: Record<Exercise['type'], readonly string[]> = {
-  'axis-angle-to-quaternion': ['q = (cos θ/2, sin θ/2 · n), with n a unit vector.', 'First divide the axis by its length; then take half the angle.', 'cos and sin of 30°, 45°, 60°, 90° are ½, √2/2, √3/2, 1 (and 0).'],
-  'multiply': ['q q′ = (s s′ − v·v′, v × v′ + s v′ + s′ v).', 'The real part has a minus: i² = j² = k² = −1.', 'Keep the order: v × v′, with v from q₁.'],
-  'inverse': ['The conjugate negates only the vector part.', '‖q‖ = √(s² + x² + y² + z²).', 'q⁻¹ = q*/‖q‖²: divide by the squared norm.'],
-  'rotate-vector': ['Write v as p = (0, v) and build q from the axis and half the angle.', 'Compute q p first, then (q p) q⁻¹; for a unit q, q⁻¹ = q*.', 'The result has real part 0; its vector part is v′, as long as v.'],
-  'compose': ['Build q₁ and q₂ from their axes and half angles.', 'q₂ is applied first, so it goes on the right: q = q₁q₂.', 'Multiply with (s s′ − v·v′, v × v′ + s v′ + s′ v), v from q₁ and v′ from q₂.'],
-  'to-matrix': ['Read s (= w), x, y, z from q.', 'The diagonal is 1 − 2(y² + z²), 1 − 2(x² + z²), 1 − 2(x² + y²).', 'Row 1 is (1 − 2(y² + z²), 2xy − 2sz, 2xz + 2sy).'],
-  'slerp': ['Compute q₁·q₂ first; if it is negative, negate q₂.', 'ω = arccos(q₁·q₂) is the angle between them on the unit sphere.', 'slerp = q₁ sin((1−u)ω)/sin ω + q₂ sin(uω)/sin ω.'],
-  'quaternion-to-axis-angle': ['If q is not unit, normalize it first.', 'w = cos(θ/2), so θ = 2·arccos(w).', 'n = v/‖v‖; write the angle with a unit (120° or 2π/3).'],
+/** Each type's title, and its hints from a nudge to most of the way (its steps: {@link solutionSteps}). */
+export const EXERCISE_WORDS: Record<Exercise['type'], { title: string; hints: readonly string[] }> = {
+  'axis-angle-to-quaternion': { title: 'Axis and angle to a quaternion', hints: ['q = (cos θ/2, sin θ/2 · n), with n a unit vector.', 'First divide the axis by its length; then take half the angle.', 'cos and sin of 30°, 45°, 60°, 90° are ½, √2/2, √3/2, 1 (and 0).'] },
+  'multiply': { title: 'Multiply two quaternions', hints: ['q q′ = (s s′ − v·v′, v × v′ + s v′ + s′ v).', 'The real part has a minus: i² = j² = k² = −1.', 'Keep the order: v × v′, with v from q₁.'] },
+  'inverse': { title: 'Conjugate, norm and inverse', hints: ['The conjugate negates only the vector part.', '‖q‖ = √(s² + x² + y² + z²).', 'q⁻¹ = q*/‖q‖²: divide by the squared norm.'] },
+  'rotate-vector': { title: 'Rotate a vector', hints: ['Write v as p = (0, v) and build q from the axis and half the angle.', 'Compute q p first, then (q p) q⁻¹; for a unit q, q⁻¹ = q*.', 'The result has real part 0; its vector part is v′, as long as v.'] },
+  'compose': { title: 'Compose two rotations', hints: ['Build q₁ and q₂ from their axes and half angles.', 'q₂ is applied first, so it goes on the right: q = q₁q₂.', 'Multiply with (s s′ − v·v′, v × v′ + s v′ + s′ v), v from q₁ and v′ from q₂.'] },
+  'to-matrix': { title: 'Quaternion to rotation matrix', hints: ['Read s (= w), x, y, z from q.', 'The diagonal is 1 − 2(y² + z²), 1 − 2(x² + z²), 1 − 2(x² + y²).', 'Row 1 is (1 − 2(y² + z²), 2xy − 2sz, 2xz + 2sy).'] },
+  'slerp': { title: 'Slerp between two rotations', hints: ['Compute q₁·q₂ first; if it is negative, negate q₂.', 'ω = arccos(q₁·q₂) is the angle between them on the unit sphere.', 'slerp = q₁ sin((1−u)ω)/sin ω + q₂ sin(uω)/sin ω.'] },
+  'quaternion-to-axis-angle': { title: 'Quaternion to axis and angle', hints: ['If q is not unit, normalize it first.', 'w = cos(θ/2), so θ = 2·arccos(w).', 'n = v/‖v‖; write the angle with a unit (120° or 2π/3).'] },
 };
-
-/** The hints of an exercise's type, in the order they are shown. */
-export function hints(ex: Exercise): readonly string[] {
-  return HINTS[ex.type];
-}
