@@ -4,6 +4,7 @@ import {
   EXERCISE_TYPES,
   type Exercise,
   type ExerciseMode,
+  type ExerciseOptions,
   type ExerciseType,
   type Remark,
   checkAnswer,
@@ -12,15 +13,14 @@ import {
   previewAnswer,
   randomSeed,
 } from '../../index.js';
-import { renderSteps } from '../rotation/steps.js';
+import { renderSteps, stepItem } from '../shared/steps.js';
 import { tooLong } from '../shared/attributes.js';
-import { Connection } from '../shared/lifecycle.js';
-import { Numbers, adoptMathStyles, tex } from '../shared/math.js';
-import { shareControls, shareSheet } from '../shared/share.js';
-import { themeSheet } from '../shared/theme.js';
+import { QuatlabElement, messageOf } from '../shared/quatlab-element.js';
+import { shareControls } from '../shared/share.js';
+import { Numbers, tex } from '../shared/tex.js';
 import { postToParent, readTargetOrigin } from './parent.js';
 import { ProgressStore } from './progress.js';
-import { hints, rotationDerivation, solutionSteps } from './solution.js';
+import { EXERCISE_WORDS, rotationDerivation, solutionSteps } from './solution.js';
 import { exerciseCss } from './styles.js';
 
 /** Detail of the `quatlab-answer` event (also posted to the parent window inside an iframe). */
@@ -50,17 +50,6 @@ type Attribute = (typeof ATTRIBUTES)[number];
 // The embed iframe's height: the problem (380–460 px tall at 400 px wide, measured) with room
 // for feedback and hints; the worked solution scrolls inside.
 const EMBED_HEIGHT = 640;
-
-const TITLES: Record<ExerciseType, string> = {
-  'axis-angle-to-quaternion': 'Axis and angle to a quaternion',
-  multiply: 'Multiply two quaternions',
-  inverse: 'Conjugate, norm and inverse',
-  'rotate-vector': 'Rotate a vector',
-  compose: 'Compose two rotations',
-  'to-matrix': 'Quaternion to rotation matrix',
-  slerp: 'Slerp between two rotations',
-  'quaternion-to-axis-angle': 'Quaternion to axis and angle',
-};
 
 const TEMPLATE = `
 <div class="exercise" part="exercise">
@@ -109,57 +98,60 @@ const TEMPLATE = `
  * @event quatlab-answer - after each checked answer; detail `{ type, seed, level, mode, correct, score, attempts, diagnoses, diagnosis?, remarks }`.
  *   Inside an iframe the same detail is posted to the parent (to `target-origin`): `{ source: 'quatlab', type: 'quatlab-answer', detail }`.
  *
- * @csspart exercise, title, meta, alert, question, given, form, input, preview, check, hint-button, solution-button,
- *   new-button, feedback, hints, solution, steps, step
+ * @csspart exercise - the whole widget.
+ * @csspart title - the exercise's title (its type in words).
+ * @csspart meta - level, seed and the attempts so far.
+ * @csspart alert - the inline message about a bad attribute (`role="alert"`).
+ * @csspart question - the task in words.
+ * @csspart given - the given values, as formulas.
+ * @csspart form - the answer fields and the buttons.
+ * @csspart input - one answer field (one per part of the exercise).
+ * @csspart preview - how an answer field reads, or where reading failed.
+ * @csspart check - the "Check" button.
+ * @csspart hint-button - "Hint" / "Another hint".
+ * @csspart solution-button - "Show solution" / "Hide solution".
+ * @csspart new-button - "New problem".
+ * @csspart feedback - the verdict, the mistakes named (with their codes) and the remarks.
+ * @csspart hints - the list of the hints shown.
+ * @csspart solution - the section with the worked solution.
+ * @csspart steps - the ordered list of its steps.
+ * @csspart step - one step (each also carries `data-step` with the core's step id; a wrong one the class `wrong`).
  * @csspart share - the "Copy link" / "Copy embed code" buttons at the foot: the link opens embed.html with this
  *   problem (type, seed, level, mode, and storage-key and target-origin if set), never the answer typed in.
  * @cssproperty --quatlab-bg, --quatlab-fg, --quatlab-accent, --quatlab-error, --quatlab-panel, --quatlab-border (see the theme)
  */
-export class QuatlabExercise extends HTMLElement {
+export class QuatlabExercise extends QuatlabElement<{ 'quatlab-answer': ExerciseAnswerDetail }> {
   static readonly observedAttributes = ATTRIBUTES;
 
-  readonly #root: ShadowRoot;
-  readonly #form: HTMLFormElement;
-  readonly #alert: HTMLElement;
-  readonly #parts: HTMLElement;
-  readonly #feedback: HTMLElement;
-  readonly #hints: HTMLOListElement;
-  readonly #solution: HTMLElement;
-  readonly #steps: HTMLOListElement;
+  // Field initializers run after super(), which has put the template in the shadow root.
+  readonly #form = this.$<HTMLFormElement>('form');
+  readonly #parts = this.$('.parts');
+  readonly #feedback = this.$('.feedback');
+  readonly #hints = this.$<HTMLOListElement>('.hints');
+  readonly #solution = this.$('.solution');
+  readonly #steps = this.$<HTMLOListElement>('.steps');
   #exercise: Exercise | undefined;
   #drawnSeed: number | undefined;
   #attempts = 0;
   #hintCount = 0;
   #last: CheckResult | undefined;
-  #ready = false;
-  readonly #connection = new Connection();
+  // The attributes the problem shown was made from: a reconnection with the same ones keeps it.
+  #loadedFrom: string | undefined;
   /** Where answers are posted; undefined while `target-origin` is not valid (then they are not posted). */
   #targetOrigin: string | undefined = '*';
 
   constructor() {
-    super();
-    this.#root = this.attachShadow({ mode: 'open' });
-    this.#root.adoptedStyleSheets = [themeSheet(), exerciseCss(), shareSheet()];
-    adoptMathStyles(this.#root);
-    this.#root.innerHTML = TEMPLATE;
-    const $ = <T extends Element>(s: string) => this.#root.querySelector(s) as T;
-    this.#form = $('form');
-    this.#alert = $('.alert');
-    this.#parts = $('.parts');
-    this.#feedback = $('.feedback');
-    this.#hints = $('.hints');
-    this.#solution = $('.solution');
-    this.#steps = $('.steps');
+    super(TEMPLATE, exerciseCss());
     this.#form.addEventListener('submit', (e) => {
       e.preventDefault();
       this.#check();
     });
     this.#form.addEventListener('input', (e) => this.#preview(e.target as HTMLInputElement));
-    $('.hint').addEventListener('click', () => this.#nextHint());
-    $('.show').addEventListener('click', () => this.#toggleSolution());
-    $('.new').addEventListener('click', () => this.#newProblem());
+    this.$('.hint').addEventListener('click', () => this.#nextHint());
+    this.$('.show').addEventListener('click', () => this.#toggleSolution());
+    this.$('.new').addEventListener('click', () => this.#newProblem());
     // Outside the form: Enter in the fallback text field must not check the answer.
-    $('.exercise').append(shareControls(() => ({ tag: 'quatlab-exercise', attributes: this.#shareAttributes(), height: EMBED_HEIGHT, pinnedSeed: this.getAttribute('seed') })));
+    this.$('.exercise').append(shareControls(() => ({ tag: 'quatlab-exercise', attributes: this.#shareAttributes(), height: EMBED_HEIGHT, pinnedSeed: this.getAttribute('seed') })));
   }
 
   /**
@@ -180,27 +172,18 @@ export class QuatlabExercise extends HTMLElement {
     };
   }
 
-  connectedCallback(): void {
-    this.#connection.connect(
-      () => {
-        if (this.#ready) return; // reconnected: the problem shown stays
-        this.#ready = true;
-        this.#load();
-      },
-      (error: unknown) => {
-        this.#alert.textContent = `The quatlab core failed to load: ${String(error)}`;
-      },
-    );
+  protected setUp(): void {
+    if (this.#loadedFrom !== this.#attributeText()) this.#load(); // else the problem shown stays
   }
 
-  disconnectedCallback(): void {
-    this.#connection.disconnect();
-  }
-
-  attributeChangedCallback(name: Attribute, old: string | null, value: string | null): void {
-    if (!this.#ready || old === value) return;
+  protected attributeChanged(name: Attribute, old: string | null, value: string | null): void {
+    if (old === value) return;
     if (name === 'seed') this.#drawnSeed = undefined;
     this.#load();
+  }
+
+  #attributeText(): string {
+    return JSON.stringify(ATTRIBUTES.map((name) => this.getAttribute(name)));
   }
 
   /** The problem as data (undefined until the core is loaded, or when `type` is not valid). */
@@ -239,7 +222,7 @@ export class QuatlabExercise extends HTMLElement {
       this.#preview(input);
     });
     const r = this.#check();
-    if (!r) return { correct: false, score: 0, parseError: { part: 0, message: this.#alert.textContent || 'no exercise', position: undefined } };
+    if (!r) return { correct: false, score: 0, parseError: { part: 0, message: this.errorText || 'no exercise', position: undefined } };
     const { correct, score, diagnosis, diagnoses, remarks, parseError } = r;
     return { correct, score, ...(parseError ? { parseError } : { diagnoses, remarks }), ...(diagnosis ? { diagnosis } : {}) };
   }
@@ -250,6 +233,7 @@ export class QuatlabExercise extends HTMLElement {
 
   /** Reads the attributes, reports bad ones, and shows the problem. */
   #load(): void {
+    this.#loadedFrom = this.#attributeText();
     const errors = ATTRIBUTES.flatMap((name) => tooLong(name, this.getAttribute(name)) ?? []);
     // A value too long is not read: as if absent.
     const attr = (name: Attribute) => (tooLong(name, this.getAttribute(name)) ? null : this.getAttribute(name));
@@ -266,18 +250,23 @@ export class QuatlabExercise extends HTMLElement {
       errors.push(`type="${attr('type')}": expected one of ${EXERCISE_TYPES.join(', ')}`);
       type = 'rotate-vector';
     }
-    let level = 1;
+    // The core checks level and mode (the modes a type has): a value it refuses is reported,
+    // and the default used. The progress item, and so the seed, depend on them.
+    const refused = (name: Attribute, options: ExerciseOptions) => {
+      try {
+        generateExercise(type, { ...options, seed: 0 });
+        return false;
+      } catch (error) {
+        errors.push(`${name}="${attr(name)}": ${messageOf(error)}`);
+        return true;
+      }
+    };
     const levelText = attr('level');
-    if (levelText !== null) {
-      if (/^\s*[123]\s*$/.test(levelText)) level = Number(levelText);
-      else errors.push(`level="${levelText}": expected 1, 2 or 3`);
-    }
-    let mode: ExerciseMode = 'final';
+    let level = levelText === null ? 1 : Number(levelText.trim() || NaN);
+    if (levelText !== null && refused('level', { level })) level = 1;
     const modeText = attr('mode');
-    if (modeText !== null && modeText !== '' && modeText !== 'final') {
-      if (modeText === 'steps' && type === 'rotate-vector') mode = 'steps';
-      else errors.push(`mode="${modeText}": expected "final"${type === 'rotate-vector' ? ' or "steps"' : ' ("steps" is for rotate-vector)'}`);
-    }
+    let mode = (modeText || 'final') as ExerciseMode;
+    if (mode !== 'final' && refused('mode', { level, mode })) mode = 'final';
     let seed: number | undefined;
     const seedText = attr('seed');
     if (seedText !== null) {
@@ -291,11 +280,12 @@ export class QuatlabExercise extends HTMLElement {
       seed = this.#drawnSeed ?? stored?.seed ?? randomSeed();
       this.#drawnSeed = seed;
     }
-    this.#alert.textContent = errors.join(' · ');
+    this.clearErrors('');
+    errors.forEach((message, k) => this.setError(`attr:${k}`, message));
     try {
       this.#exercise = generateExercise(type, { seed, level, mode });
     } catch (error) {
-      this.#alert.textContent = [...errors, error instanceof Error ? error.message : String(error)].join(' · ');
+      this.setError('compute', messageOf(error));
       this.#exercise = undefined;
       return;
     }
@@ -307,8 +297,8 @@ export class QuatlabExercise extends HTMLElement {
   #render(solvedBefore = false): void {
     const ex = this.#exercise;
     if (!ex) return;
-    const $ = (s: string) => this.#root.querySelector(s) as HTMLElement;
-    $('h3').textContent = TITLES[ex.type];
+    const $ = (s: string) => this.$(s);
+    $('h3').textContent = EXERCISE_WORDS[ex.type].title;
     $('.meta').textContent = `level ${ex.level} · seed ${ex.seed}${this.#attempts ? ` · ${this.#attempts} attempt${this.#attempts === 1 ? '' : 's'}` : ''}`;
     $('.question').textContent = ex.prompt.text;
     $('.given').innerHTML = tex(ex.prompt.tex, true);
@@ -344,7 +334,7 @@ export class QuatlabExercise extends HTMLElement {
     );
     this.#hintCount = 0;
     this.#hints.replaceChildren();
-    (this.#root.querySelector('.hint') as HTMLButtonElement).disabled = false;
+    this.$<HTMLButtonElement>('.hint').disabled = false;
     this.#last = undefined;
     this.#feedback.className = 'feedback';
     this.#feedback.textContent = solvedBefore ? 'You solved this one before.' : '';
@@ -405,7 +395,7 @@ export class QuatlabExercise extends HTMLElement {
       if (!r.diagnosis) this.#feedback.append(document.createTextNode('Compare with the hints, or show the solution.'));
     }
     this.#feedback.append(...this.#explanations(ex, r));
-    const meta = this.#root.querySelector('.meta') as HTMLElement;
+    const meta = this.$('.meta');
     meta.textContent = `level ${ex.level} · seed ${ex.seed} · ${this.#attempts} attempt${this.#attempts === 1 ? '' : 's'}`;
     if (r.correct || !this.#solution.hidden) this.#showSolution(true);
     this.#save(r);
@@ -421,7 +411,7 @@ export class QuatlabExercise extends HTMLElement {
       ...(r.diagnosis ? { diagnosis: r.diagnosis } : {}),
       remarks: r.remarks,
     };
-    this.dispatchEvent(new CustomEvent<ExerciseAnswerDetail>('quatlab-answer', { bubbles: true, composed: true, detail }));
+    this.emit('quatlab-answer', detail);
     if (this.#targetOrigin) postToParent(detail, this.#targetOrigin);
     return r;
   }
@@ -457,15 +447,15 @@ export class QuatlabExercise extends HTMLElement {
   #nextHint(): void {
     const ex = this.#exercise;
     if (!ex) return;
-    const all = hints(ex);
+    const all = EXERCISE_WORDS[ex.type].hints;
     if (this.#hintCount >= all.length) return;
     const li = document.createElement('li');
     li.textContent = all[this.#hintCount++];
     this.#hints.append(li);
-    const button = this.#root.querySelector('.hint') as HTMLButtonElement;
+    const button = this.$<HTMLButtonElement>('.hint');
     button.textContent = this.#hintCount >= all.length ? 'No more hints' : 'Another hint';
     button.disabled = this.#hintCount >= all.length;
-    if (button.disabled) (this.#root.querySelector('.show') as HTMLButtonElement).focus();
+    if (button.disabled) this.$<HTMLButtonElement>('.show').focus();
   }
 
   #toggleSolution(): void {
@@ -474,11 +464,11 @@ export class QuatlabExercise extends HTMLElement {
 
   /** Renders the worked solution, marking the step a diagnosed mistake points at. */
   #showSolution(show: boolean): void {
-    const button = this.#root.querySelector('.show') as HTMLButtonElement;
+    const button = this.$<HTMLButtonElement>('.show');
     button.setAttribute('aria-expanded', String(show));
     button.textContent = show ? 'Hide solution' : 'Show solution';
     this.#solution.hidden = !show;
-    const hintButton = this.#root.querySelector('.hint') as HTMLButtonElement;
+    const hintButton = this.$<HTMLButtonElement>('.hint');
     if (!show) {
       this.#steps.replaceChildren();
       hintButton.textContent = 'Hint';
@@ -490,40 +480,14 @@ export class QuatlabExercise extends HTMLElement {
     if (ex.type === 'rotate-vector') {
       const d = rotationDerivation(ex);
       const unit = d.steps.some((s) => s.id === 'q' && s.unit);
-      items = renderSteps(d, new Numbers(4, 'hamilton'), (id) => id !== 'matrix-check' && (id !== 'qpq-conjugate' || !unit));
-      for (const li of items) {
-        // A heading, not a button: here the steps are read, not selected.
-        const button = li.querySelector('button.step-title');
-        if (button) {
-          const h = document.createElement('h5');
-          h.textContent = button.textContent;
-          button.replaceWith(h);
-        }
-      }
+      items = renderSteps(d, new Numbers(4, 'hamilton'), (id) => id !== 'matrix-check' && (id !== 'qpq-conjugate' || !unit), 'heading');
     } else {
-      items = solutionSteps(ex).map((s) => {
-        const li = document.createElement('li');
-        li.dataset.step = s.id;
-        const h = document.createElement('h5');
-        h.textContent = s.title;
-        const body = document.createElement('div');
-        body.className = 'tex';
-        body.innerHTML = tex(s.tex, true);
-        li.append(h, body);
-        if (s.note) {
-          const p = document.createElement('p');
-          p.className = 'note';
-          p.textContent = s.note;
-          li.append(p);
-        }
-        return li;
-      });
+      items = solutionSteps(ex).map((s) => stepItem(s.id, s.title, 'heading', [['tex', s.tex, true]], s.note));
     }
     // Each step a diagnosis points at, with the codes of every mistake made there.
     const wrong = new Map<string, string[]>();
     for (const d of this.#last?.correct ? [] : (this.#last?.diagnoses ?? [])) wrong.set(d.step, [...(wrong.get(d.step) ?? []), d.code]);
     for (const li of items) {
-      li.setAttribute('part', 'step');
       const codes = wrong.get(li.dataset.step ?? '');
       if (codes) {
         li.classList.add('wrong');
@@ -543,7 +507,7 @@ export class QuatlabExercise extends HTMLElement {
     try {
       this.#exercise = generateExercise(ex.type, { seed: this.#drawnSeed, level: ex.level, mode: ex.mode });
     } catch (error) {
-      this.#alert.textContent = error instanceof Error ? error.message : String(error);
+      this.setError('compute', messageOf(error));
       return;
     }
     this.#attempts = 0;

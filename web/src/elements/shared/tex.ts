@@ -1,4 +1,4 @@
-// Math on screen: KaTeX rendering inside shadow roots, and numbers formatted for students.
+// TeX on screen: KaTeX rendering inside shadow roots, and numbers formatted as TeX for students.
 import katex from 'katex';
 // The stylesheet as text (`?raw`: its font URLs untouched); the fonts the derivations use,
 // as data URLs, so the elements need no asset set-up in any bundler and work offline.
@@ -12,7 +12,9 @@ import size1 from 'katex/dist/fonts/KaTeX_Size1-Regular.woff2?inline';
 import size2 from 'katex/dist/fonts/KaTeX_Size2-Regular.woff2?inline';
 import size3 from 'katex/dist/fonts/KaTeX_Size3-Regular.woff2?inline';
 import size4 from 'katex/dist/fonts/KaTeX_Size4-Regular.woff2?inline';
+import { quaternionTex } from '../../core/exercise.js';
 import type { Wxyz } from '../../index.js';
+import { constructedSheet } from './sheet.js';
 
 const FONTS: Record<string, string> = {
   'KaTeX_Main-Bold': mainBold,
@@ -24,20 +26,16 @@ const FONTS: Record<string, string> = {
   'KaTeX_Size4-Regular': size4,
 };
 
-let shadowSheet: CSSStyleSheet | undefined;
+const katexSheet = constructedSheet(katexCss.replace(/@font-face\s*\{[^}]*\}/g, ''));
+let fontsAdded = false;
 
 // KaTeX's HTML places the parts of a formula with style="…" attributes, which a
 // Content-Security-Policy without style-src 'unsafe-inline' refuses (and the formula falls
 // apart). tex() turns each distinct one into a rule of this constructed sheet, which CSP
 // allows, keyed by a data attribute; !important keeps an inline style's precedence.
-let placementSheet: CSSStyleSheet | undefined;
+const placementStyles = constructedSheet('');
 const placements = new Map<string, string>();
 const INLINE_STYLE = / style="([^"]*)"/g;
-
-function placementStyles(): CSSStyleSheet {
-  placementSheet ??= new CSSStyleSheet();
-  return placementSheet;
-}
 
 /** `html` with each style attribute replaced by a data-katex-style key of a rule. */
 function withoutInlineStyles(html: string): string {
@@ -59,9 +57,8 @@ function withoutInlineStyles(html: string): string {
  * the family, style and weight KaTeX's own @font-face rules give them).
  */
 export function adoptMathStyles(root: ShadowRoot): void {
-  if (!shadowSheet) {
-    shadowSheet = new CSSStyleSheet();
-    shadowSheet.replaceSync(katexCss.replace(/@font-face\s*\{[^}]*\}/g, ''));
+  if (!fontsAdded) {
+    fontsAdded = true;
     for (const rule of katexCss.match(/@font-face\s*\{[^}]*\}/g) ?? []) {
       const file = /fonts\/(KaTeX_[\w-]+)\.woff2/.exec(rule)?.[1];
       const family = /font-family:\s*([\w-]+)/.exec(rule)?.[1];
@@ -74,7 +71,7 @@ export function adoptMathStyles(root: ShadowRoot): void {
       document.fonts.add(face);
     }
   }
-  root.adoptedStyleSheets = [...root.adoptedStyleSheets, shadowSheet, placementStyles()];
+  root.adoptedStyleSheets = [...root.adoptedStyleSheets, katexSheet(), placementStyles()];
 }
 
 /**
@@ -123,16 +120,7 @@ export class Numbers {
   /** A quaternion in the chosen notation. */
   quat(q: Wxyz): string {
     if (this.notation === 'scalar-vector') return `\\left(${this.num(q.w)},\\ ${this.vec([q.x, q.y, q.z])}\\right)`;
-    const terms: string[] = [];
-    for (const [value, unit] of [[q.w, ''], [q.x, 'i'], [q.y, 'j'], [q.z, 'k']] as const) {
-      const text = this.num(value);
-      if (text === '0') continue;
-      const magnitude = text.replace(/^-/, '');
-      const coefficient = unit && magnitude === '1' ? '' : magnitude;
-      const sign = text.startsWith('-') ? '-' : '+';
-      terms.push(terms.length === 0 ? `${sign === '-' ? '-' : ''}${coefficient}${unit}` : `${sign} ${coefficient}${unit}`);
-    }
-    return terms.length ? terms.join(' ') : '0';
+    return quaternionTex([q.w, q.x, q.y, q.z], (x) => this.num(x));
   }
 
   /** A column vector. */
