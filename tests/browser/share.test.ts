@@ -330,10 +330,10 @@ describe('share.ts', () => {
       }
       expect(writeText, 'nothing copied').not.toHaveBeenCalled();
       // The embed page of the source tree, which this test server serves.
-      meta.content = '/web/src/embed.html';
+      meta.content = '/web/site/embed.html';
       [...el.shadowRoot!.querySelectorAll('button')].find((b) => b.textContent === 'Copy link')!.click();
       await expect.poll(() => statusOf(el)).toBe('Link copied.');
-      expect(new URL(writeText.mock.calls[0][0]).pathname).toBe('/web/src/embed.html');
+      expect(new URL(writeText.mock.calls[0][0]).pathname).toBe('/web/site/embed.html');
     } finally {
       writeText.mockRestore();
       meta.remove();

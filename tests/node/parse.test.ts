@@ -195,7 +195,7 @@ describe('notations students write', () => {
     expect([comma.w, comma.y]).toEqual([0.7071, -0.7071]);
     const third = 1 / Math.sqrt(3);
     expect(parseVector('(1, -1, 1)/√3')).toEqual([third, -third, third]);
-    expect(parseAngle('2acos(0.5)', 'deg')).toEqual({ radians: 2 * Math.acos(0.5), value: 2 * Math.acos(0.5), unit: 'rad' });
+    expect(parseAngle('2acos(0.5)', 'deg')).toEqual({ radians: 2 * Math.acos(0.5), value: 2 * Math.acos(0.5), unit: 'rad', unitWritten: true }); // acos gives radians, as if written
   });
 
   it('reach the exercise checker', () => {
