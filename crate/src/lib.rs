@@ -23,6 +23,7 @@ pub mod exercise;
 pub mod parse;
 pub mod quat;
 pub mod slerp;
+pub mod stereo;
 pub mod trace;
 
 pub use error::{Error, ErrorCode, Result};

@@ -160,6 +160,8 @@ const targets: Target[] = [
   fn('traceSlerp', ['quat', 'quat', 'num', 'options']),
   fn('deriveRotation', ['quat', 'vec']),
   fn('deriveProduct', ['quat', 'quat']),
+  fn('stereographic', ['quat']),
+  fn('inverseStereographic', ['vec']),
   fn('multiplyBuffers', ['qbuffer', 'qbuffer', 'qbuffer']),
   fn('rotateBuffer', ['qbuffer', 'vbuffer', 'vbuffer']),
   fn('slerpBuffers', ['qbuffer', 'qbuffer', 'num', 'qbuffer']),

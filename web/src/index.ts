@@ -35,6 +35,7 @@ export {
   type HamiltonTerms,
   type AxisAngleInput,
 } from './core/derivation.js';
+export { stereographic, inverseStereographic } from './core/stereographic.js';
 export { QuaternionBuffer, Vector3Buffer, multiplyBuffers, rotateBuffer, slerpBuffers } from './core/buffers.js';
 export { parseNumber, parseAngle, parseNumbers, parseVector, parseQuaternion, parseMatrix, type ParsedAngle } from './core/parse.js';
 export {

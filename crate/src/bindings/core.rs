@@ -3,7 +3,7 @@
 use super::{fail, traced, write, SCRATCH};
 use crate::buffers::Buffers;
 use crate::error::Result;
-use crate::{euler, quat, slerp, trace};
+use crate::{euler, quat, slerp, stereo, trace};
 use glam::{DQuat, DVec3};
 use wasm_bindgen::prelude::*;
 
@@ -193,6 +193,24 @@ pub fn q_slerp(aw: f64, ax: f64, ay: f64, az: f64, bw: f64, bx: f64, by: f64, bz
 #[allow(clippy::too_many_arguments)]
 pub fn q_nlerp(aw: f64, ax: f64, ay: f64, az: f64, bw: f64, bx: f64, by: f64, bz: f64, u: f64, shortest: bool) -> u32 {
     quat_status(slerp::nlerp(q(aw, ax, ay, az), q(bw, bx, by, bz), u, shortest))
+}
+
+/// Writes the stereographic projection (x, y, z) of q / ‖q‖ from −1.
+#[wasm_bindgen]
+pub fn q_stereographic(w: f64, x: f64, y: f64, z: f64) -> u32 {
+    match stereo::stereographic(q(w, x, y, z)) {
+        Ok(p) => {
+            write4([p.x, p.y, p.z, 0.0]);
+            0
+        }
+        Err(e) => fail(e),
+    }
+}
+
+/// Writes the unit quaternion that projects to (x, y, z).
+#[wasm_bindgen]
+pub fn q_inverse_stereographic(x: f64, y: f64, z: f64) -> u32 {
+    quat_status(stereo::inverse_stereographic(DVec3::new(x, y, z)))
 }
 
 /// The slerp trace (`undefined` on error).

@@ -1,0 +1,31 @@
+import { quat } from './args.js';
+import { type Quaternion, type Vec3, resultQuaternion, vec3 } from './quaternion.js';
+import { check, core, results } from './wasm.js';
+
+/**
+ * The stereographic projection of a unit quaternion q = (w, v) from −1 onto the 3-space of
+ * pure quaternions: `[x, y, z]` = v / (1 + w). It takes 1 to the origin, the unit pure
+ * quaternions (the unit sphere) to themselves and −1 to infinity; great circles of the
+ * 3-sphere S³ become circles or lines. A non-unit q is normalized first.
+ * @param q - a non-zero {@link Quaternion} (or `{ w, x, y, z }`).
+ * @returns the point `[x, y, z]`.
+ * @throws QuatError `OUT_OF_RANGE` where q / ‖q‖ is −1 exactly (it projects to infinity);
+ *   `ZERO_QUATERNION`; `NOT_FINITE`; `INVALID_ARGUMENT`.
+ */
+export function stereographic(q: Quaternion): [number, number, number] {
+  quat('q', q);
+  check(core().q_stereographic(q.w, q.x, q.y, q.z));
+  const r = results();
+  return [r[0], r[1], r[2]];
+}
+
+/**
+ * The inverse of {@link stereographic}: the unit quaternion
+ * ((1 − ‖p‖²) / (1 + ‖p‖²), 2p / (1 + ‖p‖²)) that projects to the point p.
+ * @param p - a finite point `[x, y, z]` (the farther out, the nearer −1).
+ * @throws QuatError `NOT_FINITE`; `INVALID_ARGUMENT`.
+ */
+export function inverseStereographic(p: Vec3): Quaternion {
+  vec3('point', p);
+  return resultQuaternion(core().q_inverse_stereographic(p[0], p[1], p[2]));
+}
