@@ -95,12 +95,72 @@ pub enum RotationStep {
     Qp(HamiltonTerms),
     /// (q p) q⁻¹, expanded.
     QpqInverse(HamiltonTerms),
+    /// v = v∥ + v⊥ about the unit axis n of q / ‖q‖ = (cos θ/2, sin θ/2 · n) (half-angle
+    /// derivation only). For q = ±1 every axis fits; n = z then.
+    Split { axis: [f64; 3], angle: f64, dot: f64, parallel: [f64; 3], perpendicular: [f64; 3], normalized: bool },
+    /// q p = q (0, v∥) + q (0, v⊥) for the unit q: the first is (−sin θ/2 · n·v, cos θ/2 · v∥),
+    /// no longer pure; the second is (0, v⊥ turned by θ/2 about n). `turn` = θ/2.
+    LeftHalf(HalfTurn),
+    /// (q p) q⁻¹, the same two parts times q⁻¹: the first is (0, v∥) again, the second is
+    /// (0, v⊥ turned by θ/2 once more). `turn` = θ/2.
+    RightHalf(HalfTurn),
     /// r = (real, vector): the real part is 0 up to rounding (`real` is that residue).
     Result { real: f64, vector: [f64; 3], length_before: f64, length_after: f64 },
     /// The same vector through the 4×4 matrix (column-major), and the largest difference.
     MatrixCheck { matrix: [f64; 16], vector: [f64; 3], max_difference: f64 },
     /// For comparison: q p q* = ‖q‖² r, which scales unless q is unit.
     QpqConjugate { product: Wxyz, vector: [f64; 3], scale: f64 },
+}
+
+/// One of the two multiplications of the half-angle derivation, on each part of v.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub struct HalfTurn {
+    /// The part that came from v∥.
+    pub parallel: Wxyz,
+    /// The part that came from v⊥ (a pure quaternion: v⊥ turned by `turn` about n).
+    pub perpendicular: Wxyz,
+    /// Their sum: q p, or (q p) q⁻¹ = r.
+    pub product: Wxyz,
+    /// θ/2, radians.
+    pub turn: f64,
+}
+
+/// The steps `split`, `left-half` and `right-half`: q p and (q p) q⁻¹ worked on v∥ and v⊥
+/// separately, for the unit q (a non-unit q is normalized; q p q⁻¹ is the same).
+fn half_angle_steps(input: RotationInput, q: DQuat, v: DVec3) -> Result<[RotationStep; 3]> {
+    let unit = quat::normalize(q)?;
+    let (axis, angle) = match input {
+        RotationInput::AxisAngle { axis, angle } => (quat::unit_axis(axis)?, angle),
+        RotationInput::Quaternion(_) => {
+            let vector = DVec3::new(unit.x, unit.y, unit.z);
+            let length = vector.length();
+            let axis = if length == 0.0 { DVec3::Z } else { vector / length };
+            (axis, 2.0 * length.atan2(unit.w))
+        }
+    };
+    let dot = axis.dot(v);
+    let parallel = axis * dot;
+    let perpendicular = v - parallel;
+    let pure = |u: DVec3| DQuat::from_xyzw(u.x, u.y, u.z, 0.0);
+    let left = |u: DVec3| quat(hamilton(unit, pure(u)).product);
+    let (lp, lq) = (left(parallel), left(perpendicular));
+    let inverse = quat::inverse(unit)?;
+    let right = |h: DQuat| quat(hamilton(h, inverse).product);
+    let (rp, rq) = (right(lp), right(lq));
+    let turn = angle * 0.5;
+    Ok([
+        RotationStep::Split {
+            axis: axis.to_array(),
+            angle,
+            dot,
+            parallel: parallel.to_array(),
+            perpendicular: perpendicular.to_array(),
+            normalized: (norm(q) - 1.0).abs() > UNIT_TOLERANCE,
+        },
+        RotationStep::LeftHalf(HalfTurn { parallel: lp.into(), perpendicular: lq.into(), product: (lp + lq).into(), turn }),
+        RotationStep::RightHalf(HalfTurn { parallel: rp.into(), perpendicular: rq.into(), product: (rp + rq).into(), turn }),
+    ])
 }
 
 /// The whole derivation of r = q p q⁻¹.
@@ -117,14 +177,15 @@ pub struct RotationDerivation {
 ///
 /// Steps, in order: `axis`, `half-angle` (axis–angle input only), `q`, `p`, `conjugate`,
 /// `norm-squared`, `inverse`, `qp`, `qpq-inverse`, `result`, `matrix-check`,
-/// `qpq-conjugate`.
+/// `qpq-conjugate`; with `half_angle`, `split`, `left-half` and `right-half` come after
+/// `qpq-inverse`.
 ///
 /// # Errors
 /// [`crate::ErrorCode::ZeroAxis`], [`crate::ErrorCode::ZeroQuaternion`] or
 /// [`crate::ErrorCode::NotFinite`] for an input that defines no rotation or vector.
-pub fn derive_rotation(input: RotationInput, v: DVec3) -> Result<RotationDerivation> {
+pub fn derive_rotation(input: RotationInput, v: DVec3, half_angle: bool) -> Result<RotationDerivation> {
     let v = finite_vec("vector", v)?;
-    let mut steps = Vec::with_capacity(12);
+    let mut steps = Vec::with_capacity(15);
     let q = match input {
         RotationInput::AxisAngle { axis, angle } => {
             let unit = quat::unit_axis(axis)?;
@@ -156,6 +217,9 @@ pub fn derive_rotation(input: RotationInput, v: DVec3) -> Result<RotationDerivat
     let r = quat(qpq.product);
     steps.push(RotationStep::Qp(qp));
     steps.push(RotationStep::QpqInverse(qpq));
+    if half_angle {
+        steps.extend(half_angle_steps(input, q, v)?);
+    }
     let vector = DVec3::new(r.x, r.y, r.z);
     steps.push(RotationStep::Result {
         real: r.w,
@@ -199,7 +263,7 @@ mod tests {
 
     #[test]
     fn quarter_turn_about_z_takes_x_to_y() {
-        let d = derive_rotation(RotationInput::AxisAngle { axis: DVec3::Z, angle: FRAC_PI_2 }, DVec3::X).unwrap();
+        let d = derive_rotation(RotationInput::AxisAngle { axis: DVec3::Z, angle: FRAC_PI_2 }, DVec3::X, false).unwrap();
         assert!(DVec3::from_array(d.result).abs_diff_eq(DVec3::Y, 1e-15), "90° about z takes x to y, got {:?}", d.result);
         assert_eq!(
             ids(&d),
@@ -210,7 +274,7 @@ mod tests {
 
     #[test]
     fn quaternion_input_has_no_axis_steps() {
-        let d = derive_rotation(RotationInput::Quaternion(DQuat::from_xyzw(0.0, 0.0, 2.0, 2.0)), DVec3::X).unwrap();
+        let d = derive_rotation(RotationInput::Quaternion(DQuat::from_xyzw(0.0, 0.0, 2.0, 2.0)), DVec3::X, false).unwrap();
         assert_eq!(ids(&d)[0], "q", "no axis or half-angle step for a quaternion input");
         assert!(DVec3::from_array(d.result).abs_diff_eq(DVec3::Y, 1e-15), "a non-unit q still rotates without scaling");
         match &d.steps[d.steps.len() - 1] {
@@ -224,7 +288,7 @@ mod tests {
 
     #[test]
     fn steps_serialize_with_camel_case_fields() {
-        let d = derive_rotation(RotationInput::AxisAngle { axis: DVec3::new(0.0, 0.0, 2.0), angle: 1.0 }, DVec3::X).unwrap();
+        let d = derive_rotation(RotationInput::AxisAngle { axis: DVec3::new(0.0, 0.0, 2.0), angle: 1.0 }, DVec3::X, false).unwrap();
         let json = serde_json::to_value(&d).unwrap();
         assert_eq!(json["steps"][0]["length"], 2.0, "axis length");
         assert!(json["steps"][7]["leftScalarRightVector"].is_array(), "Hamilton terms are camelCase: {}", json["steps"][7]);
@@ -242,14 +306,87 @@ mod tests {
 
     #[test]
     fn bad_inputs_are_errors() {
-        let zero_axis = derive_rotation(RotationInput::AxisAngle { axis: DVec3::ZERO, angle: 1.0 }, DVec3::X);
+        let zero_axis = derive_rotation(RotationInput::AxisAngle { axis: DVec3::ZERO, angle: 1.0 }, DVec3::X, false);
         assert_eq!(zero_axis.unwrap_err().code, ErrorCode::ZeroAxis);
-        let zero_q = derive_rotation(RotationInput::Quaternion(DQuat::from_xyzw(0.0, 0.0, 0.0, 0.0)), DVec3::X);
+        let zero_q = derive_rotation(RotationInput::Quaternion(DQuat::from_xyzw(0.0, 0.0, 0.0, 0.0)), DVec3::X, false);
         assert_eq!(zero_q.unwrap_err().code, ErrorCode::ZeroQuaternion);
-        let nan_v = derive_rotation(RotationInput::Quaternion(DQuat::IDENTITY), DVec3::new(f64::NAN, 0.0, 0.0));
+        let nan_v = derive_rotation(RotationInput::Quaternion(DQuat::IDENTITY), DVec3::new(f64::NAN, 0.0, 0.0), false);
         assert_eq!(nan_v.unwrap_err().code, ErrorCode::NotFinite);
-        let huge = derive_rotation(RotationInput::Quaternion(DQuat::IDENTITY * 1e300), DVec3::X * 1e300);
+        let huge = derive_rotation(RotationInput::Quaternion(DQuat::IDENTITY * 1e300), DVec3::X * 1e300, false);
         assert!(huge.is_err(), "an overflowing derivation is an error, not ∞");
+    }
+
+    fn half_steps(d: &RotationDerivation) -> (DVec3, f64, DVec3, DVec3, &HalfTurn, &HalfTurn) {
+        let mut split = None;
+        let (mut left, mut right) = (None, None);
+        for s in &d.steps {
+            match s {
+                RotationStep::Split { axis, angle, parallel, perpendicular, .. } => {
+                    split = Some((DVec3::from_array(*axis), *angle, DVec3::from_array(*parallel), DVec3::from_array(*perpendicular)));
+                }
+                RotationStep::LeftHalf(h) => left = Some(h),
+                RotationStep::RightHalf(h) => right = Some(h),
+                _ => {}
+            }
+        }
+        let (n, angle, par, perp) = split.expect("a split step");
+        (n, angle, par, perp, left.expect("a left-half step"), right.expect("a right-half step"))
+    }
+
+    #[test]
+    fn half_angle_steps_by_hand() {
+        let input = RotationInput::AxisAngle { axis: DVec3::new(0.0, 0.0, 2.0), angle: FRAC_PI_2 };
+        let d = derive_rotation(input, DVec3::new(1.0, 0.0, 1.0), true).unwrap();
+        let got = ids(&d);
+        assert_eq!(&got[8..13], ["qpq-inverse", "split", "left-half", "right-half", "result"], "half-angle steps before result");
+        let (n, angle, par, perp, left, right) = half_steps(&d);
+        assert_eq!((n, angle), (DVec3::Z, FRAC_PI_2), "unit axis z, θ = 90°");
+        assert_eq!((par, perp), (DVec3::Z, DVec3::X), "v∥ = (0, 0, 1), v⊥ = (1, 0, 0)");
+        let h = std::f64::consts::FRAC_1_SQRT_2;
+        let close = |a: Wxyz, b: [f64; 4], what: &str| {
+            assert!(quat(a).abs_diff_eq(DQuat::from_xyzw(b[1], b[2], b[3], b[0]), 1e-15), "{what}: {a:?} vs {b:?}");
+        };
+        close(left.parallel, [-h, 0.0, 0.0, h], "q p∥ = (−sin 45° · n·v, cos 45° · v∥)");
+        close(left.perpendicular, [0.0, h, h, 0.0], "q p⊥ = v⊥ turned 45°");
+        close(left.product, [-h, h, h, h], "q p");
+        close(right.parallel, [0.0, 0.0, 0.0, 1.0], "v∥ back in the pure quaternions");
+        close(right.perpendicular, [0.0, 0.0, 1.0, 0.0], "v⊥ turned 90°");
+        close(right.product, [0.0, 0.0, 1.0, 1.0], "r = (0, 1, 1)");
+        assert_eq!(left.turn, FRAC_PI_2 / 2.0, "each turn is θ/2");
+        assert_eq!(ids(&derive_rotation(input, DVec3::X, false).unwrap()).len(), 12, "not there unless asked for");
+    }
+
+    #[test]
+    fn half_angle_of_the_identity_and_of_a_non_unit_q() {
+        let d = derive_rotation(RotationInput::Quaternion(DQuat::from_xyzw(0.0, 0.0, 0.0, -3.0)), DVec3::X, true).unwrap();
+        let (n, angle, _, perp, left, _) = half_steps(&d);
+        assert_eq!((n, angle), (DVec3::Z, 2.0 * std::f64::consts::PI), "−1: any axis (z), θ = 360°");
+        assert!(quat(left.perpendicular).abs_diff_eq(DQuat::from_xyzw(-1.0, 0.0, 0.0, 0.0), 1e-15), "v⊥ turned 180°: {perp}");
+        assert!(d.steps.iter().any(|s| matches!(s, RotationStep::Split { normalized: true, .. })), "‖q‖ = 3 is normalized");
+    }
+
+    proptest! {
+        #[test]
+        fn half_turns_add_up_to_the_rotation(
+            c in prop::array::uniform4(-5.0f64..5.0), v in prop::array::uniform3(-5.0f64..5.0)
+        ) {
+            let q = DQuat::from_array(c);
+            prop_assume!(q.length() > 1e-3);
+            let v = DVec3::from_array(v);
+            let d = derive_rotation(RotationInput::Quaternion(q), v, true).unwrap();
+            let (n, angle, par, perp, left, right) = half_steps(&d);
+            let tol = 1e-12 * (1.0 + v.length());
+            prop_assert!((par + perp).abs_diff_eq(v, tol) && par.cross(n).length() < tol && perp.dot(n).abs() < tol, "v = v∥ + v⊥");
+            let (s, cos) = ((angle / 2.0).sin(), (angle / 2.0).cos());
+            prop_assert!((left.parallel.w + s * n.dot(v)).abs() < tol, "real part of q p is −sin(θ/2) n·v: {}", left.parallel.w);
+            let turned = quat(left.perpendicular);
+            prop_assert!(turned.w.abs() < tol && (turned.xyz().dot(perp) - cos * perp.length_squared()).abs() < tol, "v⊥ turns by θ/2");
+            let unit = q.normalize();
+            prop_assert!(quat(left.product).abs_diff_eq(unit * DQuat::from_xyzw(v.x, v.y, v.z, 0.0), tol), "parts add up to q p");
+            prop_assert!(quat(right.parallel).abs_diff_eq(DQuat::from_xyzw(par.x, par.y, par.z, 0.0), tol), "v∥ comes back");
+            prop_assert!(DVec3::from_array(d.result).abs_diff_eq(quat(right.product).xyz(), tol), "(q p) q⁻¹ = r");
+            prop_assert!(quat(right.perpendicular).xyz().abs_diff_eq(unit.mul_vec3(perp), tol), "v⊥ turned by θ in all");
+        }
     }
 
     proptest! {
@@ -259,7 +396,7 @@ mod tests {
         ) {
             let q = DQuat::from_array(c);
             prop_assume!(q.length() > 1e-3);
-            let d = derive_rotation(RotationInput::Quaternion(q), DVec3::from_array(v)).unwrap();
+            let d = derive_rotation(RotationInput::Quaternion(q), DVec3::from_array(v), false).unwrap();
             let glam = q.normalize().mul_vec3(DVec3::from_array(v));
             let scale = 1.0 + DVec3::from_array(v).length();
             prop_assert!(DVec3::from_array(d.result).abs_diff_eq(glam, 1e-12 * scale), "q p q⁻¹ = glam mul_vec3: {:?} vs {glam}", d.result);

@@ -197,6 +197,15 @@ describe('<quatlab-exercise>', () => {
     expect(shadow(el).querySelector('.steps .wrong .wrong-note')!.textContent).toContain('reversed-order');
   });
 
+  it("the to-matrix solution says the columns are the turned basis vectors and why the transpose is the inverse", async () => {
+    const el = await widget({ type: 'to-matrix', seed: '3' });
+    shadow(el).querySelector<HTMLButtonElement>('button.show')!.click();
+    const note = shadow(el).querySelector('.steps [data-step="matrix"]')!.textContent ?? '';
+    expect(note).toContain('q eₓ q⁻¹, q e_y q⁻¹, q e_z q⁻¹');
+    expect(note).toMatch(/transpose.*inverse rotation/);
+    expect(note).toMatch(/column-major/);
+  });
+
   it('shows every mistake that fits and marks the step of each, and the remarks', async () => {
     // 120° about z: the full angle (240°) and the reversed order (−120°) give the same v′.
     const seed = seedFor('rotate-vector', 2, (e) => given(e, 'axis').join() === '0,0,1' && given(e, 'angle')[1] === 120);

@@ -306,3 +306,57 @@ describe('<quatlab-rotation>', () => {
     expect(pixels(els[1]), 'a visible widget drew something').toBeGreaterThan(0);
   });
 });
+
+describe('<quatlab-rotation mode="half-angle">', () => {
+  it('shows split, left-half, right-half and result with the values of the core', async () => {
+    const el = await widget({ mode: 'half-angle', axis: '0 0 2', angle: '90deg', vector: '1 0 1' });
+    expect(steps(el).map((s) => s.dataset.step)).toEqual(['q', 'split', 'left-half', 'right-half', 'result']);
+    const expected = deriveRotation({ axis: [0, 0, 2], angle: 90, unit: 'deg' }, [1, 0, 1], { halfAngle: true });
+    expect(el.derivation, 'the derivation is the core trace with the half-angle steps').toEqual(expected);
+    const text = (id: string) => steps(el).find((s) => s.dataset.step === id)!.querySelector('.result')!.textContent!.replace(/\s+/g, '');
+    expect(text('split'), 'v∥ and v⊥').toContain('(0,0,1)');
+    expect(text('split')).toContain('(1,0,0)');
+    // q p = −0.7071 + 0.7071i + 0.7071j + 0.7071k: v∥ has left the pure quaternions.
+    expect(text('left-half')).toContain('-0.7071+0.7071i+0.7071j+0.7071k');
+    expect(text('right-half'), 'r = j + k').toContain('=j+k');
+    expect(alertText(el)).toBe('');
+  });
+
+  it('the default mode has no half-angle steps; the half-angle note switches to the mode', async () => {
+    const el = await widget();
+    expect(steps(el).some((s) => s.dataset.step === 'split')).toBe(false);
+    const before = pixels(el);
+    shadow(el).querySelector<HTMLButtonElement>('[data-step="half-angle"] [data-mode-link]')!.click();
+    expect(el.getAttribute('mode')).toBe('half-angle');
+    expect(steps(el).map((s) => s.dataset.step)).toContain('left-half');
+    await frames(3);
+    expect(pixels(el), 'the view draws v∥, v⊥ and the half turns').not.toBe(before);
+  });
+
+  it('the matrix step says what the columns are and draws them when selected', async () => {
+    const el = await widget({ axis: '1 1 0', angle: '60deg', vector: '0 0 1' });
+    const step = steps(el).find((s) => s.dataset.step === 'matrix-check')!;
+    expect(step.querySelector('.note')!.textContent).toContain('q eₓ q⁻¹, q e_y q⁻¹, q e_z q⁻¹');
+    expect(step.querySelector('.note')!.textContent).toContain('transpose');
+    const legend = shadow(el).querySelector<HTMLElement>('[data-key="columns"]')!;
+    expect(legend.hidden).toBe(true);
+    const before = pixels(el);
+    step.querySelector<HTMLButtonElement>('.step-title')!.click();
+    await frames(3);
+    expect(legend.hidden, 'the legend names the columns').toBe(false);
+    expect(pixels(el), 'the columns are drawn').not.toBe(before);
+    const m = el.derivation!.steps.find((s) => s.id === 'matrix-check');
+    const q = el.quaternion!;
+    if (m?.id !== 'matrix-check') throw new Error('no matrix step');
+    // The columns the view draws are the core's q eᵢ q⁻¹.
+    [[1, 0, 0], [0, 1, 0], [0, 0, 1]].forEach((e, i) => {
+      const turned = q.rotate(e as [number, number, number]);
+      turned.forEach((c, k) => expect(Math.abs(m.matrix[4 * i + k] - c)).toBeLessThan(1e-15));
+    });
+  });
+
+  it('reports a bad mode inline', async () => {
+    const el = await widget({ mode: 'halfangle' });
+    expect(alertText(el)).toMatch(/mode="halfangle".*half-angle/);
+  });
+});

@@ -207,6 +207,30 @@ describe('deriveRotation', () => {
   });
 });
 
+describe('deriveRotation with { halfAngle: true }', () => {
+  it('splits v about the axis and turns v⊥ by θ/2 twice, as three.js turns it', () => {
+    fc.assert(
+      fc.property(quat, vec, (q, v) => {
+        const d = deriveRotation(q, v, { halfAngle: true });
+        expect(d.steps.map((s) => s.id).slice(6, 11)).toEqual(['qpq-inverse', 'split', 'left-half', 'right-half', 'result']);
+        const [split, left, right] = d.steps.slice(7, 10);
+        if (split.id !== 'split' || left.id !== 'left-half' || right.id !== 'right-half') throw new Error('step order');
+        const tol = 1e-12 * (1 + Math.hypot(...v));
+        const axis = new THREE.Vector3(...split.axis);
+        const halfTurn = new THREE.Quaternion().setFromAxisAngle(axis, split.angle / 2);
+        const once = new THREE.Vector3(...split.perpendicular).applyQuaternion(halfTurn);
+        expectClose([left.perpendicular.x, left.perpendicular.y, left.perpendicular.z], once.toArray(), tol, 'q p⊥ = v⊥ turned θ/2');
+        const twice = once.clone().applyQuaternion(halfTurn);
+        expectClose([right.perpendicular.x, right.perpendicular.y, right.perpendicular.z], twice.toArray(), tol, '… and θ/2 again');
+        expect(Math.abs(left.parallel.w + Math.sin(split.angle / 2) * split.dot), 'real part −sin(θ/2) n·v').toBeLessThanOrEqual(tol);
+        expectClose([right.product.x, right.product.y, right.product.z], d.result, tol, 'right-half product is r');
+      }),
+    );
+    expect(deriveRotation(Quaternion.identity(), [1, 0, 0]).steps.some((s) => s.id === 'split'), 'only on request').toBe(false);
+    expectError(() => deriveRotation(Quaternion.identity(), [1, 0, 0], { halfAngle: 'yes' as unknown as boolean }), 'INVALID_ARGUMENT', 'options.halfAngle');
+  });
+});
+
 describe('deriveProduct', () => {
   it('the terms add up to the product, which matches three.js', () => {
     fc.assert(

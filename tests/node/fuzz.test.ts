@@ -105,6 +105,7 @@ function kinds(hostile: unknown[], buffers: unknown[], exercises: unknown[]): Re
     options: fc.oneof(
       fc.constant(undefined),
       fc.record({ shortest: fc.boolean() }),
+      fc.record({ halfAngle: fc.boolean() }),
       fc.record({ seed: fc.integer(), level: fc.integer({ min: 0, max: 4 }), mode: fc.constantFrom('final', 'steps') }, { requiredKeys: [] }),
     ),
     qbuffer: fc.constantFrom(...buffers.filter((b) => b instanceof QuaternionBuffer)),
@@ -158,7 +159,7 @@ const targets: Target[] = [
   fn('slerp', ['quat', 'quat', 'num', 'options']),
   fn('nlerp', ['quat', 'quat', 'num', 'options']),
   fn('traceSlerp', ['quat', 'quat', 'num', 'options']),
-  fn('deriveRotation', ['quat', 'vec']),
+  fn('deriveRotation', ['quat', 'vec', 'options']),
   fn('deriveProduct', ['quat', 'quat']),
   fn('stereographic', ['quat']),
   fn('inverseStereographic', ['vec']),

@@ -47,6 +47,10 @@ function describeStep(s: RotationStep): string {
       return `${s.id === 'qp' ? 'q p' : '(q p) q⁻¹'}: ss′ = ${fmt(s.scalarProduct)}, v·v′ = ${fmt(s.dot)}, v×v′ = ${vec(s.cross)}, sv′ = ${vec(s.leftScalarRightVector)}, s′v = ${vec(s.rightScalarLeftVector)} → ${q(s.product)}`;
     case 'result': return `r = (${fmt(s.real)}, ${vec(s.vector)}); length ${fmt(s.lengthBefore)} → ${fmt(s.lengthAfter)}`;
     case 'matrix-check': return `M v = ${vec(s.vector)} (largest difference ${s.maxDifference.toExponential(1)})`;
+    case 'split': return `v∥ = ${vec(s.parallel)}, v⊥ = ${vec(s.perpendicular)} about n = ${vec(s.axis)}`;
+    case 'left-half':
+    case 'right-half':
+      return `${s.id === 'left-half' ? 'q p' : '(q p) q⁻¹'} = ${q(s.parallel)} (from v∥) + ${q(s.perpendicular)} (from v⊥) = ${q(s.product)}`;
     case 'qpq-conjugate': return `q p q* = ${vec(s.vector)}: scaled by ‖q‖² = ${fmt(s.scale)}`;
   }
 }

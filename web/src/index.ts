@@ -33,6 +33,8 @@ export {
   type RotationStep,
   type RotationStepId,
   type HamiltonTerms,
+  type HalfTurn,
+  type DeriveOptions,
   type AxisAngleInput,
 } from './core/derivation.js';
 export { stereographic, inverseStereographic } from './core/stereographic.js';

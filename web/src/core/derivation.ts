@@ -1,5 +1,5 @@
 import * as glue from '../generated/quatlab.js';
-import { describe, finite, quat } from './args.js';
+import { describe, finite, flag, options as optionsOf, quat } from './args.js';
 import { QuatError } from './errors.js';
 import type { Wxyz } from './interpolate.js';
 import { type AngleUnit, Quaternion, type Vec3, toRadians, vec3 } from './quaternion.js';
@@ -29,6 +29,27 @@ export interface HamiltonTerms {
   product: Wxyz;
 }
 
+/** One multiplication of the half-angle derivation, on each part of v (unit q). */
+export interface HalfTurn {
+  /** The part that came from v∥. */
+  parallel: Wxyz;
+  /** The part that came from v⊥: a pure quaternion, v⊥ turned by `turn` about n. */
+  perpendicular: Wxyz;
+  /** Their sum: q p, or (q p) q⁻¹ = r. */
+  product: Wxyz;
+  /** θ/2, radians. */
+  turn: number;
+}
+
+/** Options of {@link deriveRotation}. */
+export interface DeriveOptions {
+  /**
+   * Add the steps `split`, `left-half` and `right-half` (after `qpq-inverse`): q p and
+   * (q p) q⁻¹ worked on v∥ and v⊥ separately, which shows why the angle is halved. Default false.
+   */
+  halfAngle?: boolean;
+}
+
 /** The stable ids of the derivation steps, in order. */
 export type RotationStepId = RotationStep['id'];
 
@@ -52,6 +73,15 @@ export type RotationStep =
   | ({ id: 'qp' } & HamiltonTerms)
   /** (q p) q⁻¹, expanded. */
   | ({ id: 'qpq-inverse' } & HamiltonTerms)
+  /**
+   * v = v∥ + v⊥ about the unit axis n of q/‖q‖ = (cos θ/2, sin θ/2 · n), θ in radians
+   * (`{ halfAngle: true }` only; for q = ±1 every axis fits and n = z). `dot` = n·v.
+   */
+  | { id: 'split'; axis: V3; angle: number; dot: number; parallel: V3; perpendicular: V3; normalized: boolean }
+  /** q p = q (0, v∥) + q (0, v⊥): the first is (−sin θ/2 · n·v, cos θ/2 · v∥), out of the pure quaternions; the second is v⊥ turned by θ/2. */
+  | ({ id: 'left-half' } & HalfTurn)
+  /** (q p) q⁻¹ on the same two parts: (0, v∥) again, and v⊥ turned by θ/2 once more. */
+  | ({ id: 'right-half' } & HalfTurn)
   /** r = (real, vector); `real` is 0 up to rounding (the residue). */
   | { id: 'result'; real: number; vector: V3; lengthBefore: number; lengthAfter: number }
   /** The same vector through the 4×4 matrix (column-major); the largest difference. */
@@ -78,25 +108,28 @@ export interface AxisAngleInput {
 /**
  * Derives r = q p q⁻¹ step by step, with every intermediate value, computed by the core.
  * Steps: `axis`, `half-angle` (axis–angle input only), `q`, `p`, `conjugate`,
- * `norm-squared`, `inverse`, `qp`, `qpq-inverse`, `result`, `matrix-check`, `qpq-conjugate`.
+ * `norm-squared`, `inverse`, `qp`, `qpq-inverse`, (`split`, `left-half`, `right-half` with
+ * `{ halfAngle: true }`), `result`, `matrix-check`, `qpq-conjugate`.
  * @param rotation - a non-zero {@link Quaternion}, or an {@link AxisAngleInput}.
  * @param v - the vector `[x, y, z]`.
+ * @param options - {@link DeriveOptions}.
  * @throws QuatError `ZERO_AXIS`, `ZERO_QUATERNION`, `NOT_FINITE`, `INVALID_ARGUMENT`.
  */
-export function deriveRotation(rotation: Quaternion | AxisAngleInput, v: Vec3): RotationDerivation {
+export function deriveRotation(rotation: Quaternion | AxisAngleInput, v: Vec3, options?: DeriveOptions): RotationDerivation {
   vec3('vector', v);
+  const halfAngle = flag('options.halfAngle', optionsOf('options', options).halfAngle, false);
   core();
   let derivation: unknown;
   if (Quaternion.made(rotation)) {
     const q = rotation;
-    derivation = derive_rotation_quaternion(q.w, q.x, q.y, q.z, v[0], v[1], v[2]);
+    derivation = derive_rotation_quaternion(q.w, q.x, q.y, q.z, v[0], v[1], v[2], halfAngle);
   } else {
     if (typeof rotation !== 'object' || rotation === null) {
       throw new QuatError('INVALID_ARGUMENT', `rotation must be a Quaternion or { axis, angle }, got ${describe(rotation)}`);
     }
     const { axis, angle, unit = 'rad' } = rotation;
     vec3('axis', axis);
-    derivation = derive_rotation_axis_angle(axis[0], axis[1], axis[2], toRadians(angle, unit), v[0], v[1], v[2]);
+    derivation = derive_rotation_axis_angle(axis[0], axis[1], axis[2], toRadians(angle, unit), v[0], v[1], v[2], halfAngle);
   }
   if (derivation === undefined) throw lastError();
   return finite('the derivation of q p q⁻¹', derivation as RotationDerivation);

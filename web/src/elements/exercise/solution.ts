@@ -2,6 +2,7 @@
 // diagnosis points at (`data-step`), so the student's wrong step can be marked.
 import { type Exercise, Quaternion, type RotationDerivation, deriveProduct, deriveRotation, traceSlerp } from '../../index.js';
 import { matrixTex, numberTex, quaternionTex, vectorTex } from '../../core/exercise.js';
+import { MATRIX_COLUMNS } from '../shared/matrix-columns.js';
 
 /** One step of a worked solution, as TeX. */
 export interface SolutionStep {
@@ -105,7 +106,7 @@ export function solutionSteps(ex: Exercise): SolutionStep[] {
           tex:
             `M = \\begin{pmatrix} 1 - 2(y^2 + z^2) & 2xy - 2sz & 2xz + 2sy \\\\ 2xy + 2sz & 1 - 2(x^2 + z^2) & 2yz - 2sx \\\\ 2xz - 2sy & 2yz + 2sx & 1 - 2(x^2 + y^2) \\end{pmatrix}` +
             `\\\\ = ${matrixTex(sol(0))}`,
-          note: 'Row-major, as printed. three.js and WebGL store the same matrix column-major.',
+          note: MATRIX_COLUMNS,
         },
       ];
     }

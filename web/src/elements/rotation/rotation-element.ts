@@ -16,6 +16,7 @@ import { Arrow, Axes, Path, Stage, prefersReducedMotion, readPalette } from '../
 import { shareControls, shareSheet } from '../shared/share.js';
 import { themeSheet } from '../shared/theme.js';
 import { type ComposeStepId, type Composition, compose, composeAfter, composeBefore } from './compose.js';
+import { HALF_ANGLE_STEPS, drawHalfAngle, halfAngleObjects, linkHalfAngleMode } from './half-angle.js';
 import { renderStep, renderSteps } from './steps.js';
 import { rotationCss } from './styles.js';
 
@@ -36,7 +37,7 @@ type Attribute = (typeof ATTRIBUTES)[number];
 const ANIMATION_MS = 700;
 const ARC_SAMPLES = 48;
 
-type ViewKey = 'v' | 'r' | 'axis' | 'arc' | 'scaled' | 'mid' | 'axis2';
+type ViewKey = 'v' | 'r' | 'axis' | 'arc' | 'scaled' | 'mid' | 'axis2' | keyof ReturnType<typeof halfAngleObjects>;
 
 // Which parts of the 3D view each step is about.
 const STEP_TARGETS: Record<RotationStepId | ComposeStepId, readonly ViewKey[]> = {
@@ -52,8 +53,11 @@ const STEP_TARGETS: Record<RotationStepId | ComposeStepId, readonly ViewKey[]> =
   inverse: ['axis'],
   qp: ['v', 'axis'],
   'qpq-inverse': ['r', 'arc'],
+  split: ['v', 'axis', 'parallel', 'perpendicular'],
+  'left-half': ['axis', 'parallel', 'perpendicular', 'halfway', 'firstHalf'],
+  'right-half': ['axis', 'parallel', 'halfway', 'r', 'firstHalf', 'secondHalf'],
   result: ['r'],
-  'matrix-check': ['r'],
+  'matrix-check': ['r', 'columns'],
   'qpq-conjugate': ['scaled', 'r'],
 };
 
@@ -122,6 +126,9 @@ const TEMPLATE = `
         <li data-key="scaled" hidden><span class="swatch scaled"></span><span class="math">q v q*</span></li>
         <li data-key="mid" hidden><span class="swatch mid"></span><span class="math">q₂ v q₂⁻¹</span> (after q₂)</li>
         <li data-key="axis2" hidden><span class="swatch axis2"></span>axis <span class="math">n₂</span></li>
+        <li data-key="parallel" hidden><span class="swatch axis"></span><span class="math">v∥</span></li>
+        <li data-key="perpendicular" hidden><span class="swatch v"></span><span class="math">v⊥</span>, turned by <span class="math">θ/2</span> (by q) <span class="swatch mid"></span> and again (by q⁻¹) <span class="swatch arc"></span></li>
+        <li data-key="columns" hidden>col 1, 2, 3 of <span class="math">M</span>: <span class="math">q eₓ q⁻¹, q e<sub>y</sub> q⁻¹, q e<sub>z</sub> q⁻¹</span></li>
       </ul>
       <p class="hint">Drag, or focus the view and use the arrow keys, to turn it; wheel or + and − to zoom.</p>
     </figcaption>
@@ -141,8 +148,9 @@ const TEMPLATE = `
  * @attr notation - `"hamilton"` (w + xi + yj + zk, default) or `"scalar-vector"` ((s, v)).
  * @attr precision - decimals shown, 0–10. Default 4.
  * @attr compare - `"conjugate"` also shows q p q*, which scales by ‖q‖² unless q is unit.
- * @attr mode - `"rotate"` (default) or `"compose"`: the rotation (q₁) follows a second one, q₂, and v is
- *   rotated by q = q₁ q₂, showing that q₁ q₂ applies q₂ first.
+ * @attr mode - `"rotate"` (default), `"compose"`: the rotation (q₁) follows a second one, q₂, and v is
+ *   rotated by q = q₁ q₂, showing that q₁ q₂ applies q₂ first; or `"half-angle"`: v = v∥ + v⊥ through q p
+ *   and (q p) q⁻¹ separately (steps `split`, `left-half`, `right-half`, `result`), showing why q holds θ/2.
  * @attr axis2 - in compose mode, the axis of q₂, three numbers. Default `1 0 0`.
  * @attr angle2 - in compose mode, the angle of q₂, with a unit as for `angle`. Default `90deg`.
  * @attr layout - `"auto"` (default: side by side when wide), `"stacked"` or `"wide"`.
@@ -198,7 +206,7 @@ export class QuatlabRotation extends HTMLElement {
   readonly #steps: HTMLOListElement;
   readonly #canvas: HTMLCanvasElement;
   #stage: Stage | undefined;
-  #objects: { v: Arrow; r: Arrow; scaled: Arrow; mid: Arrow; axis: Path; axis2: Path; arc: Path } | undefined;
+  #objects: ({ v: Arrow; r: Arrow; scaled: Arrow; mid: Arrow; axis: Path; axis2: Path; arc: Path } & ReturnType<typeof halfAngleObjects>) | undefined;
   #observer: IntersectionObserver | undefined;
 
   // The last good state; bad input never replaces it. The rotation is the quaternion when
@@ -208,6 +216,7 @@ export class QuatlabRotation extends HTMLElement {
   #q: Quaternion | undefined;
   #vector: V3 = [1, 0, 0];
   #compose = false;
+  #halfAngle = false;
   #axis2: V3 = [1, 0, 0];
   #angle2 = Math.PI / 2;
   #derivation: RotationDerivation | undefined;
@@ -246,6 +255,7 @@ export class QuatlabRotation extends HTMLElement {
         ? { quaternion: list(this.#q.toArray('wxyz')) }
         : { axis: list(this.#axis), angle: unit === 'deg' ? `${n((radians * 180) / Math.PI)}deg` : `${n(radians)}rad` }),
       vector: list(this.#vector),
+      ...(this.#halfAngle ? { mode: 'half-angle' } : {}),
       ...(this.#compose ? { mode: 'compose', axis2: list(this.#axis2), angle2: `${n((this.#angle2 * 180) / Math.PI)}deg` } : {}),
       notation: attr('notation'),
       precision: attr('precision'),
@@ -355,8 +365,11 @@ export class QuatlabRotation extends HTMLElement {
           break;
         }
         case 'mode':
-          if (value !== null && value !== 'rotate' && value !== 'compose') throw new QuatError('INVALID_ARGUMENT', 'expected "rotate" or "compose"');
+          if (value !== null && !['rotate', 'compose', 'half-angle'].includes(value)) {
+            throw new QuatError('INVALID_ARGUMENT', 'expected "rotate", "compose" or "half-angle"');
+          }
           this.#compose = value === 'compose';
+          this.#halfAngle = value === 'half-angle';
           break;
         case 'axis2': {
           const axis: V3 = value === null ? [1, 0, 0] : parseVector(value);
@@ -466,6 +479,8 @@ export class QuatlabRotation extends HTMLElement {
   };
 
   #onStepClick = (event: Event) => {
+    const mode = (event.target as HTMLElement).closest<HTMLElement>('[data-mode-link]')?.dataset.modeLink;
+    if (mode) return this.setAttribute('mode', mode);
     const button = (event.target as Element).closest('button.step-title');
     const id = button?.closest('li')?.dataset.step as RotationStepId | undefined;
     if (!id) return;
@@ -484,6 +499,9 @@ export class QuatlabRotation extends HTMLElement {
     for (const [key, object] of Object.entries(this.#objects)) {
       object.setDimmed(targets !== undefined && !targets.includes(key as 'v'));
     }
+    // The matrix columns are shown only with their step.
+    this.#objects.columns.object.visible = this.#selected === 'matrix-check';
+    (this.#root.querySelector('[data-key="columns"]') as HTMLElement).hidden = this.#selected !== 'matrix-check';
     this.#stage?.render();
   }
 
@@ -504,6 +522,7 @@ export class QuatlabRotation extends HTMLElement {
       v: new Arrow(palette.v),
       r: new Arrow(palette.r),
       scaled: new Arrow(palette.scaled, 0.025),
+      ...halfAngleObjects(palette),
     };
     stage.scene.add(new Axes(palette).object, ...Object.values(objects).map((o) => o.object));
     this.#stage = stage;
@@ -528,7 +547,7 @@ export class QuatlabRotation extends HTMLElement {
         composition = compose(q1, Quaternion.fromAxisAngle(this.#axis2, this.#angle2), this.#vector);
         derivation = deriveRotation(composition.q, this.#vector);
       } else {
-        derivation = deriveRotation(rotation, this.#vector);
+        derivation = deriveRotation(rotation, this.#vector, { halfAngle: this.#halfAngle });
       }
       this.#errors.delete('compute');
     } catch (error) {
@@ -544,7 +563,10 @@ export class QuatlabRotation extends HTMLElement {
     this.#fillAngleOther();
     const compare = this.#compare();
     const numbers = new Numbers(this.#precision(), this.notation);
-    const steps = renderSteps(derivation, numbers, (id) => id !== 'qpq-conjugate' || compare);
+    const steps = this.#halfAngle
+      ? renderSteps(derivation, numbers, (id) => HALF_ANGLE_STEPS.includes(id))
+      : renderSteps(derivation, numbers, (id) => id !== 'qpq-conjugate' || compare);
+    linkHalfAngleMode(steps);
     if (composition) {
       const tolerance = 10 ** -numbers.precision / 2;
       steps.unshift(...composeBefore(composition, numbers).map(renderStep));
@@ -555,6 +577,7 @@ export class QuatlabRotation extends HTMLElement {
     const legend = (key: string) => this.#root.querySelector(`[data-key="${key}"]`) as HTMLElement;
     legend('scaled').hidden = !compare;
     legend('mid').hidden = legend('axis2').hidden = !composition;
+    legend('parallel').hidden = legend('perpendicular').hidden = !this.#halfAngle;
     legend('r').querySelector('.math')!.textContent = composition ? 'r = q v q⁻¹, q = q₁ q₂' : 'r = q v q⁻¹';
     legend('axis').lastElementChild!.textContent = composition ? 'n₁' : 'n';
     this.#root.querySelector('.layout')?.setAttribute('data-layout', this.getAttribute('layout') ?? 'auto');
@@ -647,6 +670,9 @@ export class QuatlabRotation extends HTMLElement {
     const samples = ARC_SAMPLES * legs.length;
     objects.arc.set(Array.from({ length: samples + 1 }, (_, i) => along(i / samples)));
     objects.v.set(d.vector);
+    drawHalfAngle(objects, d);
+    const matrix = d.steps.find((s) => s.id === 'matrix-check');
+    if (matrix?.id === 'matrix-check') objects.columns.set(matrix.matrix);
     // What the view shows, in words, for screen readers (the canvas is an image to them).
     const n = (v: readonly number[]) => `(${v.map((c) => String(Number(c.toFixed(3)) + 0)).join(', ')})`;
     const turns = legs.map((l) => `${Number(((l.angle * 180) / Math.PI).toFixed(1))}° about ${n(l.axis)}`).join(', then ');

@@ -2,6 +2,8 @@
 // the formula with the numbers put in, and the result. Reused for worked solutions.
 import type { HamiltonTerms, RotationDerivation, RotationStep, RotationStepId } from '../../index.js';
 import { type Numbers, tex, unitUpToRounding } from '../shared/math.js';
+import { MATRIX_COLUMNS } from '../shared/matrix-columns.js';
+import { halfAngleContent } from './half-angle.js';
 
 /** One rendered step: what it shows, as TeX, and a short note in words. */
 export interface StepContent {
@@ -157,9 +159,15 @@ export function stepContent(step: RotationStep, d: RotationDerivation, n: Number
         title: 'Check with the rotation matrix',
         formula: `M(q) \\begin{pmatrix}${V}\\\\ 0\\end{pmatrix}`,
         substituted: `${n.matrix(step.matrix)}${n.column([...d.vector, 0])}`,
-        result: `M\\,${V} = ${n.vec(step.vector)}`,
-        note: `It agrees with q p q⁻¹ to ${step.maxDifference === 0 ? 'the last digit' : `${step.maxDifference.toExponential(0)}`}.`,
+        result: `M\\,${V} = ${n.vec(step.vector)},\\quad M = \\big(q\\,\\mathbf e_x q^{-1}\\ \\big|\\ q\\,\\mathbf e_y q^{-1}\\ \\big|\\ q\\,\\mathbf e_z q^{-1}\\big)`,
+        note:
+          `It agrees with q p q⁻¹ to ${step.maxDifference === 0 ? 'the last digit' : `${step.maxDifference.toExponential(0)}`}. ${MATRIX_COLUMNS} ` +
+          'Select this step to see the three columns in the view.',
       };
+    case 'split':
+    case 'left-half':
+    case 'right-half':
+      return halfAngleContent(step, n);
     case 'qpq-conjugate':
       return {
         id: step.id,
@@ -203,5 +211,6 @@ export function renderStep(c: StepContent): HTMLLIElement {
     p.textContent = c.note;
     li.append(p);
   }
+
   return li;
 }

@@ -77,6 +77,15 @@ input[type='number'] { width: 5rem; color: var(--quatlab-fg); }
 .formula { color: var(--quatlab-muted); }
 .result { font-size: 1.05rem; padding: 0.1rem 0; }
 .note { margin: 0.3rem 0 0; color: var(--quatlab-muted); font-size: 0.88rem; }
+.mode-link {
+  all: unset;
+  cursor: pointer;
+  margin-top: 0.3rem;
+  color: var(--quatlab-accent);
+  text-decoration: underline;
+  font-size: 0.88rem;
+}
+.mode-link:focus-visible { outline: 2px solid var(--quatlab-focus); outline-offset: 2px; border-radius: 4px; }
 @container (max-width: 420px) {
   .layout { padding: 0.6rem; }
   input[type='number'] { width: 3.5rem; }
