@@ -3,6 +3,7 @@ export const NAV = [
   ['index.html', 'Home'],
   ['start.html', 'Get started'],
   ['rotation.html', 'Rotation'],
+  ['half-angle.html', 'Why the half angle'],
   ['slerp.html', 'Slerp'],
   ['exercises.html', 'Exercises'],
   ['course.html', 'A course page'],

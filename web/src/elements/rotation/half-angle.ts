@@ -15,6 +15,8 @@ type HalfStep = Extract<RotationStep, { id: 'split' | 'left-half' | 'right-half'
 export const HALF_ANGLE_STEPS: readonly string[] = ['q', 'split', 'left-half', 'right-half', 'result'];
 
 const V = '\\mathbf v';
+/** Aligned rows, one formula each, so that each fits a narrow column. */
+const rows = (...lines: string[]) => `\\begin{aligned} ${lines.join('\\\\ ')} \\end{aligned}`;
 const vectorOf = (q: { x: number; y: number; z: number }): V3 => [q.x, q.y, q.z];
 
 /** The content of the `split`, `left-half` and `right-half` steps. */
@@ -24,9 +26,9 @@ export function halfAngleContent(step: HalfStep, n: Numbers): StepContent {
       return {
         id: step.id,
         title: 'Split v along the axis',
-        formula: `${V} = ${V}_\\parallel + ${V}_\\perp,\\quad ${V}_\\parallel = (\\hat n\\cdot${V})\\,\\hat n`,
-        substituted: `\\hat n = ${n.vec(step.axis)},\\quad \\hat n\\cdot${V} = ${n.num(step.dot)},\\quad \\theta = ${n.num(step.angle)}\\ \\text{rad}`,
-        result: `${V}_\\parallel = ${n.vec(step.parallel)},\\quad ${V}_\\perp = ${n.vec(step.perpendicular)}`,
+        formula: rows(`${V} &= ${V}_\\parallel + ${V}_\\perp`, `${V}_\\parallel &= (\\hat n\\cdot${V})\\,\\hat n`),
+        substituted: rows(`\\hat n &= ${n.vec(step.axis)},\\quad \\hat n\\cdot${V} = ${n.num(step.dot)}`, `\\theta &= ${n.num(step.angle)}\\ \\text{rad}`),
+        result: rows(`${V}_\\parallel &= ${n.vec(step.parallel)}`, `${V}_\\perp &= ${n.vec(step.perpendicular)}`),
         note:
           (step.normalized ? 'q is not unit: it is normalized here (q p q⁻¹ is the same for q/‖q‖). ' : '') +
           'The two parts go through q p q⁻¹ differently: only v⊥ is turned.',
@@ -35,10 +37,11 @@ export function halfAngleContent(step: HalfStep, n: Numbers): StepContent {
       return {
         id: step.id,
         title: 'First product: q p, part by part',
-        formula:
-          `q\\,(0, ${V}_\\parallel) = \\left(-\\sin\\tfrac{\\theta}{2}\\,\\hat n\\cdot${V},\\ \\cos\\tfrac{\\theta}{2}\\,${V}_\\parallel\\right),\\quad ` +
-          `q\\,(0, ${V}_\\perp) = \\left(0,\\ ${V}_\\perp \\text{ turned by } \\tfrac{\\theta}{2}\\right)`,
-        substituted: `q\\,(0, ${V}_\\parallel) = ${n.quat(step.parallel)},\\quad q\\,(0, ${V}_\\perp) = ${n.quat(step.perpendicular)}`,
+        formula: rows(
+          `q\\,(0, ${V}_\\parallel) &= \\left(-\\sin\\tfrac{\\theta}{2}\\,\\hat n\\cdot${V},\\ \\cos\\tfrac{\\theta}{2}\\,${V}_\\parallel\\right)`,
+          `q\\,(0, ${V}_\\perp) &= \\left(0,\\ ${V}_\\perp \\text{ turned by } \\tfrac{\\theta}{2}\\right)`,
+        ),
+        substituted: rows(`q\\,(0, ${V}_\\parallel) &= ${n.quat(step.parallel)}`, `q\\,(0, ${V}_\\perp) &= ${n.quat(step.perpendicular)}`),
         result: `q\\,p = ${n.quat(step.product)}`,
         note:
           `q turns v⊥ by θ/2 = ${n.num(step.turn).replace('-', '−')} rad about n, and moves v∥ out of the pure quaternions: ` +
@@ -48,8 +51,14 @@ export function halfAngleContent(step: HalfStep, n: Numbers): StepContent {
       return {
         id: step.id,
         title: 'Second product: (q p) q⁻¹, part by part',
-        formula: `q\\,(0, ${V}_\\parallel)\\,q^{-1} = (0,\\ ${V}_\\parallel),\\quad q\\,(0, ${V}_\\perp)\\,q^{-1} = \\left(0,\\ ${V}_\\perp \\text{ turned by } \\theta\\right)`,
-        substituted: `${n.quat(step.parallel)}\\ +\\ ${n.quat(step.perpendicular)}`,
+        formula: rows(
+          `q\\,(0, ${V}_\\parallel)\\,q^{-1} &= (0,\\ ${V}_\\parallel)`,
+          `q\\,(0, ${V}_\\perp)\\,q^{-1} &= \\left(0,\\ ${V}_\\perp \\text{ turned by } \\theta\\right)`,
+        ),
+        substituted: rows(
+          `q\\,(0, ${V}_\\parallel)\\,q^{-1} &= ${n.quat(step.parallel)}`,
+          `q\\,(0, ${V}_\\perp)\\,q^{-1} &= ${n.quat(step.perpendicular)}`,
+        ),
         result: `(q\\,p)\\,q^{-1} = ${n.quat(step.product)}`,
         note:
           `q⁻¹ turns v⊥ by θ/2 again (θ in all) and brings v∥ back, unchanged. ` +
@@ -73,11 +82,11 @@ export function linkHalfAngleMode(steps: readonly HTMLLIElement[]): void {
 /** The 3D objects of the half-angle mode and of the matrix columns. */
 export function halfAngleObjects(palette: Palette) {
   return {
-    parallel: new Arrow(palette.axis, 0.03),
-    perpendicular: new Arrow(palette.v, 0.03),
-    halfway: new Arrow(palette.mid, 0.03),
+    parallel: new Arrow(palette.scaled, 0.03),
+    perpendicular: new Arrow(palette.mid, 0.03),
+    halfway: new Arrow(palette.mid, 0.022),
     firstHalf: new Path(palette.mid),
-    secondHalf: new Path(palette.arc),
+    secondHalf: new Path(palette.r),
     columns: new Columns(palette),
   };
 }
@@ -96,11 +105,8 @@ export function drawHalfAngle(objects: HalfAngleObjects, d: RotationDerivation):
   objects.parallel.set(split.parallel);
   objects.perpendicular.set(split.perpendicular);
   objects.halfway.set(vectorOf(left.perpendicular));
-  // The turns of v⊥ about n, drawn at the tip of v∥ so that they circle the axis as v does.
-  const at = (t: number): V3 => {
-    const p = Quaternion.fromAxisAngle(split.axis, left.turn * t).rotate(split.perpendicular);
-    return [p[0] + split.parallel[0], p[1] + split.parallel[1], p[2] + split.parallel[2]];
-  };
+  // The turns of v⊥ about n, from the tip of the v⊥ arrow through the tip of the halfway one.
+  const at = (t: number): V3 => Quaternion.fromAxisAngle(split.axis, left.turn * t).rotate(split.perpendicular);
   objects.firstHalf.set(Array.from({ length: SAMPLES + 1 }, (_, i) => at(i / SAMPLES)));
   objects.secondHalf.set(Array.from({ length: SAMPLES + 1 }, (_, i) => at(1 + i / SAMPLES)));
 }

@@ -126,8 +126,9 @@ const TEMPLATE = `
         <li data-key="scaled" hidden><span class="swatch scaled"></span><span class="math">q v q*</span></li>
         <li data-key="mid" hidden><span class="swatch mid"></span><span class="math">q₂ v q₂⁻¹</span> (after q₂)</li>
         <li data-key="axis2" hidden><span class="swatch axis2"></span>axis <span class="math">n₂</span></li>
-        <li data-key="parallel" hidden><span class="swatch axis"></span><span class="math">v∥</span></li>
-        <li data-key="perpendicular" hidden><span class="swatch v"></span><span class="math">v⊥</span>, turned by <span class="math">θ/2</span> (by q) <span class="swatch mid"></span> and again (by q⁻¹) <span class="swatch arc"></span></li>
+        <li data-key="parallel" hidden><span class="swatch scaled"></span><span class="math">v∥</span> (not turned)</li>
+        <li data-key="perpendicular" hidden><span class="swatch mid"></span><span class="math">v⊥</span>, turned <span class="math">θ/2</span> by q</li>
+        <li data-key="secondHalf" hidden><span class="swatch r"></span>… and <span class="math">θ/2</span> more by q⁻¹</li>
         <li data-key="columns" hidden>col 1, 2, 3 of <span class="math">M</span>: <span class="math">q eₓ q⁻¹, q e<sub>y</sub> q⁻¹, q e<sub>z</sub> q⁻¹</span></li>
       </ul>
       <p class="hint">Drag, or focus the view and use the arrow keys, to turn it; wheel or + and − to zoom.</p>
@@ -577,7 +578,7 @@ export class QuatlabRotation extends HTMLElement {
     const legend = (key: string) => this.#root.querySelector(`[data-key="${key}"]`) as HTMLElement;
     legend('scaled').hidden = !compare;
     legend('mid').hidden = legend('axis2').hidden = !composition;
-    legend('parallel').hidden = legend('perpendicular').hidden = !this.#halfAngle;
+    legend('parallel').hidden = legend('perpendicular').hidden = legend('secondHalf').hidden = !this.#halfAngle;
     legend('r').querySelector('.math')!.textContent = composition ? 'r = q v q⁻¹, q = q₁ q₂' : 'r = q v q⁻¹';
     legend('axis').lastElementChild!.textContent = composition ? 'n₁' : 'n';
     this.#root.querySelector('.layout')?.setAttribute('data-layout', this.getAttribute('layout') ?? 'auto');
