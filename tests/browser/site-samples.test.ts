@@ -18,7 +18,7 @@ const samples: Sample[] = Object.entries(pages).flatMap(([file, html]) => {
 });
 
 // What each element exposes once the core has loaded and it has computed something.
-const READY: Record<string, string> = { 'quatlab-rotation': 'derivation', 'quatlab-slerp': 'trace', 'quatlab-exercise': 'exercise' };
+const READY: Record<string, string> = { 'quatlab-rotation': 'derivation', 'quatlab-slerp': 'trace', 'quatlab-exercise': 'exercise', 'quatlab-hypersphere': 'points' };
 
 const errors = vi.spyOn(console, 'error');
 beforeAll(() => init());

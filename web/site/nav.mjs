@@ -2,6 +2,7 @@
 export const NAV = [
   ['index.html', 'Home'],
   ['start.html', 'Get started'],
+  ['hypersphere.html', 'S³, the hypersphere'],
   ['rotation.html', 'Rotation'],
   ['half-angle.html', 'Why the half angle'],
   ['slerp.html', 'Slerp'],

@@ -1,0 +1,193 @@
+// <quatlab-hypersphere> in a real Chromium: every mode renders, the projected points are the
+// core's stereographic projection of slerp(from, to, u) (and of its antipodes), the double
+// cover reaches q = −1 at 360°, the animation plays, pauses and stops off-screen, bad
+// attributes are reported inline, and a page with every element has one WebGL context.
+import { userEvent } from 'vitest/browser';
+import { afterEach, beforeAll, describe, expect, it, vi } from 'vitest';
+import { Quaternion, init, slerp, stereographic } from '../../web/src/index.js';
+import '../../web/src/elements.js';
+import type { HypersphereChangeDetail, QuatlabHypersphere } from '../../web/src/elements.js';
+
+// Count WebGL contexts from the start: the shared renderer must make exactly one.
+const contexts: string[] = [];
+const getContext = HTMLCanvasElement.prototype.getContext;
+HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, kind: string, ...rest: unknown[]) {
+  if (kind.startsWith('webgl')) contexts.push(kind);
+  return (getContext as (...a: unknown[]) => unknown).call(this, kind, ...rest);
+} as typeof getContext;
+
+const errors = vi.spyOn(console, 'error');
+
+beforeAll(() => init());
+afterEach(() => {
+  document.body.replaceChildren();
+  expect(errors, 'no console errors').not.toHaveBeenCalled();
+});
+
+const frames = (n = 2) => new Promise<void>((resolve) => {
+  const tick = (left: number) => (left === 0 ? resolve() : requestAnimationFrame(() => tick(left - 1)));
+  tick(n);
+});
+
+async function widget(attributes: Record<string, string> = {}, before?: HTMLElement): Promise<QuatlabHypersphere> {
+  const el = document.createElement('quatlab-hypersphere');
+  for (const [k, v] of Object.entries(attributes)) el.setAttribute(k, v);
+  if (before) document.body.append(before);
+  document.body.append(el);
+  await expect.poll(() => el.points, { timeout: 5000 }).toBeDefined();
+  await frames(3);
+  return el;
+}
+
+const $ = <T extends Element = HTMLElement>(el: Element, selector: string) => el.shadowRoot!.querySelector(selector) as T;
+const alertText = (el: Element) => $(el, '[role="alert"]').textContent ?? '';
+const readout = (el: Element) => $(el, '.readout').textContent ?? '';
+
+/** How many pixels of a canvas are drawn (not transparent), and a checksum of them. */
+function pixels(el: Element, selector = 'canvas.s3'): { drawn: number; sum: number } {
+  const canvas = $<HTMLCanvasElement>(el, selector);
+  const data = canvas.getContext('2d')!.getImageData(0, 0, canvas.width, canvas.height).data;
+  let drawn = 0;
+  let sum = 0;
+  for (let i = 3; i < data.length; i += 4) {
+    if (data[i] > 0) drawn++;
+    sum += data[i - 3] * ((i % 13) + 1);
+  }
+  return { drawn, sum };
+}
+
+function expectNear(actual: readonly number[] | null | undefined, expected: readonly number[], what: string) {
+  expect(actual, what).not.toBeNull();
+  for (let i = 0; i < 3; i++) expect(Math.abs(actual![i] - expected[i]), `${what}: [${actual}] vs [${expected}]`).toBeLessThanOrEqual(1e-9);
+}
+
+describe('<quatlab-hypersphere>', () => {
+  it('slerp mode: current is the projection of slerp(from, to, u) as u changes; antipodes are −from, −to', async () => {
+    const from = Quaternion.fromAxisAngle([1, 0, 0], 60, 'deg');
+    const to = Quaternion.fromAxisAngle([0, 1, 1], 150, 'deg');
+    const el = await widget({ from: 'axis 1 0 0 angle 60deg', to: 'axis 0 1 1 angle 150deg' });
+    expect(pixels(el).drawn, 'the S³ view is drawn').toBeGreaterThan(1000);
+    expect(pixels(el, 'canvas.body-view').drawn, 'the body is drawn').toBeGreaterThan(500);
+    const before = pixels(el).sum;
+    for (const u of [0, 0.1, 0.37, 0.5, 0.9, 1]) {
+      el.u = u;
+      expectNear(el.points!.current, stereographic(slerp(from, to, u)), `current at u = ${u}`);
+      expect(el.quaternion.equals(slerp(from, to, u), 1e-12), 'quaternion is slerp(from, to, u)').toBe(true);
+    }
+    await frames(3);
+    expect(pixels(el).sum, 'the view moves with u').not.toBe(before);
+    const p = el.points!;
+    expectNear(p.from, stereographic(from), 'from');
+    expectNear(p.to, stereographic(to), 'to');
+    expectNear(p.fromAntipode, stereographic(from.scale(-1)), '−from');
+    expectNear(p.toAntipode, stereographic(to.scale(-1)), '−to');
+    // A point and its antipode: p and −p/|p|² (inversion through the unit sphere, reflected).
+    const [x, y, z] = p.from!;
+    const r2 = x * x + y * y + z * z;
+    expectNear(p.fromAntipode, [-x / r2, -y / r2, -z / r2], 'the antipode is −p/|p|²');
+    expect(readout(el)).toContain('u = 1.00');
+    expect($(el, 'canvas.s3').getAttribute('aria-label'), 'described for screen readers').toMatch(/q₁ at \(.*\), q₂ at \(.*\).*same rotations/);
+    expect(alertText(el)).toBe('');
+  });
+
+  it('a non-unit end is normalized, and the note says so', async () => {
+    const el = await widget({ from: '2 0 0 0', to: '0 0 0 3' });
+    expect($(el, '.note').textContent).toMatch(/Not unit: ‖from‖ = 2, ‖to‖ = 3; normalized first/);
+    el.u = 0.5;
+    expectNear(el.points!.current, stereographic(slerp(Quaternion.identity(), Quaternion.fromWXYZ(0, 0, 0, 1), 0.5)), 'current');
+  });
+
+  it('left and right modes move the sphere and the circles by m = slerp(1, by, u)', async () => {
+    for (const mode of ['left', 'right']) {
+      const el = await widget({ mode, by: 'axis 1 0 0 angle 120deg', u: '0' });
+      const by = Quaternion.fromAxisAngle([1, 0, 0], 120, 'deg');
+      const start = pixels(el);
+      expect(start.drawn, `${mode}: drawn`).toBeGreaterThan(1000);
+      el.u = 0.7;
+      await frames(3);
+      expect(pixels(el).sum, `${mode}: the sphere moved`).not.toBe(start.sum);
+      expectNear(el.points!.current, stereographic(slerp(Quaternion.identity(), by, 0.7)), `${mode}: where 1 went`);
+      expect($(el, '.caption').textContent).toContain('4D rotation');
+      expect($(el, '.canvases').dataset.body, 'no body view').toBe('off');
+      el.remove();
+    }
+  });
+
+  it('double cover: q = −1 at 360° (at infinity), the same orientation as θ − 360° past it', async () => {
+    const el = await widget({ mode: 'double-cover', axis: '0 0 1', angle: '360deg' });
+    expect(readout(el)).toMatch(/θ = 360° · q = −1, at infinity/);
+    expect(el.points!.current, 'q = −1 is at infinity').toBeNull();
+    expect(el.quaternion.equals(Quaternion.fromWXYZ(-1, 0, 0, 0), 1e-12)).toBe(true);
+    expect(pixels(el).drawn).toBeGreaterThan(1000);
+    el.setAttribute('angle', '400deg');
+    expect(readout(el)).toContain('the same orientation as θ − 360° = 40°');
+    const q = Quaternion.fromAxisAngle([0, 0, 1], 400, 'deg');
+    expectNear(el.points!.current, stereographic(q), 'current at 400°');
+    expect(q.sameRotation(Quaternion.fromAxisAngle([0, 0, 1], 40, 'deg')), 'same rotation as 40°').toBe(true);
+    el.angle = Math.PI; // 180°: q = k, on the unit sphere
+    expectNear(el.points!.current, [0, 0, 1], 'θ = 180° projects to n');
+    expect(el.u).toBeCloseTo(0.25, 12);
+  });
+
+  it('plays to the end and pauses; Space on the view toggles; the slider is a user change', async () => {
+    const el = await widget({ u: '0.9' });
+    const events: HypersphereChangeDetail[] = [];
+    el.addEventListener('quatlab-change', (e) => events.push((e as CustomEvent<HypersphereChangeDetail>).detail));
+    el.play();
+    expect(el.playing).toBe(true);
+    await expect.poll(() => el.u, { timeout: 5000 }).toBe(1);
+    expect(el.playing, 'stops at the end').toBe(false);
+    expect(events, 'no event for the animation').toEqual([]);
+    $<HTMLCanvasElement>(el, 'canvas.s3').focus();
+    await userEvent.keyboard(' ');
+    expect(el.playing, 'Space plays').toBe(true);
+    await userEvent.keyboard(' ');
+    expect(el.playing, 'Space pauses').toBe(false);
+    const slider = $<HTMLInputElement>(el, 'input[type="range"]');
+    slider.value = '0.25';
+    slider.dispatchEvent(new Event('input', { bubbles: true }));
+    expect(el.u).toBe(0.25);
+    expect(events).toHaveLength(1);
+    expectNear(events[0].points.current, el.points!.current!, 'event detail');
+  });
+
+  it('stops while off-screen', async () => {
+    const spacer = document.createElement('div');
+    spacer.style.height = '3000px';
+    const el = await widget({}, spacer);
+    el.play();
+    await frames(5);
+    expect(el.playing, 'wanted').toBe(true);
+    expect(el.animating, 'but no frames off-screen').toBe(false);
+    expect(el.u).toBe(0);
+    el.scrollIntoView();
+    await expect.poll(() => el.animating, { timeout: 3000 }).toBe(true);
+    el.pause();
+  });
+
+  it('reports bad attributes inline and keeps working', async () => {
+    const el = await widget({ mode: 'spin', from: 'axis 0 0 0 angle 1', u: '2' });
+    const text = alertText(el);
+    expect(text).toContain('mode="spin"');
+    expect(text).toContain('from="axis 0 0 0 angle 1"');
+    expect(text).toContain('u="2"');
+    el.setAttribute('mode', 'double-cover');
+    el.setAttribute('angle', '900deg');
+    expect(alertText(el)).toContain('angle="900deg": θ must be from 0 to 720°');
+    expect(() => (el.u = 3)).toThrow(/OUT_OF_RANGE|closed interval/);
+    el.setAttribute('angle', '90deg');
+    expect(readout(el)).toContain('θ = 90°');
+  });
+
+  it('a page with every element has one WebGL context', async () => {
+    const before = contexts.length;
+    for (const tag of ['quatlab-rotation', 'quatlab-slerp', 'quatlab-exercise', 'quatlab-hypersphere']) {
+      document.body.append(document.createElement(tag));
+    }
+    const el = document.querySelector('quatlab-hypersphere')!;
+    await expect.poll(() => el.points, { timeout: 5000 }).toBeDefined();
+    await frames(3);
+    expect(contexts.length - before, 'no new context beyond the shared one').toBeLessThanOrEqual(1);
+    expect(contexts.length, 'one in all').toBe(1);
+  });
+});

@@ -1,0 +1,737 @@
+import * as THREE from 'three';
+import { QuatError, Quaternion, init, parseAngle, parseNumber, parseVector, slerp, stereographic, traceSlerp } from '../../index.js';
+import { check, core, results } from '../../core/wasm.js';
+import { Body, type BodyColors } from '../shared/body.js';
+import { FrameLoop } from '../shared/frame-loop.js';
+import { Numbers } from '../shared/math.js';
+import { webglAvailable } from '../shared/renderer.js';
+import { Stage, prefersReducedMotion, readPalette, textSprite } from '../shared/scene.js';
+import { shareControls, shareSheet } from '../shared/share.js';
+import { themeSheet } from '../shared/theme.js';
+import { parseOrientation } from '../slerp/orientation.js';
+import { Curve, type Side, projectMoved } from './curves.js';
+import { hypersphereCss } from './styles.js';
+
+type V3 = [number, number, number];
+
+/** What the S³ view and the body view hold. */
+interface Scene {
+  sphere: Curve;
+  /** The great circles 1–i, 1–j, 1–k. */
+  circles: Curve[];
+  short: Curve;
+  long: Curve;
+  /** q₁, q₂, q, −q₁, −q₂. */
+  marks: THREE.Object3D[];
+  /** 1, i, j, k. */
+  basis: THREE.Mesh[];
+  body: Body;
+}
+
+/** The modes of `<quatlab-hypersphere>`. */
+export type HypersphereMode = 'slerp' | 'left' | 'right' | 'double-cover';
+
+/** Projected points, `[x, y, z]`, or null where a point is −1 (at infinity). */
+export interface HyperspherePoints {
+  from: V3 | null;
+  to: V3 | null;
+  current: V3 | null;
+  fromAntipode: V3 | null;
+  toAntipode: V3 | null;
+}
+
+/** Detail of the `quatlab-change` event. */
+export interface HypersphereChangeDetail {
+  mode: HypersphereMode;
+  /** The current quaternion (see {@link QuatlabHypersphere.quaternion}). */
+  quaternion: Quaternion;
+  points: HyperspherePoints;
+}
+
+const ATTRIBUTES = ['mode', 'from', 'to', 'u', 'by', 'axis', 'angle'] as const;
+type Attribute = (typeof ATTRIBUTES)[number];
+const MODES: readonly HypersphereMode[] = ['slerp', 'left', 'right', 'double-cover'];
+
+const DEFAULTS = { from: '1 0 0 0', to: 'axis 0 0 1 angle 90deg', by: 'axis 0 0 1 angle 90deg' };
+const FOUR_PI = 4 * Math.PI;
+const DURATION_MS = { slerp: 4000, left: 4000, right: 4000, 'double-cover': 8000 };
+const CIRCLE_SAMPLES = 121;
+const SPHERE_LINES = 5; // meridians and parallels each
+const INFINITY_TOLERANCE = 1e-12;
+
+const CAPTIONS: Record<HypersphereMode, string> = {
+  slerp:
+    'Unit quaternions live on the 3-sphere S³ in ℝ⁴, shown here projected from −1: 1 is the origin, the unit sphere holds ' +
+    'the pure quaternions (i, j, k marked), −1 is at infinity; the lines along x, y, z are the great circles through 1 and ' +
+    'i, j, k. slerp moves q along the great circle through q₁ and q₂ (solid: the way it takes; dashed: the rest of the ' +
+    'circle). −q₁ and −q₂ are the same rotations as q₁ and q₂: each rotation is on S³ twice.',
+  left:
+    'Multiplying every point p of S³ on the left, p ↦ m p, with m going from 1 to the given unit quaternion: a rotation of ' +
+    'ℝ⁴ (a 4D rotation). It moves every point, 1 included, and turns the great circles 1–i, 1–j, 1–k into other great ' +
+    'circles. q p q⁻¹ is the composite of such a left multiplication (by q) and a right one (by q⁻¹).',
+  right:
+    'Multiplying every point p of S³ on the right, p ↦ p m, with m going from 1 to the given unit quaternion: another 4D ' +
+    'rotation, turning the other way. q p q⁻¹ composes a left multiplication by q with a right one by q⁻¹: together they ' +
+    'fix 1 and turn only the pure quaternions, the rotation of 3D space.',
+  'double-cover':
+    'As θ goes from 0 to 720°, q = (cos θ/2, sin θ/2 · n) goes once around a great circle of S³ (projected: the line along ' +
+    'n): through n at 180°, −1 (at infinity) at 360°, −n at 540° and back to 1. The body turns twice meanwhile: q and −q ' +
+    'are the same rotation, so each orientation is reached by two quaternions.',
+};
+
+const TEMPLATE = `
+<div class="layout" part="layout">
+  <div class="controls" part="controls">
+    <button type="button" class="play" part="play-button" aria-pressed="false">▶ Play</button>
+    <label class="t-label" for="t">u</label>
+    <input type="range" id="t" name="t" min="0" max="1" step="0.01" value="0" part="slider" />
+    <output class="t-value" for="t">0.00</output>
+  </div>
+  <p class="readout" part="readout"></p>
+  <p class="alert" role="alert" part="alert"></p>
+  <p class="note" part="note"></p>
+  <figure class="view" part="view">
+    <div class="canvases">
+      <canvas class="s3" tabindex="0" part="canvas" role="img"></canvas>
+      <canvas class="body-view" tabindex="0" part="body-canvas" role="img"></canvas>
+    </div>
+    <p class="no-webgl" hidden>The 3D view needs WebGL, which this browser does not offer. The readout above gives the same values.</p>
+    <figcaption>
+      <ul class="legend" part="legend">
+        <li><span class="swatch sphere"></span>unit sphere (pure quaternions)</li>
+        <li><span class="swatch x"></span><span class="swatch y"></span><span class="swatch z"></span>great circles 1–i, 1–j, 1–k</li>
+        <li data-key="ends"><span class="swatch ends"></span><span class="math">q₁, q₂</span></li>
+        <li data-key="current"><span class="swatch current"></span><span class="math">q</span></li>
+        <li data-key="antipode"><span class="swatch antipode"></span><span class="math">−q₁, −q₂</span>: the same rotations</li>
+        <li data-key="short"><span class="swatch short"></span>the arc slerp takes</li>
+        <li data-key="long"><span class="swatch long"></span>the rest of the great circle</li>
+      </ul>
+      <p class="caption" part="caption"></p>
+      <p class="hint">Drag, or focus a view and use the arrow keys, to turn it; Space plays and pauses.</p>
+    </figcaption>
+  </figure>
+</div>`;
+
+/**
+ * `<quatlab-hypersphere>`: where unit quaternions live. The 3-sphere S³ in ℝ⁴, drawn by
+ * stereographic projection from −1 (the core's `stereographic`), with slerp on it, left and
+ * right multiplication as 4D rotations, and the double cover of the rotations.
+ *
+ * Orientations (`from`, `to`, `by`) are written as for `<quatlab-slerp>`: `"w x y z"`,
+ * `"w + xi + yj + zk"`, `"axis 0 0 1 angle 90deg"` or `"euler 90deg 0 45deg"`; a non-unit
+ * quaternion is normalized first (a note says so).
+ *
+ * @attr mode - `"slerp"` (default), `"left"`, `"right"` or `"double-cover"`.
+ * @attr from - slerp mode: the start q₁. Default `1 0 0 0`.
+ * @attr to - slerp mode: the end q₂. Default `axis 0 0 1 angle 90deg`.
+ * @attr u - slerp, left and right modes: how far along, a number in [0, 1]. Default 0.
+ * @attr by - left and right modes: the unit quaternion m multiplies by (animated from 1 to it). Default `axis 0 0 1 angle 90deg`.
+ * @attr axis - double-cover mode: the rotation axis, three numbers. Default `0 0 1`.
+ * @attr angle - double-cover mode: θ with a unit (`"400deg"`; no unit: radians), 0 to 720°. Default 0.
+ *
+ * @prop mode - reflects the `mode` attribute.
+ * @prop u - how far along, in [0, 1] (in double-cover mode θ / 720°); setting it moves the view, no event.
+ * @prop angle - double-cover mode: θ in radians, 0 to 4π; setting it moves the view, no event.
+ * @prop quaternion - the current q (read-only): slerp(from, to, u), m(u) = slerp(1, by, u), or (cos θ/2, sin θ/2 · n).
+ * @prop points - `{ from, to, current, fromAntipode, toAntipode }` projected `[x, y, z]` (null at infinity, where
+ *   the point is −1 up to 1e-12), read-only; undefined until the core has loaded. In left and right modes `from`
+ *   is 1 and `to` is `by`, both moved.
+ * @prop playing - whether the animation is on (it pauses while off-screen or in a hidden tab).
+ * @prop animating - whether frames are being drawn right now (read-only).
+ *
+ * @method play() - starts the animation (from the start if at the end).
+ * @method pause() - stops it where it is.
+ *
+ * @event quatlab-change - on user changes only (the slider); detail `{ mode, quaternion, points }`.
+ *
+ * @csspart layout - the grid of the whole widget.
+ * @csspart controls - the row with Play, the slider and the share buttons.
+ * @csspart play-button - the Play / Pause button.
+ * @csspart slider - the u (or θ) slider.
+ * @csspart readout - the current values in words (θ, q, projected point).
+ * @csspart alert - the inline message about a bad attribute (`role="alert"`).
+ * @csspart note - notes (an input normalized, reduced motion).
+ * @csspart view - the figure with the two views and the legend.
+ * @csspart canvas - the view of projected S³.
+ * @csspart body-canvas - the view of the body in the orientation q (slerp and double-cover modes).
+ * @csspart legend - the colour key.
+ * @csspart caption - what the mode shows, in words.
+ * @csspart share - the "Copy link" / "Copy embed code" buttons.
+ *
+ * @cssproperty --quatlab-body-color - the body.
+ * @cssproperty --quatlab-antipode-color - the antipodes −q₁, −q₂.
+ * @cssproperty --quatlab-v-color - q₁ and q₂.
+ * @cssproperty --quatlab-r-color - the current q.
+ * @cssproperty --quatlab-arc-color - the great circle of slerp.
+ * @cssproperty --quatlab-axis-color - the sphere and the great circles through 1.
+ */
+export class QuatlabHypersphere extends HTMLElement {
+  static readonly observedAttributes = ATTRIBUTES;
+
+  readonly #root: ShadowRoot;
+  readonly #play: HTMLButtonElement;
+  readonly #slider: HTMLInputElement;
+  readonly #tOut: HTMLOutputElement;
+  readonly #readout: HTMLElement;
+  readonly #alert: HTMLElement;
+  readonly #note: HTMLElement;
+  readonly #canvas: HTMLCanvasElement;
+  readonly #bodyCanvas: HTMLCanvasElement;
+  readonly #loop: FrameLoop;
+  #stages: [Stage, Stage] | undefined;
+  #scene: Scene | undefined;
+
+  // The last good state; bad input never replaces it.
+  #mode: HypersphereMode = 'slerp';
+  #from = Quaternion.identity();
+  #to = Quaternion.identity();
+  #by = Quaternion.identity();
+  #axis: V3 = [0, 0, 1];
+  #u = 0;
+  #angle = 0;
+  #errors = new Map<string, string>();
+  #ready = false;
+  #current = Quaternion.identity();
+  readonly #point = new Float64Array(3);
+
+  constructor() {
+    super();
+    this.#root = this.attachShadow({ mode: 'open' });
+    this.#root.adoptedStyleSheets = [themeSheet(), hypersphereCss(), shareSheet()];
+    this.#root.innerHTML = TEMPLATE;
+    const $ = <T extends Element>(s: string) => this.#root.querySelector(s) as T;
+    this.#play = $('.play');
+    this.#slider = $('input[name="t"]');
+    this.#tOut = $('.t-value');
+    this.#readout = $('.readout');
+    this.#alert = $('.alert');
+    this.#note = $('.note');
+    this.#canvas = $('canvas.s3');
+    this.#bodyCanvas = $('canvas.body-view');
+    this.#loop = new FrameLoop(this, this.#tick, (onScreen) => {
+      for (const stage of this.#stages ?? []) {
+        stage.visible = onScreen;
+        if (onScreen) stage.render();
+      }
+    });
+    this.#play.addEventListener('click', () => (this.playing ? this.pause() : this.play()));
+    this.#slider.addEventListener('input', this.#onSlider);
+    this.#root.addEventListener('keydown', (e) => this.#onKey(e as KeyboardEvent), { capture: true });
+    $('.controls').append(shareControls(() => ({ tag: 'quatlab-hypersphere', attributes: this.#shareAttributes(), height: 1000 })));
+  }
+
+  connectedCallback(): void {
+    this.#loop.connect();
+    init().then(
+      () => {
+        if (!this.isConnected || this.#ready) return;
+        this.#ready = true;
+        for (const name of ATTRIBUTES) this.#readAttribute(name, this.getAttribute(name));
+        this.#setupStages();
+        this.#rebuild();
+      },
+      (error: unknown) => {
+        this.#errors.set('init', `The quatlab core failed to load: ${String(error)}`);
+        this.#showErrors();
+      },
+    );
+  }
+
+  disconnectedCallback(): void {
+    this.#loop.disconnect();
+    for (const stage of this.#stages ?? []) stage.dispose();
+    this.#stages = undefined;
+    this.#scene = undefined;
+    this.#ready = false;
+  }
+
+  attributeChangedCallback(name: Attribute, _old: string | null, value: string | null): void {
+    if (!this.#ready) return; // all are read at once when the core is ready
+    this.#readAttribute(name, value);
+    this.#showErrors();
+    if (name === 'u' || name === 'angle') this.#show();
+    else this.#rebuild();
+  }
+
+  // ---- public API ----
+
+  get mode(): HypersphereMode {
+    return this.#mode;
+  }
+
+  set mode(mode: HypersphereMode) {
+    this.setAttribute('mode', mode);
+  }
+
+  /** How far along, in [0, 1]; in double-cover mode θ / 720°. */
+  get u(): number {
+    return this.#mode === 'double-cover' ? this.#angle / FOUR_PI : this.#u;
+  }
+
+  set u(value: number) {
+    if (!(typeof value === 'number' && value >= 0 && value <= 1)) {
+      throw new QuatError('OUT_OF_RANGE', `u must be a number in the closed interval [0, 1], got ${String(value)}`);
+    }
+    if (this.#mode === 'double-cover') this.#angle = value * FOUR_PI;
+    else this.#u = value;
+    this.#show();
+  }
+
+  /** θ of double-cover mode, radians in [0, 4π]. */
+  get angle(): number {
+    return this.#angle;
+  }
+
+  set angle(value: number) {
+    if (!(typeof value === 'number' && value >= 0 && value <= FOUR_PI)) {
+      throw new QuatError('OUT_OF_RANGE', `angle must be a number of radians from 0 to 4π (720°), got ${String(value)}`);
+    }
+    this.#angle = value;
+    this.#show();
+  }
+
+  /** The current quaternion. */
+  get quaternion(): Quaternion {
+    return this.#current;
+  }
+
+  /** The projected points (null at infinity); undefined until the core has loaded. */
+  get points(): HyperspherePoints | undefined {
+    if (!this.#ready) return undefined;
+    const [from, to] = this.#ends();
+    const at = (q: Quaternion): V3 | null => {
+      if (q.equals(MINUS_ONE, INFINITY_TOLERANCE)) return null;
+      return stereographic(q);
+    };
+    return { from: at(from), to: at(to), current: at(this.#current), fromAntipode: at(from.scale(-1)), toAntipode: at(to.scale(-1)) };
+  }
+
+  get playing(): boolean {
+    return this.#loop.wanted;
+  }
+
+  set playing(on: boolean) {
+    if (on) this.play();
+    else this.pause();
+  }
+
+  get animating(): boolean {
+    return this.#loop.running;
+  }
+
+  play(): void {
+    if (this.u >= 1) this.#setT(0);
+    this.#loop.wanted = true;
+    this.#showPlaying();
+  }
+
+  pause(): void {
+    this.#loop.wanted = false;
+    this.#showPlaying();
+    this.#describe();
+  }
+
+  // ---- state ----
+
+  /** The two end points the view marks: q₁ and q₂, or 1 and m moved (left, right), or 1 and q(θ). */
+  #ends(): [Quaternion, Quaternion] {
+    switch (this.#mode) {
+      case 'slerp':
+        return [this.#from.normalize(), this.#to.normalize()];
+      case 'left':
+      case 'right':
+        return [this.#current, this.#mode === 'left' ? this.#current.mul(this.#by) : this.#by.mul(this.#current)];
+      case 'double-cover':
+        return [Quaternion.identity(), Quaternion.identity()];
+    }
+  }
+
+  #setT(t: number): void {
+    if (this.#mode === 'double-cover') this.#angle = t * FOUR_PI;
+    else this.#u = t;
+  }
+
+  #readAttribute(name: Attribute, value: string | null): void {
+    const key = `attr:${name}`;
+    this.#errors.delete(key);
+    try {
+      switch (name) {
+        case 'mode':
+          if (value !== null && !MODES.includes(value as HypersphereMode)) {
+            throw new QuatError('INVALID_ARGUMENT', `expected ${MODES.map((m) => `"${m}"`).join(', ')}`);
+          }
+          this.#mode = (value ?? 'slerp') as HypersphereMode;
+          break;
+        case 'from':
+          this.#from = parseOrientation(value ?? DEFAULTS.from);
+          break;
+        case 'to':
+          this.#to = parseOrientation(value ?? DEFAULTS.to);
+          break;
+        case 'by':
+          this.#by = parseOrientation(value ?? DEFAULTS.by).normalize();
+          break;
+        case 'u': {
+          const u = value === null ? 0 : parseNumber(value);
+          if (!(u >= 0 && u <= 1)) throw new QuatError('OUT_OF_RANGE', 'u must be in the closed interval [0, 1]');
+          this.#u = u;
+          break;
+        }
+        case 'axis': {
+          const axis = value === null ? ([0, 0, 1] as V3) : parseVector(value);
+          Quaternion.fromAxisAngle(axis, 0); // the core rejects a zero axis
+          this.#axis = axis;
+          break;
+        }
+        case 'angle': {
+          const radians = value === null ? 0 : parseAngle(value).radians;
+          if (!(radians >= 0 && radians <= FOUR_PI + 1e-12)) throw new QuatError('OUT_OF_RANGE', 'θ must be from 0 to 720°');
+          this.#angle = Math.min(radians, FOUR_PI);
+          break;
+        }
+      }
+    } catch (error) {
+      this.#errors.set(key, `${name}="${value ?? ''}": ${error instanceof Error ? error.message : String(error)}`);
+    }
+  }
+
+  #showErrors(): void {
+    this.#alert.textContent = [...this.#errors.values()].join(' · ');
+  }
+
+  #shareAttributes(): Record<string, string | null> {
+    const attr = (name: Attribute) => this.getAttribute(name);
+    const dc = this.#mode === 'double-cover';
+    return {
+      mode: attr('mode'),
+      from: attr('from'),
+      to: attr('to'),
+      by: attr('by'),
+      axis: attr('axis'),
+      u: dc ? null : String(this.#u),
+      angle: dc ? `${Number(((this.#angle * 180) / Math.PI).toFixed(6))}deg` : null,
+    };
+  }
+
+  // ---- user input ----
+
+  #onSlider = () => {
+    this.pause();
+    const v = this.#slider.valueAsNumber;
+    this.#setT(this.#mode === 'double-cover' ? v / 720 : v);
+    this.#show();
+    this.#describe();
+    this.dispatchEvent(
+      new CustomEvent<HypersphereChangeDetail>('quatlab-change', {
+        bubbles: true,
+        composed: true,
+        detail: { mode: this.#mode, quaternion: this.#current, points: this.points! },
+      }),
+    );
+  };
+
+  #onKey = (event: KeyboardEvent) => {
+    if (event.key !== ' ' || (event.target !== this.#canvas && event.target !== this.#bodyCanvas)) return;
+    event.preventDefault();
+    if (this.playing) this.pause();
+    else this.play();
+  };
+
+  #showPlaying(): void {
+    const on = this.#loop.wanted;
+    this.#play.setAttribute('aria-pressed', String(on));
+    this.#play.textContent = on ? '❚❚ Pause' : '▶ Play';
+  }
+
+  #tick = (ms: number): void => {
+    const t = Math.min(1, this.u + ms / DURATION_MS[this.#mode]);
+    this.#setT(t);
+    if (t >= 1) {
+      this.#loop.wanted = false;
+      this.#showPlaying();
+    }
+    this.#show();
+    if (t >= 1) this.#describe();
+  };
+
+  // ---- drawing ----
+
+  #colors(): { palette: ReturnType<typeof readPalette>; body: BodyColors; antipode: string } {
+    const palette = readPalette(this);
+    const style = getComputedStyle(this);
+    const read = (name: string, fallback: string) => style.getPropertyValue(name).trim() || fallback;
+    return {
+      palette,
+      body: { body: read('--quatlab-body-color', '#888888'), x: palette.x, y: palette.y, z: palette.z },
+      antipode: read('--quatlab-antipode-color', '#c2185b'),
+    };
+  }
+
+  #setupStages(): void {
+    if (!webglAvailable()) {
+      (this.#root.querySelector('.no-webgl') as HTMLElement).hidden = false;
+      this.#canvas.hidden = this.#bodyCanvas.hidden = true;
+      return;
+    }
+    const { palette, body, antipode } = this.#colors();
+    const s3 = new Stage(this.#canvas);
+    const bodyStage = new Stage(this.#bodyCanvas);
+    bodyStage.camera.position.setLength(4.2);
+    const dot = (color: string, radius: number) =>
+      new THREE.Mesh(new THREE.SphereGeometry(radius, 14, 10), new THREE.MeshBasicMaterial({ color: new THREE.Color(color) }));
+    const ring = (color: string) => {
+      const mesh = new THREE.Mesh(new THREE.SphereGeometry(0.075, 12, 8), new THREE.MeshBasicMaterial({ color: new THREE.Color(color), wireframe: true }));
+      return mesh;
+    };
+    // Marks: q₁, q₂, q, −q₁, −q₂, each with its label.
+    const marks: THREE.Object3D[] = [dot(palette.v, 0.06), dot(palette.v, 0.06), dot(palette.r, 0.075), ring(antipode), ring(antipode)];
+    ['q₁', 'q₂', 'q', '−q₁', '−q₂'].forEach((name, i) => {
+      const label = textSprite(name, i >= 3 ? antipode : palette.label, 0.26);
+      label.position.set(0.18, 0, 0.14);
+      marks[i].add(label);
+    });
+    // 1, i, j, k: moved with the sphere in left and right modes.
+    const basis = ['1', 'i', 'j', 'k'].map((name) => {
+      const mesh = dot(palette.axis, 0.045);
+      const label = textSprite(name, palette.label, 0.24);
+      label.position.set(0.14, 0, 0.12);
+      mesh.add(label);
+      return mesh;
+    });
+    const scene = {
+      sphere: new Curve(palette.axis, SPHERE_LINES * 2 * CIRCLE_SAMPLES),
+      circles: [palette.x, palette.y, palette.z].map((c) => new Curve(c, CIRCLE_SAMPLES)),
+      short: new Curve(palette.arc, CIRCLE_SAMPLES),
+      long: new Curve(palette.arc, 3 * CIRCLE_SAMPLES, true),
+      marks,
+      basis,
+      body: new Body(body),
+    };
+    (scene.sphere.object.material as THREE.LineBasicMaterial).opacity = 0.45;
+    s3.camera.position.setLength(8.5); // the lines run out to the projection's far points
+    s3.scene.add(scene.sphere.object, ...scene.circles.map((c) => c.object), scene.short.object, scene.long.object, ...marks, ...basis);
+    bodyStage.scene.add(scene.body.object);
+    this.#setFixedCurves(scene);
+    const visible = this.#loop.onScreen || this.#isOnScreen();
+    s3.visible = bodyStage.visible = visible;
+    this.#stages = [s3, bodyStage];
+    this.#scene = scene;
+  }
+
+  #isOnScreen(): boolean {
+    const r = this.getBoundingClientRect();
+    return r.bottom > 0 && r.top < innerHeight && r.width > 0;
+  }
+
+  /** The unit sphere of pure quaternions and the great circles 1–i, 1–j, 1–k, as samples (once). */
+  #setFixedCurves(scene: Scene): void {
+    const around = (axis: V3, turns: number, start: Quaternion | undefined, out: Float64Array, offset: number) => {
+      for (let k = 0; k < CIRCLE_SAMPLES; k++) {
+        const turn = Quaternion.fromAxisAngle(axis, (turns * 2 * Math.PI * k) / (CIRCLE_SAMPLES - 1));
+        // A point of a great circle through 1: (cos s, sin s · axis); else `start` turned about the axis.
+        const q = start ? Quaternion.fromScalarVector(0, turn.rotate([start.x, start.y, start.z])) : turn;
+        out.set(q.toArray('wxyz'), offset + 4 * k);
+      }
+    };
+    ([[1, 0, 0], [0, 1, 0], [0, 0, 1]] as V3[]).forEach((e, i) => {
+      const circle = new Float64Array(CIRCLE_SAMPLES * 4);
+      // Angle 4π: the quaternion angle s = θ/2 goes once around the circle.
+      around(e, 2, undefined, circle, 0);
+      scene.circles[i].setSamples(circle);
+    });
+    // Meridians (half circles from the pole, turned about z) and parallels (circles about z).
+    const sphere = new Float64Array(SPHERE_LINES * 2 * CIRCLE_SAMPLES * 4);
+    const sphereBreaks = new Uint8Array(SPHERE_LINES * 2 * CIRCLE_SAMPLES);
+    for (let i = 0; i < SPHERE_LINES; i++) {
+      const meridianStart = Quaternion.fromAxisAngle([0, 0, 1], (Math.PI * i) / SPHERE_LINES).rotate([1, 0, 0]);
+      around([-meridianStart[1], meridianStart[0], 0], 1, Quaternion.fromWXYZ(0, 0, 0, 1), sphere, i * CIRCLE_SAMPLES * 4);
+      const parallelStart = Quaternion.fromAxisAngle([0, 1, 0], (Math.PI * (i + 1)) / (SPHERE_LINES + 1)).rotate([0, 0, 1]);
+      around([0, 0, 1], 1, Quaternion.fromWXYZ(0, ...parallelStart), sphere, (SPHERE_LINES + i) * CIRCLE_SAMPLES * 4);
+    }
+    for (let i = 1; i <= 2 * SPHERE_LINES; i++) sphereBreaks[i * CIRCLE_SAMPLES - 1] = 1;
+    scene.sphere.setSamples(sphere, sphereBreaks);
+  }
+
+  /** Recomputes what does not depend on u: the great circle of slerp, the notes, the legend. */
+  #rebuild(): void {
+    if (!this.#ready) return;
+    this.#showErrors();
+    const mode = this.#mode;
+    const notes: string[] = [];
+    if (mode === 'slerp') {
+      const off = ([['from', this.#from], ['to', this.#to]] as const).filter(([, q]) => !q.isUnit());
+      if (off.length) notes.push(`Not unit: ${off.map(([n, q]) => `‖${n}‖ = ${Number(q.norm().toPrecision(8))}`).join(', ')}; normalized first (the rotation is the same).`);
+    }
+    if (mode === 'double-cover' && this.hasAttribute('u')) notes.push('In double-cover mode the angle attribute sets θ; u is not used.');
+    this.#note.textContent = notes.join(' ');
+    const legend = (key: string) => this.#root.querySelector(`[data-key="${key}"]`) as HTMLElement;
+    for (const key of ['ends', 'antipode', 'short', 'long']) legend(key).hidden = mode !== 'slerp';
+    legend('current').lastElementChild!.textContent = mode === 'left' || mode === 'right' ? 'm = m·1, where 1 goes' : 'q';
+    (this.#root.querySelector('.caption') as HTMLElement).textContent = CAPTIONS[mode];
+    (this.#root.querySelector('.canvases') as HTMLElement).dataset.body = mode === 'left' || mode === 'right' ? 'off' : 'on';
+    const dc = mode === 'double-cover';
+    this.#slider.max = dc ? '720' : '1';
+    this.#slider.step = dc ? '1' : '0.01';
+    this.#slider.setAttribute('aria-label', dc ? 'θ, the angle turned, in degrees' : mode === 'slerp' ? 'u, the fraction of the way from q₁ to q₂' : 'u, how far m has gone from 1 to the given quaternion');
+    (this.#root.querySelector('.t-label') as HTMLElement).textContent = dc ? 'θ' : 'u';
+    const scene = this.#scene;
+    if (scene) {
+      scene.short.object.visible = scene.long.object.visible = mode === 'slerp' || dc;
+      if (mode === 'slerp') this.#setSlerpCircle(scene);
+      if (dc) this.#setDoubleCoverCircle(scene);
+      for (const mark of scene.marks.slice(0, 2).concat(scene.marks.slice(3))) mark.visible = mode === 'slerp';
+    }
+    this.#show();
+    this.#describe();
+  }
+
+  /** The great circle through q₁ and q₂: the arc slerp takes (solid) and the rest (dashed). */
+  #setSlerpCircle(scene: Scene): void {
+    let trace;
+    try {
+      trace = traceSlerp(this.#from, this.#to, 0);
+    } catch {
+      return; // reported by #show
+    }
+    const a = Quaternion.fromWXYZ(trace.fromUnit.w, trace.fromUnit.x, trace.fromUnit.y, trace.fromUnit.z);
+    const b = Quaternion.fromWXYZ(trace.toUsed.w, trace.toUsed.x, trace.toUsed.y, trace.toUsed.z);
+    // q₁ = ±q₂: every great circle through q₁ passes q₂; none is drawn.
+    const degenerate = trace.method !== 'slerp';
+    scene.short.object.visible = scene.long.object.visible = !degenerate;
+    if (degenerate) return;
+    const arc = (x: Quaternion, y: Quaternion, out: Float64Array, offset: number) => {
+      for (let k = 0; k < CIRCLE_SAMPLES; k++) out.set(slerp(x, y, k / (CIRCLE_SAMPLES - 1), { shortest: false }).toArray('wxyz'), offset + 4 * k);
+    };
+    const short = new Float64Array(CIRCLE_SAMPLES * 4);
+    arc(a, b, short, 0);
+    scene.short.setSamples(short);
+    // b → −a → −b → a: three arcs of the raw formula, each less than half the circle.
+    const long = new Float64Array(3 * CIRCLE_SAMPLES * 4);
+    const [na, nb] = [a.scale(-1), b.scale(-1)];
+    arc(b, na, long, 0);
+    arc(na, nb, long, CIRCLE_SAMPLES * 4);
+    arc(nb, a, long, 2 * CIRCLE_SAMPLES * 4);
+    scene.long.setSamples(long);
+    scene.short.update(Quaternion.identity(), 'none');
+    scene.long.update(Quaternion.identity(), 'none');
+  }
+
+  /** Double cover: the great circle of the rotations about n (projected: the line along n). */
+  #setDoubleCoverCircle(scene: Scene): void {
+    const samples = new Float64Array(CIRCLE_SAMPLES * 4);
+    for (let k = 0; k < CIRCLE_SAMPLES; k++) samples.set(Quaternion.fromAxisAngle(this.#axis, (FOUR_PI * k) / (CIRCLE_SAMPLES - 1)).toArray('wxyz'), 4 * k);
+    scene.short.setSamples(samples);
+    scene.short.update(Quaternion.identity(), 'none');
+    scene.long.object.visible = false;
+  }
+
+  /** Shows the current parameter: q, the moved sphere and circles, the marks, the body, the readout. */
+  #show(): void {
+    if (!this.#ready) return;
+    const mode = this.#mode;
+    const wasm = core();
+    const r = results();
+    let status: number;
+    if (mode === 'slerp') {
+      const [a, b] = [this.#from, this.#to];
+      status = wasm.q_slerp(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z, this.#u, 1);
+    } else if (mode === 'double-cover') {
+      status = wasm.q_from_axis_angle(this.#axis[0], this.#axis[1], this.#axis[2], this.#angle);
+    } else {
+      const m = this.#by;
+      status = wasm.q_slerp(1, 0, 0, 0, m.w, m.x, m.y, m.z, this.#u, 1);
+    }
+    try {
+      check(status);
+    } catch (error) {
+      this.#errors.set('compute', error instanceof Error ? error.message : String(error));
+      this.#showErrors();
+      return;
+    }
+    const q = r[0] === this.#current.w && r[1] === this.#current.x && r[2] === this.#current.y && r[3] === this.#current.z
+      ? this.#current
+      : new Quaternion(r[0], r[1], r[2], r[3]);
+    this.#current = q;
+    const scene = this.#scene;
+    if (scene) {
+      const side: Side = mode === 'left' ? 'left' : mode === 'right' ? 'right' : 'none';
+      const m = side === 'none' ? IDENTITY : q;
+      scene.sphere.update(m, side);
+      for (const circle of scene.circles) circle.update(m, side);
+      const basis = [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]];
+      scene.basis.forEach((mesh, i) => this.#place(mesh, m, side, basis[i]));
+      this.#place(scene.marks[2], IDENTITY, 'none', [q.w, q.x, q.y, q.z]);
+      if (mode === 'slerp') {
+        const [a, b] = [this.#from.normalize(), this.#to.normalize()];
+        this.#place(scene.marks[0], IDENTITY, 'none', [a.w, a.x, a.y, a.z]);
+        this.#place(scene.marks[1], IDENTITY, 'none', [b.w, b.x, b.y, b.z]);
+        this.#place(scene.marks[3], IDENTITY, 'none', [-a.w, -a.x, -a.y, -a.z]);
+        this.#place(scene.marks[4], IDENTITY, 'none', [-b.w, -b.x, -b.y, -b.z]);
+      }
+      scene.body.setQuaternion(q.w, q.x, q.y, q.z);
+      for (const stage of this.#stages ?? []) stage.render();
+    }
+    const dc = mode === 'double-cover';
+    const degrees = (this.#angle * 180) / Math.PI;
+    this.#slider.valueAsNumber = dc ? degrees : this.#u;
+    this.#tOut.value = dc ? `${degrees.toFixed(0)}°` : this.#u.toFixed(2);
+    this.#showReadout(q, degrees);
+  }
+
+  /** Puts a marker at the projection of (w, x, y, z) moved by m; hidden at infinity. */
+  #place(mesh: THREE.Object3D, m: Quaternion, side: Side, [w, x, y, z]: number[]): void {
+    const p = this.#point;
+    mesh.visible = projectMoved(m, side, w, x, y, z, p, 0);
+    if (mesh.visible) mesh.position.set(p[0], p[1], p[2]);
+  }
+
+  #readoutText = '';
+
+  #showReadout(q: Quaternion, degrees: number): void {
+    const n = READOUT;
+    const quat = n.quat(q).replace(/-/g, '−');
+    const wasm = core();
+    const infinite = q.equals(MINUS_ONE, INFINITY_TOLERANCE) || wasm.q_stereographic(q.w, q.x, q.y, q.z) !== 0;
+    const r = results();
+    const where = infinite ? 'at infinity' : `projected to (${[r[0], r[1], r[2]].map((c) => n.num(c).replace('-', '−')).join(', ')})`;
+    let text: string;
+    switch (this.#mode) {
+      case 'slerp':
+        text = `u = ${this.#u.toFixed(2)} · q = slerp(q₁, q₂, u) = ${quat}, ${where}`;
+        break;
+      case 'left':
+      case 'right':
+        text = `u = ${this.#u.toFixed(2)} · m = ${quat}: p ↦ ${this.#mode === 'left' ? 'm p' : 'p m'} takes 1 to m, ${where}`;
+        break;
+      case 'double-cover': {
+        const past = degrees > 360 + 1e-9 ? ` · the same orientation as θ − 360° = ${n.num(degrees - 360)}°, with −q` : '';
+        const at = infinite ? ', at infinity: the body is back where it started, but q is not 1' : `, ${where}`;
+        text = `θ = ${n.num(degrees)}° · q = ${infinite ? '−1' : quat}${at}${past}`;
+        break;
+      }
+    }
+    if (text !== this.#readoutText) this.#readout.textContent = this.#readoutText = text;
+  }
+
+  /** The view in words, for screen readers (the canvases are images to them); not per frame. */
+  #describe(): void {
+    if (!this.#ready) return;
+    const p = this.points!;
+    const n = new Numbers(3, 'hamilton');
+    const at = (v: V3 | null) => (v ? `(${v.map((c) => n.num(c).replace('-', '−')).join(', ')})` : 'infinity');
+    const base = 'Unit quaternions (S³) projected from −1: 1 at the origin, the pure unit quaternions on the unit sphere, −1 at infinity.';
+    const text: Record<HypersphereMode, string> = {
+      slerp: `${base} q₁ at ${at(p.from)}, q₂ at ${at(p.to)}, q = slerp(q₁, q₂, ${this.#u.toFixed(2)}) at ${at(p.current)} on their great circle; −q₁ at ${at(p.fromAntipode)} and −q₂ at ${at(p.toAntipode)} are the same rotations.`,
+      left: `${base} Every point p moved to m p, m at ${at(p.current)}: the sphere and the circles through 1 and i, j, k move with it.`,
+      right: `${base} Every point p moved to p m, m at ${at(p.current)}: the sphere and the circles through 1 and i, j, k move with it.`,
+      'double-cover': `${base} ${this.#readoutText}.`,
+    };
+    this.#canvas.setAttribute('aria-label', text[this.#mode]);
+    const q = this.#current;
+    this.#bodyCanvas.setAttribute('aria-label', `The body in the orientation q = ${n.quat(q).replace(/-/g, '−')}.`);
+  }
+}
+
+const IDENTITY = Quaternion.identity();
+const MINUS_ONE = new Quaternion(-1, 0, 0, 0);
+const READOUT = new Numbers(4, 'hamilton');
