@@ -176,7 +176,7 @@ describe('site structure', () => {
         expect(tags, `${page} refers to ${m[1]}`).toContain(m[1]);
       }
     }
-  });
+  }, 30_000); // builds a TypeScript program of every element: seconds on a busy machine
 
   it.runIf(existsSync(join(root, 'dist-site/index.html')))('npm run build built every page into dist-site/, with the navigation and the references filled in', () => {
     for (const page of pages) {
