@@ -9,14 +9,16 @@ import {
   checkAnswer,
   explain,
   generateExercise,
-  init,
   previewAnswer,
   randomSeed,
 } from '../../index.js';
 import { renderSteps } from '../rotation/steps.js';
-import { Numbers, adoptMathStyles, tex } from '../shared/math.js';
-import { shareControls, shareSheet } from '../shared/share.js';
-import { themeSheet } from '../shared/theme.js';
+import { tooLong } from '../shared/attributes.js';
+import { QuatlabElement, messageOf } from '../shared/quatlab-element.js';
+import { shareControls } from '../shared/share.js';
+import { Numbers, tex } from '../shared/tex.js';
+import { postToParent, readTargetOrigin } from './parent.js';
+import { ProgressStore } from './progress.js';
 import { hints, rotationDerivation, solutionSteps } from './solution.js';
 import { exerciseCss } from './styles.js';
 
@@ -41,7 +43,7 @@ export interface ExerciseAnswerDetail {
 /** What {@link QuatlabExercise.submit} returns. */
 export type SubmitResult = Pick<CheckResult, 'correct' | 'score' | 'diagnosis' | 'parseError'> & Partial<Pick<CheckResult, 'diagnoses' | 'remarks'>>;
 
-const ATTRIBUTES = ['type', 'seed', 'level', 'mode', 'storage-key'] as const;
+const ATTRIBUTES = ['type', 'seed', 'level', 'mode', 'storage-key', 'target-origin'] as const;
 type Attribute = (typeof ATTRIBUTES)[number];
 
 // The embed iframe's height: the problem (380–460 px tall at 400 px wide, measured) with room
@@ -85,13 +87,6 @@ const TEMPLATE = `
   </section>
 </div>`;
 
-interface Progress {
-  seed: number;
-  attempts: number;
-  correct: boolean;
-  score: number;
-}
-
 /**
  * `<quatlab-exercise>`: a randomized, auto-checked exercise that names the mistake.
  *
@@ -101,27 +96,28 @@ interface Progress {
  *   random one is drawn (and shown, so that a teacher can reproduce it).
  * @attr level - difficulty 1, 2 or 3. Default 1.
  * @attr mode - `final` (default) or, for rotate-vector, `steps` (q p first, then the result).
- * @attr storage-key - when set, progress (attempts, solved, the seed drawn) is kept in localStorage under it.
+ * @attr storage-key - when set, progress (attempts, solved, the seed drawn) is kept in localStorage, in the item
+ *   `quatlab:<storage-key>`; an item there that quatlab did not write is left alone (and progress not saved).
+ * @attr target-origin - inside an iframe, the origin the answers are posted to: `*` (default: any parent) or
+ *   the course page's, e.g. `https://lms.example`, so that no other page framing the exercise receives them.
  *
  * @prop exercise - the problem as data (see `generateExercise`), undefined until the core is loaded.
  * @method submit(answer) - checks a text (or one per part) as if typed and submitted; returns
  *   `{ correct, score, diagnoses, diagnosis?, remarks, parseError? }` (no diagnoses or remarks with a parse error).
  *
  * @event quatlab-answer - after each checked answer; detail `{ type, seed, level, mode, correct, score, attempts, diagnoses, diagnosis?, remarks }`.
- *   Inside an iframe the same detail is posted to the parent: `{ source: 'quatlab', type: 'quatlab-answer', detail }`.
+ *   Inside an iframe the same detail is posted to the parent (to `target-origin`): `{ source: 'quatlab', type: 'quatlab-answer', detail }`.
  *
  * @csspart exercise, title, meta, alert, question, given, form, input, preview, check, hint-button, solution-button,
  *   new-button, feedback, hints, solution, steps, step
  * @csspart share - the "Copy link" / "Copy embed code" buttons at the foot: the link opens embed.html with this
- *   problem (type, seed, level, mode, and storage-key if set), never the answer typed in.
+ *   problem (type, seed, level, mode, and storage-key and target-origin if set), never the answer typed in.
  * @cssproperty --quatlab-bg, --quatlab-fg, --quatlab-accent, --quatlab-error, --quatlab-panel, --quatlab-border (see the theme)
  */
-export class QuatlabExercise extends HTMLElement {
+export class QuatlabExercise extends QuatlabElement<{ 'quatlab-answer': ExerciseAnswerDetail }> {
   static readonly observedAttributes = ATTRIBUTES;
 
-  readonly #root: ShadowRoot;
   readonly #form: HTMLFormElement;
-  readonly #alert: HTMLElement;
   readonly #parts: HTMLElement;
   readonly #feedback: HTMLElement;
   readonly #hints: HTMLOListElement;
@@ -132,32 +128,29 @@ export class QuatlabExercise extends HTMLElement {
   #attempts = 0;
   #hintCount = 0;
   #last: CheckResult | undefined;
-  #ready = false;
+  // The attributes the problem shown was made from: a reconnection with the same ones keeps it.
+  #loadedFrom: string | undefined;
+  /** Where answers are posted; undefined while `target-origin` is not valid (then they are not posted). */
+  #targetOrigin: string | undefined = '*';
 
   constructor() {
-    super();
-    this.#root = this.attachShadow({ mode: 'open' });
-    this.#root.adoptedStyleSheets = [themeSheet(), exerciseCss(), shareSheet()];
-    adoptMathStyles(this.#root);
-    this.#root.innerHTML = TEMPLATE;
-    const $ = <T extends Element>(s: string) => this.#root.querySelector(s) as T;
-    this.#form = $('form');
-    this.#alert = $('.alert');
-    this.#parts = $('.parts');
-    this.#feedback = $('.feedback');
-    this.#hints = $('.hints');
-    this.#solution = $('.solution');
-    this.#steps = $('.steps');
+    super(TEMPLATE, exerciseCss());
+    this.#form = this.$('form');
+    this.#parts = this.$('.parts');
+    this.#feedback = this.$('.feedback');
+    this.#hints = this.$('.hints');
+    this.#solution = this.$('.solution');
+    this.#steps = this.$('.steps');
     this.#form.addEventListener('submit', (e) => {
       e.preventDefault();
       this.#check();
     });
     this.#form.addEventListener('input', (e) => this.#preview(e.target as HTMLInputElement));
-    $('.hint').addEventListener('click', () => this.#nextHint());
-    $('.show').addEventListener('click', () => this.#toggleSolution());
-    $('.new').addEventListener('click', () => this.#newProblem());
+    this.$('.hint').addEventListener('click', () => this.#nextHint());
+    this.$('.show').addEventListener('click', () => this.#toggleSolution());
+    this.$('.new').addEventListener('click', () => this.#newProblem());
     // Outside the form: Enter in the fallback text field must not check the answer.
-    $('.exercise').append(shareControls(() => ({ tag: 'quatlab-exercise', attributes: this.#shareAttributes(), height: EMBED_HEIGHT })));
+    this.$('.exercise').append(shareControls(() => ({ tag: 'quatlab-exercise', attributes: this.#shareAttributes(), height: EMBED_HEIGHT })));
   }
 
   /**
@@ -174,26 +167,22 @@ export class QuatlabExercise extends HTMLElement {
       level: String(ex.level),
       mode: ex.mode === 'final' ? null : ex.mode,
       'storage-key': attr('storage-key'),
+      'target-origin': attr('target-origin'),
     };
   }
 
-  connectedCallback(): void {
-    init().then(
-      () => {
-        if (!this.isConnected || this.#ready) return;
-        this.#ready = true;
-        this.#load();
-      },
-      (error: unknown) => {
-        this.#alert.textContent = `The quatlab core failed to load: ${String(error)}`;
-      },
-    );
+  protected setUp(): void {
+    if (this.#loadedFrom !== this.#attributeText()) this.#load(); // else the problem shown stays
   }
 
-  attributeChangedCallback(name: Attribute, old: string | null, value: string | null): void {
-    if (!this.#ready || old === value) return;
+  protected attributeChanged(name: Attribute, old: string | null, value: string | null): void {
+    if (old === value) return;
     if (name === 'seed') this.#drawnSeed = undefined;
     this.#load();
+  }
+
+  #attributeText(): string {
+    return JSON.stringify(ATTRIBUTES.map((name) => this.getAttribute(name)));
   }
 
   /** The problem as data (undefined until the core is loaded, or when `type` is not valid). */
@@ -232,7 +221,7 @@ export class QuatlabExercise extends HTMLElement {
       this.#preview(input);
     });
     const r = this.#check();
-    if (!r) return { correct: false, score: 0, parseError: { part: 0, message: this.#alert.textContent || 'no exercise', position: undefined } };
+    if (!r) return { correct: false, score: 0, parseError: { part: 0, message: this.errorText || 'no exercise', position: undefined } };
     const { correct, score, diagnosis, diagnoses, remarks, parseError } = r;
     return { correct, score, ...(parseError ? { parseError } : { diagnoses, remarks }), ...(diagnosis ? { diagnosis } : {}) };
   }
@@ -243,8 +232,18 @@ export class QuatlabExercise extends HTMLElement {
 
   /** Reads the attributes, reports bad ones, and shows the problem. */
   #load(): void {
-    const errors: string[] = [];
-    const attr = (name: Attribute) => this.getAttribute(name);
+    this.#loadedFrom = this.#attributeText();
+    const errors = ATTRIBUTES.flatMap((name) => tooLong(name, this.getAttribute(name)) ?? []);
+    // A value too long is not read: as if absent.
+    const attr = (name: Attribute) => (tooLong(name, this.getAttribute(name)) ? null : this.getAttribute(name));
+    try {
+      this.#targetOrigin = readTargetOrigin(attr('target-origin'));
+    } catch (error) {
+      this.#targetOrigin = undefined;
+      errors.push((error as Error).message);
+    }
+    const storageProblem = this.#storage()?.problem();
+    if (storageProblem) errors.push(`storage-key="${attr('storage-key')}": ${storageProblem}`);
     let type = (attr('type') ?? 'rotate-vector').trim() as ExerciseType;
     if (!EXERCISE_TYPES.includes(type)) {
       errors.push(`type="${attr('type')}": expected one of ${EXERCISE_TYPES.join(', ')}`);
@@ -275,11 +274,12 @@ export class QuatlabExercise extends HTMLElement {
       seed = this.#drawnSeed ?? stored?.seed ?? randomSeed();
       this.#drawnSeed = seed;
     }
-    this.#alert.textContent = errors.join(' · ');
+    this.clearErrors('');
+    errors.forEach((message, k) => this.setError(`attr:${k}`, message));
     try {
       this.#exercise = generateExercise(type, { seed, level, mode });
     } catch (error) {
-      this.#alert.textContent = [...errors, error instanceof Error ? error.message : String(error)].join(' · ');
+      this.setError('compute', messageOf(error));
       this.#exercise = undefined;
       return;
     }
@@ -291,7 +291,7 @@ export class QuatlabExercise extends HTMLElement {
   #render(solvedBefore = false): void {
     const ex = this.#exercise;
     if (!ex) return;
-    const $ = (s: string) => this.#root.querySelector(s) as HTMLElement;
+    const $ = (s: string) => this.$(s);
     $('h3').textContent = TITLES[ex.type];
     $('.meta').textContent = `level ${ex.level} · seed ${ex.seed}${this.#attempts ? ` · ${this.#attempts} attempt${this.#attempts === 1 ? '' : 's'}` : ''}`;
     $('.question').textContent = ex.prompt.text;
@@ -328,7 +328,7 @@ export class QuatlabExercise extends HTMLElement {
     );
     this.#hintCount = 0;
     this.#hints.replaceChildren();
-    (this.#root.querySelector('.hint') as HTMLButtonElement).disabled = false;
+    this.$<HTMLButtonElement>('.hint').disabled = false;
     this.#last = undefined;
     this.#feedback.className = 'feedback';
     this.#feedback.textContent = solvedBefore ? 'You solved this one before.' : '';
@@ -389,7 +389,7 @@ export class QuatlabExercise extends HTMLElement {
       if (!r.diagnosis) this.#feedback.append(document.createTextNode('Compare with the hints, or show the solution.'));
     }
     this.#feedback.append(...this.#explanations(ex, r));
-    const meta = this.#root.querySelector('.meta') as HTMLElement;
+    const meta = this.$('.meta');
     meta.textContent = `level ${ex.level} · seed ${ex.seed} · ${this.#attempts} attempt${this.#attempts === 1 ? '' : 's'}`;
     if (r.correct || !this.#solution.hidden) this.#showSolution(true);
     this.#save(r);
@@ -405,10 +405,8 @@ export class QuatlabExercise extends HTMLElement {
       ...(r.diagnosis ? { diagnosis: r.diagnosis } : {}),
       remarks: r.remarks,
     };
-    this.dispatchEvent(new CustomEvent<ExerciseAnswerDetail>('quatlab-answer', { bubbles: true, composed: true, detail }));
-    if (typeof window !== 'undefined' && window.parent && window.parent !== window) {
-      window.parent.postMessage({ source: 'quatlab', type: 'quatlab-answer', detail }, '*');
-    }
+    this.emit('quatlab-answer', detail);
+    if (this.#targetOrigin) postToParent(detail, this.#targetOrigin);
     return r;
   }
 
@@ -448,10 +446,10 @@ export class QuatlabExercise extends HTMLElement {
     const li = document.createElement('li');
     li.textContent = all[this.#hintCount++];
     this.#hints.append(li);
-    const button = this.#root.querySelector('.hint') as HTMLButtonElement;
+    const button = this.$<HTMLButtonElement>('.hint');
     button.textContent = this.#hintCount >= all.length ? 'No more hints' : 'Another hint';
     button.disabled = this.#hintCount >= all.length;
-    if (button.disabled) (this.#root.querySelector('.show') as HTMLButtonElement).focus();
+    if (button.disabled) this.$<HTMLButtonElement>('.show').focus();
   }
 
   #toggleSolution(): void {
@@ -460,11 +458,11 @@ export class QuatlabExercise extends HTMLElement {
 
   /** Renders the worked solution, marking the step a diagnosed mistake points at. */
   #showSolution(show: boolean): void {
-    const button = this.#root.querySelector('.show') as HTMLButtonElement;
+    const button = this.$<HTMLButtonElement>('.show');
     button.setAttribute('aria-expanded', String(show));
     button.textContent = show ? 'Hide solution' : 'Show solution';
     this.#solution.hidden = !show;
-    const hintButton = this.#root.querySelector('.hint') as HTMLButtonElement;
+    const hintButton = this.$<HTMLButtonElement>('.hint');
     if (!show) {
       this.#steps.replaceChildren();
       hintButton.textContent = 'Hint';
@@ -529,7 +527,7 @@ export class QuatlabExercise extends HTMLElement {
     try {
       this.#exercise = generateExercise(ex.type, { seed: this.#drawnSeed, level: ex.level, mode: ex.mode });
     } catch (error) {
-      this.#alert.textContent = error instanceof Error ? error.message : String(error);
+      this.setError('compute', messageOf(error));
       return;
     }
     this.#attempts = 0;
@@ -538,48 +536,28 @@ export class QuatlabExercise extends HTMLElement {
     this.#inputs()[0]?.focus();
   }
 
-  // Progress in localStorage, under the author's key: { "type:level:mode": Progress }.
-  #store(): Record<string, Progress> | undefined {
+  /** Where progress is kept: the storage-key's item (none without a key, or with one too long). */
+  #storage(): ProgressStore | undefined {
     const key = this.getAttribute('storage-key');
-    if (!key) return undefined;
-    try {
-      const value: unknown = JSON.parse(localStorage.getItem(key) ?? '{}');
-      return typeof value === 'object' && value !== null ? (value as Record<string, Progress>) : {};
-    } catch {
-      return {};
-    }
+    return key && !tooLong('storage-key', key) ? new ProgressStore(key) : undefined;
   }
 
-  #write(store: Record<string, Progress>): void {
-    const key = this.getAttribute('storage-key');
-    if (!key) return;
-    try {
-      localStorage.setItem(key, JSON.stringify(store));
-    } catch {
-      // storage full or blocked: progress is optional
-    }
-  }
-
-  #progress(type: string, level: number, mode: string): Progress | undefined {
-    const p = this.#store()?.[`${type}:${level}:${mode}`];
-    return p && Number.isInteger(p.seed) ? p : undefined;
+  #progress(type: string, level: number, mode: string) {
+    return this.#storage()?.get(`${type}:${level}:${mode}`);
   }
 
   #save(r: CheckResult): void {
     const ex = this.#exercise;
-    const store = this.#store();
-    if (!ex || !store) return;
-    const id = `${ex.type}:${ex.level}:${ex.mode}`;
-    const before = store[id]?.seed === ex.seed ? store[id] : undefined;
-    store[id] = { seed: ex.seed, attempts: this.#attempts, correct: r.correct || Boolean(before?.correct), score: Math.max(r.score, before?.score ?? 0) };
-    this.#write(store);
+    if (!ex) return;
+    this.#storage()?.update(`${ex.type}:${ex.level}:${ex.mode}`, (stored) => {
+      const before = stored?.seed === ex.seed ? stored : undefined;
+      return { seed: ex.seed, attempts: this.#attempts, correct: r.correct || Boolean(before?.correct), score: Math.max(r.score, before?.score ?? 0) };
+    });
   }
 
   #saveSeed(): void {
     const ex = this.#exercise;
-    const store = this.#store();
-    if (!ex || !store) return;
-    store[`${ex.type}:${ex.level}:${ex.mode}`] = { seed: ex.seed, attempts: 0, correct: false, score: 0 };
-    this.#write(store);
+    if (!ex) return;
+    this.#storage()?.update(`${ex.type}:${ex.level}:${ex.mode}`, () => ({ seed: ex.seed, attempts: 0, correct: false, score: 0 }));
   }
 }

@@ -1,13 +1,12 @@
 import * as THREE from 'three';
-import { QuatError, Quaternion, init, parseAngle, parseNumber, parseVector, slerp, stereographic, traceSlerp } from '../../index.js';
+import { QuatError, Quaternion, parseAngle, parseNumber, parseVector, slerp, stereographic, traceSlerp } from '../../index.js';
 import { check, core, results } from '../../core/wasm.js';
 import { Body, type BodyColors } from '../shared/body.js';
-import { FrameLoop } from '../shared/frame-loop.js';
-import { Numbers } from '../shared/math.js';
-import { webglAvailable } from '../shared/renderer.js';
-import { Stage, prefersReducedMotion, readPalette, textSprite } from '../shared/scene.js';
-import { shareControls, shareSheet } from '../shared/share.js';
-import { themeSheet } from '../shared/theme.js';
+import { tooLong } from '../shared/attributes.js';
+import { QuatlabElement, messageOf } from '../shared/quatlab-element.js';
+import { Stage, readPalette, textSprite } from '../shared/scene.js';
+import { shareControls } from '../shared/share.js';
+import { Numbers } from '../shared/tex.js';
 import { parseOrientation } from '../slerp/orientation.js';
 import { Curve, type Side, projectMoved } from './curves.js';
 import { hypersphereCss } from './styles.js';
@@ -165,20 +164,18 @@ const TEMPLATE = `
  * @cssproperty --quatlab-arc-color - the great circle of slerp.
  * @cssproperty --quatlab-axis-color - the sphere and the great circles through 1.
  */
-export class QuatlabHypersphere extends HTMLElement {
+export class QuatlabHypersphere extends QuatlabElement<{ 'quatlab-change': HypersphereChangeDetail }> {
   static readonly observedAttributes = ATTRIBUTES;
 
-  readonly #root: ShadowRoot;
   readonly #play: HTMLButtonElement;
   readonly #slider: HTMLInputElement;
   readonly #tOut: HTMLOutputElement;
   readonly #readout: HTMLElement;
-  readonly #alert: HTMLElement;
   readonly #note: HTMLElement;
   readonly #canvas: HTMLCanvasElement;
   readonly #bodyCanvas: HTMLCanvasElement;
-  readonly #loop: FrameLoop;
-  #stages: [Stage, Stage] | undefined;
+  /** The body's view beside the S³ view (the base owns the S³ stage). */
+  #bodyStage: Stage | undefined;
   #scene: Scene | undefined;
 
   // The last good state; bad input never replaces it.
@@ -189,68 +186,47 @@ export class QuatlabHypersphere extends HTMLElement {
   #axis: V3 = [0, 0, 1];
   #u = 0;
   #angle = 0;
-  #errors = new Map<string, string>();
-  #ready = false;
   #current = Quaternion.identity();
   readonly #point = new Float64Array(3);
 
   constructor() {
-    super();
-    this.#root = this.attachShadow({ mode: 'open' });
-    this.#root.adoptedStyleSheets = [themeSheet(), hypersphereCss(), shareSheet()];
-    this.#root.innerHTML = TEMPLATE;
-    const $ = <T extends Element>(s: string) => this.#root.querySelector(s) as T;
-    this.#play = $('.play');
-    this.#slider = $('input[name="t"]');
-    this.#tOut = $('.t-value');
-    this.#readout = $('.readout');
-    this.#alert = $('.alert');
-    this.#note = $('.note');
-    this.#canvas = $('canvas.s3');
-    this.#bodyCanvas = $('canvas.body-view');
-    this.#loop = new FrameLoop(this, this.#tick, (onScreen) => {
-      for (const stage of this.#stages ?? []) {
-        stage.visible = onScreen;
-        if (onScreen) stage.render();
-      }
-    });
+    super(TEMPLATE, hypersphereCss(), true);
+    this.#play = this.$('.play');
+    this.#slider = this.$('input[name="t"]');
+    this.#tOut = this.$('.t-value');
+    this.#readout = this.$('.readout');
+    this.#note = this.$('.note');
+    this.#canvas = this.$('canvas.s3');
+    this.#bodyCanvas = this.$('canvas.body-view');
     this.#play.addEventListener('click', () => (this.playing ? this.pause() : this.play()));
     this.#slider.addEventListener('input', this.#onSlider);
-    this.#root.addEventListener('keydown', (e) => this.#onKey(e as KeyboardEvent), { capture: true });
-    $('.controls').append(shareControls(() => ({ tag: 'quatlab-hypersphere', attributes: this.#shareAttributes(), height: 1000 })));
+    this.root.addEventListener('keydown', (e) => this.#onKey(e as KeyboardEvent), { capture: true });
+    this.$('.controls').append(shareControls(() => ({ tag: 'quatlab-hypersphere', attributes: this.#shareAttributes(), height: 1000 })));
   }
 
-  connectedCallback(): void {
-    this.#loop.connect();
-    init().then(
-      () => {
-        if (!this.isConnected || this.#ready) return;
-        this.#ready = true;
-        for (const name of ATTRIBUTES) this.#readAttribute(name, this.getAttribute(name));
-        this.#setupStages();
-        this.#rebuild();
-      },
-      (error: unknown) => {
-        this.#errors.set('init', `The quatlab core failed to load: ${String(error)}`);
-        this.#showErrors();
-      },
-    );
+  protected setUp(): void {
+    for (const name of ATTRIBUTES) this.#readAttribute(name, this.getAttribute(name));
+    this.#setupStages();
+    this.#rebuild();
   }
 
-  disconnectedCallback(): void {
-    this.#loop.disconnect();
-    for (const stage of this.#stages ?? []) stage.dispose();
-    this.#stages = undefined;
+  protected override tearDown(): void {
+    this.#bodyStage?.dispose();
+    this.#bodyStage = undefined;
     this.#scene = undefined;
-    this.#ready = false;
   }
 
-  attributeChangedCallback(name: Attribute, _old: string | null, value: string | null): void {
-    if (!this.#ready) return; // all are read at once when the core is ready
+  protected attributeChanged(name: Attribute, _old: string | null, value: string | null): void {
     this.#readAttribute(name, value);
-    this.#showErrors();
     if (name === 'u' || name === 'angle') this.#show();
     else this.#rebuild();
+  }
+
+  protected override onScreenChange(onScreen: boolean): void {
+    super.onScreenChange(onScreen);
+    if (!this.#bodyStage) return;
+    this.#bodyStage.visible = onScreen;
+    if (onScreen) this.#bodyStage.render();
   }
 
   // ---- public API ----
@@ -297,7 +273,7 @@ export class QuatlabHypersphere extends HTMLElement {
 
   /** The projected points (null at infinity); undefined until the core has loaded. */
   get points(): HyperspherePoints | undefined {
-    if (!this.#ready) return undefined;
+    if (!this.ready) return undefined;
     const [from, to] = this.#ends();
     const at = (q: Quaternion): V3 | null => {
       if (q.equals(MINUS_ONE, INFINITY_TOLERANCE)) return null;
@@ -307,7 +283,7 @@ export class QuatlabHypersphere extends HTMLElement {
   }
 
   get playing(): boolean {
-    return this.#loop.wanted;
+    return this.frames.wanted;
   }
 
   set playing(on: boolean) {
@@ -316,17 +292,17 @@ export class QuatlabHypersphere extends HTMLElement {
   }
 
   get animating(): boolean {
-    return this.#loop.running;
+    return this.frames.running;
   }
 
   play(): void {
     if (this.u >= 1) this.#setT(0);
-    this.#loop.wanted = true;
+    this.frames.wanted = true;
     this.#showPlaying();
   }
 
   pause(): void {
-    this.#loop.wanted = false;
+    this.frames.wanted = false;
     this.#showPlaying();
     this.#describe();
   }
@@ -352,8 +328,9 @@ export class QuatlabHypersphere extends HTMLElement {
   }
 
   #readAttribute(name: Attribute, value: string | null): void {
-    const key = `attr:${name}`;
-    this.#errors.delete(key);
+    const long = tooLong(name, value);
+    this.setError(`attr:${name}`, long);
+    if (long) return;
     try {
       switch (name) {
         case 'mode':
@@ -391,12 +368,8 @@ export class QuatlabHypersphere extends HTMLElement {
         }
       }
     } catch (error) {
-      this.#errors.set(key, `${name}="${value ?? ''}": ${error instanceof Error ? error.message : String(error)}`);
+      this.attributeError(name, value, error);
     }
-  }
-
-  #showErrors(): void {
-    this.#alert.textContent = [...this.#errors.values()].join(' · ');
   }
 
   #shareAttributes(): Record<string, string | null> {
@@ -421,13 +394,7 @@ export class QuatlabHypersphere extends HTMLElement {
     this.#setT(this.#mode === 'double-cover' ? v / 720 : v);
     this.#show();
     this.#describe();
-    this.dispatchEvent(
-      new CustomEvent<HypersphereChangeDetail>('quatlab-change', {
-        bubbles: true,
-        composed: true,
-        detail: { mode: this.#mode, quaternion: this.#current, points: this.points! },
-      }),
-    );
+    this.emit('quatlab-change', { mode: this.#mode, quaternion: this.#current, points: this.points! });
   };
 
   #onKey = (event: KeyboardEvent) => {
@@ -438,21 +405,21 @@ export class QuatlabHypersphere extends HTMLElement {
   };
 
   #showPlaying(): void {
-    const on = this.#loop.wanted;
+    const on = this.frames.wanted;
     this.#play.setAttribute('aria-pressed', String(on));
     this.#play.textContent = on ? '❚❚ Pause' : '▶ Play';
   }
 
-  #tick = (ms: number): void => {
+  protected override tick(ms: number): void {
     const t = Math.min(1, this.u + ms / DURATION_MS[this.#mode]);
     this.#setT(t);
     if (t >= 1) {
-      this.#loop.wanted = false;
+      this.frames.wanted = false;
       this.#showPlaying();
     }
     this.#show();
     if (t >= 1) this.#describe();
-  };
+  }
 
   // ---- drawing ----
 
@@ -468,13 +435,12 @@ export class QuatlabHypersphere extends HTMLElement {
   }
 
   #setupStages(): void {
-    if (!webglAvailable()) {
-      (this.#root.querySelector('.no-webgl') as HTMLElement).hidden = false;
-      this.#canvas.hidden = this.#bodyCanvas.hidden = true;
+    const s3 = this.makeStage();
+    if (!s3) {
+      this.#bodyCanvas.hidden = true;
       return;
     }
     const { palette, body, antipode } = this.#colors();
-    const s3 = new Stage(this.#canvas);
     const bodyStage = new Stage(this.#bodyCanvas);
     bodyStage.camera.position.setLength(4.2);
     const dot = (color: string, radius: number) =>
@@ -512,15 +478,9 @@ export class QuatlabHypersphere extends HTMLElement {
     s3.scene.add(scene.sphere.object, ...scene.circles.map((c) => c.object), scene.short.object, scene.long.object, ...marks, ...basis);
     bodyStage.scene.add(scene.body.object);
     this.#setFixedCurves(scene);
-    const visible = this.#loop.onScreen || this.#isOnScreen();
-    s3.visible = bodyStage.visible = visible;
-    this.#stages = [s3, bodyStage];
+    bodyStage.visible = s3.visible;
+    this.#bodyStage = bodyStage;
     this.#scene = scene;
-  }
-
-  #isOnScreen(): boolean {
-    const r = this.getBoundingClientRect();
-    return r.bottom > 0 && r.top < innerHeight && r.width > 0;
   }
 
   /** The unit sphere of pure quaternions and the great circles 1–i, 1–j, 1–k, as samples (once). */
@@ -554,8 +514,7 @@ export class QuatlabHypersphere extends HTMLElement {
 
   /** Recomputes what does not depend on u: the great circle of slerp, the notes, the legend. */
   #rebuild(): void {
-    if (!this.#ready) return;
-    this.#showErrors();
+    if (!this.ready) return;
     const mode = this.#mode;
     const notes: string[] = [];
     if (mode === 'slerp') {
@@ -564,16 +523,16 @@ export class QuatlabHypersphere extends HTMLElement {
     }
     if (mode === 'double-cover' && this.hasAttribute('u')) notes.push('In double-cover mode the angle attribute sets θ; u is not used.');
     this.#note.textContent = notes.join(' ');
-    const legend = (key: string) => this.#root.querySelector(`[data-key="${key}"]`) as HTMLElement;
+    const legend = (key: string) => this.$(`[data-key="${key}"]`);
     for (const key of ['ends', 'antipode', 'short', 'long']) legend(key).hidden = mode !== 'slerp';
     legend('current').lastElementChild!.textContent = mode === 'left' || mode === 'right' ? 'm = m·1, where 1 goes' : 'q';
-    (this.#root.querySelector('.caption') as HTMLElement).textContent = CAPTIONS[mode];
-    (this.#root.querySelector('.canvases') as HTMLElement).dataset.body = mode === 'left' || mode === 'right' ? 'off' : 'on';
+    this.$('.caption').textContent = CAPTIONS[mode];
+    this.$('.canvases').dataset.body = mode === 'left' || mode === 'right' ? 'off' : 'on';
     const dc = mode === 'double-cover';
     this.#slider.max = dc ? '720' : '1';
     this.#slider.step = dc ? '1' : '0.01';
     this.#slider.setAttribute('aria-label', dc ? 'θ, the angle turned, in degrees' : mode === 'slerp' ? 'u, the fraction of the way from q₁ to q₂' : 'u, how far m has gone from 1 to the given quaternion');
-    (this.#root.querySelector('.t-label') as HTMLElement).textContent = dc ? 'θ' : 'u';
+    this.$('.t-label').textContent = dc ? 'θ' : 'u';
     const scene = this.#scene;
     if (scene) {
       scene.short.object.visible = scene.long.object.visible = mode === 'slerp' || dc;
@@ -627,7 +586,7 @@ export class QuatlabHypersphere extends HTMLElement {
 
   /** Shows the current parameter: q, the moved sphere and circles, the marks, the body, the readout. */
   #show(): void {
-    if (!this.#ready) return;
+    if (!this.ready) return;
     const mode = this.#mode;
     const wasm = core();
     const r = results();
@@ -643,9 +602,9 @@ export class QuatlabHypersphere extends HTMLElement {
     }
     try {
       check(status);
+      this.setError('compute', undefined);
     } catch (error) {
-      this.#errors.set('compute', error instanceof Error ? error.message : String(error));
-      this.#showErrors();
+      this.setError('compute', messageOf(error));
       return;
     }
     const q = r[0] === this.#current.w && r[1] === this.#current.x && r[2] === this.#current.y && r[3] === this.#current.z
@@ -669,7 +628,8 @@ export class QuatlabHypersphere extends HTMLElement {
         this.#place(scene.marks[4], IDENTITY, 'none', [-b.w, -b.x, -b.y, -b.z]);
       }
       scene.body.setQuaternion(q.w, q.x, q.y, q.z);
-      for (const stage of this.#stages ?? []) stage.render();
+      this.stage?.render();
+      this.#bodyStage?.render();
     }
     const dc = mode === 'double-cover';
     const degrees = (this.#angle * 180) / Math.PI;
@@ -715,7 +675,7 @@ export class QuatlabHypersphere extends HTMLElement {
 
   /** The view in words, for screen readers (the canvases are images to them); not per frame. */
   #describe(): void {
-    if (!this.#ready) return;
+    if (!this.ready) return;
     const p = this.points!;
     const n = new Numbers(3, 'hamilton');
     const at = (v: V3 | null) => (v ? `(${v.map((c) => n.num(c).replace('-', '−')).join(', ')})` : 'infinity');

@@ -1,4 +1,6 @@
 // Styles of <quatlab-hypersphere> (the theme's custom properties come from shared/theme.ts).
+import { constructedSheet } from '../shared/sheet.js';
+
 const css = `
 :host {
   --quatlab-body-color: #6b7385;
@@ -44,13 +46,5 @@ input[type='range'] { flex: 1 1 10rem; min-width: 8rem; accent-color: var(--quat
 .hint { margin: 0.2rem 0 0; }
 `;
 
-let sheet: CSSStyleSheet | undefined;
-
 /** The element's sheet, made once per page. */
-export function hypersphereCss(): CSSStyleSheet {
-  if (!sheet) {
-    sheet = new CSSStyleSheet();
-    sheet.replaceSync(css);
-  }
-  return sheet;
-}
+export const hypersphereCss = constructedSheet(css);

@@ -4,7 +4,7 @@
 // turned basis vectors q eₓ q⁻¹, q e_y q⁻¹, q e_z q⁻¹ drawn for the `matrix-check` step.
 import * as THREE from 'three';
 import { Quaternion, type RotationDerivation, type RotationStep } from '../../index.js';
-import type { Numbers } from '../shared/math.js';
+import type { Numbers } from '../shared/tex.js';
 import { Arrow, type Palette, Path, textSprite } from '../shared/scene.js';
 import type { StepContent } from './steps.js';
 

@@ -1,4 +1,4 @@
-// Math on screen: KaTeX rendering inside shadow roots, and numbers formatted for students.
+// TeX on screen: KaTeX rendering inside shadow roots, and numbers formatted as TeX for students.
 import katex from 'katex';
 // The stylesheet as text (`?raw`: its font URLs untouched); the fonts the derivations use,
 // as data URLs, so the elements need no asset set-up in any bundler and work offline.
@@ -13,6 +13,7 @@ import size2 from 'katex/dist/fonts/KaTeX_Size2-Regular.woff2?inline';
 import size3 from 'katex/dist/fonts/KaTeX_Size3-Regular.woff2?inline';
 import size4 from 'katex/dist/fonts/KaTeX_Size4-Regular.woff2?inline';
 import type { Wxyz } from '../../index.js';
+import { constructedSheet } from './sheet.js';
 
 const FONTS: Record<string, string> = {
   'KaTeX_Main-Bold': mainBold,
@@ -24,7 +25,30 @@ const FONTS: Record<string, string> = {
   'KaTeX_Size4-Regular': size4,
 };
 
-let shadowSheet: CSSStyleSheet | undefined;
+const katexSheet = constructedSheet(katexCss.replace(/@font-face\s*\{[^}]*\}/g, ''));
+let fontsAdded = false;
+
+// KaTeX's HTML places the parts of a formula with style="…" attributes, which a
+// Content-Security-Policy without style-src 'unsafe-inline' refuses (and the formula falls
+// apart). tex() turns each distinct one into a rule of this constructed sheet, which CSP
+// allows, keyed by a data attribute; !important keeps an inline style's precedence.
+const placementStyles = constructedSheet('');
+const placements = new Map<string, string>();
+const INLINE_STYLE = / style="([^"]*)"/g;
+
+/** `html` with each style attribute replaced by a data-katex-style key of a rule. */
+function withoutInlineStyles(html: string): string {
+  return html.replace(INLINE_STYLE, (_, style: string) => {
+    let key = placements.get(style);
+    if (key === undefined) {
+      key = String(placements.size);
+      placements.set(style, key);
+      const declarations = style.split(';').filter((d) => d.trim()).map((d) => `${d} !important`).join('; ');
+      placementStyles().insertRule(`[data-katex-style="${key}"] { ${declarations} }`, placementStyles().cssRules.length);
+    }
+    return ` data-katex-style="${key}"`;
+  });
+}
 
 /**
  * Gives a shadow root KaTeX's styles. Fonts declared inside a shadow root are ignored by
@@ -32,9 +56,8 @@ let shadowSheet: CSSStyleSheet | undefined;
  * the family, style and weight KaTeX's own @font-face rules give them).
  */
 export function adoptMathStyles(root: ShadowRoot): void {
-  if (!shadowSheet) {
-    shadowSheet = new CSSStyleSheet();
-    shadowSheet.replaceSync(katexCss.replace(/@font-face\s*\{[^}]*\}/g, ''));
+  if (!fontsAdded) {
+    fontsAdded = true;
     for (const rule of katexCss.match(/@font-face\s*\{[^}]*\}/g) ?? []) {
       const file = /fonts\/(KaTeX_[\w-]+)\.woff2/.exec(rule)?.[1];
       const family = /font-family:\s*([\w-]+)/.exec(rule)?.[1];
@@ -47,15 +70,16 @@ export function adoptMathStyles(root: ShadowRoot): void {
       document.fonts.add(face);
     }
   }
-  root.adoptedStyleSheets = [...root.adoptedStyleSheets, shadowSheet];
+  root.adoptedStyleSheets = [...root.adoptedStyleSheets, katexSheet(), placementStyles()];
 }
 
 /**
- * TeX → HTML with MathML for screen readers. Only TeX built here from numbers is ever
- * rendered, never text from attributes or students.
+ * TeX → HTML with MathML for screen readers, with no style attributes (for a shadow root that
+ * {@link adoptMathStyles} gave the rules they became). Only TeX built here from numbers is
+ * ever rendered, never text from attributes or students.
  */
 export function tex(source: string, display = false): string {
-  return katex.renderToString(source, { output: 'htmlAndMathml', displayMode: display, throwOnError: false, strict: false });
+  return withoutInlineStyles(katex.renderToString(source, { output: 'htmlAndMathml', displayMode: display, throwOnError: false, strict: false }));
 }
 
 /**
