@@ -57,6 +57,7 @@ const DURATION_MS = { slerp: 4000, left: 4000, right: 4000, 'double-cover': 8000
 const CIRCLE_SAMPLES = 121;
 const SPHERE_LINES = 5; // meridians and parallels each
 const INFINITY_TOLERANCE = 1e-12;
+const EDGE = 3; // about how far from the origin the S³ view reaches at its default zoom
 
 const CAPTIONS: Record<HypersphereMode, string> = {
   slerp:
@@ -100,7 +101,7 @@ const TEMPLATE = `
         <li><span class="swatch sphere"></span>unit sphere (pure quaternions)</li>
         <li><span class="swatch x"></span><span class="swatch y"></span><span class="swatch z"></span>great circles 1–i, 1–j, 1–k</li>
         <li data-key="ends"><span class="swatch ends"></span><span class="math">q₁, q₂</span></li>
-        <li data-key="current"><span class="swatch current"></span><span class="math">q</span></li>
+        <li data-key="current"><span class="swatch current"></span><span class="math">q</span> (at the edge of the view when farther out)</li>
         <li data-key="antipode"><span class="swatch antipode"></span><span class="math">−q₁, −q₂</span>: the same rotations</li>
         <li data-key="short"><span class="swatch short"></span>the arc slerp takes</li>
         <li data-key="long"><span class="swatch long"></span>the rest of the great circle</li>
@@ -452,15 +453,15 @@ export class QuatlabHypersphere extends QuatlabElement<{ 'quatlab-change': Hyper
     // Marks: q₁, q₂, q, −q₁, −q₂, each with its label.
     const marks: THREE.Object3D[] = [dot(palette.v, 0.06), dot(palette.v, 0.06), dot(palette.r, 0.075), ring(antipode), ring(antipode)];
     ['q₁', 'q₂', 'q', '−q₁', '−q₂'].forEach((name, i) => {
-      const label = textSprite(name, i >= 3 ? antipode : palette.label, 0.26);
-      label.position.set(0.18, 0, 0.14);
+      const label = textSprite(name, i >= 3 ? antipode : palette.label, 0.42);
+      label.position.set(0.3, 0, 0.2);
       marks[i].add(label);
     });
     // 1, i, j, k: moved with the sphere in left and right modes.
     const basis = ['1', 'i', 'j', 'k'].map((name) => {
       const mesh = dot(palette.axis, 0.045);
-      const label = textSprite(name, palette.label, 0.24);
-      label.position.set(0.14, 0, 0.12);
+      const label = textSprite(name, palette.label, 0.36);
+      label.position.set(0.22, 0, 0.16);
       mesh.add(label);
       return mesh;
     });
@@ -525,7 +526,7 @@ export class QuatlabHypersphere extends QuatlabElement<{ 'quatlab-change': Hyper
     this.#note.textContent = notes.join(' ');
     const legend = (key: string) => this.$(`[data-key="${key}"]`);
     for (const key of ['ends', 'antipode', 'short', 'long']) legend(key).hidden = mode !== 'slerp';
-    legend('current').lastElementChild!.textContent = mode === 'left' || mode === 'right' ? 'm = m·1, where 1 goes' : 'q';
+    legend('current').querySelector('.math')!.textContent = mode === 'left' || mode === 'right' ? 'm = m·1, where 1 goes' : 'q';
     this.$('.caption').textContent = CAPTIONS[mode];
     this.$('.canvases').dataset.body = mode === 'left' || mode === 'right' ? 'off' : 'on';
     const dc = mode === 'double-cover';
@@ -619,7 +620,7 @@ export class QuatlabHypersphere extends QuatlabElement<{ 'quatlab-change': Hyper
       for (const circle of scene.circles) circle.update(m, side);
       const basis = [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]];
       scene.basis.forEach((mesh, i) => this.#place(mesh, m, side, basis[i]));
-      this.#place(scene.marks[2], IDENTITY, 'none', [q.w, q.x, q.y, q.z]);
+      this.#placeCurrent(scene.marks[2], q);
       if (mode === 'slerp') {
         const [a, b] = [this.#from.normalize(), this.#to.normalize()];
         this.#place(scene.marks[0], IDENTITY, 'none', [a.w, a.x, a.y, a.z]);
@@ -643,6 +644,17 @@ export class QuatlabHypersphere extends QuatlabElement<{ 'quatlab-change': Hyper
     const p = this.#point;
     mesh.visible = projectMoved(m, side, w, x, y, z, p, 0);
     if (mesh.visible) mesh.position.set(p[0], p[1], p[2]);
+  }
+
+  /** Puts the mark of q at its projection; one farther out than the view reaches is drawn at the view's edge, in its direction. */
+  #placeCurrent(mesh: THREE.Object3D, q: Quaternion): void {
+    const wasm = core();
+    const r = results();
+    mesh.visible = !q.equals(MINUS_ONE, INFINITY_TOLERANCE) && wasm.q_stereographic(q.w, q.x, q.y, q.z) === 0;
+    if (!mesh.visible) return;
+    const length = Math.hypot(r[0], r[1], r[2]);
+    const k = length > EDGE ? EDGE / length : 1;
+    mesh.position.set(r[0] * k, r[1] * k, r[2] * k);
   }
 
   #readoutText = '';
