@@ -179,6 +179,16 @@ describe('<quatlab-hypersphere>', () => {
     expect(readout(el)).toContain('θ = 90°');
   });
 
+  it('never inserts attribute text as HTML; mode reflects to its attribute', async () => {
+    const el = await widget({ by: '<img src=x onerror="window.hacked=1">', mode: 'left' });
+    expect(alertText(el)).toContain('<img');
+    expect(el.shadowRoot!.querySelector('img')).toBeNull();
+    expect((window as { hacked?: number }).hacked).toBeUndefined();
+    el.mode = 'double-cover';
+    expect(el.getAttribute('mode')).toBe('double-cover');
+    expect($(el, '.t-label').textContent, 'the slider is θ').toBe('θ');
+  });
+
   it('a page with every element has one WebGL context', async () => {
     const before = contexts.length;
     for (const tag of ['quatlab-rotation', 'quatlab-slerp', 'quatlab-exercise', 'quatlab-hypersphere']) {
