@@ -6,6 +6,7 @@ import { userEvent } from 'vitest/browser';
 import { afterEach, beforeAll, describe, expect, it, vi } from 'vitest';
 import { Quaternion, init, slerp, stereographic } from '../../web/src/index.js';
 import '../../web/src/elements.js';
+import { mountEmbed } from '../../web/src/elements.js';
 import type { HypersphereChangeDetail, QuatlabHypersphere } from '../../web/src/elements.js';
 
 // Count WebGL contexts from the start: the shared renderer must make exactly one.
@@ -199,5 +200,17 @@ describe('<quatlab-hypersphere>', () => {
     await frames(3);
     expect(contexts.length - before, 'no new context beyond the shared one').toBeLessThanOrEqual(1);
     expect(contexts.length, 'one in all').toBe(1);
+  });
+});
+
+describe('<quatlab-hypersphere> in embed.html', () => {
+  it('mounts from an embed link (widget=hypersphere) with the state the link carries', async () => {
+    const container = document.createElement('div');
+    document.body.append(container);
+    const el = mountEmbed('?widget=hypersphere&mode=double-cover&axis=1+0+0&angle=540deg', container) as QuatlabHypersphere;
+    expect(el?.localName).toBe('quatlab-hypersphere');
+    await expect.poll(() => el.points, { timeout: 5000 }).toBeDefined();
+    expectNear(el.points!.current, [-1, 0, 0], 'θ = 540° about x projects to −n');
+    expect(readout(el)).toContain('θ = 540°');
   });
 });

@@ -78,7 +78,7 @@ export function mountEmbed(search: string, container: HTMLElement): HTMLElement 
   if (!element) {
     const message = document.createElement('p');
     message.setAttribute('role', 'alert');
-    message.textContent = `Unknown widget "${widget.slice(0, 40)}". Use widget=rotation${customElements.get('quatlab-slerp') ? ', slerp' : ''}${customElements.get('quatlab-exercise') ? ', exercise' : ''}.`;
+    message.textContent = `Unknown widget "${widget.slice(0, 40)}". Use widget=rotation${customElements.get('quatlab-slerp') ? ', slerp' : ''}${customElements.get('quatlab-exercise') ? ', exercise' : ''}${customElements.get('quatlab-hypersphere') ? ', hypersphere' : ''}.`;
     container.replaceChildren(message);
     return undefined;
   }
