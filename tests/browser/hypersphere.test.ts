@@ -91,6 +91,12 @@ describe('<quatlab-hypersphere>', () => {
     expect(alertText(el)).toBe('');
   });
 
+  it('a non-unit by is normalized, and the note says so', async () => {
+    const el = await widget({ mode: 'right', by: '0 0 0 2', u: '1' });
+    expect($(el, '.note').textContent).toContain('Not unit: ‖by‖ = 2; normalized first');
+    expectNear(el.points!.current, [0, 0, 1], 'm = k projects to k');
+  });
+
   it('a non-unit end is normalized, and the note says so', async () => {
     const el = await widget({ from: '2 0 0 0', to: '0 0 0 3' });
     expect($(el, '.note').textContent).toMatch(/Not unit: ‖from‖ = 2, ‖to‖ = 3; normalized first/);

@@ -184,6 +184,8 @@ export class QuatlabHypersphere extends QuatlabElement<{ 'quatlab-change': Hyper
   #from = Quaternion.identity();
   #to = Quaternion.identity();
   #by = Quaternion.identity();
+  /** ‖by‖ as written, when it was not unit. */
+  #byNorm: number | undefined;
   #axis: V3 = [0, 0, 1];
   #u = 0;
   #angle = 0;
@@ -346,9 +348,12 @@ export class QuatlabHypersphere extends QuatlabElement<{ 'quatlab-change': Hyper
         case 'to':
           this.#to = parseOrientation(value ?? DEFAULTS.to);
           break;
-        case 'by':
-          this.#by = parseOrientation(value ?? DEFAULTS.by).normalize();
+        case 'by': {
+          const by = parseOrientation(value ?? DEFAULTS.by);
+          this.#byNorm = by.isUnit() ? undefined : by.norm();
+          this.#by = by.normalize();
           break;
+        }
         case 'u': {
           const u = value === null ? 0 : parseNumber(value);
           if (!(u >= 0 && u <= 1)) throw new QuatError('OUT_OF_RANGE', 'u must be in the closed interval [0, 1]');
@@ -521,6 +526,9 @@ export class QuatlabHypersphere extends QuatlabElement<{ 'quatlab-change': Hyper
     if (mode === 'slerp') {
       const off = ([['from', this.#from], ['to', this.#to]] as const).filter(([, q]) => !q.isUnit());
       if (off.length) notes.push(`Not unit: ${off.map(([n, q]) => `‖${n}‖ = ${Number(q.norm().toPrecision(8))}`).join(', ')}; normalized first (the rotation is the same).`);
+    }
+    if ((mode === 'left' || mode === 'right') && this.#byNorm !== undefined) {
+      notes.push(`Not unit: ‖by‖ = ${Number(this.#byNorm.toPrecision(8))}; normalized first (multiplying by it would scale S³ off itself).`);
     }
     if (mode === 'double-cover' && this.hasAttribute('u')) notes.push('In double-cover mode the angle attribute sets θ; u is not used.');
     this.#note.textContent = notes.join(' ');
