@@ -135,7 +135,7 @@ const TEMPLATE = `
  * @prop quaternion - the current q (read-only): slerp(from, to, u), m(u) = slerp(1, by, u), or (cos θ/2, sin θ/2 · n).
  * @prop points - `{ from, to, current, fromAntipode, toAntipode }` projected `[x, y, z]` (null at infinity, where
  *   the point is −1 up to 1e-12), read-only; undefined until the core has loaded. In left and right modes `from`
- *   is 1 and `to` is `by`, both moved.
+ *   is 1 and `to` is `by`, both moved; in double-cover mode both are 1 (the start and the end of the 720° turn).
  * @prop playing - whether the animation is on (it pauses while off-screen or in a hidden tab).
  * @prop animating - whether frames are being drawn right now (read-only).
  *
