@@ -25,6 +25,8 @@ interface Scene {
   /** 1, i, j, k. */
   basis: THREE.Mesh[];
   body: Body;
+  /** Whether the sphere and circles were last drawn moved (or not drawn yet). */
+  moved: boolean;
 }
 
 /** The modes of `<quatlab-hypersphere>`. */
@@ -478,6 +480,7 @@ export class QuatlabHypersphere extends QuatlabElement<{ 'quatlab-change': Hyper
       marks,
       basis,
       body: new Body(body),
+      moved: true,
     };
     (scene.sphere.object.material as THREE.LineBasicMaterial).opacity = 0.45;
     s3.camera.position.setLength(8.5); // the lines run out to the projection's far points
@@ -623,11 +626,14 @@ export class QuatlabHypersphere extends QuatlabElement<{ 'quatlab-change': Hyper
     const scene = this.#scene;
     if (scene) {
       const side: Side = mode === 'left' ? 'left' : mode === 'right' ? 'right' : 'none';
-      const m = side === 'none' ? IDENTITY : q;
-      scene.sphere.update(m, side);
-      for (const circle of scene.circles) circle.update(m, side);
-      const basis = [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]];
-      scene.basis.forEach((mesh, i) => this.#place(mesh, m, side, basis[i]));
+      // The sphere, the circles 1–i, 1–j, 1–k and the points 1, i, j, k move only in left and right modes.
+      if (side !== 'none' || scene.moved) {
+        const m = side === 'none' ? IDENTITY : q;
+        scene.sphere.update(m, side);
+        for (const circle of scene.circles) circle.update(m, side);
+        scene.basis.forEach((mesh, i) => this.#place(mesh, m, side, BASIS[i]));
+        scene.moved = side !== 'none';
+      }
       this.#placeCurrent(scene.marks[2], q);
       if (mode === 'slerp') {
         const [a, b] = [this.#from.normalize(), this.#to.normalize()];
@@ -713,5 +719,6 @@ export class QuatlabHypersphere extends QuatlabElement<{ 'quatlab-change': Hyper
 }
 
 const IDENTITY = Quaternion.identity();
+const BASIS = [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]];
 const MINUS_ONE = new Quaternion(-1, 0, 0, 0);
 const READOUT = new Numbers(4, 'hamilton');
