@@ -1,6 +1,7 @@
 // Exercises: generation, checking and diagnosis run in the core (crate/src/exercise.rs);
 // this layer adds the words: the prompt, the labels, and the explanation of each mistake.
 import * as glue from '../generated/quatlab_text.js';
+import { describe } from './args.js';
 import { QuatError } from './errors.js';
 import { textModule } from './wasm.js';
 
@@ -221,26 +222,8 @@ export function randomSeed(): number {
   return Math.floor(Math.random() * 2 ** 32);
 }
 
-/** A value as a message shows it, whatever it is (a Symbol, a BigInt, a cyclic or prototype-less object). */
-function shown(value: unknown): string {
-  switch (typeof value) {
-    case 'string':
-      return JSON.stringify(value.length > 40 ? `${value.slice(0, 40)}…` : value);
-    case 'bigint':
-      return `${value}n (a BigInt)`;
-    case 'symbol':
-      return 'a Symbol';
-    case 'function':
-      return 'a function';
-    case 'object':
-      return value === null ? 'null' : Array.isArray(value) ? `an array of length ${value.length}` : 'an object';
-    default:
-      return String(value);
-  }
-}
-
 function invalid(name: string, expected: string, value: unknown): QuatError {
-  return new QuatError('INVALID_ARGUMENT', `${name} must be ${expected}, got ${shown(value)}`);
+  return new QuatError('INVALID_ARGUMENT', `${name} must be ${expected}, got ${describe(value, true)}`);
 }
 
 const isType = (t: unknown): t is ExerciseType => typeof t === 'string' && (EXERCISE_TYPES as readonly string[]).includes(t);
@@ -265,7 +248,7 @@ export function generateExercise(type: ExerciseType, options: ExerciseOptions = 
   const { seed = randomSeed(), level = 1, mode = 'final' } = options;
   if (!isSeed(seed)) throw invalid('seed', 'a whole number from 0 to 4294967295', seed);
   if (typeof level !== 'number') throw invalid('level', 'the number 1, 2 or 3', level);
-  if (!Number.isInteger(level) || level < 1 || level > 3) throw new QuatError('OUT_OF_RANGE', `level must be 1, 2 or 3, got ${shown(level)}`);
+  if (!Number.isInteger(level) || level < 1 || level > 3) throw new QuatError('OUT_OF_RANGE', `level must be 1, 2 or 3, got ${describe(level, true)}`);
   if (typeof mode !== 'string') throw invalid('mode', '"final" or "steps"', mode);
   const data = exercise_generate(type, seed, level, mode) as CoreExercise | undefined;
   if (data === undefined) throw textModule.error();
@@ -478,29 +461,22 @@ export function explain(code: MistakeCode, exercise?: Pick<Exercise, 'type'>): s
   return TYPE_MESSAGES[type]?.[code] ?? MESSAGES[code];
 }
 
+// Each part's label (TeX) and name (words), by part id; a part named for its type otherwise.
+const PART_WORDS: Record<string, { label: string; name: string }> = {
+  product: { label: 'q_1 q_2', name: 'the product q₁q₂' },
+  conjugate: { label: 'q^*', name: 'the conjugate q*' },
+  norm: { label: '\\lVert q \\rVert', name: 'the norm ‖q‖' },
+  inverse: { label: 'q^{-1}', name: 'the inverse q⁻¹' },
+  qp: { label: 'q\\,p', name: 'the product q p' },
+  result: { label: "\\mathbf v'", name: 'the rotated vector v′' },
+  matrix: { label: 'M', name: 'the 3×3 rotation matrix M' },
+  angle: { label: '\\theta', name: 'the angle θ' },
+  axis: { label: '\\hat n', name: 'the unit axis n' },
+};
+
 function partWords(type: ExerciseType, id: string): { label: string; name: string } {
-  switch (id) {
-    case 'product':
-      return { label: 'q_1 q_2', name: 'the product q₁q₂' };
-    case 'conjugate':
-      return { label: 'q^*', name: 'the conjugate q*' };
-    case 'norm':
-      return { label: '\\lVert q \\rVert', name: 'the norm ‖q‖' };
-    case 'inverse':
-      return { label: 'q^{-1}', name: 'the inverse q⁻¹' };
-    case 'qp':
-      return { label: 'q\\,p', name: 'the product q p' };
-    case 'result':
-      return { label: "\\mathbf v'", name: 'the rotated vector v′' };
-    case 'matrix':
-      return { label: 'M', name: 'the 3×3 rotation matrix M' };
-    case 'angle':
-      return { label: '\\theta', name: 'the angle θ' };
-    case 'axis':
-      return { label: '\\hat n', name: 'the unit axis n' };
-    default:
-      return type === 'slerp' ? { label: '\\operatorname{slerp}', name: 'the interpolated quaternion' } : { label: 'q', name: 'the quaternion q' };
-  }
+  if (Object.hasOwn(PART_WORDS, id)) return PART_WORDS[id];
+  return type === 'slerp' ? { label: '\\operatorname{slerp}', name: 'the interpolated quaternion' } : { label: 'q', name: 'the quaternion q' };
 }
 
 function describePart(data: CoreExercise, id: string, order: string): Pick<ExercisePart, 'label' | 'name' | 'format'> {
@@ -580,11 +556,14 @@ export function numberText(x: number): string {
   return `${e.sign < 0 ? '−' : ''}${e.den === 1 ? top : `${top}/${e.den}`}`;
 }
 
-/** w + xi + yj + zk as TeX, exact where possible. */
-export function quaternionTex(q: readonly number[]): string {
+/**
+ * w + xi + yj + zk as TeX, each number written by `number` (exact where possible by default):
+ * zero terms left out, a coefficient 1 not written. The one quaternion writer of the TeX shown.
+ */
+export function quaternionTex(q: readonly number[], number: (x: number) => string = numberTex): string {
   const terms: string[] = [];
   ['', 'i', 'j', 'k'].forEach((unit, k) => {
-    const t = numberTex(q[k]);
+    const t = number(q[k]);
     if (t === '0') return;
     const negative = t.startsWith('-');
     const magnitude = negative ? t.slice(1) : t;

@@ -4,6 +4,7 @@ import {
   EXERCISE_TYPES,
   type Exercise,
   type ExerciseMode,
+  type ExerciseOptions,
   type ExerciseType,
   type Remark,
   checkAnswer,
@@ -12,14 +13,14 @@ import {
   previewAnswer,
   randomSeed,
 } from '../../index.js';
-import { renderSteps } from '../rotation/steps.js';
+import { renderSteps, stepItem } from '../shared/steps.js';
 import { tooLong } from '../shared/attributes.js';
 import { QuatlabElement, messageOf } from '../shared/quatlab-element.js';
 import { shareControls } from '../shared/share.js';
 import { Numbers, tex } from '../shared/tex.js';
 import { postToParent, readTargetOrigin } from './parent.js';
 import { ProgressStore } from './progress.js';
-import { hints, rotationDerivation, solutionSteps } from './solution.js';
+import { EXERCISE_WORDS, rotationDerivation, solutionSteps } from './solution.js';
 import { exerciseCss } from './styles.js';
 
 /** Detail of the `quatlab-answer` event (also posted to the parent window inside an iframe). */
@@ -49,17 +50,6 @@ type Attribute = (typeof ATTRIBUTES)[number];
 // The embed iframe's height: the problem (380–460 px tall at 400 px wide, measured) with room
 // for feedback and hints; the worked solution scrolls inside.
 const EMBED_HEIGHT = 640;
-
-const TITLES: Record<ExerciseType, string> = {
-  'axis-angle-to-quaternion': 'Axis and angle to a quaternion',
-  multiply: 'Multiply two quaternions',
-  inverse: 'Conjugate, norm and inverse',
-  'rotate-vector': 'Rotate a vector',
-  compose: 'Compose two rotations',
-  'to-matrix': 'Quaternion to rotation matrix',
-  slerp: 'Slerp between two rotations',
-  'quaternion-to-axis-angle': 'Quaternion to axis and angle',
-};
 
 const TEMPLATE = `
 <div class="exercise" part="exercise">
@@ -108,8 +98,24 @@ const TEMPLATE = `
  * @event quatlab-answer - after each checked answer; detail `{ type, seed, level, mode, correct, score, attempts, diagnoses, diagnosis?, remarks }`.
  *   Inside an iframe the same detail is posted to the parent (to `target-origin`): `{ source: 'quatlab', type: 'quatlab-answer', detail }`.
  *
- * @csspart exercise, title, meta, alert, question, given, form, input, preview, check, hint-button, solution-button,
- *   new-button, feedback, hints, solution, steps, step
+ * @csspart exercise - the whole widget.
+ * @csspart title - the exercise's title (its type in words).
+ * @csspart meta - level, seed and the attempts so far.
+ * @csspart alert - the inline message about a bad attribute (`role="alert"`).
+ * @csspart question - the task in words.
+ * @csspart given - the given values, as formulas.
+ * @csspart form - the answer fields and the buttons.
+ * @csspart input - one answer field (one per part of the exercise).
+ * @csspart preview - how an answer field reads, or where reading failed.
+ * @csspart check - the "Check" button.
+ * @csspart hint-button - "Hint" / "Another hint".
+ * @csspart solution-button - "Show solution" / "Hide solution".
+ * @csspart new-button - "New problem".
+ * @csspart feedback - the verdict, the mistakes named (with their codes) and the remarks.
+ * @csspart hints - the list of the hints shown.
+ * @csspart solution - the section with the worked solution.
+ * @csspart steps - the ordered list of its steps.
+ * @csspart step - one step (each also carries `data-step` with the core's step id; a wrong one the class `wrong`).
  * @csspart share - the "Copy link" / "Copy embed code" buttons at the foot: the link opens embed.html with this
  *   problem (type, seed, level, mode, and storage-key and target-origin if set), never the answer typed in.
  * @cssproperty --quatlab-bg, --quatlab-fg, --quatlab-accent, --quatlab-error, --quatlab-panel, --quatlab-border (see the theme)
@@ -117,12 +123,13 @@ const TEMPLATE = `
 export class QuatlabExercise extends QuatlabElement<{ 'quatlab-answer': ExerciseAnswerDetail }> {
   static readonly observedAttributes = ATTRIBUTES;
 
-  readonly #form: HTMLFormElement;
-  readonly #parts: HTMLElement;
-  readonly #feedback: HTMLElement;
-  readonly #hints: HTMLOListElement;
-  readonly #solution: HTMLElement;
-  readonly #steps: HTMLOListElement;
+  // Field initializers run after super(), which has put the template in the shadow root.
+  readonly #form = this.$<HTMLFormElement>('form');
+  readonly #parts = this.$('.parts');
+  readonly #feedback = this.$('.feedback');
+  readonly #hints = this.$<HTMLOListElement>('.hints');
+  readonly #solution = this.$('.solution');
+  readonly #steps = this.$<HTMLOListElement>('.steps');
   #exercise: Exercise | undefined;
   #drawnSeed: number | undefined;
   #attempts = 0;
@@ -135,12 +142,6 @@ export class QuatlabExercise extends QuatlabElement<{ 'quatlab-answer': Exercise
 
   constructor() {
     super(TEMPLATE, exerciseCss());
-    this.#form = this.$('form');
-    this.#parts = this.$('.parts');
-    this.#feedback = this.$('.feedback');
-    this.#hints = this.$('.hints');
-    this.#solution = this.$('.solution');
-    this.#steps = this.$('.steps');
     this.#form.addEventListener('submit', (e) => {
       e.preventDefault();
       this.#check();
@@ -249,18 +250,23 @@ export class QuatlabExercise extends QuatlabElement<{ 'quatlab-answer': Exercise
       errors.push(`type="${attr('type')}": expected one of ${EXERCISE_TYPES.join(', ')}`);
       type = 'rotate-vector';
     }
-    let level = 1;
+    // The core checks level and mode (the modes a type has): a value it refuses is reported,
+    // and the default used. The progress item, and so the seed, depend on them.
+    const refused = (name: Attribute, options: ExerciseOptions) => {
+      try {
+        generateExercise(type, { ...options, seed: 0 });
+        return false;
+      } catch (error) {
+        errors.push(`${name}="${attr(name)}": ${messageOf(error)}`);
+        return true;
+      }
+    };
     const levelText = attr('level');
-    if (levelText !== null) {
-      if (/^\s*[123]\s*$/.test(levelText)) level = Number(levelText);
-      else errors.push(`level="${levelText}": expected 1, 2 or 3`);
-    }
-    let mode: ExerciseMode = 'final';
+    let level = levelText === null ? 1 : Number(levelText.trim() || NaN);
+    if (levelText !== null && refused('level', { level })) level = 1;
     const modeText = attr('mode');
-    if (modeText !== null && modeText !== '' && modeText !== 'final') {
-      if (modeText === 'steps' && type === 'rotate-vector') mode = 'steps';
-      else errors.push(`mode="${modeText}": expected "final"${type === 'rotate-vector' ? ' or "steps"' : ' ("steps" is for rotate-vector)'}`);
-    }
+    let mode = (modeText || 'final') as ExerciseMode;
+    if (mode !== 'final' && refused('mode', { level, mode })) mode = 'final';
     let seed: number | undefined;
     const seedText = attr('seed');
     if (seedText !== null) {
@@ -292,7 +298,7 @@ export class QuatlabExercise extends QuatlabElement<{ 'quatlab-answer': Exercise
     const ex = this.#exercise;
     if (!ex) return;
     const $ = (s: string) => this.$(s);
-    $('h3').textContent = TITLES[ex.type];
+    $('h3').textContent = EXERCISE_WORDS[ex.type].title;
     $('.meta').textContent = `level ${ex.level} · seed ${ex.seed}${this.#attempts ? ` · ${this.#attempts} attempt${this.#attempts === 1 ? '' : 's'}` : ''}`;
     $('.question').textContent = ex.prompt.text;
     $('.given').innerHTML = tex(ex.prompt.tex, true);
@@ -441,7 +447,7 @@ export class QuatlabExercise extends QuatlabElement<{ 'quatlab-answer': Exercise
   #nextHint(): void {
     const ex = this.#exercise;
     if (!ex) return;
-    const all = hints(ex);
+    const all = EXERCISE_WORDS[ex.type].hints;
     if (this.#hintCount >= all.length) return;
     const li = document.createElement('li');
     li.textContent = all[this.#hintCount++];
@@ -474,40 +480,14 @@ export class QuatlabExercise extends QuatlabElement<{ 'quatlab-answer': Exercise
     if (ex.type === 'rotate-vector') {
       const d = rotationDerivation(ex);
       const unit = d.steps.some((s) => s.id === 'q' && s.unit);
-      items = renderSteps(d, new Numbers(4, 'hamilton'), (id) => id !== 'matrix-check' && (id !== 'qpq-conjugate' || !unit));
-      for (const li of items) {
-        // A heading, not a button: here the steps are read, not selected.
-        const button = li.querySelector('button.step-title');
-        if (button) {
-          const h = document.createElement('h5');
-          h.textContent = button.textContent;
-          button.replaceWith(h);
-        }
-      }
+      items = renderSteps(d, new Numbers(4, 'hamilton'), (id) => id !== 'matrix-check' && (id !== 'qpq-conjugate' || !unit), 'heading');
     } else {
-      items = solutionSteps(ex).map((s) => {
-        const li = document.createElement('li');
-        li.dataset.step = s.id;
-        const h = document.createElement('h5');
-        h.textContent = s.title;
-        const body = document.createElement('div');
-        body.className = 'tex';
-        body.innerHTML = tex(s.tex, true);
-        li.append(h, body);
-        if (s.note) {
-          const p = document.createElement('p');
-          p.className = 'note';
-          p.textContent = s.note;
-          li.append(p);
-        }
-        return li;
-      });
+      items = solutionSteps(ex).map((s) => stepItem(s.id, s.title, 'heading', [['tex', s.tex, true]], s.note));
     }
     // Each step a diagnosis points at, with the codes of every mistake made there.
     const wrong = new Map<string, string[]>();
     for (const d of this.#last?.correct ? [] : (this.#last?.diagnoses ?? [])) wrong.set(d.step, [...(wrong.get(d.step) ?? []), d.code]);
     for (const li of items) {
-      li.setAttribute('part', 'step');
       const codes = wrong.get(li.dataset.step ?? '');
       if (codes) {
         li.classList.add('wrong');
