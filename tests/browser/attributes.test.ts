@@ -9,7 +9,7 @@ import '../../web/src/elements.js';
 import type { QuatlabExercise, QuatlabHypersphere, QuatlabRotation, QuatlabSlerp } from '../../web/src/elements.js';
 import { MAX_ATTRIBUTE_LENGTH } from '../../web/src/elements/shared/attributes.js';
 import { mountEmbed } from '../../web/src/elements/shared/share.js';
-import { parseOrientation } from '../../web/src/elements/slerp/orientation.js';
+import { parseOrientation } from '../../web/src/elements/shared/orientation.js';
 import { parseDuration } from '../../web/src/elements/slerp/slerp-element.js';
 import { thrown } from '../node/thrown.js';
 import { elementTests } from './page.js';

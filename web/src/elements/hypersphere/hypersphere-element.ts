@@ -7,7 +7,7 @@ import { QuatlabElement, messageOf } from '../shared/quatlab-element.js';
 import { Stage, readPalette, textSprite } from '../shared/scene.js';
 import { shareControls } from '../shared/share.js';
 import { Numbers } from '../shared/tex.js';
-import { parseOrientation } from '../slerp/orientation.js';
+import { parseOrientation } from '../shared/orientation.js';
 import { Curve, type Side, projectMoved } from './curves.js';
 import { hypersphereCss } from './styles.js';
 

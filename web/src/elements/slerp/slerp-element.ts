@@ -7,7 +7,7 @@ import { Axes, Path, prefersReducedMotion, readPalette, textSprite } from '../sh
 import { shareControls } from '../shared/share.js';
 import { Numbers, unitUpToRounding } from '../shared/tex.js';
 import { formulaHtml } from './formula.js';
-import { parseOrientation } from './orientation.js';
+import { parseOrientation } from '../shared/orientation.js';
 import { AnglePlot, type Samples } from './plot.js';
 import { slerpCss } from './styles.js';
 

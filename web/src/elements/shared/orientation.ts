@@ -1,4 +1,5 @@
-// The `from` and `to` attributes of <quatlab-slerp>: an orientation written three ways.
+// The orientation attributes of <quatlab-slerp> (from, to) and <quatlab-hypersphere> (from,
+// to, by): an orientation written three ways.
 import { type EulerFrame, type EulerOrder, QuatError, Quaternion, parseAngle, parseQuaternion, parseVector } from '../../index.js';
 
 // Linear in the text's length, on trimmed text: each [^]* is followed by a fixed word, so
