@@ -6,10 +6,10 @@
 import { beforeAll, describe, expect, it } from 'vitest';
 import { Quaternion, init } from '../../web/src/index.js';
 import '../../web/src/elements.js';
-import type { QuatlabExercise, QuatlabRotation, QuatlabSlerp } from '../../web/src/elements.js';
+import type { QuatlabExercise, QuatlabHypersphere, QuatlabRotation, QuatlabSlerp } from '../../web/src/elements.js';
 import { MAX_ATTRIBUTE_LENGTH } from '../../web/src/elements/shared/attributes.js';
 import { mountEmbed } from '../../web/src/elements/shared/share.js';
-import { parseOrientation } from '../../web/src/elements/slerp/orientation.js';
+import { parseOrientation } from '../../web/src/elements/shared/orientation.js';
 import { parseDuration } from '../../web/src/elements/slerp/slerp-element.js';
 import { thrown } from '../node/thrown.js';
 import { elementTests } from './page.js';
@@ -58,6 +58,7 @@ const ELEMENTS = {
   'quatlab-rotation': { attributes: { axis: '0 0 1', angle: '90deg', vector: '1 0 0' }, ready: (el: Element) => (el as QuatlabRotation).derivation, keeps: true },
   'quatlab-slerp': { attributes: { from: '1 0 0 0', to: 'axis 0 0 1 angle 90deg', u: '0.5' }, ready: (el: Element) => (el as QuatlabSlerp).trace, keeps: true },
   'quatlab-exercise': { attributes: { type: 'multiply', seed: '3' }, ready: (el: Element) => (el as QuatlabExercise).exercise, keeps: false },
+  'quatlab-hypersphere': { attributes: { from: '1 0 0 0', to: 'axis 0 0 1 angle 90deg', u: '0.5' }, ready: (el: Element) => (el as QuatlabHypersphere).points, keeps: true },
 } as const;
 
 describe('a length limit on every attribute', () => {

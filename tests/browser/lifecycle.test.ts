@@ -5,7 +5,7 @@
 import { beforeAll, describe, expect, it } from 'vitest';
 import { init } from '../../web/src/index.js';
 import '../../web/src/elements.js';
-import type { QuatlabExercise, QuatlabRotation, QuatlabSlerp } from '../../web/src/elements.js';
+import type { QuatlabExercise, QuatlabHypersphere, QuatlabRotation, QuatlabSlerp } from '../../web/src/elements.js';
 import { viewCount } from '../../web/src/elements/shared/renderer.js';
 import { webglContexts as contexts, frames, elementTests } from './page.js';
 
@@ -42,6 +42,8 @@ interface Case {
   attributes: Record<string, string>;
   /** Whether it has a 3D view (a scene registered with the shared renderer). */
   view: boolean;
+  /** How many views (canvases) it has when it has any; default 1. */
+  views?: number;
   /** Something the element computed, read after set-up. */
   computed(el: HTMLElement): unknown;
   /** Changes an attribute and returns what it computes then, to show it still works. */
@@ -50,7 +52,7 @@ interface Case {
   still?(el: HTMLElement): void;
 }
 
-const CASES: Record<'quatlab-rotation' | 'quatlab-slerp' | 'quatlab-exercise', Case> = {
+const CASES: Record<'quatlab-rotation' | 'quatlab-slerp' | 'quatlab-exercise' | 'quatlab-hypersphere', Case> = {
   'quatlab-rotation': {
     attributes: { axis: '0 0 1', angle: '90deg', vector: '1 0 0' },
     view: true,
@@ -75,6 +77,17 @@ const CASES: Record<'quatlab-rotation' | 'quatlab-slerp' | 'quatlab-exercise', C
       void (el as QuatlabSlerp).trace; // renders the formula of this u now
     },
   },
+  'quatlab-hypersphere': {
+    // Two views: S³ and the body.
+    attributes: { mode: 'double-cover', angle: '90deg' },
+    view: true,
+    views: 2,
+    computed: (el) => (el as QuatlabHypersphere).points !== undefined,
+    change: async (el) => {
+      el.setAttribute('angle', '180deg');
+      return (el as QuatlabHypersphere).points?.current?.map((c) => Math.round(c * 1e9) / 1e9 + 0);
+    },
+  },
   'quatlab-exercise': {
     attributes: { type: 'multiply', seed: '3' },
     view: false,
@@ -85,6 +98,8 @@ const CASES: Record<'quatlab-rotation' | 'quatlab-slerp' | 'quatlab-exercise', C
     },
   },
 };
+
+const views = (c: Case) => (c.view ? (c.views ?? 1) : 0);
 
 function make(tag: keyof typeof CASES): HTMLElement {
   const el = document.createElement(tag);
@@ -104,7 +119,7 @@ describe('mounting, removing and re-adding', () => {
       }
       await settle();
       expect(c.computed(el), 'set up after the same-tick cycles').toBeTruthy();
-      expect(viewCount() - viewsBefore, 'one 3D view registered (no second scene)').toBe(c.view ? 1 : 0);
+      expect(viewCount() - viewsBefore, 'one 3D view registered (no second scene)').toBe(views(c));
       for (let i = 0; i < 10; i++) {
         el.remove();
         await frames(1);
@@ -112,9 +127,9 @@ describe('mounting, removing and re-adding', () => {
         el.remove();
         document.body.append(el);
         await settle();
-        expect(viewCount() - viewsBefore, `one 3D view after cycle ${i + 1} across ticks`).toBe(c.view ? 1 : 0);
+        expect(viewCount() - viewsBefore, `one 3D view after cycle ${i + 1} across ticks`).toBe(views(c));
       }
-      expect(canvases(el), 'one canvas').toBe(c.view ? 1 : 0);
+      expect(canvases(el), 'one canvas').toBe(views(c));
 
       // The same DOM as an element mounted once.
       const fresh = make(tag);
@@ -123,7 +138,7 @@ describe('mounting, removing and re-adding', () => {
       c.still?.(el);
       c.still?.(fresh);
       expect(nodes(el), 'as many shadow DOM nodes as a fresh element').toBe(nodes(fresh));
-      expect(viewCount() - viewsBefore, 'one 3D view each').toBe(c.view ? 2 : 0);
+      expect(viewCount() - viewsBefore, 'one 3D view each').toBe(2 * views(c));
 
       // It still works: the same change computes the same in both.
       expect(await c.change(el), 'the cycled element computes a change').toEqual(await c.change(fresh));

@@ -2,7 +2,7 @@
 // value that would run script if it were parsed as HTML, is read (and reported inline where
 // it is bad) as text only. One test, run over every element and every attribute.
 import { describe, expect, it } from 'vitest';
-import type { QuatlabExercise, QuatlabRotation, QuatlabSlerp } from '../../web/src/elements.js';
+import type { QuatlabExercise, QuatlabHypersphere, QuatlabRotation, QuatlabSlerp } from '../../web/src/elements.js';
 import { alertText, elementTests, frames, mount } from './page.js';
 
 elementTests();
@@ -14,6 +14,7 @@ const ELEMENTS: [string, Record<string, string>, (el: HTMLElement) => unknown][]
   ['quatlab-rotation', { axis: '0 0 1', angle: '90deg', vector: '1 0 0' }, (el) => (el as QuatlabRotation).derivation],
   ['quatlab-slerp', { from: '1 0 0 0', to: 'axis 0 0 1 angle 90deg' }, (el) => (el as QuatlabSlerp).trace],
   ['quatlab-exercise', { type: 'multiply', seed: '3' }, (el) => (el as QuatlabExercise).exercise],
+  ['quatlab-hypersphere', { mode: 'left', by: 'axis 0 0 1 angle 90deg' }, (el) => (el as QuatlabHypersphere).points],
 ];
 
 describe('never inserts attribute text as HTML', () => {
@@ -43,7 +44,7 @@ describe('never inserts attribute text as HTML', () => {
   }
 
   it('the value is quoted in the alert of a parsed attribute of each element', async () => {
-    for (const [tag, attributes, ready, name] of [...ELEMENTS.map((e, i) => [...e, ['axis', 'from', 'type'][i]] as const)]) {
+    for (const [tag, attributes, ready, name] of [...ELEMENTS.map((e, i) => [...e, ['axis', 'from', 'type', 'by'][i]] as const)]) {
       const el = await mount(tag, { ...attributes, [name]: MARKUP }, ready);
       expect(alertText(el), `<${tag} ${name}>`).toContain(`${name}="${MARKUP}"`);
     }

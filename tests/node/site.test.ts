@@ -173,6 +173,7 @@ describe('site structure', () => {
   });
 
   // Building the manifest compiles the elements with TypeScript: seconds on a busy machine.
+  // Builds a TypeScript program of every element: seconds on a busy machine.
   it('every reference marker names a registered element', { timeout: 60_000 }, () => {
     const tags = siteManifest().modules.map((m: { declarations: { tagName: string }[] }) => m.declarations[0].tagName);
     for (const page of pages) {

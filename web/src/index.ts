@@ -34,8 +34,11 @@ export {
   type RotationStep,
   type RotationStepId,
   type HamiltonTerms,
+  type HalfTurn,
+  type DeriveOptions,
   type AxisAngleInput,
 } from './core/derivation.js';
+export { stereographic, inverseStereographic } from './core/stereographic.js';
 export { QuaternionBuffer, Vector3Buffer, multiplyBuffers, rotateBuffer, slerpBuffers } from './core/buffers.js';
 export { parseNumber, parseAngle, parseNumbers, parseVector, parseQuaternion, parseMatrix, type ParsedAngle } from './core/parse.js';
 export {

@@ -18,6 +18,7 @@ import { shareControls } from '../shared/share.js';
 import { type Notation, Numbers } from '../shared/tex.js';
 import { type ComposeStepId, type Composition, compose, composeAfter, composeBefore } from './compose.js';
 import { renderStep, renderSteps } from '../shared/steps.js';
+import { HALF_ANGLE_STEPS, drawHalfAngle, halfAngleObjects, linkHalfAngleMode } from './half-angle.js';
 import { rotationCss } from './styles.js';
 
 type V3 = [number, number, number];
@@ -37,7 +38,7 @@ type Attribute = (typeof ATTRIBUTES)[number];
 const ANIMATION_MS = 700;
 const ARC_SAMPLES = 48;
 
-type ViewKey = 'v' | 'r' | 'axis' | 'arc' | 'scaled' | 'mid' | 'axis2';
+type ViewKey = 'v' | 'r' | 'axis' | 'arc' | 'scaled' | 'mid' | 'axis2' | keyof ReturnType<typeof halfAngleObjects>;
 
 // Which parts of the 3D view each step is about.
 const STEP_TARGETS: Record<RotationStepId | ComposeStepId, readonly ViewKey[]> = {
@@ -53,8 +54,11 @@ const STEP_TARGETS: Record<RotationStepId | ComposeStepId, readonly ViewKey[]> =
   inverse: ['axis'],
   qp: ['v', 'axis'],
   'qpq-inverse': ['r', 'arc'],
+  split: ['v', 'axis', 'parallel', 'perpendicular'],
+  'left-half': ['axis', 'parallel', 'perpendicular', 'halfway', 'firstHalf'],
+  'right-half': ['axis', 'parallel', 'halfway', 'r', 'firstHalf', 'secondHalf'],
   result: ['r'],
-  'matrix-check': ['r'],
+  'matrix-check': ['r', 'columns'],
   'qpq-conjugate': ['scaled', 'r'],
 };
 
@@ -123,6 +127,10 @@ const TEMPLATE = `
         <li data-key="scaled" hidden><span class="swatch scaled"></span><span class="math">q v q*</span></li>
         <li data-key="mid" hidden><span class="swatch mid"></span><span class="math">q₂ v q₂⁻¹</span> (after q₂)</li>
         <li data-key="axis2" hidden><span class="swatch axis2"></span>axis <span class="math">n₂</span></li>
+        <li data-key="parallel" hidden><span class="swatch scaled"></span><span class="math">v∥</span> (not turned)</li>
+        <li data-key="perpendicular" hidden><span class="swatch mid"></span><span class="math">v⊥</span>, turned <span class="math">θ/2</span> by q</li>
+        <li data-key="secondHalf" hidden><span class="swatch r"></span>… and <span class="math">θ/2</span> more by q⁻¹</li>
+        <li data-key="columns" hidden>col 1, 2, 3 of <span class="math">M</span>: <span class="math">q eₓ q⁻¹, q e<sub>y</sub> q⁻¹, q e<sub>z</sub> q⁻¹</span></li>
       </ul>
       <p class="hint">Drag, or focus the view and use the arrow keys, to turn it; wheel or + and − to zoom.</p>
     </figcaption>
@@ -142,8 +150,9 @@ const TEMPLATE = `
  * @attr notation - `"hamilton"` (w + xi + yj + zk, default) or `"scalar-vector"` ((s, v)).
  * @attr precision - decimals shown, 0–10. Default 4.
  * @attr compare - `"conjugate"` also shows q p q*, which scales by ‖q‖² unless q is unit.
- * @attr mode - `"rotate"` (default) or `"compose"`: the rotation (q₁) follows a second one, q₂, and v is
- *   rotated by q = q₁ q₂, showing that q₁ q₂ applies q₂ first.
+ * @attr mode - `"rotate"` (default), `"compose"`: the rotation (q₁) follows a second one, q₂, and v is
+ *   rotated by q = q₁ q₂, showing that q₁ q₂ applies q₂ first; or `"half-angle"`: v = v∥ + v⊥ through q p
+ *   and (q p) q⁻¹ separately (steps `split`, `left-half`, `right-half`, `result`), showing why q holds θ/2.
  * @attr axis2 - in compose mode, the axis of q₂, three numbers. Default `1 0 0`.
  * @attr angle2 - in compose mode, the angle of q₂, with a unit as for `angle`. Default `90deg`.
  * @attr layout - `"auto"` (default: side by side when wide), `"stacked"` or `"wide"`.
@@ -196,7 +205,7 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
   readonly #form: HTMLFormElement;
   readonly #steps: HTMLOListElement;
   readonly #canvas: HTMLCanvasElement;
-  #objects: { v: Arrow; r: Arrow; scaled: Arrow; mid: Arrow; axis: Path; axis2: Path; arc: Path } | undefined;
+  #objects: ({ v: Arrow; r: Arrow; scaled: Arrow; mid: Arrow; axis: Path; axis2: Path; arc: Path } & ReturnType<typeof halfAngleObjects>) | undefined;
 
   // The last good state; bad input never replaces it. The rotation is the quaternion when
   // one is given, else axis and angle.
@@ -205,6 +214,7 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
   #q: Quaternion | undefined;
   #vector: V3 = [1, 0, 0];
   #compose = false;
+  #halfAngle = false;
   #axis2: V3 = [1, 0, 0];
   #angle2 = Math.PI / 2;
   #derivation: RotationDerivation | undefined;
@@ -236,6 +246,7 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
         ? { quaternion: list(this.#q.toArray('wxyz')) }
         : { axis: list(this.#axis), angle: unit === 'deg' ? `${n(toDegrees(radians))}deg` : `${n(radians)}rad` }),
       vector: list(this.#vector),
+      ...(this.#halfAngle ? { mode: 'half-angle' } : {}),
       ...(this.#compose ? { mode: 'compose', axis2: list(this.#axis2), angle2: `${n(toDegrees(this.#angle2))}deg` } : {}),
       notation: attr('notation'),
       precision: attr('precision'),
@@ -327,8 +338,11 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
           break;
         }
         case 'mode':
-          if (value !== null && value !== 'rotate' && value !== 'compose') throw new QuatError('INVALID_ARGUMENT', 'expected "rotate" or "compose"');
+          if (value !== null && !['rotate', 'compose', 'half-angle'].includes(value)) {
+            throw new QuatError('INVALID_ARGUMENT', 'expected "rotate", "compose" or "half-angle"');
+          }
           this.#compose = value === 'compose';
+          this.#halfAngle = value === 'half-angle';
           break;
         case 'axis2': {
           const axis: V3 = value === null ? [1, 0, 0] : parseVector(value);
@@ -448,6 +462,8 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
   };
 
   #onStepClick = (event: Event) => {
+    const mode = (event.target as HTMLElement).closest<HTMLElement>('[data-mode-link]')?.dataset.modeLink;
+    if (mode) return this.setAttribute('mode', mode);
     const button = (event.target as Element).closest('button.step-title');
     const id = button?.closest('li')?.dataset.step as RotationStepId | undefined;
     if (!id) return;
@@ -466,6 +482,9 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
     for (const [key, object] of Object.entries(this.#objects)) {
       object.setDimmed(targets !== undefined && !targets.includes(key as 'v'));
     }
+    // The matrix columns are shown only with their step.
+    this.#objects.columns.object.visible = this.#selected === 'matrix-check';
+    this.$('[data-key="columns"]').hidden = this.#selected !== 'matrix-check';
     this.stage?.render();
   }
 
@@ -481,6 +500,7 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
       v: new Arrow(palette.v, undefined, 'v'),
       r: new Arrow(palette.r, undefined, 'r'),
       scaled: new Arrow(palette.scaled, 0.025),
+      ...halfAngleObjects(palette),
     };
     stage.scene.add(new Axes(palette).object, ...Object.values(objects).map((o) => o.object));
     this.#objects = objects;
@@ -498,7 +518,7 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
         composition = compose(q1, Quaternion.fromAxisAngle(this.#axis2, this.#angle2), this.#vector);
         derivation = deriveRotation(composition.q, this.#vector);
       } else {
-        derivation = deriveRotation(rotation, this.#vector);
+        derivation = deriveRotation(rotation, this.#vector, { halfAngle: this.#halfAngle });
       }
       this.setError('compute', undefined);
     } catch (error) {
@@ -512,7 +532,10 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
     this.#fillAngleOther();
     const compare = this.#compare();
     const numbers = new Numbers(this.#precision(), this.notation);
-    const steps = renderSteps(derivation, numbers, (id) => id !== 'qpq-conjugate' || compare);
+    const steps = this.#halfAngle
+      ? renderSteps(derivation, numbers, (id) => HALF_ANGLE_STEPS.includes(id))
+      : renderSteps(derivation, numbers, (id) => id !== 'qpq-conjugate' || compare);
+    linkHalfAngleMode(steps);
     if (composition) {
       const tolerance = 10 ** -numbers.precision / 2;
       steps.unshift(...composeBefore(composition, numbers).map((c) => renderStep(c)));
@@ -523,6 +546,7 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
     const legend = (key: string) => this.$(`[data-key="${key}"]`);
     legend('scaled').hidden = !compare;
     legend('mid').hidden = legend('axis2').hidden = !composition;
+    legend('parallel').hidden = legend('perpendicular').hidden = legend('secondHalf').hidden = !this.#halfAngle;
     legend('r').querySelector('.math')!.textContent = composition ? 'r = q v q⁻¹, q = q₁ q₂' : 'r = q v q⁻¹';
     legend('axis').lastElementChild!.textContent = composition ? 'n₁' : 'n';
     this.$('.layout').setAttribute('data-layout', this.getAttribute('layout') ?? 'auto');
@@ -605,6 +629,9 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
     const samples = ARC_SAMPLES * legs.length;
     objects.arc.set(Array.from({ length: samples + 1 }, (_, i) => along(i / samples)));
     objects.v.set(d.vector);
+    drawHalfAngle(objects, d);
+    const matrix = d.steps.find((s) => s.id === 'matrix-check');
+    if (matrix?.id === 'matrix-check') objects.columns.set(matrix.matrix);
     // What the view shows, in words, for screen readers (the canvas is an image to them).
     const n = (v: readonly number[]) => `(${v.map((c) => String(Number(c.toFixed(3)) + 0)).join(', ')})`;
     const turns = legs.map((l) => `${Number(toDegrees(l.angle).toFixed(1))}° about ${n(l.axis)}`).join(', then ');

@@ -2,6 +2,8 @@
 // the formula with the numbers put in, and the result; and the one <li> builder of every
 // step list (the rotation element's derivation, the exercise's worked solutions).
 import { type HamiltonTerms, type RotationDerivation, type RotationStep, type RotationStepId, toDegrees } from '../../index.js';
+import { halfAngleContent } from './half-angle-steps.js';
+import { MATRIX_COLUMNS } from './matrix-columns.js';
 import { type Numbers, tex, unitUpToRounding } from './tex.js';
 
 /** One rendered step: what it shows, as TeX, and a short note in words. */
@@ -158,9 +160,15 @@ export function stepContent(step: RotationStep, d: RotationDerivation, n: Number
         title: 'Check with the rotation matrix',
         formula: `M(q) \\begin{pmatrix}${V}\\\\ 0\\end{pmatrix}`,
         substituted: `${n.matrix(step.matrix)}${n.column([...d.vector, 0])}`,
-        result: `M\\,${V} = ${n.vec(step.vector)}`,
-        note: `It agrees with q p q⁻¹ to ${step.maxDifference === 0 ? 'the last digit' : `${step.maxDifference.toExponential(0)}`}.`,
+        result: `M\\,${V} = ${n.vec(step.vector)},\\quad M = \\big(q\\,\\mathbf e_x q^{-1}\\ \\big|\\ q\\,\\mathbf e_y q^{-1}\\ \\big|\\ q\\,\\mathbf e_z q^{-1}\\big)`,
+        note:
+          `It agrees with q p q⁻¹ to ${step.maxDifference === 0 ? 'the last digit' : `${step.maxDifference.toExponential(0)}`}. ${MATRIX_COLUMNS} ` +
+          'Select this step to see the three columns in the view.',
       };
+    case 'split':
+    case 'left-half':
+    case 'right-half':
+      return halfAngleContent(step, n);
     case 'qpq-conjugate':
       return {
         id: step.id,
@@ -217,5 +225,6 @@ export function stepItem(id: string, heading: string, title: StepTitle, blocks: 
     p.textContent = note;
     li.append(p);
   }
+
   return li;
 }
