@@ -25,6 +25,12 @@ export const STATES_HTML = `<!doctype html>
 <quatlab-slerp from="1 0 0 0" to="axis 0 0 1 angle 120deg" u="0.5"></quatlab-slerp>
 <quatlab-slerp from="1 0 0 0" to="-0.5 0 0.866 0" u="0.3" path="long" compare="nlerp"></quatlab-slerp>
 <quatlab-slerp from="nope" u="2" duration="x"></quatlab-slerp>
+<quatlab-rotation mode="half-angle" axis="0 0 1" angle="90deg" vector="1 0 1"></quatlab-rotation>
+<quatlab-hypersphere from="1 0 0 0" to="axis 0 0 1 angle 120deg" u="0.3"></quatlab-hypersphere>
+<quatlab-hypersphere mode="left" by="axis 0 0 1 angle 90deg"></quatlab-hypersphere>
+<quatlab-hypersphere mode="right" by="axis 1 0 0 angle 90deg"></quatlab-hypersphere>
+<quatlab-hypersphere mode="double-cover" angle="400deg"></quatlab-hypersphere>
+<quatlab-hypersphere from="nope" u="7"></quatlab-hypersphere>
 ${EXERCISE_TYPES.map((t, i) => `<quatlab-exercise type="${t}" seed="${i + 3}" level="${(i % 3) + 1}"></quatlab-exercise>`).join('\n')}
 <quatlab-exercise type="rotate-vector" seed="5" mode="steps"></quatlab-exercise>
 <quatlab-exercise type="nope" seed="-1"></quatlab-exercise>
@@ -110,8 +116,8 @@ for (const colorScheme of ['light', 'dark'] as const) {
         await page.goto(`${states.url}/states.html`);
         await widgetsReady(page);
         const alerts = await page.evaluate(() =>
-          [...document.querySelectorAll('quatlab-rotation, quatlab-slerp, quatlab-exercise')].filter((e) => e.shadowRoot!.querySelector('[role="alert"]')!.textContent).length);
-        expect(alerts, 'the elements given bad attributes show their errors').toBeGreaterThanOrEqual(3);
+          [...document.querySelectorAll('quatlab-rotation, quatlab-slerp, quatlab-exercise, quatlab-hypersphere')].filter((e) => e.shadowRoot!.querySelector('[role="alert"]')!.textContent).length);
+        expect(alerts, 'the elements given bad attributes show their errors').toBeGreaterThanOrEqual(4);
         expect(await axeViolations(page), 'as loaded').toEqual([]);
         await useElements(page);
         const verdicts = await page.evaluate(() =>

@@ -177,8 +177,8 @@ export async function axeViolations(page: Page): Promise<string[]> {
 /** Waits until every quatlab element on the page has computed (or shows its alert). */
 export async function widgetsReady(page: Page): Promise<void> {
   await page.waitForFunction(() =>
-    [...document.querySelectorAll('quatlab-rotation, quatlab-slerp, quatlab-exercise')].every((e) => {
-      const el = e as unknown as { derivation?: unknown; trace?: unknown; exercise?: unknown };
-      return el.derivation ?? el.trace ?? el.exercise ?? e.shadowRoot?.querySelector('[role="alert"]')?.textContent;
+    [...document.querySelectorAll('quatlab-rotation, quatlab-slerp, quatlab-exercise, quatlab-hypersphere')].every((e) => {
+      const el = e as unknown as { derivation?: unknown; trace?: unknown; exercise?: unknown; points?: unknown };
+      return el.derivation ?? el.trace ?? el.exercise ?? el.points ?? e.shadowRoot?.querySelector('[role="alert"]')?.textContent;
     }), undefined, { timeout: 20_000 });
 }

@@ -118,7 +118,7 @@ Quaternion.fromAxisAngle([0, 0, 1]);`,
     const run = (file: string) => JSON.parse(execFileSync(process.execPath, [file], { cwd: dir, encoding: 'utf8' }));
     expect(run('main.mjs'), 'default init (reads the .wasm beside the module)').toEqual({ r: [0, 1, 0], simd: true });
     expect(run('asset.mjs'), 'init with quatlab/wasm/quatlab_bg.wasm: 180° about x takes y to −y').toEqual({ r: [0, -1, 0], simd: false });
-    expect(run('exports.mjs'), 'the exports map').toEqual({ missing: [], tags: ['quatlab-rotation', 'quatlab-slerp', 'quatlab-exercise'] });
+    expect(run('exports.mjs'), 'the exports map').toEqual({ missing: [], tags: ['quatlab-rotation', 'quatlab-slerp', 'quatlab-exercise', 'quatlab-hypersphere'] });
     // The package's types resolve through its exports map (tsc exits non-zero on any error).
     execFileSync(path.join(ROOT, 'node_modules/.bin/tsc'), ['-p', dir], { cwd: dir, encoding: 'utf8' });
   });
