@@ -1,3 +1,4 @@
+// @ts-check
 // Vite library builds of the custom elements (called by run.mjs after the core's tsc build):
 //   dist/elements.js       registers the elements; imports three, katex and ./index.js (the
 //                          core), so an app that has three.js does not get a second copy;
@@ -18,6 +19,7 @@ const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..')
 const core = path.join(root, 'web/src/index.ts');
 const embed = path.join(root, 'web/src/embed.ts');
 
+/** @type {import('vite').InlineConfig} */
 const common = {
   root,
   configFile: false,
@@ -46,7 +48,9 @@ await build({
 // And it is decoded in the page's encoding (a module is always UTF-8): all ASCII, it reads
 // the same on a page saved without <meta charset>.
 const classicIntro = 'var __quatlab_script_url = document.currentScript && document.currentScript.src || document.baseURI;';
-for (const [format, fileName] of [['es', 'quatlab-embed.js'], ['iife', 'quatlab-embed-classic.js']]) {
+/** @type {[import('vite').LibraryFormats, string][]} */
+const embedBuilds = [['es', 'quatlab-embed.js'], ['iife', 'quatlab-embed-classic.js']];
+for (const [format, fileName] of embedBuilds) {
   const classic = format === 'iife';
   await build({
     ...common,

@@ -1,3 +1,4 @@
+// @ts-check
 // The one Chromium every browser run here uses (vitest's chromium project, the packaging
 // tests, the screenshot and timing scripts). Test tools cannot download browsers, so it is
 // an installed one: $CHROMIUM_PATH if set (no silent fallback if it is wrong), else Debian's.

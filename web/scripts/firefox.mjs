@@ -1,3 +1,4 @@
+// @ts-check
 // The Firefox the firefox test project drives (tests/other-browsers/): Debian's Firefox ESR, or
 // $FIREFOX_PATH. puppeteer-core speaks WebDriver BiDi to it (no geckodriver). Headless
 // Firefox gets no WebGL here, so it runs headful: under `xvfb-run` when there is no display

@@ -323,6 +323,8 @@ function test(extra) {
   const rustOk = run('cargo', ['test', '--workspace'], { allowFail: true });
   step('test: tsc --noEmit (type-checks the API, the elements, the site and the tests)');
   const typesOk = run(npmBin('tsc'), ['--noEmit', '-p', 'tsconfig.json'], { allowFail: true });
+  step('test: tsc -p tsconfig.scripts.json (type-checks the Node build and dev scripts, web/**/*.mjs)');
+  const scriptTypesOk = run(npmBin('tsc'), ['-p', 'tsconfig.scripts.json'], { allowFail: true });
   // Extra arguments (e.g. a file filter) go to both runs; a filter may match no file in one.
   const filter = extra.length ? ['--passWithNoTests', ...extra] : [];
   step('test: vitest run (projects: node, chromium)');
@@ -332,7 +334,7 @@ function test(extra) {
   step('test: vitest run --project packaging (npm pack -> Vite, webpack, Node, plain HTML, strict CSP)');
   const packOk = run(npmBin('vitest'), ['run', '--project', 'packaging', ...filter], { allowFail: true });
   const others = testOtherBrowsers(filter);
-  const failed = [!rustOk && 'cargo test', !typesOk && 'tsc', !jsOk && 'vitest', !packOk && 'packaging tests', !others.ok && 'Firefox/WebKit tests'].filter(Boolean);
+  const failed = [!rustOk && 'cargo test', !typesOk && 'tsc', !scriptTypesOk && 'tsc (scripts)', !jsOk && 'vitest', !packOk && 'packaging tests', !others.ok && 'Firefox/WebKit tests'].filter(Boolean);
   if (failed.length) stop(`${failed.join(', ')} failed (see above).`);
   step(`test: all passed${others.skipped.length ? `, but the ${others.skipped.join(' and ')} tests were SKIPPED (see above)` : ''}`);
 }

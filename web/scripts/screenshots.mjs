@@ -1,3 +1,4 @@
+// @ts-check
 // Screenshots of pages for a person to look at: light, dark and a 320 px phone width.
 //   node web/scripts/screenshots.mjs [base URL] [page paths…]
 // Writes test-results/screenshots/<page>-<variant>.png (not committed).
@@ -11,6 +12,7 @@ const out = new URL('../../test-results/screenshots/', import.meta.url);
 mkdirSync(out, { recursive: true });
 
 const browser = await chromium.launch({ executablePath: chromiumPath(), args: CHROMIUM_ARGS });
+/** @type {{ name: string, colorScheme: 'light' | 'dark', viewport: { width: number, height: number } }[]} */
 const variants = [
   { name: 'light', colorScheme: 'light', viewport: { width: 1100, height: 900 } },
   { name: 'dark', colorScheme: 'dark', viewport: { width: 1100, height: 900 } },
@@ -19,6 +21,7 @@ const variants = [
 for (const path of pages) {
   for (const v of variants) {
     const page = await browser.newPage({ colorScheme: v.colorScheme, viewport: v.viewport });
+    /** @type {string[]} */
     const errors = [];
     page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
     page.on('pageerror', (e) => errors.push(String(e)));

@@ -1,3 +1,4 @@
+// @ts-check
 // The README's size table: min+gzip (gzip -9) of what a user downloads, built from dist/.
 //   node web/scripts/sizes.mjs        (after `npm run build`)
 // core:     dist/index.js bundled and minified by Vite as an app would, + the core .wasm (a
@@ -15,11 +16,18 @@ import { build } from 'vite';
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const DATA = /data:([\w/+.-]+);base64,[A-Za-z0-9+/=]+/g;
+/** @param {string | Buffer} buf */
 const gz = (buf) => zlib.gzipSync(buf, { level: 9 }).length;
+/** @param {number} n bytes */
 const kb = (n) => `${(n / 1024).toFixed(1)} KB`;
 const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'quatlab-sizes-'));
 
-/** Minified JS of `entry` (with `external` left out) and the assets it emits. */
+/**
+ * Minified JS of `entry` (with `external` left out) and the assets it emits.
+ * @param {string} name
+ * @param {string} source the entry module's code
+ * @param {string[]} [external]
+ */
 async function bundle(name, source, external = []) {
   const dir = path.join(tmp, name);
   fs.mkdirSync(dir, { recursive: true });
@@ -33,7 +41,7 @@ async function bundle(name, source, external = []) {
       rollupOptions: { external: (id) => external.some((e) => id === e || id.startsWith(`${e}/`) || id.endsWith(e)) },
     },
   });
-  const files = fs.readdirSync(path.join(dir, 'out'), { recursive: true }).map((f) => path.join(dir, 'out', f)).filter((f) => fs.statSync(f).isFile());
+  const files = fs.readdirSync(path.join(dir, 'out'), { recursive: true, encoding: 'utf8' }).map((f) => path.join(dir, 'out', f)).filter((f) => fs.statSync(f).isFile());
   // Vite's library mode inlines every asset; an app build emits the .wasm as a file, so the
   // inlined data URLs are left out here and the .wasm is counted on its own.
   const js = Buffer.concat(files.filter((f) => f.endsWith('.js')).map((f) => fs.readFileSync(f)));
@@ -42,6 +50,7 @@ async function bundle(name, source, external = []) {
   return { js: Buffer.from(text.replace(DATA, 'data:')), inlined: inlined.join(''), files };
 }
 
+/** @param {string} f a path under dist/ */
 const dist = (f) => path.join(root, 'dist', f);
 const core = await bundle('core', `export * from ${JSON.stringify(dist('index.js'))};`);
 const simd = fs.readFileSync(dist('generated/quatlab_simd_bg.wasm'));
@@ -55,10 +64,12 @@ const embed = fs.readFileSync(dist('quatlab-embed.js'));
 const glQuat = await bundle('gl-matrix', `export { quat, vec3 } from ${JSON.stringify(path.join(root, 'node_modules/gl-matrix/esm/index.js'))};`);
 const glAll = fs.readFileSync(path.join(root, 'node_modules/gl-matrix/gl-matrix-min.js'));
 
+/** @typedef {[what: string, bytes: number, scalarBytes?: number]} Row */
+/** @type {Row[]} */
 const rows = [
   ['core entry: JS (bundled, minified)', gz(core.js)],
   ['core entry: .wasm (SIMD build; scalar build)', gz(simd), gz(scalar)],
-  ...(text ? [['core entry: text .wasm (parsers, exercises)', gz(text)]] : []),
+  ...(/** @type {Row[]} */ (text ? [['core entry: text .wasm (parsers, exercises)', gz(text)]] : [])),
   ['core entry total (JS + SIMD .wasm' + (text ? ' + text .wasm)' : ')'), gz(core.js) + gz(simd) + (text ? gz(text) : 0)],
   ['elements.js without three.js, KaTeX, core', gz(elements.js) + gz(inlined)],
   ['… of which ours (JS, styles)', gz(elements.js)],

@@ -1,3 +1,4 @@
+// @ts-check
 // WebKitGTK (the engine of Safari, as Debian ships it) for the webkit test project
 // (tests/other-browsers/): WebKitWebDriver drives MiniBrowser over classic WebDriver, spoken
 // here with fetch (no client library). MiniBrowser has no headless mode: it needs a display

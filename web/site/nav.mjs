@@ -1,3 +1,4 @@
+// @ts-check
 // The site's navigation: one list, put at the top of every page by vite.config.mjs.
 export const NAV = [
   ['index.html', 'Home'],
@@ -14,9 +15,14 @@ export const NAV = [
   ['accessibility.html', 'Accessibility'],
 ];
 
+/** @param {string} s */
 const escapeHtml = (s) => s.replace(/&/g, '&amp;').replace(/</g, '&lt;');
 
-/** The nav bar, with the current page marked for assistive technology. */
+/**
+ * The nav bar, with the current page marked for assistive technology.
+ * @param {string} current the page's file name, as in NAV
+ * @returns {string}
+ */
 export function navHtml(current) {
   const links = NAV.map(([href, title]) =>
     `<li><a href="./${href}"${href === current ? ' aria-current="page"' : ''}>${escapeHtml(title)}</a></li>`).join('');
