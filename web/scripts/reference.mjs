@@ -337,6 +337,8 @@ export function renderElementHtml(tag, manifest = elementsManifest()) {
 /**
  * Replaces the markers in a page: `<!-- reference:api -->` and
  * `<!-- reference:element quatlab-… -->`.
+ * @param {string} html
+ * @returns {string}
  */
 export function fillReferences(html) {
   let manifest;

@@ -1,3 +1,4 @@
+// @ts-check
 // The docs site: `npm start` serves it (vite web/site), `npm run build` builds every page
 // into dist-site/ as static files. Each page gets the site navigation, and the markers
 // <!-- reference:api --> and <!-- reference:element quatlab-… --> are replaced by the
@@ -15,8 +16,12 @@ const root = path.resolve(site, '../..');
 // Every page in web/site/, so that a page someone adds is built without editing this file.
 const pages = fs.readdirSync(site).filter((f) => f.endsWith('.html'));
 
-/** Fills the references; regenerated in the dev server after a source change. */
+/**
+ * Fills the references; regenerated in the dev server after a source change.
+ * @returns {import('vite').Plugin}
+ */
 function sitePages() {
+  /** @type {Map<string, string>} page source → filled page */
   const cache = new Map();
   return {
     name: 'quatlab-site-pages',
@@ -48,7 +53,10 @@ function sitePages() {
   };
 }
 
-/** The course kit (web/scripts/course-kit.mjs), offered on Get started: built with the site, served by `npm start`. */
+/**
+ * The course kit (web/scripts/course-kit.mjs), offered on Get started: built with the site, served by `npm start`.
+ * @returns {import('vite').Plugin}
+ */
 function courseKit() {
   return {
     name: 'quatlab-course-kit',
