@@ -1,3 +1,4 @@
+// @ts-check
 // Evidence for <quatlab-slerp>, for a person to look at: screenshots of each widget on the
 // slerp page (light, dark, 320 px) and main-thread milliseconds per animation frame.
 //   node web/scripts/slerp-evidence.mjs [base URL]      (with `npx vite web/site` running)
@@ -12,6 +13,7 @@ mkdirSync(out, { recursive: true });
 
 const browser = await chromium.launch({ executablePath: chromiumPath(), args: CHROMIUM_ARGS });
 
+/** @type {{ name: string, colorScheme: 'light' | 'dark', viewport: { width: number, height: number } }[]} */
 const variants = [
   { name: 'light', colorScheme: 'light', viewport: { width: 1100, height: 900 } },
   { name: 'dark', colorScheme: 'dark', viewport: { width: 1100, height: 900 } },
@@ -19,6 +21,7 @@ const variants = [
 ];
 for (const v of variants) {
   const page = await browser.newPage({ colorScheme: v.colorScheme, viewport: v.viewport, reducedMotion: 'reduce' });
+  /** @type {string[]} */
   const errors = [];
   page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
   page.on('pageerror', (e) => errors.push(String(e)));
@@ -41,7 +44,9 @@ for (const v of variants) {
   const page = await browser.newPage({ viewport: { width: 1100, height: 900 } });
   await page.addInitScript(() => {
     const raf = window.requestAnimationFrame.bind(window);
+    /** @type {Map<number, number>} frame time → ms */
     const frames = new Map();
+    /** @type {Map<string, number>} */
     const parts = new Map(); // callback name → total ms (the element's #step, the renderer's flush)
     window.__frameWork = frames;
     window.__frameParts = parts;
@@ -55,10 +60,11 @@ for (const v of variants) {
       });
   });
   await page.goto(`${base}/slerp.html`, { waitUntil: 'networkidle' });
-  for (const [label, index] of [['slerp only (small turn)', 0], ['compare mode (half turn)', 1]]) {
+  for (const [label, index] of /** @type {const} */ ([['slerp only (small turn)', 0], ['compare mode (half turn)', 1]])) {
     const result = await page.evaluate(async (index) => {
-      for (const el of document.querySelectorAll('quatlab-slerp')) el.pause();
-      const el = document.querySelectorAll('quatlab-slerp')[index];
+      const els = /** @type {NodeListOf<HTMLElement & { play(): void, pause(): void }>} */ (document.querySelectorAll('quatlab-slerp'));
+      for (const el of els) el.pause();
+      const el = els[index];
       el.scrollIntoView({ block: 'center' });
       await new Promise((r) => setTimeout(r, 300));
       el.setAttribute('loop', '');
@@ -66,7 +72,7 @@ for (const v of variants) {
       window.__frameParts.clear();
       el.play();
       await new Promise((resolve) => {
-        const wait = () => (window.__frameWork.size >= 125 ? resolve() : setTimeout(wait, 50));
+        const wait = () => (window.__frameWork.size >= 125 ? resolve(undefined) : setTimeout(wait, 50));
         wait();
       });
       el.pause();
