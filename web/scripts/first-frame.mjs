@@ -1,3 +1,4 @@
+// @ts-check
 // Time from navigation to the first rendered frame of one <quatlab-rotation>, in headless
 // Chromium, on a plain page that loads dist/quatlab-embed.js (the course author's two lines).
 //   node web/scripts/first-frame.mjs [runs]
@@ -18,16 +19,19 @@ const PAGE = `<!doctype html><html lang="en"><head><meta charset="utf-8"><title>
 <script type="module" src="quatlab-embed.js"></script></head><body>
 <quatlab-rotation axis="0 0 1" angle="90deg" vector="1 0 0"></quatlab-rotation>
 </body></html>`;
+/** @type {Record<string, string>} */
 const TYPES = { '.js': 'text/javascript', '.wasm': 'application/wasm', '.html': 'text/html' };
 const server = http.createServer((req, res) => {
-  const url = new URL(req.url, 'http://localhost');
+  // A server's request always has its url (only a client's response lacks it).
+  const url = new URL(/** @type {string} */ (req.url), 'http://localhost');
   if (url.pathname === '/') return res.writeHead(200, { 'content-type': 'text/html' }).end(PAGE);
   const file = path.join(dist, path.normalize(url.pathname));
   if (!file.startsWith(dist) || !fs.existsSync(file)) return res.writeHead(404).end();
   res.writeHead(200, { 'content-type': TYPES[path.extname(file)] ?? 'application/octet-stream' }).end(fs.readFileSync(file));
 });
-await new Promise((resolve) => server.listen(0, '127.0.0.1', resolve));
-const origin = `http://127.0.0.1:${server.address().port}`;
+await /** @type {Promise<void>} */ (new Promise((resolve) => server.listen(0, '127.0.0.1', resolve)));
+// Listening on a TCP port, so the address is an AddressInfo (a string only for a pipe).
+const origin = `http://127.0.0.1:${/** @type {import('node:net').AddressInfo} */ (server.address()).port}`;
 
 const browser = await chromium.launch({ executablePath: chromiumPath(), args: CHROMIUM_ARGS });
 // Polls every animation frame from the first script on, and notes when the canvas first has pixels.
@@ -36,7 +40,8 @@ const probe = () => {
     const canvas = document.querySelector('quatlab-rotation')?.shadowRoot?.querySelector('canvas');
     const steps = document.querySelector('quatlab-rotation')?.shadowRoot?.querySelectorAll('[data-step]').length ?? 0;
     if (canvas && canvas.width > 1 && steps > 0) {
-      const data = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
+      // The element shows the shared renderer's frames in a 2D canvas (elements/shared/renderer.ts).
+      const data = /** @type {CanvasRenderingContext2D} */ (canvas.getContext('2d')).getImageData(0, 0, canvas.width, canvas.height).data;
       if (data.some((v, i) => i % 4 === 3 && v > 0)) return void (window.firstFrame = performance.now());
     }
     requestAnimationFrame(tick);
@@ -44,9 +49,11 @@ const probe = () => {
   requestAnimationFrame(tick);
 };
 
+/** @type {number[]} ms from navigation */
 const times = [];
 for (let i = 0; i < runs; i++) {
   const page = await browser.newPage({ viewport: { width: 1100, height: 900 } });
+  /** @type {string[]} */
   const problems = [];
   page.on('console', (m) => m.type() === 'error' && problems.push(m.text()));
   page.on('pageerror', (e) => problems.push(String(e)));
@@ -54,13 +61,15 @@ for (let i = 0; i < runs; i++) {
   await page.addInitScript(probe);
   await page.goto(origin, { waitUntil: 'load' });
   await page.waitForFunction(() => window.firstFrame !== undefined, null, { timeout: 30000 });
-  times.push(await page.evaluate(() => window.firstFrame));
+  // Set by now: waitForFunction saw it.
+  times.push(await page.evaluate(() => /** @type {number} */ (window.firstFrame)));
   if (problems.length) throw new Error(problems.join('\n'));
   await page.close();
 }
 await browser.close();
 server.close();
 times.sort((a, b) => a - b);
+/** @param {number} t */
 const ms = (t) => `${t.toFixed(0)} ms`;
 console.log(`navigation → first rendered frame of one widget (embed bundle, headless Chromium, SwiftShader WebGL), ${runs} cold page loads:`);
 console.log(`  median ${ms(times[runs >> 1])}, min ${ms(times[0])}, max ${ms(times[runs - 1])}`);
