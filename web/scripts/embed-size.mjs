@@ -1,3 +1,4 @@
+// @ts-check
 // What the one-file embed is made of: min+gzip bytes of dist/quatlab-embed.js split into
 // ours / three.js / KaTeX / KaTeX fonts / wasm, read from its source map.
 //   node web/scripts/embed-size.mjs [bundle.js]
@@ -9,13 +10,21 @@ import zlib from 'node:zlib';
 
 const file = process.argv[2] ?? new URL('../../dist/quatlab-embed.js', import.meta.url).pathname;
 const code = fs.readFileSync(file, 'utf8');
+/** @type {{ mappings: string, sources: string[] }} the source map fields read here */
 const map = JSON.parse(fs.readFileSync(`${file}.map`, 'utf8'));
 
 const B64 = 'ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/';
-/** Decodes one line of source-map segments: [generated column, source index] pairs. */
+/**
+ * Decodes one line of source-map segments: [generated column, source index] pairs.
+ * @param {string} line
+ * @param {{ column: number, source: number }} state the running column and source index
+ * @returns {[column: number, source: number][]} source -1 for a segment with no source
+ */
 function segments(line, state) {
+  /** @type {[number, number][]} */
   const out = [];
   for (const segment of line.split(',').filter(Boolean)) {
+    /** @type {number[]} */
     const fields = [];
     let value = 0;
     let shift = 0;
@@ -37,13 +46,16 @@ function segments(line, state) {
   return out;
 }
 
+/** @param {string | undefined} source */
 const group = (source) =>
   source === undefined ? 'unmapped'
   : source.includes('node_modules/three/') ? 'three.js'
   : source.includes('node_modules/katex/') ? 'KaTeX'
   : 'ours';
 
+/** @type {Record<string, string[]>} group → its pieces of the bundle */
 const parts = {};
+/** @param {string} name @param {string} text */
 const add = (name, text) => ((parts[name] ??= []).push(text));
 const lines = code.split('\n');
 const mappingLines = map.mappings.split(';');
@@ -70,6 +82,7 @@ for (const [name, texts] of Object.entries(parts)) {
   );
 }
 
+/** @param {number} n bytes */
 const kb = (n) => `${(n / 1024).toFixed(1)} KB`;
 const total = Buffer.byteLength(code);
 console.log(`${file}: ${kb(total)} min, ${kb(zlib.gzipSync(code, { level: 9 }).length)} min+gzip`);
