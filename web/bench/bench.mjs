@@ -1,3 +1,4 @@
+// @ts-check
 // `npm run bench`: quatlab beside three.js and gl-matrix, in one run, on the built dist/.
 // Each timing is the best of several rounds (noise only ever adds time), the same for every
 // library; the ratios are what to read.
@@ -14,7 +15,11 @@ await quatlab.init({ simd });
 const ROUNDS = 9;
 let sink = 0; // results feed this so no engine can skip the work
 
-/** Best ms of `ROUNDS` runs of f, after one warm-up run. */
+/**
+ * Best ms of `ROUNDS` runs of f, after one warm-up run.
+ * @param {() => unknown} f
+ * @returns {number}
+ */
 function time(f) {
   f();
   let best = Infinity;
@@ -26,6 +31,10 @@ function time(f) {
   return best;
 }
 
+/**
+ * @param {number} seed
+ * @returns {() => number} uniform in [0, 1)
+ */
 function rng(seed) {
   let s = seed >>> 0;
   return () => (s = (s * 1664525 + 1013904223) >>> 0) / 2 ** 32;
@@ -37,7 +46,7 @@ const rand = rng(1);
 const K = 1024; // a pool of inputs, so the engine cannot constant-fold
 const pool = Array.from({ length: K }, () => {
   const t = new THREE.Quaternion(rand() - 0.5, rand() - 0.5, rand() - 0.5, rand() - 0.5).normalize();
-  return { t, q: Quaternion.fromXYZW(t.x, t.y, t.z, t.w), g: quat.fromValues(t.x, t.y, t.z, t.w), v: [rand(), rand(), rand()] };
+  return { t, q: Quaternion.fromXYZW(t.x, t.y, t.z, t.w), g: quat.fromValues(t.x, t.y, t.z, t.w), v: /** @type {[number, number, number]} */ ([rand(), rand(), rand()]) };
 });
 
 const single = {
@@ -75,10 +84,21 @@ const va = new Vector3Buffer(M), vo = new Vector3Buffer(M);
 const A = qa.array().slice(), B = qb.array().slice(), O = new Float32Array(M * 4);
 const V = va.array().slice(), VO = new Float32Array(M * 3);
 
+// @types/three types the flat helpers' arrays as number[]; three.js only indexes them, so
+// the Float32Arrays above are what they get.
+/** @typedef {Float32Array | number[]} Flat */
+/**
+ * @type {{
+ *   multiplyQuaternionsFlat(dst: Flat, dstOffset: number, src0: Flat, srcOffset: number, src1: Flat, srcOffset1: number): Flat,
+ *   slerpFlat(dst: Flat, dstOffset: number, src0: Flat, srcOffset: number, src1: Flat, srcOffset1: number, t: number): void,
+ * }}
+ */
+const FlatQuaternion = THREE.Quaternion;
+
 const bulk = {
   'multiply 1M': {
     quatlab: () => multiplyBuffers(qa, qb, qo),
-    three: () => { for (let i = 0; i < M; i++) THREE.Quaternion.multiplyQuaternionsFlat(O, i * 4, A, i * 4, B, i * 4); },
+    three: () => { for (let i = 0; i < M; i++) FlatQuaternion.multiplyQuaternionsFlat(O, i * 4, A, i * 4, B, i * 4); },
     'gl-matrix': () => {
       const a = quat.create(), b = quat.create(), o = quat.create();
       for (let i = 0, j = 0; i < M; i++, j += 4) {
@@ -108,7 +128,7 @@ const bulk = {
   },
   'slerp 1M': {
     quatlab: () => slerpBuffers(qa, qb, 0.3, qo),
-    three: () => { for (let i = 0; i < M; i++) THREE.Quaternion.slerpFlat(O, i * 4, A, i * 4, B, i * 4, 0.3); },
+    three: () => { for (let i = 0; i < M; i++) FlatQuaternion.slerpFlat(O, i * 4, A, i * 4, B, i * 4, 0.3); },
     'gl-matrix': () => {
       const a = quat.create(), b = quat.create(), o = quat.create();
       for (let i = 0, j = 0; i < M; i++, j += 4) {
@@ -121,10 +141,18 @@ const bulk = {
   },
 };
 
+/** @type {Record<string, string>[]} */
 const rows = [];
+/**
+ * Times every library on every operation of `group` and adds a row per operation.
+ * @param {Record<string, Record<string, () => unknown>>} group operation → library → run
+ * @param {boolean} perOp report ns per call (of N) rather than ms per run
+ * @param {string} unit
+ */
 function run(group, perOp, unit) {
   for (const [name, impls] of Object.entries(group)) {
     const ms = Object.fromEntries(Object.entries(impls).map(([lib, f]) => [lib, time(f)]));
+    /** @param {string} lib */
     const fmt = (lib) => (perOp ? `${((ms[lib] * 1e6) / N).toFixed(1)} ns` : `${ms[lib].toFixed(2)} ms`);
     rows.push({
       operation: name,
@@ -149,6 +177,7 @@ console.log('Ratios < 1 mean quatlab is faster. Bulk targets: multiply and rotat
 {
   const copy = time(() => O.set(A));
   const perByte = copy / (2 * A.byteLength);
+  /** @param {number} bytes */
   const floor = (bytes) => `${(perByte * bytes).toFixed(2)} ms`;
   console.log(`Memory floor on this machine (${((2 * A.byteLength) / copy / 1e6).toFixed(1)} GB/s copy): ` +
     `multiply 1M moves 48 MB (≥ ${floor(48 * M)}), rotate 1M 40 MB (≥ ${floor(40 * M)}), slerp 1M 48 MB (≥ ${floor(48 * M)}).`);
@@ -158,6 +187,10 @@ console.log('Ratios < 1 mean quatlab is faster. Bulk targets: multiply and rotat
 // recomputed and compared), per call, over the three levels ----
 {
   const E = 300;
+  /**
+   * @param {quatlab.ExercisePart} part
+   * @param {number[]} v
+   */
   const written = (part, v) => {
     switch (part.answer) {
       case 'quaternion': return `${v[0]} + ${v[1]}i + ${v[2]}j + ${v[3]}k`;
