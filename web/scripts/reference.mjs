@@ -1,3 +1,4 @@
+// @ts-check
 // The generated reference, read from the TSDoc in the sources (nothing here is written by hand):
 //   elementsManifest()  a custom-elements manifest (schema 1.0.0) of every element that
 //                       web/src/elements.ts registers, from the class doc's @attr @prop
@@ -21,6 +22,10 @@ const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..')
 const CORE_ENTRY = path.join(ROOT, 'web/src/index.ts');
 const ELEMENTS_ENTRY = path.join(ROOT, 'web/src/elements.ts');
 
+/**
+ * @param {string[]} entries
+ * @returns {ts.Program}
+ */
 function program(entries) {
   return ts.createProgram(entries, {
     target: ts.ScriptTarget.ES2022,
@@ -37,7 +42,37 @@ function program(entries) {
 // ---------------------------------------------------------------------------------------
 // Custom elements manifest
 
-/** The raw text of the JSDoc block right before `node`, without the comment markers. */
+/** @typedef {{ name: string, description: string }} Entry one thing a TSDoc tag names */
+/** @typedef {{ kind: 'field' | 'method', name: string, signature?: string, description: string }} ElementMember */
+/** @typedef {'attributes' | 'members' | 'events' | 'cssParts' | 'cssProperties' | 'slots'} EntryKind */
+/**
+ * @typedef {object} ElementDeclaration
+ * @property {'class'} kind
+ * @property {string} name
+ * @property {string} tagName
+ * @property {true} customElement
+ * @property {string} description
+ * @property {Entry[]} attributes
+ * @property {ElementMember[]} members
+ * @property {Entry[]} events
+ * @property {Entry[]} cssParts
+ * @property {Entry[]} cssProperties
+ * @property {Entry[]} slots
+ * @property {Partial<Record<EntryKind, string>>} notes the words of tags that name nothing, by kind
+ */
+/**
+ * @typedef {object} ManifestModule
+ * @property {'javascript-module'} kind
+ * @property {string} path
+ * @property {ElementDeclaration[]} declarations
+ * @property {{ kind: 'custom-element-definition', name: string, declaration: { name: string, module: string } }[]} exports
+ */
+/** @typedef {{ schemaVersion: string, readme: string, modules: ManifestModule[] }} Manifest */
+
+/**
+ * The raw text of the JSDoc block right before `node`, without the comment markers.
+ * @param {ts.Node} node
+ */
 function jsDocText(node) {
   const docs = ts.getJSDocCommentsAndTags(node).filter(ts.isJSDoc);
   const doc = docs.at(-1);
@@ -51,14 +86,18 @@ function jsDocText(node) {
     .join('\n');
 }
 
-/** Splits a doc block into its description and its tags (`@name rest…`, continued lines joined). */
+/**
+ * Splits a doc block into its description and its tags (`@name rest…`, continued lines joined).
+ * @param {string} text
+ */
 function splitTags(text) {
+  /** @type {{ tag: string, text: string }[]} */
   const tags = [];
   const description = [];
   for (const line of text.split('\n')) {
     const m = /^@(\w+)\s*(.*)$/.exec(line.trim());
     if (m) tags.push({ tag: m[1], text: m[2] });
-    else if (tags.length) tags.at(-1).text += line.trim() ? ` ${line.trim()}` : '';
+    else if (tags.length) tags[tags.length - 1].text += line.trim() ? ` ${line.trim()}` : '';
     else description.push(line);
   }
   return { description: description.join('\n').trim(), tags };
@@ -68,11 +107,14 @@ function splitTags(text) {
  * `names - description`, where names may be a comma list (`from, to`, `layout, inputs`).
  * Words in the list that are not names (e.g. "and the shared theme's properties") are kept
  * as a note, so nothing the TSDoc says is lost.
+ * @param {string} text
  */
 function namedEntries(text) {
   const dash = text.search(/\s[-–]\s/);
   const [namesPart, description] = dash >= 0 ? [text.slice(0, dash), text.slice(dash).replace(/^\s[-–]\s/, '').trim()] : [text, ''];
+  /** @type {Entry[]} */
   const entries = [];
+  /** @type {string[]} */
   const notes = [];
   for (const raw of namesPart.split(',').map((s) => s.trim()).filter(Boolean)) {
     const name = /^(--)?[\w-]+(\([^)]*\))?$/.test(raw) ? raw : undefined;
@@ -83,6 +125,7 @@ function namedEntries(text) {
   return { entries, note: notes.join(', ') };
 }
 
+/** @type {Record<string, EntryKind>} TSDoc tag → where its entries go */
 const TAG_KINDS = {
   attr: 'attributes',
   attribute: 'attributes',
@@ -97,11 +140,19 @@ const TAG_KINDS = {
   slot: 'slots',
 };
 
-function describeElement(cls, tagName, modulePath) {
+/**
+ * @param {ts.ClassDeclaration} cls
+ * @param {string} name the class's name
+ * @param {string} tagName
+ * @param {string} modulePath
+ * @returns {ManifestModule}
+ */
+function describeElement(cls, name, tagName, modulePath) {
   const { description, tags } = splitTags(jsDocText(cls));
+  /** @type {ElementDeclaration} */
   const decl = {
     kind: 'class',
-    name: cls.name.text,
+    name,
     tagName,
     customElement: true,
     description,
@@ -130,12 +181,18 @@ function describeElement(cls, tagName, modulePath) {
   return { kind: 'javascript-module', path: modulePath, declarations: [decl], exports: [{ kind: 'custom-element-definition', name: tagName, declaration: { name: decl.name, module: modulePath } }] };
 }
 
-/** The manifest of every element that elements.ts registers (its `[tag, Class]` list). */
+/**
+ * The manifest of every element that elements.ts registers (its `[tag, Class]` list).
+ * @returns {Manifest}
+ */
 export function elementsManifest() {
   const p = program([ELEMENTS_ENTRY]);
   const checker = p.getTypeChecker();
-  const entry = p.getSourceFile(ELEMENTS_ENTRY);
+  // A root file of the program, so it is there.
+  const entry = /** @type {ts.SourceFile} */ (p.getSourceFile(ELEMENTS_ENTRY));
+  /** @type {[string, ts.Identifier][]} */
   const pairs = [];
+  /** @param {ts.Node} node */
   const visit = (node) => {
     if (ts.isArrayLiteralExpression(node) && node.elements.length === 2 && ts.isStringLiteral(node.elements[0]) && ts.isIdentifier(node.elements[1])) {
       pairs.push([node.elements[0].text, node.elements[1]]);
@@ -146,10 +203,10 @@ export function elementsManifest() {
   if (!pairs.length) throw new Error('web/src/elements.ts registers no [tag, Class] pairs: the reference would be empty');
   const modules = pairs.map(([tag, id]) => {
     let symbol = checker.getSymbolAtLocation(id);
-    if (symbol.flags & ts.SymbolFlags.Alias) symbol = checker.getAliasedSymbol(symbol);
-    const cls = symbol.declarations.find(ts.isClassDeclaration);
-    if (!cls) throw new Error(`${tag}: ${id.text} is not a class declaration`);
-    return describeElement(cls, tag, path.relative(ROOT, cls.getSourceFile().fileName).replace(/\\/g, '/'));
+    if (symbol && symbol.flags & ts.SymbolFlags.Alias) symbol = checker.getAliasedSymbol(symbol);
+    const cls = symbol?.declarations?.find(ts.isClassDeclaration);
+    if (!cls?.name) throw new Error(`${tag}: ${id.text} is not a named class declaration`);
+    return describeElement(cls, cls.name.text, tag, path.relative(ROOT, cls.getSourceFile().fileName).replace(/\\/g, '/'));
   });
   return { schemaVersion: '1.0.0', readme: '', modules };
 }
@@ -159,12 +216,42 @@ export function elementsManifest() {
 
 const FORMAT = ts.TypeFormatFlags.NoTruncation | ts.TypeFormatFlags.UseAliasDefinedOutsideCurrentScope | ts.TypeFormatFlags.WriteArrowStyleSignature;
 
+/** @typedef {{ name: string, text: string }} Tag a TSDoc tag of an export or member */
+/**
+ * @typedef {object} ApiMember
+ * @property {'method' | 'property'} kind
+ * @property {string} name
+ * @property {boolean} static
+ * @property {string[]} signatures
+ * @property {string} doc
+ * @property {Tag[]} tags
+ */
+/**
+ * @typedef {object} ApiItem
+ * @property {'function' | 'class' | 'interface' | 'type' | 'const'} kind
+ * @property {string} name
+ * @property {string} source the file that declares it, relative to the repository
+ * @property {string[]} signatures
+ * @property {string} doc
+ * @property {Tag[]} tags
+ * @property {ApiMember[]} members
+ */
+
+/**
+ * @param {ts.Symbol} symbol
+ * @param {ts.TypeChecker} checker
+ * @returns {{ doc: string, tags: Tag[] }}
+ */
 function docOf(symbol, checker) {
   const text = ts.displayPartsToString(symbol.getDocumentationComment(checker));
   const tags = symbol.getJsDocTags(checker).map((t) => ({ name: t.name, text: ts.displayPartsToString(t.text ?? []) }));
   return { doc: text, tags };
 }
 
+/**
+ * @param {ts.Symbol} symbol
+ * @param {ts.TypeChecker} checker
+ */
 function isHidden(symbol, checker) {
   if (symbol.name.startsWith('__#') || symbol.name.startsWith('#') || symbol.name === 'prototype') return true;
   const decl = symbol.declarations?.[0];
@@ -176,6 +263,12 @@ function isHidden(symbol, checker) {
   return symbol.getJsDocTags(checker).some((t) => t.name === 'internal');
 }
 
+/**
+ * @param {ts.Symbol} symbol
+ * @param {ts.TypeChecker} checker
+ * @param {string} name what the signatures start with
+ * @returns {string[]}
+ */
 function signatures(symbol, checker, name) {
   const type = checker.getTypeOfSymbol(symbol);
   return checker.getSignaturesOfType(type, ts.SignatureKind.Call).map((sig) => {
@@ -184,6 +277,12 @@ function signatures(symbol, checker, name) {
   });
 }
 
+/**
+ * @param {ts.Symbol} symbol
+ * @param {ts.TypeChecker} checker
+ * @param {boolean} isStatic
+ * @returns {ApiMember}
+ */
 function member(symbol, checker, isStatic) {
   const decl = symbol.declarations?.[0];
   const { doc, tags } = docOf(symbol, checker);
@@ -191,16 +290,22 @@ function member(symbol, checker, isStatic) {
   const isMethod = decl && (ts.isMethodDeclaration(decl) || ts.isMethodSignature(decl));
   if (isMethod) return { kind: 'method', name: symbol.name, static: isStatic, signatures: signatures(symbol, checker, `${prefix}${symbol.name}`), doc, tags };
   const type = checker.typeToString(checker.getTypeOfSymbol(symbol), undefined, FORMAT);
-  const readonly = decl && (ts.getCombinedModifierFlags(decl) & ts.ModifierFlags.Readonly || (ts.isGetAccessor(decl) && !symbol.declarations.some(ts.isSetAccessor)));
+  const readonly = decl && (ts.getCombinedModifierFlags(decl) & ts.ModifierFlags.Readonly || (ts.isGetAccessor(decl) && !symbol.declarations?.some(ts.isSetAccessor)));
   const optional = symbol.flags & ts.SymbolFlags.Optional ? '?' : '';
   return { kind: 'property', name: symbol.name, static: isStatic, signatures: [`${prefix}${readonly ? 'readonly ' : ''}${symbol.name}${optional}: ${type}`], doc, tags };
 }
 
-/** Every export of the core entry, in source order of the entry's export list. */
+/**
+ * Every export of the core entry, in source order of the entry's export list.
+ * @returns {ApiItem[]}
+ */
 export function apiReference() {
   const p = program([CORE_ENTRY]);
   const checker = p.getTypeChecker();
-  const moduleSymbol = checker.getSymbolAtLocation(p.getSourceFile(CORE_ENTRY));
+  // The program's root file, and a module (it has exports), so both are there.
+  const entry = /** @type {ts.SourceFile} */ (p.getSourceFile(CORE_ENTRY));
+  const moduleSymbol = /** @type {ts.Symbol} */ (checker.getSymbolAtLocation(entry));
+  /** @type {ApiItem[]} */
   const items = [];
   for (const exported of checker.getExportsOfModule(moduleSymbol)) {
     const symbol = exported.flags & ts.SymbolFlags.Alias ? checker.getAliasedSymbol(exported) : exported;
@@ -233,11 +338,17 @@ export function apiReference() {
 // ---------------------------------------------------------------------------------------
 // HTML (everything from the sources is escaped; `code` spans and {@link}s become markup)
 
+/** @param {unknown} s */
 const escapeHtml = (s) => String(s).replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;');
 
-/** Doc text → HTML: paragraphs, "- " lists, `code`, {@link Name} / {@link Name | text}. */
+/**
+ * Doc text → HTML: paragraphs, "- " lists, `code`, {@link Name} / {@link Name | text}.
+ * @param {string} text
+ * @returns {string}
+ */
 export function docHtml(text) {
   if (!text) return '';
+  /** @param {string} s */
   const inline = (s) =>
     escapeHtml(s)
       .replace(/`([^`]+)`/g, '<code>$1</code>')
@@ -247,6 +358,7 @@ export function docHtml(text) {
     .map((block) => {
       const lines = block.split('\n');
       if (lines.every((l) => /^\s*- /.test(l) || /^\s{2,}\S/.test(l))) {
+        /** @type {string[]} */
         const items = [];
         for (const l of lines) {
           if (/^\s*- /.test(l)) items.push(l.replace(/^\s*- /, ''));
@@ -259,13 +371,14 @@ export function docHtml(text) {
     .join('\n');
 }
 
+/** @param {Tag[]} tags */
 function tagsHtml(tags) {
   const rows = tags.filter((t) => ['param', 'returns', 'throws', 'example', 'deprecated'].includes(t.name));
   if (!rows.length) return '';
   return rows
     .map((t) => {
       if (t.name === 'example') return `<pre class="example"><code>${escapeHtml(t.text.trim())}</code></pre>`;
-      const label = { param: 'Parameter', returns: 'Returns', throws: 'Throws', deprecated: 'Deprecated' }[t.name];
+      const label = /** @type {Record<string, string>} */ ({ param: 'Parameter', returns: 'Returns', throws: 'Throws', deprecated: 'Deprecated' })[t.name];
       if (t.name === 'param') {
         const m = /^(\w+)\s*(?:-\s*)?([\s\S]*)$/.exec(t.text);
         return `<p class="tag"><span class="tag-name">${label}</span> <code>${escapeHtml(m?.[1] ?? '')}</code> ${docHtml(m?.[2] ?? '').replace(/^<p>|<\/p>$/g, '')}</p>`;
@@ -275,9 +388,14 @@ function tagsHtml(tags) {
     .join('\n');
 }
 
+/** @type {Record<string, string>} ApiItem kind → section title */
 const KIND_TITLES = { function: 'Functions', class: 'Classes', interface: 'Interfaces', type: 'Types', const: 'Constants' };
 
-/** The core API reference as HTML: a table of contents, then one section per export. */
+/**
+ * The core API reference as HTML: a table of contents, then one section per export.
+ * @param {ApiItem[]} [items]
+ * @returns {string}
+ */
 export function renderApiHtml(items = apiReference()) {
   const kinds = Object.keys(KIND_TITLES).filter((k) => items.some((i) => i.kind === k));
   const toc = kinds
@@ -305,6 +423,11 @@ ${members ? `<div class="members">${members}</div>` : ''}
   return `<nav class="api-toc" aria-label="exports"><ul>${toc}</ul></nav>\n${sections.join('\n')}`;
 }
 
+/**
+ * @param {string} caption
+ * @param {{ name: string, signature?: string, description: string }[]} rows
+ * @param {string} [note]
+ */
 function table(caption, rows, note) {
   if (!rows.length && !note) return '';
   const body = rows.map((r) => `<tr><td><code>${escapeHtml(r.signature ?? r.name)}</code></td><td>${docHtml(r.description).replace(/^<p>|<\/p>$/g, '')}</td></tr>`).join('\n');
@@ -315,7 +438,12 @@ function table(caption, rows, note) {
 </table>${note ? `\n<p class="reference-note">${caption}: also ${docHtml(note).replace(/^<p>|<\/p>$/g, '')}.</p>` : ''}`;
 }
 
-/** One element's reference (attributes, properties, methods, events, parts, CSS properties). */
+/**
+ * One element's reference (attributes, properties, methods, events, parts, CSS properties).
+ * @param {string} tag
+ * @param {Manifest} [manifest]
+ * @returns {string}
+ */
 export function renderElementHtml(tag, manifest = elementsManifest()) {
   const decl = manifest.modules.flatMap((m) => m.declarations).find((d) => d.tagName === tag);
   if (!decl) throw new Error(`no element ${tag} in the manifest (is it registered in web/src/elements.ts?)`);
