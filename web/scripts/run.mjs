@@ -1,4 +1,5 @@
 #!/usr/bin/env node
+// @ts-check
 // quatlab's one orchestrator:  node web/scripts/run.mjs <setup|build|test|start|bench|fuzz> [args]
 //
 // Plain Node with no dependencies, because `setup` is what runs `npm install`.
@@ -25,6 +26,8 @@ const isWindows = process.platform === 'win32';
 // the text module (reading typed text, exercises), scalar only: it has no loops SIMD helps.
 // Separate target dirs for the RUSTFLAGS, so that switching them does not make cargo
 // rebuild everything; the text build differs only in features, so it shares the scalar dir.
+/** @typedef {{ name: string, glue: string, targetDir: string, rustflags: string, features: string[], out: string }} Variant */
+/** @type {Variant[]} */
 const VARIANTS = [
   { name: 'scalar', glue: 'quatlab', targetDir: 'target/wasm-scalar', rustflags: '', features: [], out: 'quatlab_bg.wasm' },
   { name: 'simd', glue: 'quatlab', targetDir: 'target/wasm-simd', rustflags: '-C target-feature=+simd128', features: [], out: 'quatlab_simd_bg.wasm' },
@@ -34,6 +37,7 @@ const GLUES = [...new Set(VARIANTS.map((v) => v.glue))];
 
 // rustc target_feature name -> binaryen flag. wasm-opt must be told every feature the input
 // uses or it rejects the module; we ask rustc which ones it enables instead of guessing.
+/** @type {Record<string, string>} */
 const BINARYEN_FLAGS = {
   'bulk-memory': '--enable-bulk-memory',
   'bulk-memory-opt': '--enable-bulk-memory-opt',
@@ -55,10 +59,16 @@ const BINARYEN_FLAGS = {
 
 class Stop extends Error {} // a clear, expected failure: print the message, no stack trace
 
+// Typed on the const, so that the checker knows code after a stop() call does not run.
+/** @type {(msg: string) => never} */
 const stop = (msg) => { throw new Stop(msg); };
+/** @param {string} p relative to ROOT */
 const abs = (p) => path.resolve(ROOT, p);
+/** @param {string} p relative to ROOT */
 const exists = (p) => fs.existsSync(abs(p));
+/** @param {string} msg */
 const step = (msg) => console.log(`\n==> ${msg}`);
+/** @param {string} msg */
 const info = (msg) => console.log(`    ${msg}`);
 
 // Put ~/.cargo/bin on PATH: a fresh rustup install or `cargo install` lands there, and
@@ -68,14 +78,25 @@ if (fs.existsSync(cargoBin) && !(process.env.PATH ?? '').split(path.delimiter).i
   process.env.PATH = `${cargoBin}${path.delimiter}${process.env.PATH ?? ''}`;
 }
 
-/** process.env with `extra` applied; an `undefined` value removes the variable. */
+/** @typedef {Record<string, string | undefined>} EnvChanges */
+
+/**
+ * process.env with `extra` applied; an `undefined` value removes the variable.
+ * @param {EnvChanges} [extra]
+ */
 function withEnv(extra = {}) {
   const env = { ...process.env, ...extra };
   for (const [k, v] of Object.entries(env)) if (v === undefined) delete env[k];
   return env;
 }
 
-/** Runs a command with inherited stdio; stops on a non-zero exit unless `allowFail`. */
+/**
+ * Runs a command with inherited stdio; stops on a non-zero exit unless `allowFail`.
+ * @param {string} cmd
+ * @param {string[]} [args]
+ * @param {{ env?: EnvChanges, allowFail?: boolean, hint?: string }} [options] hint: how to install a missing cmd
+ * @returns {boolean} whether it exited 0
+ */
 function run(cmd, args = [], { env, allowFail = false, hint } = {}) {
   console.log(`    $ ${[cmd, ...args].join(' ')}`);
   const r = spawnSync(cmd, args, {
@@ -84,28 +105,42 @@ function run(cmd, args = [], { env, allowFail = false, hint } = {}) {
     env: withEnv(env),
     shell: isWindows, // .cmd shims (npm, npx, node_modules/.bin/*) need a shell on Windows
   });
-  if (r.error?.code === 'ENOENT') stop(`${cmd} not found.${hint ? ' ' + hint : ''}`);
+  if (/** @type {NodeJS.ErrnoException | undefined} */ (r.error)?.code === 'ENOENT') stop(`${cmd} not found.${hint ? ' ' + hint : ''}`);
   if (r.error) throw r.error;
   if (r.status !== 0 && !allowFail) stop(`\`${[path.basename(cmd), ...args].join(' ')}\` failed (exit ${r.status ?? r.signal}).`);
   return r.status === 0;
 }
 
-/** Runs a command quietly and returns its trimmed stdout, or null if it is missing or fails. */
+/**
+ * Runs a command quietly and returns its trimmed stdout, or null if it is missing or fails.
+ * @param {string} cmd
+ * @param {string[]} [args]
+ * @param {EnvChanges} [env]
+ * @returns {string | null}
+ */
 function capture(cmd, args = [], env) {
   const r = spawnSync(cmd, args, { cwd: ROOT, encoding: 'utf8', env: withEnv(env), shell: isWindows });
   return r.status === 0 ? r.stdout.trim() : null;
 }
 
-/** A tool installed by npm into node_modules/.bin. */
+/**
+ * A tool installed by npm into node_modules/.bin.
+ * @param {string} name
+ */
 function npmBin(name) {
   const p = abs(`node_modules/.bin/${name}${isWindows ? '.cmd' : ''}`);
   if (!fs.existsSync(p)) stop(`${name} is not in node_modules/.bin: run \`node web/scripts/run.mjs setup\` (npm install).`);
   return p;
 }
 
+/** @param {string} p relative to ROOT */
 const mtime = (p) => fs.statSync(abs(p)).mtimeMs;
 
-/** Every file below `dir` (relative to ROOT). */
+/**
+ * Every file below `dir` (relative to ROOT).
+ * @param {string} dir
+ * @returns {string[]}
+ */
 function filesUnder(dir) {
   if (!exists(dir)) return [];
   return fs.readdirSync(abs(dir), { recursive: true, withFileTypes: true })
@@ -113,6 +148,7 @@ function filesUnder(dir) {
     .map((d) => path.relative(ROOT, path.join(d.parentPath ?? d.path, d.name)));
 }
 
+/** @param {number} n */
 function formatBytes(n) {
   return n < 1024 ? `${n} B` : `${(n / 1024).toFixed(1)} KiB`;
 }
@@ -145,7 +181,7 @@ function needChromium() {
   try {
     return chromiumPath();
   } catch (e) {
-    return stop(e.message);
+    return stop(/** @type {Error} chromiumPath throws only Errors */ (e).message);
   }
 }
 
@@ -206,6 +242,10 @@ function buildWasm() {
 
   const wasmOpt = npmBin('wasm-opt');
   const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'quatlab-wasm-'));
+  /** wasm-bindgen's output folder for a variant. @param {Variant} v */
+  const outDir = (v) => path.join(tmp, v.name);
+  /** wasm-opt's output for a variant. @param {Variant} v */
+  const optimized = (v) => path.join(outDir(v), v.out);
   for (const v of VARIANTS) {
     const flags = [v.rustflags && `RUSTFLAGS="${v.rustflags}"`, ...v.features].filter(Boolean).join(' ');
     step(`wasm (${v.name}): cargo build --release${flags ? ` ${flags}` : ''}`);
@@ -215,9 +255,8 @@ function buildWasm() {
     run('cargo', ['build', '--release', '--target', WASM_TARGET, '-p', 'quatlab', '--target-dir', v.targetDir, ...v.features], { env });
 
     step(`wasm (${v.name}): wasm-bindgen --target web`);
-    v.outDir = path.join(tmp, v.name);
     const built = path.join(v.targetDir, WASM_TARGET, 'release', 'quatlab.wasm');
-    run('wasm-bindgen', ['--target', 'web', '--out-dir', v.outDir, '--out-name', v.glue, built]);
+    run('wasm-bindgen', ['--target', 'web', '--out-dir', outDir(v), '--out-name', v.glue, built]);
 
     step(`wasm (${v.name}): wasm-opt -O3`);
     const cfg = capture('rustc', ['--print', 'cfg', '--target', WASM_TARGET, ...v.rustflags.split(' ').filter(Boolean)]);
@@ -225,13 +264,12 @@ function buildWasm() {
     const unknown = features.filter((f) => !BINARYEN_FLAGS[f]);
     if (unknown.length) info(`warning: no wasm-opt flag known for rustc feature(s) ${unknown.join(', ')}`);
     info(`rustc enables: ${features.join(' ')}`);
-    v.optimized = path.join(v.outDir, v.out);
     run(wasmOpt, ['-O3', ...features.map((f) => BINARYEN_FLAGS[f]).filter(Boolean),
-      path.join(v.outDir, `${v.glue}_bg.wasm`), '-o', v.optimized]);
+      path.join(outDir(v), `${v.glue}_bg.wasm`), '-o', optimized(v)]);
   }
 
   const [scalar, simd] = VARIANTS;
-  if (fs.readFileSync(scalar.optimized).equals(fs.readFileSync(simd.optimized))) {
+  if (fs.readFileSync(optimized(scalar)).equals(fs.readFileSync(optimized(simd)))) {
     info('warning: the scalar and SIMD .wasm are byte-identical: did RUSTFLAGS reach cargo?');
   }
 
@@ -243,16 +281,16 @@ function buildWasm() {
     step(`wasm: ${g}.js${others.length ? `: checking that the ${[first, ...others].map((v) => v.name).join(' and ')} glue are identical` : ''}`);
     for (const other of others) {
       for (const f of [`${g}.js`, `${g}.d.ts`]) {
-        if (!fs.readFileSync(path.join(first.outDir, f)).equals(fs.readFileSync(path.join(other.outDir, f)))) {
+        if (!fs.readFileSync(path.join(outDir(first), f)).equals(fs.readFileSync(path.join(outDir(other), f)))) {
           stop(`wasm-bindgen generated different ${f} for the ${first.name} and ${other.name} builds; we ship only one.\n` +
-            `    Compare: diff -u ${path.join(first.outDir, f)} ${path.join(other.outDir, f)}\n` +
+            `    Compare: diff -u ${path.join(outDir(first), f)} ${path.join(outDir(other), f)}\n` +
             '    Make the exported API identical in both builds (no cfg(target_feature) on #[wasm_bindgen] items).');
         }
       }
     }
     // The glue's own default, `new URL('<name>_bg.wasm', import.meta.url)`, would make every
     // bundler emit (or inline) another copy of the wasm: init() always passes the file itself.
-    const gluePath = path.join(first.outDir, `${g}.js`);
+    const gluePath = path.join(outDir(first), `${g}.js`);
     const glue = fs.readFileSync(gluePath, 'utf8');
     const glueDefault = `module_or_path = new URL('${g}_bg.wasm', import.meta.url);`;
     if (!glue.includes(glueDefault)) stop(`the wasm-bindgen glue no longer contains ${glueDefault}; update run.mjs`);
@@ -262,10 +300,10 @@ function buildWasm() {
       'export function __quatlab_reinit() { wasm = undefined; return initSync({ module: wasmModule }); }\n';
     if (!/^let wasmModule, wasmInstance, wasm;$/m.test(glue)) stop('the wasm-bindgen glue no longer declares `let wasmModule, wasmInstance, wasm;`; update run.mjs');
     fs.writeFileSync(abs(`${GENERATED}/${g}.js`), glue.replace(glueDefault, "throw new Error('quatlab: init() passes the .wasm to load');") + reinit);
-    const types = fs.readFileSync(path.join(first.outDir, `${g}.d.ts`), 'utf8');
+    const types = fs.readFileSync(path.join(outDir(first), `${g}.d.ts`), 'utf8');
     fs.writeFileSync(abs(`${GENERATED}/${g}.d.ts`), `${types}\n/** A fresh instance of the module loaded, after a trap (added by run.mjs). */\nexport function __quatlab_reinit(): InitOutput;\n`);
   }
-  for (const v of VARIANTS) fs.copyFileSync(v.optimized, abs(`${GENERATED}/${v.out}`));
+  for (const v of VARIANTS) fs.copyFileSync(optimized(v), abs(`${GENERATED}/${v.out}`));
   fs.rmSync(tmp, { recursive: true, force: true });
   info(`wrote ${outputs.join(', ')}`);
 }
@@ -315,6 +353,7 @@ function build({ site = true } = {}) {
   reportSizes();
 }
 
+/** @param {string[]} extra arguments for vitest */
 function test(extra) {
   needChromium(); // before the build, to fail early; vitest.config.ts checks again for direct `npx vitest`
   build();
@@ -343,13 +382,16 @@ function test(extra) {
  * The firefox and webkit projects (tests/other-browsers/), headful under xvfb-run when there
  * is no display. A browser that is missing is skipped loudly, unless QUATLAB_REQUIRE_BROWSERS
  * is set (CI sets it): then it fails the run. Returns whether the runs passed, and what was skipped.
+ * @param {string[]} filter arguments for vitest
+ * @returns {{ ok: boolean, skipped: string[] }}
  */
 function testOtherBrowsers(filter) {
   const noDisplay = process.platform === 'linux' && !process.env.DISPLAY;
   const xvfb = noDisplay && capture('sh', ['-c', 'command -v xvfb-run']);
   let ok = true;
+  /** @type {string[]} */
   const skipped = [];
-  for (const [project, name, installed, hint] of [['firefox', 'Firefox ESR', !!firefoxPath(), FIREFOX_HINT], ['webkit', 'WebKitGTK', webkitInstalled(), WEBKIT_HINT]]) {
+  for (const [project, name, installed, hint] of /** @type {const} */ ([['firefox', 'Firefox ESR', !!firefoxPath(), FIREFOX_HINT], ['webkit', 'WebKitGTK', webkitInstalled(), WEBKIT_HINT]])) {
     const missing = !installed ? `${name} is not installed` : noDisplay && !xvfb ? `there is no display and no xvfb-run for ${name}` : null;
     if (missing) {
       if (process.env.QUATLAB_REQUIRE_BROWSERS) stop(`${missing}, and QUATLAB_REQUIRE_BROWSERS is set. ${hint}`);
@@ -366,6 +408,7 @@ function testOtherBrowsers(filter) {
   return { ok, skipped };
 }
 
+/** @param {string[]} extra arguments for vite */
 function start(extra) {
   build({ site: false });
   const port = process.env.PORT ?? '5173';
@@ -374,13 +417,17 @@ function start(extra) {
   run(npmBin('vite'), [SITE, '--config', `${SITE}/vite.config.mjs`, '--port', port, '--strictPort', ...extra]);
 }
 
+/** @param {string[]} extra arguments for bench.mjs */
 function bench(extra) {
   build();
   step('bench: node web/bench/bench.mjs');
   run(process.execPath, ['web/bench/bench.mjs', ...extra]);
 }
 
-/** The API fuzz suite at length: 1,000,000 calls (QUATLAB_FUZZ_CALLS, QUATLAB_FUZZ_SEED to change). */
+/**
+ * The API fuzz suite at length: 1,000,000 calls (QUATLAB_FUZZ_CALLS, QUATLAB_FUZZ_SEED to change).
+ * @param {string[]} extra arguments for vitest
+ */
 function fuzz(extra) {
   build({ site: false });
   const calls = process.env.QUATLAB_FUZZ_CALLS ?? '1000000';
@@ -390,7 +437,9 @@ function fuzz(extra) {
 
 // ---------------------------------------------------------------------------------------
 
-const COMMANDS = { setup, build, test, start, bench, fuzz };
+// `build` takes options, not the extra arguments (which it has no tool to pass to).
+/** @type {Record<string, (extra: string[]) => void>} */
+const COMMANDS = { setup, build: () => build(), test, start, bench, fuzz };
 const [cmd, ...extra] = process.argv.slice(2);
 if (!COMMANDS[cmd]) {
   console.error(`usage: node web/scripts/run.mjs <${Object.keys(COMMANDS).join('|')}> [args for vitest/vite/bench]`);
