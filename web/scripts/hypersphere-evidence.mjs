@@ -47,44 +47,43 @@ for (const [page, selector] of [['hypersphere', 'quatlab-hypersphere'], ['half-a
   const page = await browser.newPage({ viewport: { width: 1100, height: 900 } });
   await page.addInitScript(() => {
     const raf = window.requestAnimationFrame.bind(window);
-    const w = /** @type {any} */ (window);
-    w.__frames = new Map();
-    w.__parts = new Map();
+    window.__frames = new Map();
+    window.__parts = new Map();
     window.requestAnimationFrame = (callback) =>
       raf((now) => {
         const t0 = performance.now();
         callback(now);
         const ms = performance.now() - t0;
-        w.__frames.set(now, (w.__frames.get(now) ?? 0) + ms);
+        window.__frames.set(now, (window.__frames.get(now) ?? 0) + ms);
         const name = callback.name || '?';
-        if (!w.__parts.has(name)) w.__parts.set(name, []);
-        w.__parts.get(name).push(ms);
+        let times = window.__parts.get(name);
+        if (!times) window.__parts.set(name, (times = []));
+        times.push(ms);
       });
   });
   await page.goto(`${base}/hypersphere.html`, { waitUntil: 'networkidle' });
   for (const [label, index] of /** @type {const} */ ([['slerp', 0], ['left', 1], ['right', 2], ['double-cover', 3]])) {
     const result = await page.evaluate(async (index) => {
-      const w = /** @type {any} */ (window);
-      const els = /** @type {any[]} */ ([...document.querySelectorAll('quatlab-hypersphere')]);
+      const els = /** @type {(HTMLElement & { u: number, playing: boolean, play(): void, pause(): void })[]} */ ([...document.querySelectorAll('quatlab-hypersphere')]);
       for (const el of els) el.pause();
       const el = els[index];
       el.scrollIntoView({ block: 'center' });
       await new Promise((r) => setTimeout(r, 300));
-      w.__frames.clear();
-      w.__parts.clear();
+      window.__frames.clear();
+      window.__parts.clear();
       el.u = 0;
       el.play();
       await new Promise((resolve) => {
-        const wait = () => (w.__frames.size >= 125 || !el.playing ? resolve(undefined) : setTimeout(wait, 50));
+        const wait = () => (window.__frames.size >= 125 || !el.playing ? resolve(undefined) : setTimeout(wait, 50));
         wait();
       });
       el.pause();
-      const ms = [...w.__frames.values()].slice(5, 125).sort((a, b) => a - b);
+      const ms = [...window.__frames.values()].slice(5, 125).sort((a, b) => a - b);
       const stats = (/** @type {number[]} */ xs) => {
         const s = xs.slice(5).sort((a, b) => a - b);
         return `mean ${(s.reduce((t, x) => t + x, 0) / s.length).toFixed(3)} ms, p95 ${s[Math.floor(s.length * 0.95)].toFixed(3)} ms`;
       };
-      const parts = [...w.__parts].map(([k, v]) => `${k}: ${stats(v)}`).join('; ');
+      const parts = [...window.__parts].map(([k, v]) => `${k}: ${stats(v)}`).join('; ');
       return { frames: ms.length, total: stats(ms), parts };
     }, index);
     console.log(`${label}: ${result.frames} frames, whole frame ${result.total} (by callback: ${result.parts})`);

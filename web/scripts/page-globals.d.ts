@@ -8,6 +8,10 @@ declare global {
     __frameWork: Map<number, number>;
     /** slerp-evidence.mjs: total ms by callback name (the element's step, the renderer's flush). */
     __frameParts: Map<string, number>;
+    /** hypersphere-evidence.mjs: main-thread ms of requestAnimationFrame callbacks, by frame time. */
+    __frames: Map<number, number>;
+    /** hypersphere-evidence.mjs: each frame's ms, by callback name. */
+    __parts: Map<string, number[]>;
     /** first-frame.mjs: performance.now() when the widget's canvas first had pixels. */
     firstFrame?: number;
   }
