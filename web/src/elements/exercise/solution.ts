@@ -6,6 +6,10 @@
 import { type Exercise, Quaternion, type RotationDerivation, type RotationStep, deriveProduct, deriveRotation, toDegrees, traceSlerp } from '../../index.js';
 import { matrixTex, numberTex, quaternionTex, vectorTex } from '../../core/exercise.js';
 import { MATRIX_COLUMNS } from '../shared/matrix-columns.js';
+import { productContent } from '../shared/steps.js';
+import { ExactNumbers } from '../shared/tex.js';
+
+const EXACT = new ExactNumbers();
 
 /** One step of a worked solution, as TeX. */
 export interface SolutionStep {
@@ -46,16 +50,10 @@ function axisSteps(axis: V, angle: V, suffix = ''): SolutionStep[] {
   ];
 }
 
+/** A Hamilton product, expanded by the one writer the derivations use, in exact numbers. */
 function productStep(id: string, title: string, a: Quaternion, b: Quaternion, left: string, right: string): SolutionStep {
-  const t = deriveProduct(a, b);
-  return {
-    id,
-    title,
-    tex:
-      `${left}\\,${right} = \\left(s s' - \\mathbf v\\cdot\\mathbf v',\\ \\mathbf v\\times\\mathbf v' + s\\mathbf v' + s'\\mathbf v\\right)` +
-      `\\\\ = \\left(${numberTex(t.scalarProduct)} - (${numberTex(t.dot)}),\\ ${vectorTex(t.cross)} + ${vectorTex(t.leftScalarRightVector)} + ${vectorTex(t.rightScalarLeftVector)}\\right)` +
-      `\\\\ = ${quaternionTex(arr(t.product))}`,
-  };
+  const { formula, substituted, result } = productContent(deriveProduct(a, b), EXACT, left, right, '');
+  return { id, title, tex: `\\begin{gathered} ${formula}\\\\ ${substituted}\\\\ ${result} \\end{gathered}` };
 }
 
 /** The steps of an exercise's worked solution (rotate-vector uses {@link rotationDerivation}). */

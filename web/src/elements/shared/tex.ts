@@ -12,7 +12,7 @@ import size1 from 'katex/dist/fonts/KaTeX_Size1-Regular.woff2?inline';
 import size2 from 'katex/dist/fonts/KaTeX_Size2-Regular.woff2?inline';
 import size3 from 'katex/dist/fonts/KaTeX_Size3-Regular.woff2?inline';
 import size4 from 'katex/dist/fonts/KaTeX_Size4-Regular.woff2?inline';
-import { quaternionTex } from '../../core/exercise.js';
+import { numberTex, quaternionTex } from '../../core/exercise.js';
 import type { Wxyz } from '../../index.js';
 import { constructedSheet } from './sheet.js';
 
@@ -132,5 +132,16 @@ export class Numbers {
   matrix(m: readonly number[]): string {
     const rows = [0, 1, 2, 3].map((r) => [0, 1, 2, 3].map((c) => this.num(m[c * 4 + r])).join(' & '));
     return `\\begin{pmatrix}${rows.join('\\\\')}\\end{pmatrix}`;
+  }
+}
+
+/** Numbers shown exactly where they are nice (√2/2, ½), as the exercises' worked solutions write them. */
+export class ExactNumbers extends Numbers {
+  constructor() {
+    super(6, 'hamilton');
+  }
+
+  override num(x: number): string {
+    return numberTex(x);
   }
 }
