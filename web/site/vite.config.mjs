@@ -1,5 +1,5 @@
 // The docs site: `npm start` serves it (vite web/site), `npm run build` builds every page
-// into dist-site/ as static files. Each page gets the site navigation, and the markers
+// into dist-site/ as static files. Each page gets the shared head lines and the site navigation, and the markers
 // <!-- reference:api --> and <!-- reference:element quatlab-… --> are replaced by the
 // reference generated from the TSDoc (web/scripts/reference.mjs).
 import fs from 'node:fs';
@@ -15,7 +15,17 @@ const root = path.resolve(site, '../..');
 // Every page in web/site/, so that a page someone adds is built without editing this file.
 const pages = fs.readdirSync(site).filter((f) => f.endsWith('.html'));
 
-/** Fills the references; regenerated in the dev server after a source change. */
+// The head lines every page shares, written here once (a page keeps its title and scripts).
+// Copy link / Copy embed code point at the site's own embed page.
+const HEAD_START = [
+  '<meta name="quatlab-embed-page" content="./embed.html" />',
+  '<meta charset="utf-8" />',
+  '<meta name="viewport" content="width=device-width, initial-scale=1" />',
+];
+const AFTER_TITLE = ['<link rel="icon" href="data:," />', '<link rel="stylesheet" href="./site.css" />'];
+const headLines = (tags) => tags.map((tag) => `\n    ${tag}`).join('');
+
+/** Fills the references and the shared head; regenerated in the dev server after a source change. */
 function sitePages() {
   const cache = new Map();
   return {
@@ -39,9 +49,9 @@ function sitePages() {
         out = out.replace(/<pre(?![^>]*(?:tabindex|class="signature"))/g, '<pre tabindex="0"');
         // The embed page is the widget alone, inside someone else's page.
         if (page === 'embed.html') return out;
-        // Copy link / Copy embed code point at the site's own embed page.
         return out
-          .replace(/<head>/, '<head>\n    <meta name="quatlab-embed-page" content="./embed.html" />')
+          .replace(/<head>/, `<head>${headLines(HEAD_START)}`)
+          .replace(/<\/title>/, `</title>${headLines(AFTER_TITLE)}`)
           .replace(/<body([^>]*)>/, (m) => `${m}\n${navHtml(page)}`);
       },
     },
