@@ -1,22 +1,17 @@
 // init({ text: false }) loads the core only (what a JS developer who wants the math needs);
 // the parsers and exercises then say what is missing, and a later init() adds them.
 import { expect, it } from 'vitest';
-import { QuatError, Quaternion, buildInfo, generateExercise, init, parseVector } from '../../web/src/index.js';
+import { Quaternion, buildInfo, generateExercise, init, parseVector } from '../../web/src/index.js';
+import { thrown } from './thrown.js';
 
 it('loads the core alone, and the text module on a later init()', async () => {
   await init({ text: false });
   expect(buildInfo()).toMatchObject({ initialized: true, text: false });
   expect(Quaternion.fromAxisAngle([0, 0, 1], 180, 'deg').rotate([1, 0, 0])[0]).toBeCloseTo(-1, 15);
   for (const use of [() => parseVector('1 2 3'), () => generateExercise('multiply', { seed: 1 })]) {
-    let error: unknown;
-    try {
-      use();
-    } catch (e) {
-      error = e;
-    }
-    expect(error).toBeInstanceOf(QuatError);
-    expect((error as QuatError).code).toBe('NOT_INITIALIZED');
-    expect((error as QuatError).message).toMatch(/text module .* not loaded/);
+    const error = thrown(use);
+    expect(error.code).toBe('NOT_INITIALIZED');
+    expect(error.message).toMatch(/text module .* not loaded/);
   }
   await init();
   expect(buildInfo().text).toBe(true);

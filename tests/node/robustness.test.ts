@@ -19,6 +19,7 @@ import {
   traceSlerp,
 } from '../../web/src/index.js';
 import { core } from '../../web/src/core/wasm.js';
+import { thrown } from './thrown.js';
 
 beforeAll(() => init());
 
@@ -44,15 +45,9 @@ function expectHealthyCore() {
 describe('buffer sizes', () => {
   it('refuses sizes whose length would wrap (4 · 2³⁰, 3 · 1431655766) with OUT_OF_RANGE', () => {
     for (const make of [() => new QuaternionBuffer(2 ** 30), () => new Vector3Buffer(1431655766), () => new QuaternionBuffer(2 ** 32), () => new Vector3Buffer(2 ** 40)]) {
-      let error: unknown;
-      try {
-        make();
-      } catch (e) {
-        error = e;
-      }
-      expect(error).toBeInstanceOf(QuatError);
-      expect((error as QuatError).code).toBe('OUT_OF_RANGE');
-      expect((error as QuatError).message).toMatch(/does not fit in wasm memory/);
+      const error = thrown(make);
+      expect(error.code).toBe('OUT_OF_RANGE');
+      expect(error.message).toMatch(/does not fit in wasm memory/);
     }
     expectHealthyCore();
   });
@@ -105,15 +100,9 @@ describe('a trap restarts the core', () => {
     const survivor = new QuaternionBuffer(1);
     // A genuine trap: wasm-bindgen's allocator aborts ('unreachable') on an impossible size.
     const trap = () => (core() as unknown as { __wbindgen_malloc(size: number, align: number): number }).__wbindgen_malloc(2 ** 32 - 8, 8);
-    let error: unknown;
-    try {
-      trap();
-    } catch (e) {
-      error = e;
-    }
-    expect(error).toBeInstanceOf(QuatError);
-    expect((error as QuatError).code).toBe('CORE_RESET');
-    expect((error as QuatError).message).toMatch(/crashed \(RuntimeError: .*\) and was restarted/);
+    const error = thrown(trap);
+    expect(error.code).toBe('CORE_RESET');
+    expect(error.message).toMatch(/crashed \(RuntimeError: .*\) and was restarted/);
     expectHealthyCore();
     expect(deriveProduct(Quaternion.fromWXYZ(0, 1, 0, 0), Quaternion.fromWXYZ(0, 0, 1, 0)).product).toEqual({ w: 0, x: 0, y: 0, z: 1 });
     expect(outcome(() => survivor.array())).toBe('CORE_RESET');
@@ -178,15 +167,9 @@ describe('arguments that are not what the types say are INVALID_ARGUMENT, naming
     ['a parser given a Symbol', () => parseQuaternion(Symbol() as unknown as string), /must be a string, got a Symbol/],
   ];
   it.each(cases)('%s', (_, call, message) => {
-    let error: unknown;
-    try {
-      call();
-    } catch (e) {
-      error = e;
-    }
-    expect(error).toBeInstanceOf(QuatError);
-    expect((error as QuatError).code).toBe('INVALID_ARGUMENT');
-    expect((error as QuatError).message).toMatch(message);
+    const error = thrown(call);
+    expect(error.code).toBe('INVALID_ARGUMENT');
+    expect(error.message).toMatch(message);
   });
 });
 
