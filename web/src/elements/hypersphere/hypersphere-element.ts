@@ -3,7 +3,8 @@ import { QuatError, Quaternion, parseAngle, parseNumber, parseVector, slerp, ste
 import { check, core, results } from '../../core/wasm.js';
 import { Body, type BodyColors } from '../shared/body.js';
 import { tooLong } from '../shared/attributes.js';
-import { QuatlabElement, messageOf } from '../shared/quatlab-element.js';
+import { AnimatedElement } from '../shared/animated-element.js';
+import { messageOf } from '../shared/quatlab-element.js';
 import { Stage, readPalette, textSprite } from '../shared/scene.js';
 import { shareControls } from '../shared/share.js';
 import { Numbers } from '../shared/tex.js';
@@ -167,10 +168,9 @@ const TEMPLATE = `
  * @cssproperty --quatlab-arc-color - the great circle of slerp.
  * @cssproperty --quatlab-axis-color - the sphere and the great circles through 1.
  */
-export class QuatlabHypersphere extends QuatlabElement<{ 'quatlab-change': HypersphereChangeDetail }> {
+export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': HypersphereChangeDetail }> {
   static readonly observedAttributes = ATTRIBUTES;
 
-  readonly #play: HTMLButtonElement;
   readonly #slider: HTMLInputElement;
   readonly #tOut: HTMLOutputElement;
   readonly #readout: HTMLElement;
@@ -195,15 +195,13 @@ export class QuatlabHypersphere extends QuatlabElement<{ 'quatlab-change': Hyper
   readonly #point = new Float64Array(3);
 
   constructor() {
-    super(TEMPLATE, hypersphereCss(), true);
-    this.#play = this.$('.play');
+    super(TEMPLATE, hypersphereCss());
     this.#slider = this.$('input[name="t"]');
     this.#tOut = this.$('.t-value');
     this.#readout = this.$('.readout');
     this.#note = this.$('.note');
     this.#canvas = this.$('canvas.s3');
     this.#bodyCanvas = this.$('canvas.body-view');
-    this.#play.addEventListener('click', () => (this.playing ? this.pause() : this.play()));
     this.#slider.addEventListener('input', this.#onSlider);
     this.root.addEventListener('keydown', (e) => this.#onKey(e as KeyboardEvent), { capture: true });
     this.$('.controls').append(shareControls(() => ({ tag: 'quatlab-hypersphere', attributes: this.#shareAttributes(), height: 1000 })));
@@ -287,28 +285,13 @@ export class QuatlabHypersphere extends QuatlabElement<{ 'quatlab-change': Hyper
     return { from: at(from), to: at(to), current: at(this.#current), fromAntipode: at(from.scale(-1)), toAntipode: at(to.scale(-1)) };
   }
 
-  get playing(): boolean {
-    return this.frames.wanted;
-  }
-
-  set playing(on: boolean) {
-    if (on) this.play();
-    else this.pause();
-  }
-
-  get animating(): boolean {
-    return this.frames.running;
-  }
-
-  play(): void {
+  override play(): void {
     if (this.u >= 1) this.#setT(0);
-    this.frames.wanted = true;
-    this.#showPlaying();
+    super.play();
   }
 
-  pause(): void {
-    this.frames.wanted = false;
-    this.#showPlaying();
+  override pause(): void {
+    super.pause();
     this.#describe();
   }
 
@@ -412,18 +395,11 @@ export class QuatlabHypersphere extends QuatlabElement<{ 'quatlab-change': Hyper
     else this.play();
   };
 
-  #showPlaying(): void {
-    const on = this.frames.wanted;
-    this.#play.setAttribute('aria-pressed', String(on));
-    this.#play.textContent = on ? '❚❚ Pause' : '▶ Play';
-  }
-
   protected override tick(ms: number): void {
     const t = Math.min(1, this.u + ms / DURATION_MS[this.#mode]);
     this.#setT(t);
     if (t >= 1) {
-      this.frames.wanted = false;
-      this.#showPlaying();
+      this.stopFrames();
     }
     this.#show();
     if (t >= 1) this.#describe();

@@ -1,17 +1,9 @@
 // Styles of <quatlab-hypersphere> (the theme's custom properties come from shared/theme.ts).
 import { constructedSheet } from '../shared/sheet.js';
+import { bodyColorsCss } from '../shared/theme.js';
 
 const css = `
-:host {
-  --quatlab-body-color: #6b7385;
-  --quatlab-antipode-color: #c2185b;
-}
-@media (prefers-color-scheme: dark) {
-  :host {
-    --quatlab-body-color: #c3c9d6;
-    --quatlab-antipode-color: #f48fb1;
-  }
-}
+${bodyColorsCss('antipode-color')}
 .layout { display: grid; gap: 0.6rem; padding: 0.9rem; grid-template-columns: minmax(0, 1fr); }
 .controls { display: flex; align-items: center; gap: 0.6rem; flex-wrap: wrap; }
 .play { min-width: 6.2rem; font-weight: 600; }

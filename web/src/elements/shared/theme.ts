@@ -105,3 +105,20 @@ button {
 
 /** The shared theme as a constructed sheet (one per page, adopted by every element). */
 export const themeSheet = constructedSheet(themeCss);
+
+/**
+ * The light and dark colours of the body and of its pink counterpart (`--quatlab-${other}`:
+ * slerp's nlerp body, the hypersphere's antipodes).
+ */
+export function bodyColorsCss(other: string): string {
+  return `:host {
+  --quatlab-body-color: #6b7385;
+  --quatlab-${other}: #c2185b;
+}
+@media (prefers-color-scheme: dark) {
+  :host {
+    --quatlab-body-color: #c3c9d6;
+    --quatlab-${other}: #f48fb1;
+  }
+}`;
+}

@@ -2,7 +2,8 @@ import * as THREE from 'three';
 import { QuatError, Quaternion, type SlerpTrace, interpolateInto, nlerp, parseNumber, slerp, traceSlerp } from '../../index.js';
 import { BODY_TIP, Body, type BodyColors } from '../shared/body.js';
 import { tooLong } from '../shared/attributes.js';
-import { QuatlabElement, messageOf } from '../shared/quatlab-element.js';
+import { AnimatedElement } from '../shared/animated-element.js';
+import { messageOf } from '../shared/quatlab-element.js';
 import { Axes, Path, describeView, prefersReducedMotion, readPalette, textSprite } from '../shared/scene.js';
 import { shareControls } from '../shared/share.js';
 import { Numbers, unitUpToRounding } from '../shared/tex.js';
@@ -146,11 +147,10 @@ const TEMPLATE = `
  * @cssproperty --quatlab-body-color, --quatlab-nlerp-color, --quatlab-arc-color, --quatlab-axis-color,
  *   --quatlab-x-color, --quatlab-y-color, --quatlab-z-color, and the shared theme's properties
  */
-export class QuatlabSlerp extends QuatlabElement<{ 'quatlab-change': SlerpChangeDetail }> {
+export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChangeDetail }> {
   static readonly observedAttributes = ATTRIBUTES;
 
   readonly #form: HTMLFormElement;
-  readonly #play: HTMLButtonElement;
   readonly #slider: HTMLInputElement;
   readonly #uOut: HTMLOutputElement;
   readonly #note: HTMLElement;
@@ -186,9 +186,8 @@ export class QuatlabSlerp extends QuatlabElement<{ 'quatlab-change': SlerpChange
   readonly #arcball = { pointer: -1, from: new THREE.Vector3(), to: new THREE.Vector3() };
 
   constructor() {
-    super(TEMPLATE, slerpCss(), true);
+    super(TEMPLATE, slerpCss());
     this.#form = this.$('form');
-    this.#play = this.$('.play');
     this.#slider = this.$('input[name="u"]');
     this.#uOut = this.$('.u-value');
     this.#note = this.$('p.note');
@@ -196,7 +195,6 @@ export class QuatlabSlerp extends QuatlabElement<{ 'quatlab-change': SlerpChange
     this.#formula = this.$('.formula');
     this.#plotFigure = this.$('.plot');
     this.#plotFigure.prepend(this.#plot.svg);
-    this.#play.addEventListener('click', () => (this.playing ? this.pause() : this.play()));
     this.#slider.addEventListener('input', this.#onSlider);
     this.#form.addEventListener('change', this.#onOption);
     this.#form.addEventListener('submit', (e) => e.preventDefault());
@@ -297,21 +295,6 @@ export class QuatlabSlerp extends QuatlabElement<{ 'quatlab-change': SlerpChange
     this.setAttribute('to', typeof q === 'string' ? q : `${q.w} ${q.x} ${q.y} ${q.z}`);
   }
 
-  /** Whether the animation is on (it waits while the element is off-screen or the tab hidden). */
-  get playing(): boolean {
-    return this.frames.wanted;
-  }
-
-  set playing(on: boolean) {
-    if (on) this.play();
-    else this.pause();
-  }
-
-  /** Whether animation frames are being computed right now. */
-  get animating(): boolean {
-    return this.frames.running;
-  }
-
   get path(): 'shortest' | 'long' {
     return this.#path.shortest ? 'shortest' : 'long';
   }
@@ -324,7 +307,7 @@ export class QuatlabSlerp extends QuatlabElement<{ 'quatlab-change': SlerpChange
    * Starts the animation. At the end, and not looping, it starts again from u = 0; looping,
    * it runs back and forth (from the end: backwards first).
    */
-  play(): void {
+  override play(): void {
     if (!this.frames.wanted && !this.#loopOn() && this.#u >= 1) {
       this.#u = 0;
       this.#direction = 1;
@@ -332,14 +315,12 @@ export class QuatlabSlerp extends QuatlabElement<{ 'quatlab-change': SlerpChange
     if (!this.#loopOn()) this.#direction = 1;
     else if (this.#u >= 1) this.#direction = -1; // looping from the end: back first
     else if (this.#u <= 0) this.#direction = 1;
-    this.frames.wanted = true;
-    this.#showPlaying();
+    super.play();
   }
 
   /** Stops the animation where it is. */
-  pause(): void {
-    this.frames.wanted = false;
-    this.#showPlaying();
+  override pause(): void {
+    super.pause();
     if (this.#formulaStale) this.#renderFormula();
   }
 
@@ -711,12 +692,6 @@ export class QuatlabSlerp extends QuatlabElement<{ 'quatlab-change': SlerpChange
     describeView(this.#canvas, `3D view: the body at slerp(q₁, q₂, u) for u = ${this.#u.toFixed(2)}, turned ${turned} from q₁; ghosts at q₁ and q₂, and the path of its x axis tip. Arrow keys turn the view, Space plays.`);
   }
 
-  #showPlaying(): void {
-    const on = this.frames.wanted;
-    this.#play.setAttribute('aria-pressed', String(on));
-    this.#play.textContent = on ? '❚❚ Pause' : '▶ Play';
-  }
-
   /** One animation frame: advance u (back and forth when looping) and show it. */
   protected override tick(ms: number): void {
     let u = this.#u + (this.#direction * this.#speed * ms) / this.#durationMs;
@@ -728,8 +703,7 @@ export class QuatlabSlerp extends QuatlabElement<{ 'quatlab-change': SlerpChange
         this.#direction = -this.#direction;
       } else {
         u = end;
-        this.frames.wanted = false;
-        this.#showPlaying();
+        this.stopFrames();
       }
     }
     this.#u = Math.min(1, Math.max(0, u));

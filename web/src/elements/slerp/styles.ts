@@ -1,17 +1,9 @@
 // Styles of <quatlab-slerp> (the theme's custom properties come from shared/theme.ts).
 import { constructedSheet } from '../shared/sheet.js';
+import { bodyColorsCss } from '../shared/theme.js';
 
 const css = `
-:host {
-  --quatlab-body-color: #6b7385;
-  --quatlab-nlerp-color: #c2185b;
-}
-@media (prefers-color-scheme: dark) {
-  :host {
-    --quatlab-body-color: #c3c9d6;
-    --quatlab-nlerp-color: #f48fb1;
-  }
-}
+${bodyColorsCss('nlerp-color')}
 .layout {
   display: grid;
   gap: 0.6rem 1.25rem;
