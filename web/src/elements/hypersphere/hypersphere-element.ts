@@ -1,9 +1,8 @@
 import * as THREE from 'three';
-import { QuatError, Quaternion, parseAngle, parseNumber, parseVector, slerp, stereographic, traceSlerp } from '../../index.js';
+import { QuatError, Quaternion, parseAngle, parseVector, slerp, stereographic, traceSlerp } from '../../index.js';
 import { check, core, results } from '../../core/wasm.js';
 import { Body, type BodyColors } from '../shared/body.js';
-import { tooLong } from '../shared/attributes.js';
-import { AnimatedElement } from '../shared/animated-element.js';
+import { AnimatedElement, parseU } from '../shared/animated-element.js';
 import { messageOf } from '../shared/quatlab-element.js';
 import { Stage, readPalette, textSprite } from '../shared/scene.js';
 import { shareControls } from '../shared/share.js';
@@ -171,11 +170,8 @@ const TEMPLATE = `
 export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': HypersphereChangeDetail }> {
   static readonly observedAttributes = ATTRIBUTES;
 
-  readonly #slider: HTMLInputElement;
-  readonly #tOut: HTMLOutputElement;
   readonly #readout: HTMLElement;
   readonly #note: HTMLElement;
-  readonly #canvas: HTMLCanvasElement;
   readonly #bodyCanvas: HTMLCanvasElement;
   /** The body's view beside the S³ view (the base owns the S³ stage). */
   #bodyStage: Stage | undefined;
@@ -196,14 +192,9 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
 
   constructor() {
     super(TEMPLATE, hypersphereCss());
-    this.#slider = this.$('input[name="t"]');
-    this.#tOut = this.$('.t-value');
     this.#readout = this.$('.readout');
     this.#note = this.$('.note');
-    this.#canvas = this.$('canvas.s3');
     this.#bodyCanvas = this.$('canvas.body-view');
-    this.#slider.addEventListener('input', this.#onSlider);
-    this.root.addEventListener('keydown', (e) => this.#onKey(e as KeyboardEvent), { capture: true });
     this.$('.controls').append(shareControls(() => ({ tag: 'quatlab-hypersphere', attributes: this.#shareAttributes(), height: 1000 })));
   }
 
@@ -316,9 +307,7 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
   }
 
   #readAttribute(name: Attribute, value: string | null): void {
-    const long = tooLong(name, value);
-    this.setError(`attr:${name}`, long);
-    if (long) return;
+    if (this.refusedAsTooLong(name, value)) return;
     try {
       switch (name) {
         case 'mode':
@@ -339,12 +328,9 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
           this.#by = by.normalize();
           break;
         }
-        case 'u': {
-          const u = value === null ? 0 : parseNumber(value);
-          if (!(u >= 0 && u <= 1)) throw new QuatError('OUT_OF_RANGE', 'u must be in the closed interval [0, 1]');
-          this.#u = u;
+        case 'u':
+          this.#u = parseU(value);
           break;
-        }
         case 'axis': {
           const axis = value === null ? ([0, 0, 1] as V3) : parseVector(value);
           Quaternion.fromAxisAngle(axis, 0); // the core rejects a zero axis
@@ -379,21 +365,13 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
 
   // ---- user input ----
 
-  #onSlider = () => {
-    this.pause();
-    const v = this.#slider.valueAsNumber;
+  protected slid(): void {
+    const v = this.slider.valueAsNumber;
     this.#setT(this.#mode === 'double-cover' ? v / 720 : v);
     this.#show();
     this.#describe();
     this.emit('quatlab-change', { mode: this.#mode, quaternion: this.#current, points: this.points! });
-  };
-
-  #onKey = (event: KeyboardEvent) => {
-    if (event.key !== ' ' || (event.target !== this.#canvas && event.target !== this.#bodyCanvas)) return;
-    event.preventDefault();
-    if (this.playing) this.pause();
-    else this.play();
-  };
+  }
 
   protected override tick(ms: number): void {
     const t = Math.min(1, this.u + ms / DURATION_MS[this.#mode]);
@@ -517,9 +495,9 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
     this.$('.caption').textContent = CAPTIONS[mode];
     this.$('.canvases').dataset.body = mode === 'left' || mode === 'right' ? 'off' : 'on';
     const dc = mode === 'double-cover';
-    this.#slider.max = dc ? '720' : '1';
-    this.#slider.step = dc ? '1' : '0.01';
-    this.#slider.setAttribute('aria-label', dc ? 'θ, the angle turned, in degrees' : mode === 'slerp' ? 'u, the fraction of the way from q₁ to q₂' : 'u, how far m has gone from 1 to the given quaternion');
+    this.slider.max = dc ? '720' : '1';
+    this.slider.step = dc ? '1' : '0.01';
+    this.slider.setAttribute('aria-label', dc ? 'θ, the angle turned, in degrees' : mode === 'slerp' ? 'u, the fraction of the way from q₁ to q₂' : 'u, how far m has gone from 1 to the given quaternion');
     this.$('.t-label').textContent = dc ? 'θ' : 'u';
     const scene = this.#scene;
     if (scene) {
@@ -624,8 +602,8 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
     }
     const dc = mode === 'double-cover';
     const degrees = (this.#angle * 180) / Math.PI;
-    this.#slider.valueAsNumber = dc ? degrees : this.#u;
-    this.#tOut.value = dc ? `${degrees.toFixed(0)}°` : this.#u.toFixed(2);
+    this.slider.valueAsNumber = dc ? degrees : this.#u;
+    this.sliderValue.value = dc ? `${degrees.toFixed(0)}°` : this.#u.toFixed(2);
     this.#showReadout(q, degrees);
   }
 
@@ -688,7 +666,7 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
       right: `${base} Every point p moved to p m, m at ${at(p.current)}: the sphere and the circles through 1 and i, j, k move with it.`,
       'double-cover': `${base} ${this.#readoutText}.`,
     };
-    this.#canvas.setAttribute('aria-label', text[this.#mode]);
+    this.canvas.setAttribute('aria-label', text[this.#mode]);
     const q = this.#current;
     this.#bodyCanvas.setAttribute('aria-label', `The body in the orientation q = ${n.quat(q).replace(/-/g, '−')}.`);
   }

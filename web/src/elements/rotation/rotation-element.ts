@@ -11,7 +11,6 @@ import {
   type Vec3,
 } from '../../index.js';
 import { toRadians } from '../../core/quaternion.js';
-import { tooLong } from '../shared/attributes.js';
 import { QuatlabElement, messageOf } from '../shared/quatlab-element.js';
 import { Arrow, Axes, Path, describeView, prefersReducedMotion, readPalette } from '../shared/scene.js';
 import { shareControls } from '../shared/share.js';
@@ -307,9 +306,7 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
   /** Parses one attribute into the state; a bad value is reported and changes nothing. */
   #readAttribute(name: Attribute, value: string | null): void {
     const key = `attr:${name}`;
-    const long = tooLong(name, value);
-    this.setError(key, long);
-    if (long) return;
+    if (this.refusedAsTooLong(name, value)) return;
     try {
       switch (name) {
         case 'axis': {

@@ -1,16 +1,52 @@
 // What the elements that play an animation (slerp, hypersphere) share: the Play/Pause
-// button and the `playing` and `animating` properties.
+// button and Space on a 3D view, the slider of how far along it is, the `playing` and
+// `animating` properties, and reading the `u` attribute.
+import { QuatError, parseNumber } from '../../index.js';
 import { QuatlabElement } from './quatlab-element.js';
 
-/** An element with a 3D view and an animation started by the template's `.play` button. */
+/** The `u` attribute: how far along, in [0, 1]; 0 when absent. */
+export function parseU(value: string | null): number {
+  const u = value === null ? 0 : parseNumber(value);
+  if (!(u >= 0 && u <= 1)) throw new QuatError('OUT_OF_RANGE', 'u must be in the closed interval [0, 1]');
+  return u;
+}
+
+/**
+ * An element with a 3D view and an animation started by the template's `.play` button and
+ * positioned by its one range input.
+ */
 export abstract class AnimatedElement<Events extends Record<string, unknown> = Record<string, never>> extends QuatlabElement<Events> {
   readonly #play: HTMLButtonElement;
+  /** The main 3D view (the template's first canvas: the base's stage draws on it). */
+  protected readonly canvas: HTMLCanvasElement;
+  /** How far along the animation is; a user moving it pauses the animation. */
+  protected readonly slider: HTMLInputElement;
+  /** The slider's value as text (the template's one `output`). */
+  protected readonly sliderValue: HTMLOutputElement;
 
   constructor(template: string, sheet: CSSStyleSheet) {
     super(template, sheet, true);
     this.#play = this.$('.play');
+    this.slider = this.$('input[type="range"]');
+    this.sliderValue = this.$('output');
+    this.canvas = this.$('canvas');
     this.#play.addEventListener('click', () => (this.playing ? this.pause() : this.play()));
+    // Capture on the shadow root runs before the stage's own key handler on the canvas.
+    this.root.addEventListener('keydown', (e) => {
+      const event = e as KeyboardEvent;
+      if (event.key !== ' ' || !(event.target instanceof HTMLCanvasElement)) return;
+      event.preventDefault();
+      if (this.playing) this.pause();
+      else this.play();
+    }, { capture: true });
+    this.slider.addEventListener('input', () => {
+      this.pause();
+      this.slid();
+    });
   }
+
+  /** The user moved the slider (the animation is paused by then). */
+  protected abstract slid(): void;
 
   /** Whether the animation is on (it waits while the element is off-screen or the tab hidden). */
   get playing(): boolean {

@@ -3,6 +3,7 @@
 // alert, events, and for elements with a 3D view the stage and the frame loop. Each element
 // keeps only what it shows.
 import { init } from '../../index.js';
+import { tooLong } from './attributes.js';
 import { FrameLoop } from './frame-loop.js';
 import { adoptMathStyles } from './tex.js';
 import { webglAvailable } from './renderer.js';
@@ -141,6 +142,16 @@ export abstract class QuatlabElement<Events extends Record<string, unknown> = Re
   /** Reports a bad attribute value as `name="value": message` (under the key `attr:name`). */
   protected attributeError(name: string, value: string | null, error: unknown): void {
     this.setError(`attr:${name}`, `${name}="${value ?? ''}": ${messageOf(error)}`);
+  }
+
+  /**
+   * Whether an attribute value is too long to be read; if so it is reported under
+   * `attr:name`, else that problem is cleared (so a value that reads replaces it).
+   */
+  protected refusedAsTooLong(name: string, value: string | null): boolean {
+    const long = tooLong(name, value);
+    this.setError(`attr:${name}`, long);
+    return long !== undefined;
   }
 
   /** Clears every problem whose key starts with `prefix`. */

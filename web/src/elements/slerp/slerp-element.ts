@@ -1,8 +1,7 @@
 import * as THREE from 'three';
-import { QuatError, Quaternion, type SlerpTrace, interpolateInto, nlerp, parseNumber, slerp, traceSlerp } from '../../index.js';
+import { QuatError, Quaternion, type SlerpTrace, interpolateInto, nlerp, slerp, traceSlerp } from '../../index.js';
 import { BODY_TIP, Body, type BodyColors } from '../shared/body.js';
-import { tooLong } from '../shared/attributes.js';
-import { AnimatedElement } from '../shared/animated-element.js';
+import { AnimatedElement, parseU } from '../shared/animated-element.js';
 import { messageOf } from '../shared/quatlab-element.js';
 import { Axes, Path, describeView, prefersReducedMotion, readPalette, textSprite } from '../shared/scene.js';
 import { shareControls } from '../shared/share.js';
@@ -151,10 +150,7 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
   static readonly observedAttributes = ATTRIBUTES;
 
   readonly #form: HTMLFormElement;
-  readonly #slider: HTMLInputElement;
-  readonly #uOut: HTMLOutputElement;
   readonly #note: HTMLElement;
-  readonly #canvas: HTMLCanvasElement;
   readonly #formula: HTMLElement;
   readonly #plotFigure: HTMLElement;
   readonly #plot = new AnglePlot();
@@ -188,22 +184,18 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
   constructor() {
     super(TEMPLATE, slerpCss());
     this.#form = this.$('form');
-    this.#slider = this.$('input[name="u"]');
-    this.#uOut = this.$('.u-value');
     this.#note = this.$('p.note');
-    this.#canvas = this.$('canvas');
     this.#formula = this.$('.formula');
     this.#plotFigure = this.$('.plot');
     this.#plotFigure.prepend(this.#plot.svg);
-    this.#slider.addEventListener('input', this.#onSlider);
     this.#form.addEventListener('change', this.#onOption);
     this.#form.addEventListener('submit', (e) => e.preventDefault());
     // Capture on the shadow root runs before the stage's own key handler on the canvas.
-    this.root.addEventListener('keydown', (e) => this.#onKey(e as KeyboardEvent), { capture: true });
-    this.#canvas.addEventListener('pointerdown', this.#onPointerDown);
-    this.#canvas.addEventListener('pointermove', this.#onPointerMove);
-    this.#canvas.addEventListener('pointerup', this.#onPointerUp);
-    this.#canvas.addEventListener('pointercancel', this.#onPointerUp);
+    this.root.addEventListener('keydown', (e) => this.#onKeyTurn(e as KeyboardEvent), { capture: true });
+    this.canvas.addEventListener('pointerdown', this.#onPointerDown);
+    this.canvas.addEventListener('pointermove', this.#onPointerMove);
+    this.canvas.addEventListener('pointerup', this.#onPointerUp);
+    this.canvas.addEventListener('pointercancel', this.#onPointerUp);
     this.#form.append(shareControls(() => ({ tag: 'quatlab-slerp', attributes: this.#shareAttributes(), height: EMBED_HEIGHT[this.#compare ? 'compare' : 'plain'] })));
   }
 
@@ -327,9 +319,7 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
   // ---- attributes ----
 
   #readAttribute(name: Attribute, value: string | null): void {
-    const long = tooLong(name, value);
-    this.setError(`attr:${name}`, long);
-    if (long) return;
+    if (this.refusedAsTooLong(name, value)) return;
     try {
       switch (name) {
         case 'from':
@@ -340,12 +330,9 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
           this.#to = parseOrientation(value ?? DEFAULT_TO);
           this.#endText.to = value;
           break;
-        case 'u': {
-          const u = value === null ? 0 : parseNumber(value);
-          if (!(u >= 0 && u <= 1)) throw new QuatError('OUT_OF_RANGE', 'u must be in the closed interval [0, 1]');
-          this.#u = u;
+        case 'u':
+          this.#u = parseU(value);
           break;
-        }
         case 'duration':
           this.#durationMs = value === null ? DEFAULT_DURATION_MS : parseDuration(value);
           this.#durationText = value;
@@ -389,12 +376,11 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
 
   // ---- user input ----
 
-  #onSlider = () => {
-    this.pause();
-    this.#u = this.#slider.valueAsNumber;
+  protected slid(): void {
+    this.#u = this.slider.valueAsNumber;
     this.#show(true);
     this.#changed();
-  };
+  }
 
   #onOption = (event: Event) => {
     const target = event.target as HTMLInputElement;
@@ -415,19 +401,14 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
       case 'drag':
         this.#drag = target.value as Drag;
         if (this.stage) this.stage.controls.enabled = this.#drag === 'view';
-        this.#canvas.style.cursor = this.#drag === 'view' ? '' : 'move';
+        this.canvas.style.cursor = this.#drag === 'view' ? '' : 'move';
         break;
     }
   };
 
-  #onKey = (event: KeyboardEvent) => {
-    if (event.target !== this.#canvas) return;
-    if (event.key === ' ') {
-      event.preventDefault();
-      if (this.playing) this.pause();
-      else this.play();
-      return;
-    }
+  /** Arrow keys on the view turn the end being dragged (Space plays: the base's). */
+  #onKeyTurn = (event: KeyboardEvent) => {
+    if (event.target !== this.canvas) return;
     if (this.#drag === 'view' || !this.stage) return; // the stage orbits
     const turns: Record<string, [number, number]> = { ArrowLeft: [0, -1], ArrowRight: [0, 1], ArrowUp: [-1, 0], ArrowDown: [1, 0] };
     const t = turns[event.key];
@@ -442,7 +423,7 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
 
   /** A point on the arcball (Shoemake): the canvas as a unit sphere, in world coordinates. */
   #arcballPoint(event: PointerEvent, out: THREE.Vector3): THREE.Vector3 {
-    const rect = this.#canvas.getBoundingClientRect();
+    const rect = this.canvas.getBoundingClientRect();
     const r = Math.min(rect.width, rect.height) / 2 || 1;
     const x = (event.clientX - rect.left - rect.width / 2) / r;
     const y = -(event.clientY - rect.top - rect.height / 2) / r;
@@ -455,7 +436,7 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
     if (this.#drag === 'view' || !this.stage) return;
     this.#arcball.pointer = event.pointerId;
     try {
-      this.#canvas.setPointerCapture(event.pointerId); // keep the drag when the pointer leaves the canvas
+      this.canvas.setPointerCapture(event.pointerId); // keep the drag when the pointer leaves the canvas
     } catch {
       // not an active pointer (a synthetic event): the drag still works inside the canvas
     }
@@ -662,11 +643,11 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
       if (nb.visible) scene.nlerpBody.setQuaternion(n[0], n[1], n[2], n[3]);
       this.stage?.render();
     }
-    this.#slider.valueAsNumber = u;
+    this.slider.valueAsNumber = u;
     const shown = Math.round(u * 100);
     if (shown !== this.#uShown) {
       this.#uShown = shown;
-      this.#uOut.value = u.toFixed(2);
+      this.sliderValue.value = u.toFixed(2);
     }
     if (this.#compare) this.#plot.setU(u);
     this.#formulaStale = true;
@@ -689,7 +670,7 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
     this.#formula.innerHTML = formulaHtml(this.#trace, new Numbers(4, 'hamilton'));
     const { angle, axis } = this.current.mul(this.#from.inverse()).toAxisAngle();
     const turned = angle > 1e-9 ? `${Number(((angle * 180) / Math.PI).toFixed(1))}° about (${axis.map((c) => Number(c.toFixed(3)) + 0).join(', ')})` : '0°';
-    describeView(this.#canvas, `3D view: the body at slerp(q₁, q₂, u) for u = ${this.#u.toFixed(2)}, turned ${turned} from q₁; ghosts at q₁ and q₂, and the path of its x axis tip. Arrow keys turn the view, Space plays.`);
+    describeView(this.canvas, `3D view: the body at slerp(q₁, q₂, u) for u = ${this.#u.toFixed(2)}, turned ${turned} from q₁; ghosts at q₁ and q₂, and the path of its x axis tip. Arrow keys turn the view, Space plays.`);
   }
 
   /** One animation frame: advance u (back and forth when looping) and show it. */
