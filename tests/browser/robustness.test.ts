@@ -5,7 +5,7 @@ import { afterEach, beforeAll, describe, expect, it } from 'vitest';
 import { Quaternion, QuatError, init, traceSlerp } from '../../web/src/index.js';
 import { core, textModule } from '../../web/src/core/wasm.js';
 import '../../web/src/elements.js';
-import { frames } from './page.js';
+import { frames, mount } from './page.js';
 import type { QuatlabExercise, QuatlabRotation, QuatlabSlerp } from '../../web/src/elements.js';
 
 beforeAll(() => init());
@@ -19,16 +19,6 @@ function trap(module: { __wbindgen_malloc(size: number, align: number): number }
     return e as QuatError;
   }
   throw new Error('no trap');
-}
-
-/** Mounts an element and waits until `loaded(el)` says its core computed. */
-async function mount<T extends HTMLElement>(tag: string, attributes: Record<string, string>, loaded: (el: T) => unknown): Promise<T> {
-  const el = document.createElement(tag) as T;
-  for (const [k, v] of Object.entries(attributes)) el.setAttribute(k, v);
-  document.body.append(el);
-  await expect.poll(() => loaded(el), { timeout: 5000 }).toBeDefined();
-  await frames();
-  return el;
 }
 
 describe('a trap in the core', () => {
