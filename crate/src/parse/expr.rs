@@ -267,6 +267,22 @@ impl<'a> Reader<'a> {
         v
     }
 
+    /// The operator between two operands of [`Reader::sum`] or [`Reader::product`]: where it
+    /// stands and whether it is the level's `second` kind (else its `first`), with the space
+    /// around it read; None, reading nothing, when what follows is no operator of the level.
+    fn operator(&mut self, first: fn(char) -> bool, second: fn(char) -> bool) -> Option<(usize, bool)> {
+        let before = self.pos;
+        self.skip_ws();
+        let at = self.pos;
+        let Some(is_second) = self.peek().filter(|&c| first(c) || second(c)).map(second) else {
+            self.pos = before;
+            return None;
+        };
+        self.pos += 1;
+        self.skip_ws();
+        Some((at, is_second))
+    }
+
     /// sum := product (("+" | "-") product)*
     pub(super) fn sum(&mut self) -> f64 {
         let mut v = self.product();
@@ -274,19 +290,9 @@ impl<'a> Reader<'a> {
             if v.is_nan() {
                 return v;
             }
-            let before = self.pos;
-            self.skip_ws();
-            let at = self.pos;
-            let negative = match self.peek() {
-                Some('+') => false,
-                Some('-' | '−') => true,
-                _ => {
-                    self.pos = before;
-                    return v;
-                }
+            let Some((at, negative)) = self.operator(|c| c == '+', |c| matches!(c, '-' | '−')) else {
+                return v;
             };
-            self.pos += 1;
-            self.skip_ws();
             let r = self.product();
             v = self.finite(at, if negative { v - r } else { v + r });
         }
@@ -299,19 +305,9 @@ impl<'a> Reader<'a> {
             if v.is_nan() {
                 return v;
             }
-            let before = self.pos;
-            self.skip_ws();
-            let at = self.pos;
-            let divide = match self.peek() {
-                Some('*' | '×' | '·' | '⋅') => false,
-                Some('/' | '÷' | '∕') => true,
-                _ => {
-                    self.pos = before;
-                    return v;
-                }
+            let Some((at, divide)) = self.operator(|c| matches!(c, '*' | '×' | '·' | '⋅'), |c| matches!(c, '/' | '÷' | '∕')) else {
+                return v;
             };
-            self.pos += 1;
-            self.skip_ws();
             if !divide && self.unit().is_some() {
                 // `0.5*i`: the `*` belongs to the Hamilton term.
                 self.pos = at;
