@@ -226,6 +226,11 @@ fn frame() -> impl Strategy<Value = Frame> {
     prop::sample::select(Frame::ALL.to_vec())
 }
 
+/// What from_euler reads: an order, a frame and three angles.
+fn euler_input() -> impl Strategy<Value = (EulerOrder, Frame, [f64; 3])> {
+    (order(), frame(), [angle(), angle(), angle()])
+}
+
 /// A non-zero scale factor k with |k| in [1e-3, 1e3].
 fn scale_factor() -> impl Strategy<Value = f64> {
     (-3.0..3.0f64, any::<bool>())
@@ -681,13 +686,7 @@ proptest! {
     #![proptest_config(ProptestConfig::with_cases(256))]
 
     #[test]
-    fn from_euler_matches_glam_euler_rot(
-        order in order(),
-        frame in frame(),
-        a in angle(),
-        b in angle(),
-        c in angle(),
-    ) {
+    fn from_euler_matches_glam_euler_rot((order, frame, [a, b, c]) in euler_input()) {
         let q = from_euler([a, b, c], order, frame).expect("finite angles");
         let g = DQuat::from_euler(glam_rot(order, frame), a, b, c);
         prop_assert!(
@@ -704,13 +703,7 @@ proptest! {
     }
 
     #[test]
-    fn from_euler_is_the_product_of_axis_rotations(
-        order in order(),
-        frame in frame(),
-        a in angle(),
-        b in angle(),
-        c in angle(),
-    ) {
+    fn from_euler_is_the_product_of_axis_rotations((order, frame, [a, b, c]) in euler_input()) {
         let q = from_euler([a, b, c], order, frame).expect("finite angles");
         let axis = |ch: char| match ch {
             'X' => [1.0, 0.0, 0.0],
