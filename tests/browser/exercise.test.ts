@@ -58,7 +58,7 @@ describe('<quatlab-exercise>', () => {
     expect(described, 'the input is described by its format and its preview').toEqual(['format', 'preview']);
   });
 
-  it('names each listed mistake with its code', async () => {
+  it('names each listed mistake: its explanation in words, its code in the data (not in the text)', async () => {
     const cases: { code: string; type: ExerciseType; level: number; mode?: 'steps'; pick: (e: Exercise) => boolean; answer: (e: Exercise) => string[] }[] = [
       {
         code: 'full-angle',
@@ -148,7 +148,9 @@ describe('<quatlab-exercise>', () => {
       const r = el.submit(answer);
       expect(r.correct, `${c.code}: ${answer.join(' | ')}`).toBe(false);
       expect(r.diagnosis?.code, `${c.type} seed ${seed}: ${answer.join(' | ')}`).toBe(c.code);
-      expect(feedback(el), 'the explanation is shown with the code').toContain(`(${c.code})`);
+      const item = shadow(el).querySelector<HTMLElement>('.feedback .diagnoses li')!;
+      expect(item.dataset.code, 'the code is in the data').toBe(c.code);
+      expect(feedback(el), 'no code in what the student reads').not.toContain(c.code);
       el.remove();
     }
   });
@@ -188,7 +190,9 @@ describe('<quatlab-exercise>', () => {
     const steps = [...shadow(el).querySelectorAll<HTMLElement>('.steps [data-step]')];
     expect(steps.map((s) => s.dataset.step)).toEqual(['axis', 'half-angle', 'q', 'p', 'conjugate', 'norm-squared', 'inverse', 'qp', 'qpq-inverse', 'result']);
     expect(steps.filter((s) => s.classList.contains('wrong')).map((s) => s.dataset.step), 'only the step of the mistake').toEqual(['qp']);
-    expect(shadow(el).querySelector('.steps .wrong .wrong-note')!.textContent).toContain('reversed-order');
+    const wrongStep = shadow(el).querySelector<HTMLElement>('.steps .wrong')!;
+    expect(wrongStep.querySelector('.wrong-note')!.textContent).toBe('Your answer went wrong here.');
+    expect(wrongStep.dataset.codes).toBe('reversed-order');
   });
 
   it("the to-matrix solution says the columns are the turned basis vectors and why the transpose is the inverse", async () => {
@@ -207,14 +211,14 @@ describe('<quatlab-exercise>', () => {
     const v = Quaternion.fromAxisAngle([0, 0, 1], (-2 * Math.PI) / 3).rotate(v3(given(el.exercise!, 'v')));
     const r = el.submit(`(${v.join(', ')})`);
     expect(r.diagnoses?.map((d) => [d.code, d.step])).toEqual([['reversed-order', 'qp'], ['full-angle', 'half-angle']]);
-    const items = [...shadow(el).querySelectorAll('.feedback .diagnoses li')].map((li) => li.textContent);
-    expect(items).toHaveLength(2);
-    expect(items[0]).toContain('(reversed-order)');
-    expect(items[1]).toContain('(full-angle)');
+    const items = [...shadow(el).querySelectorAll<HTMLElement>('.feedback .diagnoses li')];
+    expect(items.map((li) => li.dataset.code)).toEqual(['reversed-order', 'full-angle']);
+    expect(items.map((li) => li.textContent).join(' '), 'no codes in the text').not.toMatch(/reversed-order|full-angle/);
     shadow(el).querySelector<HTMLButtonElement>('button.show')!.click();
     const wrong = [...shadow(el).querySelectorAll<HTMLElement>('.steps .wrong')];
     expect(wrong.map((s) => s.dataset.step), 'the step of each mistake').toEqual(['half-angle', 'qp']);
-    expect(wrong.map((s) => s.querySelector('.wrong-note')!.textContent)).toEqual(['Your answer went wrong here (full-angle).', 'Your answer went wrong here (reversed-order).']);
+    expect(wrong.map((s) => s.querySelector('.wrong-note')!.textContent)).toEqual(['Your answer went wrong here.', 'Your answer went wrong here.']);
+    expect(wrong.map((s) => s.dataset.codes)).toEqual(['full-angle', 'reversed-order']);
     el.remove();
     // Follow-through: q⁻¹ from the student's own (squared) norm earns half its credit.
     const inverse = await widget({ type: 'inverse', seed: String(seedFor('inverse', 1, (e) => given(e, 'q').join() === '1,1,0,0')) });
@@ -235,7 +239,11 @@ describe('<quatlab-exercise>', () => {
     expect(feedback(el)).toContain('Not counted as an attempt');
     const input = shadow(el).querySelector('input')!;
     expect(input.getAttribute('aria-invalid')).toBe('true');
-    expect(shadow(el).querySelector('.preview')!.textContent).toMatch(/column 6/);
+    // In words, no column number: the place is selected in the input.
+    expect(shadow(el).querySelector('.preview')!.textContent).toBe("A '(' is not closed: add ')'.");
+    expect(feedback(el)).toBe("Could not read the rotated vector v′: A '(' is not closed: add ')'. (Not counted as an attempt.)");
+    expect(feedback(el)).not.toMatch(/column/);
+    expect([input.selectionStart, input.selectionEnd], 'where it failed is selected').toEqual([5, 5]);
   });
 
   it('reports bad attributes inline, naming attribute and value, and keeps working', async () => {

@@ -16,6 +16,7 @@ import {
 import { renderSteps, stepItem } from '../shared/steps.js';
 import { tooLong } from '../shared/attributes.js';
 import { QuatlabElement, messageOf } from '../shared/quatlab-element.js';
+import { studentMessage } from '../shared/student-messages.js';
 import { shareControls } from '../shared/share.js';
 import { Numbers, tex } from '../shared/tex.js';
 import { postToParent, readTargetOrigin } from './parent.js';
@@ -357,7 +358,7 @@ export class QuatlabExercise extends QuatlabElement<{ 'quatlab-answer': Exercise
     const p = previewAnswer(ex, input.value, k);
     out.classList.toggle('error', !p.ok);
     input.setAttribute('aria-invalid', String(!p.ok));
-    out.textContent = p.ok ? `Read as ${p.text}` : p.message;
+    out.textContent = p.ok ? `Read as ${p.text}` : studentMessage(p, input.value);
   }
 
   #check(): CheckResult | undefined {
@@ -375,7 +376,8 @@ export class QuatlabExercise extends QuatlabElement<{ 'quatlab-answer': Exercise
         input.setSelectionRange(at, Math.min(input.value.length, at + 1));
       }
       this.#feedback.className = 'feedback wrong';
-      this.#feedback.textContent = `Could not read ${ex.parts[r.parseError.part].name}: ${r.parseError.message}. (Not counted as an attempt.)`;
+      // In words, not the API's precise message (no column numbers): the place is selected above.
+      this.#feedback.textContent = `Could not read ${ex.parts[r.parseError.part].name}: ${studentMessage(r.parseError, input.value)} (Not counted as an attempt.)`;
       return r;
     }
     this.#attempts += 1;
@@ -428,13 +430,9 @@ export class QuatlabExercise extends QuatlabElement<{ 'quatlab-answer': Exercise
       ul.className = className;
       for (const [part, text, code] of items) {
         const li = document.createElement('li');
-        li.textContent = `${many ? `${name(part)}: ` : ''}${text}${code ? ' ' : ''}`;
-        if (code) {
-          const span = document.createElement('span');
-          span.className = 'code';
-          span.textContent = `(${code})`;
-          li.append(span);
-        }
+        li.textContent = `${many ? `${name(part)}: ` : ''}${text}`;
+        // The code is for scripts and styles (and the quatlab-answer event), not for students.
+        if (code) li.dataset.code = code;
         ul.append(li);
       }
       return ul;
@@ -493,7 +491,8 @@ export class QuatlabExercise extends QuatlabElement<{ 'quatlab-answer': Exercise
         li.classList.add('wrong');
         const note = document.createElement('p');
         note.className = 'wrong-note';
-        note.textContent = `Your answer ${codes.length > 1 ? 'may have gone' : 'went'} wrong here (${codes.join(', ')}).`;
+        note.textContent = `Your answer ${codes.length > 1 ? 'may have gone' : 'went'} wrong here.`;
+        li.dataset.codes = codes.join(' ');
         li.append(note);
       }
     }

@@ -29,7 +29,6 @@ button:disabled { opacity: 0.55; cursor: default; }
 .feedback.wrong { border-left-color: var(--quatlab-error); }
 .feedback ul { margin: 0.35rem 0 0; padding-left: 1.2rem; }
 .feedback .remarks { color: var(--quatlab-muted); }
-.feedback .code { font-family: ui-monospace, Menlo, Consolas, monospace; font-size: 0.85rem; color: var(--quatlab-muted); }
 .hints:empty { display: none; }
 .hints { margin: 0; padding-left: 1.3rem; color: var(--quatlab-fg); }
 .hints li { margin: 0.15rem 0; }

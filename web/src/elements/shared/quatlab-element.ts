@@ -2,8 +2,9 @@
 // the shadow root and its sheets, the template, loading the core on connect, the inline
 // alert, events, and for elements with a 3D view the stage and the frame loop. Each element
 // keeps only what it shows.
-import { init } from '../../index.js';
+import { QuatError, init } from '../../index.js';
 import { tooLong } from './attributes.js';
+import { studentMessage } from './student-messages.js';
 import { FrameLoop } from './frame-loop.js';
 import { adoptMathStyles } from './tex.js';
 import { webglAvailable } from './renderer.js';
@@ -11,8 +12,12 @@ import { Stage } from './scene.js';
 import { shareSheet } from './share.js';
 import { themeSheet } from './theme.js';
 
-/** An error's message (a thrown non-Error as text). */
-export function messageOf(error: unknown): string {
+/**
+ * An error's message (a thrown non-Error as text). With the `text` that was read, a PARSE
+ * error says in words what is wrong with it (no column numbers: student-messages.ts).
+ */
+export function messageOf(error: unknown, text?: string): string {
+  if (text !== undefined && error instanceof QuatError && error.code === 'PARSE') return studentMessage(error, text);
   return error instanceof Error ? error.message : String(error);
 }
 
@@ -141,7 +146,7 @@ export abstract class QuatlabElement<Events extends Record<string, unknown> = Re
 
   /** Reports a bad attribute value as `name="value": message` (under the key `attr:name`). */
   protected attributeError(name: string, value: string | null, error: unknown): void {
-    this.setError(`attr:${name}`, `${name}="${value ?? ''}": ${messageOf(error)}`);
+    this.setError(`attr:${name}`, `${name}="${value ?? ''}": ${messageOf(error, value ?? '')}`);
   }
 
   /**
