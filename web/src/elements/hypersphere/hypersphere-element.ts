@@ -1,5 +1,5 @@
 import * as THREE from 'three';
-import { QuatError, Quaternion, parseAngle, parseVector, slerp, stereographic, traceSlerp } from '../../index.js';
+import { QuatError, Quaternion, parseAngle, parseVector, slerp, stereographic, toDegrees, traceSlerp } from '../../index.js';
 import { check, core, results } from '../../core/wasm.js';
 import { Body, type BodyColors } from '../shared/body.js';
 import { AnimatedElement, parseU } from '../shared/animated-element.js';
@@ -359,7 +359,7 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
       by: attr('by'),
       axis: attr('axis'),
       u: dc ? null : String(this.#u),
-      angle: dc ? `${Number(((this.#angle * 180) / Math.PI).toFixed(6))}deg` : null,
+      angle: dc ? `${Number(toDegrees(this.#angle).toFixed(6))}deg` : null,
     };
   }
 
@@ -601,7 +601,7 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
       this.#bodyStage?.render();
     }
     const dc = mode === 'double-cover';
-    const degrees = (this.#angle * 180) / Math.PI;
+    const degrees = toDegrees(this.#angle);
     this.slider.valueAsNumber = dc ? degrees : this.#u;
     this.sliderValue.value = dc ? `${degrees.toFixed(0)}°` : this.#u.toFixed(2);
     this.#showReadout(q, degrees);

@@ -1,5 +1,5 @@
 import * as THREE from 'three';
-import { QuatError, Quaternion, type SlerpTrace, interpolateInto, nlerp, slerp, traceSlerp } from '../../index.js';
+import { QuatError, Quaternion, type SlerpTrace, interpolateInto, nlerp, slerp, toDegrees, traceSlerp } from '../../index.js';
 import { BODY_TIP, Body, type BodyColors } from '../shared/body.js';
 import { AnimatedElement, parseU } from '../shared/animated-element.js';
 import { messageOf } from '../shared/quatlab-element.js';
@@ -669,7 +669,7 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
     }
     this.#formula.innerHTML = formulaHtml(this.#trace, new Numbers(4, 'hamilton'));
     const { angle, axis } = this.current.mul(this.#from.inverse()).toAxisAngle();
-    const turned = angle > 1e-9 ? `${Number(((angle * 180) / Math.PI).toFixed(1))}° about (${axis.map((c) => Number(c.toFixed(3)) + 0).join(', ')})` : '0°';
+    const turned = angle > 1e-9 ? `${Number(toDegrees(angle).toFixed(1))}° about (${axis.map((c) => Number(c.toFixed(3)) + 0).join(', ')})` : '0°';
     describeView(this.canvas, `3D view: the body at slerp(q₁, q₂, u) for u = ${this.#u.toFixed(2)}, turned ${turned} from q₁; ghosts at q₁ and q₂, and the path of its x axis tip. Arrow keys turn the view, Space plays.`);
   }
 
