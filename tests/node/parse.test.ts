@@ -221,6 +221,16 @@ describe('notations students write', () => {
   });
 });
 
+describe('dashes', () => {
+  beforeAll(() => init());
+  it('reads the dashes word processors type for "-" as minus signs', () => {
+    for (const dash of ['\u2010', '\u2012', '\u2013', '\ufe63', '\uff0d']) {
+      expect(parseQuaternion(`0.5 ${dash} 0.5j`).toArray('wxyz'), `U+${dash.codePointAt(0)!.toString(16)}`).toEqual([0.5, 0, -0.5, 0]);
+    }
+    expect(() => parseNumber('1 \u2014 2'), 'an em dash is no minus').toThrow();
+  });
+});
+
 describe('errors', () => {
   beforeAll(() => init());
 
@@ -247,6 +257,9 @@ describe('errors', () => {
       [() => parseNumber('acos(0.5)'), 'acos(0.5)', 0, 'misplaced-angle'],
       [() => parseNumber(`${'('.repeat(65)}1${')'.repeat(65)}`), '65 levels', 64, 'too-deep'],
       [() => parseAngle('45Â°', 'deg'), '45Â°', 2, 'encoding'],
+      [() => parseVector('(0, 1,, 0)'), '(0, 1,, 0)', 6, 'missing-number'],
+      [() => parseVector(''), 'an empty vector', 0, 'empty'],
+      [() => parseVector('0.7071 +'), '0.7071 +', 8, 'unexpected-end'],
     ];
     expect(new Set(table.map((t) => t[3])), 'every reason is tested').toEqual(new Set(PARSE_REASONS));
     for (const [read, text, position, reason] of table) {

@@ -45,11 +45,13 @@ pub enum Reason {
     TooDeep,
     /// UTF-8 text read in another encoding (`45Â°` for `45°`).
     Encoding,
+    /// Nothing between two commas, or before the first or after the last (`(0, 1,, 0)`).
+    MissingNumber,
 }
 
 impl Reason {
     /// Every reason, in the order of [`Reason::name`]'s table.
-    pub const ALL: [Reason; 19] = [
+    pub const ALL: [Reason; 20] = [
         Reason::Empty,
         Reason::UnexpectedEnd,
         Reason::UnexpectedCharacter,
@@ -69,6 +71,7 @@ impl Reason {
         Reason::MisplacedAngle,
         Reason::TooDeep,
         Reason::Encoding,
+        Reason::MissingNumber,
     ];
 
     /// The stable name, as JavaScript sees it: `unexpected-end`, `wrong-count`, …
@@ -78,7 +81,7 @@ impl Reason {
     }
 }
 
-const REASON_NAMES: [&str; 19] = [
+const REASON_NAMES: [&str; 20] = [
     "empty",
     "unexpected-end",
     "unexpected-character",
@@ -98,6 +101,7 @@ const REASON_NAMES: [&str; 19] = [
     "misplaced-angle",
     "too-deep",
     "encoding",
+    "missing-number",
 ];
 
 /// Why a text could not be read, and for a wrong count the counts (expected, found).

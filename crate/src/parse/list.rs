@@ -6,6 +6,10 @@ use super::*;
 /// number before it or a divisor after it: `(1, -1, 1)/√3`.
 #[inline(never)]
 pub(super) fn read_into(s: &[char], span: Span, count: Count, what: &str, out: &mut Vec<f64>) -> Result<()> {
+    // An empty box is empty, not "got 0 numbers".
+    if s.iter().copied().all(space) {
+        return Err(unexpected(s, s.len(), "a number"));
+    }
     let inner = strip(s, trim(s, span))?;
     let commas = split(s, inner, Sep::Comma, true);
     // Only with something around the group: `[[0, 0, 1]]` is no vector.
@@ -27,7 +31,19 @@ pub(super) fn read_into(s: &[char], span: Span, count: Count, what: &str, out: &
 fn read_items(s: &[char], inner: Span, commas: Vec<Span>, count: Count, what: &str, out: &mut Vec<f64>) -> Result<()> {
     decimal_commas(s, inner, &commas)?;
     let spaced = commas.len() < 2;
+    // `(0, 1,, 0)` and `(1, 2, 3,)` lack a number, which says more than a count of four.
+    if let Some(&(at, _)) = commas.iter().filter(|_| !spaced).find(|(a, b)| a >= b) {
+        return Err(error_at(at, "expected a number", ": nothing stands between these commas (or before the first, or after the last)", Reason::MissingNumber));
+    }
     let items = if spaced { words(s, inner, false) } else { commas };
+    // `0.7071 +`: unfinished, not two numbers of three.
+    if spaced && items.last().is_some_and(|&item| slice(s, item).last().is_some_and(|c| matches!(c, '+' | '-' | '−' | '*' | '×' | '·' | '/' | '÷' | '√' | '('))) {
+        return Err(if slice(s, (inner.1, s.len())).iter().copied().all(space) {
+            unexpected(s, inner.1, "a number")
+        } else {
+            error_at(inner.1, "expected a number", " after the operator", Reason::UnexpectedEnd)
+        });
+    }
     let hint = spaced && items.iter().any(|&item| looks_split(slice(s, item)));
     let (limit, at_most) = match count {
         Count::Exactly(n) => (n, false),

@@ -10,9 +10,11 @@ pub(super) fn space(c: char) -> bool {
     c.is_whitespace()
 }
 
+/// The text as chars, with the dashes that word processors and phones put for a typed `-`
+/// (hyphen, figure dash, en dash, small and full-width hyphen-minus) read as minus signs.
 #[inline(never)]
 pub(super) fn chars(text: &str) -> Vec<char> {
-    text.chars().collect()
+    text.chars().map(|c| if matches!(c, '\u{2010}' | '\u{2012}' | '\u{2013}' | '\u{fe63}' | '\u{ff0d}') { '−' } else { c }).collect()
 }
 
 pub(super) fn slice(s: &[char], (a, b): Span) -> &[char] {

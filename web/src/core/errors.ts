@@ -48,7 +48,9 @@ export const ERROR_CODES: readonly QuatErrorCode[] = [
  * - `'misplaced-angle'`: an inverse function where no angle is asked, or degrees after one;
  * - `'too-deep'`: more than 64 levels of parentheses, roots and functions;
  * - `'encoding'`: UTF-8 text read in another encoding (`'45Â°'` for `'45°'`: a page without
- *   `<meta charset="utf-8">`).
+ *   `<meta charset="utf-8">`);
+ * - `'missing-number'`: nothing between two commas, or before the first or after the last
+ *   (`'(0, 1,, 0)'`, `'(1, 2, 3,)'`).
  */
 export type ParseReason = (typeof PARSE_REASONS)[number];
 
@@ -73,6 +75,7 @@ export const PARSE_REASONS = [
   'misplaced-angle',
   'too-deep',
   'encoding',
+  'missing-number',
 ] as const;
 
 /** The machine-readable detail of a `PARSE` error: its reason and, for a wrong count, the counts. */

@@ -27,28 +27,41 @@ const MESSAGES: Record<ParseReason, (chars: string[], at: number, e: ReadFailure
   'unexpected-character': (chars, at) => {
     const c = chars[at] ?? '';
     if (INVISIBLE.test(c)) return 'There is an invisible character here: delete it and type that part again.';
+    if (c === '°') return 'No angle unit here: this answer is a plain number or a vector.';
+    if (c === '=') return 'Write only the value, without “… =” in front.';
     return `'${c}' does not belong here.`;
   },
   'unknown-word': (chars, at) => {
     const word = /^\p{L}+/u.exec(chars.slice(at).join(''))?.[0] ?? chars[at] ?? '';
+    const after = chars.slice(at + [...word].length).join('').trimStart();
+    if (after.startsWith('=')) return `Write only the value, without “${word} =” in front.`;
+    if (/^[ijk]+$/.test(word)) {
+      return /[ijk]$/.test(chars.slice(0, at).join(''))
+        ? 'Two of i, j, k in a row: write one after each number (0.5j, not 0.5jj).'
+        : 'i, j and k belong in a quaternion, and this answer is not one.';
+    }
+    if (/^[IJK]$/.test(word)) return `Write i, j and k in lower case: ${word.toLowerCase()}, not ${word}.`;
+    if (/^[xyzwqvn]$/i.test(word)) return `“${word}” is a letter: write its value as a number (0.5, √2/2, cos(30°)).`;
     return `“${word}” is not something I can read. Use numbers, π, √, sin, cos, tan, ° or rad, and i, j, k in a quaternion.`;
   },
   unclosed: (chars, at) => `A '${opener(chars, at)}' is not closed: add '${opener(chars, at) === '[' ? ']' : ')'}'.`,
   'wrong-count': (chars, _at, e) => {
     const what = / rows? for /.test(e.message) ? 'rows' : 'numbers';
-    const counts = e.expected !== undefined ? ` This has ${e.got}, and ${e.expected} are needed.` : '';
+    const row = /numbers? for row (\d+)/.exec(e.message)?.[1];
     const comma = (e.got ?? 0) > (e.expected ?? 0) && /\d,\d/.test(chars.join('')) ? ' Write decimals with a point (0.5, not 0,5).' : '';
-    return `The number of ${what} is not right.${counts}${comma}`;
+    if (e.expected === undefined) return `There are too many or too few ${what}.${comma}`;
+    const has = `${e.got} ${e.got === 1 ? what.slice(0, -1) : what}`;
+    return `${row ? `Row ${row} has ${has}` : `This has ${has}`}, and ${e.expected} are needed.${comma}`;
   },
   'quaternion-for-vector': () => 'A vector has three numbers: this looks like a quaternion.',
   'vector-for-quaternion': () => 'A quaternion has four numbers (w, x, y, z): this looks like a vector.',
-  'spaces-in-list': () => 'Separate the numbers with commas: with only spaces between them, 1 / 2 would be three numbers.',
+  'spaces-in-list': () => 'Put commas between the numbers, like (0.5, 0, √3/2): with spaces alone it is not clear where one number ends.',
   'decimal-comma': () => 'Write decimals with a point (0.5, not 0,5): here commas separate the numbers.',
   'repeated-term': (chars, at) => {
     const unit = chars[at];
     return unit === 'i' || unit === 'j' || unit === 'k'
       ? `'${unit}' appears twice: add those terms into one.`
-      : 'The real part appears twice: add those numbers into one.';
+      : 'Two numbers without i, j or k: a quaternion has one real part. Did you leave out an i, j or k?';
   },
   'division-by-zero': () => 'This divides by zero.',
   'too-large': () => 'This number is too large.',
@@ -65,6 +78,10 @@ const MESSAGES: Record<ParseReason, (chars: string[], at: number, e: ReadFailure
   },
   'misplaced-angle': () => 'asin, acos and atan give an angle in radians: use them only where an angle is asked, and without °.',
   'too-deep': () => 'Too many brackets inside each other.',
+  'missing-number': (chars, at) => {
+    if (chars.slice(0, at).join('').trimEnd().slice(-1) !== ',') return 'A number is missing before the first comma.';
+    return chars[at] === ',' ? 'Two commas in a row: a number is missing between them.' : 'A number is missing after the last comma: add it, or delete the comma.';
+  },
   encoding: (chars, at) =>
     `“${chars.slice(at, at + 2).join('')}” is text read in the wrong encoding: the page is probably missing <meta charset="utf-8">. Writing deg instead of ° avoids it.`,
 };
