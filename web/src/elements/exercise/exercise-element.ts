@@ -119,7 +119,17 @@ const TEMPLATE = `
  * @csspart step - one step (each also carries `data-step` with the core's step id; a wrong one the class `wrong`).
  * @csspart share - the "Copy link" / "Copy embed code" buttons at the foot: the link opens embed.html with this
  *   problem (type, seed, level, mode, and storage-key and target-origin if set), never the answer typed in.
- * @cssproperty --quatlab-bg, --quatlab-fg, --quatlab-accent, --quatlab-error, --quatlab-panel, --quatlab-border (see the theme)
+ * @cssproperty --quatlab-bg - background.
+ * @cssproperty --quatlab-fg - text colour.
+ * @cssproperty --quatlab-muted - secondary text (the level line, the answer formats).
+ * @cssproperty --quatlab-border - borders of the widget, the answer fields and the steps.
+ * @cssproperty --quatlab-panel - background of the given values and the worked solution.
+ * @cssproperty --quatlab-accent - accent colour (the Check button, a right answer).
+ * @cssproperty --quatlab-focus - keyboard focus ring.
+ * @cssproperty --quatlab-error - a wrong answer, an unreadable one, and the alert's text.
+ * @cssproperty --quatlab-error-bg - background of the alert.
+ * @cssproperty --quatlab-font - the font family.
+ * @cssproperty --quatlab-radius - the corner radius of the widget.
  */
 export class QuatlabExercise extends QuatlabElement<{ 'quatlab-answer': ExerciseAnswerDetail }> {
   static readonly observedAttributes = ATTRIBUTES;

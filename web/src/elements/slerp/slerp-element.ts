@@ -143,8 +143,24 @@ const TEMPLATE = `
  * @csspart formula - the slerp formula with the current values.
  * @csspart share - the "Copy link" / "Copy embed code" buttons (at the end of the options row): the
  *   link opens embed.html with the current state (ends, u, path, compare, duration, loop, autoplay).
- * @cssproperty --quatlab-body-color, --quatlab-nlerp-color, --quatlab-arc-color, --quatlab-axis-color,
- *   --quatlab-x-color, --quatlab-y-color, --quatlab-z-color, and the shared theme's properties
+ * @cssproperty --quatlab-body-color - the body, and its ghosts at q₁ and q₂.
+ * @cssproperty --quatlab-arc-color - slerp: the path of the x axis tip and its plot line.
+ * @cssproperty --quatlab-nlerp-color - nlerp in compare mode, and a negative q₁·q₂.
+ * @cssproperty --quatlab-axis-color - the dashed axis n that the body turns about from q₁ to q₂.
+ * @cssproperty --quatlab-x-color - the body's x axis.
+ * @cssproperty --quatlab-y-color - the body's y axis.
+ * @cssproperty --quatlab-z-color - the body's z axis.
+ * @cssproperty --quatlab-bg - background.
+ * @cssproperty --quatlab-fg - text colour.
+ * @cssproperty --quatlab-muted - secondary text (labels, the slider's value).
+ * @cssproperty --quatlab-border - borders of the widget and the options.
+ * @cssproperty --quatlab-panel - background of the 3D view and the plot.
+ * @cssproperty --quatlab-accent - accent colour (buttons, slider).
+ * @cssproperty --quatlab-focus - keyboard focus ring.
+ * @cssproperty --quatlab-error - text colour of the alert.
+ * @cssproperty --quatlab-error-bg - background of the alert.
+ * @cssproperty --quatlab-font - the font family.
+ * @cssproperty --quatlab-radius - the corner radius of the widget.
  */
 export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChangeDetail }> {
   static readonly observedAttributes = ATTRIBUTES;
