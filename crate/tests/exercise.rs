@@ -3,7 +3,7 @@
 //! and the parser + checker survive random input.
 
 use proptest::prelude::*;
-use quatlab::exercise::{self, check, AnswerKind, Exercise, Kind, Mistake, Part, Rng, TOLERANCE};
+use quatlab::exercise::{self, check, AnswerKind, Exercise, Kind, Mistake, Part, Rng, NORM_TOLERANCE, TOLERANCE};
 use quatlab::ErrorCode;
 use std::collections::HashSet;
 
@@ -223,6 +223,7 @@ fn every_diagnosis_code_is_produced_by_its_mistake() {
             if kind == Kind::QuaternionToAxisAngle {
                 axis_angle_mistakes(&ex, &mut produced);
             }
+            size_mistakes(&ex, &mut produced);
         }
     }
     let missing: Vec<&str> = Mistake::ALL.iter().filter(|m| !produced.contains(m)).map(|m| m.code()).collect();
@@ -231,6 +232,83 @@ fn every_diagnosis_code_is_produced_by_its_mistake() {
     for m in [Mistake::LerpForSlerp, Mistake::LongWay, Mistake::SwappedWeights, Mistake::FullAngle, Mistake::DegreesInWeights] {
         assert!(by_kind.contains(&(Kind::Slerp, m)), "slerp never diagnoses {}", m.code());
     }
+    // The inverse rotation is named wherever the answer is a rotation.
+    for kind in [Kind::AxisAngleToQuaternion, Kind::Compose, Kind::Slerp] {
+        assert!(by_kind.contains(&(kind, Mistake::OppositeSense)), "{} never diagnoses opposite-sense", kind.name());
+    }
+    // In multiply q₂q₁ is the reversed order, never a cross-sign of its own.
+    assert!(by_kind.contains(&(Kind::Multiply, Mistake::ReversedOrder)));
+    assert!(!by_kind.contains(&(Kind::Multiply, Mistake::CrossSign)), "multiply names q₂q₁ once, as the order");
+}
+
+/// The fallbacks: a rotation quaternion that is not unit (`not-unit`), a rotated vector of
+/// another length (`length-changed`); never for an answer of the right size, nor for one
+/// only rounded too far.
+fn size_mistakes(ex: &Exercise, produced: &mut HashSet<Mistake>) {
+    let right = solution_texts(ex, 0);
+    for (k, part) in ex.parts.iter().enumerate() {
+        let code = match part.answer {
+            AnswerKind::Quaternion if part.rotation => Mistake::NotUnit,
+            AnswerKind::Vector if ex.kind == Kind::RotateVector => Mistake::LengthChanged,
+            _ => continue,
+        };
+        let scaled = |f: f64| part.solution.iter().map(|x| x * f).collect::<Vec<_>>();
+        let s = &part.solution;
+        // The same size, wrong: q times i (unit), v′ with its components cycled.
+        let same_size = if s.len() == 4 { vec![-s[1], s[0], s[3], -s[2]] } else { vec![s[1], s[2], s[0]] };
+        for (value, fits) in [(scaled(2.0), true), (scaled(0.5), true), (scaled(1.0 + NORM_TOLERANCE / 2.0), false), (same_size, false)] {
+            if right_answer(ex, k, &value) {
+                continue;
+            }
+            let mut answers = right.clone();
+            answers[k] = text(part, &value, ex.seed as usize);
+            let verdict = &run(ex, &answers)[k];
+            let what = format!("{} level {} seed {}: {:?}", ex.kind.name(), ex.level, ex.seed, answers[k]);
+            assert!(!verdict.correct, "{what} is wrong");
+            let other = ex.mistakes(k).iter().any(|c| apart(&value, &c.value, part.rotation) <= 2.0 * TOLERANCE);
+            if fits && !other && !verdict.diagnoses.iter().any(|d| d.code == Mistake::ComponentOrder) {
+                assert_eq!(codes(verdict), [code.code()], "{what}");
+                produced.insert(code);
+            } else if !fits {
+                assert!(!verdict.diagnoses.iter().any(|d| d.code == code), "{what}: the right size: {:?}", verdict.diagnoses);
+            } else {
+                assert!(!verdict.diagnoses.iter().any(|d| d.code == code), "{what}: a mistake that fits comes instead: {:?}", verdict.diagnoses);
+            }
+        }
+    }
+}
+
+#[test]
+fn the_reported_answers_are_named() {
+    // Issue 14: −90° about y, q = √2/2 − √2/2 j.
+    let ex = exercise::generate("axis-angle-to-quaternion", 0, 1, "").unwrap();
+    assert_eq!(ex.given[0].values, [0.0, 1.0, 0.0]);
+    assert_eq!(ex.given[1].values[1], -90.0);
+    assert_eq!(verdict(&ex, "0.7071 + 0.7071j"), (false, Some("opposite-sense")), "+90°: the other way");
+    assert_eq!(verdict(&ex, "-0.7071 - 0.7071j"), (false, Some("opposite-sense")), "−q* is the other way too");
+    assert_eq!(verdict(&ex, "1.4142 - 1.4142j"), (false, Some("not-unit")));
+    assert_eq!(verdict(&ex, "0.7 - 0.7j").1, None, "rounded too far is not a wrong norm");
+    // multiply seed 1: q₁ = 1 + 2i, q₂ = −2 + 2i + 2j − 2k; q₂q₁ is the order, and only that.
+    let ex = exercise::generate("multiply", 1, 1, "").unwrap();
+    assert_eq!(ex.given[0].values, [1.0, 2.0, 0.0, 0.0]);
+    let (q1, q2) = (given_q(&ex, "q1"), given_q(&ex, "q2"));
+    let r = q2 * q1;
+    let v = run(&ex, &[text(&ex.parts[0], &[r.w, r.x, r.y, r.z], 0)]);
+    assert_eq!(codes(&v[0]), ["reversed-order"]);
+    assert_eq!(v[0].diagnoses[0].step, "vector");
+    // rotate-vector: a vector of another length.
+    let ex = exercise::generate("rotate-vector", 7, 1, "").unwrap();
+    assert_eq!(verdict(&ex, "(4, -2, -4)"), (false, Some("length-changed")));
+}
+
+#[test]
+fn inverse_two_wrong_parts_each_named() {
+    // q = 1 + i + j: ‖q‖² = 3; the norm answered 3 and the inverse q*/√3.
+    let ex = find("inverse", 2, "", |e| e.given[0].values == [1.0, 1.0, 1.0, 0.0]);
+    let v = check(&ex, &["1 - i - j", "3", "(1 - i - j)/√3"]).unwrap();
+    assert!(v[0].correct);
+    assert_eq!(codes(&v[1]), ["norm-squared-for-norm"]);
+    assert_eq!(codes(&v[2]), ["norm-for-norm-squared"]);
 }
 
 /// The angle–axis mistakes of quaternion-to-axis-angle, built from the solution.

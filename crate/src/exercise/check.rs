@@ -238,7 +238,33 @@ fn diagnose(ex: &Exercise, k: usize, part: &Part, value: &[f64], text: &str) -> 
             }
         }
     }
+    if out.is_empty() {
+        if let Some(d) = size_changed(ex, part, value) {
+            out.push(d);
+        }
+    }
     out
+}
+
+/// The fallback when no mistake fits: a rotation quaternion that is not unit, or a rotated
+/// vector that is not as long as v (beyond [`NORM_TOLERANCE`]).
+fn size_changed(ex: &Exercise, part: &Part, value: &[f64]) -> Option<Diagnosis> {
+    let length = |v: &[f64]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
+    match (ex.problem, part.answer) {
+        (_, AnswerKind::Quaternion) if part.rotation && value.len() == 4 => {
+            let step = match ex.kind {
+                Kind::Compose => "product",
+                Kind::Slerp => "result",
+                _ => "q",
+            };
+            ((length(value) - 1.0).abs() > NORM_TOLERANCE).then_some(Diagnosis { code: Mistake::NotUnit, step })
+        }
+        (Problem::Rotate(_, v), AnswerKind::Vector) if value.len() == 3 => {
+            let want = v3(v).length();
+            ((length(value) - want).abs() > NORM_TOLERANCE * want.max(1.0)).then_some(Diagnosis { code: Mistake::LengthChanged, step: "result" })
+        }
+        _ => None,
+    }
 }
 
 /// Angle and axis are checked together: θ about n and −θ (or 360° − θ) about −n are the

@@ -362,13 +362,16 @@ impl Exercise {
                 for (m, wrong, essential) in r.mistaken() {
                     add(m, if m == Mistake::UnnormalizedAxis { "axis" } else { "half-angle" }, wxyz(wrong), essential);
                 }
+                // θ about −n (−θ about n): the inverse rotation, q*; the sign of sin θ/2.
+                add(Mistake::OppositeSense, "half-angle", wxyz(q.conjugate()), false);
                 let n = DVec3::new(q.x, q.y, q.z).normalize_or_zero();
                 let (s, c) = (n.dot(DVec3::new(q.x, q.y, q.z)), q.w); // sin θ/2, cos θ/2
                 add(Mistake::SinCosSwapped, "q", vec![s, c * n.x, c * n.y, c * n.z], false);
             }
             Problem::Multiply(a, b) => {
                 let (s, v, s2, v2) = (a.w, a.xyz(), b.w, b.xyz());
-                add(Mistake::CrossSign, "vector", wxyz(mul(b, a)), true);
+                // q₂q₁ (the same as v′ × v for v × v′ in the vector part): the order first.
+                add(Mistake::ReversedOrder, "vector", wxyz(mul(b, a)), true);
                 let no_cross = v2 * s + v * s2;
                 add(Mistake::MissingCross, "vector", vec![s * s2 - v.dot(v2), no_cross.x, no_cross.y, no_cross.z], true);
                 let p = mul(a, b);
@@ -430,6 +433,10 @@ impl Exercise {
             Problem::Compose(r1, r2) => {
                 let (q1, q2) = (r1.q(), r2.q());
                 add(Mistake::ReversedOrder, "product", wxyz(mul(q2, q1)), true);
+                // The inverse of the combined rotation, (q₁q₂)*, and both turns taken the
+                // other way, q₁*q₂* (the same rotation as q when both are half turns).
+                add(Mistake::OppositeSense, "product", wxyz(mul(q1, q2).conjugate()), false);
+                add(Mistake::OppositeSense, "q1", wxyz(mul(q1.conjugate(), q2.conjugate())), false);
                 add(Mistake::ComponentwiseProduct, "product", componentwise(q1, q2), false);
                 add(Mistake::AddedInsteadOfMultiplied, "product", wxyz(q1 + q2), false);
                 add(Mistake::AddedInsteadOfMultiplied, "product", wxyz((q1 + q2).normalize()), false);
@@ -452,7 +459,14 @@ impl Exercise {
                     add(Mistake::ComponentOrder, "q", matrix3(DQuat::from_xyzw(q.y, q.z, q.w, q.x)), false);
                 }
             }
-            Problem::Slerp(a, b, u) => slerp_mistakes(a, b, u, self.equal_arcs(), &mut add),
+            Problem::Slerp(a, b, u) => {
+                slerp_mistakes(a, b, u, self.equal_arcs(), &mut add);
+                // The inverse rotation of a right answer (the conjugate): the other sense.
+                let right = std::iter::once(self.parts.first().map_or_else(Vec::new, |p| p.solution.clone())).chain(self.other_solutions(0));
+                for s in right.filter(|s| s.len() == 4) {
+                    add(Mistake::OppositeSense, "result", vec![s[0], -s[1], -s[2], -s[3]], false);
+                }
+            }
             Problem::ToAxisAngle(_) => {}
         }
         out

@@ -53,6 +53,12 @@ use glam::{DQuat, DVec3};
 use serde::{Serialize, Serializer};
 use std::f64::consts::PI;
 
+/// How far the norm of a rotation quaternion (or the length of a rotated vector, relative to
+/// max(1, ‖v‖)) may be from the right one before `not-unit` (`length-changed`) is named:
+/// looser than [`TOLERANCE`], so that an answer rounded too far (0.7 for √2/2) is not
+/// called a wrong norm.
+pub const NORM_TOLERANCE: f64 = 0.02;
+
 /// How far a typed value may be from the exact one: 0.006 × max(1, |exact|), so that
 /// answers rounded to two or three decimals (0.707, 0.87) are right.
 pub const TOLERANCE: f64 = 0.006;
@@ -212,7 +218,8 @@ pub enum Mistake {
     ConjugateForInverse,
     /// A list of four read in the other component order (w first vs w last).
     ComponentOrder,
-    /// v′ × v instead of v × v′ in the Hamilton product (which gives the reversed product).
+    /// v′ × v instead of v × v′ in the Hamilton product, which gives the reversed product:
+    /// p q for rotate-vector's q p (in multiply the same answer is named `reversed-order`).
     CrossSign,
     /// cos and sin exchanged: (sin θ/2, cos θ/2 n).
     SinCosSwapped,
@@ -252,11 +259,16 @@ pub enum Mistake {
     NormWithoutScalar,
     /// q⁻¹ as the reciprocals of the components.
     ComponentwiseReciprocal,
+    /// A rotation quaternion answered with ‖q‖ ≠ 1 (beyond rounding), when no other mistake
+    /// fits: the fallback of the parts that are rotations.
+    NotUnit,
+    /// A rotated vector whose length is not ‖v‖ (beyond rounding), when no other mistake fits.
+    LengthChanged,
 }
 
 impl Mistake {
     /// Every mistake, in the order of the docs.
-    pub const ALL: [Mistake; 27] = [
+    pub const ALL: [Mistake; 29] = [
         Mistake::FullAngle,
         Mistake::HalfAngle,
         Mistake::DegreesAsRadians,
@@ -284,6 +296,8 @@ impl Mistake {
         Mistake::AddedInsteadOfMultiplied,
         Mistake::NormWithoutScalar,
         Mistake::ComponentwiseReciprocal,
+        Mistake::NotUnit,
+        Mistake::LengthChanged,
     ];
 
     /// The stable code: `full-angle`, `degrees-as-radians`, …
@@ -294,7 +308,7 @@ impl Mistake {
 }
 
 /// The codes of [`Mistake::ALL`], in its order.
-const MISTAKE_CODES: [&str; 27] = [
+const MISTAKE_CODES: [&str; 29] = [
     "full-angle",
     "half-angle",
     "degrees-as-radians",
@@ -322,6 +336,8 @@ const MISTAKE_CODES: [&str; 27] = [
     "added-instead-of-multiplied",
     "norm-without-scalar",
     "componentwise-reciprocal",
+    "not-unit",
+    "length-changed",
 ];
 
 macro_rules! serialize_as_name {
