@@ -66,7 +66,9 @@ export type MistakeCode =
   | 'unnormalized-quaternion'
   | 'added-instead-of-multiplied'
   | 'norm-without-scalar'
-  | 'componentwise-reciprocal';
+  | 'componentwise-reciprocal'
+  | 'not-unit'
+  | 'length-changed';
 
 /**
  * The stable codes of remarks: `negated` (−q accepted for q: the same rotation),
@@ -355,7 +357,7 @@ export function checkAnswer(exercise: Exercise, answer: string | readonly string
   const raw = exercise_check(data.type, data.seed, data.level, data.mode, strings.join('\u001e')) as CorePart[] | undefined;
   if (raw === undefined) throw textModule.error();
   const parts: PartResult[] = raw.map((r) => {
-    const diagnoses = described(r.diagnoses, data.type);
+    const diagnoses = described(r.diagnoses, data);
     const remarks = r.remarks.map((m) => ({ ...m, message: remarkMessage(m, data) }));
     return { part: r.part, correct: r.correct, credit: r.credit, diagnoses, ...(diagnoses[0] ? { diagnosis: diagnoses[0] } : {}), remarks, parsed: r.parsed };
   });
@@ -371,12 +373,15 @@ export function checkAnswer(exercise: Exercise, answer: string | readonly string
   };
 }
 
-/** The words of a part's diagnoses: where several mistakes fit, the first message names them all. */
-function described(found: readonly { code: MistakeCode; step: string }[], type: ExerciseType): Diagnosis[] {
-  const out = found.map((d) => ({ ...d, message: explain(d.code, { type }) }));
+/**
+ * The words of a part's diagnoses: where several mistakes fit, the first message adds the
+ * others' words (no codes: the codes are in `code`).
+ */
+function described(found: readonly { code: MistakeCode; step: string }[], exercise: CoreExercise): Diagnosis[] {
+  const out = found.map((d) => ({ ...d, message: explain(d.code, exercise) }));
   if (out.length > 1) {
-    const others = out.slice(1).map((d) => `${d.code}: ${d.message}`);
-    out[0] = { ...out[0], message: `${out[0].message} This answer also fits ${others.length === 1 ? 'another mistake' : `${others.length} other mistakes`}: ${others.join(' ')}` };
+    const others = out.slice(1).map((d) => d.message);
+    out[0] = { ...out[0], message: `${out[0].message} This answer also fits ${others.length === 1 ? 'another explanation' : `${others.length} other explanations`}: ${others.join(' ')}` };
   }
   return out;
 }
@@ -401,47 +406,62 @@ function remarkMessage(r: { code: RemarkCode; parts?: string[] }, data: CoreExer
 const CONVENTION = 'quatlab uses Hamilton quaternions (ij = k) and active rotations: q = q₁q₂ applies q₂ first, then q₁, and v turns by q v q⁻¹.';
 
 const MESSAGES: Record<MistakeCode, string> = {
-  'full-angle': 'You used the full angle θ where the formula takes θ/2: q = (cos θ/2, sin θ/2 · n). q appears twice in q p q⁻¹, which turns the part of v perpendicular to n by θ/2 + θ/2 = θ.',
-  'half-angle': 'This is θ/2, not θ: w = cos(θ/2), so the angle is θ = 2·arccos(w) (or 2·atan2(‖v‖, w)). Double it.',
-  'degrees-as-radians': 'The degrees went in as radians. sin and cos take radians: convert θ° to θ·π/180 first (and write a unit, 90° or π/2, when you answer an angle: a bare number is radians).',
-  'unnormalized-axis': 'The axis is not a unit vector. Divide it by its length first: n = a/‖a‖. q = (cos θ/2, sin θ/2 · n) is only a rotation of θ for a unit n.',
-  'reversed-order': `The order is reversed: quaternion products do not commute. ${CONVENTION} The other order is what the passive convention (turning the frame, not the vector) gives.`,
-  'conjugate-for-inverse': 'You used the conjugate q* where the inverse q⁻¹ = q*/‖q‖² belongs. They differ unless ‖q‖ = 1: q p q* scales the vector by ‖q‖².',
-  'component-order': 'The components are in the wrong order: this list reads as the right answer in the other order. Check whether w comes first or last.',
-  'cross-sign': 'The cross product has the wrong sign: the product is (s s′ − v·v′, v × v′ + s v′ + s′ v), with v × v′, not v′ × v. With v′ × v you computed the JPL (Shuster) product, the left-handed convention where ij = −k; in Hamilton\'s it is the product in the other order.',
-  'sin-cos-swapped': 'cos and sin are swapped: the real part is cos θ/2 and the vector part sin θ/2 · n.',
-  'missing-cross': 'The cross product v × v′ is missing: quaternions do not commute, and that term is what makes q q′ differ from q′ q.',
-  'dot-sign': 'The sign of v·v′ is wrong: the real part is s s′ − v·v′, because i² = j² = k² = −1.',
-  'sign-of-conjugate': 'The signs of the conjugate are wrong: q* = (s, −v) keeps the real part and negates only the vector part.',
-  'norm-squared-for-norm': 'This is ‖q‖² = s² + x² + y² + z²; the norm is its square root, ‖q‖ = √(s² + x² + y² + z²).',
-  'norm-for-norm-squared': 'You divided by ‖q‖; the inverse divides by the squared norm: q⁻¹ = q*/‖q‖² (q q* = ‖q‖², which the source calls the magnitude).',
-  transpose: 'This is the transposed matrix (rows and columns exchanged): the matrix of q*, the inverse rotation. That is the matrix of the passive convention (turning the frame), or a column-major matrix (three.js, WebGL) read as rows. Row 1 is (1 − 2(y² + z²), 2xy − 2sz, 2xz + 2sy).',
-  'lerp-for-slerp': 'This is a straight-line blend (1 − u)q₁ + u q₂ (normalized or not); slerp moves along the arc: q₁ sin((1−u)ω)/sin ω + q₂ sin(uω)/sin ω with ω = arccos(q₁·q₂).',
-  'long-way': 'This goes the long way round: q₁·q₂ < 0, so negate q₂ first (−q₂ is the same rotation) and take ω from the new dot product.',
-  'swapped-weights': 'The weights are swapped: q₁ gets sin((1−u)ω)/sin ω and q₂ gets sin(uω)/sin ω, so u = 0 gives q₁.',
-  'opposite-sense': 'The angle and the axis do not match: θ about −n (or −θ about n) is the inverse rotation. Flip the sign of one of them.',
-  unchanged: 'This is the value you were given, unchanged: the step that transforms it is missing.',
-  'missing-inverse': 'This is q p q: the rotation is q p q⁻¹, with the inverse on the right (for a unit q, q⁻¹ = q* = (s, −v)).',
-  'componentwise-product': 'You multiplied component by component; the Hamilton product mixes them: q q′ = (s s′ − v·v′, v × v′ + s v′ + s′ v).',
-  'degrees-in-weights': 'ω went into sin in degrees: the weights sin((1−u)ω)/sin ω and sin(uω)/sin ω take ω in radians (ω° · π/180).',
-  'unnormalized-quaternion': 'q is not a unit quaternion, so w is not cos(θ/2): divide q by ‖q‖ first (or use θ = 2·atan2(‖v‖, w), which does not need it).',
-  'added-instead-of-multiplied': 'Rotations compose by multiplying their quaternions, not by adding them (nor by adding the axis–angle vectors): q = q₁q₂.',
-  'norm-without-scalar': 'The real part is missing from the norm: ‖q‖² = s² + x² + y² + z², with s².',
-  'componentwise-reciprocal': 'The inverse is not the reciprocal of each component: q⁻¹ = q*/‖q‖² = (s, −v)/(s² + x² + y² + z²).',
+  'full-angle': 'Your answer uses the full angle θ where the formula takes θ/2: q = (cos θ/2, sin θ/2 · n). q appears twice in q p q⁻¹, and each factor turns v by θ/2, θ in all.',
+  'half-angle': 'Your angle is θ/2, not θ: w = cos(θ/2), so the angle is θ = 2·arccos(w) (or 2·atan2(‖v‖, w)). Double it.',
+  'degrees-as-radians': 'Your answer put the degrees into sin and cos as if they were radians. sin and cos take radians: convert θ° to θ·π/180 first (and write a unit, 90° or π/2, when you answer an angle: a bare number is read as radians).',
+  'unnormalized-axis': 'Your answer uses the axis without dividing it by its length. Divide first: n = a/‖a‖. q = (cos θ/2, sin θ/2 · n) is a rotation by θ only for a unit n.',
+  'reversed-order': `Your answer has the factors in the other order: quaternion products do not commute. ${CONVENTION} The other order is what the passive convention (turning the frame, not the vector) gives.`,
+  'conjugate-for-inverse': 'Your answer uses the conjugate q* where the inverse q⁻¹ = q*/‖q‖² belongs. They differ unless ‖q‖ = 1: q p q* scales the vector by ‖q‖².',
+  'component-order': 'Your list has the right numbers in the wrong order: read with w at the other end, it is the right answer. Check whether w comes first or last.',
+  'cross-sign': "Your answer has the cross product the wrong way round: v′ × v where the product (s s′ − v·v′, v × v′ + s v′ + s′ v) has v × v′. In Hamilton's product that is the product in the other order (it is also the JPL or Shuster product, a left-handed convention where ij = −k).",
+  'sin-cos-swapped': 'Your answer has cos and sin swapped: the real part is cos θ/2 and the vector part sin θ/2 · n.',
+  'missing-cross': 'Your answer leaves out the cross product v × v′: quaternions do not commute, and that term is what makes q q′ differ from q′ q.',
+  'dot-sign': 'Your real part adds v·v′ where it should subtract it: the real part is s s′ − v·v′, because i² = j² = k² = −1.',
+  'sign-of-conjugate': 'Your conjugate has the wrong signs: q* = (s, −v) keeps the real part and negates only the vector part.',
+  'norm-squared-for-norm': 'Your answer is ‖q‖², the squared norm (s² + x² + y² + z²); the norm ‖q‖ is its square root.',
+  'norm-for-norm-squared': 'Your answer divides q* by the norm ‖q‖; the inverse divides by the squared norm: q⁻¹ = q*/‖q‖², because q q* = ‖q‖². (Some textbooks call q q* the magnitude; it is the squared norm.)',
+  transpose: 'Your matrix is the transposed matrix (rows and columns exchanged): the matrix of q*, the rotation the other way. That is what the passive convention (turning the frame) gives, or a column-major matrix (three.js, WebGL) read as rows. Row 1 is (1 − 2(y² + z²), 2xy − 2sz, 2xz + 2sy).',
+  'lerp-for-slerp': 'Your answer is a straight-line blend (1 − u)q₁ + u q₂ (normalized or not); slerp moves along the arc: q₁ sin((1−u)ω)/sin ω + q₂ sin(uω)/sin ω with ω = arccos(q₁·q₂).',
+  'long-way': 'Your answer goes the long way round: q₁·q₂ < 0, so negate q₂ first (−q₂ is the same rotation) and take ω from the new dot product.',
+  'swapped-weights': 'Your answer has the weights swapped: q₁ gets sin((1−u)ω)/sin ω and q₂ gets sin(uω)/sin ω, so that u = 0 gives q₁.',
+  'opposite-sense': 'Your answer turns the other way: it is the inverse rotation, θ about −n (or −θ about n), whose quaternion is the conjugate q*. Check the sign of the angle.',
+  unchanged: 'Your answer is the value you were given, unchanged: the step that transforms it is missing.',
+  'missing-inverse': 'Your answer is q p q: the rotation is q p q⁻¹, with the inverse on the right (for a unit q, q⁻¹ = q* = (s, −v)).',
+  'componentwise-product': 'Your answer multiplies component by component; the Hamilton product mixes them: q q′ = (s s′ − v·v′, v × v′ + s v′ + s′ v).',
+  'degrees-in-weights': 'Your weights put ω into sin in degrees: sin((1−u)ω)/sin ω and sin(uω)/sin ω take ω in radians (ω° · π/180).',
+  'unnormalized-quaternion': 'Your angle comes from w of q as given, but q is not a unit quaternion, so w is not cos(θ/2): divide q by ‖q‖ first (or use θ = 2·atan2(‖v‖, w), which does not need it).',
+  'added-instead-of-multiplied': 'Your answer adds the rotations; rotations compose by multiplying their quaternions, not by adding them (nor by adding the axis–angle vectors): q = q₁q₂.',
+  'norm-without-scalar': 'Your norm leaves out the real part: ‖q‖² = s² + x² + y² + z², with s².',
+  'componentwise-reciprocal': 'Your inverse takes the reciprocal of each component; the inverse is q⁻¹ = q*/‖q‖² = (s, −v)/(s² + x² + y² + z²).',
+  'not-unit': 'Your quaternion is not a unit quaternion: its norm is not 1, and a rotation quaternion always has norm 1 (cos²(θ/2) + sin²(θ/2) = 1 with a unit axis). Check each number you put in.',
+  'length-changed': 'Your vector does not have the length of v: a rotation keeps lengths, so ‖v′‖ must equal ‖v‖. Check the two products, q p and then (q p) q⁻¹, term by term.',
 };
 
 /** Words that depend on the exercise's type. */
 const TYPE_MESSAGES: Partial<Record<ExerciseType, Partial<Record<MistakeCode, string>>>> = {
+  'axis-angle-to-quaternion': {
+    'opposite-sense': 'Your quaternion turns the other way: it is the rotation by −θ, the conjugate q* = (cos θ/2, −sin θ/2 · n). Keep the sign of the angle: a negative angle makes sin θ/2 negative, and the vector part then points along −n.',
+  },
+  multiply: {
+    'reversed-order': 'Your answer is q₂q₁: quaternion products do not commute, and q₁q₂ ≠ q₂q₁. Keep q₁ on the left: s and v come from q₁, s′ and v′ from q₂ (the other order is the same as taking v′ × v instead of v × v′ in the vector part; nothing else changes).',
+  },
   compose: {
-    'reversed-order': `This is q₂q₁, the other order. Here q = q₁q₂: q₂ is applied first, then q₁, r = q₁(q₂ v q₂⁻¹)q₁⁻¹ (the right factor acts first). q₂q₁ is what a left-to-right reading or the passive convention (turning the frame) gives.`,
+    'reversed-order': `Your answer is q₂q₁, the other order. Here q = q₁q₂: q₂ is applied first, then q₁, r = q₁(q₂ v q₂⁻¹)q₁⁻¹ (the right factor acts first). q₂q₁ is what a left-to-right reading or the passive convention (turning the frame) gives.`,
+    'opposite-sense': 'Your quaternion turns the other way: it is the inverse of the combined rotation (its conjugate q*), or both rotations taken with the opposite angle. Check the sign of each angle: sin θ/2 has the sign of θ.',
+    'not-unit': 'Your quaternion is not a unit quaternion: its norm is not 1, but q₁ and q₂ are unit quaternions and so is their product. Check q₁, q₂ and each term of the product.',
   },
   'rotate-vector': {
-    'reversed-order': `This is q⁻¹ p q: the passive rotation (the frame turned by q, the vector held still), which turns v the other way. ${CONVENTION}`,
-    'cross-sign': 'This is p q, not q p: the cross product in the Hamilton product has the wrong sign (v′ × v instead of v × v′, the JPL left-handed product, where ij = −k).',
-    'conjugate-for-inverse': 'You used q p q*: with ‖q‖ ≠ 1 that scales the vector by ‖q‖². Rotate with q p q⁻¹, where q⁻¹ = q*/‖q‖² (or normalize q first).',
+    'reversed-order': `Your answer is q⁻¹ p q: the passive rotation (the frame turned by q, the vector held still), which turns v the other way, as a rotation by −θ would. ${CONVENTION}`,
+    'cross-sign': "Your q p is p q: the factors are in the other order. Hamilton's product does not commute: keep q on the left (p q is the same as taking v′ × v instead of v × v′ in the vector part, the JPL left-handed product, where ij = −k).",
+    'conjugate-for-inverse': 'Your answer is q p q*: with ‖q‖ ≠ 1 that scales the vector by ‖q‖². Rotate with q p q⁻¹, where q⁻¹ = q*/‖q‖² (or normalize q first).',
   },
   slerp: {
-    'full-angle': 'You doubled ω: ω = arccos(q₁·q₂) is already the angle on the sphere, half the turn between the two orientations. Use it as it is in sin((1−u)ω)/sin ω and sin(uω)/sin ω.',
+    'full-angle': 'Your answer doubles ω: ω = arccos(q₁·q₂) is already the angle on the sphere, half the turn between the two orientations. Use it as it is in sin((1−u)ω)/sin ω and sin(uω)/sin ω.',
+    'opposite-sense': 'Your quaternion turns the other way: it is the conjugate of the right value, the inverse rotation. The weights multiply q₁ and q₂ as they are: keep the signs of their vector parts.',
+    'not-unit': 'Your quaternion is not a unit quaternion: its norm is not 1, but slerp between unit quaternions stays on the unit sphere. Check the two weights and their sum.',
+  },
+  'quaternion-to-axis-angle': {
+    'opposite-sense': 'Your angle and axis turn the other way: θ about −n (or −θ about n) is the inverse rotation. Flip the sign of one of them.',
   },
 };
 
@@ -453,12 +473,21 @@ const isMistake = (c: unknown): c is MistakeCode => typeof c === 'string' && Obj
  * @throws QuatError `INVALID_ARGUMENT` for a code that is not a {@link MistakeCode}, or an
  *   exercise that is not an object with one of the {@link EXERCISE_TYPES}.
  */
-export function explain(code: MistakeCode, exercise?: Pick<Exercise, 'type'>): string {
+export function explain(code: MistakeCode, exercise?: Pick<Exercise, 'type'> & Partial<Pick<Exercise, 'given'>>): string {
   if (!isMistake(code)) throw invalid('the mistake code', 'one of the MistakeCode strings', code);
   if (exercise === undefined) return MESSAGES[code];
   if (typeof exercise !== 'object' || exercise === null) throw invalid('exercise', 'an exercise (or undefined)', exercise);
   const type: unknown = exercise.type;
   if (!isType(type)) throw invalid('exercise.type', `one of ${EXERCISE_TYPES.join(', ')}`, type);
+  if (code === 'opposite-sense' && type === 'axis-angle-to-quaternion') {
+    // With the exercise's own angle, when it is given: "+90° where −90° was asked".
+    const angle = Array.isArray(exercise.given) ? exercise.given.find((g) => g?.name === 'angle')?.values : undefined;
+    const degrees = Array.isArray(angle) ? angle[1] : undefined;
+    if (typeof degrees === 'number' && Number.isFinite(degrees) && degrees !== 0) {
+      const signed = (d: number) => `${d < 0 ? '−' : '+'}${decimal(Math.abs(d))}°`;
+      return `Your quaternion turns the other way: it is the rotation by ${signed(-degrees)} where ${signed(degrees)} was asked, the conjugate q* = (cos θ/2, −sin θ/2 · n). Keep the sign of θ when you halve it: here θ/2 = ${signed(degrees / 2)}, and sin θ/2 has that sign.`;
+    }
+  }
   return TYPE_MESSAGES[type]?.[code] ?? MESSAGES[code];
 }
 

@@ -6,6 +6,7 @@ import {
   type ExerciseMode,
   type ExerciseOptions,
   type ExerciseType,
+  Quaternion,
   type Remark,
   checkAnswer,
   explain,
@@ -21,7 +22,7 @@ import { shareControls } from '../shared/share.js';
 import { Numbers, tex } from '../shared/tex.js';
 import { postToParent, readTargetOrigin } from './parent.js';
 import { ProgressStore } from './progress.js';
-import { EXERCISE_WORDS, rotationDerivation, solutionSteps } from './solution.js';
+import { EXERCISE_WORDS, rotationDerivation, solutionSteps, unmatchedWords } from './solution.js';
 import { exerciseCss } from './styles.js';
 
 /** Detail of the `quatlab-answer` event (also posted to the parent window inside an iframe). */
@@ -394,9 +395,10 @@ export class QuatlabExercise extends QuatlabElement<{ 'quatlab-answer': Exercise
       const lead = document.createElement('strong');
       lead.textContent = ex.parts.length > 1 ? `Not yet: ${wrongParts.join(', ')}. ` : 'Not right. ';
       this.#feedback.append(lead);
-      if (!r.diagnosis) this.#feedback.append(document.createTextNode('Compare with the hints, or show the solution.'));
     }
     this.#feedback.append(...this.#explanations(ex, r));
+    // A wrong part that no known mistake explains: where to look next.
+    if (r.parts.some((p) => !p.correct && !p.diagnoses.length)) this.#feedback.append(document.createTextNode('Compare with the hints, or show the solution.'));
     const meta = this.$('.meta');
     meta.textContent = `level ${ex.level} · seed ${ex.seed} · ${this.#attempts} attempt${this.#attempts === 1 ? '' : 's'}`;
     if (r.correct || !this.#solution.hidden) this.#showSolution(true);
@@ -437,15 +439,33 @@ export class QuatlabExercise extends QuatlabElement<{ 'quatlab-answer': Exercise
       }
       return ul;
     };
-    const mistakes = r.parts.flatMap((p) => p.diagnoses.map((d): [string, string, string] => [p.part, explain(d.code, ex), d.code]));
+    // Every wrong part gets a line: its mistakes, or (none recognized, and not right for the
+    // student's own earlier answers) what it is not and where to look.
+    const mistakes = r.parts.flatMap((p): [string, string, string?][] => {
+      if (p.correct) return [];
+      if (p.diagnoses.length) return p.diagnoses.map((d): [string, string, string] => [p.part, `${explain(d.code, ex)}${this.#measured(ex, d.code, p.parsed)}`, d.code]);
+      return p.remarks.some((m) => m.code === 'follow-through') ? [] : [[p.part, unmatchedWords(ex, p.part)]];
+    });
     const remarks = r.parts.flatMap((p) => p.remarks.map((m): [string, string, string] => [p.part, m.message, m.code]));
     return [...(mistakes.length ? [list('diagnoses', mistakes)] : []), ...(remarks.length ? [list('remarks', remarks)] : [])];
+  }
+
+  /** The size of a not-unit or length-changed answer, from the core: " (yours has norm 1.414.)" */
+  #measured(ex: Exercise, code: string, parsed: readonly number[]): string {
+    const round = (x: number) => String(Math.round(x * 1000) / 1000);
+    if (code === 'not-unit' && parsed.length === 4) return ` (Yours has norm ${round(Quaternion.fromWXYZ(parsed[0], parsed[1], parsed[2], parsed[3]).norm())}.)`;
+    if (code === 'length-changed' && parsed.length === 3) {
+      const result = rotationDerivation(ex).steps.find((s) => s.id === 'result');
+      const before = result?.id === 'result' ? `; ‖v‖ = ${round(result.lengthBefore)}` : '';
+      return ` (Yours has length ${round(Quaternion.fromWXYZ(0, parsed[0], parsed[1], parsed[2]).norm())}${before}.)`;
+    }
+    return '';
   }
 
   #nextHint(): void {
     const ex = this.#exercise;
     if (!ex) return;
-    const all = EXERCISE_WORDS[ex.type].hints;
+    const all = EXERCISE_WORDS[ex.type].hints(ex);
     if (this.#hintCount >= all.length) return;
     const li = document.createElement('li');
     li.textContent = all[this.#hintCount++];

@@ -4,7 +4,7 @@
 // solutions): nothing is computed here but TeX. Each step has the id that a diagnosis points
 // at (`data-step`), so the student's wrong step can be marked.
 import { type Exercise, Quaternion, type RotationDerivation, type RotationStep, deriveProduct, deriveRotation, toDegrees, traceSlerp } from '../../index.js';
-import { matrixTex, numberTex, quaternionTex, vectorTex } from '../../core/exercise.js';
+import { matrixTex, numberTex, numberText, quaternionTex, vectorTex } from '../../core/exercise.js';
 import { MATRIX_COLUMNS } from '../shared/matrix-columns.js';
 import { productContent } from '../shared/steps.js';
 import { ExactNumbers } from '../shared/tex.js';
@@ -56,6 +56,15 @@ function productStep(id: string, title: string, a: Quaternion, b: Quaternion, le
   return { id, title, tex: `\\begin{gathered} ${formula}\\\\ ${substituted}\\\\ ${result} \\end{gathered}` };
 }
 
+/** q₁ and q₂ of a compose exercise, given or built by the core from axis and angle. */
+function composeFactors(ex: Exercise): [Quaternion, Quaternion] {
+  const rot = (n: '1' | '2') =>
+    ex.given.some((g) => g.name === `q${n}`)
+      ? q4(given(ex, `q${n}`))
+      : Quaternion.fromAxisAngle(given(ex, `axis${n}`) as [number, number, number], given(ex, `angle${n}`)[0]);
+  return [rot('1'), rot('2')];
+}
+
 /** The steps of an exercise's worked solution (rotate-vector uses {@link rotationDerivation}). */
 export function solutionSteps(ex: Exercise): SolutionStep[] {
   const sol = (k: number) => ex.parts[k].solution;
@@ -90,11 +99,7 @@ export function solutionSteps(ex: Exercise): SolutionStep[] {
     }
     case 'compose': {
       // q = q₁q₂: q₂ is applied first, then q₁.
-      const rot = (n: '1' | '2') =>
-        ex.given.some((g) => g.name === `q${n}`)
-          ? q4(given(ex, `q${n}`))
-          : Quaternion.fromAxisAngle(given(ex, `axis${n}`) as [number, number, number], given(ex, `angle${n}`)[0]);
-      const [q1, q2] = [rot('1'), rot('2')];
+      const [q1, q2] = composeFactors(ex);
       return [
         { id: 'q1', title: 'q₁, the rotation applied second', tex: `q_1 = ${quaternionTex(q1.toArray('wxyz'))}` },
         { id: 'q2', title: 'q₂, the rotation applied first', tex: `q_2 = ${quaternionTex(q2.toArray('wxyz'))}` },
@@ -126,6 +131,14 @@ export function solutionSteps(ex: Exercise): SolutionStep[] {
         },
         { id: 'omega', title: 'The angle on the sphere', tex: `\\omega = \\arccos(q_1\\cdot q_2) = ${deg(t.omega)},\\quad \\sin\\omega = ${numberTex(t.sinOmega)}`, note: 'ω is the angle on the sphere, already half the rotation angle between the two orientations: use it as it is.' },
         { id: 'weights', title: 'The weights', tex: `\\frac{\\sin((1-u)\\omega)}{\\sin\\omega} = ${numberTex(t.weightFrom)},\\quad \\frac{\\sin(u\\omega)}{\\sin\\omega} = ${numberTex(t.weightTo)}` },
+        {
+          id: 'sum',
+          title: 'Weigh and add',
+          tex:
+            `${numberTex(t.weightFrom)}\\,\\bigl(${quaternionTex(arr(t.fromUnit))}\\bigr) + ${numberTex(t.weightTo)}\\,\\bigl(${quaternionTex(arr(t.toUsed))}\\bigr)` +
+            `\\\\ = ${quaternionTex(sol(0))}`,
+          note: `The first weight multiplies q₁, the second ${t.negated ? '−q₂ (the negated q₂)' : 'q₂'}; add them component by component.`,
+        },
         { id: 'result', title: 'The value', tex: `\\operatorname{slerp}(q_1, q_2, u) = ${quaternionTex(sol(0))}` },
       ];
     }
@@ -162,14 +175,151 @@ export function rotationDerivation(ex: Exercise): RotationDerivation {
   return deriveRotation({ axis: given(ex, 'axis') as [number, number, number], angle: given(ex, 'angle')[0] }, v);
 }
 
-/** Each type's title, and its hints from a nudge to most of the way (its steps: {@link solutionSteps}). */
-export const EXERCISE_WORDS: Record<Exercise['type'], { title: string; hints: readonly string[] }> = {
-  'axis-angle-to-quaternion': { title: 'Axis and angle to a quaternion', hints: ['q = (cos θ/2, sin θ/2 · n), with n a unit vector.', 'First divide the axis by its length; then take half the angle.', 'cos and sin of 30°, 45°, 60°, 90° are ½, √2/2, √3/2, 1 (and 0).'] },
-  'multiply': { title: 'Multiply two quaternions', hints: ['q q′ = (s s′ − v·v′, v × v′ + s v′ + s′ v).', 'The real part has a minus: i² = j² = k² = −1.', 'Keep the order: v × v′, with v from q₁.'] },
-  'inverse': { title: 'Conjugate, norm and inverse', hints: ['The conjugate negates only the vector part.', '‖q‖ = √(s² + x² + y² + z²).', 'q⁻¹ = q*/‖q‖²: divide by the squared norm.'] },
-  'rotate-vector': { title: 'Rotate a vector', hints: ['Write v as p = (0, v) and build q from the axis and half the angle.', 'Compute q p first, then (q p) q⁻¹; for a unit q, q⁻¹ = q*.', 'The result has real part 0; its vector part is v′, as long as v.'] },
-  'compose': { title: 'Compose two rotations', hints: ['Build q₁ and q₂ from their axes and half angles.', 'q₂ is applied first, so it goes on the right: q = q₁q₂.', 'Multiply with (s s′ − v·v′, v × v′ + s v′ + s′ v), v from q₁ and v′ from q₂.'] },
-  'to-matrix': { title: 'Quaternion to rotation matrix', hints: ['Read s (= w), x, y, z from q.', 'The diagonal is 1 − 2(y² + z²), 1 − 2(x² + z²), 1 − 2(x² + y²).', 'Row 1 is (1 − 2(y² + z²), 2xy − 2sz, 2xz + 2sy).'] },
-  'slerp': { title: 'Slerp between two rotations', hints: ['Compute q₁·q₂ first; if it is negative, negate q₂.', 'ω = arccos(q₁·q₂) is the angle between them on the unit sphere.', 'slerp = q₁ sin((1−u)ω)/sin ω + q₂ sin(uω)/sin ω.'] },
-  'quaternion-to-axis-angle': { title: 'Quaternion to axis and angle', hints: ['If q is not unit, normalize it first.', 'w = cos(θ/2), so θ = 2·arccos(w).', 'n = v/‖v‖; write the angle with a unit (120° or 2π/3).'] },
+// ---------------------------------------------------------------------------------------
+// Hints and the words for a wrong part no mistake explains. Every number is the core's (the
+// exercise's given values, its traces and derivations): nothing is computed here.
+
+const num = (x: number) => numberText(x);
+const vec = (v: V) => `(${v.map(num).join(', ')})`;
+/** w + xi + yj + zk in plain text, exact where the numbers are nice. */
+const quat = (q: V) => quaternionTex(q, (x) => numberText(x).replace('−', '-')).replace(/-/g, '−').replace(/\\sqrt\{(\d+)\}/g, '√$1');
+const degText = (radians: number) => `${num(Math.round(toDegrees(radians) * 1e6) / 1e6)}°`;
+
+/**
+ * The hints of an exercise, one idea each: where to start, the next idea, then most of the
+ * computation with this problem's numbers (none restates the prompt or a mistake's words).
+ */
+function hints(ex: Exercise): string[] {
+  switch (ex.type) {
+    case 'axis-angle-to-quaternion': {
+      const rotation = { axis: given(ex, 'axis') as [number, number, number], angle: given(ex, 'angle')[0] };
+      const { length, unit } = derivationStep(rotation, 'axis');
+      const { half, cos, sin } = derivationStep(rotation, 'half-angle');
+      return [
+        `Start with the axis: the quaternion needs a unit vector. Here ‖a‖ = ${num(length)}${length === 1 ? ', so a is one already' : `, so divide a by ${num(length)}`}.`,
+        `Next halve the angle, keeping its sign: θ/2 = ${degText(half)}.`,
+        `cos θ/2 = ${num(cos)} is the real part; multiply n = ${vec(unit)} by sin θ/2 = ${num(sin)} for the i, j, k parts.`,
+      ];
+    }
+    case 'multiply': {
+      const [a, b] = [q4(given(ex, 'q1')), q4(given(ex, 'q2'))];
+      const t = deriveProduct(a, b);
+      return [
+        `Start by splitting each factor into its real part and its vector part: s = ${num(a.w)}, v = ${vec([a.x, a.y, a.z])} from q₁; s′ = ${num(b.w)}, v′ = ${vec([b.x, b.y, b.z])} from q₂.`,
+        `The real part needs s s′ = ${num(t.scalarProduct)} and the dot product v·v′ = ${num(t.dot)}: subtract the second from the first.`,
+        `The vector part adds three vectors: v × v′ = ${vec(t.cross)}, s v′ = ${vec(t.leftScalarRightVector)} and s′ v = ${vec(t.rightScalarLeftVector)}.`,
+      ];
+    }
+    case 'inverse': {
+      const q = given(ex, 'q');
+      const { squares, normSquared } = derivationStep(q4(q), 'norm-squared');
+      return [
+        `Start with the conjugate: only the i, j, k parts of q change, each to its opposite; the real part ${num(q[0])} stays.`,
+        `For the norm, square all four components, the real part too: ${squares.map(num).join(' + ')} = ${num(normSquared)}, then take the square root.`,
+        `For the inverse, divide the conjugate by ${num(normSquared)} (the sum of the squares, before the root): then q q⁻¹ = 1.`,
+      ];
+    }
+    case 'rotate-vector': {
+      const d = rotationDerivation(ex);
+      const step = <I extends RotationStep['id']>(id: I) => d.steps.find((s) => s.id === id) as Extract<RotationStep, { id: I }> | undefined;
+      const q = step('q');
+      const qp = step('qp');
+      const inverse = step('inverse');
+      const start = ex.given.some((g) => g.name === 'q')
+        ? `Start from q as given: it is not a unit quaternion (‖q‖ = ${num(q?.norm ?? 1)}), so its inverse is not just q*.`
+        : `Start by building q from the unit axis and half the angle: here q = ${q ? quat(arr(q.q)) : ''}.`;
+      return [
+        start,
+        `Write v as p = (0, v) and multiply q p first, q on the left${qp ? `: q p = ${quat(arr(qp.product))}` : ''}.`,
+        `Then multiply (q p) on the right by q⁻¹${inverse ? ` = ${quat(arr(inverse.inverse))}` : ''}; the real part comes out 0 and the vector part is v′.`,
+      ];
+    }
+    case 'compose': {
+      const [q1, q2] = composeFactors(ex);
+      const t = deriveProduct(q1, q2);
+      const shown = ex.given.some((g) => g.name === 'q1');
+      return [
+        shown
+          ? 'Start from q₁ and q₂ as given: the one question is which factor stands on the right, the one applied first.'
+          : 'Start by building q₁ and q₂ separately, each from its unit axis and half its angle.',
+        shown
+          ? `Multiply with q₂ on the right: s = ${num(q1.w)} and v from q₁, s′ = ${num(q2.w)} and v′ from q₂.`
+          : `Here q₁ = ${quat(arr(q1))} and q₂ = ${quat(arr(q2))}; q₂ is the right-hand factor.`,
+        `In this product v·v′ = ${num(t.dot)} and v × v′ = ${vec(t.cross)}; the real part is s s′ = ${num(t.scalarProduct)} minus that dot product.`,
+      ];
+    }
+    case 'to-matrix': {
+      const [s, x, y, z] = given(ex, 'q');
+      const xyzw = ex.given.some((g) => g.kind === 'quaternion-xyzw');
+      return [
+        `Start by naming the components${xyzw ? ' (the list is x, y, z, w: s is its last number)' : ''}: s = ${num(s)}, x = ${num(x)}, y = ${num(y)}, z = ${num(z)}.`,
+        'The diagonal entries need only the squares of x, y and z; every other entry pairs a product of two of x, y, z with s times the third.',
+        'Mirror entries (row i, column j and row j, column i) share the product of two components and differ only in the sign of the s term: work out one of each pair, then flip that sign.',
+      ];
+    }
+    case 'slerp': {
+      const t = traceSlerp(q4(given(ex, 'q1')), q4(given(ex, 'q2')), given(ex, 'u')[0]);
+      return [
+        'Start with the dot product q₁·q₂ of the four components: its sign tells you which way round is short.',
+        `Here q₁·q₂ = ${num(t.dot)}${t.negated ? ', negative: use −q₂ instead (the same rotation), which takes the short way' : ', not negative: use q₂ as it is'}; the angle on the sphere is ω = ${degText(t.omega)}.`,
+        `The weights come out as ${num(t.weightFrom)} for q₁ and ${num(t.weightTo)} for ${t.negated ? '−q₂' : 'q₂'}: multiply and add component by component.`,
+      ];
+    }
+    case 'quaternion-to-axis-angle': {
+      const q = q4(given(ex, 'q'));
+      const n = q.norm();
+      const unit = q.normalize();
+      const positive = unit.w < 0 ? unit.scale(-1) : unit;
+      const v = Quaternion.fromWXYZ(0, positive.x, positive.y, positive.z).norm();
+      return [
+        `Start with the norm of q: here ‖q‖ = ${num(n)}${n === 1 ? ', so q is a unit quaternion already' : `, so divide q by ${num(n)} first`}.`,
+        'The angle comes from the real part and the length of the vector part together: w = cos(θ/2) and ‖v‖ = sin(θ/2).',
+        `For the unit quaternion ${quat(arr(positive))}: w = ${num(positive.w)} and ‖v‖ = ${num(v)}; the axis is v divided by ${num(v)}.`,
+      ];
+    }
+  }
+}
+
+/** Each type's title, and its hints (see {@link hints}; its steps: {@link solutionSteps}). */
+export const EXERCISE_WORDS: Record<Exercise['type'], { title: string; hints: (ex: Exercise) => string[] }> = {
+  'axis-angle-to-quaternion': { title: 'Axis and angle to a quaternion', hints },
+  'multiply': { title: 'Multiply two quaternions', hints },
+  'inverse': { title: 'Conjugate, norm and inverse', hints },
+  'rotate-vector': { title: 'Rotate a vector', hints },
+  'compose': { title: 'Compose two rotations', hints },
+  'to-matrix': { title: 'Quaternion to rotation matrix', hints },
+  'slerp': { title: 'Slerp between two rotations', hints },
+  'quaternion-to-axis-angle': { title: 'Quaternion to axis and angle', hints },
 };
+
+/** What a wrong part that no known mistake explains is not, and where to look. */
+export function unmatchedWords(ex: Exercise, part: string): string {
+  switch (part) {
+    case 'product':
+      return 'Not q₁q₂, and not one of the usual slips: recompute the real part and each of the i, j, k parts, term by term.';
+    case 'conjugate':
+      return 'Not q* of the given q: the conjugate keeps the real part and changes the sign of each of the i, j, k parts.';
+    case 'norm':
+      return 'Not ‖q‖ of the given q: square all four components, add them, and take the square root.';
+    case 'inverse':
+      return 'Not q*/‖q‖² of the given q: check the conjugate, and the squared norm you divide it by.';
+    case 'qp':
+      return 'Not q p for the given q and p = (0, v): recompute the product term by term, with q on the left.';
+    case 'result':
+      return 'Not the rotated vector: check both products, q p and then (q p) q⁻¹.';
+    case 'matrix':
+      return 'Not the matrix of q: recheck the entries one by one, the diagonal first.';
+    case 'angle':
+      return 'Not the angle of q: it comes from the unit quaternion, θ = 2·atan2(‖v‖, w), between 0° and 180°.';
+    case 'axis':
+      return 'Not the axis of q: it is the vector part of q divided by its length.';
+  }
+  switch (ex.type) {
+    case 'compose':
+      return 'Not q₁q₂, and not one of the usual slips: check q₁ and q₂ on their own first, then the product.';
+    case 'slerp':
+      return 'Not slerp(q₁, q₂, u), and not one of the usual slips: check the dot product, ω, then the two weights.';
+    default:
+      return 'Not the quaternion of this rotation, and not one of the usual slips: check the unit axis, half the angle, and which part is the cosine.';
+  }
+}
