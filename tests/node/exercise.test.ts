@@ -277,6 +277,88 @@ describe('diagnoses and remarks', () => {
   });
 });
 
+describe('the student\'s reports (issue 14)', () => {
+  const codes = (r: ReturnType<typeof checkAnswer>, k = 0) => r.parts[k].diagnoses.map((d) => d.code);
+
+  it('names the other sense and a quaternion that is not unit (axis-angle-to-quaternion seed 0: −90° about y)', () => {
+    const ex = generateExercise('axis-angle-to-quaternion', { seed: 0, level: 1 });
+    expect(ex.given[0].values).toEqual([0, 1, 0]);
+    expect(ex.given[1].values[1]).toBe(-90);
+    const other = checkAnswer(ex, '0.7071 + 0.7071j');
+    expect(other.correct).toBe(false);
+    expect(other.diagnosis?.code).toBe('opposite-sense');
+    expect(other.diagnosis?.step).toBe('half-angle');
+    expect(other.diagnosis?.message).toMatch(/turns the other way: it is the rotation by \+90° where −90° was asked/);
+    const big = checkAnswer(ex, '1.4142 - 1.4142j');
+    expect(big.correct).toBe(false);
+    expect(codes(big)).toEqual(['not-unit']);
+    expect(big.diagnosis?.message).toMatch(/not a unit quaternion/);
+    expect(codes(checkAnswer(ex, '0.7 - 0.7j')), 'rounded too far: not a wrong norm').toEqual([]);
+  });
+
+  it('names the order first for q₂q₁ in multiply (seed 1), once', () => {
+    const ex = generateExercise('multiply', { seed: 1, level: 1 });
+    const [q1, q2] = [0, 1].map((k) => Quaternion.fromWXYZ(...(ex.given[k].values as [number, number, number, number])));
+    expect(q1.toArray('wxyz')).toEqual([1, 2, 0, 0]);
+    expect(q2.toArray('wxyz')).toEqual([-2, 2, 2, -2]);
+    const r = checkAnswer(ex, write(ex.parts[0], q2.mul(q1).toArray('wxyz')));
+    expect(codes(r)).toEqual(['reversed-order']);
+    expect(r.diagnosis?.message).toMatch(/^Your answer is q₂q₁: quaternion products do not commute/);
+    expect(r.diagnosis?.message, 'the cross product named as the same thing').toMatch(/v′ × v instead of v × v′/);
+  });
+
+  it('names a rotated vector of another length, and the inverse rotation in compose and slerp', () => {
+    const rv = generateExercise('rotate-vector', { seed: 7, level: 1 });
+    expect(codes(checkAnswer(rv, '(4, -2, -4)'))).toEqual(['length-changed']);
+    for (const type of ['compose', 'slerp'] as const) {
+      let named = 0;
+      for (let seed = 0; seed < 20; seed++) {
+        const ex = generateExercise(type, { seed, level: 2 });
+        const [w, x, y, z] = ex.parts[0].solution;
+        const r = checkAnswer(ex, write(ex.parts[0], [w, -x, -y, -z]));
+        if (r.correct) continue; // a half turn: q* = −q
+        expect(codes(r), `${type} seed ${seed}`).toContain('opposite-sense');
+        named++;
+      }
+      expect(named, type).toBeGreaterThan(10);
+    }
+  });
+
+  it('explains each wrong part of inverse: the norm ‖q‖² and the inverse q*/‖q‖', () => {
+    const ex = find('inverse', 2, (e) => e.given[0].values.join() === '1,1,1,0');
+    const r = checkAnswer(ex, ['1 - i - j', '3', '(1 - i - j)/√3']);
+    expect(r.parts.map((p) => p.correct)).toEqual([true, false, false]);
+    expect(codes(r, 1)).toEqual(['norm-squared-for-norm']);
+    expect(codes(r, 2)).toEqual(['norm-for-norm-squared']);
+    expect(r.parts[1].diagnosis?.message).toMatch(/^Your answer is ‖q‖², the squared norm/);
+    expect(r.diagnoses.map((d) => d.code)).toEqual(['norm-squared-for-norm', 'norm-for-norm-squared']);
+  });
+
+  it('puts no codes in any message, and starts each with what the answer is', () => {
+    const all: MistakeCode[] = [];
+    for (const type of EXERCISE_TYPES) {
+      for (let seed = 0; seed < 30; seed++) {
+        const ex = generateExercise(type, { seed, level: 1 + (seed % 3) });
+        // Answers near the solution, scaled and conjugated: whatever the checker names.
+        for (const f of [(v: number[]) => v.map((x) => 2 * x), (v: number[]) => v.map((x, k) => (k ? -x : x)), (v: number[]) => [...v].reverse()]) {
+          const r = checkAnswer(ex, ex.parts.map((p) => write(p, f(p.solution))));
+          for (const d of r.diagnoses) {
+            expect(d.message, `${type} seed ${seed} ${d.code}`).not.toMatch(/[a-z]+-[a-z]+:/);
+            all.push(d.code);
+          }
+        }
+      }
+    }
+    expect(new Set(all).size, 'many codes seen').toBeGreaterThan(8);
+    for (const type of EXERCISE_TYPES) {
+      for (const code of ['not-unit', 'opposite-sense', 'reversed-order', 'norm-squared-for-norm', 'norm-for-norm-squared', 'cross-sign'] as MistakeCode[]) {
+        expect(explain(code, { type }), `${type} ${code}`).toMatch(/^Your /);
+      }
+    }
+    expect(explain('norm-for-norm-squared')).not.toMatch(/source/);
+  });
+});
+
 describe('forged and revived exercises (issue 11.3)', () => {
   const codeOf = (f: () => unknown) => thrown(f).code;
 
@@ -383,6 +465,7 @@ describe('the exercises page', () => {
       'norm-squared-for-norm', 'norm-for-norm-squared', 'transpose', 'lerp-for-slerp', 'long-way', 'swapped-weights',
       'opposite-sense', 'unchanged', 'missing-inverse', 'componentwise-product', 'degrees-in-weights',
       'unnormalized-quaternion', 'added-instead-of-multiplied', 'norm-without-scalar', 'componentwise-reciprocal',
+      'not-unit', 'length-changed',
     ];
     for (const code of codes) {
       expect(explain(code).length, `${code} has words`).toBeGreaterThan(20);
