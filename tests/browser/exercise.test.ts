@@ -118,7 +118,7 @@ describe('<quatlab-exercise>', () => {
         },
       },
       {
-        code: 'cross-sign',
+        code: 'reversed-order', // q₂q₁: the order, not the cross product
         type: 'multiply',
         level: 2,
         pick: () => true,
@@ -227,6 +227,76 @@ describe('<quatlab-exercise>', () => {
     expect(f.remarks?.map((m) => [m.code, m.parts])).toEqual([['follow-through', ['norm']]]);
     const remark = shadow(inverse).querySelector('.feedback .remarks li')!.textContent;
     expect(remark).toMatch(/^the inverse q⁻¹: Right for your own answer for the norm ‖q‖, so half its credit/);
+  });
+
+  it('names the other sense and a non-unit quaternion in words (issue 14)', async () => {
+    // Seed 0: −90° about y, q = √2/2 − √2/2 j.
+    const el = await widget({ type: 'axis-angle-to-quaternion', seed: '0' });
+    const input = shadow(el).querySelector('input')!;
+    const check = shadow(el).querySelector<HTMLButtonElement>('button.primary')!;
+    const cases: [string, string, RegExp][] = [
+      ['0.7071 + 0.7071j', 'opposite-sense', /turns the other way: it is the rotation by \+90° where −90° was asked/],
+      ['1.4142 - 1.4142j', 'not-unit', /not a unit quaternion.*\(Yours has norm 2\.\)/],
+    ];
+    for (const [text, code, words] of cases) {
+      await userEvent.clear(input);
+      await userEvent.type(input, text);
+      check.click();
+      const items = [...shadow(el).querySelectorAll<HTMLElement>('.feedback .diagnoses li')];
+      expect(items.map((li) => li.dataset.code), text).toEqual([code]);
+      expect(feedback(el)).toMatch(/^Not right\. /);
+      expect(feedback(el)).toMatch(words);
+      expect(feedback(el), 'no code in the text').not.toMatch(/[a-z]+-[a-z]+/);
+      expect(feedback(el)).not.toMatch(/column/i);
+      expect(feedback(el), 'a mistake named: no generic advice').not.toMatch(/Compare with the hints/);
+    }
+    // The hints add ideas with this problem's numbers, and do not repeat the feedback.
+    const hint = shadow(el).querySelector<HTMLButtonElement>('button.hint')!;
+    for (let k = 0; k < 3; k++) hint.click();
+    const hints = [...shadow(el).querySelectorAll('.hints li')].map((li) => li.textContent ?? '');
+    expect(hints).toHaveLength(3);
+    expect(new Set(hints).size, 'three different hints').toBe(3);
+    expect(hints[1]).toContain('θ/2 = −45°');
+    expect(hints[2]).toMatch(/cos θ\/2 = √2\/2.*n = \(0, 1, 0\).*sin θ\/2 = −√2\/2/);
+    for (const h of hints) {
+      expect(feedback(el), 'a hint is not the feedback').not.toContain(h);
+      expect(h, 'nor the prompt').not.toContain(el.exercise!.prompt.text);
+      expect(h).not.toContain('(cos θ/2, sin θ/2 · n)');
+    }
+  });
+
+  it('gives every wrong part of inverse its own line, diagnosed or not (issue 14)', async () => {
+    const seed = seedFor('inverse', 2, (e) => given(e, 'q').join() === '1,1,1,0');
+    const el = await widget({ type: 'inverse', seed: String(seed), level: '2' });
+    const r = el.submit(['1 - i - j', '3', '(1 - i - j)/√3']);
+    expect(r.diagnoses?.map((d) => d.code)).toEqual(['norm-squared-for-norm', 'norm-for-norm-squared']);
+    const items = [...shadow(el).querySelectorAll<HTMLElement>('.feedback .diagnoses li')];
+    expect(items.map((li) => li.dataset.code)).toEqual(['norm-squared-for-norm', 'norm-for-norm-squared']);
+    expect(items[0].textContent).toMatch(/^the norm ‖q‖: Your answer is ‖q‖², the squared norm/);
+    expect(items[1].textContent).toMatch(/^the inverse q⁻¹: Your answer divides q\* by the norm ‖q‖/);
+    expect(feedback(el)).toMatch(/^Not yet: the norm ‖q‖, the inverse q⁻¹\. /);
+    // A wrong conjugate no mistake explains still gets its line, with the other two.
+    el.submit(['7 + i', '3', '(1 - i - j)/√3']);
+    const lines = [...shadow(el).querySelectorAll<HTMLElement>('.feedback .diagnoses li')];
+    expect(lines.map((li) => li.textContent?.split(':')[0])).toEqual(['the conjugate q*', 'the norm ‖q‖', 'the inverse q⁻¹']);
+    expect(lines[0].dataset.code, 'no code for no mistake').toBeUndefined();
+    expect(lines[0].textContent).toMatch(/Not q\* of the given q: the conjugate keeps the real part/);
+    expect(feedback(el)).toMatch(/Compare with the hints, or show the solution\.$/);
+    expect(feedback(el)).not.toMatch(/[a-z]+-[a-z]+-/);
+  });
+
+  it('weighs and adds in the slerp solution, with the negated q₂ where it is used (issue 14)', async () => {
+    for (const level of [1, 3]) {
+      const el = await widget({ type: 'slerp', seed: '2', level: String(level) });
+      shadow(el).querySelector<HTMLButtonElement>('button.show')!.click();
+      const steps = [...shadow(el).querySelectorAll<HTMLElement>('.steps [data-step]')];
+      expect(steps.map((s) => s.dataset.step)).toEqual(['dot', 'omega', 'weights', 'sum', 'result']);
+      const sum = steps[3];
+      expect(sum.textContent).toContain('Weigh and add');
+      expect(sum.querySelector('math'), 'the sum as a formula').not.toBeNull();
+      expect(sum.textContent).toContain(level === 3 ? '−q₂ (the negated q₂)' : 'the second q₂');
+      el.remove();
+    }
   });
 
   it('does not count an unreadable answer, and points at where it failed', async () => {
