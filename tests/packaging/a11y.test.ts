@@ -154,7 +154,7 @@ describe('what a screen reader hears, from the accessibility tree', () => {
       await tab.goto(`${states.url}/hear.html`);
       await widgetsReady(tab);
       const step = await tab.locator('quatlab-rotation [data-step="q"]').ariaSnapshot();
-      // v itself as the answer: the vector not turned at all.
+      // (1, 0, 0) as the answer: not as long as v = (2, −1, −2).
       await tab.locator('quatlab-exercise .part input').first().fill('(1, 0, 0)');
       await tab.locator('quatlab-exercise button', { hasText: /^Check$/ }).click();
       await tab.waitForFunction(() => document.querySelector('quatlab-exercise')!.shadowRoot!.querySelector('.feedback')!.textContent);
