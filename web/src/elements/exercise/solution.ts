@@ -181,8 +181,19 @@ export function rotationDerivation(ex: Exercise): RotationDerivation {
 
 const num = (x: number) => numberText(x);
 const vec = (v: V) => `(${v.map(num).join(', ')})`;
-/** w + xi + yj + zk in plain text, exact where the numbers are nice. */
-const quat = (q: V) => quaternionTex(q, (x) => numberText(x).replace('−', '-')).replace(/-/g, '−').replace(/\\sqrt\{(\d+)\}/g, '√$1');
+/** w + xi + yj + zk in plain text, exact where the numbers are nice: "√2/2 − √2/2 i" (a space before a unit after a fraction or root). */
+function quat(q: V): string {
+  const terms: string[] = [];
+  ['', 'i', 'j', 'k'].forEach((unit, k) => {
+    const t = num(q[k]);
+    if (t === '0') return;
+    const magnitude = t.replace(/^−/, '');
+    const coefficient = unit && magnitude === '1' ? '' : unit && /[/√.]/.test(magnitude) ? `${magnitude} ` : magnitude;
+    const sign = t.startsWith('−') ? '−' : '+';
+    terms.push(terms.length === 0 ? `${sign === '−' ? '−' : ''}${coefficient}${unit}` : ` ${sign} ${coefficient}${unit}`);
+  });
+  return terms.length ? terms.join('') : '0';
+}
 const degText = (radians: number) => `${num(Math.round(toDegrees(radians) * 1e6) / 1e6)}°`;
 
 /**
@@ -225,13 +236,13 @@ function hints(ex: Exercise): string[] {
       const q = step('q');
       const qp = step('qp');
       const inverse = step('inverse');
-      const start = ex.given.some((g) => g.name === 'q')
-        ? `Start from q as given: it is not a unit quaternion (‖q‖ = ${num(q?.norm ?? 1)}), so its inverse is not just q*.`
-        : `Start by building q from the unit axis and half the angle: here q = ${q ? quat(arr(q.q)) : ''}.`;
+      const shown = ex.given.some((g) => g.name === 'q');
       return [
-        start,
-        `Write v as p = (0, v) and multiply q p first, q on the left${qp ? `: q p = ${quat(arr(qp.product))}` : ''}.`,
-        `Then multiply (q p) on the right by q⁻¹${inverse ? ` = ${quat(arr(inverse.inverse))}` : ''}; the real part comes out 0 and the vector part is v′.`,
+        shown
+          ? `Start from q as given, and write v as p = (0, v): q is not a unit quaternion (‖q‖ = ${num(q?.norm ?? 1)}), so its inverse is not just q*.`
+          : 'Start by building q from the unit axis and half the angle, and write v as the quaternion p = (0, v).',
+        `${shown ? 'Multiply' : `Here q = ${q ? quat(arr(q.q)) : ''}. Multiply`} q p first, with q on the left.`,
+        `${qp ? `q p = ${quat(arr(qp.product))}. ` : ''}Multiply it on the right by q⁻¹${inverse ? ` = ${quat(arr(inverse.inverse))}` : ''}: the real part comes out 0, and the vector part is v′.`,
       ];
     }
     case 'compose': {
