@@ -299,6 +299,33 @@ describe('<quatlab-exercise>', () => {
     }
   });
 
+  it('points every diagnosis at a step the worked solution shows', async () => {
+    const types: ExerciseType[] = ['axis-angle-to-quaternion', 'multiply', 'inverse', 'rotate-vector', 'compose', 'to-matrix', 'slerp', 'quaternion-to-axis-angle'];
+    const seen = new Set<string>();
+    for (const type of types) {
+      for (const level of [1, 2, 3]) {
+        const el = await widget({ type, seed: String(level + 10), level: String(level) });
+        const ex = el.exercise!;
+        const write = (v: readonly number[]) => (v.length === 4 ? hamilton(Quaternion.fromWXYZ(v[0], v[1], v[2], v[3])) : v.length === 9 ? [0, 3, 6].map((k) => v.slice(k, k + 3).join(' ')).join('; ') : `(${v.join(', ')})`);
+        const conjugate = (v: readonly number[]) => v.map((x, k) => (k && v.length === 4 ? -x : x));
+        const wrongs = [(v: readonly number[]) => conjugate(v), (v: readonly number[]) => v.map((x) => 2 * x), (v: readonly number[]) => v.map((x) => -x)];
+        for (const wrong of wrongs) {
+          const r = el.submit(ex.parts.map((p) => (p.answer === 'angle' ? `${wrong(p.solution)[1]}°` : p.answer === 'number' ? String(wrong(p.solution)[0]) : write(wrong(p.solution)))));
+          if (shadow(el).querySelector('.solution')!.hasAttribute('hidden')) shadow(el).querySelector<HTMLButtonElement>('button.show')!.click();
+          const rendered = [...shadow(el).querySelectorAll<HTMLElement>('.steps [data-step]')].map((s) => s.dataset.step);
+          for (const d of r.diagnoses ?? []) {
+            expect(rendered, `${type} level ${level}: ${d.code} points at ${d.step}`).toContain(d.step);
+            seen.add(d.code);
+          }
+          const marked = [...shadow(el).querySelectorAll<HTMLElement>('.steps .wrong')].map((s) => s.dataset.step);
+          expect(marked.sort(), `${type} level ${level}: the steps marked`).toEqual([...new Set((r.diagnoses ?? []).map((d) => d.step))].sort());
+        }
+        el.remove();
+      }
+    }
+    for (const code of ['opposite-sense', 'not-unit', 'length-changed']) expect(seen, code).toContain(code);
+  });
+
   it('does not count an unreadable answer, and points at where it failed', async () => {
     const el = await widget({ type: 'rotate-vector', seed: '3' });
     const events: unknown[] = [];

@@ -30,7 +30,9 @@
 //! is always tested first, so where a mistake happens to give the right answer, the answer
 //! is right. The generator avoids problems where a mistake marked essential would give the
 //! right answer (rotations about an axis parallel to v, 180° turns where the order does not
-//! matter, …).
+//! matter, …). When no mistake fits a part that is a rotation, the size is checked last: a
+//! quaternion that is not unit (`not-unit`) or a rotated vector of another length than v
+//! (`length-changed`), beyond [`NORM_TOLERANCE`].
 //!
 //! ## Remarks and follow-through
 //! A part can carry [`Remark`]s: −q accepted for q, two equally short slerp arcs, or a later

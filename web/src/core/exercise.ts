@@ -468,7 +468,9 @@ const TYPE_MESSAGES: Partial<Record<ExerciseType, Partial<Record<MistakeCode, st
 const isMistake = (c: unknown): c is MistakeCode => typeof c === 'string' && Object.prototype.hasOwnProperty.call(MESSAGES, c);
 
 /**
- * The explanation of a mistake, in words (for the exercise's type where it matters).
+ * The explanation of a mistake, in words (for the exercise's type where it matters; with
+ * the exercise's own angle where it is given, as for `opposite-sense` in
+ * axis-angle-to-quaternion: "the rotation by +90° where −90° was asked").
  *
  * @throws QuatError `INVALID_ARGUMENT` for a code that is not a {@link MistakeCode}, or an
  *   exercise that is not an object with one of the {@link EXERCISE_TYPES}.

@@ -113,7 +113,8 @@ const TEMPLATE = `
  * @csspart hint-button - "Hint" / "Another hint".
  * @csspart solution-button - "Show solution" / "Hide solution".
  * @csspart new-button - "New problem".
- * @csspart feedback - the verdict, the mistakes named (with their codes) and the remarks.
+ * @csspart feedback - the verdict, one line per wrong part (each mistake named in words, its code in `data-code`;
+ *   a part no known mistake explains says what it is not), and the remarks.
  * @csspart hints - the list of the hints shown.
  * @csspart solution - the section with the worked solution.
  * @csspart steps - the ordered list of its steps.
@@ -421,8 +422,9 @@ export class QuatlabExercise extends QuatlabElement<{ 'quatlab-answer': Exercise
   }
 
   /**
-   * Every mistake that fits each wrong part (each in its own words, with its code), then the
-   * remarks: one list each, the part named where the exercise has several.
+   * Every mistake that fits each wrong part (each in its own words, its code in `data-code`),
+   * a line for a wrong part that none explains, then the remarks: one list each, the part
+   * named where the exercise has several.
    */
   #explanations(ex: Exercise, r: CheckResult): HTMLElement[] {
     const name = (id: string) => ex.parts.find((p) => p.id === id)?.name ?? id;
