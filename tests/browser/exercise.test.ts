@@ -4,7 +4,8 @@
 // do not count, bad attributes, keyboard use, and saved progress.
 import { userEvent } from 'vitest/browser';
 import { describe, expect, it } from 'vitest';
-import { type Exercise, type ExerciseType, Quaternion, generateExercise } from '../../web/src/index.js';
+import { EXERCISE_TYPES, type Exercise, type ExerciseType, type MistakeCode, Quaternion, explain, generateExercise } from '../../web/src/index.js';
+import { EXERCISE_WORDS } from '../../web/src/elements/exercise/solution.js';
 import '../../web/src/elements.js';
 import type { ExerciseAnswerDetail, QuatlabExercise } from '../../web/src/elements.js';
 import { elementTests } from './page.js';
@@ -296,6 +297,23 @@ describe('<quatlab-exercise>', () => {
       expect(sum.querySelector('math'), 'the sum as a formula').not.toBeNull();
       expect(sum.textContent).toContain(level === 3 ? '−q₂ (the negated q₂)' : 'the second q₂');
       el.remove();
+    }
+  });
+
+  it('gives hints that add one idea each: three different ones, none a formula of the prompt or the feedback', () => {
+    const codes: MistakeCode[] = ['full-angle', 'half-angle', 'degrees-as-radians', 'unnormalized-axis', 'reversed-order', 'conjugate-for-inverse', 'cross-sign', 'sin-cos-swapped', 'missing-cross', 'dot-sign', 'sign-of-conjugate', 'norm-squared-for-norm', 'norm-for-norm-squared', 'transpose', 'lerp-for-slerp', 'long-way', 'swapped-weights', 'opposite-sense', 'not-unit', 'length-changed'];
+    const formulas = ['(cos θ/2, sin θ/2 · n)', '(s s′ − v·v′, v × v′ + s v′ + s′ v)', 'q*/‖q‖²', 'q p q⁻¹ = (0, v′)', 'sin((1−u)ω)/sin ω', 'θ = 2·arccos(w)', '2xy − 2sz'];
+    for (const type of EXERCISE_TYPES) {
+      for (const level of [1, 2, 3]) {
+        const ex = generateExercise(type, { seed: level, level });
+        const hints = EXERCISE_WORDS[type].hints(ex);
+        expect(new Set(hints).size, `${type} ${level}`).toBe(3);
+        for (const h of hints) {
+          expect(h, `${type} ${level}: not the prompt`).not.toContain(ex.prompt.text);
+          for (const f of formulas) expect(h, `${type} ${level}: no formula restated`).not.toContain(f);
+          for (const code of codes) expect(explain(code, ex), `${type} ${level}: not the feedback`).not.toContain(h);
+        }
+      }
     }
   });
 
