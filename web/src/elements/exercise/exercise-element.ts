@@ -15,9 +15,8 @@ import {
 } from '../../index.js';
 import { renderSteps, stepItem } from '../shared/steps.js';
 import { tooLong } from '../shared/attributes.js';
-import { QuatlabElement, messageOf } from '../shared/quatlab-element.js';
+import { HIDE_ATTRIBUTE, QuatlabElement, messageOf } from '../shared/quatlab-element.js';
 import { studentMessage } from '../shared/student-messages.js';
-import { shareControls } from '../shared/share.js';
 import { Numbers, tex } from '../shared/tex.js';
 import { postToParent, readTargetOrigin } from './parent.js';
 import { ProgressStore } from './progress.js';
@@ -91,6 +90,9 @@ const TEMPLATE = `
  *   `quatlab:<storage-key>`; an item there that quatlab did not write is left alone (and progress not saved).
  * @attr target-origin - inside an iframe, the origin the answers are posted to: `*` (default: any parent) or
  *   the course page's, e.g. `https://lms.example`, so that no other page framing the exercise receives them.
+ * @attr hide - what students are not shown, a list of: `solution` (no Show solution button, and the worked solution
+ *   is never shown, not even after a right answer), `hints` (no Hint button, no hints), `new` (no New problem button),
+ *   `share` (no Copy link / Copy embed code). E.g. `hide="solution hints"` for a test. Tokens are separated by spaces, in any case; an unknown one is named in the inline alert (the others still apply). Removing the attribute shows everything again.
  *
  * @prop exercise - the problem as data (see `generateExercise`), undefined until the core is loaded.
  * @method submit(answer) - checks a text (or one per part) as if typed and submitted; returns
@@ -122,7 +124,8 @@ const TEMPLATE = `
  * @cssproperty --quatlab-bg, --quatlab-fg, --quatlab-accent, --quatlab-error, --quatlab-panel, --quatlab-border (see the theme)
  */
 export class QuatlabExercise extends QuatlabElement<{ 'quatlab-answer': ExerciseAnswerDetail }> {
-  static readonly observedAttributes = ATTRIBUTES;
+  static readonly observedAttributes = [...ATTRIBUTES, HIDE_ATTRIBUTE];
+  static override readonly hideable = { solution: '.show, .solution', hints: '.hint, .hints', new: '.new', share: '.share' };
 
   // Field initializers run after super(), which has put the template in the shadow root.
   readonly #form = this.$<HTMLFormElement>('form');
@@ -152,7 +155,7 @@ export class QuatlabExercise extends QuatlabElement<{ 'quatlab-answer': Exercise
     this.$('.show').addEventListener('click', () => this.#toggleSolution());
     this.$('.new').addEventListener('click', () => this.#newProblem());
     // Outside the form: Enter in the fallback text field must not check the answer.
-    this.$('.exercise').append(shareControls(() => ({ tag: 'quatlab-exercise', attributes: this.#shareAttributes(), height: EMBED_HEIGHT, pinnedSeed: this.getAttribute('seed') })));
+    this.$('.exercise').append(this.shareControls(() => ({ tag: 'quatlab-exercise', attributes: this.#shareAttributes(), height: EMBED_HEIGHT, pinnedSeed: this.getAttribute('seed') })));
   }
 
   /**
@@ -388,13 +391,13 @@ export class QuatlabExercise extends QuatlabElement<{ 'quatlab-answer': Exercise
     this.#feedback.className = `feedback ${r.correct ? 'right' : 'wrong'}`;
     this.#feedback.replaceChildren();
     if (r.correct) {
-      this.#feedback.textContent = `Right${this.#attempts > 1 ? `, after ${this.#attempts} attempts` : ''}. The worked solution is below.`;
+      this.#feedback.textContent = `Right${this.#attempts > 1 ? `, after ${this.#attempts} attempts` : ''}.${this.hides('solution') ? '' : ' The worked solution is below.'}`;
     } else {
       const wrongParts = r.parts.filter((p) => !p.correct).map((p) => ex.parts.find((x) => x.id === p.part)?.name ?? p.part);
       const lead = document.createElement('strong');
       lead.textContent = ex.parts.length > 1 ? `Not yet: ${wrongParts.join(', ')}. ` : 'Not right. ';
       this.#feedback.append(lead);
-      if (!r.diagnosis) this.#feedback.append(document.createTextNode('Compare with the hints, or show the solution.'));
+      if (!r.diagnosis) this.#feedback.append(document.createTextNode(this.#whereToLook()));
     }
     this.#feedback.append(...this.#explanations(ex, r));
     const meta = this.$('.meta');
@@ -453,7 +456,22 @@ export class QuatlabExercise extends QuatlabElement<{ 'quatlab-answer': Exercise
     const button = this.$<HTMLButtonElement>('.hint');
     button.textContent = this.#hintCount >= all.length ? 'No more hints' : 'Another hint';
     button.disabled = this.#hintCount >= all.length;
-    if (button.disabled) this.$<HTMLButtonElement>('.show').focus();
+    if (button.disabled && !this.hides('solution')) this.$<HTMLButtonElement>('.show').focus();
+  }
+
+  /** Where a wrong answer with no mistake named can look: only what `hide` leaves shown. */
+  #whereToLook(): string {
+    const hints = !this.hides('hints');
+    const solution = !this.hides('solution');
+    if (hints && solution) return 'Compare with the hints, or show the solution.';
+    if (hints) return 'Compare with the hints.';
+    if (solution) return 'Show the solution to compare.';
+    return 'Go through the working again.';
+  }
+
+  /** `hide="solution"` closes a solution shown (it is never shown while hidden). */
+  protected override hideChanged(): void {
+    if (this.hides('solution') && !this.#solution.hidden) this.#showSolution(false);
   }
 
   #toggleSolution(): void {
@@ -462,6 +480,7 @@ export class QuatlabExercise extends QuatlabElement<{ 'quatlab-answer': Exercise
 
   /** Renders the worked solution, marking the step a diagnosed mistake points at. */
   #showSolution(show: boolean): void {
+    show &&= !this.hides('solution');
     const button = this.$<HTMLButtonElement>('.show');
     button.setAttribute('aria-expanded', String(show));
     button.textContent = show ? 'Hide solution' : 'Show solution';

@@ -3,9 +3,8 @@ import { QuatError, Quaternion, parseAngle, parseVector, slerp, stereographic, t
 import { check, core, results } from '../../core/wasm.js';
 import { Body, type BodyColors } from '../shared/body.js';
 import { AnimatedElement, parseU } from '../shared/animated-element.js';
-import { messageOf } from '../shared/quatlab-element.js';
+import { HIDE_ATTRIBUTE, messageOf } from '../shared/quatlab-element.js';
 import { Stage, readPalette, textSprite } from '../shared/scene.js';
-import { shareControls } from '../shared/share.js';
 import { Numbers } from '../shared/tex.js';
 import { parseOrientation } from '../shared/orientation.js';
 import { Curve, type Side, projectMoved } from './curves.js';
@@ -130,6 +129,9 @@ const TEMPLATE = `
  * @attr by - left and right modes: the unit quaternion m multiplies by (animated from 1 to it). Default `axis 0 0 1 angle 90deg`.
  * @attr axis - double-cover mode: the rotation axis, three numbers. Default `0 0 1`.
  * @attr angle - double-cover mode: θ with a unit (`"400deg"`; no unit: radians), 0 to 720°. Default 0.
+ * @attr hide - what is not shown, a list of: `inputs` (the u or θ slider: a fixed demonstration that still plays),
+ *   `readout` (the current values in words: θ, q, the projected point), `legend` (the colour key), `share`
+ *   (Copy link / Copy embed code). Tokens are separated by spaces, in any case; an unknown one is named in the inline alert (the others still apply). Removing the attribute shows everything again.
  *
  * @prop mode - reflects the `mode` attribute.
  * @prop u - how far along, in [0, 1] (in double-cover mode θ / 720°); setting it moves the view, no event.
@@ -168,7 +170,8 @@ const TEMPLATE = `
  * @cssproperty --quatlab-axis-color - the sphere and the great circles through 1.
  */
 export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': HypersphereChangeDetail }> {
-  static readonly observedAttributes = ATTRIBUTES;
+  static readonly observedAttributes = [...ATTRIBUTES, HIDE_ATTRIBUTE];
+  static override readonly hideable = { inputs: '.t-label, .controls > input[type="range"]', readout: '.readout', legend: '.legend', share: '.share' };
 
   readonly #readout: HTMLElement;
   readonly #note: HTMLElement;
@@ -195,7 +198,7 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
     this.#readout = this.$('.readout');
     this.#note = this.$('.note');
     this.#bodyCanvas = this.$('canvas.body-view');
-    this.$('.controls').append(shareControls(() => ({ tag: 'quatlab-hypersphere', attributes: this.#shareAttributes(), height: 1000 })));
+    this.$('.controls').append(this.shareControls(() => ({ tag: 'quatlab-hypersphere', attributes: this.#shareAttributes(), height: 1000 })));
   }
 
   protected setUp(): void {

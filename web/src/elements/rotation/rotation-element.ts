@@ -11,9 +11,8 @@ import {
   type Vec3,
 } from '../../index.js';
 import { toRadians } from '../../core/quaternion.js';
-import { QuatlabElement, messageOf } from '../shared/quatlab-element.js';
+import { HIDE_ATTRIBUTE, QuatlabElement, messageOf } from '../shared/quatlab-element.js';
 import { Arrow, Axes, Path, describeView, prefersReducedMotion, readPalette } from '../shared/scene.js';
-import { shareControls } from '../shared/share.js';
 import { type Notation, Numbers } from '../shared/tex.js';
 import { type ComposeStepId, type Composition, compose, composeAfter, composeBefore } from './compose.js';
 import { renderStep, renderSteps } from '../shared/steps.js';
@@ -155,6 +154,10 @@ const TEMPLATE = `
  * @attr axis2 - in compose mode, the axis of q₂, three numbers. Default `1 0 0`.
  * @attr angle2 - in compose mode, the angle of q₂, with a unit as for `angle`. Default `90deg`.
  * @attr layout - `"auto"` (default: side by side when wide), `"stacked"` or `"wide"`.
+ * @attr hide - what is not shown, a list of: `inputs` (the axis, angle, vector and compare controls: a fixed
+ *   demonstration, set by the attributes, that students cannot change; the 3D view still turns), `steps` (the
+ *   step-by-step derivation), `legend` (the colour key of the 3D view), `share` (Copy link / Copy embed code).
+ *   Tokens are separated by spaces, in any case; an unknown one is named in the inline alert (the others still apply). Removing the attribute shows everything again.
  *
  * @prop derivation - the core's trace of the last computation (read-only; undefined until the core has loaded).
  * @prop quaternion - the rotation as a `Quaternion`; setting it sets the `quaternion` attribute.
@@ -199,7 +202,8 @@ const TEMPLATE = `
  * @cssproperty --quatlab-font - font family.
  */
 export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': RotationChangeDetail }> {
-  static readonly observedAttributes = ATTRIBUTES;
+  static readonly observedAttributes = [...ATTRIBUTES, HIDE_ATTRIBUTE];
+  static override readonly hideable = { inputs: '.inputs > :not(.share)', steps: '.derivation', legend: '.legend', share: '.share' };
 
   readonly #form: HTMLFormElement;
   readonly #steps: HTMLOListElement;
@@ -231,7 +235,7 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
     this.#form.addEventListener('input', this.#onInput);
     this.#form.addEventListener('submit', (e) => e.preventDefault());
     this.#steps.addEventListener('click', this.#onStepClick);
-    this.#form.append(shareControls(() => ({ tag: 'quatlab-rotation', attributes: this.#shareAttributes() })));
+    this.#form.append(this.shareControls(() => ({ tag: 'quatlab-rotation', attributes: this.#shareAttributes() })));
   }
 
   /** The current state, user edits included, as attributes (for the embed link). */

@@ -9,7 +9,7 @@ import { FrameLoop } from './frame-loop.js';
 import { adoptMathStyles } from './tex.js';
 import { webglAvailable } from './renderer.js';
 import { Stage } from './scene.js';
-import { shareSheet } from './share.js';
+import { type ShareState, shareControls, shareSheet } from './share.js';
 import { themeSheet } from './theme.js';
 
 /**
@@ -20,6 +20,20 @@ export function messageOf(error: unknown, text?: string): string {
   if (text !== undefined && error instanceof QuatError && error.code === 'PARSE') return studentMessage(error, text);
   return error instanceof Error ? error.message : String(error);
 }
+
+/** The attribute every element has: a list of its parts not to show (see {@link QuatlabElement.hideable}). */
+export const HIDE_ATTRIBUTE = 'hide';
+
+/** The marker the base sets on what `hide` hides: the theme gives it `display: none !important`. */
+const HIDDEN_MARK = 'data-quatlab-hidden';
+
+/** The words of a `hide` value: split at whitespace, lower-cased, each once. */
+export function hideTokens(value: string | null): string[] {
+  return [...new Set((value ?? '').toLowerCase().split(/\s+/).filter(Boolean))];
+}
+
+/** `a`, `a and b`, `a, b and c`. */
+const inWords = (words: readonly string[]) => (words.length < 2 ? words.join('') : `${words.slice(0, -1).join(', ')} and ${words.at(-1)}`);
 
 /**
  * The base class. `Events` maps each `quatlab-*` event the element fires to its detail.
@@ -40,6 +54,10 @@ export abstract class QuatlabElement<Events extends Record<string, unknown> = Re
   readonly #view: boolean;
   readonly #alert: HTMLElement;
   readonly #errors = new Map<string, string>();
+  /** What is wrong with the `hide` value (kept apart: an element clearing its own problems keeps it). */
+  #hideProblem: string | undefined;
+  /** The tokens of `hide` that apply now. */
+  #hidden = new Set<string>();
   #connection = 0;
   #ready = false;
 
@@ -93,7 +111,60 @@ export abstract class QuatlabElement<Events extends Record<string, unknown> = Re
   }
 
   attributeChangedCallback(name: string, old: string | null, value: string | null): void {
-    if (this.#ready) this.attributeChanged(name, old, value);
+    if (name === HIDE_ATTRIBUTE) this.#applyHide(value);
+    else if (this.#ready) this.attributeChanged(name, old, value);
+  }
+
+  // ---- hide: the parts a lecturer does not want shown ----
+
+  /**
+   * What `hide` can hide: each token (lower case) and the selectors, in the shadow DOM, of
+   * what it hides. An element declares its own (`static readonly hideable = { … }`).
+   */
+  static readonly hideable: Readonly<Record<string, string>> = {};
+
+  /** Whether `hide` hides the part `token` now. */
+  protected hides(token: string): boolean {
+    return this.#hidden.has(token);
+  }
+
+  /**
+   * Hides what the tokens of `value` name, shows the rest, and reports unknown tokens (the
+   * known ones still apply). Hidden parts get a marker the theme gives `display: none
+   * !important`: out of the tab order and the accessibility tree, and the element's own
+   * code setting `hidden = false` on them does not show them.
+   */
+  #applyHide(value: string | null): void {
+    const hideable = (this.constructor as typeof QuatlabElement).hideable;
+    const valid = Object.keys(hideable);
+    const long = tooLong(HIDE_ATTRIBUTE, value);
+    const tokens = long ? [] : hideTokens(value);
+    const unknown = tokens.filter((t) => !valid.includes(t));
+    this.#hidden = new Set(tokens.filter((t) => valid.includes(t)));
+    for (const [token, selectors] of Object.entries(hideable)) {
+      for (const el of this.root.querySelectorAll(selectors)) el.toggleAttribute(HIDDEN_MARK, this.#hidden.has(token));
+    }
+    const quoted = (words: string[]) => inWords(words.map((w) => `"${w}"`));
+    this.#hideProblem = long ?? (unknown.length
+      ? `${HIDE_ATTRIBUTE}="${value}": ${quoted(unknown)} ${unknown.length > 1 ? 'are not parts' : 'is not a part'} of this element that can be hidden; it can hide ${inWords(valid)}`
+      : undefined);
+    this.#showErrors();
+    this.hideChanged();
+  }
+
+  /** `hide` changed (an element hiding more than its selectors say, e.g. words about a hidden part). */
+  protected hideChanged(): void {}
+
+  /**
+   * The "Copy link" / "Copy embed code" controls for `state`, which also carry the `hide`
+   * attribute (as written, unless too long to be read) into what they copy.
+   */
+  protected shareControls(state: ShareState): HTMLElement {
+    return shareControls(() => {
+      const s = state();
+      const hide = this.getAttribute(HIDE_ATTRIBUTE);
+      return { ...s, attributes: { ...s.attributes, [HIDE_ATTRIBUTE]: tooLong(HIDE_ATTRIBUTE, hide) ? null : hide } };
+    });
   }
 
   /** Reads every attribute and shows the element (the core is loaded). */
@@ -140,8 +211,12 @@ export abstract class QuatlabElement<Events extends Record<string, unknown> = Re
   protected setError(key: string, message: string | undefined): void {
     if (message === undefined) this.#errors.delete(key);
     else this.#errors.set(key, message);
+    this.#showErrors();
+  }
+
+  #showErrors(): void {
     // textContent: attribute text is never parsed as HTML.
-    this.#alert.textContent = [...this.#errors.values()].join(' · ');
+    this.#alert.textContent = [...this.#errors.values(), ...(this.#hideProblem ? [this.#hideProblem] : [])].join(' · ');
   }
 
   /** Reports a bad attribute value as `name="value": message` (under the key `attr:name`). */

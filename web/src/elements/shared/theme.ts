@@ -55,6 +55,8 @@ export const themeCss = `
   }
 }
 :host([hidden]) { display: none; }
+/* What the hide attribute hides (set by the base element; wins over the element's own hidden = false). */
+[data-quatlab-hidden] { display: none !important; }
 *, *::before, *::after { box-sizing: border-box; }
 :focus-visible { outline: 2px solid var(--quatlab-focus); outline-offset: 2px; }
 /* A 3D view: its canvas (dragged to orbit), the text shown without WebGL, the legend. */

@@ -2,9 +2,8 @@ import * as THREE from 'three';
 import { QuatError, Quaternion, type SlerpTrace, interpolateInto, nlerp, slerp, toDegrees, traceSlerp } from '../../index.js';
 import { BODY_TIP, Body, type BodyColors } from '../shared/body.js';
 import { AnimatedElement, parseU } from '../shared/animated-element.js';
-import { messageOf } from '../shared/quatlab-element.js';
+import { HIDE_ATTRIBUTE, messageOf } from '../shared/quatlab-element.js';
 import { Axes, Path, describeView, prefersReducedMotion, readPalette, textSprite } from '../shared/scene.js';
-import { shareControls } from '../shared/share.js';
 import { Numbers, unitUpToRounding } from '../shared/tex.js';
 import { formulaHtml } from './formula.js';
 import { parseOrientation } from '../shared/orientation.js';
@@ -113,6 +112,10 @@ const TEMPLATE = `
  * @attr duration - time for u to go from 0 to 1 at 1× speed: `"4s"` (default), `"2500ms"`, or seconds.
  * @attr path - `"shortest"` (default: q₂ is negated when q₁·q₂ < 0) or `"long"` (the source's raw formula).
  * @attr compare - `"nlerp"` (or present and empty) also shows nlerp and the angle-against-u plot.
+ * @attr hide - what is not shown, a list of: `inputs` (the u slider and the options row: loop, speed, shortest
+ *   path, compare, what dragging turns; a fixed demonstration that still plays, and whose view still turns),
+ *   `formula` (the formula with its values), `legend` (the colour key), `share` (Copy link / Copy embed code).
+ *   Tokens are separated by spaces, in any case; an unknown one is named in the inline alert (the others still apply). Removing the attribute shows everything again.
  *
  * @prop u - the interpolation parameter (setting it moves the body; no event).
  * @prop current - the orientation shown (read-only), as a `Quaternion`.
@@ -147,7 +150,8 @@ const TEMPLATE = `
  *   --quatlab-x-color, --quatlab-y-color, --quatlab-z-color, and the shared theme's properties
  */
 export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChangeDetail }> {
-  static readonly observedAttributes = ATTRIBUTES;
+  static readonly observedAttributes = [...ATTRIBUTES, HIDE_ATTRIBUTE];
+  static override readonly hideable = { inputs: '.options > :not(.share), .u-label, .controls > input[type="range"]', formula: '.formula', legend: '.legend', share: '.share' };
 
   readonly #form: HTMLFormElement;
   readonly #note: HTMLElement;
@@ -196,7 +200,7 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
     this.canvas.addEventListener('pointermove', this.#onPointerMove);
     this.canvas.addEventListener('pointerup', this.#onPointerUp);
     this.canvas.addEventListener('pointercancel', this.#onPointerUp);
-    this.#form.append(shareControls(() => ({ tag: 'quatlab-slerp', attributes: this.#shareAttributes(), height: EMBED_HEIGHT[this.#compare ? 'compare' : 'plain'] })));
+    this.#form.append(this.shareControls(() => ({ tag: 'quatlab-slerp', attributes: this.#shareAttributes(), height: EMBED_HEIGHT[this.#compare ? 'compare' : 'plain'] })));
   }
 
   /** The current state, user changes included, as attributes (for the embed link). */
