@@ -152,7 +152,7 @@ describe('hide: the rest still works', () => {
 
   it('<quatlab-exercise hide="solution">: Check checks; a right answer shows no solution and does not point to one', async () => {
     const el = await mount<QuatlabExercise>('quatlab-exercise', { type: 'multiply', seed: '3', hide: 'solution' }, (e) => (e as QuatlabExercise).exercise);
-    const $ = (s: string) => el.shadowRoot!.querySelector<HTMLElement>(s)!;
+    const $ = <T extends HTMLElement = HTMLElement>(s: string) => el.shadowRoot!.querySelector<T>(s)!;
     const wrong = el.submit('1 + 2i + 3j + 4k');
     expect(wrong.correct).toBe(false);
     expect($('.feedback').textContent).not.toMatch(/solution/i);

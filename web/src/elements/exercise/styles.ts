@@ -21,6 +21,11 @@ form { display: grid; gap: 0.6rem; margin: 0; }
 .preview.error { color: var(--quatlab-error); }
 .preview .caret { white-space: pre; font-family: ui-monospace, Menlo, Consolas, monospace; }
 .actions { display: flex; flex-wrap: wrap; gap: 0.4rem; }
+@media print {
+  /* On paper the buttons go; an answer field is a line to write on (or the answer typed). */
+  .actions { display: none; }
+  .part input[type='text'] { border: 0; border-bottom: 1px solid var(--quatlab-fg); border-radius: 0; background: transparent; }
+}
 button.primary { background: var(--quatlab-accent); color: var(--quatlab-bg); border-color: var(--quatlab-accent); font-weight: 600; }
 button:disabled { opacity: 0.55; cursor: default; }
 .feedback:empty { display: none; }

@@ -88,6 +88,17 @@ input[type='number'] { width: 5rem; color: var(--quatlab-fg); }
   font-size: 0.88rem;
 }
 .mode-link:focus-visible { outline: 2px solid var(--quatlab-focus); outline-offset: 2px; border-radius: 4px; }
+@media print {
+  /* The values are in the derivation: the form goes (but for the compose convention); the view, stacked, above the steps. */
+  .inputs > :not(.convention) { display: none; }
+  .layout, .layout:not([data-layout='stacked']), .layout[data-layout='wide'] {
+    grid-template-columns: minmax(0, 1fr);
+    grid-template-areas: 'inputs' 'alert' 'view' 'derivation';
+  }
+  .layout .view, .layout:not([data-layout='stacked']) .view { position: static; }
+  .step-title { cursor: auto; }
+  .steps li.selected { background: var(--quatlab-bg); }
+}
 @container (max-width: 420px) {
   .layout { padding: 0.6rem; }
   input[type='number'] { width: 3.5rem; }

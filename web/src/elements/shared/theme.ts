@@ -103,6 +103,45 @@ button {
 .sr-only {
   position: absolute; width: 1px; height: 1px; overflow: hidden; clip-path: inset(50%); white-space: nowrap;
 }
+/*
+ * Printed (or saved as PDF): what is read stays, what is clicked goes. Dark text on white in
+ * either scheme; the 3D views keep the still the renderer draws on beforeprint, with their
+ * colours (and, in dark mode, their dark panel, which the lines are drawn for).
+ */
+@media print {
+  :host {
+    --quatlab-bg: #ffffff;
+    --quatlab-fg: #000000;
+    --quatlab-muted: #3d414c;
+    --quatlab-border: #b9bdc9;
+    --quatlab-panel: #ffffff;
+    --quatlab-accent: #1f3fb8;
+    --quatlab-error: #9c1f18;
+    --quatlab-error-bg: #ffffff;
+    --quatlab-focus: #1f3fb8;
+    color: var(--quatlab-fg);
+    background: var(--quatlab-bg);
+    font-size: 12pt;
+  }
+  button:not(.step-title), select, input[type='range'], input[type='checkbox'], input[type='radio'], .share, .hint, .share-text { display: none !important; }
+  canvas {
+    width: 100%;
+    max-width: 13cm;
+    margin: 0 auto;
+    cursor: auto;
+    border: 1px solid var(--quatlab-border);
+    background: #f5f6fa;
+    print-color-adjust: exact;
+    -webkit-print-color-adjust: exact;
+  }
+  .swatch { print-color-adjust: exact; -webkit-print-color-adjust: exact; }
+  figure, .legend, .steps li, .given, .part, .alert, .feedback { break-inside: avoid; }
+  /* A block that scrolls on screen would be cut on paper: let it show whole. */
+  .formula, .substituted, .result, .tex, .given { overflow: visible !important; }
+}
+@media print and (prefers-color-scheme: dark) {
+  canvas { background: #22252e; }
+}
 `;
 
 /** The shared theme as a constructed sheet (one per page, adopted by every element). */

@@ -32,6 +32,11 @@ ${bodyColorsCss('nlerp-color')}
 .u-label { font-family: 'KaTeX_Math', 'Times New Roman', serif; font-style: italic; font-size: 1.1rem; }
 input[type='range'] { flex: 1 1 10rem; min-width: 8rem; accent-color: var(--quatlab-accent); }
 .u-value { font-variant-numeric: tabular-nums; min-width: 3.2rem; color: var(--quatlab-fg); }
+@media print {
+  /* On paper: u and q₁·q₂ stay (as text), the switches go; the formula shows whole. */
+  .options > label, .options > fieldset { display: none; }
+  .formula .row, .formula .general { overflow: visible; break-inside: avoid; }
+}
 .options label { display: inline-flex; align-items: center; gap: 0.3rem; }
 .dot-sign { color: var(--quatlab-muted); font-size: 0.9rem; font-variant-numeric: tabular-nums; }
 .dot-sign[data-sign='negative'] { color: var(--quatlab-nlerp-color); }
