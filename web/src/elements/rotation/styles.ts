@@ -96,6 +96,12 @@ input[type='number'] { width: 5rem; color: var(--quatlab-fg); }
     grid-template-areas: 'inputs' 'alert' 'view' 'derivation';
   }
   .layout .view, .layout:not([data-layout='stacked']) .view { position: static; }
+  .layout { padding: 0.5rem; gap: 0.4rem; }
+  canvas { max-width: 9cm; }
+  /* The steps in two columns, each step whole: one widget and its derivation on two A4 pages. */
+  .steps { display: block; columns: 2; column-gap: 0.6rem; }
+  .steps li { margin: 0 0 0.4rem; padding: 0.2rem 0.5rem 0.3rem; }
+  .steps .katex { font-size: 1.05em; }
   .step-title { cursor: auto; }
   .steps li.selected { background: var(--quatlab-bg); }
 }
