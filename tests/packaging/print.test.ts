@@ -24,7 +24,8 @@ afterAll(async () => {
 
 /** The page, loaded, its widgets ready, laid out for print, and its views drawn as before printing. */
 async function printed(name: string, colorScheme: 'light' | 'dark' = 'light'): Promise<Page> {
-  const context = await browser.newContext({ colorScheme, viewport: { width: 1000, height: 900 } });
+  // The width of an A4 page inside Chromium's default print margins, in CSS pixels.
+  const context = await browser.newContext({ colorScheme, viewport: { width: 720, height: 900 } });
   const page = await context.newPage();
   await page.goto(`${server.url}/${name}`, { waitUntil: 'networkidle' });
   await widgetsReady(page);
@@ -75,7 +76,7 @@ function whatPrints(): Printed[] {
       tag: el.localName,
       controls: [...root.querySelectorAll(CONTROLS)].filter(rendered).map((c) => `${c.localName}.${c.className} "${c.textContent?.trim().slice(0, 20)}"`),
       kept: [...root.querySelectorAll(KEPT[el.localName])].filter(rendered).length,
-      overflowing: [...root.querySelectorAll<HTMLElement>('.steps > li, .steps > li > div, .formula, .formula .row, .given, .readout, .legend')]
+      overflowing: [...root.querySelectorAll<HTMLElement>('.steps > li, .steps > li > div, .formula, .formula .row, .formula .general, .katex-display, .given, .readout, .legend')]
         .filter((b) => rendered(b) && b.scrollWidth > b.clientWidth + 1)
         .map((b) => `${b.localName}.${b.className}${b.dataset.step ? `[${b.dataset.step}]` : ''}: ${b.scrollWidth} > ${b.clientWidth}`),
       canvases,

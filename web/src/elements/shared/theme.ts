@@ -138,6 +138,8 @@ button {
   figure, .legend, .steps li, .given, .part, .alert, .feedback { break-inside: avoid; }
   /* A block that scrolls on screen would be cut on paper: let it show whole. */
   .formula, .substituted, .result, .tex, .given { overflow: visible !important; }
+  /* A formula wider than its column wraps between its terms (KaTeX's bases), as inline math does. */
+  :host .katex-display > .katex, :host .katex-display > .katex > .katex-html { white-space: normal; }
 }
 @media print and (prefers-color-scheme: dark) {
   canvas { background: #22252e; }

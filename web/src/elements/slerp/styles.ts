@@ -34,8 +34,16 @@ input[type='range'] { flex: 1 1 10rem; min-width: 8rem; accent-color: var(--quat
 .u-value { font-variant-numeric: tabular-nums; min-width: 3.2rem; color: var(--quatlab-fg); }
 @media print {
   /* On paper: u and q₁·q₂ stay (as text), the switches go; the formula shows whole. */
-  .options > label, .options > fieldset { display: none; }
+  .layout .options > label, .layout .options > fieldset { display: none; }
   .formula .row, .formula .general { overflow: visible; break-inside: avoid; }
+}
+@media print {
+  /* Stacked: the formula gets the page's width (side by side it would run off the paper). */
+  .layout {
+    grid-template-columns: minmax(0, 1fr);
+    grid-template-areas: 'controls' 'options' 'alert' 'note' 'view' 'plot' 'formula';
+    grid-template-rows: none;
+  }
 }
 .options label { display: inline-flex; align-items: center; gap: 0.3rem; }
 .dot-sign { color: var(--quatlab-muted); font-size: 0.9rem; font-variant-numeric: tabular-nums; }
