@@ -34,6 +34,12 @@ export const STATES_HTML = `<!doctype html>
 ${EXERCISE_TYPES.map((t, i) => `<quatlab-exercise type="${t}" seed="${i + 3}" level="${(i % 3) + 1}"></quatlab-exercise>`).join('\n')}
 <quatlab-exercise type="rotate-vector" seed="5" mode="steps"></quatlab-exercise>
 <quatlab-exercise type="nope" seed="-1"></quatlab-exercise>
+<quatlab-exercise type="multiply" seed="4" hide="solution hints new share"></quatlab-exercise>
+<quatlab-rotation axis="1 0 0" angle="60deg" vector="0 1 0" hide="inputs share"></quatlab-rotation>
+<quatlab-rotation axis="1 0 0" angle="60deg" vector="0 1 0" hide="steps legend"></quatlab-rotation>
+<quatlab-slerp from="1 0 0 0" to="axis 0 0 1 angle 90deg" hide="inputs formula share"></quatlab-slerp>
+<quatlab-hypersphere from="1 0 0 0" to="axis 0 0 1 angle 90deg" hide="inputs readout legend share"></quatlab-hypersphere>
+<quatlab-exercise type="inverse" seed="2" hide="answers"></quatlab-exercise>
 </main></body></html>
 `;
 
@@ -124,6 +130,9 @@ for (const colorScheme of ['light', 'dark'] as const) {
           [...document.querySelectorAll('quatlab-exercise')].map((e) => !!e.shadowRoot!.querySelector('.feedback')!.textContent));
         expect(verdicts, 'every exercise shows a verdict').toEqual(verdicts.map(() => true));
         expect(await axeViolations(page), 'after use').toEqual([]);
+        await page.emulateMedia({ media: 'print' });
+        expect(await axeViolations(page), 'as printed').toEqual([]);
+        await page.emulateMedia({ media: 'screen' });
         const colors = await page.evaluate((wanted) => Object.entries(wanted).flatMap(([tag, names]) => {
           const style = getComputedStyle(document.querySelector(tag)!);
           const panel = style.getPropertyValue('--quatlab-panel').trim();

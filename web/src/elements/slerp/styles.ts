@@ -36,6 +36,7 @@ input[type='range'] { flex: 1 1 10rem; min-width: 8rem; accent-color: var(--quat
   /* On paper: u and q₁·q₂ stay (as text), the switches go; the formula shows whole. */
   .layout .options > label, .layout .options > fieldset { display: none; }
   .formula .row, .formula .general { overflow: visible; break-inside: avoid; }
+  .options .dot-sign, .options .dot-sign[data-sign='negative'] { color: var(--quatlab-fg); }
 }
 @media print {
   /* Stacked: the formula gets the page's width (side by side it would run off the paper). */
