@@ -39,6 +39,20 @@ function answerOf(el: HTMLElement, act: () => void): ExerciseAnswerDetail {
   return detail!;
 }
 
+describe('hide in the link', () => {
+  it('embed.html?hide=solution+hints: no solution, even after a right answer, and no hints; Check still checks', async () => {
+    const el = await embedded('hide=solution+hints');
+    const $ = (s: string) => el.shadowRoot!.querySelector<HTMLElement>(s)!;
+    expect($('button.show').getClientRects().length, 'no Show solution').toBe(0);
+    expect($('button.hint').getClientRects().length, 'no Hint').toBe(0);
+    expect($('button.new').getClientRects().length, 'New problem stays').toBeGreaterThan(0);
+    expect(el.submit(right(el)).correct).toBe(true);
+    expect($('.feedback').textContent).toBe('Right.');
+    expect($('.solution').getClientRects().length, 'no worked solution').toBe(0);
+    expect(alertText(el)).toBe('');
+  });
+});
+
 describe('storage-key', () => {
   it('names an item of its own, "quatlab:" + the key, and leaves the page\'s item of that name alone', async () => {
     localStorage.setItem('session-token', 'secret');
