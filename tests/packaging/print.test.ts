@@ -141,11 +141,11 @@ describe('printing', () => {
     }
   });
 
-  it('the course page prints on fewer A4 pages than before (18)', async () => {
+  it('the course page prints on far fewer A4 pages than before (18; now 11)', async () => {
     const page = await printed('course.html');
     try {
       const pages = pdfPages(await page.pdf({ format: 'A4' }));
-      expect(pages).toBeLessThan(18);
+      expect(pages).toBeLessThanOrEqual(12);
     } finally {
       await page.context().close();
     }
