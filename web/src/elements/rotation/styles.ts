@@ -88,6 +88,23 @@ input[type='number'] { width: 5rem; color: var(--quatlab-fg); }
   font-size: 0.88rem;
 }
 .mode-link:focus-visible { outline: 2px solid var(--quatlab-focus); outline-offset: 2px; border-radius: 4px; }
+@media print {
+  /* The values are in the derivation: the form goes (but for the compose convention); the view, stacked, above the steps. */
+  .inputs > :not(.convention) { display: none; }
+  .layout, .layout:not([data-layout='stacked']), .layout[data-layout='wide'] {
+    grid-template-columns: minmax(0, 1fr);
+    grid-template-areas: 'inputs' 'alert' 'view' 'derivation';
+  }
+  .layout .view, .layout:not([data-layout='stacked']) .view { position: static; }
+  .layout { padding: 0.5rem; gap: 0.4rem; }
+  canvas { max-width: 9cm; }
+  /* The steps in two columns, each step whole: one widget and its derivation on two A4 pages. */
+  .steps { display: block; columns: 2; column-gap: 0.6rem; }
+  .steps li { margin: 0 0 0.4rem; padding: 0.2rem 0.5rem 0.3rem; }
+  .steps .katex { font-size: 1.05em; }
+  .step-title { cursor: auto; }
+  .steps li.selected { background: var(--quatlab-bg); }
+}
 @container (max-width: 420px) {
   .layout { padding: 0.6rem; }
   input[type='number'] { width: 3.5rem; }

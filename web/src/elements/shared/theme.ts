@@ -55,6 +55,8 @@ export const themeCss = `
   }
 }
 :host([hidden]) { display: none; }
+/* What the hide attribute hides (set by the base element; wins over the element's own hidden = false). */
+[data-quatlab-hidden] { display: none !important; }
 *, *::before, *::after { box-sizing: border-box; }
 :focus-visible { outline: 2px solid var(--quatlab-focus); outline-offset: 2px; }
 /* A 3D view: its canvas (dragged to orbit), the text shown without WebGL, the legend. */
@@ -100,6 +102,47 @@ button {
 }
 .sr-only {
   position: absolute; width: 1px; height: 1px; overflow: hidden; clip-path: inset(50%); white-space: nowrap;
+}
+/*
+ * Printed (or saved as PDF): what is read stays, what is clicked goes. Dark text on white in
+ * either scheme; the 3D views keep the still the renderer draws on beforeprint, with their
+ * colours (and, in dark mode, their dark panel, which the lines are drawn for).
+ */
+@media print {
+  :host {
+    --quatlab-bg: #ffffff;
+    --quatlab-fg: #000000;
+    --quatlab-muted: #3d414c;
+    --quatlab-border: #b9bdc9;
+    --quatlab-panel: #ffffff;
+    --quatlab-accent: #1f3fb8;
+    --quatlab-error: #9c1f18;
+    --quatlab-error-bg: #ffffff;
+    --quatlab-focus: #1f3fb8;
+    color: var(--quatlab-fg);
+    background: var(--quatlab-bg);
+    font-size: 12pt;
+  }
+  button:not(.step-title), select, input[type='range'], input[type='checkbox'], input[type='radio'], .share, .hint, .share-text { display: none !important; }
+  canvas {
+    width: 100%;
+    max-width: 13cm;
+    margin: 0 auto;
+    cursor: auto;
+    border: 1px solid var(--quatlab-border);
+    background: #f5f6fa;
+    print-color-adjust: exact;
+    -webkit-print-color-adjust: exact;
+  }
+  .swatch { print-color-adjust: exact; -webkit-print-color-adjust: exact; }
+  figure, .legend, .steps li, .given, .part, .alert, .feedback { break-inside: avoid; }
+  /* A block that scrolls on screen would be cut on paper: let it show whole. */
+  .formula, .substituted, .result, .tex, .given { overflow: visible !important; }
+  /* A formula wider than its column wraps between its terms (KaTeX's bases), as inline math does. */
+  :host .katex-display > .katex, :host .katex-display > .katex > .katex-html { white-space: normal; }
+}
+@media print and (prefers-color-scheme: dark) {
+  canvas { background: #22252e; }
 }
 `;
 

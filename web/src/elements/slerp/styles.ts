@@ -32,6 +32,20 @@ ${bodyColorsCss('nlerp-color')}
 .u-label { font-family: 'KaTeX_Math', 'Times New Roman', serif; font-style: italic; font-size: 1.1rem; }
 input[type='range'] { flex: 1 1 10rem; min-width: 8rem; accent-color: var(--quatlab-accent); }
 .u-value { font-variant-numeric: tabular-nums; min-width: 3.2rem; color: var(--quatlab-fg); }
+@media print {
+  /* On paper: u and q₁·q₂ stay (as text), the switches go; the formula shows whole. */
+  .layout .options > label, .layout .options > fieldset { display: none; }
+  .formula .row, .formula .general { overflow: visible; break-inside: avoid; }
+  .options .dot-sign, .options .dot-sign[data-sign='negative'] { color: var(--quatlab-fg); }
+}
+@media print {
+  /* Stacked: the formula gets the page's width (side by side it would run off the paper). */
+  .layout {
+    grid-template-columns: minmax(0, 1fr);
+    grid-template-areas: 'controls' 'options' 'alert' 'note' 'view' 'plot' 'formula';
+    grid-template-rows: none;
+  }
+}
 .options label { display: inline-flex; align-items: center; gap: 0.3rem; }
 .dot-sign { color: var(--quatlab-muted); font-size: 0.9rem; font-variant-numeric: tabular-nums; }
 .dot-sign[data-sign='negative'] { color: var(--quatlab-nlerp-color); }
