@@ -4,7 +4,7 @@
 // keeps only what it shows.
 import { QuatError, init } from '../../index.js';
 import { tooLong } from './attributes.js';
-import { studentMessage } from './student-messages.js';
+import { studentComputeMessage, studentMessage } from './student-messages.js';
 import { FrameLoop } from './frame-loop.js';
 import { adoptMathStyles } from './tex.js';
 import { webglAvailable } from './renderer.js';
@@ -14,10 +14,12 @@ import { themeSheet } from './theme.js';
 
 /**
  * An error's message (a thrown non-Error as text). With the `text` that was read, a PARSE
- * error says in words what is wrong with it (no column numbers: student-messages.ts).
+ * error says in words what is wrong with it (no column numbers: student-messages.ts); a zero
+ * quaternion or axis, or a number too large, is said in plain words too.
  */
 export function messageOf(error: unknown, text?: string): string {
   if (text !== undefined && error instanceof QuatError && error.code === 'PARSE') return studentMessage(error, text);
+  if (error instanceof QuatError) return studentComputeMessage(error.code) ?? error.message;
   return error instanceof Error ? error.message : String(error);
 }
 

@@ -94,3 +94,20 @@ export function studentMessage(failure: ReadFailure, text: string): string {
   const say = failure.reason && MESSAGES[failure.reason];
   return say ? say(chars, Math.min(failure.position ?? chars.length, chars.length), failure) : 'This cannot be read here: check what you typed.';
 }
+
+/** The codes of computing errors (not reading ones) that an element says in its own words. */
+export type ComputeCode = 'ZERO_QUATERNION' | 'ZERO_AXIS' | 'NOT_FINITE';
+
+const COMPUTE_MESSAGES: Record<ComputeCode, string> = {
+  ZERO_QUATERNION: 'q = 0 is not a rotation: a rotation quaternion cannot be zero. Give one with at least one non-zero component.',
+  ZERO_AXIS: 'The axis (0, 0, 0) has no direction: give an axis with at least one non-zero component.',
+  NOT_FINITE: 'A number here is too large to compute with (or is not a number): use smaller numbers.',
+};
+
+/**
+ * What a computing error means for a student, in plain words (the core's message says the
+ * same precisely, for developers): undefined for a code that has no student wording.
+ */
+export function studentComputeMessage(code: string): string | undefined {
+  return Object.hasOwn(COMPUTE_MESSAGES, code) ? COMPUTE_MESSAGES[code as ComputeCode] : undefined;
+}
