@@ -196,7 +196,7 @@ describe('<quatlab-rotation>', () => {
     // The convention is said where the subscripts are: beside the inputs, and in their legends.
     const form = shadow(el).querySelector<HTMLElement>('form')!;
     const legends = () => [...form.querySelectorAll('fieldset')].filter((f) => !f.hidden).map((f) => f.querySelector('legend')!.innerText);
-    expect(form.innerText).toContain('q = q₁ q₂: q₂ is applied first, then q₁ (r = q₁ (q₂ v q₂⁻¹) q₁⁻¹).');
+    expect(form.innerText).toContain('q = q₁ q₂: q₂ is applied first, then q₁ (r = q₁ (q₂ p q₂⁻¹) q₁⁻¹).');
     expect(legends()).toEqual(expect.arrayContaining(['Axis n₁ of q₁ (applied second)', 'Angle θ₁ of q₁', 'Axis n₂ of q₂ (applied first)', 'Angle θ₂ of q₂']));
     expect(ids.slice(0, 2)).toEqual(['compose-factors', 'compose']);
     expect(steps(el)[0].querySelector('.note')!.textContent).toMatch(/^q = q₁ q₂: q₂ is applied first, then q₁\./);

@@ -52,3 +52,88 @@ describe('zero inputs are said in plain words', () => {
     expectPlain(alertText(el), 'zero axis');
   });
 });
+
+const steps = (el: Element) => el.shadowRoot!.querySelector('.steps')!.textContent ?? '';
+const view = (el: Element) => $(el, 'canvas').getAttribute('aria-label') ?? '';
+
+describe('one notation, plain words, short angles', () => {
+  it('rotation: the legend, the steps and the view say q p q⁻¹ with p = (0, v); the squared norm needs no source', async () => {
+    const el = await rotation({ axis: '0 0 1', angle: '90deg' });
+    const legend = $(el, '.legend').textContent!;
+    expect(legend).toContain('r = q p q⁻¹');
+    expect(legend).toContain('p = (0, v)');
+    expect(legend).not.toMatch(/q v q/);
+    expect($(el, '.derivation').getAttribute('aria-label')).toBe('derivation of r = q p q⁻¹');
+    const text = steps(el);
+    expect(text).toContain('q q* is the squared norm ‖q‖², not the norm; some texts call it the magnitude.');
+    expect(text).not.toMatch(/source|JPL|raw formula/i);
+    el.setAttribute('mode', 'compose');
+    expect($(el, '.legend').textContent).toContain('r = q p q⁻¹, q = q₁ q₂');
+    expect($(el, '.legend').textContent).not.toMatch(/q₂ v q₂⁻¹/);
+  });
+
+  it('rotation at 243°: the view says the angle given and the same turn the short way', async () => {
+    const el = await rotation({ axis: '0 0 1', angle: '243deg', vector: '1 0 0' });
+    expect(view(el)).toContain('turned 243° about (0, 0, 1), the same as 117° about (0, 0, −1) to r =');
+    // The description is updated at most every so often: wait for it.
+    el.setAttribute('angle', '90deg');
+    await expect.poll(() => view(el)).toContain('turned 90° about (0, 0, 1) to r =');
+    expect(view(el)).not.toContain('the same as');
+    el.setAttribute('angle', '-90deg');
+    await expect.poll(() => view(el)).toContain('turned −90° about (0, 0, 1), the same as 90° about (0, 0, −1)');
+  });
+
+  it('angles are shown to at most one decimal in the steps, the angle field and the view', async () => {
+    // 161.70170…°: four decimals were "161.7017°".
+    const el = await rotation({ axis: '1 2 3', angle: '2.8222rad', vector: '1 0 0' });
+    const halfStep = el.shadowRoot!.querySelector('[data-step="half-angle"] .substituted')!.textContent!;
+    expect(halfStep).toContain('161.7');
+    expect(halfStep).not.toContain('161.70');
+    expect($<HTMLOutputElement>(el, 'output[name="angle-other"]').value).toBe('= 161.7°');
+    expect(view(el)).toMatch(/turned 161\.7° about/);
+    expect(view(el)).not.toMatch(/\d\.\d\d°/);
+  });
+
+  it('slerp: the long way is said without "the raw formula"; ω and 2ω to one decimal', async () => {
+    const el = await slerpWidget({ from: '1 0 0 0', to: '-0.5 0 0 -0.8660254037844386', path: 'long', u: '0.5' });
+    const formula = $(el, '.formula').textContent!;
+    expect(formula).toContain('negative: without negating q₂ the formula turns the long way round.');
+    expect(formula).not.toMatch(/raw|source/i);
+    expect(formula).toContain('2ω = 240° in all');
+    // The long way is 240° about −z (the short way, to −q₂, is 120° about z): half way 120° about −z.
+    expect(view(el)).toContain('turned 120° about (0, 0, −1) from q₁');
+    el.setAttribute('u', '0.9');
+    await expect.poll(() => view(el)).toContain('turned 216° about (0, 0, −1), the same as 144° about (0, 0, 1) from q₁');
+  });
+
+  it('slerp: while playing, the u readout and the formula show the same u at every moment', async () => {
+    const el = await slerpWidget({ duration: '1.5s' });
+    const seen = new Set<string>();
+    el.play();
+    await new Promise<void>((resolve) => {
+      const check = () => {
+        const readout = $(el, '.u-value').textContent!;
+        const formula = el.shadowRoot!.querySelector('.formula [data-term="result"] annotation')!.textContent!;
+        const u = /q\(([\d.]+)\)/.exec(formula)![1];
+        expect(u, `formula q(${u}) with the readout ${readout}`).toBe(readout);
+        seen.add(readout);
+        if (el.playing) requestAnimationFrame(check);
+        else resolve();
+      };
+      requestAnimationFrame(check);
+    });
+    expect(seen.size, 'several moments were seen').toBeGreaterThan(4);
+    expect($(el, '.u-value').textContent).toBe('1.00');
+    // Off the 0.01 grid both show the same four decimals.
+    el.u = 0.4917;
+    expect($(el, '.u-value').textContent).toBe('0.4917');
+    expect(el.shadowRoot!.querySelector('.formula [data-term="result"] annotation')!.textContent).toContain('q(0.4917)');
+  });
+
+  it('hypersphere: θ to at most one decimal in the double-cover readout', async () => {
+    const el = await mount<HTMLElement & { angle: number }>('quatlab-hypersphere', { mode: 'double-cover', angle: '400.123456deg' }, (e) => (e as unknown as { points: unknown }).points);
+    const readout = $(el, '.readout').textContent!;
+    expect(readout).toContain('θ = 400.1°');
+    expect(readout).toContain('θ − 360° = 40.1°');
+  });
+});

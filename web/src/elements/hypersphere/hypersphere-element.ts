@@ -7,6 +7,7 @@ import { messageOf } from '../shared/quatlab-element.js';
 import { Stage, readPalette, textSprite } from '../shared/scene.js';
 import { shareControls } from '../shared/share.js';
 import { Numbers } from '../shared/tex.js';
+import { degreesText } from '../shared/angles.js';
 import { parseOrientation } from '../shared/orientation.js';
 import { Curve, type Side, projectMoved } from './curves.js';
 import { hypersphereCss } from './styles.js';
@@ -644,9 +645,9 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
         text = `u = ${this.#u.toFixed(2)} · m = ${quat}: p ↦ ${this.#mode === 'left' ? 'm p' : 'p m'} takes 1 to m, ${where}`;
         break;
       case 'double-cover': {
-        const past = degrees > 360 + 1e-9 ? ` · the same orientation as θ − 360° = ${n.num(degrees - 360)}°, with −q` : '';
+        const past = degrees > 360 + 1e-9 ? ` · the same orientation as θ − 360° = ${degreesText(degrees - 360)}°, with −q` : '';
         const at = infinite ? ', at infinity: the body is back where it started, but q is not 1' : `, ${where}`;
-        text = `θ = ${n.num(degrees)}° · q = ${infinite ? '−1' : quat}${at}${past}`;
+        text = `θ = ${degreesText(degrees)}° · q = ${infinite ? '−1' : quat}${at}${past}`;
         break;
       }
     }

@@ -11,6 +11,7 @@ import {
   type Vec3,
 } from '../../index.js';
 import { toRadians } from '../../core/quaternion.js';
+import { type Given, degreesText, turnWords } from '../shared/angles.js';
 import { QuatlabElement, messageOf } from '../shared/quatlab-element.js';
 import { Arrow, Axes, Path, describeView, prefersReducedMotion, readPalette } from '../shared/scene.js';
 import { shareControls } from '../shared/share.js';
@@ -23,6 +24,7 @@ import { rotationCss } from './styles.js';
 type V3 = [number, number, number];
 
 type AngleUnit = 'deg' | 'rad';
+
 
 /** Detail of the `quatlab-change` event. */
 export interface RotationChangeDetail {
@@ -64,7 +66,7 @@ const STEP_TARGETS: Record<RotationStepId | ComposeStepId, readonly ViewKey[]> =
 const TEMPLATE = `
 <div class="layout" part="layout">
   <form class="inputs" part="inputs" novalidate>
-    <p class="convention" data-mode="compose" hidden>q = q₁ q₂: q₂ is applied first, then q₁ (r = q₁ (q₂ v q₂⁻¹) q₁⁻¹).</p>
+    <p class="convention" data-mode="compose" hidden>q = q₁ q₂: q₂ is applied first, then q₁ (r = q₁ (q₂ p q₂⁻¹) q₁⁻¹).</p>
     <fieldset class="kind">
       <legend>Rotation given as</legend>
       <label><input type="radio" name="kind" value="axis-angle" checked /> axis and angle</label>
@@ -119,12 +121,12 @@ const TEMPLATE = `
     <p class="no-webgl" hidden>The 3D view needs WebGL, which this browser does not offer. The derivation below is complete without it.</p>
     <figcaption>
       <ul class="legend" part="legend">
-        <li data-key="v"><span class="swatch v"></span><span class="math">v</span></li>
-        <li data-key="r"><span class="swatch r"></span><span class="math">r = q v q⁻¹</span></li>
+        <li data-key="v"><span class="swatch v"></span><span class="math">v</span>, as <span class="math">p = (0, v)</span></li>
+        <li data-key="r"><span class="swatch r"></span><span class="math">r = q p q⁻¹</span> (as a vector)</li>
         <li data-key="axis"><span class="swatch axis"></span>axis <span class="math">n</span></li>
         <li data-key="arc"><span class="swatch arc"></span>sweep</li>
-        <li data-key="scaled" hidden><span class="swatch scaled"></span><span class="math">q v q*</span></li>
-        <li data-key="mid" hidden><span class="swatch mid"></span><span class="math">q₂ v q₂⁻¹</span> (after q₂)</li>
+        <li data-key="scaled" hidden><span class="swatch scaled"></span><span class="math">q p q*</span></li>
+        <li data-key="mid" hidden><span class="swatch mid"></span><span class="math">q₂ p q₂⁻¹</span> (after q₂)</li>
         <li data-key="axis2" hidden><span class="swatch axis2"></span>axis <span class="math">n₂</span></li>
         <li data-key="parallel" hidden><span class="swatch scaled"></span><span class="math">v∥</span> (not turned)</li>
         <li data-key="perpendicular" hidden><span class="swatch mid"></span><span class="math">v⊥</span>, turned <span class="math">θ/2</span> by q</li>
@@ -190,10 +192,10 @@ const TEMPLATE = `
  * @cssproperty --quatlab-y-color - the y axis.
  * @cssproperty --quatlab-z-color - the z axis.
  * @cssproperty --quatlab-v-color - the vector v.
- * @cssproperty --quatlab-r-color - the result r = q v q⁻¹.
+ * @cssproperty --quatlab-r-color - the result r = q p q⁻¹ (p = (0, v)), drawn as a vector.
  * @cssproperty --quatlab-axis-color - the rotation axis n.
  * @cssproperty --quatlab-arc-color - the arc that v sweeps.
- * @cssproperty --quatlab-scaled-color - q v q* (compare mode).
+ * @cssproperty --quatlab-scaled-color - q p q* (compare mode).
  * @cssproperty --quatlab-mid-color - the intermediate vector and the axis of q₂ (compose mode).
  * @cssproperty --quatlab-radius - corner radius of the widget.
  * @cssproperty --quatlab-font - font family.
@@ -544,7 +546,7 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
     legend('scaled').hidden = !compare;
     legend('mid').hidden = legend('axis2').hidden = !composition;
     legend('parallel').hidden = legend('perpendicular').hidden = legend('secondHalf').hidden = !this.#halfAngle;
-    legend('r').querySelector('.math')!.textContent = composition ? 'r = q v q⁻¹, q = q₁ q₂' : 'r = q v q⁻¹';
+    legend('r').querySelector('.math')!.textContent = composition ? 'r = q p q⁻¹, q = q₁ q₂' : 'r = q p q⁻¹';
     legend('axis').lastElementChild!.textContent = composition ? 'n₁' : 'n';
     this.$('.layout').setAttribute('data-layout', this.getAttribute('layout') ?? 'auto');
     this.#showSelection();
@@ -597,7 +599,7 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
     const { radians, unit } = this.#angle;
     const n = (x: number) => String(Number(x.toFixed(4)));
     // Both units, always: the trigonometry takes radians, people think in degrees.
-    out.value = unit === 'deg' ? `= ${n(radians)} rad` : `= ${n(toDegrees(radians))}°`;
+    out.value = unit === 'deg' ? `= ${n(radians)} rad` : `= ${degreesText(toDegrees(radians))}°`;
   }
 
   /** Points the 3D objects at the new values; animates r from v along the sweep. */
@@ -610,8 +612,13 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
     objects.r.setColor(palette.r);
     // The turn from v to r as legs about fixed axes: one for q, or q₂ then q₁ when composing.
     const c = this.#composition;
-    const turn = (q: Quaternion, from: V3) => ({ ...q.toAxisAngle(), from });
-    const legs = c ? [turn(c.q2, d.vector), turn(c.q1, c.middle)] : [turn(Quaternion.fromWXYZ(d.q.w, d.q.x, d.q.y, d.q.z), d.vector)];
+    // Each leg also keeps the angle and axis it was given as (toAxisAngle gives the shortest form).
+    const turn = (q: Quaternion, from: V3, given?: Given) => ({ ...q.toAxisAngle(), from, given });
+    const axisStep = d.steps.find((s) => s.id === 'axis');
+    const main: Given | undefined = this.#q ? undefined : { angle: this.#angle.radians, axis: c ? this.#axis : axisStep?.id === 'axis' ? axisStep.unit : this.#axis };
+    const legs = c
+      ? [turn(c.q2, d.vector, { angle: this.#angle2, axis: this.#axis2 }), turn(c.q1, c.middle, main)]
+      : [turn(Quaternion.fromWXYZ(d.q.w, d.q.x, d.q.y, d.q.z), d.vector, main)];
     const line = (a: readonly number[]): V3[] => [[-1.6 * a[0], -1.6 * a[1], -1.6 * a[2]], [1.6 * a[0], 1.6 * a[1], 1.6 * a[2]]];
     objects.axis.set(line(legs[legs.length - 1].axis));
     objects.axis2.set(line(legs[0].axis));
@@ -630,8 +637,8 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
     const matrix = d.steps.find((s) => s.id === 'matrix-check');
     if (matrix?.id === 'matrix-check') objects.columns.set(matrix.matrix);
     // What the view shows, in words, for screen readers (the canvas is an image to them).
-    const n = (v: readonly number[]) => `(${v.map((c) => String(Number(c.toFixed(3)) + 0)).join(', ')})`;
-    const turns = legs.map((l) => `${Number(toDegrees(l.angle).toFixed(1))}° about ${n(l.axis)}`).join(', then ');
+    const n = (v: readonly number[]) => `(${v.map((c) => String(Number(c.toFixed(3)) + 0).replace('-', '−')).join(', ')})`;
+    const turns = legs.map((l) => turnWords(l, l.given, n)).join(', then ');
     describeView(this.#canvas, `3D view: v = ${n(d.vector)} turned ${turns} to r = ${n(d.result)}. Arrow keys turn the view.`);
     const scaled = d.steps.find((s) => s.id === 'qpq-conjugate');
     objects.scaled.set(scaled && scaled.id === 'qpq-conjugate' ? scaled.vector : [0, 0, 0]);

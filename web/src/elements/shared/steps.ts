@@ -2,6 +2,7 @@
 // the formula with the numbers put in, and the result; and the one <li> builder of every
 // step list (the rotation element's derivation, the exercise's worked solutions).
 import { type HamiltonTerms, type RotationDerivation, type RotationStep, type RotationStepId, toDegrees } from '../../index.js';
+import { degreesText } from './angles.js';
 import { halfAngleContent } from './half-angle-steps.js';
 import { MATRIX_COLUMNS } from './matrix-columns.js';
 import { type Numbers, tex, unitUpToRounding } from './tex.js';
@@ -81,7 +82,7 @@ export function stepContent(step: RotationStep, d: RotationDerivation, n: Number
         id: step.id,
         title: 'Half the angle',
         formula: `\\tfrac{\\theta}{2},\\quad \\cos\\tfrac{\\theta}{2},\\quad \\sin\\tfrac{\\theta}{2}`,
-        substituted: `\\tfrac{\\theta}{2} = \\tfrac{${n.num(toDegrees(step.angle))}^\\circ}{2} = ${n.num(step.half)}\\ \\text{rad}`,
+        substituted: `\\tfrac{\\theta}{2} = \\tfrac{${degreesText(toDegrees(step.angle), '-')}^\\circ}{2} = ${n.num(step.half)}\\ \\text{rad}`,
         result: `\\cos\\tfrac{\\theta}{2} = ${n.num(step.cos)},\\quad \\sin\\tfrac{\\theta}{2} = ${n.num(step.sin)}`,
         note:
           'q appears twice in q p q⁻¹: q and q⁻¹ each turn the part of v perpendicular to n by θ/2, θ in all. ' +
@@ -128,7 +129,7 @@ export function stepContent(step: RotationStep, d: RotationDerivation, n: Number
         formula: `\\lVert q \\rVert^2 = q\\,q^* = s^2 + x^2 + y^2 + z^2`,
         substituted: `\\lVert q \\rVert^2 = ${step.squares.map((s) => n.num(s)).join(' + ')}`,
         result: `\\lVert q \\rVert^2 = ${n.num(step.normSquared)},\\quad \\lVert q \\rVert = ${n.num(step.norm)}`,
-        note: 'q q* is the squared norm ‖q‖², not the norm (the source document calls it the magnitude).',
+        note: 'q q* is the squared norm ‖q‖², not the norm; some texts call it the magnitude.',
       };
     case 'inverse':
       return {

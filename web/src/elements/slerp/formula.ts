@@ -1,10 +1,9 @@
-// The live formula panel of <quatlab-slerp>: the source's slerp formula with the values of
+// The live formula panel of <quatlab-slerp>: the slerp formula with the values of
 // one evaluation, all read from the core's trace. Only TeX built here from numbers and
 // fixed text is rendered (never attribute text).
-import type { SlerpTrace } from '../../index.js';
+import { type SlerpTrace, toDegrees } from '../../index.js';
+import { degreesText } from '../shared/angles.js';
 import { type Numbers, tex } from '../shared/tex.js';
-
-const DEG = 180 / Math.PI;
 
 /** The panel's HTML for a trace. Rows carry `data-term` (q1, q2, dot, negated, omega, sin, weights, result, note). */
 export function formulaHtml(t: SlerpTrace, n: Numbers): string {
@@ -29,7 +28,7 @@ export function formulaHtml(t: SlerpTrace, n: Numbers): string {
       ? 'not negative: q₂ is already the nearer of q₂ and −q₂.'
       : t.shortest
         ? 'negative: −q₂ is the same rotation as q₂ and nearer to q₁, so the short way uses −q₂.'
-        : 'negative, and the raw formula keeps q₂: it turns the long way round.';
+        : 'negative: without negating q₂ the formula turns the long way round.';
   // A dot that rounds to ±1 without being ±1 gets the digits that tell it from ±1 (q₂ = −q₁ is another case).
   const gap = 1 - Math.abs(t.dot);
   const dot = gap > 0 && n.num(Math.abs(t.dot)) === '1' ? t.dot.toFixed(Math.ceil(-Math.log10(gap)) + 1) : num(t.dot);
@@ -37,11 +36,11 @@ export function formulaHtml(t: SlerpTrace, n: Numbers): string {
   if (t.negated) row('negated', `q_2 \\to -q_2 = ${n.quat(t.toUsed)}`);
   row(
     'omega',
-    `\\omega = \\arccos(q_1\\cdot ${q2}) = ${num(t.omega)}\\ \\text{rad} = ${n.num(t.omega * DEG)}^\\circ`,
-    `the body turns by 2ω = ${n.num(2 * t.omega * DEG)}° in all.`,
+    `\\omega = \\arccos(q_1\\cdot ${q2}) = ${num(t.omega)}\\ \\text{rad} = ${degreesText(toDegrees(t.omega), '-')}^\\circ`,
+    `the body turns by 2ω = ${degreesText(toDegrees(2 * t.omega))}° in all.`,
   );
   row('sin', `\\sin\\omega = ${num(t.sinOmega)}`);
-  const u = n.num(t.u);
+  const u = uText(t.u);
   if (t.method === 'slerp') {
     row(
       'weights',
@@ -77,4 +76,13 @@ export function formulaHtml(t: SlerpTrace, n: Numbers): string {
     );
   }
   return rows.join('');
+}
+
+/**
+ * u as the widget shows it, in the formula and the readout alike: two decimals on the
+ * slider's 0.01 grid ("0.50"), up to four off it ("0.4917"), trailing zeros dropped there.
+ */
+export function uText(u: number): string {
+  const s = u.toFixed(4);
+  return s.endsWith('00') ? s.slice(0, -2) : s.replace(/0+$/, '');
 }

@@ -6,7 +6,8 @@ import { messageOf } from '../shared/quatlab-element.js';
 import { Axes, Path, describeView, prefersReducedMotion, readPalette, textSprite } from '../shared/scene.js';
 import { shareControls } from '../shared/share.js';
 import { Numbers, unitUpToRounding } from '../shared/tex.js';
-import { formulaHtml } from './formula.js';
+import { formulaHtml, uText } from './formula.js';
+import { turnWords } from '../shared/angles.js';
 import { parseOrientation } from '../shared/orientation.js';
 import { AnglePlot, type Samples } from './plot.js';
 import { slerpCss } from './styles.js';
@@ -111,7 +112,7 @@ const TEMPLATE = `
  * @attr autoplay - (boolean) play on load, unless the user prefers reduced motion.
  * @attr loop - (boolean) play back and forth until paused.
  * @attr duration - time for u to go from 0 to 1 at 1× speed: `"4s"` (default), `"2500ms"`, or seconds.
- * @attr path - `"shortest"` (default: q₂ is negated when q₁·q₂ < 0) or `"long"` (the source's raw formula).
+ * @attr path - `"shortest"` (default: q₂ is negated when q₁·q₂ < 0) or `"long"` (q₂ as given: when q₁·q₂ < 0 the body turns the long way round).
  * @attr compare - `"nlerp"` (or present and empty) also shows nlerp and the angle-against-u plot.
  *
  * @prop u - the interpolation parameter (setting it moves the body; no event).
@@ -578,6 +579,10 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
         throw error;
       }
     };
+    // The fixed axis n of the turn q(u) q₁⁻¹ (at u = ½ it is at most a half turn, so defined
+    // even on the long way round); none when q₁ and q₂ are the same rotation.
+    const half = slerp(from, to, 0.5, options).mul(q1.conjugate()).toAxisAngle();
+    this.#pathAxis = half.angle > 1e-9 ? half.axis : undefined;
     let nlerpGap = false;
     if (this.#compare) {
       const slerpAngles: Samples = Array.from({ length: PLOT_SAMPLES }, (_, i) => turned(slerp(from, to, at(i, PLOT_SAMPLES), options)));
@@ -610,9 +615,6 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
         d.visible = q !== null;
         if (q) d.position.fromArray(q.rotate(tip));
       });
-      // The fixed axis n of the turn q(u) q₁⁻¹ (at u = ½ it is at most a half turn, so defined
-      // even on the long way round); none when q₁ and q₂ are the same rotation.
-      const half = slerp(from, to, 0.5, options).mul(q1.conjugate()).toAxisAngle();
       scene.axis.object.visible = half.angle > 1e-9;
       const n = half.axis.map((c) => 1.6 * c) as [number, number, number];
       scene.axis.set([[-n[0], -n[1], -n[2]], n]);
@@ -644,34 +646,45 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
       this.stage?.render();
     }
     this.slider.valueAsNumber = u;
-    const shown = Math.round(u * 100);
-    if (shown !== this.#uShown) {
-      this.#uShown = shown;
-      this.sliderValue.value = u.toFixed(2);
-    }
     if (this.#compare) this.#plot.setU(u);
     this.#formulaStale = true;
     const now = performance.now();
-    if (formulaNow || now - this.#formulaAt >= FORMULA_MS) this.#renderFormula();
+    // While playing, the formula and the u readout are one snapshot, at most every FORMULA_MS,
+    // at u on the slider's 0.01 grid: both show the same u, and the formula's values are at it.
+    if (formulaNow) this.#renderFormula(u);
+    else if (now - this.#formulaAt >= FORMULA_MS) this.#renderFormula(Math.round(u * 100) / 100);
   }
 
-  #uShown = -1;
-
-  /** The KaTeX panel from the core's trace (allocates: at most every FORMULA_MS while playing). */
-  #renderFormula(): void {
+  /**
+   * The KaTeX panel from the core's trace at `u` (the current u, or while playing the current
+   * u on the 0.01 grid), with the u readout and the view's description at the same u
+   * (allocates: at most every FORMULA_MS while playing).
+   */
+  #renderFormula(u = this.#u): void {
     this.#formulaStale = false;
     this.#formulaAt = performance.now();
+    let trace: SlerpTrace;
     try {
-      this.#trace = traceSlerp(this.#from, this.#to, this.#u, this.#path);
+      trace = this.#trace = traceSlerp(this.#from, this.#to, u, this.#path);
     } catch (error) {
       this.setError('compute', messageOf(error));
       return;
     }
-    this.#formula.innerHTML = formulaHtml(this.#trace, new Numbers(4, 'hamilton'));
-    const { angle, axis } = this.current.mul(this.#from.inverse()).toAxisAngle();
-    const turned = angle > 1e-9 ? `${Number(toDegrees(angle).toFixed(1))}° about (${axis.map((c) => Number(c.toFixed(3)) + 0).join(', ')})` : '0°';
-    describeView(this.canvas, `3D view: the body at slerp(q₁, q₂, u) for u = ${this.#u.toFixed(2)}, turned ${turned} from q₁; ghosts at q₁ and q₂, and the path of its x axis tip. Arrow keys turn the view, Space plays.`);
+    this.#formula.innerHTML = formulaHtml(trace, new Numbers(4, 'hamilton'));
+    const shownU = uText(trace.u);
+    if (this.sliderValue.value !== shownU) this.sliderValue.value = shownU;
+    // The turn from q₁ as slerp travels it (2ω in all, about the path's axis n) and, past a
+    // half turn, the same turn the short way (the core's toAxisAngle).
+    const q = Quaternion.fromWXYZ(trace.result.w, trace.result.x, trace.result.y, trace.result.z);
+    const q1 = Quaternion.fromWXYZ(trace.fromUnit.w, trace.fromUnit.x, trace.fromUnit.y, trace.fromUnit.z);
+    const vector = (v: readonly number[]) => `(${v.map((c) => String(Number(c.toFixed(3)) + 0).replace('-', '−')).join(', ')})`;
+    const travelled = this.#pathAxis ? { angle: 2 * trace.omega * trace.u, axis: this.#pathAxis } : undefined;
+    const turned = turnWords(q.mul(q1.conjugate()).toAxisAngle(), travelled, vector);
+    describeView(this.canvas, `3D view: the body at slerp(q₁, q₂, u) for u = ${shownU}, turned ${turned} from q₁; ghosts at q₁ and q₂, and the path of its x axis tip. Arrow keys turn the view, Space plays.`);
   }
+
+  /** The fixed axis n of the turns q(u) q₁⁻¹ (the core's, at u = ½); none when q₁ and q₂ are the same rotation. */
+  #pathAxis: [number, number, number] | undefined;
 
   /** One animation frame: advance u (back and forth when looping) and show it. */
   protected override tick(ms: number): void {
