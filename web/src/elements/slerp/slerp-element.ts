@@ -9,7 +9,7 @@ import { Numbers, unitUpToRounding } from '../shared/tex.js';
 import { formulaHtml, uText } from './formula.js';
 import { turnWords } from '../shared/angles.js';
 import { parseOrientation } from '../shared/orientation.js';
-import { AnglePlot, type Samples } from './plot.js';
+import { AnglePlot, type Samples, differenceWords, differences, extremes } from './plot.js';
 import { slerpCss } from './styles.js';
 
 /** Detail of the `quatlab-change` event. */
@@ -33,7 +33,7 @@ const DEFAULT_TO = 'axis 0 0 1 angle 90deg';
 const DEFAULT_DURATION_MS = 4000;
 const PATH_SAMPLES = 96;
 const DOTS = 11; // u = 0, 0.1, …, 1: equal steps of u, equal steps of angle for slerp only
-const PLOT_SAMPLES = 41;
+const PLOT_SAMPLES = 81;
 const FORMULA_MS = 100; // the KaTeX panel is redrawn at most this often while playing
 const KEY_TURN = THREE.MathUtils.degToRad(5);
 // The embed iframe's height: the widget stacked at 400–700 px wide (measured), with and
@@ -88,8 +88,9 @@ const TEMPLATE = `
     </figcaption>
   </figure>
   <figure class="plot" part="plot" hidden>
-    <figcaption>Angle turned from q₁ against u: slerp (solid) is a straight line, constant angular speed;
-      nlerp (dashed) is not.</figcaption>
+    <figcaption>Above: the angle turned from q₁ against u. Slerp (solid) is a straight line, constant angular speed;
+      nlerp (dashed) is not, though it stays close. Below: nlerp − slerp, on its own scale, so that the difference shows.</figcaption>
+    <p class="plot-difference" part="plot-difference"></p>
     <p class="plot-note"></p>
   </figure>
   <section class="formula" part="formula" aria-label="the slerp formula with the current values"></section>
@@ -140,7 +141,8 @@ const TEMPLATE = `
  * @csspart view - the figure holding the 3D view and its legend.
  * @csspart canvas - the 3D view.
  * @csspart legend - the colour key of the 3D view.
- * @csspart plot - the angle-against-u plot of compare mode.
+ * @csspart plot - the plot of compare mode: the angle turned against u, and nlerp − slerp below it.
+ * @csspart plot-difference - the difference nlerp − slerp in words (how far behind and ahead, and where).
  * @csspart formula - the slerp formula with the current values.
  * @csspart share - the "Copy link" / "Copy embed code" buttons (at the end of the options row): the
  *   link opens embed.html with the current state (ends, u, path, compare, duration, loop, autoplay).
@@ -569,8 +571,6 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
     // Samples of u for the plot and the path, through the core.
     const at = (i: number, n: number) => (i === n - 1 ? 1 : i / (n - 1));
     const q1 = Quaternion.fromWXYZ(trace.fromUnit.w, trace.fromUnit.x, trace.fromUnit.y, trace.fromUnit.z);
-    // The body's angle turned from q₁, in [0, 2π]: twice the 4D angle 2·atan2(‖q − q₁‖, ‖q + q₁‖).
-    const turned = (q: Quaternion) => 4 * Math.atan2(q.sub(q1).norm(), q.add(q1).norm());
     const nlerpAt = (u: number): Quaternion | null => {
       try {
         return nlerp(from, to, u, options);
@@ -585,13 +585,17 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
     this.#pathAxis = half.angle > 1e-9 ? half.axis : undefined;
     let nlerpGap = false;
     if (this.#compare) {
-      const slerpAngles: Samples = Array.from({ length: PLOT_SAMPLES }, (_, i) => turned(slerp(from, to, at(i, PLOT_SAMPLES), options)));
-      const nlerpAngles: Samples = Array.from({ length: PLOT_SAMPLES }, (_, i) => {
-        const q = nlerpAt(at(i, PLOT_SAMPLES));
-        nlerpGap ||= q === null;
-        return q && turned(q);
-      });
+      const slerpAngles = travelled(Array.from({ length: PLOT_SAMPLES }, (_, i) => slerp(from, to, at(i, PLOT_SAMPLES), options)), q1);
+      const nlerpAngles = travelled(
+        Array.from({ length: PLOT_SAMPLES }, (_, i) => {
+          const q = nlerpAt(at(i, PLOT_SAMPLES));
+          nlerpGap ||= q === null;
+          return q;
+        }),
+        q1,
+      );
       this.#plot.set(slerpAngles, nlerpAngles);
+      this.$('.plot-difference').textContent = differenceWords(extremes(differences(slerpAngles, nlerpAngles)));
     }
     nlerpGap ||= this.#compare && nlerpAt(0.5) === null;
     (this.#plotFigure.querySelector('.plot-note') as HTMLElement).textContent = nlerpGap
@@ -703,6 +707,34 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
     this.#u = Math.min(1, Math.max(0, u));
     this.#show(!this.frames.wanted);
   }
+}
+
+/**
+ * The angle the body has turned from q₁ (degrees, 0 to 720° … in practice 0 to 360°) at each
+ * orientation of a path that leaves q₁ in one direction: the core's angleTo, which is at most
+ * 180°, unfolded past the half turn (past it, the turn is 360° − angleTo, and of the two the
+ * one nearer the path's trend is taken). `null` stays `null` (a gap in the path).
+ */
+function travelled(path: readonly (Quaternion | null)[], q1: Quaternion): Samples {
+  const out: (number | null)[] = [];
+  let last: number | undefined;
+  let step = 0;
+  for (const q of path) {
+    if (!q) {
+      out.push(null);
+      continue;
+    }
+    const a = toDegrees(q1.angleTo(q));
+    let t = a;
+    if (last !== undefined) {
+      const expected = last + step;
+      t = Math.abs(360 - a - expected) < Math.abs(a - expected) ? 360 - a : a;
+      step = t - last;
+    }
+    last = t;
+    out.push(t);
+  }
+  return out;
 }
 
 /** Reads a duration: `"4s"`, `"2500ms"` or a number of seconds; 0.1 s to 10 min. Linear time. */

@@ -53,11 +53,16 @@ fieldset.drag legend { float: left; padding: 0 0.4rem 0 0; color: var(--quatlab-
 .plot .grid { fill: none; stroke: var(--quatlab-border); stroke-width: 1; }
 .plot .slerp { fill: none; stroke: var(--quatlab-arc-color); stroke-width: 2.5; }
 .plot .nlerp { fill: none; stroke: var(--quatlab-nlerp-color); stroke-width: 2; stroke-dasharray: 5 3; }
+.plot .zero { fill: none; stroke: var(--quatlab-arc-color); stroke-width: 2; }
+.plot .difference { fill: none; stroke: var(--quatlab-nlerp-color); stroke-width: 2; }
+.plot .difference-fill { fill: var(--quatlab-nlerp-color); fill-opacity: 0.15; stroke: none; }
+.plot .axis-title { fill: var(--quatlab-muted); font: 10px var(--quatlab-font); }
 .plot .marker { stroke: var(--quatlab-fg); stroke-width: 1; stroke-dasharray: 2 2; }
 .plot text { fill: var(--quatlab-muted); font: 11px var(--quatlab-font); }
 .plot .label { font-style: italic; font-size: 12px; }
 .plot figcaption { margin-top: 0.3rem; }
-.plot-note { margin: 0.3rem 0 0; color: var(--quatlab-fg); }
+.plot-note, .plot-difference { margin: 0.3rem 0 0; color: var(--quatlab-fg); }
+.plot-difference:empty { display: none; }
 .formula { display: grid; gap: 0.15rem; align-content: start; }
 .formula .row { margin: 0; overflow-x: auto; overflow-y: hidden; padding: 0.15rem 0; }
 .formula .general { overflow-x: auto; overflow-y: hidden; color: var(--quatlab-muted); }

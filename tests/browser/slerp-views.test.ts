@@ -1,0 +1,53 @@
+// <quatlab-slerp>'s compare plot and 3D labels: the difference nlerp − slerp is drawn on its
+// own scale and said in words (the core's angles), and the labels q₁, q₂ do not collide.
+import { describe, expect, it } from 'vitest';
+import { Quaternion, nlerp, slerp, toDegrees } from '../../web/src/index.js';
+import '../../web/src/elements.js';
+import { elementTests, mount } from './page.js';
+import type { QuatlabSlerp } from '../../web/src/elements.js';
+
+elementTests();
+
+const widget = (attributes: Record<string, string> = {}) => mount<QuatlabSlerp>('quatlab-slerp', attributes, (el) => el.trace);
+const $ = <T extends Element = HTMLElement>(el: Element, selector: string) => el.shadowRoot!.querySelector(selector) as T;
+
+/** nlerp − slerp in degrees over u = 0, 1/80, …, 1, through the core (short way: both under 180°). */
+function coreDifferences(from: Quaternion, to: Quaternion): { u: number; d: number }[] {
+  return Array.from({ length: 81 }, (_, i) => {
+    const u = i / 80;
+    return { u, d: toDegrees(from.angleTo(nlerp(from, to, u))) - toDegrees(from.angleTo(slerp(from, to, u))) };
+  });
+}
+
+describe('<quatlab-slerp> compare: the difference shows', () => {
+  for (const [to, name] of [['axis 0 0 1 angle 90deg', 'a quarter turn'], ['axis 1 1 0 angle 150deg', '150°'], ['axis 0 1 0 angle 45deg', '45°']] as const) {
+    it(`${name}: the difference curve spans its panel, and the words give the core's largest differences`, async () => {
+      const el = await widget({ from: '1 0 0 0', to, compare: 'nlerp' });
+      const q2 = el.to;
+      const samples = coreDifferences(Quaternion.identity(), q2);
+      const ahead = samples.reduce((a, b) => (b.d > a.d ? b : a));
+      const behind = samples.reduce((a, b) => (b.d < a.d ? b : a));
+      expect(ahead.d, 'the core: nlerp runs ahead somewhere').toBeGreaterThan(0.05);
+      expect(behind.d, 'the core: and falls behind').toBeLessThan(-0.05);
+      const text = $(el, '.plot-difference').textContent!;
+      const one = (x: number) => String(Number(x.toFixed(x >= 0.995 ? 1 : 2)));
+      expect(text).toContain(`falls behind slerp by up to ${one(-behind.d)}° (at u ≈ ${behind.u.toFixed(2)})`);
+      expect(text).toContain(`runs ahead by up to ${one(ahead.d)}° (at u ≈ ${ahead.u.toFixed(2)})`);
+      // On screen: the difference curve is tall, though the two angle curves nearly coincide.
+      const box = $(el, '.plot path.difference').getBoundingClientRect();
+      const panel = $(el, '.plot svg').getBoundingClientRect();
+      // The difference panel is 72 of the plot's 232 units high.
+      expect(box.height, 'the difference curve spans most of its panel').toBeGreaterThan(0.6 * (72 / 232) * panel.height);
+      expect(box.height, 'and is tens of pixels tall').toBeGreaterThan(30);
+      // Its scale is labelled and holds the largest difference.
+      const scale = Number(/^\+([\d.]+)°$/.exec([...el.shadowRoot!.querySelectorAll('.plot text')].map((t) => t.textContent!).find((t) => t.startsWith('+'))!)![1]);
+      expect(scale).toBeGreaterThanOrEqual(Math.max(ahead.d, -behind.d));
+      expect(scale).toBeLessThan(1.6 * Math.max(ahead.d, -behind.d));
+    });
+  }
+
+  it('close orientations: says the two nearly agree', async () => {
+    const el = await widget({ from: '1 0 0 0', to: 'axis 0 0 1 angle 2deg', compare: 'nlerp' });
+    expect($(el, '.plot-difference').textContent).toContain('differ by less than 0.05°');
+  });
+});
