@@ -3,7 +3,8 @@
 import { describe, expect, it } from 'vitest';
 import { Quaternion, nlerp, slerp, toDegrees } from '../../web/src/index.js';
 import '../../web/src/elements.js';
-import { elementTests, mount } from './page.js';
+import { elementTests, frames, mount } from './page.js';
+import { boxCoversDisc, boxesOverlap } from '../../web/src/elements/shared/label-layout.js';
 import type { QuatlabSlerp } from '../../web/src/elements.js';
 
 elementTests();
@@ -50,4 +51,35 @@ describe('<quatlab-slerp> compare: the difference shows', () => {
     const el = await widget({ from: '1 0 0 0', to: 'axis 0 0 1 angle 2deg', compare: 'nlerp' });
     expect($(el, '.plot-difference').textContent).toContain('differ by less than 0.05°');
   });
+});
+
+describe('<quatlab-slerp> labels q₁ and q₂', () => {
+  const pairs: [string, string, string][] = [
+    ['1 0 0 0', 'axis 0 0 1 angle 90deg', 'a quarter turn'],
+    ['1 0 0 0', 'axis 0 0 1 angle 20deg', 'close: 20°'],
+    ['1 0 0 0', 'axis 0 0 1 angle 4deg', 'very close: 4°'],
+    ['axis 1 0 0 angle 30deg', 'axis 0 1 1 angle 170deg', 'far apart'],
+    ['1 0 0 0', '1 0 0 0', 'the same'],
+  ];
+  for (const [from, to, name] of pairs) {
+    it(`${name}: the labels cover neither each other nor a dot, and stay by their ends`, async () => {
+      const el = await widget({ from, to, compare: 'nlerp' });
+      for (const turn of ['', 'ArrowLeft', 'ArrowUp', 'ArrowRight']) {
+        if (turn) {
+          const canvas = $(el, 'canvas');
+          for (let i = 0; i < 6; i++) canvas.dispatchEvent(new KeyboardEvent('keydown', { key: turn, bubbles: true }));
+          await frames(2);
+        }
+        const { labels, dots } = el.labelBoxes!;
+        expect(labels[0].w, 'the labels have a size').toBeGreaterThan(5);
+        if (from !== to) expect(boxesOverlap(labels[0], labels[1]), `${turn}: q₁ and q₂ overlap`).toBe(false);
+        for (const [i, label] of labels.entries()) {
+          dots.forEach((d, k) => expect(boxCoversDisc(label, d), `${turn}: label ${i + 1} covers dot ${k}`).toBe(false));
+          // Still next to its end: within a few label sizes of the first or last dot.
+          const end = i === 0 ? dots[0] : dots[10];
+          expect(Math.hypot(label.x - end.x, label.y - end.y), `${turn}: label ${i + 1} by its end`).toBeLessThan(3 * Math.hypot(label.w, label.h));
+        }
+      }
+    });
+  }
 });

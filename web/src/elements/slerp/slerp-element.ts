@@ -8,6 +8,7 @@ import { shareControls } from '../shared/share.js';
 import { Numbers, unitUpToRounding } from '../shared/tex.js';
 import { formulaHtml, uText } from './formula.js';
 import { turnWords } from '../shared/angles.js';
+import { type Box, type Disc, fromScreen, layoutLabels, pixelsPerUnit, spriteTextBox, toScreen } from '../shared/label-layout.js';
 import { parseOrientation } from '../shared/orientation.js';
 import { AnglePlot, type Samples, differenceWords, differences, extremes } from './plot.js';
 import { slerpCss } from './styles.js';
@@ -530,6 +531,8 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
     );
     stage.controls.enabled = this.#drag === 'view';
     stage.camera.position.setLength(4.6); // closer than the default: the body is the subject
+    // The labels are laid out on the screen just before each draw (the camera may have moved).
+    stage.scene.onBeforeRender = () => this.#layoutLabels();
     this.#scene = scene;
   }
 
@@ -609,10 +612,11 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
       for (const ghost of scene.ghosts) ghost.setColors(colors.body);
       const ends = [trace.fromUnit, trace.toUnit];
       scene.ghosts.forEach((g, i) => g.setQuaternion(ends[i].w, ends[i].x, ends[i].y, ends[i].z));
-      scene.labels.forEach((label, i) => label.position.set(BODY_TIP + 0.22, 0, 0.12).applyQuaternion(scene.ghosts[i].object.quaternion));
       const tip: [number, number, number] = [BODY_TIP, 0, 0];
       const points = Array.from({ length: PATH_SAMPLES + 1 }, (_, i) => slerp(from, to, i / PATH_SAMPLES, options).rotate(tip));
       scene.path.set(points);
+      this.#pathPoints = points.map((p) => new THREE.Vector3(p[0], p[1], p[2]));
+      this.#labelsFor.version = -1; // lay the labels out again
       scene.dots.forEach((d, i) => d.position.fromArray(slerp(from, to, i / (DOTS - 1), options).rotate(tip)));
       scene.nlerpDots.forEach((d, i) => {
         const q = this.#compare ? nlerpAt(i / (DOTS - 1)) : null;
@@ -624,6 +628,74 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
       scene.axis.set([[-n[0], -n[1], -n[2]], n]);
     }
     this.#show(true);
+  }
+
+  // The path's samples (for the labels to keep clear of), and what the labels were last laid out for.
+  #pathPoints: THREE.Vector3[] = [];
+  readonly #labelsFor = { camera: new THREE.Matrix4(), projection: new THREE.Matrix4(), width: 0, height: 0, version: -1 };
+
+  /**
+   * Puts the labels q₁ and q₂ next to the ends of the path on the screen, clear of each other,
+   * of the path's dots and of the path: outward from the path's centre, nearer when free.
+   * Only when the camera, the canvas or the ends changed (a frame of the animation allocates nothing).
+   */
+  #layoutLabels(): void {
+    const scene = this.#scene;
+    const camera = this.stage?.camera;
+    const canvas = this.canvas;
+    if (!scene || !camera || !canvas.clientWidth || !canvas.clientHeight) return;
+    const last = this.#labelsFor;
+    if (last.version === 0 && last.camera.equals(camera.matrixWorld) && last.projection.equals(camera.projectionMatrix) && last.width === canvas.clientWidth && last.height === canvas.clientHeight) return;
+    last.camera.copy(camera.matrixWorld);
+    last.projection.copy(camera.projectionMatrix);
+    last.width = canvas.clientWidth;
+    last.height = canvas.clientHeight;
+    last.version = 0;
+    const ends = [scene.dots[0].position, scene.dots[DOTS - 1].position];
+    const anchors = ends.map((p) => toScreen(p, camera, canvas));
+    const sizes = scene.labels.map((label, i) => {
+      const k = pixelsPerUnit(ends[i], camera, canvas);
+      return { w: 0.5 * label.scale.x * k, h: 0.75 * label.scale.y * k };
+    });
+    const obstacles: Disc[] = [];
+    let cx = 0;
+    let cy = 0;
+    for (const dot of [...scene.dots, ...scene.nlerpDots]) {
+      if (!dot.visible) continue;
+      const p = toScreen(dot.position, camera, canvas);
+      const radius = (dot.geometry as THREE.SphereGeometry).parameters.radius;
+      obstacles.push({ x: p.x, y: p.y, r: radius * pixelsPerUnit(dot.position, camera, canvas) });
+    }
+    for (const point of this.#pathPoints) {
+      const p = toScreen(point, camera, canvas);
+      obstacles.push({ x: p.x, y: p.y, r: 2 });
+      cx += p.x / this.#pathPoints.length;
+      cy += p.y / this.#pathPoints.length;
+    }
+    const places = layoutLabels(anchors, sizes, obstacles, { x: cx, y: cy }, { w: canvas.clientWidth, h: canvas.clientHeight });
+    scene.labels.forEach((label, i) => {
+      fromScreen(places[i], anchors[i].z, camera, canvas, label.position);
+      label.updateMatrixWorld();
+    });
+  }
+
+  /**
+   * The labels' and the dots' boxes on the canvas as drawn now (CSS pixels): for tests that
+   * check the labels are clear of each other and of the dots. Undefined without a 3D view.
+   * @internal
+   */
+  get labelBoxes(): { labels: Box[]; dots: Disc[] } | undefined {
+    const scene = this.#scene;
+    const camera = this.stage?.camera;
+    if (!scene || !camera) return undefined;
+    camera.updateMatrixWorld();
+    this.#layoutLabels();
+    const canvas = this.canvas;
+    const dots = [...scene.dots, ...scene.nlerpDots].filter((d) => d.visible).map((d) => {
+      const p = toScreen(d.position, camera, canvas);
+      return { x: p.x, y: p.y, r: (d.geometry as THREE.SphereGeometry).parameters.radius * pixelsPerUnit(d.position, camera, canvas) };
+    });
+    return { labels: scene.labels.map((l) => spriteTextBox(l, camera, canvas)), dots };
   }
 
   /** Shows u: the body, the nlerp body, the slider, the plot marker; the formula now or soon. */
