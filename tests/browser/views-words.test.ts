@@ -137,3 +137,20 @@ describe('one notation, plain words, short angles', () => {
     expect(readout).toContain('θ − 360° = 40.1°');
   });
 });
+
+describe('narrow: 320 px', () => {
+  it('the half-angle mode’s steps fit without scrolling sideways', async () => {
+    const box = document.createElement('div');
+    box.style.width = '320px';
+    document.body.append(box);
+    const el = document.createElement('quatlab-rotation') as QuatlabRotation;
+    for (const [k, v] of Object.entries({ mode: 'half-angle', axis: '1 2 3', angle: '161.7deg', vector: '1 0 1' })) el.setAttribute(k, v);
+    box.append(el);
+    await expect.poll(() => el.derivation).toBeDefined();
+    await document.fonts.ready;
+    const blocks = [...el.shadowRoot!.querySelectorAll<HTMLElement>('[data-step="q"] > div, [data-step="split"] > div, [data-step="left-half"] > div, [data-step="right-half"] > div')];
+    expect(blocks.length).toBe(12);
+    const wide = blocks.filter((b) => b.scrollWidth > b.clientWidth + 1).map((b) => `${b.closest('li')!.dataset.step} .${b.className}: ${b.scrollWidth} > ${b.clientWidth}`);
+    expect(wide).toEqual([]);
+  });
+});

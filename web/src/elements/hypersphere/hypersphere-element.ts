@@ -23,6 +23,8 @@ interface Scene {
   long: Curve;
   /** q₁, q₂, q, −q₁, −q₂. */
   marks: THREE.Object3D[];
+  /** The moving point's labels: q (slerp, double cover) and m (left and right modes), one shown. */
+  currentLabels: { q: THREE.Sprite; m: THREE.Sprite };
   /** 1, i, j, k. */
   basis: THREE.Mesh[];
   body: Body;
@@ -414,11 +416,16 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
     };
     // Marks: q₁, q₂, q, −q₁, −q₂, each with its label.
     const marks: THREE.Object3D[] = [dot(palette.v, 0.06), dot(palette.v, 0.06), dot(palette.r, 0.075), ring(antipode), ring(antipode)];
-    ['q₁', 'q₂', 'q', '−q₁', '−q₂'].forEach((name, i) => {
+    const labels = ['q₁', 'q₂', 'q', '−q₁', '−q₂'].map((name, i) => {
       const label = textSprite(name, i >= 3 ? antipode : palette.label, 0.42);
       label.position.set(0.3, 0, 0.2);
       marks[i].add(label);
+      return label;
     });
+    // In left and right modes the moving point is m (the legend's name): a second label.
+    const m = textSprite('m', palette.label, 0.42);
+    m.position.copy(labels[2].position);
+    marks[2].add(m);
     // 1, i, j, k: moved with the sphere in left and right modes.
     const basis = ['1', 'i', 'j', 'k'].map((name) => {
       const mesh = dot(palette.axis, 0.045);
@@ -433,6 +440,7 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
       short: new Curve(palette.arc, CIRCLE_SAMPLES),
       long: new Curve(palette.arc, 3 * CIRCLE_SAMPLES, true),
       marks,
+      currentLabels: { q: labels[2], m },
       basis,
       body: new Body(body),
       moved: true,
@@ -590,6 +598,7 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
         scene.moved = side !== 'none';
       }
       this.#placeCurrent(scene.marks[2], q);
+      scene.currentLabels.m.visible = !(scene.currentLabels.q.visible = mode !== 'left' && mode !== 'right');
       if (mode === 'slerp') {
         const [a, b] = [this.#from.normalize(), this.#to.normalize()];
         this.#place(scene.marks[0], IDENTITY, 'none', [a.w, a.x, a.y, a.z]);

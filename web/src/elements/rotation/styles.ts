@@ -93,6 +93,10 @@ input[type='number'] { width: 5rem; color: var(--quatlab-fg); }
   input[type='number'] { width: 3.5rem; }
   .angle input[type='range'] { width: 100%; }
 }
+/* At phone width the steps' formulas a little smaller (KaTeX's 1.21em), so that the rows fit a 320 px column. */
+@container (max-width: 360px) {
+  .steps .katex { font-size: 1.08em; }
+}
 `;
 
 /** The element's sheet, made once per page. */

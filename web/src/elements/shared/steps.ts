@@ -3,7 +3,7 @@
 // step list (the rotation element's derivation, the exercise's worked solutions).
 import { type HamiltonTerms, type RotationDerivation, type RotationStep, type RotationStepId, toDegrees } from '../../index.js';
 import { degreesText } from './angles.js';
-import { halfAngleContent } from './half-angle-steps.js';
+import { halfAngleContent, quatRows, rows } from './half-angle-steps.js';
 import { MATRIX_COLUMNS } from './matrix-columns.js';
 import { type Numbers, tex, unitUpToRounding } from './tex.js';
 
@@ -96,7 +96,7 @@ export function stepContent(step: RotationStep, d: RotationDerivation, n: Number
         id: step.id,
         title: 'The rotation quaternion',
         formula: `q = ${scaled ? '\\lVert q \\rVert\\,' : ''}\\left(\\cos\\tfrac{\\theta}{2},\\ \\sin\\tfrac{\\theta}{2}\\,\\hat n\\right)`,
-        substituted: `q = ${n.quat(step.q)}`,
+        substituted: rows(...quatRows('q', step.q, n)),
         result: `\\lVert q \\rVert = ${n.num(step.norm)}`,
         note: step.unit
           ? 'A unit quaternion.'
