@@ -58,7 +58,7 @@ describe('numbers too large to compute with', () => {
       el.setAttribute(name, value);
       await frames();
       const alert = el.shadowRoot!.querySelector('[role="alert"]')!.textContent!;
-      expect(alert, `${name}="${value}"`).toMatch(/overflow/);
+      expect(alert, `${name}="${value}"`).toMatch(/too large to compute with/);
       expect(el.shadowRoot!.textContent, 'no step shows ∞').not.toMatch(/Infinity|∞/);
       expect(el.derivation, 'the last good derivation is kept').toEqual(good);
       el.removeAttribute(name);
