@@ -121,7 +121,7 @@ const TEMPLATE = `
     <p class="no-webgl" hidden>The 3D view needs WebGL, which this browser does not offer. The derivation below is complete without it.</p>
     <figcaption>
       <ul class="legend" part="legend">
-        <li data-key="v"><span class="swatch v"></span><span class="math">v</span>, as <span class="math">p = (0, v)</span></li>
+        <li data-key="v"><span class="swatch v"></span><span class="math">v</span> (as <span class="math">p = (0, v)</span>)</li>
         <li data-key="r"><span class="swatch r"></span><span class="math">r = q p q⁻¹</span> (as a vector)</li>
         <li data-key="axis"><span class="swatch axis"></span>axis <span class="math">n</span></li>
         <li data-key="arc"><span class="swatch arc"></span>sweep</li>

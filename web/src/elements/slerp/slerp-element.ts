@@ -90,7 +90,7 @@ const TEMPLATE = `
   </figure>
   <figure class="plot" part="plot" hidden>
     <figcaption>Above: the angle turned from q₁ against u. Slerp (solid) is a straight line, constant angular speed;
-      nlerp (dashed) is not, though it stays close. Below: nlerp − slerp, on its own scale, so that the difference shows.</figcaption>
+      nlerp (dashed) is not, though the two are often close. Below: nlerp − slerp, on its own scale, so that even a small difference shows.</figcaption>
     <p class="plot-difference" part="plot-difference"></p>
     <p class="plot-note"></p>
   </figure>
