@@ -38,8 +38,8 @@ const PLOT_SAMPLES = 81;
 const FORMULA_MS = 100; // the KaTeX panel is redrawn at most this often while playing
 const KEY_TURN = THREE.MathUtils.degToRad(5);
 // The embed iframe's height: the widget stacked at 400–700 px wide (measured), with and
-// without compare mode's plot.
-const EMBED_HEIGHT = { plain: 1050, compare: 1350 };
+// without compare mode's plot (with its difference panel and words: up to 1570 px at 700 px wide).
+const EMBED_HEIGHT = { plain: 1050, compare: 1600 };
 
 const TEMPLATE = `
 <div class="layout" part="layout">
