@@ -83,3 +83,30 @@ describe('<quatlab-slerp> labels q₁ and q₂', () => {
     });
   }
 });
+
+describe('<quatlab-hypersphere> labels', () => {
+  const cases: [Record<string, string>, string][] = [
+    [{ from: '1 0 0 0', to: 'axis 0 1 1 angle 120deg', u: '0.4' }, 'slerp from 1 (q₁ and 1 at one place)'],
+    [{ from: '1 0 0 0', to: 'axis 0 0 1 angle 10deg', u: '0.5' }, 'slerp between close ends'],
+    [{ mode: 'left', u: '0.6' }, 'left multiplication'],
+    [{ mode: 'double-cover', angle: '90deg' }, 'double cover'],
+  ];
+  for (const [attributes, name] of cases) {
+    it(`${name}: the labels cover neither each other nor a point`, async () => {
+      const el = await mount<HTMLElement & { labelBoxes?: { labels: { x: number; y: number; w: number; h: number }[]; dots: { x: number; y: number; r: number }[] }; points?: unknown }>(
+        'quatlab-hypersphere',
+        attributes,
+        (e) => e.points,
+      );
+      await frames(2);
+      const { labels, dots } = el.labelBoxes!;
+      expect(labels.length, 'several labels are shown').toBeGreaterThan(3);
+      labels.forEach((a, i) =>
+        labels.forEach((b, j) => {
+          if (i < j) expect(boxesOverlap(a, b), `labels ${i} and ${j} overlap`).toBe(false);
+        }),
+      );
+      labels.forEach((label, i) => dots.forEach((d, k) => expect(boxCoversDisc(label, d), `label ${i} covers point ${k}`).toBe(false)));
+    });
+  }
+});

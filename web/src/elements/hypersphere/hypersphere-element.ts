@@ -7,6 +7,7 @@ import { messageOf } from '../shared/quatlab-element.js';
 import { Stage, readPalette, textSprite } from '../shared/scene.js';
 import { shareControls } from '../shared/share.js';
 import { Numbers } from '../shared/tex.js';
+import { type Box, type Disc, fromScreen, layoutLabels, pixelsPerUnit, spriteTextBox, toScreen } from '../shared/label-layout.js';
 import { degreesText } from '../shared/angles.js';
 import { parseOrientation } from '../shared/orientation.js';
 import { Curve, type Side, projectMoved } from './curves.js';
@@ -268,6 +269,63 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
     return this.#current;
   }
 
+  /** The marks and points drawn now, each with its label shown (q or m for the moving point). */
+  #labelled(): { mark: THREE.Mesh; label: THREE.Sprite }[] {
+    const scene = this.#scene;
+    if (!scene) return [];
+    return [...scene.marks, ...scene.basis]
+      .filter((mark) => mark.visible)
+      .map((mark) => ({ mark: mark as THREE.Mesh, label: mark.children.find((c) => c.visible) as THREE.Sprite }))
+      .filter(({ label }) => label !== undefined);
+  }
+
+  /**
+   * Puts each label next to its point on the screen, away from 1 (the origin), clear of the
+   * other labels and of the points (1 and q₁ are often at the same place).
+   */
+  #layoutLabels(): void {
+    const camera = this.stage?.camera;
+    const canvas = this.canvas;
+    if (!camera || !canvas.clientWidth || !canvas.clientHeight) return;
+    const items = this.#labelled();
+    const world = new THREE.Vector3();
+    const anchors = items.map(({ mark }) => toScreen(mark.getWorldPosition(world), camera, canvas));
+    const sizes = items.map(({ mark, label }) => {
+      const k = pixelsPerUnit(mark.getWorldPosition(world), camera, canvas);
+      return { w: 0.5 * label.scale.x * k, h: 0.75 * label.scale.y * k };
+    });
+    const dots = items.map(({ mark }, i) => ({ ...anchors[i], r: (mark.geometry as THREE.SphereGeometry).parameters.radius * pixelsPerUnit(mark.getWorldPosition(world), camera, canvas) }));
+    const places = layoutLabels(anchors, sizes, dots, toScreen(world.set(0, 0, 0), camera, canvas), { w: canvas.clientWidth, h: canvas.clientHeight });
+    items.forEach(({ mark, label }, i) => {
+      mark.worldToLocal(fromScreen(places[i], anchors[i].z, camera, canvas, label.position));
+      label.updateMatrixWorld();
+    });
+  }
+
+  /**
+   * The shown labels' and the points' boxes on the S³ view as drawn now (CSS pixels): for tests
+   * that check the labels are clear of each other and of the points. Undefined without a view.
+   * @internal
+   */
+  get labelBoxes(): { labels: Box[]; dots: Disc[] } | undefined {
+    const camera = this.stage?.camera;
+    if (!this.#scene || !camera) return undefined;
+    camera.updateMatrixWorld();
+    this.#scene.marks.forEach((m) => m.updateMatrixWorld());
+    this.#scene.basis.forEach((m) => m.updateMatrixWorld());
+    this.#layoutLabels();
+    const canvas = this.canvas;
+    const world = new THREE.Vector3();
+    const items = this.#labelled();
+    return {
+      labels: items.map(({ label }) => spriteTextBox(label, camera, canvas)),
+      dots: items.map(({ mark }) => {
+        const p = toScreen(mark.getWorldPosition(world), camera, canvas);
+        return { x: p.x, y: p.y, r: (mark.geometry as THREE.SphereGeometry).parameters.radius * pixelsPerUnit(world, camera, canvas) };
+      }),
+    };
+  }
+
   /** The projected points (null at infinity); undefined until the core has loaded. */
   get points(): HyperspherePoints | undefined {
     if (!this.ready) return undefined;
@@ -448,6 +506,8 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
     (scene.sphere.object.material as THREE.LineBasicMaterial).opacity = 0.45;
     s3.camera.position.setLength(8.5); // the lines run out to the projection's far points
     s3.scene.add(scene.sphere.object, ...scene.circles.map((c) => c.object), scene.short.object, scene.long.object, ...marks, ...basis);
+    // The labels are laid out on the screen just before each draw: the points and the camera move.
+    s3.scene.onBeforeRender = () => this.#layoutLabels();
     bodyStage.scene.add(scene.body.object);
     this.#setFixedCurves(scene);
     bodyStage.visible = s3.visible;
