@@ -737,7 +737,7 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
    * (allocates: at most every FORMULA_MS while playing).
    */
   #renderFormula(u = this.#u): void {
-    this.#formulaStale = false;
+    this.#formulaStale = u !== this.#u; // a snapshot on the grid: `trace` and pause() still give the exact u
     this.#formulaAt = performance.now();
     let trace: SlerpTrace;
     try {
