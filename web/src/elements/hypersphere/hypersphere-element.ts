@@ -6,6 +6,8 @@ import { AnimatedElement, parseU } from '../shared/animated-element.js';
 import { HIDE_ATTRIBUTE, messageOf } from '../shared/quatlab-element.js';
 import { Stage, readPalette, textSprite } from '../shared/scene.js';
 import { Numbers } from '../shared/tex.js';
+import { type Box, type Disc, fromScreen, layoutLabels, pixelsPerUnit, spriteTextBox, toScreen } from '../shared/label-layout.js';
+import { degreesText } from '../shared/angles.js';
 import { parseOrientation } from '../shared/orientation.js';
 import { Curve, type Side, projectMoved } from './curves.js';
 import { hypersphereCss } from './styles.js';
@@ -21,6 +23,8 @@ interface Scene {
   long: Curve;
   /** q₁, q₂, q, −q₁, −q₂. */
   marks: THREE.Object3D[];
+  /** The moving point's labels: q (slerp, double cover) and m (left and right modes), one shown. */
+  currentLabels: { q: THREE.Sprite; m: THREE.Sprite };
   /** 1, i, j, k. */
   basis: THREE.Mesh[];
   body: Body;
@@ -268,6 +272,63 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
     return this.#current;
   }
 
+  /** The marks and points drawn now, each with its label shown (q or m for the moving point). */
+  #labelled(): { mark: THREE.Mesh; label: THREE.Sprite }[] {
+    const scene = this.#scene;
+    if (!scene) return [];
+    return [...scene.marks, ...scene.basis]
+      .filter((mark) => mark.visible)
+      .map((mark) => ({ mark: mark as THREE.Mesh, label: mark.children.find((c) => c.visible) as THREE.Sprite }))
+      .filter(({ label }) => label !== undefined);
+  }
+
+  /**
+   * Puts each label next to its point on the screen, away from 1 (the origin), clear of the
+   * other labels and of the points (1 and q₁ are often at the same place).
+   */
+  #layoutLabels(): void {
+    const camera = this.stage?.camera;
+    const canvas = this.canvas;
+    if (!camera || !canvas.clientWidth || !canvas.clientHeight) return;
+    const items = this.#labelled();
+    const world = new THREE.Vector3();
+    const anchors = items.map(({ mark }) => toScreen(mark.getWorldPosition(world), camera, canvas));
+    const sizes = items.map(({ mark, label }) => {
+      const k = pixelsPerUnit(mark.getWorldPosition(world), camera, canvas);
+      return { w: 0.5 * label.scale.x * k, h: 0.75 * label.scale.y * k };
+    });
+    const dots = items.map(({ mark }, i) => ({ ...anchors[i], r: (mark.geometry as THREE.SphereGeometry).parameters.radius * pixelsPerUnit(mark.getWorldPosition(world), camera, canvas) }));
+    const places = layoutLabels(anchors, sizes, dots, toScreen(world.set(0, 0, 0), camera, canvas), { w: canvas.clientWidth, h: canvas.clientHeight });
+    items.forEach(({ mark, label }, i) => {
+      mark.worldToLocal(fromScreen(places[i], anchors[i].z, camera, canvas, label.position));
+      label.updateMatrixWorld();
+    });
+  }
+
+  /**
+   * The shown labels' and the points' boxes on the S³ view as drawn now (CSS pixels): for tests
+   * that check the labels are clear of each other and of the points. Undefined without a view.
+   * @internal
+   */
+  get labelBoxes(): { labels: Box[]; dots: Disc[] } | undefined {
+    const camera = this.stage?.camera;
+    if (!this.#scene || !camera) return undefined;
+    camera.updateMatrixWorld();
+    this.#scene.marks.forEach((m) => m.updateMatrixWorld());
+    this.#scene.basis.forEach((m) => m.updateMatrixWorld());
+    this.#layoutLabels();
+    const canvas = this.canvas;
+    const world = new THREE.Vector3();
+    const items = this.#labelled();
+    return {
+      labels: items.map(({ label }) => spriteTextBox(label, camera, canvas)),
+      dots: items.map(({ mark }) => {
+        const p = toScreen(mark.getWorldPosition(world), camera, canvas);
+        return { x: p.x, y: p.y, r: (mark.geometry as THREE.SphereGeometry).parameters.radius * pixelsPerUnit(world, camera, canvas) };
+      }),
+    };
+  }
+
   /** The projected points (null at infinity); undefined until the core has loaded. */
   get points(): HyperspherePoints | undefined {
     if (!this.ready) return undefined;
@@ -416,11 +477,16 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
     };
     // Marks: q₁, q₂, q, −q₁, −q₂, each with its label.
     const marks: THREE.Object3D[] = [dot(palette.v, 0.06), dot(palette.v, 0.06), dot(palette.r, 0.075), ring(antipode), ring(antipode)];
-    ['q₁', 'q₂', 'q', '−q₁', '−q₂'].forEach((name, i) => {
+    const labels = ['q₁', 'q₂', 'q', '−q₁', '−q₂'].map((name, i) => {
       const label = textSprite(name, i >= 3 ? antipode : palette.label, 0.42);
       label.position.set(0.3, 0, 0.2);
       marks[i].add(label);
+      return label;
     });
+    // In left and right modes the moving point is m (the legend's name): a second label.
+    const m = textSprite('m', palette.label, 0.42);
+    m.position.copy(labels[2].position);
+    marks[2].add(m);
     // 1, i, j, k: moved with the sphere in left and right modes.
     const basis = ['1', 'i', 'j', 'k'].map((name) => {
       const mesh = dot(palette.axis, 0.045);
@@ -435,6 +501,7 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
       short: new Curve(palette.arc, CIRCLE_SAMPLES),
       long: new Curve(palette.arc, 3 * CIRCLE_SAMPLES, true),
       marks,
+      currentLabels: { q: labels[2], m },
       basis,
       body: new Body(body),
       moved: true,
@@ -442,6 +509,8 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
     (scene.sphere.object.material as THREE.LineBasicMaterial).opacity = 0.45;
     s3.camera.position.setLength(8.5); // the lines run out to the projection's far points
     s3.scene.add(scene.sphere.object, ...scene.circles.map((c) => c.object), scene.short.object, scene.long.object, ...marks, ...basis);
+    // The labels are laid out on the screen just before each draw: the points and the camera move.
+    s3.scene.onBeforeRender = () => this.#layoutLabels();
     bodyStage.scene.add(scene.body.object);
     this.#setFixedCurves(scene);
     bodyStage.visible = s3.visible;
@@ -592,6 +661,7 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
         scene.moved = side !== 'none';
       }
       this.#placeCurrent(scene.marks[2], q);
+      scene.currentLabels.m.visible = !(scene.currentLabels.q.visible = mode !== 'left' && mode !== 'right');
       if (mode === 'slerp') {
         const [a, b] = [this.#from.normalize(), this.#to.normalize()];
         this.#place(scene.marks[0], IDENTITY, 'none', [a.w, a.x, a.y, a.z]);
@@ -647,9 +717,9 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
         text = `u = ${this.#u.toFixed(2)} · m = ${quat}: p ↦ ${this.#mode === 'left' ? 'm p' : 'p m'} takes 1 to m, ${where}`;
         break;
       case 'double-cover': {
-        const past = degrees > 360 + 1e-9 ? ` · the same orientation as θ − 360° = ${n.num(degrees - 360)}°, with −q` : '';
+        const past = degrees > 360 + 1e-9 ? ` · the same orientation as θ − 360° = ${degreesText(degrees - 360)}°, with −q` : '';
         const at = infinite ? ', at infinity: the body is back where it started, but q is not 1' : `, ${where}`;
-        text = `θ = ${n.num(degrees)}° · q = ${infinite ? '−1' : quat}${at}${past}`;
+        text = `θ = ${degreesText(degrees)}° · q = ${infinite ? '−1' : quat}${at}${past}`;
         break;
       }
     }

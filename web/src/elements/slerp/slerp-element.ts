@@ -5,9 +5,11 @@ import { AnimatedElement, parseU } from '../shared/animated-element.js';
 import { HIDE_ATTRIBUTE, messageOf } from '../shared/quatlab-element.js';
 import { Axes, Path, describeView, prefersReducedMotion, readPalette, textSprite } from '../shared/scene.js';
 import { Numbers, unitUpToRounding } from '../shared/tex.js';
-import { formulaHtml } from './formula.js';
+import { formulaHtml, uText } from './formula.js';
+import { turnWords } from '../shared/angles.js';
+import { type Box, type Disc, fromScreen, layoutLabels, pixelsPerUnit, spriteTextBox, toScreen } from '../shared/label-layout.js';
 import { parseOrientation } from '../shared/orientation.js';
-import { AnglePlot, type Samples } from './plot.js';
+import { AnglePlot, type Samples, differenceWords, differences, extremes } from './plot.js';
 import { slerpCss } from './styles.js';
 
 /** Detail of the `quatlab-change` event. */
@@ -31,12 +33,12 @@ const DEFAULT_TO = 'axis 0 0 1 angle 90deg';
 const DEFAULT_DURATION_MS = 4000;
 const PATH_SAMPLES = 96;
 const DOTS = 11; // u = 0, 0.1, …, 1: equal steps of u, equal steps of angle for slerp only
-const PLOT_SAMPLES = 41;
+const PLOT_SAMPLES = 81;
 const FORMULA_MS = 100; // the KaTeX panel is redrawn at most this often while playing
 const KEY_TURN = THREE.MathUtils.degToRad(5);
 // The embed iframe's height: the widget stacked at 400–700 px wide (measured), with and
-// without compare mode's plot.
-const EMBED_HEIGHT = { plain: 1050, compare: 1350 };
+// without compare mode's plot (with its difference panel and words: up to 1570 px at 700 px wide).
+const EMBED_HEIGHT = { plain: 1050, compare: 1600 };
 
 const TEMPLATE = `
 <div class="layout" part="layout">
@@ -86,8 +88,9 @@ const TEMPLATE = `
     </figcaption>
   </figure>
   <figure class="plot" part="plot" hidden>
-    <figcaption>Angle turned from q₁ against u: slerp (solid) is a straight line, constant angular speed;
-      nlerp (dashed) is not.</figcaption>
+    <figcaption>Above: the angle turned from q₁ against u. Slerp (solid) is a straight line, constant angular speed;
+      nlerp (dashed) is not, though the two are often close. Below: nlerp − slerp, on its own scale, so that even a small difference shows.</figcaption>
+    <p class="plot-difference" part="plot-difference"></p>
     <p class="plot-note"></p>
   </figure>
   <section class="formula" part="formula" aria-label="the slerp formula with the current values"></section>
@@ -110,7 +113,7 @@ const TEMPLATE = `
  * @attr autoplay - (boolean) play on load, unless the user prefers reduced motion.
  * @attr loop - (boolean) play back and forth until paused.
  * @attr duration - time for u to go from 0 to 1 at 1× speed: `"4s"` (default), `"2500ms"`, or seconds.
- * @attr path - `"shortest"` (default: q₂ is negated when q₁·q₂ < 0) or `"long"` (the source's raw formula).
+ * @attr path - `"shortest"` (default: q₂ is negated when q₁·q₂ < 0) or `"long"` (q₂ as given: when q₁·q₂ < 0 the body turns the long way round).
  * @attr compare - `"nlerp"` (or present and empty) also shows nlerp and the angle-against-u plot.
  * @attr hide - what is not shown, a list of: `inputs` (the u slider and the options row: loop, speed, shortest
  *   path, compare, what dragging turns; a fixed demonstration that still plays, and whose view still turns),
@@ -142,7 +145,8 @@ const TEMPLATE = `
  * @csspart view - the figure holding the 3D view and its legend.
  * @csspart canvas - the 3D view.
  * @csspart legend - the colour key of the 3D view.
- * @csspart plot - the angle-against-u plot of compare mode.
+ * @csspart plot - the plot of compare mode: the angle turned against u, and nlerp − slerp below it.
+ * @csspart plot-difference - the difference nlerp − slerp in words (how far behind and ahead, and where).
  * @csspart formula - the slerp formula with the current values.
  * @csspart share - the "Copy link" / "Copy embed code" buttons (at the end of the options row): the
  *   link opens embed.html with the current state (ends, u, path, compare, duration, loop, autoplay).
@@ -547,6 +551,8 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
     );
     stage.controls.enabled = this.#drag === 'view';
     stage.camera.position.setLength(4.6); // closer than the default: the body is the subject
+    // The labels are laid out on the screen just before each draw (the camera may have moved).
+    stage.scene.onBeforeRender = () => this.#layoutLabels();
     this.#scene = scene;
   }
 
@@ -588,8 +594,6 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
     // Samples of u for the plot and the path, through the core.
     const at = (i: number, n: number) => (i === n - 1 ? 1 : i / (n - 1));
     const q1 = Quaternion.fromWXYZ(trace.fromUnit.w, trace.fromUnit.x, trace.fromUnit.y, trace.fromUnit.z);
-    // The body's angle turned from q₁, in [0, 2π]: twice the 4D angle 2·atan2(‖q − q₁‖, ‖q + q₁‖).
-    const turned = (q: Quaternion) => 4 * Math.atan2(q.sub(q1).norm(), q.add(q1).norm());
     const nlerpAt = (u: number): Quaternion | null => {
       try {
         return nlerp(from, to, u, options);
@@ -598,15 +602,23 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
         throw error;
       }
     };
+    // The fixed axis n of the turn q(u) q₁⁻¹ (at u = ½ it is at most a half turn, so defined
+    // even on the long way round); none when q₁ and q₂ are the same rotation.
+    const half = slerp(from, to, 0.5, options).mul(q1.conjugate()).toAxisAngle();
+    this.#pathAxis = half.angle > 1e-9 ? half.axis : undefined;
     let nlerpGap = false;
     if (this.#compare) {
-      const slerpAngles: Samples = Array.from({ length: PLOT_SAMPLES }, (_, i) => turned(slerp(from, to, at(i, PLOT_SAMPLES), options)));
-      const nlerpAngles: Samples = Array.from({ length: PLOT_SAMPLES }, (_, i) => {
-        const q = nlerpAt(at(i, PLOT_SAMPLES));
-        nlerpGap ||= q === null;
-        return q && turned(q);
-      });
+      const slerpAngles = travelled(Array.from({ length: PLOT_SAMPLES }, (_, i) => slerp(from, to, at(i, PLOT_SAMPLES), options)), q1);
+      const nlerpAngles = travelled(
+        Array.from({ length: PLOT_SAMPLES }, (_, i) => {
+          const q = nlerpAt(at(i, PLOT_SAMPLES));
+          nlerpGap ||= q === null;
+          return q;
+        }),
+        q1,
+      );
       this.#plot.set(slerpAngles, nlerpAngles);
+      this.$('.plot-difference').textContent = differenceWords(extremes(differences(slerpAngles, nlerpAngles)));
     }
     nlerpGap ||= this.#compare && nlerpAt(0.5) === null;
     (this.#plotFigure.querySelector('.plot-note') as HTMLElement).textContent = nlerpGap
@@ -620,24 +632,90 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
       for (const ghost of scene.ghosts) ghost.setColors(colors.body);
       const ends = [trace.fromUnit, trace.toUnit];
       scene.ghosts.forEach((g, i) => g.setQuaternion(ends[i].w, ends[i].x, ends[i].y, ends[i].z));
-      scene.labels.forEach((label, i) => label.position.set(BODY_TIP + 0.22, 0, 0.12).applyQuaternion(scene.ghosts[i].object.quaternion));
       const tip: [number, number, number] = [BODY_TIP, 0, 0];
       const points = Array.from({ length: PATH_SAMPLES + 1 }, (_, i) => slerp(from, to, i / PATH_SAMPLES, options).rotate(tip));
       scene.path.set(points);
+      this.#pathPoints = points.map((p) => new THREE.Vector3(p[0], p[1], p[2]));
+      this.#labelsFor.version = -1; // lay the labels out again
       scene.dots.forEach((d, i) => d.position.fromArray(slerp(from, to, i / (DOTS - 1), options).rotate(tip)));
       scene.nlerpDots.forEach((d, i) => {
         const q = this.#compare ? nlerpAt(i / (DOTS - 1)) : null;
         d.visible = q !== null;
         if (q) d.position.fromArray(q.rotate(tip));
       });
-      // The fixed axis n of the turn q(u) q₁⁻¹ (at u = ½ it is at most a half turn, so defined
-      // even on the long way round); none when q₁ and q₂ are the same rotation.
-      const half = slerp(from, to, 0.5, options).mul(q1.conjugate()).toAxisAngle();
       scene.axis.object.visible = half.angle > 1e-9;
       const n = half.axis.map((c) => 1.6 * c) as [number, number, number];
       scene.axis.set([[-n[0], -n[1], -n[2]], n]);
     }
     this.#show(true);
+  }
+
+  // The path's samples (for the labels to keep clear of), and what the labels were last laid out for.
+  #pathPoints: THREE.Vector3[] = [];
+  readonly #labelsFor = { camera: new THREE.Matrix4(), projection: new THREE.Matrix4(), width: 0, height: 0, version: -1 };
+
+  /**
+   * Puts the labels q₁ and q₂ next to the ends of the path on the screen, clear of each other,
+   * of the path's dots and of the path: outward from the path's centre, nearer when free.
+   * Only when the camera, the canvas or the ends changed (a frame of the animation allocates nothing).
+   */
+  #layoutLabels(): void {
+    const scene = this.#scene;
+    const camera = this.stage?.camera;
+    const canvas = this.canvas;
+    if (!scene || !camera || !canvas.clientWidth || !canvas.clientHeight) return;
+    const last = this.#labelsFor;
+    if (last.version === 0 && last.camera.equals(camera.matrixWorld) && last.projection.equals(camera.projectionMatrix) && last.width === canvas.clientWidth && last.height === canvas.clientHeight) return;
+    last.camera.copy(camera.matrixWorld);
+    last.projection.copy(camera.projectionMatrix);
+    last.width = canvas.clientWidth;
+    last.height = canvas.clientHeight;
+    last.version = 0;
+    const ends = [scene.dots[0].position, scene.dots[DOTS - 1].position];
+    const anchors = ends.map((p) => toScreen(p, camera, canvas));
+    const sizes = scene.labels.map((label, i) => {
+      const k = pixelsPerUnit(ends[i], camera, canvas);
+      return { w: 0.5 * label.scale.x * k, h: 0.75 * label.scale.y * k };
+    });
+    const obstacles: Disc[] = [];
+    let cx = 0;
+    let cy = 0;
+    for (const dot of [...scene.dots, ...scene.nlerpDots]) {
+      if (!dot.visible) continue;
+      const p = toScreen(dot.position, camera, canvas);
+      const radius = (dot.geometry as THREE.SphereGeometry).parameters.radius;
+      obstacles.push({ x: p.x, y: p.y, r: radius * pixelsPerUnit(dot.position, camera, canvas) });
+    }
+    for (const point of this.#pathPoints) {
+      const p = toScreen(point, camera, canvas);
+      obstacles.push({ x: p.x, y: p.y, r: 2 });
+      cx += p.x / this.#pathPoints.length;
+      cy += p.y / this.#pathPoints.length;
+    }
+    const places = layoutLabels(anchors, sizes, obstacles, { x: cx, y: cy }, { w: canvas.clientWidth, h: canvas.clientHeight });
+    scene.labels.forEach((label, i) => {
+      fromScreen(places[i], anchors[i].z, camera, canvas, label.position);
+      label.updateMatrixWorld();
+    });
+  }
+
+  /**
+   * The labels' and the dots' boxes on the canvas as drawn now (CSS pixels): for tests that
+   * check the labels are clear of each other and of the dots. Undefined without a 3D view.
+   * @internal
+   */
+  get labelBoxes(): { labels: Box[]; dots: Disc[] } | undefined {
+    const scene = this.#scene;
+    const camera = this.stage?.camera;
+    if (!scene || !camera) return undefined;
+    camera.updateMatrixWorld();
+    this.#layoutLabels();
+    const canvas = this.canvas;
+    const dots = [...scene.dots, ...scene.nlerpDots].filter((d) => d.visible).map((d) => {
+      const p = toScreen(d.position, camera, canvas);
+      return { x: p.x, y: p.y, r: (d.geometry as THREE.SphereGeometry).parameters.radius * pixelsPerUnit(d.position, camera, canvas) };
+    });
+    return { labels: scene.labels.map((l) => spriteTextBox(l, camera, canvas)), dots };
   }
 
   /** Shows u: the body, the nlerp body, the slider, the plot marker; the formula now or soon. */
@@ -664,34 +742,45 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
       this.stage?.render();
     }
     this.slider.valueAsNumber = u;
-    const shown = Math.round(u * 100);
-    if (shown !== this.#uShown) {
-      this.#uShown = shown;
-      this.sliderValue.value = u.toFixed(2);
-    }
     if (this.#compare) this.#plot.setU(u);
     this.#formulaStale = true;
     const now = performance.now();
-    if (formulaNow || now - this.#formulaAt >= FORMULA_MS) this.#renderFormula();
+    // While playing, the formula and the u readout are one snapshot, at most every FORMULA_MS,
+    // at u on the slider's 0.01 grid: both show the same u, and the formula's values are at it.
+    if (formulaNow) this.#renderFormula(u);
+    else if (now - this.#formulaAt >= FORMULA_MS) this.#renderFormula(Math.round(u * 100) / 100);
   }
 
-  #uShown = -1;
-
-  /** The KaTeX panel from the core's trace (allocates: at most every FORMULA_MS while playing). */
-  #renderFormula(): void {
-    this.#formulaStale = false;
+  /**
+   * The KaTeX panel from the core's trace at `u` (the current u, or while playing the current
+   * u on the 0.01 grid), with the u readout and the view's description at the same u
+   * (allocates: at most every FORMULA_MS while playing).
+   */
+  #renderFormula(u = this.#u): void {
+    this.#formulaStale = u !== this.#u; // a snapshot on the grid: `trace` and pause() still give the exact u
     this.#formulaAt = performance.now();
+    let trace: SlerpTrace;
     try {
-      this.#trace = traceSlerp(this.#from, this.#to, this.#u, this.#path);
+      trace = this.#trace = traceSlerp(this.#from, this.#to, u, this.#path);
     } catch (error) {
       this.setError('compute', messageOf(error));
       return;
     }
-    this.#formula.innerHTML = formulaHtml(this.#trace, new Numbers(4, 'hamilton'));
-    const { angle, axis } = this.current.mul(this.#from.inverse()).toAxisAngle();
-    const turned = angle > 1e-9 ? `${Number(toDegrees(angle).toFixed(1))}° about (${axis.map((c) => Number(c.toFixed(3)) + 0).join(', ')})` : '0°';
-    describeView(this.canvas, `3D view: the body at slerp(q₁, q₂, u) for u = ${this.#u.toFixed(2)}, turned ${turned} from q₁; ghosts at q₁ and q₂, and the path of its x axis tip. Arrow keys turn the view, Space plays.`);
+    this.#formula.innerHTML = formulaHtml(trace, new Numbers(4, 'hamilton'));
+    const shownU = uText(trace.u);
+    if (this.sliderValue.value !== shownU) this.sliderValue.value = shownU;
+    // The turn from q₁ as slerp travels it (2ω in all, about the path's axis n) and, past a
+    // half turn, the same turn the short way (the core's toAxisAngle).
+    const q = Quaternion.fromWXYZ(trace.result.w, trace.result.x, trace.result.y, trace.result.z);
+    const q1 = Quaternion.fromWXYZ(trace.fromUnit.w, trace.fromUnit.x, trace.fromUnit.y, trace.fromUnit.z);
+    const vector = (v: readonly number[]) => `(${v.map((c) => String(Number(c.toFixed(3)) + 0).replace('-', '−')).join(', ')})`;
+    const travelled = this.#pathAxis ? { angle: 2 * trace.omega * trace.u, axis: this.#pathAxis } : undefined;
+    const turned = turnWords(q.mul(q1.conjugate()).toAxisAngle(), travelled, vector);
+    describeView(this.canvas, `3D view: the body at slerp(q₁, q₂, u) for u = ${shownU}, turned ${turned} from q₁; ghosts at q₁ and q₂, and the path of its x axis tip. Arrow keys turn the view, Space plays.`);
   }
+
+  /** The fixed axis n of the turns q(u) q₁⁻¹ (the core's, at u = ½); none when q₁ and q₂ are the same rotation. */
+  #pathAxis: [number, number, number] | undefined;
 
   /** One animation frame: advance u (back and forth when looping) and show it. */
   protected override tick(ms: number): void {
@@ -710,6 +799,34 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
     this.#u = Math.min(1, Math.max(0, u));
     this.#show(!this.frames.wanted);
   }
+}
+
+/**
+ * The angle the body has turned from q₁ (degrees, 0 to 720° … in practice 0 to 360°) at each
+ * orientation of a path that leaves q₁ in one direction: the core's angleTo, which is at most
+ * 180°, unfolded past the half turn (past it, the turn is 360° − angleTo, and of the two the
+ * one nearer the path's trend is taken). `null` stays `null` (a gap in the path).
+ */
+function travelled(path: readonly (Quaternion | null)[], q1: Quaternion): Samples {
+  const out: (number | null)[] = [];
+  let last: number | undefined;
+  let step = 0;
+  for (const q of path) {
+    if (!q) {
+      out.push(null);
+      continue;
+    }
+    const a = toDegrees(q1.angleTo(q));
+    let t = a;
+    if (last !== undefined) {
+      const expected = last + step;
+      t = Math.abs(360 - a - expected) < Math.abs(a - expected) ? 360 - a : a;
+      step = t - last;
+    }
+    last = t;
+    out.push(t);
+  }
+  return out;
 }
 
 /** Reads a duration: `"4s"`, `"2500ms"` or a number of seconds; 0.1 s to 10 min. Linear time. */
