@@ -76,7 +76,7 @@ describe('the exercises page', () => {
   it('counts its problems, not a number typed in: the snippet shows "0 of" all of them', () => {
     const doc = new DOMParser().parseFromString(exercisesPage, 'text/html');
     const count = doc.querySelectorAll('quatlab-exercise').length;
-    expect(count).toBe(10);
+    expect(count).toBe(11);
     expect(doc.getElementById('progress'), 'the line the snippet fills').not.toBeNull();
     expect(doc.body.textContent, 'no count typed in the text').not.toMatch(/of 9 solved/);
   });

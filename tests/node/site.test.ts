@@ -187,7 +187,8 @@ describe('site structure', () => {
   it.each(['quatlab-rotation', 'quatlab-slerp', 'quatlab-exercise'])('the %s reference notes read as a sentence (no "also and")', { timeout: 30_000 }, (tag) => {
     const notes = [...renderElementHtml(tag, siteManifest()).matchAll(/<p class="reference-note">([^<]*)<\/p>/g)].map((m) => m[1]);
     for (const note of notes) expect(note, `${tag}: ${note}`).toMatch(/^[A-Z][\w ]+: also (?!and |or )/);
-    if (tag === 'quatlab-slerp') expect(notes).toContain("CSS custom properties: also the shared theme's properties.");
+    // Each property by name (the shared theme's too), none left to a note.
+    if (tag === 'quatlab-slerp') expect(notes.filter((n) => n.startsWith('CSS custom properties'))).toEqual([]);
   });
 
   it.runIf(existsSync(join(root, 'dist-site/index.html')))('npm run build built every page into dist-site/, with the navigation and the references filled in', () => {
