@@ -200,7 +200,7 @@ describe('<quatlab-exercise>', () => {
     const el = await widget({ type: 'to-matrix', seed: '3' });
     shadow(el).querySelector<HTMLButtonElement>('button.show')!.click();
     const note = shadow(el).querySelector('.steps [data-step="matrix"]')!.textContent ?? '';
-    expect(note).toContain('q eₓ q⁻¹, q e_y q⁻¹, q e_z q⁻¹');
+    expect(note).toContain('q x̂ q⁻¹, q ŷ q⁻¹, q ẑ q⁻¹ (x̂, ŷ, ẑ the unit vectors along x, y, z)');
     expect(note).toMatch(/transpose.*inverse rotation/);
     expect(note).toMatch(/column-major/);
   });

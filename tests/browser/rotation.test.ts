@@ -29,6 +29,26 @@ function pixels(el: Element): number {
   return sum;
 }
 
+/** The centroid of the view's pixels of a theme colour, relative to the canvas centre (where the origin is). */
+function centroid(el: Element, name: string): [number, number] {
+  const canvas = shadow(el).querySelector('canvas')!;
+  const { data, width, height } = canvas.getContext('2d')!.getImageData(0, 0, canvas.width, canvas.height);
+  const probe = document.createElement('canvas').getContext('2d')!;
+  probe.fillStyle = getComputedStyle(el).getPropertyValue(name).trim();
+  probe.fillRect(0, 0, 1, 1);
+  const c = probe.getImageData(0, 0, 1, 1).data;
+  let [n, x, y] = [0, 0, 0];
+  for (let i = 0; i < data.length; i += 4) {
+    if (data[i + 3] > 200 && Math.abs(data[i] - c[0]) + Math.abs(data[i + 1] - c[1]) + Math.abs(data[i + 2] - c[2]) < 40) {
+      n++;
+      x += ((i / 4) % width) - width / 2;
+      y += Math.floor(i / 4 / width) - height / 2;
+    }
+  }
+  expect(n, `${name} pixels`).toBeGreaterThan(50);
+  return [x / n, y / n];
+}
+
 describe('<quatlab-rotation>', () => {
   it('shows every step of the derivation with data-step ids, from the core', async () => {
     const el = await widget({ axis: '0 0 1', angle: '90deg', vector: '1 0 0' });
@@ -229,34 +249,25 @@ describe('<quatlab-rotation>', () => {
   it('draws v and r where they are: a half turn puts them on opposite sides of the origin', async () => {
     const el = await widget({ axis: '0 0 1', angle: '180deg', vector: '1 0 0' });
     await frames(3);
-    const canvas = shadow(el).querySelector('canvas')!;
-    const { data, width, height } = canvas.getContext('2d')!.getImageData(0, 0, canvas.width, canvas.height);
-    const style = getComputedStyle(el);
-    const rgb = (name: string) => {
-      const probe = document.createElement('canvas').getContext('2d')!;
-      probe.fillStyle = style.getPropertyValue(name).trim();
-      probe.fillRect(0, 0, 1, 1);
-      return probe.getImageData(0, 0, 1, 1).data;
-    };
-    // The centroid of the pixels of one arrow's colour, relative to the canvas centre (where the origin is).
-    const centroid = (name: string) => {
-      const c = rgb(name);
-      let [n, x, y] = [0, 0, 0];
-      for (let i = 0; i < data.length; i += 4) {
-        if (data[i + 3] > 200 && Math.abs(data[i] - c[0]) + Math.abs(data[i + 1] - c[1]) + Math.abs(data[i + 2] - c[2]) < 40) {
-          n++;
-          x += ((i / 4) % width) - width / 2;
-          y += Math.floor(i / 4 / width) - height / 2;
-        }
-      }
-      expect(n, `${name} pixels`).toBeGreaterThan(50);
-      return [x / n, y / n];
-    };
-    const v = centroid('--quatlab-v-color');
-    const r = centroid('--quatlab-r-color');
+    const { width } = shadow(el).querySelector('canvas')!;
+    const v = centroid(el, '--quatlab-v-color');
+    const r = centroid(el, '--quatlab-r-color');
     expect(Math.hypot(...v), 'v points away from the origin').toBeGreaterThan(width * 0.05);
     expect(Math.hypot(...r), 'r points away from the origin').toBeGreaterThan(width * 0.05);
     expect(v[0] * r[0] + v[1] * r[1], 'r = −v: opposite directions on screen').toBeLessThan(0);
+  });
+
+  it('sweeps the way the angle was given: 243° about z goes round the long way, −117° the short way, to the same r', async () => {
+    const long = await widget({ axis: '0 0 1', angle: '243deg', vector: '1 0 0' });
+    const short = await widget({ axis: '0 0 1', angle: '-117deg', vector: '1 0 0' });
+    for (const el of [long, short]) el.scrollIntoView();
+    await frames(30); // past the sweep's animation
+    for (const el of [long, short]) shadow(el).querySelector('canvas')!.scrollIntoView();
+    await expect.poll(() => long.derivation!.result.every((c, i) => Math.abs(c - short.derivation!.result[i]) < 1e-12)).toBe(true);
+    // The arc has r's colour; r is the same in both, so what differs is the arc drawn.
+    const [a, b] = [centroid(long, '--quatlab-arc-color'), centroid(short, '--quatlab-arc-color')];
+    const { width } = shadow(long).querySelector('canvas')!;
+    expect(Math.hypot(a[0] - b[0], a[1] - b[1]), 'the two arcs lie in different places').toBeGreaterThan(width * 0.015); // 0 when both go the short way
   });
 
   it('30 widgets on a page share one WebGL context and render', async () => {
@@ -304,7 +315,7 @@ describe('<quatlab-rotation mode="half-angle">', () => {
   it('the matrix step says what the columns are and draws them when selected', async () => {
     const el = await widget({ axis: '1 1 0', angle: '60deg', vector: '0 0 1' });
     const step = steps(el).find((s) => s.dataset.step === 'matrix-check')!;
-    expect(step.querySelector('.note')!.textContent).toContain('q eₓ q⁻¹, q e_y q⁻¹, q e_z q⁻¹');
+    expect(step.querySelector('.note')!.textContent).toContain('q x̂ q⁻¹, q ŷ q⁻¹, q ẑ q⁻¹ (x̂, ŷ, ẑ the unit vectors along x, y, z)');
     expect(step.querySelector('.note')!.textContent).toContain('transpose');
     const legend = shadow(el).querySelector<HTMLElement>('[data-key="columns"]')!;
     expect(legend.hidden).toBe(true);

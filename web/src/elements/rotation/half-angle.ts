@@ -1,7 +1,7 @@
 // What mode="half-angle" adds to <quatlab-rotation> (its steps' contents are in
 // shared/half-angle-steps.ts): the link to it from the half-angle note, and in the 3D view
 // v∥, v⊥ and the two half turns of v⊥. Also the matrix columns, the turned basis vectors
-// q eₓ q⁻¹, q e_y q⁻¹, q e_z q⁻¹ drawn for the `matrix-check` step.
+// q x̂ q⁻¹, q ŷ q⁻¹, q ẑ q⁻¹ drawn for the `matrix-check` step.
 import * as THREE from 'three';
 import { Quaternion, type RotationDerivation } from '../../index.js';
 import { Arrow, type Palette, Path, textSprite } from '../shared/scene.js';
@@ -57,7 +57,7 @@ export function drawHalfAngle(objects: HalfAngleObjects, d: RotationDerivation):
   objects.secondHalf.set(Array.from({ length: SAMPLES + 1 }, (_, i) => at(1 + i / SAMPLES)));
 }
 
-/** The columns of M: the turned basis vectors q eₓ q⁻¹, q e_y q⁻¹, q e_z q⁻¹, labelled "col 1"… */
+/** The columns of M: the turned basis vectors q x̂ q⁻¹, q ŷ q⁻¹, q ẑ q⁻¹, labelled "col 1"… */
 export class Columns {
   readonly object = new THREE.Group();
   readonly #arrows: Arrow[];

@@ -628,11 +628,13 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
     objects.axis2.set(line(legs[0].axis));
     objects.axis2.object.visible = objects.mid.object.visible = c !== undefined;
     objects.mid.set(c ? c.middle : [0, 0, 0]);
-    // A point along the legs, t in [0, 1], each rotated by the core.
+    // A point along the legs, t in [0, 1], each rotated by the core: the way the angle was
+    // given (243° the long way round, as the steps say), else the short way.
     const along = (t: number): V3 => {
       const i = Math.min(legs.length - 1, Math.floor(t * legs.length));
-      const { axis, angle, from } = legs[i];
-      return Quaternion.fromAxisAngle(axis, angle * (t * legs.length - i)).rotate(from);
+      const { from } = legs[i];
+      const { axis, angle } = legs[i].given ?? legs[i];
+      return Quaternion.fromAxisAngle([axis[0], axis[1], axis[2]], angle * (t * legs.length - i)).rotate(from);
     };
     const samples = ARC_SAMPLES * legs.length;
     objects.arc.set(Array.from({ length: samples + 1 }, (_, i) => along(i / samples)));

@@ -161,7 +161,7 @@ export function stepContent(step: RotationStep, d: RotationDerivation, n: Number
         title: 'Check with the rotation matrix',
         formula: `M(q) \\begin{pmatrix}${V}\\\\ 0\\end{pmatrix}`,
         substituted: `${n.matrix(step.matrix)}${n.column([...d.vector, 0])}`,
-        result: `M\\,${V} = ${n.vec(step.vector)},\\quad M = \\big(q\\,\\mathbf e_x q^{-1}\\ \\big|\\ q\\,\\mathbf e_y q^{-1}\\ \\big|\\ q\\,\\mathbf e_z q^{-1}\\big)`,
+        result: `M\\,${V} = ${n.vec(step.vector)},\\quad M = \\big(q\\,\\hat x\\, q^{-1}\\ \\big|\\ q\\,\\hat y\\, q^{-1}\\ \\big|\\ q\\,\\hat z\\, q^{-1}\\big)`,
         note:
           `It agrees with q p q⁻¹ to ${step.maxDifference === 0 ? 'the last digit' : `${step.maxDifference.toExponential(0)}`}. ${MATRIX_COLUMNS} ` +
           'Select this step to see the three columns in the view.',
