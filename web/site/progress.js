@@ -14,7 +14,8 @@ function solvedBefore(exercise) {
 function showProgress() {
   const exercises = [...document.querySelectorAll('quatlab-exercise')];
   const count = exercises.filter((exercise) => solved.has(exercise) || solvedBefore(exercise)).length;
-  document.getElementById('progress').textContent = `${count} of ${exercises.length}`;
+  const line = document.getElementById('progress'); // a page may have no progress line
+  if (line) line.textContent = `${count} of ${exercises.length}`;
 }
 document.addEventListener('quatlab-answer', (event) => {
   if (event.detail.correct) solved.add(event.target);
