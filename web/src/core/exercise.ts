@@ -564,8 +564,13 @@ function gcd(a: number, b: number): number {
   return b === 0 ? a : gcd(b, a % b);
 }
 
+/** 4 decimals, no trailing zeros (one argument: it is passed to map). */
 function decimal(x: number): string {
-  const s = x.toFixed(4).replace(/(\.\d*?)0+$/, '$1').replace(/\.$/, '');
+  return rounded(x, 4);
+}
+
+function rounded(x: number, digits: number): string {
+  const s = x.toFixed(digits).replace(/(\.\d*?)0+$/, '$1').replace(/\.$/, '');
   return s === '-0' ? '0' : s;
 }
 
@@ -714,7 +719,8 @@ function showValues(answer: AnswerKind, v: number[]): string {
       return decimal(v[0]);
     case 'angle': {
       const [radians, written, unit] = v;
-      const degrees = decimal((radians * 180) / Math.PI);
+      // Degrees to two decimals: what a student reads (the radians keep four).
+      const degrees = rounded((radians * 180) / Math.PI, 2);
       if (unit === 1) return `${decimal(written)}° = ${decimal(radians)} rad`;
       return `${decimal(radians)} rad = ${degrees}°${unit === 2 ? ' (no unit: read as radians)' : ''}`;
     }
