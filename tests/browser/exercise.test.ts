@@ -202,7 +202,8 @@ describe('<quatlab-exercise>', () => {
     const note = shadow(el).querySelector('.steps [data-step="matrix"]')!.textContent ?? '';
     expect(note).toContain('q x̂ q⁻¹, q ŷ q⁻¹, q ẑ q⁻¹ (x̂, ŷ, ẑ the unit vectors along x, y, z)');
     expect(note).toMatch(/transpose.*inverse rotation/);
-    expect(note).toMatch(/column-major/);
+    // How programs store M is for programmers (the conventions page), not in the students' note.
+    expect(note).not.toMatch(/column-major|WebGL|three\.js/);
   });
 
   it('shows every mistake that fits and marks the step of each, and the remarks', async () => {

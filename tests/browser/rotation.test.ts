@@ -88,6 +88,13 @@ describe('<quatlab-rotation>', () => {
     expect(Math.hypot(...r)).toBeCloseTo(1, 12);
     const scaled = steps(el).find((s) => s.dataset.step === 'qpq-conjugate')!;
     expect(scaled.textContent).toContain('‖q‖² = 8');
+    // The real part of q p q* is shown (0, from the core), not an ellipsis.
+    const scaledStep = el.derivation!.steps.find((s) => s.id === 'qpq-conjugate')!;
+    expect(scaledStep.id === 'qpq-conjugate' && Math.abs(scaledStep.product.w)).toBeLessThan(1e-12);
+    const scaledResult = scaled.querySelector('.result annotation')!.textContent!;
+    expect(scaledResult).not.toContain('ldots');
+    expect(scaledResult.replace(/\s+/g, '')).toMatch(/^q\\,p\\,q\^\*=\\left\(0,\\\(/);
+    expect(scaled.querySelector('.result')!.textContent).not.toContain('…');
     expect(el.quaternion!.equals(Quaternion.fromWXYZ(2, 0, 0, 2))).toBe(true);
   });
 
@@ -317,6 +324,9 @@ describe('<quatlab-rotation mode="half-angle">', () => {
     const step = steps(el).find((s) => s.dataset.step === 'matrix-check')!;
     expect(step.querySelector('.note')!.textContent).toContain('q x̂ q⁻¹, q ŷ q⁻¹, q ẑ q⁻¹ (x̂, ŷ, ẑ the unit vectors along x, y, z)');
     expect(step.querySelector('.note')!.textContent).toContain('transpose');
+    // In words for students: no exponent for the rounding, no storage order of programs.
+    expect(step.querySelector('.note')!.textContent).toMatch(/^It agrees with q p q⁻¹ (exactly|\(up to rounding\))\. Its columns/);
+    expect(step.querySelector('.note')!.textContent).not.toMatch(/\de-\d|column-major|WebGL|three\.js/);
     const legend = shadow(el).querySelector<HTMLElement>('[data-key="columns"]')!;
     expect(legend.hidden).toBe(true);
     const before = pixels(el);

@@ -11,20 +11,45 @@ const V = '\\mathbf v';
 /** Aligned rows, one formula each, so that each fits a narrow column. */
 export const rows = (...lines: string[]) => `\\begin{aligned} ${lines.join('\\\\ ')} \\end{aligned}`;
 
+/** Non-zero terms, and characters of their numbers, above which a quaternion gets two rows. */
+const LONG_TERMS = 3;
+const LONG_CHARACTERS = 16;
+
 /**
- * `left &= q` as aligned rows, a quaternion with all four terms split after its i term
- * (w + xi, then + yj + zk), so that a narrow column (320 px) shows it without scrolling.
+ * `left &= q` as aligned rows: one row, unless q is long (three or four non-zero terms whose
+ * numbers take more than {@link LONG_CHARACTERS} characters, e.g. 0.7071 + 0.7071i + 0.7071j +
+ * 0.7071k: 24 characters), which is split after its i term (w + xi, then + yj + zk) so that a narrow column
+ * (320 px) shows it without scrolling. The second row starts with a space (`\quad`), not a
+ * hidden "=": the MathML, which screen readers read and copying takes, has no second "=".
  */
 export function quatRows(left: string, q: { w: number; x: number; y: number; z: number }, n: Numbers): string[] {
-  if (n.notation !== 'hamilton') return [`${left} &= ${n.quat(q)}`];
+  const one = [`${left} &= ${n.quat(q)}`];
+  if (n.notation !== 'hamilton') return one;
+  const shown = [q.w, q.x, q.y, q.z].map((c) => n.num(c)).filter((c) => c !== '0');
+  if (shown.length < LONG_TERMS || shown.join('').length <= LONG_CHARACTERS) return one;
   const first = n.quat({ w: q.w, x: q.x, y: 0, z: 0 });
   const second = n.quat({ w: 0, x: 0, y: q.y, z: q.z });
-  if (first === '0' || second === '0') return [`${left} &= ${n.quat(q)}`];
-  return [`${left} &= ${first}`, `&\\phantom{=}\\ ${second.startsWith('-') ? `- ${second.slice(1)}` : `+ ${second}`}`];
+  if (first === '0' || second === '0') return one;
+  return [`${left} &= ${first}`, `&\\quad ${second.startsWith('-') ? `- ${second.slice(1)}` : `+ ${second}`}`];
 }
 
-/** The content of the `split`, `left-half` and `right-half` steps. */
-export function halfAngleContent(step: HalfStep, n: Numbers): StepContent {
+/**
+ * What the note of `left-half` says about the real part of q p, from the trace's values:
+ * −sin(θ/2) n·v, which is 0 when v ⊥ n (n·v = 0) or sin(θ/2) = 0, and only then.
+ */
+function leftHalfReal(step: Extract<HalfStep, { id: 'left-half' }>, dot: number, n: Numbers): string {
+  const general = 'in general its real part is −sin(θ/2) n·v';
+  if (n.num(dot) === '0') return `Here n·v = 0 (v ⊥ n), so v∥ = 0 and q p stays a pure quaternion; ${general}.`;
+  const real = n.num(step.product.w);
+  if (real === '0') return `Here sin(θ/2) = 0, so q p stays a pure quaternion; ${general}.`;
+  return (
+    `q moves v∥ out of the pure quaternions: q p has the real part −sin(θ/2) n·v = ${real.replace('-', '−')} ` +
+    '(n·v = ' + n.num(dot).replace('-', '−') + '), so after one product the result is not a vector yet.'
+  );
+}
+
+/** The content of the `split`, `left-half` and `right-half` steps (`dot` is n·v, from `split`). */
+export function halfAngleContent(step: HalfStep, n: Numbers, dot: number): StepContent {
   switch (step.id) {
     case 'split':
       return {
@@ -47,9 +72,7 @@ export function halfAngleContent(step: HalfStep, n: Numbers): StepContent {
         ),
         substituted: rows(...quatRows(`q\\,(0, ${V}_\\parallel)`, step.parallel, n), ...quatRows(`q\\,(0, ${V}_\\perp)`, step.perpendicular, n)),
         result: `q\\,p = ${n.quat(step.product)}`,
-        note:
-          `q turns v⊥ by θ/2 = ${n.num(step.turn).replace('-', '−')} rad about n, and moves v∥ out of the pure quaternions: ` +
-          'q p has the real part −sin(θ/2) n·v, so after one product the result is not a vector yet.',
+        note: `q turns v⊥ by θ/2 = ${n.num(step.turn).replace('-', '−')} rad about n. ${leftHalfReal(step, dot, n)}`,
       };
     case 'right-half':
       return {

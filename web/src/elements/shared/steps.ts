@@ -163,20 +163,20 @@ export function stepContent(step: RotationStep, d: RotationDerivation, n: Number
         substituted: `${n.matrix(step.matrix)}${n.column([...d.vector, 0])}`,
         result: `M\\,${V} = ${n.vec(step.vector)},\\quad M = \\big(q\\,\\hat x\\, q^{-1}\\ \\big|\\ q\\,\\hat y\\, q^{-1}\\ \\big|\\ q\\,\\hat z\\, q^{-1}\\big)`,
         note:
-          `It agrees with q p q⁻¹ to ${step.maxDifference === 0 ? 'the last digit' : `${step.maxDifference.toExponential(0)}`}. ${MATRIX_COLUMNS} ` +
+          `It agrees with q p q⁻¹ ${step.maxDifference === 0 ? 'exactly' : '(up to rounding)'}. ${MATRIX_COLUMNS} ` +
           'Select this step to see the three columns in the view.',
       };
     case 'split':
     case 'left-half':
     case 'right-half':
-      return halfAngleContent(step, n);
+      return halfAngleContent(step, n, find(d, 'split').dot);
     case 'qpq-conjugate':
       return {
         id: step.id,
         title: 'Compare: q p q* (the conjugate instead of the inverse)',
         formula: `q\\,p\\,q^* = \\lVert q \\rVert^2\\, q\\,p\\,q^{-1}`,
         substituted: `q\\,p\\,q^* = ${n.num(step.scale)}\\cdot r`,
-        result: `q\\,p\\,q^* = \\left(\\ldots,\\ ${n.vec(step.vector)}\\right)`,
+        result: `q\\,p\\,q^* = \\left(${n.num(step.product.w)},\\ ${n.vec(step.vector)}\\right)`,
         note:
           Math.abs(step.scale - 1) < 1e-12
             ? 'For a unit q the two agree.'
