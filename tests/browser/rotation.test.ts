@@ -196,7 +196,7 @@ describe('<quatlab-rotation>', () => {
     const number = shadow(el).querySelector<HTMLInputElement>('input[name="angle-number"]')!;
     number.value = '';
     number.dispatchEvent(new Event('input', { bubbles: true }));
-    expect(alertText(el)).toContain('angle number: empty, or not a number');
+    expect(alertText(el)).toContain('angle: empty, or not a number');
     for (const kind of ['quaternion', 'axis-angle']) {
       const radio = shadow(el).querySelector<HTMLInputElement>(`input[name="kind"][value="${kind}"]`)!;
       radio.checked = true;
@@ -347,5 +347,147 @@ describe('<quatlab-rotation mode="half-angle">', () => {
   it('reports a bad mode inline', async () => {
     const el = await widget({ mode: 'halfangle' });
     expect(alertText(el)).toMatch(/mode="halfangle".*half-angle/);
+  });
+});
+
+describe('<quatlab-rotation>: what students type and see', () => {
+  const box = (el: Element, name: string) => shadow(el).querySelector<HTMLInputElement>(`input[name="${name}"]`)!;
+  const type = (el: Element, name: string, text: string) => {
+    box(el, name).value = text;
+    box(el, name).dispatchEvent(new Event('input', { bubbles: true }));
+  };
+  const axisGiven = (el: QuatlabRotation) => {
+    const s = el.derivation!.steps.find((x) => x.id === 'axis');
+    return s?.id === 'axis' ? s.given : undefined;
+  };
+
+  it('the number boxes are text boxes read by the core: 0,5 is 0.5, √2/2 is 0.7071, abc is said and changes nothing', async () => {
+    const el = await widget({ axis: '0 0 1', angle: '90deg', vector: '1 0 0' });
+    for (const name of ['axis-x', 'v-x', 'angle-number', 'q-w', 'axis2-x', 'angle2-number']) {
+      expect(box(el, name).type, name).toBe('text');
+      expect(box(el, name).inputMode, name).toBe('decimal');
+    }
+    type(el, 'axis-x', '0,5');
+    expect(alertText(el)).toBe('');
+    expect(axisGiven(el), 'read as 0.5, not 5').toEqual([0.5, 0, 1]);
+    type(el, 'v-x', '√2/2');
+    expect(el.derivation!.vector[0]).toBeCloseTo(0.7071, 4);
+    expect(alertText(el)).toBe('');
+    const good = el.derivation;
+    type(el, 'v-y', 'abc');
+    expect(alertText(el)).toContain('vector y: "abc"');
+    expect(alertText(el)).toContain('is not something I can read');
+    expect(el.derivation, 'the last good state is kept').toEqual(good);
+    type(el, 'v-y', '0');
+    expect(alertText(el)).toBe('');
+    // The arrow keys still step the boxes, by 0.1.
+    box(el, 'axis-z').focus();
+    await userEvent.keyboard('{ArrowUp}{ArrowUp}');
+    expect(box(el, 'axis-z').value).toBe('1.2');
+    expect(axisGiven(el)).toEqual([0.5, 0, 1.2]);
+    await userEvent.keyboard('{ArrowDown}');
+    expect(box(el, 'axis-z').value).toBe('1.1');
+    // An angle as typed: π/2 in radians.
+    const unit = shadow(el).querySelector<HTMLSelectElement>('select[name="angle-unit"]')!;
+    unit.value = 'rad';
+    unit.dispatchEvent(new Event('input', { bubbles: true }));
+    type(el, 'angle-number', 'π/2');
+    expect(el.derivation!.steps.find((s) => s.id === 'half-angle')).toMatchObject({ angle: Math.PI / 2 });
+  });
+
+  it('switching the angle to rad keeps the angle, shows it rounded, and the slider steps in round numbers', async () => {
+    const el = await widget({ axis: '0 0 1', angle: '-90deg', vector: '1 0 0' });
+    const slider = box(el, 'angle-slider');
+    expect(slider.getAttribute('aria-valuetext')).toBe('−90°');
+    const unit = shadow(el).querySelector<HTMLSelectElement>('select[name="angle-unit"]')!;
+    unit.value = 'rad';
+    unit.dispatchEvent(new Event('input', { bubbles: true }));
+    expect(box(el, 'angle-number').value).toBe('-1.5708');
+    expect(el.derivation!.steps.find((s) => s.id === 'half-angle'), 'the angle is unchanged').toMatchObject({ angle: -Math.PI / 2 });
+    expect(slider.value, 'the slider at the grid point nearest −π/2').toBe('-1.57');
+    expect(slider.getAttribute('aria-valuetext')).toBe('−1.5708 rad');
+    slider.focus();
+    await userEvent.keyboard('{ArrowRight}{ArrowRight}{ArrowRight}{ArrowRight}{ArrowRight}');
+    expect(box(el, 'angle-number').value).toBe('-1.52');
+    expect(el.derivation!.steps.find((s) => s.id === 'half-angle')).toMatchObject({ angle: -1.52 });
+    expect(slider.getAttribute('aria-valuetext')).toBe('−1.52 rad');
+    unit.value = 'deg';
+    unit.dispatchEvent(new Event('input', { bubbles: true }));
+    expect(box(el, 'angle-number').value, 'at most 4 decimals').toBe('-87.0896');
+    expect(el.derivation!.steps.find((s) => s.id === 'half-angle')).toMatchObject({ angle: -1.52 });
+  });
+
+  it('"Why half?" has a way back to all steps, by keyboard, with focus where it was', async () => {
+    const el = await widget({ axis: '0 0 1', angle: '90deg', vector: '1 0 0' });
+    const back = shadow(el).querySelector<HTMLButtonElement>('[data-mode-back]')!;
+    expect(back.closest<HTMLElement>('.mode-back')!.hidden, 'no way back where there is nothing to go back from').toBe(true);
+    const link = shadow(el).querySelector<HTMLButtonElement>('[data-step="half-angle"] [data-mode-link]')!;
+    link.focus();
+    await userEvent.keyboard('{Enter}');
+    expect(el.getAttribute('mode')).toBe('half-angle');
+    expect(back.closest<HTMLElement>('.mode-back')!.hidden).toBe(false);
+    expect(back.textContent).toBe('Back to all steps');
+    expect(shadow(el).activeElement, 'focus on the way back').toBe(back);
+    await userEvent.keyboard('{Enter}');
+    expect(el.hasAttribute('mode')).toBe(false);
+    expect(steps(el).map((s) => s.dataset.step)).toEqual(STEP_IDS);
+    expect(back.closest<HTMLElement>('.mode-back')!.hidden).toBe(true);
+    expect(shadow(el).activeElement, 'focus back on the link').toBe(shadow(el).querySelector('[data-step="half-angle"] [data-mode-link]'));
+    // A lecturer's mode="half-angle" has no way back (there was none before).
+    el.setAttribute('mode', 'half-angle');
+    expect(back.closest<HTMLElement>('.mode-back')!.hidden).toBe(true);
+  });
+
+  it('the half-angle note says what q p is here: pure when n·v = 0, else its real part', async () => {
+    const note = (el: Element) => steps(el).find((s) => s.dataset.step === 'left-half')!.querySelector('.note')!.textContent!;
+    const el = await widget({ mode: 'half-angle', axis: '0 0 1', angle: '90deg', vector: '1 0 0' });
+    expect(note(el)).toContain('Here n·v = 0 (v ⊥ n), so v∥ = 0 and q p stays a pure quaternion; in general its real part is −sin(θ/2) n·v.');
+    expect(note(el)).not.toContain('not a vector yet');
+    el.setAttribute('vector', '1 0 1');
+    expect(note(el)).toContain('q p has the real part −sin(θ/2) n·v = −0.7071 (n·v = 1), so after one product the result is not a vector yet.');
+  });
+
+  it('a quaternion is on one row unless long, and its MathML text has no second "="', async () => {
+    const mathText = (li: Element, part: string) => li.querySelector(`.${part} semantics > :first-child`)!.textContent!;
+    const tex = (li: Element, part: string) => li.querySelector(`.${part} annotation`)!.textContent!;
+    const el = await widget({ axis: '0 0 1', angle: '90deg', vector: '1 0 0' });
+    const q = () => steps(el).find((s) => s.dataset.step === 'q')!;
+    expect(tex(q(), 'substituted'), 'q = 0.7071 + 0.7071k on one row').not.toContain('\\\\');
+    expect(mathText(q(), 'substituted').replace(/\s+/g, '')).toBe('q=0.7071+0.7071k');
+    // Four long terms: two rows, the second without an "=".
+    el.setAttribute('axis', '1 1 1');
+    expect(tex(q(), 'substituted')).toContain('\\\\');
+    expect(tex(q(), 'substituted')).not.toContain('phantom');
+    expect(mathText(q(), 'substituted').replace(/\s+/g, '')).toBe('q=0.7071+0.4082i+0.4082j+0.4082k');
+    el.setAttribute('mode', 'half-angle');
+    el.setAttribute('vector', '1 0 1');
+    for (const id of ['left-half', 'right-half']) {
+      const text = mathText(steps(el).find((s) => s.dataset.step === id)!, 'substituted');
+      expect(text, id).not.toMatch(/=\s*\+/);
+      expect(text.match(/=/g), `${id}: one "=" for each of the two products`).toHaveLength(2);
+    }
+  });
+
+  it('states the given values in one line for print (hidden on screen), following the state', async () => {
+    const el = await widget({ axis: '0 0 1', angle: '90deg', vector: '1 0 0' });
+    const summary = shadow(el).querySelector<HTMLElement>('.print-summary')!;
+    expect(summary.textContent).toBe('Rotate v = (1, 0, 0) by θ = 90° about the axis (0, 0, 1).');
+    expect(getComputedStyle(summary).display, 'not on screen').toBe('none');
+    // The print rule shows it.
+    const printRules = shadow(el).adoptedStyleSheets.flatMap((sheet) => [...sheet.cssRules])
+      .filter((r): r is CSSMediaRule => r instanceof CSSMediaRule && r.conditionText === 'print')
+      .flatMap((r) => [...r.cssRules] as CSSStyleRule[]);
+    expect(printRules.find((r) => r.selectorText === '.print-summary')?.style.display).toBe('block');
+    type(el, 'v-y', '2');
+    expect(summary.textContent).toBe('Rotate v = (1, 2, 0) by θ = 90° about the axis (0, 0, 1).');
+    el.setAttribute('angle', '-1.5rad');
+    expect(summary.textContent).toBe('Rotate v = (1, 2, 0) by θ = −1.5 rad about the axis (0, 0, 1).');
+    el.setAttribute('vector', '1 0 0');
+    el.setAttribute('quaternion', '0.7071 0 0 -0.7071');
+    expect(summary.textContent).toBe('Rotate v = (1, 0, 0) by q = 0.7071 − 0.7071k.');
+    el.removeAttribute('quaternion');
+    el.setAttribute('angle', '90deg');
+    el.setAttribute('mode', 'compose');
+    expect(summary.textContent).toBe('Rotate v = (1, 0, 0) by q = q₁ q₂: first by θ₂ = 90° about the axis (1, 0, 0), then by θ₁ = 90° about the axis (0, 0, 1).');
   });
 });

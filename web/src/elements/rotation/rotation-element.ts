@@ -3,6 +3,7 @@ import {
   Quaternion,
   deriveRotation,
   parseAngle,
+  parseNumber,
   parseQuaternion,
   parseVector,
   toDegrees,
@@ -11,6 +12,7 @@ import {
   type Vec3,
 } from '../../index.js';
 import { toRadians } from '../../core/quaternion.js';
+import { quaternionTex } from '../../core/exercise.js';
 import { type Given, degreesText, turnWords } from '../shared/angles.js';
 import { HIDE_ATTRIBUTE, QuatlabElement, messageOf } from '../shared/quatlab-element.js';
 import { Arrow, Axes, Path, describeView, prefersReducedMotion, readPalette } from '../shared/scene.js';
@@ -23,6 +25,12 @@ import { rotationCss } from './styles.js';
 type V3 = [number, number, number];
 
 type AngleUnit = 'deg' | 'rad';
+
+/** A number for a box: at most `decimals` decimals, no float noise (−0 is 0). */
+function shownNumber(x: number, decimals = 4): string {
+  const s = String(Number(x.toFixed(decimals)));
+  return s === '-0' ? '0' : s;
+}
 
 
 /** Detail of the `quatlab-change` event. */
@@ -73,15 +81,15 @@ const TEMPLATE = `
     </fieldset>
     <fieldset class="axis-angle" data-for="axis-angle">
       <legend>Axis <span class="math">n<span data-mode="compose" hidden>₁</span></span><span data-mode="compose" hidden> of q₁ (applied second)</span></legend>
-      <label>x <input type="number" name="axis-x" step="0.1" /></label>
-      <label>y <input type="number" name="axis-y" step="0.1" /></label>
-      <label>z <input type="number" name="axis-z" step="0.1" /></label>
+      <label>x <input type="text" inputmode="decimal" autocomplete="off" spellcheck="false" class="number" name="axis-x" data-increment="0.1" /></label>
+      <label>y <input type="text" inputmode="decimal" autocomplete="off" spellcheck="false" class="number" name="axis-y" data-increment="0.1" /></label>
+      <label>z <input type="text" inputmode="decimal" autocomplete="off" spellcheck="false" class="number" name="axis-z" data-increment="0.1" /></label>
     </fieldset>
     <fieldset class="angle" data-for="axis-angle">
       <legend>Angle <span class="math">θ<span data-mode="compose" hidden>₁</span></span><span data-mode="compose" hidden> of q₁</span></legend>
       <input type="range" name="angle-slider" aria-label="angle θ" />
       <label class="sr-only" for="angle-number">angle θ, value</label>
-      <input type="number" name="angle-number" id="angle-number" step="any" />
+      <input type="text" inputmode="decimal" autocomplete="off" spellcheck="false" class="number" name="angle-number" id="angle-number" data-increment="1" />
       <select name="angle-unit" aria-label="angle unit">
         <option value="deg">°</option>
         <option value="rad">rad</option>
@@ -90,31 +98,32 @@ const TEMPLATE = `
     </fieldset>
     <fieldset class="quaternion" data-for="quaternion" hidden>
       <legend>Quaternion <span class="math">q<span data-mode="compose" hidden>₁</span> = w + xi + yj + zk</span><span data-mode="compose" hidden> (applied second)</span></legend>
-      <label>w <input type="number" name="q-w" step="0.1" /></label>
-      <label>x <input type="number" name="q-x" step="0.1" /></label>
-      <label>y <input type="number" name="q-y" step="0.1" /></label>
-      <label>z <input type="number" name="q-z" step="0.1" /></label>
+      <label>w <input type="text" inputmode="decimal" autocomplete="off" spellcheck="false" class="number" name="q-w" data-increment="0.1" /></label>
+      <label>x <input type="text" inputmode="decimal" autocomplete="off" spellcheck="false" class="number" name="q-x" data-increment="0.1" /></label>
+      <label>y <input type="text" inputmode="decimal" autocomplete="off" spellcheck="false" class="number" name="q-y" data-increment="0.1" /></label>
+      <label>z <input type="text" inputmode="decimal" autocomplete="off" spellcheck="false" class="number" name="q-z" data-increment="0.1" /></label>
     </fieldset>
     <fieldset class="axis-angle second" data-mode="compose" hidden>
       <legend>Axis <span class="math">n₂</span> of q₂ (applied first)</legend>
-      <label>x <input type="number" name="axis2-x" step="0.1" /></label>
-      <label>y <input type="number" name="axis2-y" step="0.1" /></label>
-      <label>z <input type="number" name="axis2-z" step="0.1" /></label>
+      <label>x <input type="text" inputmode="decimal" autocomplete="off" spellcheck="false" class="number" name="axis2-x" data-increment="0.1" /></label>
+      <label>y <input type="text" inputmode="decimal" autocomplete="off" spellcheck="false" class="number" name="axis2-y" data-increment="0.1" /></label>
+      <label>z <input type="text" inputmode="decimal" autocomplete="off" spellcheck="false" class="number" name="axis2-z" data-increment="0.1" /></label>
     </fieldset>
     <fieldset class="angle second" data-mode="compose" hidden>
       <legend>Angle <span class="math">θ₂</span> of q₂</legend>
-      <label>θ₂ <input type="number" name="angle2-number" step="any" /></label>
+      <label>θ₂ <input type="text" inputmode="decimal" autocomplete="off" spellcheck="false" class="number" name="angle2-number" data-increment="1" /></label>
       <output name="angle2-unit" class="muted" aria-live="off"></output>
     </fieldset>
     <fieldset class="vector">
       <legend>Vector <span class="math">v</span></legend>
-      <label>x <input type="number" name="v-x" step="0.1" /></label>
-      <label>y <input type="number" name="v-y" step="0.1" /></label>
-      <label>z <input type="number" name="v-z" step="0.1" /></label>
+      <label>x <input type="text" inputmode="decimal" autocomplete="off" spellcheck="false" class="number" name="v-x" data-increment="0.1" /></label>
+      <label>y <input type="text" inputmode="decimal" autocomplete="off" spellcheck="false" class="number" name="v-y" data-increment="0.1" /></label>
+      <label>z <input type="text" inputmode="decimal" autocomplete="off" spellcheck="false" class="number" name="v-z" data-increment="0.1" /></label>
     </fieldset>
     <label class="compare"><input type="checkbox" name="compare" /> compare with q p q*</label>
   </form>
   <p class="alert" role="alert" part="alert"></p>
+  <p class="print-summary" part="print-summary"></p>
   <figure class="view" part="view">
     <canvas tabindex="0" part="canvas" role="img"></canvas>
     <p class="no-webgl" hidden>The 3D view needs WebGL, which this browser does not offer. The derivation below is complete without it.</p>
@@ -136,6 +145,7 @@ const TEMPLATE = `
     </figcaption>
   </figure>
   <section class="derivation" part="derivation" aria-label="derivation of r = q p q⁻¹">
+    <p class="mode-back" hidden><button type="button" class="mode-link" data-mode-back>Back to all steps</button></p>
     <ol class="steps" part="steps"></ol>
   </section>
 </div>`;
@@ -220,6 +230,8 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
   #vector: V3 = [1, 0, 0];
   #compose = false;
   #halfAngle = false;
+  /** The mode attribute before the "Why half?" link switched to half-angle (undefined: not switched so). */
+  #modeBefore: string | null | undefined;
   #axis2: V3 = [1, 0, 0];
   #angle2 = Math.PI / 2;
   #derivation: RotationDerivation | undefined;
@@ -235,8 +247,10 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
     this.#steps = this.$('.steps');
     this.#canvas = this.$('canvas');
     this.#form.addEventListener('input', this.#onInput);
+    this.#form.addEventListener('keydown', this.#onKeyDown);
     this.#form.addEventListener('submit', (e) => e.preventDefault());
     this.#steps.addEventListener('click', this.#onStepClick);
+    this.$('[data-mode-back]').addEventListener('click', this.#backToAllSteps);
     this.#form.append(this.shareControls(() => ({ tag: 'quatlab-rotation', attributes: this.#shareAttributes() })));
   }
 
@@ -346,6 +360,7 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
           }
           this.#compose = value === 'compose';
           this.#halfAngle = value === 'half-angle';
+          if (!this.#halfAngle) this.#modeBefore = undefined;
           break;
         case 'axis2': {
           const axis: V3 = value === null ? [1, 0, 0] : parseVector(value);
@@ -384,14 +399,24 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
     const target = event.target as HTMLInputElement;
     const f = this.#form.elements;
     const field = (name: string) => f.namedItem(name) as HTMLInputElement;
+    // Each box read as students write numbers (the core's parseNumber: 0,5, √2/2, π/4); what
+    // cannot be read is said in their words, and the last good value stays.
     const numbers = (names: string[], what: string): V3 | number[] | undefined => {
-      const values = names.map((n) => field(n).valueAsNumber);
-      const bad = values.findIndex((v) => !Number.isFinite(v));
       this.setError(`form:${what}`, undefined);
-      if (bad >= 0) {
-        const raw = field(names[bad]).value; // "" when the browser could not read what was typed
-        this.setError(`form:${what}`, `${what} ${names[bad].split('-')[1]}: ${raw ? `"${raw}" is not a number` : 'empty, or not a number'}`);
-        return undefined;
+      const values: number[] = [];
+      for (const name of names) {
+        const raw = field(name).value;
+        const where = names.length > 1 ? `${what} ${name.split('-')[1]}` : what;
+        if (!raw.trim()) {
+          this.setError(`form:${what}`, `${where}: empty, or not a number: type a number`);
+          return undefined;
+        }
+        try {
+          values.push(parseNumber(raw));
+        } catch (error) {
+          this.setError(`form:${what}`, `${where}: "${raw}": ${messageOf(error, raw)}`);
+          return undefined;
+        }
       }
       return values;
     };
@@ -414,9 +439,11 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
       this.#update({ animate: false, user: true });
       return;
     } else if (target.name === 'angle-unit') {
-      // The same angle, shown in the other unit.
+      // The same angle (the state is in radians, unchanged), shown in the other unit.
       this.#angle = { ...this.#angle, unit: target.value as AngleUnit };
-      this.#update({ animate: false });
+      this.clearErrors('form:angle');
+      this.#fillAngle();
+      this.#fillAngleOther();
       return;
     } else if (target.name.startsWith('axis-')) {
       const axis = numbers(['axis-x', 'axis-y', 'axis-z'], 'axis');
@@ -437,14 +464,21 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
         toDegrees(radians); // shown in degrees too
         this.#angle2 = radians;
       });
-    } else if (target.name.startsWith('angle-')) {
-      if (target.name === 'angle-slider') field('angle-number').value = field('angle-slider').value;
-      else field('angle-slider').value = field('angle-number').value;
+    } else if (target.name === 'angle-slider') {
+      // The slider's value is on its grid (whole degrees, or hundredths of a radian): the box shows it as such.
+      const value = Number(field('angle-slider').value);
+      field('angle-number').value = shownNumber(value);
+      attempt('angle', () => {
+        this.setError('form:angle', undefined);
+        this.#angle = { radians: toRadians(value, this.#angle.unit), unit: this.#angle.unit };
+      });
+    } else if (target.name === 'angle-number') {
       const value = numbers(['angle-number'], 'angle');
       if (value) attempt('angle', () => {
         const radians = toRadians(value[0], this.#angle.unit);
         toDegrees(radians);
         this.#angle = { radians, unit: this.#angle.unit };
+        field('angle-slider').value = String(value[0]);
       });
     } else if (target.name.startsWith('q-')) {
       const c = numbers(['q-w', 'q-x', 'q-y', 'q-z'], 'quaternion');
@@ -464,9 +498,40 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
     this.#update({ animate: target.name !== 'angle-slider', user: true, keepForm: true });
   };
 
+  /** ArrowUp / ArrowDown in a number box: one step up or down (as the slider steps, in the angle boxes). */
+  #onKeyDown = (event: KeyboardEvent) => {
+    const box = event.target as HTMLInputElement;
+    if ((event.key !== 'ArrowUp' && event.key !== 'ArrowDown') || !box.classList?.contains('number')) return;
+    event.preventDefault();
+    let value: number;
+    try {
+      value = parseNumber(box.value);
+    } catch {
+      return; // unreadable: the alert already says why; the key changes nothing
+    }
+    const step = Number(box.dataset.increment ?? 1) * (event.key === 'ArrowUp' ? 1 : -1);
+    box.value = shownNumber(value + step, 6);
+    box.dispatchEvent(new Event('input', { bubbles: true }));
+  };
+
+  /** The "Back to all steps" button: the mode the "Why half?" link left, and focus where the link was. */
+  #backToAllSteps = () => {
+    const before = this.#modeBefore;
+    this.#modeBefore = undefined;
+    if (before === null || before === undefined) this.removeAttribute('mode');
+    else this.setAttribute('mode', before);
+    this.#steps.querySelector<HTMLElement>('[data-mode-link]')?.focus();
+  };
+
   #onStepClick = (event: Event) => {
     const mode = (event.target as HTMLElement).closest<HTMLElement>('[data-mode-link]')?.dataset.modeLink;
-    if (mode) return this.setAttribute('mode', mode);
+    if (mode) {
+      // The way back is offered, and focus goes to it (the link itself is gone with its step).
+      this.#modeBefore = this.getAttribute('mode');
+      this.setAttribute('mode', mode);
+      this.$<HTMLButtonElement>('[data-mode-back]').focus();
+      return;
+    }
     const button = (event.target as Element).closest('button.step-title');
     const id = button?.closest('li')?.dataset.step as RotationStepId | undefined;
     if (!id) return;
@@ -553,12 +618,32 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
     legend('r').querySelector('.math')!.textContent = composition ? 'r = q p q⁻¹, q = q₁ q₂' : 'r = q p q⁻¹';
     legend('axis').lastElementChild!.textContent = composition ? 'n₁' : 'n';
     this.$('.layout').setAttribute('data-layout', this.getAttribute('layout') ?? 'auto');
+    this.$('.mode-back').hidden = !(this.#halfAngle && this.#modeBefore !== undefined);
+    this.#fillPrintSummary(derivation);
     this.#showSelection();
     this.#draw(derivation, animate);
     if (user) {
       const { w, x, y, z } = derivation.q;
       this.emit('quatlab-change', { quaternion: Quaternion.fromWXYZ(w, x, y, z), vector: [...derivation.vector], result: [...derivation.result] });
     }
+  }
+
+  /**
+   * What is given, in one line, for print (where the form is not printed): "Rotate v = (1, 0, 0)
+   * by θ = 90° about the axis (0, 0, 1).", by q = … when a quaternion is given, and q₂ then q₁
+   * in compose mode. From the state (as given, before normalizing) and the core's q.
+   */
+  #fillPrintSummary(d: RotationDerivation): void {
+    const n = (x: number) => shownNumber(x).replace('-', '−');
+    const vec = (v: readonly number[]) => `(${v.map(n).join(', ')})`;
+    const angle = (radians: number) => (this.#angle.unit === 'deg' ? `${degreesText(toDegrees(radians))}°` : `${n(radians)} rad`);
+    const quat = (q: Quaternion) => quaternionTex(q.toArray('wxyz'), (x) => shownNumber(x)).replace(/-/g, '−');
+    const sub = this.#compose ? '₁' : '';
+    const first = this.#q ? `q${sub} = ${quat(this.#q)}` : `θ${sub} = ${angle(this.#angle.radians)} about the axis ${vec(this.#axis)}`;
+    const text = this.#compose
+      ? `Rotate v = ${vec(d.vector)} by q = q₁ q₂: first by θ₂ = ${angle(this.#angle2)} about the axis ${vec(this.#axis2)}, then by ${first}.`
+      : `Rotate v = ${vec(d.vector)} by ${first}.`;
+    this.$('.print-summary').textContent = text;
   }
 
   #compare(): boolean {
@@ -579,31 +664,50 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
       this.#q.toArray('wxyz').forEach((c, i) => set(`q-${'wxyz'[i]}`, c));
     } else {
       this.#axis.forEach((c, i) => set(`axis-${'xyz'[i]}`, c));
-      const { radians, unit } = this.#angle;
-      const shown = unit === 'deg' ? toDegrees(radians) : radians;
-      const slider = f.namedItem('angle-slider') as HTMLInputElement;
-      slider.min = unit === 'deg' ? '-360' : String(-2 * Math.PI);
-      slider.max = unit === 'deg' ? '360' : String(2 * Math.PI);
-      slider.step = unit === 'deg' ? '1' : '0.01';
-      set('angle-unit', unit);
-      set('angle-number', shown);
-      set('angle-slider', shown);
+      this.#fillAngle();
     }
     this.#vector.forEach((c, i) => set(`v-${'xyz'[i]}`, c));
     for (const el of this.#form.querySelectorAll<HTMLElement>('[data-mode]')) el.hidden = !this.#compose;
     this.#axis2.forEach((c, i) => set(`axis2-${'xyz'[i]}`, c));
-    set('angle2-number', this.#angle.unit === 'deg' ? toDegrees(this.#angle2) : this.#angle2);
+    set('angle2-number', shownNumber(this.#angle.unit === 'deg' ? toDegrees(this.#angle2) : this.#angle2));
     set('angle2-unit', this.#angle.unit === 'deg' ? '°' : 'rad');
     const compare = f.namedItem('compare') as HTMLInputElement;
     compare.checked = this.getAttribute('compare') === 'conjugate' || this.getAttribute('compare') === '';
   }
 
+  /**
+   * The angle's box, slider and unit from the state, in its unit: the box at most 4 decimals;
+   * the slider's grid whole degrees or hundredths of a radian (from −6.28 to 6.28, so that its
+   * steps are round numbers), its value the grid point nearest the angle.
+   */
+  #fillAngle(): void {
+    const f = this.#form.elements;
+    const { radians, unit } = this.#angle;
+    const shown = unit === 'deg' ? toDegrees(radians) : radians;
+    const slider = f.namedItem('angle-slider') as HTMLInputElement;
+    slider.min = unit === 'deg' ? '-360' : '-6.28';
+    slider.max = unit === 'deg' ? '360' : '6.28';
+    slider.step = unit === 'deg' ? '1' : '0.01';
+    slider.value = String(shown);
+    (f.namedItem('angle-unit') as HTMLSelectElement).value = unit;
+    const box = f.namedItem('angle-number') as HTMLInputElement;
+    box.value = shownNumber(shown);
+    // The arrow keys in the angle boxes step as the slider does.
+    box.dataset.increment = slider.step;
+    (f.namedItem('angle2-number') as HTMLInputElement).dataset.increment = slider.step;
+    if (this.#compose) (f.namedItem('angle2-number') as HTMLInputElement).value = shownNumber(unit === 'deg' ? toDegrees(this.#angle2) : this.#angle2);
+    (f.namedItem('angle2-unit') as HTMLOutputElement).value = unit === 'deg' ? '°' : 'rad';
+  }
+
   #fillAngleOther(): void {
     const out = this.#form.elements.namedItem('angle-other') as HTMLOutputElement;
     const { radians, unit } = this.#angle;
-    const n = (x: number) => String(Number(x.toFixed(4)));
+    const n = (x: number) => shownNumber(x).replace('-', '−');
     // Both units, always: the trigonometry takes radians, people think in degrees.
     out.value = unit === 'deg' ? `= ${n(radians)} rad` : `= ${degreesText(toDegrees(radians))}°`;
+    // The slider says the angle (the state's, with its unit), not its grid point.
+    const slider = this.#form.elements.namedItem('angle-slider') as HTMLInputElement;
+    slider.setAttribute('aria-valuetext', unit === 'deg' ? `${degreesText(toDegrees(radians))}°` : `${n(radians)} rad`);
   }
 
   /** Points the 3D objects at the new values; animates r from v along the sweep. */

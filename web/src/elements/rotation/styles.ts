@@ -37,7 +37,10 @@ fieldset {
 fieldset[hidden] { display: none; }
 legend { color: var(--quatlab-muted); font-size: 0.85rem; padding: 0 0.25rem; }
 fieldset label { display: inline-flex; align-items: center; gap: 0.25rem; color: var(--quatlab-muted); }
-input[type='number'] { width: 5rem; color: var(--quatlab-fg); }
+input.number { width: 5rem; color: var(--quatlab-fg); }
+.print-summary { display: none; }
+.mode-back { margin: 0 0 0.5rem; }
+.mode-back[hidden] { display: none; }
 .angle input[type='range'] { width: 9rem; accent-color: var(--quatlab-accent); }
 .kind label { color: var(--quatlab-fg); }
 .convention { flex-basis: 100%; margin: 0; }
@@ -91,9 +94,12 @@ input[type='number'] { width: 5rem; color: var(--quatlab-fg); }
 @media print {
   /* The values are in the derivation: the form goes (but for the compose convention); the view, stacked, above the steps. */
   .inputs > :not(.convention) { display: none; }
+  /* … so the given values are said in one line instead. */
+  .print-summary { display: block; grid-area: summary; margin: 0; }
+  .mode-back { display: none; }
   .layout, .layout:not([data-layout='stacked']), .layout[data-layout='wide'] {
     grid-template-columns: minmax(0, 1fr);
-    grid-template-areas: 'inputs' 'alert' 'view' 'derivation';
+    grid-template-areas: 'inputs' 'summary' 'alert' 'view' 'derivation';
   }
   .layout .view, .layout:not([data-layout='stacked']) .view { position: static; }
   .layout { padding: 0.5rem; gap: 0.4rem; }
@@ -107,7 +113,7 @@ input[type='number'] { width: 5rem; color: var(--quatlab-fg); }
 }
 @container (max-width: 420px) {
   .layout { padding: 0.6rem; }
-  input[type='number'] { width: 3.5rem; }
+  input.number { width: 3.5rem; }
   .angle input[type='range'] { width: 100%; }
 }
 /* At phone width the steps' formulas a little smaller (KaTeX's 1.21em), so that the rows fit a 320 px column. */
