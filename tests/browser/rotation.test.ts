@@ -393,6 +393,12 @@ describe('<quatlab-rotation>: what students type and see', () => {
     unit.dispatchEvent(new Event('input', { bubbles: true }));
     type(el, 'angle-number', 'π/2');
     expect(el.derivation!.steps.find((s) => s.id === 'half-angle')).toMatchObject({ angle: Math.PI / 2 });
+    // … or with its own unit, and unreadable text said, the angle kept.
+    type(el, 'angle-number', '60°');
+    expect(el.derivation!.steps.find((s) => s.id === 'half-angle')).toMatchObject({ angle: Math.PI / 3 });
+    type(el, 'angle-number', 'fast');
+    expect(alertText(el)).toContain('angle: "fast"');
+    expect(el.derivation!.steps.find((s) => s.id === 'half-angle')).toMatchObject({ angle: Math.PI / 3 });
   });
 
   it('switching the angle to rad keeps the angle, shows it rounded, and the slider steps in round numbers', async () => {

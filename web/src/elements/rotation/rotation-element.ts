@@ -184,6 +184,7 @@ const TEMPLATE = `
  * @csspart layout - the grid of the whole widget.
  * @csspart inputs - the form with the axis, angle, vector (or quaternion) controls.
  * @csspart alert - the inline message about a bad attribute or input (`role="alert"`).
+ * @csspart print-summary - the given values in one line ("Rotate v = (1, 0, 0) by θ = 90° about the axis (0, 0, 1)."), shown only in print, where the form is not.
  * @csspart view - the figure holding the 3D view and its legend.
  * @csspart canvas - the 3D view.
  * @csspart legend - the colour key of the 3D view.
@@ -420,6 +421,17 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
       }
       return values;
     };
+    // An angle box: a number in the unit chosen, or with its own (π/2, 90°, 1.2 rad), read by the core's parseAngle.
+    const angle = (name: string, what: string): number | undefined => {
+      const raw = field(name).value;
+      this.setError(`form:${what}`, undefined);
+      if (!raw.trim()) return void this.setError(`form:${what}`, `${what}: empty, or not a number: type a number`);
+      try {
+        return parseAngle(raw, this.#angle.unit).radians;
+      } catch (error) {
+        return void this.setError(`form:${what}`, `${what}: "${raw}": ${messageOf(error, raw)}`);
+      }
+    };
     const attempt = (what: string, apply: () => void) => {
       try {
         apply();
@@ -458,9 +470,8 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
         this.#axis2 = axis as V3;
       });
     } else if (target.name === 'angle2-number') {
-      const value = numbers(['angle2-number'], 'angle2');
-      if (value) attempt('angle2', () => {
-        const radians = toRadians(value[0], this.#angle.unit);
+      const radians = angle('angle2-number', 'angle2');
+      if (radians !== undefined) attempt('angle2', () => {
         toDegrees(radians); // shown in degrees too
         this.#angle2 = radians;
       });
@@ -473,12 +484,11 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
         this.#angle = { radians: toRadians(value, this.#angle.unit), unit: this.#angle.unit };
       });
     } else if (target.name === 'angle-number') {
-      const value = numbers(['angle-number'], 'angle');
-      if (value) attempt('angle', () => {
-        const radians = toRadians(value[0], this.#angle.unit);
-        toDegrees(radians);
+      const radians = angle('angle-number', 'angle');
+      if (radians !== undefined) attempt('angle', () => {
+        const degrees = toDegrees(radians);
         this.#angle = { radians, unit: this.#angle.unit };
-        field('angle-slider').value = String(value[0]);
+        field('angle-slider').value = String(this.#angle.unit === 'deg' ? degrees : radians);
       });
     } else if (target.name.startsWith('q-')) {
       const c = numbers(['q-w', 'q-x', 'q-y', 'q-z'], 'quaternion');
