@@ -375,8 +375,7 @@ describe('<quatlab-rotation>: what students type and see', () => {
     expect(alertText(el)).toBe('');
     const good = el.derivation;
     type(el, 'v-y', 'abc');
-    expect(alertText(el)).toContain('vector y: "abc"');
-    expect(alertText(el)).toContain('is not something I can read');
+    expect(alertText(el)).toBe('vector y: “abc” is not something I can read. Use numbers, π, √, sin, cos, tan, ° or rad, and i, j, k in a quaternion.');
     expect(el.derivation, 'the last good state is kept').toEqual(good);
     type(el, 'v-y', '0');
     expect(alertText(el)).toBe('');
@@ -397,7 +396,9 @@ describe('<quatlab-rotation>: what students type and see', () => {
     type(el, 'angle-number', '60°');
     expect(el.derivation!.steps.find((s) => s.id === 'half-angle')).toMatchObject({ angle: Math.PI / 3 });
     type(el, 'angle-number', 'fast');
-    expect(alertText(el)).toContain('angle: "fast"');
+    expect(alertText(el)).toMatch(/^angle: “fast” /);
+    type(el, 'angle-number', '1+');
+    expect(alertText(el)).toBe('angle, "1+": Looks unfinished after \'+\'.');
     expect(el.derivation!.steps.find((s) => s.id === 'half-angle')).toMatchObject({ angle: Math.PI / 3 });
   });
 

@@ -136,6 +136,15 @@ describe('printing', () => {
         [...document.querySelector('quatlab-rotation')!.shadowRoot!.querySelectorAll('.steps > li')].map((li) => getComputedStyle(li).breakInside));
       expect(steps.length).toBeGreaterThan(8);
       expect(new Set(steps), 'no step split across pages').toEqual(new Set(['avoid']));
+      // The form is not printed, so the given values are said in one line; on screen that line is not shown.
+      const summary = () =>
+        page.evaluate(() => {
+          const p = document.querySelector('quatlab-rotation')!.shadowRoot!.querySelector<HTMLElement>('.print-summary')!;
+          return { shown: p.getClientRects().length > 0, text: p.textContent };
+        });
+      expect(await summary()).toEqual({ shown: true, text: 'Rotate v = (1, 0, 0) by θ = 90° about the axis (0, 0, 1).' });
+      await page.emulateMedia({ media: 'screen' });
+      expect((await summary()).shown, 'not on screen').toBe(false);
     } finally {
       await page.context().close();
     }

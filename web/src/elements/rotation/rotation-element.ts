@@ -26,6 +26,12 @@ type V3 = [number, number, number];
 
 type AngleUnit = 'deg' | 'rad';
 
+/** Why a box's text could not be read, in students' words, naming the box and (unless the message does) the text. */
+function unreadable(box: string, raw: string, error: unknown): string {
+  const message = messageOf(error, raw);
+  return message.includes(raw.trim()) ? `${box}: ${message}` : `${box}, "${raw}": ${message}`;
+}
+
 /** A number for a box: at most `decimals` decimals, no float noise (−0 is 0). */
 function shownNumber(x: number, decimals = 4): string {
   const s = String(Number(x.toFixed(decimals)));
@@ -415,7 +421,7 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
         try {
           values.push(parseNumber(raw));
         } catch (error) {
-          this.setError(`form:${what}`, `${where}: "${raw}": ${messageOf(error, raw)}`);
+          this.setError(`form:${what}`, unreadable(where, raw, error));
           return undefined;
         }
       }
@@ -429,7 +435,7 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
       try {
         return parseAngle(raw, this.#angle.unit).radians;
       } catch (error) {
-        return void this.setError(`form:${what}`, `${what}: "${raw}": ${messageOf(error, raw)}`);
+        return void this.setError(`form:${what}`, unreadable(what, raw, error));
       }
     };
     const attempt = (what: string, apply: () => void) => {
