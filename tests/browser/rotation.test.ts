@@ -413,11 +413,18 @@ describe('<quatlab-rotation>: what students type and see', () => {
     expect(el.derivation!.steps.find((s) => s.id === 'half-angle'), 'the angle is unchanged').toMatchObject({ angle: -Math.PI / 2 });
     expect(slider.value, 'the slider at the grid point nearest −π/2').toBe('-1.57');
     expect(slider.getAttribute('aria-valuetext')).toBe('−1.5708 rad');
+    expect(shadow(el).querySelector('.print-summary')!.textContent, 'the print line in the unit chosen').toBe('Rotate v = (1, 0, 0) by θ = −1.5708 rad about the axis (0, 0, 1).');
     slider.focus();
     await userEvent.keyboard('{ArrowRight}{ArrowRight}{ArrowRight}{ArrowRight}{ArrowRight}');
     expect(box(el, 'angle-number').value).toBe('-1.52');
     expect(el.derivation!.steps.find((s) => s.id === 'half-angle')).toMatchObject({ angle: -1.52 });
     expect(slider.getAttribute('aria-valuetext')).toBe('−1.52 rad');
+    // The box steps as the slider does: a hundredth of a radian.
+    box(el, 'angle-number').focus();
+    await userEvent.keyboard('{ArrowUp}');
+    expect(box(el, 'angle-number').value).toBe('-1.51');
+    expect(el.derivation!.steps.find((s) => s.id === 'half-angle')).toMatchObject({ angle: -1.51 });
+    await userEvent.keyboard('{ArrowDown}');
     unit.value = 'deg';
     unit.dispatchEvent(new Event('input', { bubbles: true }));
     expect(box(el, 'angle-number').value, 'at most 4 decimals').toBe('-87.0896');

@@ -462,6 +462,7 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
       this.clearErrors('form:angle');
       this.#fillAngle();
       this.#fillAngleOther();
+      if (this.#derivation) this.#fillPrintSummary(this.#derivation);
       return;
     } else if (target.name.startsWith('axis-')) {
       const axis = numbers(['axis-x', 'axis-y', 'axis-z'], 'axis');
