@@ -29,6 +29,8 @@ const MESSAGES: Record<ParseReason, (chars: string[], at: number, e: ReadFailure
     if (INVISIBLE.test(c)) return 'There is an invisible character here: delete it and type that part again.';
     if (c === '°') return 'No angle unit here: this answer is a plain number or a vector.';
     if (c === '=') return 'Write only the value, without “… =” in front.';
+    // (a)(b): a product typed for its value.
+    if (c === '(' && chars.slice(0, at).join('').trimEnd().endsWith(')')) return 'Products are not worked out here: multiply them out and type the result.';
     return `'${c}' does not belong here.`;
   },
   'unknown-word': (chars, at) => {
@@ -72,8 +74,10 @@ const MESSAGES: Record<ParseReason, (chars: string[], at: number, e: ReadFailure
       : 'asin and acos take a number from −1 to 1.',
   'needs-parentheses': (chars, at) => {
     const name = FUNCTION.exec(chars.slice(0, at).join('').replace(/[^a-z\s]+$/i, ''))?.[1]?.toLowerCase();
+    // The student's own number: sqrt3 → sqrt(3).
+    const arg = /^\s*([\d.]+|π|pi)/i.exec(chars.slice(at).join(''))?.[1] ?? '2';
     return name === 'sqrt'
-      ? 'Put what sqrt takes in parentheses: sqrt(2).'
+      ? `Put what sqrt takes in parentheses: sqrt(${arg}).`
       : 'Put the angle in parentheses: cos(π/4), not cos π/4, which could also mean (cos π)/4.';
   },
   'misplaced-angle': () => 'asin, acos and atan give an angle in radians: use them only where an angle is asked, and without °.',
