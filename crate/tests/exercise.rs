@@ -233,7 +233,7 @@ fn every_diagnosis_code_is_produced_by_its_mistake() {
         assert!(by_kind.contains(&(Kind::Slerp, m)), "slerp never diagnoses {}", m.code());
     }
     // The inverse rotation is named wherever the answer is a rotation.
-    for kind in [Kind::AxisAngleToQuaternion, Kind::Compose, Kind::Slerp] {
+    for kind in [Kind::AxisAngleToQuaternion, Kind::RotateVector, Kind::Compose, Kind::Slerp] {
         assert!(by_kind.contains(&(kind, Mistake::OppositeSense)), "{} never diagnoses opposite-sense", kind.name());
     }
     // In multiply q₂q₁ is the reversed order, never a cross-sign of its own.
@@ -462,7 +462,7 @@ fn notation_table_for_angles_vectors_and_matrices() {
         ("(0, sin 90°, cos 90°)", true, None),
         ("(0, 2, 0)/2", true, None),
         ("(0, 0,5, 0)", false, None), // a decimal comma among separators: not read, see below
-        ("(0, -1, 0)", false, Some("reversed-order")),
+        ("(0, -1, 0)", false, Some("opposite-sense")), // −θ (also q⁻¹ p q: the same vector)
         ("(-1, 0, 0)", false, Some("full-angle")),
     ] {
         if answer.contains("0,5") {
@@ -660,7 +660,7 @@ fn mistakes_that_give_the_same_value_are_all_named() {
     let ex = find("rotate-vector", 2, "", |e| e.given[0].values == [0.0, 0.0, 1.0] && e.given[1].values[1] == 120.0 && e.given[2].values == [1.0, 0.0, 0.0]);
     let h = 3f64.sqrt() / 2.0;
     let v = run(&ex, &[format!("(-0.5, {}, 0)", -h)]);
-    assert_eq!(codes(&v[0]), ["reversed-order", "full-angle"]);
+    assert_eq!(codes(&v[0]), ["opposite-sense", "reversed-order", "full-angle"]);
 }
 
 #[test]
@@ -723,4 +723,71 @@ fn verdicts_serialize_with_diagnoses_remarks_and_credit() {
     assert_eq!(v[2]["remarks"], serde_json::json!([{ "code": "follow-through", "parts": ["norm"] }]));
     assert_eq!(v[2]["credit"], 0.5);
     assert_eq!(v[0]["remarks"], serde_json::json!([]));
+}
+
+fn quat_text(q: glam::DQuat) -> String {
+    format!("{} + {}i + {}j + {}k", q.w, q.x, q.y, q.z).replace("+ -", "- ")
+}
+
+#[test]
+fn rotate_vector_opposite_sense_is_named_in_both_steps_and_follows_through() {
+    // Seed 7 in steps (the reviewer's): q* p for q p, then q* p q for v′.
+    for (level, seed) in [(1u8, 7u32), (2, 7), (3, 7), (1, 3), (3, 11)] {
+        let ex = Exercise::new(Kind::RotateVector, seed, level, true);
+        let given_q = ex.given.iter().find(|g| g.name == "q");
+        let q = match given_q {
+            Some(g) => glam::DQuat::from_xyzw(g.values[1], g.values[2], g.values[3], g.values[0]),
+            None => given_q_or_axis(&ex),
+        };
+        let v = ex.given.iter().find(|g| g.name == "v").unwrap().values.clone();
+        let p = glam::DQuat::from_xyzw(v[0], v[1], v[2], 0.0);
+        let qp = q.conjugate() * p;
+        let what = format!("level {level} seed {seed}");
+        // The opposite turn of v, as the student's own q (q*) gives it: q* p (q*)⁻¹.
+        let own = (qp * (q / q.length_squared())).xyz(); // (q*)⁻¹ = q/‖q‖²
+        let answers = [quat_text(qp), format!("({}, {}, {})", own.x, own.y, own.z)];
+        let r = check(&ex, &[&answers[0], &answers[1]]).unwrap();
+        assert!(!r[0].correct, "{what}");
+        let first = r[0].diagnoses.iter().find(|d| d.code == Mistake::OppositeSense).unwrap_or_else(|| panic!("{what}: {:?}", r[0]));
+        assert_eq!(first.step, if given_q.is_some() { "q" } else { "half-angle" }, "{what}");
+        assert!(!r[1].correct, "{what}");
+        assert_eq!(r[1].credit, 0.5, "{what}: consistent with their own q p and q: {:?}", r[1]);
+        assert_eq!(r[1].remarks.iter().find(|m| m.code == exercise::RemarkCode::FollowThrough).map(|m| m.parts.clone()), Some(vec!["qp"]), "{what}");
+        if given_q.is_none() {
+            // Unit q: the same vector as q⁻¹ p q; the sign of θ leads, the order second.
+            assert_eq!(codes(&r[1])[..2], ["opposite-sense", "reversed-order"], "{what}");
+            // Alone (q p right), the opposite v′ earns nothing.
+            let right = solution_texts(&ex, 0);
+            let alone = check(&ex, &[&right[0], &answers[1]]).unwrap();
+            assert_eq!(alone[1].credit, 0.0, "{what}");
+        } else {
+            // q given as it is: no angle to negate; q⁻¹ p q is the name of that vector.
+            assert_eq!(codes(&r[1]).first(), Some(&"reversed-order"), "{what}");
+        }
+        // A wrong q p that is not the opposite turn does not excuse the conjugate's v′.
+        let other = quat_text(p * q);
+        let unrelated = check(&ex, &[&other, &answers[1]]).unwrap();
+        if !unrelated[0].diagnoses.iter().any(|d| d.code == Mistake::OppositeSense) {
+            assert_eq!(unrelated[1].credit, 0.0, "{what}: {:?}", unrelated[1]);
+        }
+    }
+}
+
+#[test]
+fn an_angle_outside_0_to_180_is_right_with_a_remark() {
+    let ex = Exercise::new(Kind::QuaternionToAxisAngle, 9, 2, false);
+    let (theta, n) = (ex.parts[0].solution[1], ex.parts[1].solution.clone());
+    let axis = |s: f64| format!("({}, {}, {})", s * n[0], s * n[1], s * n[2]);
+    let remark = |angle: String, s: f64| {
+        let r = check(&ex, &[&angle, &axis(s)]).unwrap();
+        assert!(r[0].correct && r[1].correct, "{angle} {s}: {r:?}");
+        r[0].remarks.iter().map(|m| m.code.code()).collect::<Vec<_>>()
+    };
+    assert_eq!(remark(format!("{}°", 360.0 - theta), -1.0), ["outside-range"]);
+    assert_eq!(remark(format!("{}°", -theta), -1.0), ["outside-range"]);
+    assert_eq!(remark(format!("{}°", 360.0 + theta), 1.0), ["outside-range"]);
+    assert!(remark(format!("{theta}°"), 1.0).is_empty());
+    assert_eq!(exercise::RemarkCode::OutsideRange.code(), "outside-range");
+    let json = serde_json::to_value(check(&ex, &[&format!("{}°", 360.0 - theta), &axis(-1.0)]).unwrap()).unwrap();
+    assert_eq!(json[0]["remarks"], serde_json::json!([{ "code": "outside-range" }]));
 }

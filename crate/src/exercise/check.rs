@@ -57,13 +57,16 @@ pub enum RemarkCode {
     EqualArcs,
     /// Wrong, but right for the student's own wrong earlier answer(s): half credit.
     FollowThrough,
+    /// quaternion-to-axis-angle: the same rotation, with an angle outside 0°–180° (300°
+    /// about −n for 60° about n): right, but not in the range asked.
+    OutsideRange,
 }
 
 impl RemarkCode {
-    /// The stable code: `negated`, `equal-arcs`, `follow-through`.
+    /// The stable code: `negated`, `equal-arcs`, `follow-through`, `outside-range`.
     #[must_use]
     pub fn code(self) -> &'static str {
-        ["negated", "equal-arcs", "follow-through"][self as usize]
+        ["negated", "equal-arcs", "follow-through", "outside-range"][self as usize]
     }
 }
 
@@ -183,22 +186,31 @@ fn verdict(ex: &Exercise, k: usize, part: &Part, value: Vec<f64>, text: &str) ->
 fn follow_through(ex: &Exercise, out: &mut [PartCheck]) {
     let wrong: Vec<bool> = out.iter().map(|c| !c.correct).collect();
     let quaternion = |v: &[f64]| (v.len() == 4).then(|| DQuat::from_xyzw(v[1], v[2], v[3], v[0]));
-    let (k, expected, from): (usize, Option<Vec<f64>>, Vec<&'static str>) = match (ex.problem, &*out) {
+    let (k, expected, from): (usize, Option<Vec<Vec<f64>>>, Vec<&'static str>) = match (ex.problem, &*out) {
         (Problem::Inverse(_), [conj, norm, _]) if wrong[2] && (wrong[0] || wrong[1]) => {
             let n2 = norm.parsed.first().map_or(0.0, |n| n * n);
-            let own = quaternion(&conj.parsed).filter(|_| n2 != 0.0).map(|c| wxyz(c / n2));
+            let own = quaternion(&conj.parsed).filter(|_| n2 != 0.0).map(|c| vec![wxyz(c / n2)]);
             let from = [(wrong[0], conj.part), (wrong[1], norm.part)].iter().filter(|(w, _)| *w).map(|(_, p)| *p).collect();
             (2, own, from)
         }
         (Problem::Rotate(r, _), [qp, _]) if wrong[0] && wrong[1] => {
             let q = r.q();
-            let own = quaternion(&qp.parsed).map(|p| xyz(mul(p, q.conjugate() / q.length_squared()).xyz()));
+            // (their q p) q⁻¹; and where their q p is q* p (the opposite turn), (their q p)
+            // times the inverse of their own q, q*: (q*)⁻¹ = q/‖q‖².
+            let opposite = qp.diagnoses.iter().any(|d| d.code == Mistake::OppositeSense);
+            let own = quaternion(&qp.parsed).map(|p| {
+                let mut fits = vec![xyz(mul(p, q.conjugate() / q.length_squared()).xyz())];
+                if opposite {
+                    fits.push(xyz(mul(p, q / q.length_squared()).xyz()));
+                }
+                fits
+            });
             (1, own, vec![qp.part])
         }
         _ => return,
     };
     if let (Some(expected), Some(c)) = (expected, out.get_mut(k)) {
-        if near(&c.parsed, &expected) {
+        if expected.iter().any(|e| near(&c.parsed, e)) {
             c.credit = 0.5;
             c.remarks.push(Remark { code: RemarkCode::FollowThrough, parts: from });
         }
@@ -290,6 +302,10 @@ fn check_axis_angle(ex: &Exercise, q: DQuat, read: &[Vec<f64>]) -> Vec<PartCheck
     let targets: Vec<f64> = if sign == 0.0 { vec![theta, -theta] } else { vec![sign * theta] };
     let any = |f: &dyn Fn(f64) -> bool| targets.iter().any(|t| f(*t));
     let mut angle_check = PartCheck::new("angle", any(&|t| same_angle(rad, t)), angle);
+    if angle_check.correct && !(-TOLERANCE..=PI + TOLERANCE).contains(&rad) {
+        // The same rotation, but the angle is outside the 0°–180° asked (300° about −n).
+        angle_check.remarks.push(Remark::new(RemarkCode::OutsideRange));
+    }
     if !angle_check.correct {
         // 2 arccos w of q as given, when q is not unit (and arccos w exists).
         let raw = ((q.length() - 1.0).abs() > 1e-9 && q.w.abs() <= 1.0).then(|| 2.0 * q.w.acos());

@@ -408,12 +408,22 @@ impl Exercise {
             Problem::Rotate(r, v) => {
                 let (q, v, p) = (r.q(), v3(v), pure(v3(v)));
                 let wrongs = r.mistaken();
+                // The opposite turn: −θ for θ (the sign of sin θ/2), or q* for a q given as it
+                // is; in the step where q is built.
+                let opposite_step = if let Rot::Int(_) = r { "q" } else { "half-angle" };
                 if id == "qp" {
                     add(Mistake::CrossSign, "qp", wxyz(mul(p, q)), true);
+                    // q* p: q taken for the other sense (never q p: v is not along the axis).
+                    add(Mistake::OppositeSense, opposite_step, wxyz(mul(q.conjugate(), p)), true);
                     for (m, wrong, essential) in wrongs {
                         add(m, if m == Mistake::UnnormalizedAxis { "axis" } else { "half-angle" }, wxyz(mul(wrong, p)), essential);
                     }
                 } else {
+                    // The opposite turn q* p q and q⁻¹ p q are the same vector: for a rotation
+                    // given as axis and angle the sign of θ is the likelier slip, so it leads.
+                    if let Rot::AxisAngle { .. } = r {
+                        add(Mistake::OppositeSense, opposite_step, xyz(rotate(q.conjugate(), v)), true);
+                    }
                     add(Mistake::ReversedOrder, "qp", xyz(rotate(q.conjugate(), v)), true);
                     // q p q: for v ⊥ n that is v itself, so it comes before "unchanged".
                     add(Mistake::MissingInverse, "qpq-inverse", xyz(mul(mul(q, p), q).xyz()), false);

@@ -35,7 +35,8 @@
 //! (`length-changed`), beyond [`NORM_TOLERANCE`].
 //!
 //! ## Remarks and follow-through
-//! A part can carry [`Remark`]s: −q accepted for q, two equally short slerp arcs, or a later
+//! A part can carry [`Remark`]s: −q accepted for q, two equally short slerp arcs, an angle
+//! that is right but outside the 0°–180° asked (300° about −n for 60° about n), or a later
 //! part that is right for the student's own wrong earlier answer (it stays wrong and earns
 //! half its credit, as in STACK's potential-response trees).
 //!
