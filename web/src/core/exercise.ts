@@ -73,9 +73,11 @@ export type MistakeCode =
 /**
  * The stable codes of remarks: `negated` (−q accepted for q: the same rotation),
  * `equal-arcs` (slerp with q₁·q₂ = 0: both arcs are equally short, both accepted),
- * `follow-through` (wrong, but right for the student's own wrong earlier answer: half credit).
+ * `follow-through` (wrong, but right for the student's own wrong earlier answer: half credit),
+ * `outside-range` (quaternion-to-axis-angle: the same rotation, but an angle outside the
+ * 0°–180° asked, as 300° about −n for 60° about n).
  */
-export type RemarkCode = 'negated' | 'equal-arcs' | 'follow-through';
+export type RemarkCode = 'negated' | 'equal-arcs' | 'follow-through' | 'outside-range';
 
 /** One given value of a problem. */
 export interface GivenValue {
@@ -357,8 +359,8 @@ export function checkAnswer(exercise: Exercise, answer: string | readonly string
   const raw = exercise_check(data.type, data.seed, data.level, data.mode, strings.join('\u001e')) as CorePart[] | undefined;
   if (raw === undefined) throw textModule.error();
   const parts: PartResult[] = raw.map((r) => {
-    const diagnoses = described(r.diagnoses, data);
-    const remarks = r.remarks.map((m) => ({ ...m, message: remarkMessage(m, data) }));
+    const diagnoses = described(r, data);
+    const remarks = r.remarks.map((m) => ({ ...m, message: remarkMessage(m, data, r.parsed) }));
     return { part: r.part, correct: r.correct, credit: r.credit, diagnoses, ...(diagnoses[0] ? { diagnosis: diagnoses[0] } : {}), remarks, parsed: r.parsed };
   });
   const diagnoses = parts.flatMap((p) => p.diagnoses);
@@ -375,18 +377,66 @@ export function checkAnswer(exercise: Exercise, answer: string | readonly string
 
 /**
  * The words of a part's diagnoses: where several mistakes fit, the first message adds the
- * others' words (no codes: the codes are in `code`).
+ * others' words (no codes: the codes are in `code`); two that give the same answer in this
+ * type are said once ({@link explainPart}).
  */
-function described(found: readonly { code: MistakeCode; step: string }[], exercise: CoreExercise): Diagnosis[] {
-  const out = found.map((d) => ({ ...d, message: explain(d.code, exercise) }));
-  if (out.length > 1) {
-    const others = out.slice(1).map((d) => d.message);
-    out[0] = { ...out[0], message: `${out[0].message} This answer also fits ${others.length === 1 ? 'another explanation' : `${others.length} other explanations`}: ${others.join(' ')}` };
+function described(r: CorePart, exercise: CoreExercise): Diagnosis[] {
+  const groups = explainPart(exercise, r);
+  const out = r.diagnoses.map((d) => ({ ...d, message: groups.find((g) => g.codes.includes(d.code))?.message ?? explain(d.code, exercise) }));
+  if (groups.length > 1 && out.length) {
+    const others = groups.slice(1).map((g) => g.message);
+    out[0] = { ...out[0], message: `${groups[0].message} This answer also fits ${others.length === 1 ? 'another explanation' : `${others.length} other explanations`}: ${others.join(' ')}` };
   }
   return out;
 }
 
-function remarkMessage(r: { code: RemarkCode; parts?: string[] }, data: CoreExercise): string {
+/** One explanation of a wrong part: the mistakes it covers, in words. */
+export interface PartExplanation {
+  codes: MistakeCode[];
+  message: string;
+}
+
+/**
+ * Mistakes that give the same answer in a type, said once: [first, second, the words for
+ * both] (no words: the first one's already name the second).
+ */
+const SAME_ANSWER: Partial<Record<ExerciseType, [MistakeCode, MistakeCode, string | undefined][]>> = {
+  // q* p q = q⁻¹ p q for a unit q: the opposite-sense words name the passive reading.
+  'rotate-vector': [['opposite-sense', 'reversed-order', undefined]],
+  // A half turn q₂ (q₂* = −q₂): q₂q₁ and (q₁q₂)* are then the same rotation.
+  compose: [
+    [
+      'reversed-order',
+      'opposite-sense',
+      'Here q₂q₁ and the inverse rotation give the same quaternion, so this answer fits either slip: the factors in the other order (q = q₁q₂ applies q₂ first, then q₁: the right factor acts first), or the combined rotation turned the other way (sin θ/2 has the sign of θ). Write q₁q₂, with q₂ on the right.',
+    ],
+  ],
+};
+
+/**
+ * The explanations of a part's diagnoses, in their order, each said once: two mistakes
+ * that give the same answer here share one explanation (its `codes` name both).
+ */
+export function explainPart(exercise: Pick<Exercise, 'type'> & Partial<Pick<Exercise, 'given'>>, part: { part: string; diagnoses: readonly { code: MistakeCode }[]; parsed?: readonly number[] }): PartExplanation[] {
+  const codes = part.diagnoses.map((d) => d.code);
+  const pairs = SAME_ANSWER[exercise.type] ?? [];
+  const used = new Set<number>();
+  const out: PartExplanation[] = [];
+  codes.forEach((code, k) => {
+    if (used.has(k)) return;
+    const pair = pairs.find(([a, b]) => a === code && codes.includes(b, k + 1));
+    const answer = { part: part.part, parsed: part.parsed };
+    if (pair) {
+      used.add(codes.indexOf(pair[1], k + 1));
+      out.push({ codes: [code, pair[1]], message: pair[2] ?? explain(code, exercise, answer) });
+    } else {
+      out.push({ codes: [code], message: explain(code, exercise, answer) });
+    }
+  });
+  return out;
+}
+
+function remarkMessage(r: { code: RemarkCode; parts?: string[] }, data: CoreExercise, parsed: readonly number[]): string {
   switch (r.code) {
     case 'negated':
       return 'The same rotation: q and −q are the two quaternions of every rotation, so −q is right too.';
@@ -395,6 +445,19 @@ function remarkMessage(r: { code: RemarkCode; parts?: string[] }, data: CoreExer
     case 'follow-through': {
       const names = (r.parts ?? []).map((id) => partWords(data.type, id).name).join(' and ');
       return `Right for your own answer for ${names}, so half its credit: fix ${names} and this part follows.`;
+    }
+    case 'outside-range': {
+      // The angle as written, and the one from 0° to 180° asked (the core's solution).
+      const [radians, written, unit] = parsed;
+      const degrees = unit === 1 ? written : (radians * 180) / Math.PI;
+      const theta = data.parts.find((p) => p.id === 'angle')?.solution[1] ?? 0;
+      // The same angle about the same axis (420° for 60°), or minus it (300° for 60° about −n).
+      const turns = (degrees - theta) / 360;
+      const flip = Math.abs(turns - Math.round(turns)) > 1e-3;
+      const d = (x: number) => `${minus(rounded(x, 2))}°`;
+      return flip
+        ? `The same rotation: ${d(degrees)} about n is ${d(theta)} about −n. The question asks for an angle from 0° to 180°: write ${d(theta)} about −n.`
+        : `The same rotation: ${d(degrees)} about n is ${d(theta)} about n. The question asks for an angle from 0° to 180°: write ${d(theta)}.`;
     }
   }
 }
@@ -451,7 +514,8 @@ const TYPE_MESSAGES: Partial<Record<ExerciseType, Partial<Record<MistakeCode, st
     'not-unit': 'Your quaternion is not a unit quaternion: its norm is not 1, but q₁ and q₂ are unit quaternions and so is their product. Check q₁, q₂ and each term of the product.',
   },
   'rotate-vector': {
-    'reversed-order': `Your answer is q⁻¹ p q: the passive rotation (the frame turned by q, the vector held still), which turns v the other way, as a rotation by −θ would. ${CONVENTION}`,
+    'reversed-order': 'Your answer is q⁻¹ p q: the passive rotation (the frame turned by q, the vector held still), which turns v the other way, as the inverse rotation would. quatlab uses active rotations: v turns by q p q⁻¹, with q on the left.',
+    'opposite-sense': 'Your v′ is turned the other way: by −θ instead of θ (the same as q⁻¹ p q, the frame turned instead of the vector). Check the sign of sin θ/2 in q, and keep q on the left: q p q⁻¹.',
     'cross-sign': "Your q p is p q: the factors are in the other order. Hamilton's product does not commute: keep q on the left (p q is the same as taking v′ × v instead of v × v′ in the vector part, the JPL left-handed product, where ij = −k).",
     'conjugate-for-inverse': 'Your answer is q p q*: with ‖q‖ ≠ 1 that scales the vector by ‖q‖². Rotate with q p q⁻¹, where q⁻¹ = q*/‖q‖² (or normalize q first).',
   },
@@ -475,7 +539,11 @@ const isMistake = (c: unknown): c is MistakeCode => typeof c === 'string' && Obj
  * @throws QuatError `INVALID_ARGUMENT` for a code that is not a {@link MistakeCode}, or an
  *   exercise that is not an object with one of the {@link EXERCISE_TYPES}.
  */
-export function explain(code: MistakeCode, exercise?: Pick<Exercise, 'type'> & Partial<Pick<Exercise, 'given'>>): string {
+export function explain(
+  code: MistakeCode,
+  exercise?: Pick<Exercise, 'type'> & Partial<Pick<Exercise, 'given'>>,
+  answer?: { part?: string; parsed?: readonly number[] },
+): string {
   if (!isMistake(code)) throw invalid('the mistake code', 'one of the MistakeCode strings', code);
   if (exercise === undefined) return MESSAGES[code];
   if (typeof exercise !== 'object' || exercise === null) throw invalid('exercise', 'an exercise (or undefined)', exercise);
@@ -490,7 +558,27 @@ export function explain(code: MistakeCode, exercise?: Pick<Exercise, 'type'> & P
       return `Your quaternion turns the other way: it is the rotation by ${signed(-degrees)} where ${signed(degrees)} was asked, the conjugate q* = (cos θ/2, −sin θ/2 · n). Keep the sign of θ when you halve it: here θ/2 = ${signed(degrees / 2)}, and sin θ/2 has that sign.`;
     }
   }
+  if (code === 'opposite-sense' && type === 'rotate-vector' && answer?.part === 'qp') {
+    const shown = Array.isArray(exercise.given) && exercise.given.some((g) => g?.name === 'q');
+    return shown
+      ? 'Your q p is q* p: the conjugate of q, the rotation the other way. Multiply by q as given, on the left: q p.'
+      : 'Your q p is q* p: q built for the other sense, by −θ instead of θ. Check the sign of sin θ/2 in q (it has the sign of θ), and keep q on the left.';
+  }
+  if (code === 'degrees-as-radians' && type === 'quaternion-to-axis-angle' && answer?.parsed?.length === 3 && answer.parsed[2] === 2) {
+    // A bare number, read as radians: the student's own number, from the core's reading.
+    const [radians, written] = answer.parsed;
+    const pi = piText(written / 180);
+    return `Your angle has no unit, so it is read as radians: ${decimalText(written)} means ${decimalText(written)} rad (${minus(rounded((radians * 180) / Math.PI, 2))}°). Write ${decimalText(written)}°${pi ? ` (or ${pi})` : ''}.`;
+  }
   return TYPE_MESSAGES[type]?.[code] ?? MESSAGES[code];
+}
+
+/** x·π as plain text when x is a small fraction (π/3, 2π/3), else undefined. */
+function piText(x: number): string | undefined {
+  const e = exact(x);
+  if (!e || e.root !== 1 || e.num === 0) return undefined;
+  const top = e.num === 1 ? 'π' : `${e.num}π`;
+  return `${e.sign < 0 ? '−' : ''}${e.den === 1 ? top : `${top}/${e.den}`}`;
 }
 
 // Each part's label (TeX) and name (words), by part id; a part named for its type otherwise.
@@ -584,13 +672,48 @@ export function numberTex(x: number): string {
   return `${e.sign < 0 ? '-' : ''}${body}`;
 }
 
-/** A number as plain text: exact when nice (√2/2), else 4 decimals. */
+/** 4 decimals, no trailing zeros, with a real minus sign (U+2212): numbers a student reads. */
+export function decimalText(x: number): string {
+  return minus(decimal(x));
+}
+
+/** ASCII '-' as the minus sign U+2212. */
+function minus(s: string): string {
+  return s.replace(/-/g, '−');
+}
+
+/** A number as plain text: exact when nice (√2/2), else 4 decimals; the minus sign U+2212. */
 export function numberText(x: number): string {
   const e = exact(x);
-  if (!e) return decimal(x);
+  if (!e) return decimalText(x);
   if (e.num === 0) return '0';
   const top = e.root === 1 ? `${e.num}` : `${e.num === 1 ? '' : e.num}√${e.root}`;
   return `${e.sign < 0 ? '−' : ''}${e.den === 1 ? top : `${top}/${e.den}`}`;
+}
+
+/**
+ * w + xi + yj + zk as plain text, each number written by `number` (exact where possible by
+ * default): zero terms left out, a coefficient 1 not written ("i", not "1i"), the minus sign
+ * U+2212 between terms ("0.3827 − 0.9239k", never "+ -"), and a space before the unit only
+ * after a fraction or a root ("√2/2 − √2/2 i"). The one plain-text quaternion writer (hints,
+ * worked solutions' notes, previews).
+ */
+export function quaternionText(q: readonly number[], number: (x: number) => string = numberText): string {
+  const terms: string[] = [];
+  ['', 'i', 'j', 'k'].forEach((unit, k) => {
+    const t = minus(number(q[k]));
+    if (t === '0') return;
+    const negative = t.startsWith('−');
+    const magnitude = negative ? t.slice(1) : t;
+    const coefficient = unit && magnitude === '1' ? '' : unit && /[/√]/.test(magnitude) ? `${magnitude} ` : magnitude;
+    terms.push(`${terms.length === 0 ? (negative ? '−' : '') : negative ? ' − ' : ' + '}${coefficient}${unit}`);
+  });
+  return terms.length ? terms.join('') : '0';
+}
+
+/** (x, y, z) as plain text, each number written by `number` (exact where nice by default). */
+export function vectorText(v: readonly number[], number: (x: number) => string = numberText): string {
+  return `(${v.map((x) => minus(number(x))).join(', ')})`;
 }
 
 /**
@@ -708,26 +831,24 @@ function promptOf(data: CoreExercise): { text: string; tex: string } {
 /** The values read, in plain text, as the preview shows them (4 decimals). */
 function showValues(answer: AnswerKind, v: number[]): string {
   switch (answer) {
-    case 'quaternion': {
-      const [w, x, y, z] = v.map(decimal);
-      return `${w} + ${x}i + ${y}j + ${z}k`.replace(/\+ -/g, '− ');
-    }
+    case 'quaternion':
+      return quaternionText(v, decimalText);
     case 'vector':
     case 'axis':
-      return `(${v.map(decimal).join(', ')})`;
+      return vectorText(v, decimalText);
     case 'number':
-      return decimal(v[0]);
+      return decimalText(v[0]);
     case 'angle': {
       const [radians, written, unit] = v;
       // Degrees to two decimals: what a student reads (the radians keep four).
-      const degrees = rounded((radians * 180) / Math.PI, 2);
-      if (unit === 1) return `${decimal(written)}° = ${decimal(radians)} rad`;
-      return `${decimal(radians)} rad = ${degrees}°${unit === 2 ? ' (no unit: read as radians)' : ''}`;
+      const degrees = minus(rounded((radians * 180) / Math.PI, 2));
+      if (unit === 1) return `${decimalText(written)}° = ${decimalText(radians)} rad`;
+      return `${decimalText(radians)} rad = ${degrees}°${unit === 2 ? ' (no unit: read as radians)' : ''}`;
     }
     case 'matrix': {
       const size = v.length === 16 ? 4 : 3;
       const rows = [];
-      for (let r = 0; r < size; r++) rows.push(v.slice(r * size, r * size + size).map(decimal).join('  '));
+      for (let r = 0; r < size; r++) rows.push(v.slice(r * size, r * size + size).map(decimalText).join('  '));
       return rows.join(' ; ');
     }
   }

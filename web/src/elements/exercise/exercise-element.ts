@@ -9,7 +9,6 @@ import {
   Quaternion,
   type Remark,
   checkAnswer,
-  explain,
   generateExercise,
   previewAnswer,
   randomSeed,
@@ -18,6 +17,7 @@ import { renderSteps, stepItem } from '../shared/steps.js';
 import { tooLong } from '../shared/attributes.js';
 import { HIDE_ATTRIBUTE, QuatlabElement, messageOf } from '../shared/quatlab-element.js';
 import { studentMessage } from '../shared/student-messages.js';
+import { explainPart } from '../../core/exercise.js';
 import { Numbers, tex } from '../shared/tex.js';
 import { postToParent, readTargetOrigin } from './parent.js';
 import { ProgressStore } from './progress.js';
@@ -458,7 +458,8 @@ export class QuatlabExercise extends QuatlabElement<{ 'quatlab-answer': Exercise
     // student's own earlier answers) what it is not and where to look.
     const mistakes = r.parts.flatMap((p): [string, string, string?][] => {
       if (p.correct) return [];
-      if (p.diagnoses.length) return p.diagnoses.map((d): [string, string, string] => [p.part, `${explain(d.code, ex)}${this.#measured(ex, d.code, p.parsed)}`, d.code]);
+      // Two mistakes that give the same answer here are said once (data-code names both).
+      if (p.diagnoses.length) return explainPart(ex, p).map((g): [string, string, string] => [p.part, `${g.message}${this.#measured(ex, g.codes[0], p.parsed)}`, g.codes.join(' ')]);
       return p.remarks.some((m) => m.code === 'follow-through') ? [] : [[p.part, unmatchedWords(ex, p.part)]];
     });
     const remarks = r.parts.flatMap((p) => p.remarks.map((m): [string, string, string] => [p.part, m.message, m.code]));

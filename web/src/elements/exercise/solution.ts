@@ -4,7 +4,7 @@
 // solutions): nothing is computed here but TeX. Each step has the id that a diagnosis points
 // at (`data-step`), so the student's wrong step can be marked.
 import { type Exercise, Quaternion, type RotationDerivation, type RotationStep, deriveProduct, deriveRotation, toDegrees, traceSlerp } from '../../index.js';
-import { matrixTex, numberTex, numberText, quaternionTex, vectorTex } from '../../core/exercise.js';
+import { decimalText, matrixTex, numberTex, numberText, quaternionTex, quaternionText, vectorTex, vectorText } from '../../core/exercise.js';
 import { MATRIX_COLUMNS } from '../shared/matrix-columns.js';
 import { productContent } from '../shared/steps.js';
 import { ExactNumbers } from '../shared/tex.js';
@@ -45,7 +45,7 @@ function axisSteps(axis: V, angle: V, suffix = ''): SolutionStep[] {
       id: 'half-angle',
       title: `Half the angle${suffix}`,
       tex: `\\tfrac{\\theta}{2} = ${deg(half)},\\quad \\cos\\tfrac{\\theta}{2} = ${numberTex(cos)},\\quad \\sin\\tfrac{\\theta}{2} = ${numberTex(sin)}`,
-      note: 'sin and cos take radians: θ/2 here is ' + `${(Math.round(half * 1e4) / 1e4).toString()} rad.`,
+      note: `sin and cos take radians: θ/2 here is ${decimalText(half)} rad.`,
     },
   ];
 }
@@ -180,20 +180,8 @@ export function rotationDerivation(ex: Exercise): RotationDerivation {
 // exercise's given values, its traces and derivations): nothing is computed here.
 
 const num = (x: number) => numberText(x);
-const vec = (v: V) => `(${v.map(num).join(', ')})`;
-/** w + xi + yj + zk in plain text, exact where the numbers are nice: "√2/2 − √2/2 i" (a space before a unit after a fraction or root). */
-function quat(q: V): string {
-  const terms: string[] = [];
-  ['', 'i', 'j', 'k'].forEach((unit, k) => {
-    const t = num(q[k]);
-    if (t === '0') return;
-    const magnitude = t.replace(/^−/, '');
-    const coefficient = unit && magnitude === '1' ? '' : unit && /[/√.]/.test(magnitude) ? `${magnitude} ` : magnitude;
-    const sign = t.startsWith('−') ? '−' : '+';
-    terms.push(terms.length === 0 ? `${sign === '−' ? '−' : ''}${coefficient}${unit}` : ` ${sign} ${coefficient}${unit}`);
-  });
-  return terms.length ? terms.join('') : '0';
-}
+const vec = (v: V) => vectorText(v);
+const quat = (q: V) => quaternionText(q);
 const degText = (radians: number) => `${num(Math.round(toDegrees(radians) * 1e6) / 1e6)}°`;
 
 /**
