@@ -4,7 +4,7 @@
 import { beforeAll, describe, expect, it } from 'vitest';
 import { thrown } from './thrown.js';
 import { textModule } from '../../web/src/core/wasm.js';
-import { numberTex } from '../../web/src/core/exercise.js';
+import { explainPart, numberTex } from '../../web/src/core/exercise.js';
 import {
   EXERCISE_TYPES,
   QuatError,
@@ -122,7 +122,8 @@ describe('checkAnswer', () => {
       // 90° about z, v = x: full angle turns by 180°, reversed order by −90°; v ⊥ z, so
       // q p q gives v back: "missing inverse" and "unchanged" both fit, the first leads.
       ['rotate-vector', { level: 1 }, () => ['(-1, 0, 0)'], 'full-angle', ['full-angle']],
-      ['rotate-vector', { level: 1 }, () => ['(0, -1, 0)'], 'reversed-order', ['reversed-order']],
+      // −90° instead of 90°: the opposite sense leads, q⁻¹ p q (the same vector) second.
+      ['rotate-vector', { level: 1 }, () => ['(0, -1, 0)'], 'opposite-sense', ['opposite-sense', 'reversed-order']],
       ['rotate-vector', { level: 1 }, () => ['(1, 0, 0)'], 'missing-inverse', ['missing-inverse', 'unchanged']],
     ];
     let found: Exercise | undefined;
@@ -138,7 +139,10 @@ describe('checkAnswer', () => {
       expect(r.diagnosis, 'diagnosis is diagnoses[0]').toEqual(r.diagnoses[0]);
       expect(r.parts[0].diagnoses).toEqual(r.diagnoses);
       expect(r.diagnosis?.message.startsWith(explain(code, found)), 'its own words first').toBe(true);
-      for (const other of all.slice(1)) expect(r.diagnosis?.message, 'names every mistake that fits').toContain(explain(other, found));
+      // Every other mistake that fits is named, unless it shares the first one's explanation.
+      const shared = explainPart(found, r.parts[0])[0].codes;
+      for (const other of all.slice(1).filter((c) => !shared.includes(c))) expect(r.diagnosis?.message, 'names every mistake that fits').toContain(explain(other, found));
+      for (const other of shared.slice(1)) expect(r.diagnosis?.message, 'said once').not.toContain(explain(other, found));
       expect(r.diagnosis?.step, 'points at a step').toMatch(/half-angle|qp|result/);
     }
     // inverse of q = w + xi (level 1): every part's mistake.
@@ -190,7 +194,7 @@ describe('checkAnswer', () => {
 describe('previewAnswer', () => {
   it('shows how an answer was read, or where it failed', () => {
     const q = generateExercise('axis-angle-to-quaternion', { seed: 1, level: 1 });
-    expect(previewAnswer(q, '√2/2 + √2/2 k')).toEqual({ ok: true, values: [Math.SQRT1_2, 0, 0, Math.SQRT1_2], text: '0.7071 + 0i + 0j + 0.7071k' });
+    expect(previewAnswer(q, '√2/2 + √2/2 k')).toEqual({ ok: true, values: [Math.SQRT1_2, 0, 0, Math.SQRT1_2], text: '0.7071 + 0.7071k' });
     const bad = previewAnswer(q, '1 + 2q');
     expect(bad.ok).toBe(false);
     expect(!bad.ok && bad.position).toBe(5);
@@ -204,6 +208,32 @@ describe('previewAnswer', () => {
     const m = generateExercise('to-matrix', { seed: 1, level: 1 });
     const rows = previewAnswer(m, '1 0 0; 0 1 0; 0 0 1');
     expect(rows.ok && rows.text).toBe('1  0  0 ; 0  1  0 ; 0  0  1');
+  });
+
+  it('writes signs as a student reads them: U+2212, no "+ -", no "1i", no ASCII minus', () => {
+    const q = generateExercise('axis-angle-to-quaternion', { seed: 1, level: 1 });
+    const text = (ex: Exercise, t: string, part = 0) => {
+      const p = previewAnswer(ex, t, part);
+      return p.ok ? p.text : p.message;
+    };
+    expect(text(q, '-1 + 2i - 6j + 2k')).toBe('−1 + 2i − 6j + 2k');
+    expect(text(q, '2 - i + 2j - 6k')).toBe('2 − i + 2j − 6k');
+    expect(text(q, '-i - 0.5k')).toBe('−i − 0.5k');
+    const rv = generateExercise('rotate-vector', { seed: 3, level: 1 });
+    expect(text(rv, '(-2, -1, -2)')).toBe('(−2, −1, −2)');
+    const angle = generateExercise('quaternion-to-axis-angle', { seed: 1, level: 1 });
+    expect(text(angle, '-90°')).toBe('−90° = −1.5708 rad');
+    const m = generateExercise('to-matrix', { seed: 1, level: 1 });
+    expect(text(m, '0 -1 0; 1 0 0; 0 0 1')).toBe('0  −1  0 ; 1  0  0 ; 0  0  1');
+    const samples: [Exercise, string][] = [
+      [q, '-0.3827 - 0.9239k'], [q, '1 - i - j - k'], [q, '(-1, [-1, 1, -1])'], [q, '-1, -1, -1, -1'],
+      [rv, '(-1, 0, -1)'], [angle, '-2π/3'], [angle, '-60'], [m, '-1 0 0; 0 -1 0; 0 0 1'],
+    ];
+    for (const [ex, t] of samples) {
+      const shown = text(ex, t);
+      expect(shown, t).not.toMatch(/\+ -|- -|\+ −|− −|-\d/);
+      expect(shown, t).not.toMatch(/(^|[^\d.])1[ijk]/);
+    }
   });
 });
 
@@ -474,5 +504,71 @@ describe('the exercises page', () => {
       expect(page, `${code} on the page`).toContain(`<code>${code}</code>`);
     }
     for (const field of ['negated', 'equal-arcs', 'follow-through', 'diagnoses', 'remarks', 'parts[k].credit']) expect(page).toContain(`<code>${field}</code>`);
+  });
+});
+
+describe("the reviewer's student (opposite turns, bare angles, ranges, ambiguous answers)", () => {
+  const q4 = (v: readonly number[]) => Quaternion.fromWXYZ(v[0], v[1], v[2], v[3]);
+  const qText = (q: Quaternion) => `${q.w} + ${q.x}i + ${q.y}j + ${q.z}k`;
+  const vText = (v: readonly number[]) => `(${v.join(', ')})`;
+
+  it('rotate-vector seed 7 in steps: q* p and the opposite v′ are the other sense, with follow-through', () => {
+    const ex = generateExercise('rotate-vector', { seed: 7, level: 1, mode: 'steps' });
+    const axis = ex.given.find((g) => g.name === 'axis')!.values as [number, number, number];
+    const q = Quaternion.fromAxisAngle(axis, ex.given.find((g) => g.name === 'angle')!.values[0]);
+    const p = Quaternion.fromScalarVector(0, ex.given.find((g) => g.name === 'v')!.values as [number, number, number]);
+    const qp = q.conjugate().mul(p);
+    const opposite = qp.mul(q); // (q* p)(q*)⁻¹ for a unit q
+    const r = checkAnswer(ex, [qText(qp), vText([opposite.x, opposite.y, opposite.z])]);
+    expect(r.parts[0].diagnoses.map((d) => [d.code, d.step])).toContainEqual(['opposite-sense', 'half-angle']);
+    expect(r.parts[0].diagnoses.find((d) => d.code === 'opposite-sense')!.message).toMatch(/^Your q p is q\* p: q built for the other sense, by −θ instead of θ/);
+    expect(r.parts[1].diagnoses.map((d) => d.code).slice(0, 2)).toEqual(['opposite-sense', 'reversed-order']);
+    const [first, ...rest] = explainPart(ex, r.parts[1]);
+    expect(first.codes).toEqual(['opposite-sense', 'reversed-order']);
+    expect(first.message).toBe('Your v′ is turned the other way: by −θ instead of θ (the same as q⁻¹ p q, the frame turned instead of the vector). Check the sign of sin θ/2 in q, and keep q on the left: q p q⁻¹.');
+    expect(rest.map((g) => g.message).join(' '), 'said once').not.toMatch(/passive/);
+    expect(r.parts[1].credit, 'consistent with their own q p and their own q*').toBe(0.5);
+    expect(r.parts[1].remarks.map((m) => m.code)).toEqual(['follow-through']);
+    // The v′ of the opposite turn alone: no half credit, and the same one explanation.
+    const alone = checkAnswer(ex, [qText(q.mul(p)), vText([opposite.x, opposite.y, opposite.z])]);
+    expect(alone.parts[1].credit).toBe(0);
+    expect(alone.parts[1].diagnosis!.message).toMatch(/^Your v′ is turned the other way: by −θ instead of θ/);
+  });
+
+  it('says no composition (q₁q₂) in any rotate-vector explanation', () => {
+    // Every code the rotate-vector checker can give (crate/src/exercise/generate.rs, check.rs).
+    const codes = 'full-angle degrees-as-radians unnormalized-axis reversed-order conjugate-for-inverse component-order cross-sign opposite-sense unchanged missing-inverse not-unit length-changed'.split(' ') as MistakeCode[];
+    for (const code of codes) {
+      for (const part of ['qp', 'result']) expect(explain(code, { type: 'rotate-vector' }, { part }), code).not.toMatch(/q₁|q₂/);
+    }
+  });
+
+  it('quaternion-to-axis-angle seed 9: a bare 60 is an angle with no unit, and 300° about −n is right with a remark', () => {
+    const ex = generateExercise('quaternion-to-axis-angle', { seed: 9, level: 2 });
+    const [theta, n] = [ex.parts[0].solution[1], ex.parts[1].solution];
+    expect(theta).toBeCloseTo(60, 9);
+    const bare = checkAnswer(ex, ['60', vText(n)]);
+    expect(bare.parts[0].diagnosis?.code).toBe('degrees-as-radians');
+    expect(bare.parts[0].diagnosis?.message).toBe('Your angle has no unit, so it is read as radians: 60 means 60 rad (3437.75°). Write 60° (or π/3).');
+    expect(bare.parts[0].diagnosis?.message).not.toMatch(/sin|cos/);
+    const wide = checkAnswer(ex, ['300°', vText(n.map((x) => -x))]);
+    expect(wide.correct).toBe(true);
+    expect(wide.remarks.map((m) => [m.code, m.message])).toEqual([
+      ['outside-range', 'The same rotation: 300° about n is 60° about −n. The question asks for an angle from 0° to 180°: write 60° about −n.'],
+    ]);
+    const over = checkAnswer(ex, ['420°', vText(n)]);
+    expect(over.correct && over.remarks[0]?.message).toBe('The same rotation: 420° about n is 60° about n. The question asks for an angle from 0° to 180°: write 60°.');
+    expect(checkAnswer(ex, ['60°', vText(n)]).remarks, 'in range: no remark').toEqual([]);
+  });
+
+  it('compose seed 3 (a half turn q₂): q₂q₁ that is also the inverse rotation is said once', () => {
+    const ex = generateExercise('compose', { seed: 3, level: 2 });
+    expect(ex.given.find((g) => g.name === 'angle2')!.values[1]).toBe(180);
+    const r = checkAnswer(ex, '-√2/2 i - √2/2 j');
+    expect(r.parts[0].diagnoses.map((d) => d.code)).toEqual(['reversed-order', 'opposite-sense']);
+    const groups = explainPart(ex, r.parts[0]);
+    expect(groups).toHaveLength(1);
+    expect(groups[0].message).toMatch(/^Here q₂q₁ and the inverse rotation give the same quaternion, so this answer fits either slip: /);
+    expect(r.diagnosis!.message, 'no second explanation').not.toMatch(/also fits/);
   });
 });
