@@ -5,7 +5,7 @@
 import { userEvent } from 'vitest/browser';
 import { describe, expect, it } from 'vitest';
 import { EXERCISE_TYPES, type Exercise, type ExerciseType, type MistakeCode, Quaternion, explain, generateExercise } from '../../web/src/index.js';
-import { EXERCISE_WORDS } from '../../web/src/elements/exercise/solution.js';
+import { EXERCISE_WORDS, solutionSteps } from '../../web/src/elements/exercise/solution.js';
 import '../../web/src/elements.js';
 import type { ExerciseAnswerDetail, QuatlabExercise } from '../../web/src/elements.js';
 import { elementTests } from './page.js';
@@ -45,7 +45,7 @@ describe('<quatlab-exercise>', () => {
     for (const text of ['√2/2 + √2/2k', '(1/√2, [0, 0, 1/√2])', '[0.7071, 0, 0, 0.7071]']) {
       await userEvent.clear(input);
       await userEvent.type(input, text.replace(/\[/g, '[[').replace(/\{/g, '{{')); // [[ types a [
-      expect(shadow(el).querySelector('.preview')!.textContent, 'the preview shows how it was read').toBe('Read as 0.7071 + 0i + 0j + 0.7071k');
+      expect(shadow(el).querySelector('.preview')!.textContent, 'the preview shows how it was read').toBe('Read as 0.7071 + 0.7071k');
       await userEvent.keyboard('{Enter}');
       expect(events.at(-1)?.correct, text).toBe(true);
       expect(feedback(el)).toMatch(/^Right/);
@@ -184,16 +184,20 @@ describe('<quatlab-exercise>', () => {
   it('marks the wrong step of the worked solution', async () => {
     const seed = seedFor('rotate-vector', 1, (e) => given(e, 'axis').join() === '0,0,1' && given(e, 'angle')[1] === 90 && given(e, 'v').join() === '1,0,0');
     const el = await widget({ type: 'rotate-vector', seed: String(seed) });
+    // −90° for 90°: the sign of θ leads (the half-angle step), q⁻¹ p q (the same vector) second.
     const r = el.submit('(0, -1, 0)');
-    expect(r.diagnosis?.code).toBe('reversed-order');
-    expect(r.diagnosis?.step).toBe('qp');
+    expect(r.diagnoses?.map((d) => [d.code, d.step])).toEqual([['opposite-sense', 'half-angle'], ['reversed-order', 'qp']]);
+    const items = [...shadow(el).querySelectorAll<HTMLElement>('.feedback .diagnoses li')];
+    expect(items.map((li) => li.dataset.code), 'one explanation for both').toEqual(['opposite-sense reversed-order']);
+    expect(items[0].textContent).toMatch(/^Your v′ is turned the other way: by −θ instead of θ \(the same as q⁻¹ p q/);
+    expect(feedback(el)).not.toMatch(/q₁|passive/);
     shadow(el).querySelector<HTMLButtonElement>('button.show')!.click();
     const steps = [...shadow(el).querySelectorAll<HTMLElement>('.steps [data-step]')];
     expect(steps.map((s) => s.dataset.step)).toEqual(['axis', 'half-angle', 'q', 'p', 'conjugate', 'norm-squared', 'inverse', 'qp', 'qpq-inverse', 'result']);
-    expect(steps.filter((s) => s.classList.contains('wrong')).map((s) => s.dataset.step), 'only the step of the mistake').toEqual(['qp']);
-    const wrongStep = shadow(el).querySelector<HTMLElement>('.steps .wrong')!;
-    expect(wrongStep.querySelector('.wrong-note')!.textContent).toBe('Your answer went wrong here.');
-    expect(wrongStep.dataset.codes).toBe('reversed-order');
+    expect(steps.filter((s) => s.classList.contains('wrong')).map((s) => s.dataset.step), 'only the steps of the mistakes').toEqual(['half-angle', 'qp']);
+    const wrongSteps = [...shadow(el).querySelectorAll<HTMLElement>('.steps .wrong')];
+    expect(wrongSteps[0].querySelector('.wrong-note')!.textContent).toBe('Your answer went wrong here.');
+    expect(wrongSteps.map((s) => s.dataset.codes)).toEqual(['opposite-sense', 'reversed-order']);
   });
 
   it("the to-matrix solution says the columns are the turned basis vectors and why the transpose is the inverse", async () => {
@@ -211,15 +215,16 @@ describe('<quatlab-exercise>', () => {
     const el = await widget({ type: 'rotate-vector', seed: String(seed), level: '2' });
     const v = Quaternion.fromAxisAngle([0, 0, 1], (-2 * Math.PI) / 3).rotate(v3(given(el.exercise!, 'v')));
     const r = el.submit(`(${v.join(', ')})`);
-    expect(r.diagnoses?.map((d) => [d.code, d.step])).toEqual([['reversed-order', 'qp'], ['full-angle', 'half-angle']]);
+    expect(r.diagnoses?.map((d) => [d.code, d.step])).toEqual([['opposite-sense', 'half-angle'], ['reversed-order', 'qp'], ['full-angle', 'half-angle']]);
     const items = [...shadow(el).querySelectorAll<HTMLElement>('.feedback .diagnoses li')];
-    expect(items.map((li) => li.dataset.code)).toEqual(['reversed-order', 'full-angle']);
-    expect(items.map((li) => li.textContent).join(' '), 'no codes in the text').not.toMatch(/reversed-order|full-angle/);
+    expect(items.map((li) => li.dataset.code)).toEqual(['opposite-sense reversed-order', 'full-angle']);
+    expect(items.map((li) => li.textContent).join(' '), 'no codes in the text').not.toMatch(/opposite-sense|reversed-order|full-angle/);
     shadow(el).querySelector<HTMLButtonElement>('button.show')!.click();
     const wrong = [...shadow(el).querySelectorAll<HTMLElement>('.steps .wrong')];
     expect(wrong.map((s) => s.dataset.step), 'the step of each mistake').toEqual(['half-angle', 'qp']);
-    expect(wrong.map((s) => s.querySelector('.wrong-note')!.textContent)).toEqual(['Your answer went wrong here.', 'Your answer went wrong here.']);
-    expect(wrong.map((s) => s.dataset.codes)).toEqual(['full-angle', 'reversed-order']);
+    // Two mistakes of the same step (the sign of θ, or θ for θ/2): it may have gone wrong there.
+    expect(wrong.map((s) => s.querySelector('.wrong-note')!.textContent)).toEqual(['Your answer may have gone wrong here.', 'Your answer went wrong here.']);
+    expect(wrong.map((s) => s.dataset.codes)).toEqual(['opposite-sense full-angle', 'reversed-order']);
     el.remove();
     // Follow-through: q⁻¹ from the student's own (squared) norm earns half its credit.
     const inverse = await widget({ type: 'inverse', seed: String(seedFor('inverse', 1, (e) => given(e, 'q').join() === '1,1,0,0')) });
@@ -263,6 +268,42 @@ describe('<quatlab-exercise>', () => {
       expect(feedback(el), 'a hint is not the feedback').not.toContain(h);
       expect(h, 'nor the prompt').not.toContain(el.exercise!.prompt.text);
       expect(h).not.toContain('(cos θ/2, sin θ/2 · n)');
+    }
+  });
+
+  it("says once what two slips give alike, and a right angle outside 0°–180° with a remark (the reviewer's seeds)", async () => {
+    const compose = await widget({ type: 'compose', seed: '3', level: '2' });
+    compose.submit('-√2/2 i - √2/2 j');
+    const items = [...shadow(compose).querySelectorAll<HTMLElement>('.feedback .diagnoses li')];
+    expect(items.map((li) => li.dataset.code)).toEqual(['reversed-order opposite-sense']);
+    expect(items[0].textContent).toMatch(/^Here q₂q₁ and the inverse rotation give the same quaternion, so this answer fits either slip: /);
+    compose.remove();
+    const angle = await widget({ type: 'quaternion-to-axis-angle', seed: '9', level: '2' });
+    const n = angle.exercise!.parts[1].solution;
+    const bare = angle.submit(['60', `(${n.join(', ')})`]);
+    expect(bare.diagnosis?.code).toBe('degrees-as-radians');
+    expect(feedback(angle)).toContain('Your angle has no unit, so it is read as radians: 60 means 60 rad (3437.75°). Write 60° (or π/3).');
+    const wide = angle.submit(['300°', `(${n.map((x) => -x).join(', ')})`]);
+    expect(wide.correct).toBe(true);
+    expect(shadow(angle).querySelector('.feedback .remarks li')!.textContent).toContain('The same rotation: 300° about n is 60° about −n. The question asks for an angle from 0° to 180°: write 60° about −n.');
+  });
+
+  it('writes every hint and note with one sign style: U+2212, no "+ -", no "1i"', () => {
+    const hint = generateExercise('rotate-vector', { seed: 3, level: 2 });
+    expect(EXERCISE_WORDS['rotate-vector'].hints(hint)[2]).toBe(
+      'q p = −1.8478 + 2.2304i + 0.1585j + 0.7654k. Multiply it on the right by q⁻¹ = 0.3827 − 0.9239k: the real part comes out 0, and the vector part is v′.',
+    );
+    for (const type of EXERCISE_TYPES) {
+      for (const level of [1, 2, 3]) {
+        for (let seed = 0; seed < 12; seed++) {
+          const ex = generateExercise(type, { seed, level });
+          const texts = [...EXERCISE_WORDS[type].hints(ex), ...solutionSteps(ex).map((s) => s.note ?? '')];
+          for (const t of texts) {
+            expect(t, `${type} ${level} ${seed}`).not.toMatch(/\+ -|- -|\+ −|− −|-\d/);
+            expect(t, `${type} ${level} ${seed}: no 1i`).not.toMatch(/(^|[^\d.])1[ijk]\b/);
+          }
+        }
+      }
     }
   });
 

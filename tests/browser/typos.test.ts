@@ -56,7 +56,7 @@ describe('typos in <quatlab-exercise>', () => {
   it('reads an en dash typed by a word processor as a minus', async () => {
     const el = await widget('axis-angle-to-quaternion', '0'); // −90° about y: 0.7071 − 0.7071j
     await userEvent.type(shadow(el).querySelector('input')!, '√2/2 \u2013 √2/2 j');
-    expect(shadow(el).querySelector('.preview')!.textContent).toBe('Read as 0.7071 + 0i − 0.7071j + 0k');
+    expect(shadow(el).querySelector('.preview')!.textContent).toBe('Read as 0.7071 − 0.7071j');
     await userEvent.keyboard('{Enter}');
     expect(feedback(el)).toMatch(/^Right/);
   });
