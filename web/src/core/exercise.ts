@@ -534,7 +534,9 @@ const isMistake = (c: unknown): c is MistakeCode => typeof c === 'string' && Obj
 /**
  * The explanation of a mistake, in words (for the exercise's type where it matters; with
  * the exercise's own angle where it is given, as for `opposite-sense` in
- * axis-angle-to-quaternion: "the rotation by +90° where −90° was asked").
+ * axis-angle-to-quaternion: "the rotation by +90° where −90° was asked"). `answer` (a
+ * {@link PartResult}'s `part` and `parsed`) gives the words for that part and the student's
+ * own number where they differ: rotate-vector's `qp` step, a bare angle ("60 means 60 rad").
  *
  * @throws QuatError `INVALID_ARGUMENT` for a code that is not a {@link MistakeCode}, or an
  *   exercise that is not an object with one of the {@link EXERCISE_TYPES}.
