@@ -560,15 +560,17 @@ export function explain(
       return `Your quaternion turns the other way: it is the rotation by ${signed(-degrees)} where ${signed(degrees)} was asked, the conjugate q* = (cos θ/2, −sin θ/2 · n). Keep the sign of θ when you halve it: here θ/2 = ${signed(degrees / 2)}, and sin θ/2 has that sign.`;
     }
   }
-  if (code === 'opposite-sense' && type === 'rotate-vector' && answer?.part === 'qp') {
+  if (code === 'opposite-sense' && type === 'rotate-vector' && typeof answer === 'object' && answer !== null && answer.part === 'qp') {
     const shown = Array.isArray(exercise.given) && exercise.given.some((g) => g?.name === 'q');
     return shown
       ? 'Your q p is q* p: the conjugate of q, the rotation the other way. Multiply by q as given, on the left: q p.'
       : 'Your q p is q* p: q built for the other sense, by −θ instead of θ. Check the sign of sin θ/2 in q (it has the sign of θ), and keep q on the left.';
   }
-  if (code === 'degrees-as-radians' && type === 'quaternion-to-axis-angle' && answer?.parsed?.length === 3 && answer.parsed[2] === 2) {
+  const parsed: unknown = typeof answer === 'object' && answer !== null ? answer.parsed : undefined;
+  const angle = Array.isArray(parsed) && parsed.length === 3 && parsed.every((x) => typeof x === 'number' && Number.isFinite(x)) ? (parsed as number[]) : undefined;
+  if (code === 'degrees-as-radians' && type === 'quaternion-to-axis-angle' && angle && angle[2] === 2) {
     // A bare number, read as radians: the student's own number, from the core's reading.
-    const [radians, written] = answer.parsed;
+    const [radians, written] = angle;
     const pi = piText(written / 180);
     return `Your angle has no unit, so it is read as radians: ${decimalText(written)} means ${decimalText(written)} rad (${minus(rounded((radians * 180) / Math.PI, 2))}°). Write ${decimalText(written)}°${pi ? ` (or ${pi})` : ''}.`;
   }
