@@ -535,6 +535,21 @@ describe("the reviewer's student (opposite turns, bare angles, ranges, ambiguous
     expect(alone.parts[1].diagnosis!.message).toMatch(/^Your v′ is turned the other way: by −θ instead of θ/);
   });
 
+  it('rotate-vector seed 7 level 2 (v ⊥ axis): p q and q* p are the same answer, said once', () => {
+    const ex = generateExercise('rotate-vector', { seed: 7, level: 2, mode: 'steps' });
+    const axis = ex.given.find((g) => g.name === 'axis')!.values as [number, number, number];
+    const v = ex.given.find((g) => g.name === 'v')!.values as [number, number, number];
+    expect(axis[0] * v[0] + axis[1] * v[1] + axis[2] * v[2], 'v ⊥ axis').toBe(0);
+    const q = Quaternion.fromAxisAngle(axis, ex.given.find((g) => g.name === 'angle')!.values[0]);
+    const qp = q.conjugate().mul(Quaternion.fromScalarVector(0, v));
+    const r = checkAnswer(ex, [qText(qp), '(0, 0, 0)']);
+    expect(r.parts[0].diagnoses.map((d) => d.code)).toEqual(['cross-sign', 'opposite-sense']);
+    const groups = explainPart(ex, r.parts[0]);
+    expect(groups.map((g) => g.codes)).toEqual([['cross-sign', 'opposite-sense']]);
+    expect(groups[0].message).toMatch(/^Here p q and q\* p are the same quaternion \(v is perpendicular to the axis\), so this answer fits either slip/);
+    expect(r.parts[0].diagnosis!.message).not.toMatch(/also fits/);
+  });
+
   it('says no composition (q₁q₂) in any rotate-vector explanation', () => {
     // Every code the rotate-vector checker can give (crate/src/exercise/generate.rs, check.rs).
     const codes = 'full-angle degrees-as-radians unnormalized-axis reversed-order conjugate-for-inverse component-order cross-sign opposite-sense unchanged missing-inverse not-unit length-changed'.split(' ') as MistakeCode[];

@@ -402,7 +402,15 @@ export interface PartExplanation {
  */
 const SAME_ANSWER: Partial<Record<ExerciseType, [MistakeCode, MistakeCode, string | undefined][]>> = {
   // q* p q = q⁻¹ p q for a unit q: the opposite-sense words name the passive reading.
-  'rotate-vector': [['opposite-sense', 'reversed-order', undefined]],
+  'rotate-vector': [
+    ['opposite-sense', 'reversed-order', undefined],
+    // For v perpendicular to the axis, p q = q* p.
+    [
+      'cross-sign',
+      'opposite-sense',
+      'Here p q and q* p are the same quaternion (v is perpendicular to the axis), so this answer fits either slip: the factors in the other order (keep q on the left: q p), or q taken the other way round, q* for q (check the sign of its i, j, k parts).',
+    ],
+  ],
   // A half turn q₂ (q₂* = −q₂): q₂q₁ and (q₁q₂)* are then the same rotation.
   compose: [
     [
