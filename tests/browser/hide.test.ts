@@ -104,6 +104,29 @@ describe('hide: every token of every element', () => {
     }
   });
 
+  it('the singular and the plural of a token are the same token: hide="solutions hint" hides the solution and the hints', async () => {
+    const { attributes, ready } = ELEMENTS['quatlab-exercise'];
+    const el = await mount('quatlab-exercise', { ...attributes, hide: 'solutions hint' }, ready);
+    expect(alertText(el), 'no alert').toBe('');
+    for (const token of ['solution', 'hints']) expect(partsOf(el, token).filter(rendered), `${token}: hidden`).toEqual([]);
+    for (const token of ['new', 'share']) expect(partsOf(el, token).some(rendered), `${token}: still shown`).toBe(true);
+    // Every token of every element, the other way round (input for inputs, legends for legend, …).
+    for (const [tag, { attributes: a, ready: r, tokens }] of Object.entries(ELEMENTS)) {
+      const other = (t: string) => (t.endsWith('s') ? t.slice(0, -1) : `${t}s`);
+      const each = await mount(tag, { ...a, hide: tokens.map(other).join(' ') }, r);
+      expect(alertText(each), `${tag} hide="${tokens.map(other).join(' ')}": no alert`).toBe('');
+      for (const token of tokens) expect(partsOf(each, token).filter(rendered), `${tag}: ${other(token)} hides ${token}`).toEqual([]);
+      each.remove();
+    }
+  });
+
+  it('a misspelt token still alerts: hide="solutoin"', async () => {
+    const { attributes, ready } = ELEMENTS['quatlab-exercise'];
+    const el = await mount('quatlab-exercise', { ...attributes, hide: 'solutoin' }, ready);
+    expect(alertText(el)).toContain('"solutoin" is not a part of this element that can be hidden');
+    expect(partsOf(el, 'solution').some(rendered), 'the solution is not hidden').toBe(true);
+  });
+
   it("the exercise's own problems do not clear the hide alert, nor it theirs", async () => {
     const el = await mount('quatlab-exercise', { type: 'multiply', seed: '3', hide: 'answers' }, ELEMENTS['quatlab-exercise'].ready);
     el.setAttribute('level', '9');

@@ -34,6 +34,15 @@ export function hideTokens(value: string | null): string[] {
   return [...new Set((value ?? '').toLowerCase().split(/\s+/).filter(Boolean))];
 }
 
+/**
+ * The part of `valid` that the word `word` names: the part itself, or its singular or plural
+ * (`solutions` for `solution`, `hint` for `hints`: the parts mix both, and a lecturer should
+ * not have to remember which). Undefined for a word naming no part.
+ */
+export function hidePart(word: string, valid: readonly string[]): string | undefined {
+  return valid.find((part) => word === part || word === `${part}s` || `${word}s` === part);
+}
+
 /** `a`, `a and b`, `a, b and c`. */
 const inWords = (words: readonly string[]) => (words.length < 2 ? words.join('') : `${words.slice(0, -1).join(', ')} and ${words.at(-1)}`);
 
@@ -141,8 +150,8 @@ export abstract class QuatlabElement<Events extends Record<string, unknown> = Re
     const valid = Object.keys(hideable);
     const long = tooLong(HIDE_ATTRIBUTE, value);
     const tokens = long ? [] : hideTokens(value);
-    const unknown = tokens.filter((t) => !valid.includes(t));
-    this.#hidden = new Set(tokens.filter((t) => valid.includes(t)));
+    const unknown = tokens.filter((t) => hidePart(t, valid) === undefined);
+    this.#hidden = new Set(tokens.flatMap((t) => hidePart(t, valid) ?? []));
     for (const [token, selectors] of Object.entries(hideable)) {
       for (const el of this.root.querySelectorAll(selectors)) el.toggleAttribute(HIDDEN_MARK, this.#hidden.has(token));
     }
