@@ -127,6 +127,29 @@ describe('<quatlab-slerp> orientation', () => {
     expect(alertText(el)).toBe('');
   });
 
+  it('at q₁·q₂ = 0 (a half turn from 1) neither q₂ nor −q₂ is "the nearer": both are 90° away, and the readout says = 0', async () => {
+    const el = await widget({ from: '1 0 0 0', to: '0 0 1 0' });
+    expect(el.trace!.dot, "the core's q₁·q₂").toBe(0);
+    const aside = $(el, '.formula [data-term="dot"] .aside').textContent;
+    expect(aside).toBe('q₁·q₂ = 0: q₂ and −q₂ are equally near (90° each on the sphere); slerp keeps q₂.');
+    expect(formulaText(el)).not.toContain('nearer of q₂ and −q₂');
+    const sign = $(el, '.dot-sign');
+    expect(sign.textContent).toMatch(/^q₁·q₂ = 0\b/);
+    expect(sign.textContent).not.toContain('≥');
+    expect(sign.dataset.sign).toBe('zero');
+    // Within the exercise's tolerance (|q₁·q₂| < 1e-9) it is still 0; just outside it is not.
+    el.setAttribute('to', `${5e-10} 0 1 0`);
+    expect(el.trace!.dot).toBeGreaterThan(0);
+    expect($(el, '.formula [data-term="dot"] .aside').textContent).toContain('equally near');
+    expect($(el, '.dot-sign').textContent).toMatch(/^q₁·q₂ = 0:/);
+    el.setAttribute('to', `${-5e-10} 0 1 0`);
+    expect(el.trace!.negated, 'the core still takes −q₂ for a dot below 0').toBe(true);
+    expect($(el, '.formula [data-term="dot"] .aside').textContent).toContain('equally near (90° each on the sphere); slerp takes −q₂.');
+    el.setAttribute('to', `${1e-6} 0 1 0`);
+    expect($(el, '.formula [data-term="dot"] .aside').textContent).toContain('nearer of q₂ and −q₂');
+    expect($(el, '.dot-sign').textContent).toContain('≥ 0');
+  });
+
   it('near-antipodal inputs follow the core both ways, with a note on lost digits the long way', async () => {
     const to = Quaternion.fromWXYZ(-0.8, -0.6, 1e-4, 0).normalize();
     const el = await widget({ from: '0.8 0.6 0 0', to: to.toArray('wxyz').join(' ') });

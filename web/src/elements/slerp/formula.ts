@@ -5,6 +5,14 @@ import { type SlerpTrace, toDegrees } from '../../index.js';
 import { degreesText } from '../shared/angles.js';
 import { type Numbers, tex } from '../shared/tex.js';
 
+/**
+ * Whether q₁·q₂ of the trace is 0, where q₂ and −q₂ are equally near q₁ (both arcs 90° on
+ * the sphere): the rule of the exercise's `equal-arcs` remark (`Exercise::equal_arcs` in
+ * crate/src/exercise/generate.rs, |q₁·q₂| < 1e-9), so the widget and the exercise agree.
+ */
+export const EQUAL_ARCS_DOT = 1e-9;
+export const equalArcs = (t: SlerpTrace): boolean => Math.abs(t.dot) < EQUAL_ARCS_DOT;
+
 /** The panel's HTML for a trace. Rows carry `data-term` (q1, q2, dot, negated, omega, sin, weights, result, note). */
 export function formulaHtml(t: SlerpTrace, n: Numbers): string {
   const rows: string[] = [];
@@ -22,16 +30,18 @@ export function formulaHtml(t: SlerpTrace, n: Numbers): string {
   );
   row('q1', `q_1 = ${n.quat(t.fromUnit)}`);
   row('q2', `q_2 = ${n.quat(t.toUnit)}`);
-  const sign = t.dot < 0 ? '< 0' : t.dot > 0 ? '> 0' : '';
-  const dotAside =
-    t.dot >= 0
+  const equal = equalArcs(t);
+  const sign = equal ? '' : t.dot < 0 ? '< 0' : t.dot > 0 ? '> 0' : '';
+  const dotAside = equal
+    ? `q₁·q₂ = 0: q₂ and −q₂ are equally near (${degreesText(toDegrees(t.omega))}° each on the sphere); slerp ${t.negated ? 'takes −q₂' : 'keeps q₂'}.`
+    : t.dot >= 0
       ? 'not negative: q₂ is already the nearer of q₂ and −q₂.'
       : t.shortest
         ? 'negative: −q₂ is the same rotation as q₂ and nearer to q₁, so the short way uses −q₂.'
         : 'negative: without negating q₂ the formula turns the long way round.';
   // A dot that rounds to ±1 without being ±1 gets the digits that tell it from ±1 (q₂ = −q₁ is another case).
   const gap = 1 - Math.abs(t.dot);
-  const dot = gap > 0 && n.num(Math.abs(t.dot)) === '1' ? t.dot.toFixed(Math.ceil(-Math.log10(gap)) + 1) : num(t.dot);
+  const dot = equal ? '0' : gap > 0 && n.num(Math.abs(t.dot)) === '1' ? t.dot.toFixed(Math.ceil(-Math.log10(gap)) + 1) : num(t.dot);
   row('dot', `q_1\\cdot q_2 = ${dot} ${sign}`, dotAside);
   if (t.negated) row('negated', `q_2 \\to -q_2 = ${n.quat(t.toUsed)}`);
   row(

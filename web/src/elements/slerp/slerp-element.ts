@@ -5,7 +5,7 @@ import { AnimatedElement, parseU } from '../shared/animated-element.js';
 import { HIDE_ATTRIBUTE, messageOf } from '../shared/quatlab-element.js';
 import { Axes, Path, describeView, prefersReducedMotion, readPalette, textSprite } from '../shared/scene.js';
 import { Numbers, unitUpToRounding } from '../shared/tex.js';
-import { formulaHtml, uText } from './formula.js';
+import { equalArcs, formulaHtml, uText } from './formula.js';
 import { turnWords } from '../shared/angles.js';
 import { type Box, type Disc, fromScreen, layoutLabels, pixelsPerUnit, spriteTextBox, toScreen } from '../shared/label-layout.js';
 import { parseOrientation } from '../shared/orientation.js';
@@ -573,8 +573,12 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
     const shown = new Numbers(4, 'hamilton');
     // The dot product's sign, next to the toggle it decides about.
     const dotSign = this.$('.dot-sign');
-    dotSign.dataset.sign = trace.dot < 0 ? 'negative' : 'positive';
-    dotSign.textContent = `q₁·q₂ = ${shown.num(trace.dot).replace('-', '−')} ${trace.dot < 0 ? '< 0' : '≥ 0'}${trace.negated ? ': q₂ negated' : trace.dot < 0 ? ': the long way' : ''}`;
+    // At q₁·q₂ = 0 (the exercise's rule, see equalArcs) neither way is shorter: "= 0", not "≥ 0".
+    const equal = equalArcs(trace);
+    dotSign.dataset.sign = equal ? 'zero' : trace.dot < 0 ? 'negative' : 'positive';
+    dotSign.textContent = equal
+      ? `q₁·q₂ = 0: q₂ and −q₂ equally near${trace.negated ? ', −q₂ taken' : ''}`
+      : `q₁·q₂ = ${shown.num(trace.dot).replace('-', '−')} ${trace.dot < 0 ? '< 0' : '≥ 0'}${trace.negated ? ': q₂ negated' : trace.dot < 0 ? ': the long way' : ''}`;
     // Which inputs were not unit (as the core decided), with enough digits to see why.
     const offUnit = ([['from', from], ['to', to]] as const).filter(([, q]) => !q.isUnit());
     const notUnit = offUnit.map(([name, q]) => `‖${name}‖ = ${Number(q.norm().toPrecision(10))}`);
