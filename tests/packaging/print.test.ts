@@ -124,6 +124,45 @@ describe('printing', () => {
     });
   }
 
+  it("the lecturer's code samples are not printed on the handouts (exercises, course page) nor beside a widget; the pages about code keep theirs", async () => {
+    const shownPre = (page: Page) => page.evaluate(() => [...document.querySelectorAll('pre')].map((p) => ({
+      shown: p.getClientRects().length > 0,
+      text: (p.textContent ?? '').trim().slice(0, 60),
+      beforeWidget: /^quatlab-/.test(p.nextElementSibling?.localName ?? ''),
+    })));
+    for (const name of ['exercises.html', 'course.html']) {
+      const page = await printed(name);
+      try {
+        const pres = await shownPre(page);
+        expect(pres.length, `${name}: has code samples on screen`).toBeGreaterThan(2);
+        expect(pres.filter((p) => p.shown).map((p) => p.text), `${name}: no code printed`).toEqual([]);
+        await page.emulateMedia({ media: 'screen' });
+        expect((await shownPre(page)).every((p) => p.shown), `${name}: on screen, the samples are shown`).toBe(true);
+        if (name === 'exercises.html') {
+          await page.emulateMedia({ media: 'print' });
+          writeFileSync('/tmp/quatlab-print-exercises.png', await page.screenshot({ fullPage: true }));
+        }
+      } finally {
+        await page.context().close();
+      }
+    }
+    const widgets = await printed('slerp.html');
+    try {
+      const pres = await shownPre(widgets);
+      expect(pres.filter((p) => p.beforeWidget).length, 'slerp.html: samples beside widgets').toBeGreaterThan(2);
+      expect(pres.filter((p) => p.beforeWidget && p.shown).map((p) => p.text), 'slerp.html: no sample beside a widget printed').toEqual([]);
+    } finally {
+      await widgets.context().close();
+    }
+    const code = await printed('conventions.html');
+    try {
+      const pres = await shownPre(code);
+      expect(pres.filter((p) => !p.beforeWidget && p.shown).length, 'conventions.html: its code examples are printed').toBeGreaterThan(4);
+    } finally {
+      await code.context().close();
+    }
+  });
+
   it('one rotation widget with its derivation prints on at most two A4 pages (three before), the steps whole', async () => {
     const page = await printed(ONE_ROTATION);
     try {
