@@ -4,7 +4,7 @@ import { describe, expect, it } from 'vitest';
 import { Quaternion, nlerp, slerp, toDegrees } from '../../web/src/index.js';
 import '../../web/src/elements.js';
 import { elementTests, frames, mount } from './page.js';
-import { boxCoversDisc, boxesOverlap } from '../../web/src/elements/shared/label-layout.js';
+import { type Box, type Disc, type Segment, boxCoversDisc, boxCrossesSegment, boxesOverlap } from '../../web/src/elements/shared/label-layout.js';
 import type { QuatlabSlerp } from '../../web/src/elements.js';
 
 elementTests();
@@ -85,28 +85,54 @@ describe('<quatlab-slerp> labels q₁ and q₂', () => {
 });
 
 describe('<quatlab-hypersphere> labels', () => {
+  type Labelled = HTMLElement & {
+    labelBoxes?: { labels: Box[]; dots: Disc[]; names: string[] };
+    labelLeaders: { label: Box; leader: Segment }[];
+    curveSegments: Segment[];
+    points?: unknown;
+  };
   const cases: [Record<string, string>, string][] = [
     [{ from: '1 0 0 0', to: 'axis 0 1 1 angle 120deg', u: '0.4' }, 'slerp from 1 (q₁ and 1 at one place)'],
     [{ from: '1 0 0 0', to: 'axis 0 0 1 angle 10deg', u: '0.5' }, 'slerp between close ends'],
     [{ mode: 'left', u: '0.6' }, 'left multiplication'],
     [{ mode: 'double-cover', angle: '90deg' }, 'double cover'],
+    // The docs page's first widget: q₁, −q₂ and i were crowded together, −q₁ lay on the dashed circle.
+    [{ from: 'axis 1 0 0 angle 60deg', to: 'axis 0 1 1 angle 150deg', u: '0.4' }, "hypersphere.html's first widget"],
   ];
   for (const [attributes, name] of cases) {
-    it(`${name}: the labels cover neither each other nor a point`, async () => {
-      const el = await mount<HTMLElement & { labelBoxes?: { labels: { x: number; y: number; w: number; h: number }[]; dots: { x: number; y: number; r: number }[] }; points?: unknown }>(
-        'quatlab-hypersphere',
-        attributes,
-        (e) => e.points,
-      );
-      await frames(2);
-      const { labels, dots } = el.labelBoxes!;
-      expect(labels.length, 'several labels are shown').toBeGreaterThan(3);
-      labels.forEach((a, i) =>
-        labels.forEach((b, j) => {
-          if (i < j) expect(boxesOverlap(a, b), `labels ${i} and ${j} overlap`).toBe(false);
-        }),
-      );
-      labels.forEach((label, i) => dots.forEach((d, k) => expect(boxCoversDisc(label, d), `label ${i} covers point ${k}`).toBe(false)));
+    it(`${name}: the labels (the axes' 1, i, j, k too) cover neither each other, nor a point, nor a great circle or arc; a leader line where one must go farther`, async () => {
+      const el = await mount<Labelled>('quatlab-hypersphere', attributes, (e) => e.points);
+      for (const turn of ['', 'ArrowLeft', 'ArrowUp']) {
+        if (turn) {
+          const canvas = el.shadowRoot!.querySelector('canvas')!;
+          for (let i = 0; i < 4; i++) canvas.dispatchEvent(new KeyboardEvent('keydown', { key: turn, bubbles: true }));
+          await frames(2);
+        } else await frames(2);
+        const { labels, dots, names } = el.labelBoxes!;
+        expect(labels.length, 'several labels are shown').toBeGreaterThan(3);
+        expect(names, 'the axis labels are laid out with the others').toEqual(expect.arrayContaining(['1', 'i', 'j', 'k']));
+        labels.forEach((a, i) =>
+          labels.forEach((b, j) => {
+            if (i < j) expect(boxesOverlap(a, b, 2), `${turn}: labels ${names[i]} and ${names[j]} overlap (or touch)`).toBe(false);
+          }),
+        );
+        labels.forEach((label, i) => dots.forEach((d, k) => expect(boxCoversDisc(label, d), `${turn}: label ${names[i]} covers point ${names[k]}`).toBe(false)));
+        const curves = el.curveSegments;
+        expect(curves.length, 'the great circles are there').toBeGreaterThan(100);
+        labels.forEach((label, i) => expect(curves.filter((c) => boxCrossesSegment(label, c)).length, `${turn}: label ${names[i]} lies across a curve`).toBe(0));
+        // A label is by its point, or joined to it by a short leader crossing no other label or point.
+        const leaders = el.labelLeaders;
+        labels.forEach((label, i) => {
+          const leader = leaders.find((l) => l.label.x === label.x && l.label.y === label.y)?.leader;
+          const far = Math.hypot(label.x - dots[i].x, label.y - dots[i].y);
+          expect(far, `${turn}: label ${names[i]} near its point`).toBeLessThan((leader ? 4 : 2) * Math.hypot(label.w, label.h));
+          if (!leader) return;
+          expect(Math.hypot(leader.a.x - dots[i].x, leader.a.y - dots[i].y), `${turn}: ${names[i]}'s leader starts at its point`).toBeLessThan(dots[i].r + 4);
+          labels.forEach((other, j) => {
+            if (j !== i) expect(boxCrossesSegment(other, leader), `${turn}: ${names[i]}'s leader crosses label ${names[j]}`).toBe(false);
+          });
+        });
+      }
     });
   }
 });

@@ -6,7 +6,7 @@ import { AnimatedElement, parseU } from '../shared/animated-element.js';
 import { HIDE_ATTRIBUTE, messageOf } from '../shared/quatlab-element.js';
 import { Stage, readPalette, textSprite } from '../shared/scene.js';
 import { Numbers } from '../shared/tex.js';
-import { type Box, type Disc, fromScreen, layoutLabels, pixelsPerUnit, spriteTextBox, toScreen } from '../shared/label-layout.js';
+import { type Box, type Disc, type Segment, fromScreen, layoutLabels, pixelsPerUnit, spriteTextBox, toScreen } from '../shared/label-layout.js';
 import { degreesText } from '../shared/angles.js';
 import { parseOrientation } from '../shared/orientation.js';
 import { Curve, type Side, projectMoved } from './curves.js';
@@ -27,6 +27,8 @@ interface Scene {
   currentLabels: { q: THREE.Sprite; m: THREE.Sprite };
   /** 1, i, j, k. */
   basis: THREE.Mesh[];
+  /** Each mark's and basis point's leader line, shown when its label had to go a little away from it. */
+  leaders: Map<THREE.Object3D, THREE.Line>;
   body: Body;
   /** Whether the sphere and circles were last drawn moved (or not drawn yet). */
   moved: boolean;
@@ -298,11 +300,72 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
       return { w: 0.5 * label.scale.x * k, h: 0.75 * label.scale.y * k };
     });
     const dots = items.map(({ mark }, i) => ({ ...anchors[i], r: (mark.geometry as THREE.SphereGeometry).parameters.radius * pixelsPerUnit(mark.getWorldPosition(world), camera, canvas) }));
-    const places = layoutLabels(anchors, sizes, dots, toScreen(world.set(0, 0, 0), camera, canvas), { w: canvas.clientWidth, h: canvas.clientHeight });
+    const lines = this.#curveSegments();
+    const places = layoutLabels(anchors, sizes, dots, toScreen(world.set(0, 0, 0), camera, canvas), { w: canvas.clientWidth, h: canvas.clientHeight }, 3, lines, dots.map((d) => d.r));
+    const scene = this.#scene!;
+    for (const line of scene.leaders.values()) line.visible = false;
     items.forEach(({ mark, label }, i) => {
       mark.worldToLocal(fromScreen(places[i], anchors[i].z, camera, canvas, label.position));
       label.updateMatrixWorld();
+      const leader = places[i].leader;
+      const line = scene.leaders.get(mark);
+      if (!leader || !line) return;
+      const position = line.geometry.getAttribute('position') as THREE.BufferAttribute;
+      for (const [k, end] of [leader.a, leader.b].entries()) {
+        fromScreen(end, anchors[i].z, camera, canvas, world);
+        position.setXYZ(k, world.x, world.y, world.z);
+      }
+      position.needsUpdate = true;
+      line.visible = true;
     });
+  }
+
+  /** The drawn great circles and arcs (not the sphere's wire lines), as segments on the S³ view's canvas. */
+  #curveSegments(): Segment[] {
+    const scene = this.#scene;
+    const camera = this.stage?.camera;
+    if (!scene || !camera) return [];
+    const canvas = this.canvas;
+    const a = new THREE.Vector3();
+    const b = new THREE.Vector3();
+    const segments: Segment[] = [];
+    for (const curve of [...scene.circles, scene.short, scene.long]) {
+      if (!curve.object.visible) continue;
+      const geometry = curve.object.geometry;
+      const position = geometry.getAttribute('position') as THREE.BufferAttribute;
+      const end = Math.min(geometry.drawRange.start + geometry.drawRange.count, position.count);
+      for (let k = geometry.drawRange.start; k + 1 < end; k += 2) {
+        const p = toScreen(a.fromBufferAttribute(position, k).applyMatrix4(curve.object.matrixWorld), camera, canvas);
+        const q = toScreen(b.fromBufferAttribute(position, k + 1).applyMatrix4(curve.object.matrixWorld), camera, canvas);
+        // Behind the camera a projection is meaningless.
+        if (Math.abs(p.z) <= 1 && Math.abs(q.z) <= 1) segments.push({ a: p, b: q });
+      }
+    }
+    return segments;
+  }
+
+  /**
+   * The leader lines shown now, as segments on the canvas (CSS pixels), with the label each leads to.
+   * @internal
+   */
+  get labelLeaders(): { label: Box; leader: Segment }[] {
+    const camera = this.stage?.camera;
+    if (!this.#scene || !camera) return [];
+    const canvas = this.canvas;
+    const world = new THREE.Vector3();
+    return this.#labelled().flatMap(({ mark, label }) => {
+      const line = this.#scene!.leaders.get(mark);
+      if (!line?.visible) return [];
+      const position = line.geometry.getAttribute('position') as THREE.BufferAttribute;
+      const [a, b] = [0, 1].map((k) => toScreen(world.fromBufferAttribute(position, k), camera, canvas));
+      return [{ label: spriteTextBox(label, camera, canvas), leader: { a: { x: a.x, y: a.y }, b: { x: b.x, y: b.y } } }];
+    });
+  }
+
+  /** The drawn great circles and arcs on the canvas (CSS pixels), for tests that check the labels keep off them. @internal */
+  get curveSegments(): Segment[] {
+    this.stage?.camera.updateMatrixWorld();
+    return this.#curveSegments();
   }
 
   /**
@@ -310,7 +373,7 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
    * that check the labels are clear of each other and of the points. Undefined without a view.
    * @internal
    */
-  get labelBoxes(): { labels: Box[]; dots: Disc[] } | undefined {
+  get labelBoxes(): { labels: Box[]; dots: Disc[]; names: string[] } | undefined {
     const camera = this.stage?.camera;
     if (!this.#scene || !camera) return undefined;
     camera.updateMatrixWorld();
@@ -322,6 +385,7 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
     const items = this.#labelled();
     return {
       labels: items.map(({ label }) => spriteTextBox(label, camera, canvas)),
+      names: items.map(({ label }) => label.name),
       dots: items.map(({ mark }) => {
         const p = toScreen(mark.getWorldPosition(world), camera, canvas);
         return { x: p.x, y: p.y, r: (mark.geometry as THREE.SphereGeometry).parameters.radius * pixelsPerUnit(world, camera, canvas) };
@@ -479,22 +543,36 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
     const marks: THREE.Object3D[] = [dot(palette.v, 0.06), dot(palette.v, 0.06), dot(palette.r, 0.075), ring(antipode), ring(antipode)];
     const labels = ['q₁', 'q₂', 'q', '−q₁', '−q₂'].map((name, i) => {
       const label = textSprite(name, i >= 3 ? antipode : palette.label, 0.42);
+      label.name = name;
       label.position.set(0.3, 0, 0.2);
       marks[i].add(label);
       return label;
     });
     // In left and right modes the moving point is m (the legend's name): a second label.
     const m = textSprite('m', palette.label, 0.42);
+    m.name = 'm';
     m.position.copy(labels[2].position);
     marks[2].add(m);
     // 1, i, j, k: moved with the sphere in left and right modes.
     const basis = ['1', 'i', 'j', 'k'].map((name) => {
       const mesh = dot(palette.axis, 0.045);
       const label = textSprite(name, palette.label, 0.36);
+      label.name = name;
       label.position.set(0.22, 0, 0.16);
       mesh.add(label);
       return mesh;
     });
+    // A leader line for each labelled point, in its label's colour (drawn only when needed).
+    const leaders = new Map<THREE.Object3D, THREE.Line>(
+      [...marks, ...basis].map((mark, i) => {
+        const geometry = new THREE.BufferGeometry();
+        geometry.setAttribute('position', new THREE.BufferAttribute(new Float32Array(6), 3));
+        const line = new THREE.Line(geometry, new THREE.LineBasicMaterial({ color: new THREE.Color(i === 3 || i === 4 ? antipode : palette.label), transparent: true, opacity: 0.8, depthTest: false }));
+        line.frustumCulled = false;
+        line.visible = false;
+        return [mark, line];
+      }),
+    );
     const scene = {
       sphere: new Curve(palette.axis, SPHERE_LINES * 2 * CIRCLE_SAMPLES),
       circles: [palette.x, palette.y, palette.z].map((c) => new Curve(c, CIRCLE_SAMPLES)),
@@ -503,12 +581,13 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
       marks,
       currentLabels: { q: labels[2], m },
       basis,
+      leaders,
       body: new Body(body),
       moved: true,
     };
     (scene.sphere.object.material as THREE.LineBasicMaterial).opacity = 0.45;
     s3.camera.position.setLength(8.5); // the lines run out to the projection's far points
-    s3.scene.add(scene.sphere.object, ...scene.circles.map((c) => c.object), scene.short.object, scene.long.object, ...marks, ...basis);
+    s3.scene.add(scene.sphere.object, ...scene.circles.map((c) => c.object), scene.short.object, scene.long.object, ...marks, ...basis, ...leaders.values());
     // The labels are laid out on the screen just before each draw: the points and the camera move.
     s3.scene.onBeforeRender = () => this.#layoutLabels();
     bodyStage.scene.add(scene.body.object);

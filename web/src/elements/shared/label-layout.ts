@@ -32,23 +32,95 @@ export function boxCoversDisc(b: Box, d: Disc, margin = 0): boolean {
   return dx * dx + dy * dy < (d.r + margin) ** 2;
 }
 
+/** A line piece on the screen that a label should not lie across (a sample of a drawn curve). */
+export interface Segment {
+  a: Point;
+  b: Point;
+}
+
+/**
+ * Whether the segment crosses the box grown by `margin` on each side (Liang–Barsky: the
+ * part of the segment inside the box's x and y ranges is not empty).
+ */
+export function boxCrossesSegment(box: Box, s: Segment, margin = 0): boolean {
+  const x0 = box.x - box.w / 2 - margin;
+  const x1 = box.x + box.w / 2 + margin;
+  const y0 = box.y - box.h / 2 - margin;
+  const y1 = box.y + box.h / 2 + margin;
+  const dx = s.b.x - s.a.x;
+  const dy = s.b.y - s.a.y;
+  let t0 = 0;
+  let t1 = 1;
+  for (const [p, q] of [[-dx, s.a.x - x0], [dx, x1 - s.a.x], [-dy, s.a.y - y0], [dy, y1 - s.a.y]]) {
+    if (p === 0) {
+      if (q < 0) return false;
+    } else {
+      const t = q / p;
+      if (p < 0) t0 = Math.max(t0, t);
+      else t1 = Math.min(t1, t);
+      if (t0 > t1) return false;
+    }
+  }
+  return true;
+}
+
+/** Where a label goes: its centre, and the leader line drawn from its point to it when it could not go right next to it. */
+export interface Placement extends Point {
+  leader?: Segment;
+}
+
 const DIRECTIONS = 24;
-const RINGS = [1, 1.4, 1.9, 2.5, 3.2, 4];
+/** Distances tried right next to the anchor (in units of just clear of it)… */
+const RINGS = [1, 1.4, 1.9, 2.5];
+/** … and farther out, with a leader line, when nothing near is clear of everything. */
+const LEADER_RINGS = [3.2, 4, 4.8];
+
+/** The leader from just outside the anchor's dot to just outside the label's box, along the line between their centres. */
+function leaderTo(anchor: Point, dot: number, box: Box): Segment {
+  const dx = box.x - anchor.x;
+  const dy = box.y - anchor.y;
+  const length = Math.hypot(dx, dy) || 1;
+  // Where the line between the centres leaves the box (grown by 2 pixels), from its centre.
+  const tx = dx === 0 ? Infinity : (box.w / 2 + 2) / Math.abs(dx);
+  const ty = dy === 0 ? Infinity : (box.h / 2 + 2) / Math.abs(dy);
+  const inBox = Math.min(tx, ty, 1);
+  const start = Math.min(dot + 2, length);
+  return {
+    a: { x: anchor.x + (dx * start) / length, y: anchor.y + (dy * start) / length },
+    b: { x: box.x - dx * inBox, y: box.y - dy * inBox },
+  };
+}
 
 /**
  * Where to put each label (their centres), one after the other: around its anchor, at
  * distances from just clear of it outwards, the free place nearest the anchor and nearest
- * the outward direction; a later label also keeps clear of the earlier ones. Where nothing is
- * free the place that covers least is taken.
+ * the outward direction. Free means covering no dot, no earlier label, no leader line and
+ * no sample of a curve (`lines`). Where nothing near is free, a place a little farther out
+ * that is free is taken, with a short leader line from the point to the label (its leader
+ * must cross no label and no other dot either); where nothing is free at all, the place that
+ * covers least is taken (labels and dots count more than lines).
  * @param anchors - the points the labels name.
  * @param sizes - each label's width and height.
- * @param obstacles - dots and line samples no label may cover.
+ * @param obstacles - dots no label may cover (the anchors' own dots among them).
  * @param centre - the centre of what is drawn: labels go away from it.
  * @param bounds - the canvas size: labels stay inside.
  * @param gap - pixels kept free around each label.
+ * @param lines - curves drawn, as screen segments, that labels should not lie across.
+ * @param anchorRadii - each anchor's dot radius (where its leader starts); 0 if not given.
  */
-export function layoutLabels(anchors: readonly Point[], sizes: readonly { w: number; h: number }[], obstacles: readonly Disc[], centre: Point, bounds: { w: number; h: number }, gap = 3): Point[] {
+export function layoutLabels(
+  anchors: readonly Point[],
+  sizes: readonly { w: number; h: number }[],
+  obstacles: readonly Disc[],
+  centre: Point,
+  bounds: { w: number; h: number },
+  gap = 3,
+  lines: readonly Segment[] = [],
+  anchorRadii: readonly number[] = [],
+): Placement[] {
   const placed: Box[] = [];
+  const leaders: Segment[] = [];
+  const result: Placement[] = [];
   anchors.forEach((anchor, i) => {
     const { w, h } = sizes[i];
     let ox = anchor.x - centre.x;
@@ -62,24 +134,47 @@ export function layoutLabels(anchors: readonly Point[], sizes: readonly { w: num
     if (length < 1) [ox, oy, length] = [0, -1, 1];
     const outward = Math.atan2(oy, ox);
     const near = Math.hypot(w, h) / 2 + gap;
-    let best: { box: Box; score: number } | undefined;
-    for (const ring of RINGS) {
+    const reach = near * LEADER_RINGS.at(-1)! + Math.hypot(w, h);
+    // Only the line pieces within reach of this anchor can be in the way.
+    const around = (ls: readonly Segment[]) =>
+      ls.filter((l) => Math.min(l.a.x, l.b.x) < anchor.x + reach && Math.max(l.a.x, l.b.x) > anchor.x - reach && Math.min(l.a.y, l.b.y) < anchor.y + reach && Math.max(l.a.y, l.b.y) > anchor.y - reach);
+    const nearLines = [...around(lines), ...leaders];
+    const dot = anchorRadii[i] ?? 0;
+    let best: { box: Box; score: number; leader?: Segment } | undefined;
+    for (const [ring, withLeader] of [...RINGS.map((r) => [r, false] as const), ...LEADER_RINGS.map((r) => [r, true] as const)]) {
       for (let k = 0; k < DIRECTIONS; k++) {
         const turn = (((k + 1) >> 1) * (k % 2 ? 1 : -1) * 2 * Math.PI) / DIRECTIONS; // 0, +15°, −15°, +30°, …
         const angle = outward + turn;
         const box = { x: anchor.x + near * ring * Math.cos(angle), y: anchor.y + near * ring * Math.sin(angle), w, h };
-        let covered = 0;
-        for (const d of obstacles) if (boxCoversDisc(box, d, gap)) covered += 1;
-        for (const b of placed) if (boxesOverlap(box, b, gap)) covered += 10;
+        const leader = withLeader ? leaderTo(anchor, dot, box) : undefined;
+        let hard = 0;
+        let soft = 0;
+        for (const d of obstacles) {
+          if (boxCoversDisc(box, d, gap)) hard += 1;
+          // The leader may start at its own dot, not run across another.
+          else if (leader && Math.hypot(d.x - anchor.x, d.y - anchor.y) > d.r + 1 && segmentNearDisc(leader, d)) hard += 1;
+        }
+        for (const b of placed) if (boxesOverlap(box, b, gap) || (leader && boxCrossesSegment(b, leader, 1))) hard += 10;
+        for (const l of nearLines) if (boxCrossesSegment(box, l, 1)) soft += 1;
         const outside = Math.max(0, w / 2 - box.x) + Math.max(0, box.x + w / 2 - bounds.w) + Math.max(0, h / 2 - box.y) + Math.max(0, box.y + h / 2 - bounds.h);
-        const score = covered * 1000 + outside * 100 + ring * 10 + Math.abs(turn);
-        if (!best || score < best.score) best = { box, score };
+        const score = hard * 100_000 + soft * 1000 + outside * 100 + ring * 10 + Math.abs(turn);
+        if (!best || score < best.score) best = { box, score, leader };
       }
       if (best && best.score < 1000) break; // free at this distance: no farther
     }
     placed.push(best!.box);
+    if (best!.leader) leaders.push(best!.leader);
+    result.push({ x: best!.box.x, y: best!.box.y, ...(best!.leader ? { leader: best!.leader } : {}) });
   });
-  return placed.map(({ x, y }) => ({ x, y }));
+  return result;
+}
+
+/** Whether a segment passes within a disc (its radius and a pixel). */
+function segmentNearDisc(s: Segment, d: Disc): boolean {
+  const dx = s.b.x - s.a.x;
+  const dy = s.b.y - s.a.y;
+  const t = Math.max(0, Math.min(1, ((d.x - s.a.x) * dx + (d.y - s.a.y) * dy) / (dx * dx + dy * dy || 1)));
+  return Math.hypot(s.a.x + t * dx - d.x, s.a.y + t * dy - d.y) < d.r + 1;
 }
 
 const v = new THREE.Vector3();
