@@ -62,7 +62,7 @@ describe('<quatlab-slerp> labels q₁ and q₂', () => {
     ['1 0 0 0', '1 0 0 0', 'the same'],
   ];
   for (const [from, to, name] of pairs) {
-    it(`${name}: the labels cover neither each other nor a dot, and stay by their ends`, async () => {
+    it(`${name}: the labels cover neither each other, nor a dot, nor the axes and their letters x, y, z, and stay by their ends`, async () => {
       const el = await widget({ from, to, compare: 'nlerp' });
       for (const turn of ['', 'ArrowLeft', 'ArrowUp', 'ArrowRight']) {
         if (turn) {
@@ -70,14 +70,23 @@ describe('<quatlab-slerp> labels q₁ and q₂', () => {
           for (let i = 0; i < 6; i++) canvas.dispatchEvent(new KeyboardEvent('keydown', { key: turn, bubbles: true }));
           await frames(2);
         }
-        const { labels, dots } = el.labelBoxes!;
+        const { labels, dots, axisLabels, lines, leaders } = el.labelBoxes!;
         expect(labels[0].w, 'the labels have a size').toBeGreaterThan(5);
+        expect(axisLabels.length, "the axes' letters x, y, z").toBe(3);
+        expect(lines.length, 'the axes').toBeGreaterThanOrEqual(3);
         if (from !== to) expect(boxesOverlap(labels[0], labels[1]), `${turn}: q₁ and q₂ overlap`).toBe(false);
         for (const [i, label] of labels.entries()) {
           dots.forEach((d, k) => expect(boxCoversDisc(label, d), `${turn}: label ${i + 1} covers dot ${k}`).toBe(false));
-          // Still next to its end: within a few label sizes of the first or last dot.
+          axisLabels.forEach((a, k) => expect(boxesOverlap(label, a), `${turn}: label ${i + 1} covers the axis letter ${'xyz'[k]}`).toBe(false));
+          expect(lines.filter((l) => boxCrossesSegment(label, l)).length, `${turn}: label ${i + 1} lies across an axis`).toBe(0);
+          // Still next to its end: within a few label sizes of the first or last dot (a little farther with a leader line from it).
           const end = i === 0 ? dots[0] : dots[10];
-          expect(Math.hypot(label.x - end.x, label.y - end.y), `${turn}: label ${i + 1} by its end`).toBeLessThan(3 * Math.hypot(label.w, label.h));
+          const leader = leaders[i];
+          expect(Math.hypot(label.x - end.x, label.y - end.y), `${turn}: label ${i + 1} by its end`).toBeLessThan((leader ? 4 : 3) * Math.hypot(label.w, label.h));
+          if (leader) {
+            expect(Math.hypot(leader.a.x - end.x, leader.a.y - end.y), `${turn}: label ${i + 1}'s leader starts at its end`).toBeLessThan(end.r + 4);
+            if (from !== to) expect(boxCrossesSegment(labels[1 - i], leader), `${turn}: label ${i + 1}'s leader crosses the other label`).toBe(false);
+          }
         }
       }
     });

@@ -6,7 +6,7 @@ import { AnimatedElement, parseU } from '../shared/animated-element.js';
 import { HIDE_ATTRIBUTE, messageOf } from '../shared/quatlab-element.js';
 import { Stage, readPalette, textSprite } from '../shared/scene.js';
 import { Numbers } from '../shared/tex.js';
-import { type Box, type Disc, type Segment, fromScreen, layoutLabels, pixelsPerUnit, spriteTextBox, toScreen } from '../shared/label-layout.js';
+import { type Box, type Disc, type Segment, fromScreen, layoutLabels, leaderLine, leaderSegment, pixelsPerUnit, screenSegments, showLeader, spriteTextBox, toScreen } from '../shared/label-layout.js';
 import { degreesText } from '../shared/angles.js';
 import { parseOrientation } from '../shared/orientation.js';
 import { Curve, type Side, projectMoved } from './curves.js';
@@ -301,22 +301,14 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
     });
     const dots = items.map(({ mark }, i) => ({ ...anchors[i], r: (mark.geometry as THREE.SphereGeometry).parameters.radius * pixelsPerUnit(mark.getWorldPosition(world), camera, canvas) }));
     const lines = this.#curveSegments();
-    const places = layoutLabels(anchors, sizes, dots, toScreen(world.set(0, 0, 0), camera, canvas), { w: canvas.clientWidth, h: canvas.clientHeight }, 3, lines, dots.map((d) => d.r));
+    const places = layoutLabels(anchors, sizes, dots, toScreen(world.set(0, 0, 0), camera, canvas), { w: canvas.clientWidth, h: canvas.clientHeight }, { lines, anchorRadii: dots.map((d) => d.r) });
     const scene = this.#scene!;
     for (const line of scene.leaders.values()) line.visible = false;
     items.forEach(({ mark, label }, i) => {
       mark.worldToLocal(fromScreen(places[i], anchors[i].z, camera, canvas, label.position));
       label.updateMatrixWorld();
-      const leader = places[i].leader;
       const line = scene.leaders.get(mark);
-      if (!leader || !line) return;
-      const position = line.geometry.getAttribute('position') as THREE.BufferAttribute;
-      for (const [k, end] of [leader.a, leader.b].entries()) {
-        fromScreen(end, anchors[i].z, camera, canvas, world);
-        position.setXYZ(k, world.x, world.y, world.z);
-      }
-      position.needsUpdate = true;
-      line.visible = true;
+      if (line) showLeader(line, places[i], anchors[i].z, camera, canvas);
     });
   }
 
@@ -325,23 +317,7 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
     const scene = this.#scene;
     const camera = this.stage?.camera;
     if (!scene || !camera) return [];
-    const canvas = this.canvas;
-    const a = new THREE.Vector3();
-    const b = new THREE.Vector3();
-    const segments: Segment[] = [];
-    for (const curve of [...scene.circles, scene.short, scene.long]) {
-      if (!curve.object.visible) continue;
-      const geometry = curve.object.geometry;
-      const position = geometry.getAttribute('position') as THREE.BufferAttribute;
-      const end = Math.min(geometry.drawRange.start + geometry.drawRange.count, position.count);
-      for (let k = geometry.drawRange.start; k + 1 < end; k += 2) {
-        const p = toScreen(a.fromBufferAttribute(position, k).applyMatrix4(curve.object.matrixWorld), camera, canvas);
-        const q = toScreen(b.fromBufferAttribute(position, k + 1).applyMatrix4(curve.object.matrixWorld), camera, canvas);
-        // Behind the camera a projection is meaningless.
-        if (Math.abs(p.z) <= 1 && Math.abs(q.z) <= 1) segments.push({ a: p, b: q });
-      }
-    }
-    return segments;
+    return [...scene.circles, scene.short, scene.long].flatMap((curve) => screenSegments(curve.object, camera, this.canvas));
   }
 
   /**
@@ -351,14 +327,9 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
   get labelLeaders(): { label: Box; leader: Segment }[] {
     const camera = this.stage?.camera;
     if (!this.#scene || !camera) return [];
-    const canvas = this.canvas;
-    const world = new THREE.Vector3();
     return this.#labelled().flatMap(({ mark, label }) => {
       const line = this.#scene!.leaders.get(mark);
-      if (!line?.visible) return [];
-      const position = line.geometry.getAttribute('position') as THREE.BufferAttribute;
-      const [a, b] = [0, 1].map((k) => toScreen(world.fromBufferAttribute(position, k), camera, canvas));
-      return [{ label: spriteTextBox(label, camera, canvas), leader: { a: { x: a.x, y: a.y }, b: { x: b.x, y: b.y } } }];
+      return line?.visible ? [{ label: spriteTextBox(label, camera, this.canvas), leader: leaderSegment(line, camera, this.canvas) }] : [];
     });
   }
 
@@ -564,14 +535,7 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
     });
     // A leader line for each labelled point, in its label's colour (drawn only when needed).
     const leaders = new Map<THREE.Object3D, THREE.Line>(
-      [...marks, ...basis].map((mark, i) => {
-        const geometry = new THREE.BufferGeometry();
-        geometry.setAttribute('position', new THREE.BufferAttribute(new Float32Array(6), 3));
-        const line = new THREE.Line(geometry, new THREE.LineBasicMaterial({ color: new THREE.Color(i === 3 || i === 4 ? antipode : palette.label), transparent: true, opacity: 0.8, depthTest: false }));
-        line.frustumCulled = false;
-        line.visible = false;
-        return [mark, line];
-      }),
+      [...marks, ...basis].map((mark, i) => [mark, leaderLine(i === 3 || i === 4 ? antipode : palette.label)]),
     );
     const scene = {
       sphere: new Curve(palette.axis, SPHERE_LINES * 2 * CIRCLE_SAMPLES),

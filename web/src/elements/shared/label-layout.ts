@@ -104,9 +104,10 @@ function leaderTo(anchor: Point, dot: number, box: Box): Segment {
  * @param obstacles - dots no label may cover (the anchors' own dots among them).
  * @param centre - the centre of what is drawn: labels go away from it.
  * @param bounds - the canvas size: labels stay inside.
- * @param gap - pixels kept free around each label.
- * @param lines - curves drawn, as screen segments, that labels should not lie across.
- * @param anchorRadii - each anchor's dot radius (where its leader starts); 0 if not given.
+ * @param more.gap - pixels kept free around each label (3).
+ * @param more.lines - curves drawn, as screen segments, that labels should not lie across.
+ * @param more.anchorRadii - each anchor's dot radius (where its leader starts); 0 if not given.
+ * @param more.fixed - labels that stay where they are (e.g. the axes' letters): kept clear of as the placed ones.
  */
 export function layoutLabels(
   anchors: readonly Point[],
@@ -114,11 +115,10 @@ export function layoutLabels(
   obstacles: readonly Disc[],
   centre: Point,
   bounds: { w: number; h: number },
-  gap = 3,
-  lines: readonly Segment[] = [],
-  anchorRadii: readonly number[] = [],
+  more: { gap?: number; lines?: readonly Segment[]; anchorRadii?: readonly number[]; fixed?: readonly Box[] } = {},
 ): Placement[] {
-  const placed: Box[] = [];
+  const { gap = 3, lines = [], anchorRadii = [], fixed = [] } = more;
+  const placed: Box[] = [...fixed];
   const leaders: Segment[] = [];
   const result: Placement[] = [];
   anchors.forEach((anchor, i) => {
@@ -178,6 +178,56 @@ function segmentNearDisc(s: Segment, d: Disc): boolean {
 }
 
 const v = new THREE.Vector3();
+const w = new THREE.Vector3();
+
+/**
+ * A drawn line on the canvas as segments (CSS pixels): a `LineSegments`' pairs, a `Line`'s
+ * consecutive points, within its draw range; pieces with an end behind the camera are left out.
+ */
+export function screenSegments(line: THREE.Line, camera: THREE.Camera, canvas: { clientWidth: number; clientHeight: number }): Segment[] {
+  const geometry = line.geometry;
+  const position = geometry.getAttribute('position') as THREE.BufferAttribute | undefined;
+  if (!position || !line.visible) return [];
+  const pairs = (line as THREE.LineSegments).isLineSegments === true;
+  const start = geometry.drawRange.start;
+  const end = Math.min(start + geometry.drawRange.count, position.count);
+  const out: Segment[] = [];
+  for (let k = start; k + 1 < end; k += pairs ? 2 : 1) {
+    const a = toScreen(v.fromBufferAttribute(position, k).applyMatrix4(line.matrixWorld), camera, canvas);
+    const b = toScreen(w.fromBufferAttribute(position, k + 1).applyMatrix4(line.matrixWorld), camera, canvas);
+    if (Math.abs(a.z) <= 1 && Math.abs(b.z) <= 1) out.push({ a: { x: a.x, y: a.y }, b: { x: b.x, y: b.y } });
+  }
+  return out;
+}
+
+/** A leader line object: two points, drawn over the scene in `color`, hidden until used. */
+export function leaderLine(color: string): THREE.Line {
+  const geometry = new THREE.BufferGeometry();
+  geometry.setAttribute('position', new THREE.BufferAttribute(new Float32Array(6), 3));
+  const line = new THREE.Line(geometry, new THREE.LineBasicMaterial({ color: new THREE.Color(color), transparent: true, opacity: 0.8, depthTest: false }));
+  line.frustumCulled = false;
+  line.visible = false;
+  return line;
+}
+
+/** Shows `line` along the placement's leader (at the anchor's depth), or hides it when there is none. */
+export function showLeader(line: THREE.Line, place: Placement, z: number, camera: THREE.Camera, canvas: { clientWidth: number; clientHeight: number }): void {
+  line.visible = place.leader !== undefined;
+  if (!place.leader) return;
+  const position = line.geometry.getAttribute('position') as THREE.BufferAttribute;
+  for (const [k, end] of [place.leader.a, place.leader.b].entries()) {
+    fromScreen(end, z, camera, canvas, v);
+    position.setXYZ(k, v.x, v.y, v.z);
+  }
+  position.needsUpdate = true;
+}
+
+/** A leader line's ends on the canvas (CSS pixels). */
+export function leaderSegment(line: THREE.Line, camera: THREE.Camera, canvas: { clientWidth: number; clientHeight: number }): Segment {
+  const position = line.geometry.getAttribute('position') as THREE.BufferAttribute;
+  const [a, b] = [0, 1].map((k) => toScreen(v.fromBufferAttribute(position, k), camera, canvas));
+  return { a: { x: a.x, y: a.y }, b: { x: b.x, y: b.y } };
+}
 
 /** A world point on the canvas, in CSS pixels (y down), and its depth (NDC z). */
 export function toScreen(p: THREE.Vector3, camera: THREE.Camera, canvas: { clientWidth: number; clientHeight: number }): Point & { z: number } {

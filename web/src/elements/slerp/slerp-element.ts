@@ -7,7 +7,7 @@ import { Axes, Path, describeView, prefersReducedMotion, readPalette, textSprite
 import { Numbers, unitUpToRounding } from '../shared/tex.js';
 import { equalArcs, formulaHtml, uText } from './formula.js';
 import { turnWords } from '../shared/angles.js';
-import { type Box, type Disc, fromScreen, layoutLabels, pixelsPerUnit, spriteTextBox, toScreen } from '../shared/label-layout.js';
+import { type Box, type Disc, type Segment, fromScreen, layoutLabels, leaderLine, leaderSegment, pixelsPerUnit, screenSegments, showLeader, spriteTextBox, toScreen } from '../shared/label-layout.js';
 import { parseOrientation } from '../shared/orientation.js';
 import { AnglePlot, type Samples, differenceWords, differences, extremes } from './plot.js';
 import { slerpCss } from './styles.js';
@@ -179,7 +179,20 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
   readonly #plotFigure: HTMLElement;
   readonly #plot = new AnglePlot();
   #scene:
-    | { body: Body; nlerpBody: Body; ghosts: [Body, Body]; labels: [THREE.Sprite, THREE.Sprite]; path: Path; axis: Path; dots: THREE.Mesh[]; nlerpDots: THREE.Mesh[] }
+    | {
+        body: Body;
+        nlerpBody: Body;
+        ghosts: [Body, Body];
+        labels: [THREE.Sprite, THREE.Sprite];
+        /** The labels' leader lines, shown when a label had to go a little away from its end. */
+        leaders: [THREE.Line, THREE.Line];
+        /** The world axes: their lines and letters x, y, z the labels keep clear of. */
+        world: Axes;
+        path: Path;
+        axis: Path;
+        dots: THREE.Mesh[];
+        nlerpDots: THREE.Mesh[];
+      }
     | undefined;
 
   // The last good state; bad input never replaces it.
@@ -532,6 +545,8 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
       nlerpBody: new Body(nlerpColors, 'outline'),
       ghosts: [new Body(body, 'ghost'), new Body(body, 'ghost')] as [Body, Body],
       labels: [textSprite('q₁', palette.label), textSprite('q₂', palette.label)] as [THREE.Sprite, THREE.Sprite],
+      leaders: [leaderLine(palette.label), leaderLine(palette.label)] as [THREE.Line, THREE.Line],
+      world,
       path: new Path(palette.arc),
       axis: new Path(palette.axis, true),
       dots: Array.from({ length: DOTS }, () => dot(palette.arc, 0.04)),
@@ -543,6 +558,7 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
       scene.nlerpBody.object,
       ...scene.ghosts.map((g) => g.object),
       ...scene.labels,
+      ...scene.leaders,
       scene.path.object,
       scene.axis.object,
       ...scene.dots,
@@ -696,11 +712,30 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
       cx += p.x / this.#pathPoints.length;
       cy += p.y / this.#pathPoints.length;
     }
-    const places = layoutLabels(anchors, sizes, obstacles, { x: cx, y: cy }, { w: canvas.clientWidth, h: canvas.clientHeight });
+    const { letters, lines } = this.#axesOnScreen();
+    const anchorRadii = ends.map((p) => (scene.dots[0].geometry as THREE.SphereGeometry).parameters.radius * pixelsPerUnit(p, camera, canvas));
+    const places = layoutLabels(anchors, sizes, obstacles, { x: cx, y: cy }, { w: canvas.clientWidth, h: canvas.clientHeight }, { lines, fixed: letters, anchorRadii });
     scene.labels.forEach((label, i) => {
       fromScreen(places[i], anchors[i].z, camera, canvas, label.position);
       label.updateMatrixWorld();
+      showLeader(scene.leaders[i], places[i], anchors[i].z, camera, canvas);
     });
+  }
+
+  /** The world axes' letters (boxes) and lines, and the rotation axis, on the canvas (CSS pixels). */
+  #axesOnScreen(): { letters: Box[]; lines: Segment[] } {
+    const scene = this.#scene;
+    const camera = this.stage?.camera;
+    if (!scene || !camera) return { letters: [], lines: [] };
+    scene.world.object.updateMatrixWorld();
+    const letters: Box[] = [];
+    const lines: Segment[] = [];
+    for (const child of scene.world.object.children) {
+      if (child instanceof THREE.Sprite) letters.push(spriteTextBox(child, camera, this.canvas));
+      else if (child instanceof THREE.Line) lines.push(...screenSegments(child, camera, this.canvas));
+    }
+    lines.push(...screenSegments(scene.axis.object, camera, this.canvas));
+    return { letters, lines };
   }
 
   /**
@@ -708,7 +743,7 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
    * check the labels are clear of each other and of the dots. Undefined without a 3D view.
    * @internal
    */
-  get labelBoxes(): { labels: Box[]; dots: Disc[] } | undefined {
+  get labelBoxes(): { labels: Box[]; dots: Disc[]; axisLabels: Box[]; lines: Segment[]; leaders: (Segment | undefined)[] } | undefined {
     const scene = this.#scene;
     const camera = this.stage?.camera;
     if (!scene || !camera) return undefined;
@@ -719,7 +754,9 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
       const p = toScreen(d.position, camera, canvas);
       return { x: p.x, y: p.y, r: (d.geometry as THREE.SphereGeometry).parameters.radius * pixelsPerUnit(d.position, camera, canvas) };
     });
-    return { labels: scene.labels.map((l) => spriteTextBox(l, camera, canvas)), dots };
+    const { letters, lines } = this.#axesOnScreen();
+    const leaders = scene.leaders.map((l) => (l.visible ? leaderSegment(l, camera, canvas) : undefined));
+    return { labels: scene.labels.map((l) => spriteTextBox(l, camera, canvas)), dots, axisLabels: letters, lines, leaders };
   }
 
   /** Shows u: the body, the nlerp body, the slider, the plot marker; the formula now or soon. */
