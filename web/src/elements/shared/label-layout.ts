@@ -71,9 +71,9 @@ export interface Placement extends Point {
 
 const DIRECTIONS = 24;
 /** Distances tried right next to the anchor (in units of just clear of it)… */
-const RINGS = [1, 1.4, 1.9, 2.5];
+const RINGS = [1, 1.4, 1.9];
 /** … and farther out, with a leader line, when nothing near is clear of everything. */
-const LEADER_RINGS = [3.2, 4, 4.8];
+const LEADER_RINGS = [2.5, 3.2, 4, 4.8];
 
 /** The leader from just outside the anchor's dot to just outside the label's box, along the line between their centres. */
 function leaderTo(anchor: Point, dot: number, box: Box): Segment {
@@ -95,7 +95,7 @@ function leaderTo(anchor: Point, dot: number, box: Box): Segment {
  * Where to put each label (their centres), one after the other: around its anchor, at
  * distances from just clear of it outwards, the free place nearest the anchor and nearest
  * the outward direction. Free means covering no dot, no earlier label, no leader line and
- * no sample of a curve (`lines`). Where nothing near is free, a place a little farther out
+ * no sample of a curve (`lines`), and not being nearer another dot than its own. Where nothing near is free, a place a little farther out
  * that is free is taken, with a short leader line from the point to the label (its leader
  * must cross no label and no other dot either); where nothing is free at all, the place that
  * covers least is taken (labels and dots count more than lines).
@@ -149,10 +149,14 @@ export function layoutLabels(
         const leader = withLeader ? leaderTo(anchor, dot, box) : undefined;
         let hard = 0;
         let soft = 0;
+        const own = Math.hypot(box.x - anchor.x, box.y - anchor.y);
         for (const d of obstacles) {
+          const elsewhere = Math.hypot(d.x - anchor.x, d.y - anchor.y) > d.r + 1;
+          // Without a leader, a label not clearly nearer its own point than another would seem to name that one.
+          if (!leader && elsewhere && Math.hypot(box.x - d.x, box.y - d.y) < 1.3 * own) soft += 1;
           if (boxCoversDisc(box, d, gap)) hard += 1;
           // The leader may start at its own dot, not run across another.
-          else if (leader && Math.hypot(d.x - anchor.x, d.y - anchor.y) > d.r + 1 && segmentNearDisc(leader, d)) hard += 1;
+          else if (leader && elsewhere && segmentNearDisc(leader, d)) hard += 1;
         }
         for (const b of placed) if (boxesOverlap(box, b, gap) || (leader && boxCrossesSegment(b, leader, 1))) hard += 10;
         for (const l of nearLines) if (boxCrossesSegment(box, l, 1)) soft += 1;
