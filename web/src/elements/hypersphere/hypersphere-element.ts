@@ -137,7 +137,7 @@ const TEMPLATE = `
  * @attr angle - double-cover mode: θ with a unit (`"400deg"`; no unit: radians), 0 to 720°. Default 0.
  * @attr hide - what is not shown, a list of: `inputs` (the u or θ slider: a fixed demonstration that still plays),
  *   `readout` (the current values in words: θ, q, the projected point), `legend` (the colour key), `share`
- *   (Copy link / Copy embed code). Tokens are separated by spaces, in any case; an unknown one is named in the inline alert (the others still apply). Removing the attribute shows everything again.
+ *   (Copy link / Copy embed code). Tokens are separated by spaces, in any case, singular or plural alike (`input` is `inputs`); an unknown one is named in the inline alert (the others still apply). Removing the attribute shows everything again.
  *
  * @prop mode - reflects the `mode` attribute.
  * @prop u - how far along, in [0, 1] (in double-cover mode θ / 720°); setting it moves the view, no event.

@@ -118,7 +118,7 @@ const TEMPLATE = `
  * @attr hide - what is not shown, a list of: `inputs` (the u slider and the options row: loop, speed, shortest
  *   path, compare, what dragging turns; a fixed demonstration that still plays, and whose view still turns),
  *   `formula` (the formula with its values), `legend` (the colour key), `share` (Copy link / Copy embed code).
- *   Tokens are separated by spaces, in any case; an unknown one is named in the inline alert (the others still apply). Removing the attribute shows everything again.
+ *   Tokens are separated by spaces, in any case, singular or plural alike (`input` is `inputs`); an unknown one is named in the inline alert (the others still apply). Removing the attribute shows everything again.
  *
  * @prop u - the interpolation parameter (setting it moves the body; no event).
  * @prop current - the orientation shown (read-only), as a `Quaternion`.
