@@ -119,6 +119,8 @@ export function layoutLabels(
 ): Placement[] {
   const { gap = 3, lines = [], anchorRadii = [], fixed = [] } = more;
   const placed: Box[] = [...fixed];
+  // Each line piece with its bounding box (grown by the pixel the crossing test keeps).
+  const boxed = lines.map((l) => ({ l, x0: Math.min(l.a.x, l.b.x) - 1, x1: Math.max(l.a.x, l.b.x) + 1, y0: Math.min(l.a.y, l.b.y) - 1, y1: Math.max(l.a.y, l.b.y) + 1 }));
   const leaders: Segment[] = [];
   const result: Placement[] = [];
   anchors.forEach((anchor, i) => {
@@ -134,15 +136,17 @@ export function layoutLabels(
     if (length < 1) [ox, oy, length] = [0, -1, 1];
     const outward = Math.atan2(oy, ox);
     const near = Math.hypot(w, h) / 2 + gap;
-    const reach = near * LEADER_RINGS.at(-1)! + Math.hypot(w, h);
-    // Only the line pieces within reach of this anchor can be in the way.
-    const around = (ls: readonly Segment[]) =>
-      ls.filter((l) => Math.min(l.a.x, l.b.x) < anchor.x + reach && Math.max(l.a.x, l.b.x) > anchor.x - reach && Math.min(l.a.y, l.b.y) < anchor.y + reach && Math.max(l.a.y, l.b.y) > anchor.y - reach);
-    const nearLines = [...around(lines), ...leaders];
     const dot = anchorRadii[i] ?? 0;
+    // Only the line pieces within reach of this anchor can be in the way.
+    const reach = near * LEADER_RINGS.at(-1)! + Math.hypot(w, h);
+    const nearLines = [...boxed, ...leaders.map((l) => ({ l, x0: -Infinity, x1: Infinity, y0: -Infinity, y1: Infinity }))].filter(
+      (b) => b.x0 < anchor.x + reach && b.x1 > anchor.x - reach && b.y0 < anchor.y + reach && b.y1 > anchor.y - reach,
+    );
     let best: { box: Box; score: number; leader?: Segment } | undefined;
     for (const [ring, withLeader] of [...RINGS.map((r) => [r, false] as const), ...LEADER_RINGS.map((r) => [r, true] as const)]) {
       for (let k = 0; k < DIRECTIONS; k++) {
+        // Free in this ring and inside the canvas (ring · 10 + a turn under π): the rest turn farther from outward.
+        if (best && best.score < ring * 10 + 4) break;
         const turn = (((k + 1) >> 1) * (k % 2 ? 1 : -1) * 2 * Math.PI) / DIRECTIONS; // 0, +15°, −15°, +30°, …
         const angle = outward + turn;
         const box = { x: anchor.x + near * ring * Math.cos(angle), y: anchor.y + near * ring * Math.sin(angle), w, h };
@@ -159,9 +163,14 @@ export function layoutLabels(
           else if (leader && elsewhere && segmentNearDisc(leader, d)) hard += 1;
         }
         for (const b of placed) if (boxesOverlap(box, b, gap) || (leader && boxCrossesSegment(b, leader, 1))) hard += 10;
-        for (const l of nearLines) if (boxCrossesSegment(box, l, 1)) soft += 1;
         const outside = Math.max(0, w / 2 - box.x) + Math.max(0, box.x + w / 2 - bounds.w) + Math.max(0, h / 2 - box.y) + Math.max(0, box.y + h / 2 - bounds.h);
-        const score = hard * 100_000 + soft * 1000 + outside * 100 + ring * 10 + Math.abs(turn);
+        let score = hard * 100_000 + soft * 1000 + outside * 100 + ring * 10 + Math.abs(turn);
+        // The lines only add: counted until this place is no better than the best so far.
+        const [bx0, bx1, by0, by1] = [box.x - w / 2, box.x + w / 2, box.y - h / 2, box.y + h / 2];
+        for (const b of nearLines) {
+          if (best && score >= best.score) break;
+          if (b.x1 > bx0 && b.x0 < bx1 && b.y1 > by0 && b.y0 < by1 && boxCrossesSegment(box, b.l, 1)) score += 1000;
+        }
         if (!best || score < best.score) best = { box, score, leader };
       }
       if (best && best.score < 1000) break; // free at this distance: no farther
