@@ -6,7 +6,7 @@ import { AnimatedElement, parseU } from '../shared/animated-element.js';
 import { HIDE_ATTRIBUTE, messageOf } from '../shared/quatlab-element.js';
 import { Stage, readPalette, textSprite } from '../shared/scene.js';
 import { Numbers } from '../shared/tex.js';
-import { type Box, type Disc, fromScreen, layoutLabels, pixelsPerUnit, spriteTextBox, toScreen } from '../shared/label-layout.js';
+import { type Box, type Disc, type Segment, fromScreen, layoutLabels, leaderLine, leaderSegment, pixelsPerUnit, screenSegments, showLeader, spriteTextBox, toScreen } from '../shared/label-layout.js';
 import { degreesText } from '../shared/angles.js';
 import { parseOrientation } from '../shared/orientation.js';
 import { Curve, type Side, projectMoved } from './curves.js';
@@ -27,6 +27,8 @@ interface Scene {
   currentLabels: { q: THREE.Sprite; m: THREE.Sprite };
   /** 1, i, j, k. */
   basis: THREE.Mesh[];
+  /** Each mark's and basis point's leader line, shown when its label had to go a little away from it. */
+  leaders: Map<THREE.Object3D, THREE.Line>;
   body: Body;
   /** Whether the sphere and circles were last drawn moved (or not drawn yet). */
   moved: boolean;
@@ -135,7 +137,7 @@ const TEMPLATE = `
  * @attr angle - double-cover mode: θ with a unit (`"400deg"`; no unit: radians), 0 to 720°. Default 0.
  * @attr hide - what is not shown, a list of: `inputs` (the u or θ slider: a fixed demonstration that still plays),
  *   `readout` (the current values in words: θ, q, the projected point), `legend` (the colour key), `share`
- *   (Copy link / Copy embed code). Tokens are separated by spaces, in any case; an unknown one is named in the inline alert (the others still apply). Removing the attribute shows everything again.
+ *   (Copy link / Copy embed code). Tokens are separated by spaces, in any case, singular or plural alike (`input` is `inputs`); an unknown one is named in the inline alert (the others still apply). Removing the attribute shows everything again.
  *
  * @prop mode - reflects the `mode` attribute.
  * @prop u - how far along, in [0, 1] (in double-cover mode θ / 720°); setting it moves the view, no event.
@@ -298,11 +300,43 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
       return { w: 0.5 * label.scale.x * k, h: 0.75 * label.scale.y * k };
     });
     const dots = items.map(({ mark }, i) => ({ ...anchors[i], r: (mark.geometry as THREE.SphereGeometry).parameters.radius * pixelsPerUnit(mark.getWorldPosition(world), camera, canvas) }));
-    const places = layoutLabels(anchors, sizes, dots, toScreen(world.set(0, 0, 0), camera, canvas), { w: canvas.clientWidth, h: canvas.clientHeight });
+    const lines = this.#curveSegments();
+    const places = layoutLabels(anchors, sizes, dots, toScreen(world.set(0, 0, 0), camera, canvas), { w: canvas.clientWidth, h: canvas.clientHeight }, { lines, anchorRadii: dots.map((d) => d.r) });
+    const scene = this.#scene!;
+    for (const line of scene.leaders.values()) line.visible = false;
     items.forEach(({ mark, label }, i) => {
       mark.worldToLocal(fromScreen(places[i], anchors[i].z, camera, canvas, label.position));
       label.updateMatrixWorld();
+      const line = scene.leaders.get(mark);
+      if (line) showLeader(line, places[i], anchors[i].z, camera, canvas);
     });
+  }
+
+  /** The drawn great circles and arcs (not the sphere's wire lines), as segments on the S³ view's canvas. */
+  #curveSegments(): Segment[] {
+    const scene = this.#scene;
+    const camera = this.stage?.camera;
+    if (!scene || !camera) return [];
+    return [...scene.circles, scene.short, scene.long].flatMap((curve) => screenSegments(curve.object, camera, this.canvas));
+  }
+
+  /**
+   * The leader lines shown now, as segments on the canvas (CSS pixels), with the label each leads to.
+   * @internal
+   */
+  get labelLeaders(): { label: Box; leader: Segment }[] {
+    const camera = this.stage?.camera;
+    if (!this.#scene || !camera) return [];
+    return this.#labelled().flatMap(({ mark, label }) => {
+      const line = this.#scene!.leaders.get(mark);
+      return line?.visible ? [{ label: spriteTextBox(label, camera, this.canvas), leader: leaderSegment(line, camera, this.canvas) }] : [];
+    });
+  }
+
+  /** The drawn great circles and arcs on the canvas (CSS pixels), for tests that check the labels keep off them. @internal */
+  get curveSegments(): Segment[] {
+    this.stage?.camera.updateMatrixWorld();
+    return this.#curveSegments();
   }
 
   /**
@@ -310,7 +344,7 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
    * that check the labels are clear of each other and of the points. Undefined without a view.
    * @internal
    */
-  get labelBoxes(): { labels: Box[]; dots: Disc[] } | undefined {
+  get labelBoxes(): { labels: Box[]; dots: Disc[]; names: string[] } | undefined {
     const camera = this.stage?.camera;
     if (!this.#scene || !camera) return undefined;
     camera.updateMatrixWorld();
@@ -322,6 +356,7 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
     const items = this.#labelled();
     return {
       labels: items.map(({ label }) => spriteTextBox(label, camera, canvas)),
+      names: items.map(({ label }) => label.name),
       dots: items.map(({ mark }) => {
         const p = toScreen(mark.getWorldPosition(world), camera, canvas);
         return { x: p.x, y: p.y, r: (mark.geometry as THREE.SphereGeometry).parameters.radius * pixelsPerUnit(world, camera, canvas) };
@@ -479,22 +514,29 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
     const marks: THREE.Object3D[] = [dot(palette.v, 0.06), dot(palette.v, 0.06), dot(palette.r, 0.075), ring(antipode), ring(antipode)];
     const labels = ['q₁', 'q₂', 'q', '−q₁', '−q₂'].map((name, i) => {
       const label = textSprite(name, i >= 3 ? antipode : palette.label, 0.42);
+      label.name = name;
       label.position.set(0.3, 0, 0.2);
       marks[i].add(label);
       return label;
     });
     // In left and right modes the moving point is m (the legend's name): a second label.
     const m = textSprite('m', palette.label, 0.42);
+    m.name = 'm';
     m.position.copy(labels[2].position);
     marks[2].add(m);
     // 1, i, j, k: moved with the sphere in left and right modes.
     const basis = ['1', 'i', 'j', 'k'].map((name) => {
       const mesh = dot(palette.axis, 0.045);
       const label = textSprite(name, palette.label, 0.36);
+      label.name = name;
       label.position.set(0.22, 0, 0.16);
       mesh.add(label);
       return mesh;
     });
+    // A leader line for each labelled point, in its label's colour (drawn only when needed).
+    const leaders = new Map<THREE.Object3D, THREE.Line>(
+      [...marks, ...basis].map((mark, i) => [mark, leaderLine(i === 3 || i === 4 ? antipode : palette.label)]),
+    );
     const scene = {
       sphere: new Curve(palette.axis, SPHERE_LINES * 2 * CIRCLE_SAMPLES),
       circles: [palette.x, palette.y, palette.z].map((c) => new Curve(c, CIRCLE_SAMPLES)),
@@ -503,12 +545,13 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
       marks,
       currentLabels: { q: labels[2], m },
       basis,
+      leaders,
       body: new Body(body),
       moved: true,
     };
     (scene.sphere.object.material as THREE.LineBasicMaterial).opacity = 0.45;
     s3.camera.position.setLength(8.5); // the lines run out to the projection's far points
-    s3.scene.add(scene.sphere.object, ...scene.circles.map((c) => c.object), scene.short.object, scene.long.object, ...marks, ...basis);
+    s3.scene.add(scene.sphere.object, ...scene.circles.map((c) => c.object), scene.short.object, scene.long.object, ...marks, ...basis, ...leaders.values());
     // The labels are laid out on the screen just before each draw: the points and the camera move.
     s3.scene.onBeforeRender = () => this.#layoutLabels();
     bodyStage.scene.add(scene.body.object);

@@ -5,9 +5,9 @@ import { AnimatedElement, parseU } from '../shared/animated-element.js';
 import { HIDE_ATTRIBUTE, messageOf } from '../shared/quatlab-element.js';
 import { Axes, Path, describeView, prefersReducedMotion, readPalette, textSprite } from '../shared/scene.js';
 import { Numbers, unitUpToRounding } from '../shared/tex.js';
-import { formulaHtml, uText } from './formula.js';
+import { equalArcs, formulaHtml, uText } from './formula.js';
 import { turnWords } from '../shared/angles.js';
-import { type Box, type Disc, fromScreen, layoutLabels, pixelsPerUnit, spriteTextBox, toScreen } from '../shared/label-layout.js';
+import { type Box, type Disc, type Segment, fromScreen, layoutLabels, leaderLine, leaderSegment, pixelsPerUnit, screenSegments, showLeader, spriteTextBox, toScreen } from '../shared/label-layout.js';
 import { parseOrientation } from '../shared/orientation.js';
 import { AnglePlot, type Samples, differenceWords, differences, extremes } from './plot.js';
 import { slerpCss } from './styles.js';
@@ -118,7 +118,7 @@ const TEMPLATE = `
  * @attr hide - what is not shown, a list of: `inputs` (the u slider and the options row: loop, speed, shortest
  *   path, compare, what dragging turns; a fixed demonstration that still plays, and whose view still turns),
  *   `formula` (the formula with its values), `legend` (the colour key), `share` (Copy link / Copy embed code).
- *   Tokens are separated by spaces, in any case; an unknown one is named in the inline alert (the others still apply). Removing the attribute shows everything again.
+ *   Tokens are separated by spaces, in any case, singular or plural alike (`input` is `inputs`); an unknown one is named in the inline alert (the others still apply). Removing the attribute shows everything again.
  *
  * @prop u - the interpolation parameter (setting it moves the body; no event).
  * @prop current - the orientation shown (read-only), as a `Quaternion`.
@@ -179,7 +179,20 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
   readonly #plotFigure: HTMLElement;
   readonly #plot = new AnglePlot();
   #scene:
-    | { body: Body; nlerpBody: Body; ghosts: [Body, Body]; labels: [THREE.Sprite, THREE.Sprite]; path: Path; axis: Path; dots: THREE.Mesh[]; nlerpDots: THREE.Mesh[] }
+    | {
+        body: Body;
+        nlerpBody: Body;
+        ghosts: [Body, Body];
+        labels: [THREE.Sprite, THREE.Sprite];
+        /** The labels' leader lines, shown when a label had to go a little away from its end. */
+        leaders: [THREE.Line, THREE.Line];
+        /** The world axes: their lines and letters x, y, z the labels keep clear of. */
+        world: Axes;
+        path: Path;
+        axis: Path;
+        dots: THREE.Mesh[];
+        nlerpDots: THREE.Mesh[];
+      }
     | undefined;
 
   // The last good state; bad input never replaces it.
@@ -532,6 +545,8 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
       nlerpBody: new Body(nlerpColors, 'outline'),
       ghosts: [new Body(body, 'ghost'), new Body(body, 'ghost')] as [Body, Body],
       labels: [textSprite('q₁', palette.label), textSprite('q₂', palette.label)] as [THREE.Sprite, THREE.Sprite],
+      leaders: [leaderLine(palette.label), leaderLine(palette.label)] as [THREE.Line, THREE.Line],
+      world,
       path: new Path(palette.arc),
       axis: new Path(palette.axis, true),
       dots: Array.from({ length: DOTS }, () => dot(palette.arc, 0.04)),
@@ -543,6 +558,7 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
       scene.nlerpBody.object,
       ...scene.ghosts.map((g) => g.object),
       ...scene.labels,
+      ...scene.leaders,
       scene.path.object,
       scene.axis.object,
       ...scene.dots,
@@ -573,8 +589,12 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
     const shown = new Numbers(4, 'hamilton');
     // The dot product's sign, next to the toggle it decides about.
     const dotSign = this.$('.dot-sign');
-    dotSign.dataset.sign = trace.dot < 0 ? 'negative' : 'positive';
-    dotSign.textContent = `q₁·q₂ = ${shown.num(trace.dot).replace('-', '−')} ${trace.dot < 0 ? '< 0' : '≥ 0'}${trace.negated ? ': q₂ negated' : trace.dot < 0 ? ': the long way' : ''}`;
+    // At q₁·q₂ = 0 (the exercise's rule, see equalArcs) neither way is shorter: "= 0", not "≥ 0".
+    const equal = equalArcs(trace);
+    dotSign.dataset.sign = equal ? 'zero' : trace.dot < 0 ? 'negative' : 'positive';
+    dotSign.textContent = equal
+      ? `q₁·q₂ = 0: q₂ and −q₂ equally near${trace.negated ? ', −q₂ taken' : ''}`
+      : `q₁·q₂ = ${shown.num(trace.dot).replace('-', '−')} ${trace.dot < 0 ? '< 0' : '≥ 0'}${trace.negated ? ': q₂ negated' : trace.dot < 0 ? ': the long way' : ''}`;
     // Which inputs were not unit (as the core decided), with enough digits to see why.
     const offUnit = ([['from', from], ['to', to]] as const).filter(([, q]) => !q.isUnit());
     const notUnit = offUnit.map(([name, q]) => `‖${name}‖ = ${Number(q.norm().toPrecision(10))}`);
@@ -692,11 +712,30 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
       cx += p.x / this.#pathPoints.length;
       cy += p.y / this.#pathPoints.length;
     }
-    const places = layoutLabels(anchors, sizes, obstacles, { x: cx, y: cy }, { w: canvas.clientWidth, h: canvas.clientHeight });
+    const { letters, lines } = this.#axesOnScreen();
+    const anchorRadii = ends.map((p) => (scene.dots[0].geometry as THREE.SphereGeometry).parameters.radius * pixelsPerUnit(p, camera, canvas));
+    const places = layoutLabels(anchors, sizes, obstacles, { x: cx, y: cy }, { w: canvas.clientWidth, h: canvas.clientHeight }, { lines, fixed: letters, anchorRadii });
     scene.labels.forEach((label, i) => {
       fromScreen(places[i], anchors[i].z, camera, canvas, label.position);
       label.updateMatrixWorld();
+      showLeader(scene.leaders[i], places[i], anchors[i].z, camera, canvas);
     });
+  }
+
+  /** The world axes' letters (boxes) and lines, and the rotation axis, on the canvas (CSS pixels). */
+  #axesOnScreen(): { letters: Box[]; lines: Segment[] } {
+    const scene = this.#scene;
+    const camera = this.stage?.camera;
+    if (!scene || !camera) return { letters: [], lines: [] };
+    scene.world.object.updateMatrixWorld();
+    const letters: Box[] = [];
+    const lines: Segment[] = [];
+    for (const child of scene.world.object.children) {
+      if (child instanceof THREE.Sprite) letters.push(spriteTextBox(child, camera, this.canvas));
+      else if (child instanceof THREE.Line) lines.push(...screenSegments(child, camera, this.canvas));
+    }
+    lines.push(...screenSegments(scene.axis.object, camera, this.canvas));
+    return { letters, lines };
   }
 
   /**
@@ -704,7 +743,7 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
    * check the labels are clear of each other and of the dots. Undefined without a 3D view.
    * @internal
    */
-  get labelBoxes(): { labels: Box[]; dots: Disc[] } | undefined {
+  get labelBoxes(): { labels: Box[]; dots: Disc[]; axisLabels: Box[]; lines: Segment[]; leaders: (Segment | undefined)[] } | undefined {
     const scene = this.#scene;
     const camera = this.stage?.camera;
     if (!scene || !camera) return undefined;
@@ -715,7 +754,9 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
       const p = toScreen(d.position, camera, canvas);
       return { x: p.x, y: p.y, r: (d.geometry as THREE.SphereGeometry).parameters.radius * pixelsPerUnit(d.position, camera, canvas) };
     });
-    return { labels: scene.labels.map((l) => spriteTextBox(l, camera, canvas)), dots };
+    const { letters, lines } = this.#axesOnScreen();
+    const leaders = scene.leaders.map((l) => (l.visible ? leaderSegment(l, camera, canvas) : undefined));
+    return { labels: scene.labels.map((l) => spriteTextBox(l, camera, canvas)), dots, axisLabels: letters, lines, leaders };
   }
 
   /** Shows u: the body, the nlerp body, the slider, the plot marker; the formula now or soon. */
