@@ -119,6 +119,16 @@ const TEMPLATE = `
   </figure>
 </div>`;
 
+/** A number for each object, for cache keys (a replaced buffer attribute gets a new one). */
+const objectIds = new WeakMap<object, number>();
+let lastObjectId = 0;
+function objectId(o: object): number {
+  const known = objectIds.get(o);
+  if (known !== undefined) return known;
+  objectIds.set(o, ++lastObjectId);
+  return lastObjectId;
+}
+
 /**
  * `<quatlab-hypersphere>`: where unit quaternions live. The 3-sphere S³ in ℝ⁴, drawn by
  * stereographic projection from −1 (the core's `stereographic`), with slerp on it, left and
@@ -185,6 +195,8 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
   /** The body's view beside the S³ view (the base owns the S³ stage). */
   #bodyStage: Stage | undefined;
   #scene: Scene | undefined;
+  /** The curves' segments on the canvas, and what they were projected for. */
+  #curves: { key: string; segments: Segment[] } | undefined;
 
   // The last good state; bad input never replaces it.
   #mode: HypersphereMode = 'slerp';
@@ -312,12 +324,28 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
     });
   }
 
-  /** The drawn great circles and arcs (not the sphere's wire lines), as segments on the S³ view's canvas. */
+  /**
+   * The drawn great circles and arcs (not the sphere's wire lines), as segments on the S³ view's canvas.
+   * Projected again only when the camera, the canvas or a curve changed: in slerp mode the
+   * curves stand still while the point moves, and projecting them is half of a layout's cost.
+   */
   #curveSegments(): Segment[] {
     const scene = this.#scene;
     const camera = this.stage?.camera;
     if (!scene || !camera) return [];
-    return [...scene.circles, scene.short, scene.long].flatMap((curve) => screenSegments(curve.object, camera, this.canvas));
+    const lines = [...scene.circles, scene.short, scene.long].map((curve) => curve.object);
+    const key = [
+      ...camera.matrixWorld.elements,
+      ...camera.projectionMatrix.elements,
+      this.canvas.clientWidth,
+      this.canvas.clientHeight,
+      ...lines.flatMap((line) => {
+        const position = line.geometry.getAttribute('position') as THREE.BufferAttribute | undefined;
+        return [line.visible ? 1 : 0, position ? objectId(position) : 0, position?.version ?? 0, line.geometry.drawRange.start, line.geometry.drawRange.count, ...line.matrixWorld.elements];
+      }),
+    ].join();
+    if (this.#curves?.key !== key) this.#curves = { key, segments: lines.flatMap((line) => screenSegments(line, camera, this.canvas)) };
+    return this.#curves.segments;
   }
 
   /**
