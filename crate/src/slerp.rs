@@ -64,6 +64,9 @@ pub struct SlerpTrace {
     pub dot: f64,
     /// Whether q₂ was negated to take the short way (shortest and dot < 0).
     pub negated: bool,
+    /// Whether |q₁·q₂| < [`EQUAL_ARCS_DOT`]: q₂ and −q₂ are equally near (90° each on the
+    /// sphere), so both ways are equally short.
+    pub equal_arcs: bool,
     /// The q₂ the formula used: q₂ or −q₂.
     pub to_used: Wxyz,
     /// ω = arccos(q₁·q₂) of the q₂ used, in radians, in [0, π].
@@ -76,6 +79,10 @@ pub struct SlerpTrace {
     pub method: SlerpMethod,
     pub result: Wxyz,
 }
+
+/// Below this |q₁·q₂| the two arcs, to q₂ and to −q₂, count as equally short (the exercises
+/// accept both; the slerp element says so).
+pub const EQUAL_ARCS_DOT: f64 = 1e-9;
 
 /// Checks an interpolation parameter: finite and in the closed interval [0, 1].
 ///
@@ -167,6 +174,7 @@ pub fn trace_slerp(from: DQuat, to: DQuat, u: f64, shortest: bool) -> Result<Sle
         shortest,
         dot: arc.dot,
         negated: arc.negated,
+        equal_arcs: arc.dot.abs() < EQUAL_ARCS_DOT,
         to_used: arc.to_used.into(),
         omega: arc.omega,
         sin_omega: arc.sin_omega,

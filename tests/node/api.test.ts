@@ -186,6 +186,10 @@ describe('operations against three.js', () => {
     expect(Math.abs(long.omega - (Math.PI - 0.2))).toBeLessThan(1e-12);
     expect(traceSlerp(a, a, 0.3).method).toBe('nlerp-fallback');
     expect(traceSlerp(a, a.scale(-1), 0.3, { shortest: false }).method).toBe('antipodal');
+    expect(short.equalArcs, 'q₂ is nearer one way').toBe(false);
+    // A half turn from 1: q₁·q₂ = 0, q₂ and −q₂ are 90° away each (the exercise's equal-arcs rule).
+    expect(traceSlerp(Quaternion.identity(), Quaternion.fromWXYZ(0, 0, 0, 1), 0.5).equalArcs).toBe(true);
+    expect(traceSlerp(Quaternion.identity(), Quaternion.fromWXYZ(1e-6, 0, 0, 1), 0.5).equalArcs, '1e-6 is not 0').toBe(false);
   });
 
   it('Euler angles: intrinsic orders mean what three.js Euler means, for all six Tait–Bryan orders', () => {

@@ -333,7 +333,7 @@ impl Exercise {
     /// Whether this is a slerp problem with q₁·q₂ = 0, where both arcs are equally short.
     #[must_use]
     pub fn equal_arcs(&self) -> bool {
-        matches!(self.problem, Problem::Slerp(a, b, _) if a.dot(b).abs() < 1e-9)
+        matches!(self.problem, Problem::Slerp(a, b, _) if a.dot(b).abs() < slerp::EQUAL_ARCS_DOT)
     }
 
     /// The right answers of part `k` besides its solution: at equal arcs, the other arc.

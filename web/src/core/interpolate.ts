@@ -47,6 +47,8 @@ export interface SlerpTrace {
   dot: number;
   /** Whether q₂ was negated for the short way. */
   negated: boolean;
+  /** Whether |q₁·q₂| < 1e-9: q₂ and −q₂ are equally near (90° each on the sphere), both ways equally short. */
+  equalArcs: boolean;
   /** The q₂ the formula used (q₂ or −q₂). */
   toUsed: Wxyz;
   /** ω = arccos(q₁·q₂), radians in [0, π] (computed as 2·atan2(‖q₁−q₂‖, ‖q₁+q₂‖)). */

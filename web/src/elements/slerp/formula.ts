@@ -5,14 +5,6 @@ import { type SlerpTrace, toDegrees } from '../../index.js';
 import { degreesText } from '../shared/angles.js';
 import { type Numbers, tex } from '../shared/tex.js';
 
-/**
- * Whether q₁·q₂ of the trace is 0, where q₂ and −q₂ are equally near q₁ (both arcs 90° on
- * the sphere): the rule of the exercise's `equal-arcs` remark (`Exercise::equal_arcs` in
- * crate/src/exercise/generate.rs, |q₁·q₂| < 1e-9), so the widget and the exercise agree.
- */
-export const EQUAL_ARCS_DOT = 1e-9;
-export const equalArcs = (t: SlerpTrace): boolean => Math.abs(t.dot) < EQUAL_ARCS_DOT;
-
 /** The panel's HTML for a trace. Rows carry `data-term` (q1, q2, dot, negated, omega, sin, weights, result, note). */
 export function formulaHtml(t: SlerpTrace, n: Numbers): string {
   const rows: string[] = [];
@@ -30,7 +22,7 @@ export function formulaHtml(t: SlerpTrace, n: Numbers): string {
   );
   row('q1', `q_1 = ${n.quat(t.fromUnit)}`);
   row('q2', `q_2 = ${n.quat(t.toUnit)}`);
-  const equal = equalArcs(t);
+  const equal = t.equalArcs; // the core's rule, the same as the exercise's equal-arcs remark
   const sign = equal ? '' : t.dot < 0 ? '< 0' : t.dot > 0 ? '> 0' : '';
   const dotAside = equal
     ? `q₁·q₂ = 0: q₂ and −q₂ are equally near (${degreesText(toDegrees(t.omega))}° each on the sphere); slerp ${t.negated ? 'takes −q₂' : 'keeps q₂'}.`

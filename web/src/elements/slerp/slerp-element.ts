@@ -5,7 +5,7 @@ import { AnimatedElement, parseU } from '../shared/animated-element.js';
 import { HIDE_ATTRIBUTE, messageOf } from '../shared/quatlab-element.js';
 import { Axes, Path, describeView, prefersReducedMotion, readPalette, textSprite } from '../shared/scene.js';
 import { Numbers, unitUpToRounding } from '../shared/tex.js';
-import { equalArcs, formulaHtml, uText } from './formula.js';
+import { formulaHtml, uText } from './formula.js';
 import { turnWords } from '../shared/angles.js';
 import { type Box, type Disc, type Segment, fromScreen, layoutLabels, leaderLine, leaderSegment, pixelsPerUnit, screenSegments, showLeader, spriteTextBox, toScreen } from '../shared/label-layout.js';
 import { parseOrientation } from '../shared/orientation.js';
@@ -589,8 +589,8 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
     const shown = new Numbers(4, 'hamilton');
     // The dot product's sign, next to the toggle it decides about.
     const dotSign = this.$('.dot-sign');
-    // At q₁·q₂ = 0 (the exercise's rule, see equalArcs) neither way is shorter: "= 0", not "≥ 0".
-    const equal = equalArcs(trace);
+    // At q₁·q₂ = 0 (the core's rule, as the exercise's) neither way is shorter: "= 0", not "≥ 0".
+    const equal = trace.equalArcs;
     dotSign.dataset.sign = equal ? 'zero' : trace.dot < 0 ? 'negative' : 'positive';
     dotSign.textContent = equal
       ? `q₁·q₂ = 0: q₂ and −q₂ equally near${trace.negated ? ', −q₂ taken' : ''}`
