@@ -1,6 +1,6 @@
 // The checks that matter most, for the browsers other than Chromium (firefox.test.ts,
-// webkit.test.ts): the derivation, a rendered 3D view (its pixels), an exercise check, the
-// embed page and the strict-CSP page, all from the built embed bundle.
+// webkit.test.ts): the derivation, a rendered 3D view (its pixels), an exercise check, hide
+// and a student's words, the embed page and the strict-CSP page, all from the built embed bundle.
 import { copyFileSync, writeFileSync } from 'node:fs';
 import path from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
@@ -92,6 +92,33 @@ export function browserChecks(name: string, launch: () => Promise<Driver>): void
       expect(verdicts[0], 'the right product is accepted').toBe(true);
       expect(verdicts[2], 'a wrong product is not').toBe(false);
       expect(verdicts[1], 'the feedback for each differs').not.toBe(verdicts[3]);
+      expect(tab.problems(), 'no errors').toEqual([]);
+      await tab.close();
+    });
+
+    it("keeps what hide hides out of sight, and says a typo and a reversed product in a student's words", async () => {
+      const tab = await driver.open(`${server.url}/index.html`);
+      const seen = await tab.evaluate(async () => {
+        type Element = HTMLElement & { exercise?: { given: { values: number[] }[] }; submit(text: string): { correct: boolean } };
+        const el = document.querySelector('quatlab-exercise') as Element;
+        while (!el.exercise) await new Promise((r) => setTimeout(r, 50));
+        el.setAttribute('hide', 'solution hint'); // singular or plural alike
+        const root = el.shadowRoot!;
+        const shown = (selector: string) => [...root.querySelectorAll(selector)].some((e) => e.getClientRects().length > 0);
+        const feedback = () => root.querySelector('.feedback')!.textContent ?? '';
+        el.submit('1 +');
+        const typo = feedback();
+        // q₂q₁ for q₁q₂, from the given factors (Hamilton's product written out here, a second route).
+        const [[a, b, c, d], [e, f, g, h]] = [el.exercise.given[1].values, el.exercise.given[0].values];
+        const product = [a * e - b * f - c * g - d * h, a * f + b * e + c * h - d * g, a * g - b * h + c * e + d * f, a * h + b * g - c * f + d * e];
+        el.submit(`${product[0]} + ${product[1]}i + ${product[2]}j + ${product[3]}k`);
+        return { solution: shown('.show, .solution'), hints: shown('.hint, .hints'), check: shown('button[part="check"]'), alert: root.querySelector('[role="alert"]')?.textContent ?? '', typo, reversed: feedback() };
+      });
+      expect([seen.solution, seen.hints, seen.check], 'solution and hints hidden, Check shown').toEqual([false, false, true]);
+      expect(seen.alert, 'no alert for "hint"').toBe('');
+      expect(seen.typo).toBe("Could not read the product q₁q₂: Looks unfinished after '+'. (Not counted as an attempt.)");
+      expect(seen.reversed, 'the order named').toMatch(/^Not right\. Your answer is q₂q₁/);
+      expect(`${seen.typo} ${seen.reversed}`, 'no codes, no columns').not.toMatch(/reversed-order|cross-sign|unexpected-end|column/);
       expect(tab.problems(), 'no errors').toEqual([]);
       await tab.close();
     });

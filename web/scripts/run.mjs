@@ -399,7 +399,7 @@ function testOtherBrowsers(filter) {
       skipped.push(name);
       continue;
     }
-    step(`test: vitest run --project ${project} (${name}: derivation, 3D view pixels, exercise check, embed page, strict CSP)`);
+    step(`test: vitest run --project ${project} (${name}: derivation, 3D view pixels, exercise check, hide and a student's words, embed page, strict CSP)`);
     const vitest = [npmBin('vitest'), 'run', '--project', project, ...filter];
     ok = (xvfb
       ? run('xvfb-run', ['-a', '-s', '-screen 0 1280x1024x24', ...vitest], { allowFail: true })
