@@ -15,7 +15,7 @@ import {
 } from '../../index.js';
 import { renderSteps, stepItem } from '../shared/steps.js';
 import { tooLong } from '../shared/attributes.js';
-import { HIDE_ATTRIBUTE, QuatlabElement, messageOf } from '../shared/quatlab-element.js';
+import { QuatlabElement, messageOf } from '../shared/quatlab-element.js';
 import { studentMessage } from '../shared/student-messages.js';
 import { explainPart } from '../../core/exercise.js';
 import { Numbers, tex } from '../shared/tex.js';
@@ -136,7 +136,7 @@ const TEMPLATE = `
  * @cssproperty --quatlab-radius - the corner radius of the widget.
  */
 export class QuatlabExercise extends QuatlabElement<{ 'quatlab-answer': ExerciseAnswerDetail }> {
-  static readonly observedAttributes = [...ATTRIBUTES, HIDE_ATTRIBUTE];
+  static override readonly ownAttributes = ATTRIBUTES;
   static override readonly hideable = { solution: '.show, .solution', hints: '.hint, .hints', new: '.new', share: '.share' };
 
   // Field initializers run after super(), which has put the template in the shadow root.

@@ -3,7 +3,7 @@ import { QuatError, Quaternion, parseAngle, parseVector, slerp, stereographic, t
 import { check, core, results } from '../../core/wasm.js';
 import { Body, type BodyColors } from '../shared/body.js';
 import { AnimatedElement, parseU } from '../shared/animated-element.js';
-import { HIDE_ATTRIBUTE, messageOf } from '../shared/quatlab-element.js';
+import { messageOf } from '../shared/quatlab-element.js';
 import { Stage, readPalette, textSprite } from '../shared/scene.js';
 import { Numbers } from '../shared/tex.js';
 import { type Box, type Disc, type Segment, fromScreen, layoutLabels, leaderLine, leaderSegment, pixelsPerUnit, screenSegments, showLeader, spriteTextBox, toScreen } from '../shared/label-layout.js';
@@ -186,7 +186,7 @@ function objectId(o: object): number {
  * @cssproperty --quatlab-axis-color - the sphere and the great circles through 1.
  */
 export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': HypersphereChangeDetail }> {
-  static readonly observedAttributes = [...ATTRIBUTES, HIDE_ATTRIBUTE];
+  static override readonly ownAttributes = ATTRIBUTES;
   static override readonly hideable = { inputs: '.t-label, .controls > input[type="range"]', readout: '.readout', legend: '.legend', share: '.share' };
 
   readonly #readout: HTMLElement;

@@ -14,7 +14,7 @@ import {
 import { toRadians } from '../../core/quaternion.js';
 import { quaternionTex } from '../../core/exercise.js';
 import { type Given, degreesText, turnWords } from '../shared/angles.js';
-import { HIDE_ATTRIBUTE, QuatlabElement, messageOf } from '../shared/quatlab-element.js';
+import { QuatlabElement, messageOf } from '../shared/quatlab-element.js';
 import { Arrow, Axes, Path, describeView, prefersReducedMotion, readPalette } from '../shared/scene.js';
 import { type Notation, Numbers } from '../shared/tex.js';
 import { type ComposeStepId, type Composition, compose, composeAfter, composeBefore } from './compose.js';
@@ -221,7 +221,7 @@ const TEMPLATE = `
  * @cssproperty --quatlab-font - font family.
  */
 export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': RotationChangeDetail }> {
-  static readonly observedAttributes = [...ATTRIBUTES, HIDE_ATTRIBUTE];
+  static override readonly ownAttributes = ATTRIBUTES;
   static override readonly hideable = { inputs: '.inputs > :not(.share)', steps: '.derivation', legend: '.legend', share: '.share' };
 
   readonly #form: HTMLFormElement;

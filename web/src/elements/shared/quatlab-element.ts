@@ -134,6 +134,14 @@ export abstract class QuatlabElement<Events extends Record<string, unknown> = Re
    */
   static readonly hideable: Readonly<Record<string, string>> = {};
 
+  /** The element's own attributes (`static readonly ownAttributes = [ … ]`); the base adds `hide`. */
+  static readonly ownAttributes: readonly string[] = [];
+
+  /** What the browser reports changes of: the element's own attributes and `hide`, which every element has. */
+  static get observedAttributes(): readonly string[] {
+    return [...this.ownAttributes, HIDE_ATTRIBUTE];
+  }
+
   /** Whether `hide` hides the part `token` now. */
   protected hides(token: string): boolean {
     return this.#hidden.has(token);

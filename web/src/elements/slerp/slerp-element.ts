@@ -2,7 +2,7 @@ import * as THREE from 'three';
 import { QuatError, Quaternion, type SlerpTrace, interpolateInto, nlerp, slerp, toDegrees, traceSlerp } from '../../index.js';
 import { BODY_TIP, Body, type BodyColors } from '../shared/body.js';
 import { AnimatedElement, parseU } from '../shared/animated-element.js';
-import { HIDE_ATTRIBUTE, messageOf } from '../shared/quatlab-element.js';
+import { messageOf } from '../shared/quatlab-element.js';
 import { Axes, Path, describeView, prefersReducedMotion, readPalette, textSprite } from '../shared/scene.js';
 import { Numbers, unitUpToRounding } from '../shared/tex.js';
 import { formulaHtml, uText } from './formula.js';
@@ -170,7 +170,7 @@ const TEMPLATE = `
  * @cssproperty --quatlab-radius - the corner radius of the widget.
  */
 export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChangeDetail }> {
-  static readonly observedAttributes = [...ATTRIBUTES, HIDE_ATTRIBUTE];
+  static override readonly ownAttributes = ATTRIBUTES;
   static override readonly hideable = { inputs: '.options > :not(.share), .u-label, .controls > input[type="range"]', formula: '.formula', legend: '.legend', share: '.share' };
 
   readonly #form: HTMLFormElement;
