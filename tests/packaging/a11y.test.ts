@@ -78,6 +78,23 @@ function contrast(a: string, b: string): number {
   return (hi + 0.05) / (lo + 0.05);
 }
 
+/** How many site pages are checked at once. */
+const PAGES_AT_ONCE = 3;
+
+/** `work` over `items`, at most `width` at a time; the results in the items' order. */
+async function inTurns<T, R>(items: readonly T[], width: number, work: (item: T) => Promise<R>): Promise<R[]> {
+  const results: R[] = [];
+  let next = 0;
+  const worker = async () => {
+    while (next < items.length) {
+      const k = next++;
+      results[k] = await work(items[k]);
+    }
+  };
+  await Promise.all(Array.from({ length: Math.min(width, items.length) }, worker));
+  return results;
+}
+
 let browser: Browser;
 let server: Server;
 let states: Server;
@@ -101,14 +118,19 @@ for (const colorScheme of ['light', 'dark'] as const) {
       expect(PAGES.length, 'the site has its pages').toBeGreaterThan(8);
       const context = await browser.newContext({ colorScheme, viewport: { width: 1100, height: 900 } });
       try {
-        const found: string[] = [];
-        for (const name of PAGES) {
+        // A few pages at a time: most of a page's time is waiting (the network going idle,
+        // SwiftShader frames), which the others fill.
+        const check = async (name: string) => {
           const page = await context.newPage();
-          await page.goto(`${server.url}/${name}`, { waitUntil: 'networkidle' });
-          await widgetsReady(page);
-          found.push(...(await axeViolations(page)).map((v) => `${name}: ${v}`));
-          await page.close();
-        }
+          try {
+            await page.goto(`${server.url}/${name}`, { waitUntil: 'networkidle' });
+            await widgetsReady(page);
+            return (await axeViolations(page)).map((v) => `${name}: ${v}`);
+          } finally {
+            await page.close();
+          }
+        };
+        const found = (await inTurns(PAGES, PAGES_AT_ONCE, check)).flat();
         expect(found, 'axe violations on the site').toEqual([]);
       } finally {
         await context.close();

@@ -35,6 +35,17 @@ const VARIANTS = [
 ];
 const GLUES = [...new Set(VARIANTS.map((v) => v.glue))];
 
+// How the pinned wasm-bindgen CLI is installed (.ci/run does the same). Only the
+// `wasm-bindgen` binary, without TLS (its default feature builds rustls and ring, for the
+// test runner's downloads, which quatlab does not use), at opt-level 1: it turns a small
+// .wasm into glue in well under a second either way, and this compiles in about half the
+// time. No --locked: a locked dependency of the CLI (webpki-roots) is not served by every
+// registry mirror.
+/** @param {string} version */
+const WASM_BINDGEN_INSTALL = (version) => ['install', 'wasm-bindgen-cli', '--version', version, '--no-default-features', '--bin', 'wasm-bindgen'];
+/** @type {EnvChanges} */
+const WASM_BINDGEN_INSTALL_ENV = { CARGO_PROFILE_RELEASE_OPT_LEVEL: '1', CARGO_PROFILE_RELEASE_CODEGEN_UNITS: '16', CARGO_PROFILE_RELEASE_LTO: 'false', CARGO_PROFILE_RELEASE_DEBUG: '0' };
+
 // rustc target_feature name -> binaryen flag. wasm-opt must be told every feature the input
 // uses or it rejects the module; we ask rustc which ones it enables instead of guessing.
 /** @type {Record<string, string>} */
@@ -218,9 +229,8 @@ function setup() {
   const want = wasmBindgenVersion();
   const have = capture('wasm-bindgen', ['--version'])?.split(/\s+/)[1] ?? null;
   if (have !== want) {
-    step(`setup: installing wasm-bindgen-cli ${want} (found ${have ?? 'none'}; takes ~4 minutes on 2 cores)`);
-    // No --locked: a locked dependency of the CLI (webpki-roots) is not served by every registry mirror.
-    run('cargo', ['install', 'wasm-bindgen-cli', '--version', want]);
+    step(`setup: installing wasm-bindgen-cli ${want} (found ${have ?? 'none'}; takes a few minutes on 2 cores)`);
+    run('cargo', WASM_BINDGEN_INSTALL(want), { env: WASM_BINDGEN_INSTALL_ENV });
     const now = capture('wasm-bindgen', ['--version']);
     if (now?.split(/\s+/)[1] !== want) {
       stop(`wasm-bindgen on PATH reports "${now}", want ${want}: is ${cargoBin} first on PATH?`);
