@@ -224,6 +224,7 @@ fn every_diagnosis_code_is_produced_by_its_mistake() {
                 axis_angle_mistakes(&ex, &mut produced);
             }
             size_mistakes(&ex, &mut produced);
+            rounding_mistakes(&ex, &mut produced);
         }
     }
     let missing: Vec<&str> = Mistake::ALL.iter().filter(|m| !produced.contains(m)).map(|m| m.code()).collect();
@@ -278,6 +279,28 @@ fn size_mistakes(ex: &Exercise, produced: &mut HashSet<Mistake>) {
     }
 }
 
+/// A right answer rounded to one decimal: where that is beyond the tolerance and no
+/// mistake gives it, `rounded-too-far` (and never a wrong norm).
+fn rounding_mistakes(ex: &Exercise, produced: &mut HashSet<Mistake>) {
+    let right = solution_texts(ex, 0);
+    for (k, part) in ex.parts.iter().enumerate() {
+        if matches!(part.answer, AnswerKind::Angle | AnswerKind::Axis) {
+            continue;
+        }
+        let value: Vec<f64> = part.solution.iter().map(|x| (x * 10.0).round() / 10.0).collect();
+        if right_answer(ex, k, &value) || ex.mistakes(k).iter().any(|c| apart(&value, &c.value, part.rotation) <= 2.0 * TOLERANCE) {
+            continue;
+        }
+        let mut answers = right.clone();
+        answers[k] = text(part, &value, 0);
+        let verdict = &run(ex, &answers)[k];
+        let what = format!("{} level {} seed {}: {:?}", ex.kind.name(), ex.level, ex.seed, answers[k]);
+        assert!(!verdict.correct, "{what} is wrong");
+        assert_eq!(codes(verdict), ["rounded-too-far"], "{what}");
+        produced.insert(Mistake::RoundedTooFar);
+    }
+}
+
 #[test]
 fn the_reported_answers_are_named() {
     // Issue 14: −90° about y, q = √2/2 − √2/2 j.
@@ -287,7 +310,7 @@ fn the_reported_answers_are_named() {
     assert_eq!(verdict(&ex, "0.7071 + 0.7071j"), (false, Some("opposite-sense")), "+90°: the other way");
     assert_eq!(verdict(&ex, "-0.7071 - 0.7071j"), (false, Some("opposite-sense")), "−q* is the other way too");
     assert_eq!(verdict(&ex, "1.4142 - 1.4142j"), (false, Some("not-unit")));
-    assert_eq!(verdict(&ex, "0.7 - 0.7j").1, None, "rounded too far is not a wrong norm");
+    assert_eq!(verdict(&ex, "0.7 - 0.7j").1, Some("rounded-too-far"), "rounded too far, not a wrong norm");
     // multiply seed 1: q₁ = 1 + 2i, q₂ = −2 + 2i + 2j − 2k; q₂q₁ is the order, and only that.
     let ex = exercise::generate("multiply", 1, 1, "").unwrap();
     assert_eq!(ex.given[0].values, [1.0, 2.0, 0.0, 0.0]);
@@ -382,7 +405,7 @@ fn notation_table_for_a_quarter_turn_about_z() {
         ("[√2/2, 0, 0, √2/2]", true, None),
         ("√2/2 0 0 √2/2", true, None),
         ("-√2/2 - √2/2 k", true, None), // −q: the same rotation
-        ("0.7 + 0.7k", false, None),     // beyond the tolerance, and no known mistake
+        ("0.7 + 0.7k", false, Some("rounded-too-far")), // √2/2 to one decimal: beyond the tolerance
         ("k", false, Some("full-angle")), // cos 90°, sin 90°
         ("[0, 0, √2/2, √2/2]", false, Some("component-order")), // w last, but the order is w first
         ("cos(45°) + sin(45°)k", true, None),
@@ -694,20 +717,30 @@ fn remarks_negated_and_follow_through() {
     assert_eq!(v[2].remarks.iter().map(|r| r.parts.clone()).collect::<Vec<_>>(), [vec!["conjugate", "norm"]]);
     // An unrelated wrong inverse earns nothing.
     assert_eq!(check(&ex, &["1 - i", "2", "7"]).unwrap()[2].credit, 0.0);
-    // rotate-vector in steps: the result from the student's own (full-angle) q p.
+    // rotate-vector in steps: the result from the student's own (full-angle) q p, where
+    // (their q p) q⁻¹ is a vector (real part 0): only then could their q p do the job.
+    let (mut followed, mut refused) = (0, 0);
     for seed in 0..50 {
         let ex = Exercise::new(Kind::RotateVector, seed, 2, true);
         let wrong = ex.mistakes(0).into_iter().find(|c| c.mistake == Mistake::FullAngle).unwrap();
         let p = glam::DQuat::from_xyzw(wrong.value[1], wrong.value[2], wrong.value[3], wrong.value[0]);
         let q = given_q_or_axis(&ex);
-        let r = (p * q.inverse()).xyz();
+        let own = p * q.inverse();
+        let r = own.xyz();
         let v = run(&ex, &[text(&ex.parts[0], &wrong.value, 0), format!("({}, {}, {})", r.x, r.y, r.z)]);
         if v[1].correct {
             continue; // the full angle happens to give the right vector
         }
-        assert_eq!(v[1].credit, 0.5, "seed {seed}: {:?}", v[1]);
-        assert_eq!(v[1].remarks[0].parts, ["qp"]);
+        if own.w.abs() < 1e-9 {
+            assert_eq!(v[1].credit, 0.5, "seed {seed}: {:?}", v[1]);
+            assert_eq!(v[1].remarks[0].parts, ["qp"]);
+            followed += 1;
+        } else {
+            assert_eq!(v[1].credit, 0.0, "seed {seed}: (their q p) q⁻¹ has real part {}: no vector, no follow-through: {:?}", own.w, v[1]);
+            refused += 1;
+        }
     }
+    assert!(followed > 0 && refused > 0, "both cases seen: {followed} followed, {refused} refused");
 }
 
 fn given_q_or_axis(ex: &Exercise) -> glam::DQuat {

@@ -1,6 +1,8 @@
 //! Checking: reading typed answers, comparing them with the solution, naming every mistake
 //! that reproduces a wrong one, and the remarks (−q, equal arcs, follow-through).
 
+use super::axis_angle::check_axis_angle;
+use super::diagnose::diagnose;
 use super::*;
 
 /// Reads an answer in the notation of its kind; quaternion lists of four in `order`.
@@ -33,7 +35,7 @@ pub fn read_answer(kind: AnswerKind, order: ComponentOrder, text: &str) -> Resul
 }
 
 /// The order of a part's list of four.
-fn order_of(part: &Part) -> ComponentOrder {
+pub(super) fn order_of(part: &Part) -> ComponentOrder {
     if part.order == "xyzw" {
         ComponentOrder::Xyzw
     } else {
@@ -46,27 +48,45 @@ fn order_of(part: &Part) -> ComponentOrder {
 pub struct Diagnosis {
     pub code: Mistake,
     pub step: &'static str,
+    /// Which wrong form of the mistake gave the answer, where it has several (see
+    /// [`Candidate::form`]); empty otherwise.
+    #[serde(skip_serializing_if = "str::is_empty")]
+    pub form: &'static str,
+}
+
+impl Diagnosis {
+    pub(super) fn new(code: Mistake, step: &'static str) -> Diagnosis {
+        Diagnosis { code, step, form: "" }
+    }
 }
 
 /// A note on an answer that is not a mistake of its own.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum RemarkCode {
-    /// −q accepted for q: the same rotation.
+    /// −q accepted for q: the same rotation (in rotate-vector's steps, (−q) p for q p).
     Negated,
-    /// q₁·q₂ = 0 in slerp: both arcs are equally short, and both are accepted.
+    /// q₁·q₂ = 0 in slerp: both arcs are equally short, and both are accepted (said on
+    /// right answers only).
     EqualArcs,
     /// Wrong, but right for the student's own wrong earlier answer(s): half credit.
     FollowThrough,
     /// quaternion-to-axis-angle: the same rotation, with an angle outside 0°–180° (300°
     /// about −n for 60° about n): right, but not in the range asked.
     OutsideRange,
+    /// rotate-vector's steps: (q/‖q‖) p accepted for q p: the same rotation, since ‖q‖
+    /// cancels in q p q⁻¹.
+    Normalized,
+    /// A wrong rotation answer that no named mistake explains, read back: the rotation it
+    /// is, or why it is none ([`Reading`]).
+    ReadBack,
 }
 
 impl RemarkCode {
-    /// The stable code: `negated`, `equal-arcs`, `follow-through`, `outside-range`.
+    /// The stable code: `negated`, `equal-arcs`, `follow-through`, `outside-range`,
+    /// `normalized`, `read-back`.
     #[must_use]
     pub fn code(self) -> &'static str {
-        ["negated", "equal-arcs", "follow-through", "outside-range"][self as usize]
+        ["negated", "equal-arcs", "follow-through", "outside-range", "normalized", "read-back"][self as usize]
     }
 }
 
@@ -83,11 +103,14 @@ pub struct Remark {
     /// For follow-through: the ids of the earlier parts whose wrong answers it follows.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub parts: Vec<&'static str>,
+    /// For read-back: what the answer is.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub reading: Option<Reading>,
 }
 
 impl Remark {
-    fn new(code: RemarkCode) -> Remark {
-        Remark { code, parts: Vec::new() }
+    pub(super) fn new(code: RemarkCode) -> Remark {
+        Remark { code, parts: Vec::new(), reading: None }
     }
 }
 
@@ -107,7 +130,7 @@ pub struct PartCheck {
 }
 
 impl PartCheck {
-    fn new(part: &'static str, correct: bool, parsed: Vec<f64>) -> PartCheck {
+    pub(super) fn new(part: &'static str, correct: bool, parsed: Vec<f64>) -> PartCheck {
         PartCheck { part, correct, credit: if correct { 1.0 } else { 0.0 }, diagnoses: Vec::new(), remarks: Vec::new(), parsed }
     }
 
@@ -119,23 +142,24 @@ impl PartCheck {
 }
 
 #[inline(never)]
-fn near(a: &[f64], b: &[f64]) -> bool {
-    a.len() == b.len() && a.iter().zip(b).all(|(x, y)| (x - y).abs() <= TOLERANCE * y.abs().max(1.0))
+pub(super) fn near(a: &[f64], b: &[f64]) -> bool {
+    let tolerance = TOLERANCE * size(b);
+    a.len() == b.len() && a.iter().zip(b).all(|(x, y)| (x - y).abs() <= tolerance)
 }
 
-fn negated(v: &[f64]) -> Vec<f64> {
+pub(super) fn negated(v: &[f64]) -> Vec<f64> {
     v.iter().map(|x| -x).collect()
 }
 
 /// `a` matches `b`, or −b where the sign does not matter.
 #[inline(never)]
-fn matches(a: &[f64], b: &[f64], either_sign: bool) -> bool {
+pub(super) fn matches(a: &[f64], b: &[f64], either_sign: bool) -> bool {
     near(a, b) || (either_sign && near(a, &negated(b)))
 }
 
 /// Whether two angles (radians) are the same turn, within the tolerance.
 #[inline(never)]
-fn same_angle(a: f64, b: f64) -> bool {
+pub(super) fn same_angle(a: f64, b: f64) -> bool {
     // floor, not rem_euclid: the same reduction without pulling fmod into the wasm.
     let turns = (a - b) / (2.0 * PI);
     let d = (turns - turns.floor()) * (2.0 * PI);
@@ -167,22 +191,32 @@ pub fn check(ex: &Exercise, answers: &[&str]) -> Result<Vec<PartCheck>> {
 fn verdict(ex: &Exercise, k: usize, part: &Part, value: Vec<f64>, text: &str) -> PartCheck {
     let right = near(&value, &part.solution);
     let minus = !right && part.rotation && near(&value, &negated(&part.solution));
-    let other = ex.other_solutions(k).iter().any(|s| matches(&value, s, part.rotation));
-    let mut c = PartCheck::new(part.id, right || minus || other, value);
+    let other = if right || minus { None } else { ex.alternatives(k).into_iter().find(|(s, _)| matches(&value, s, part.rotation)) };
+    let mut c = PartCheck::new(part.id, right || minus || other.is_some(), value);
     if minus {
         c.remarks.push(Remark::new(RemarkCode::Negated));
     }
-    if ex.equal_arcs() {
+    for code in other.map(|(_, codes)| codes).unwrap_or_default() {
+        c.remarks.push(Remark::new(code));
+    }
+    if c.correct && ex.equal_arcs() {
         c.remarks.push(Remark::new(RemarkCode::EqualArcs));
     }
     if !c.correct {
         c.diagnoses = diagnose(ex, k, part, &c.parsed, text);
+        // No named mistake (or only the size fallback of a quaternion): say what it is.
+        if c.diagnoses.iter().all(|d| d.code == Mistake::NotUnit) {
+            if let Some(reading) = ex.read_back(part, &c.parsed) {
+                c.remarks.push(Remark { reading: Some(reading), ..Remark::new(RemarkCode::ReadBack) });
+            }
+        }
     }
     c
 }
 
 /// A later part that is wrong, but right for the student's own wrong earlier answers: an
-/// inverse from their own q* and ‖q‖, a rotated vector from their own q p.
+/// inverse from their own q* and ‖q‖; a rotated vector from their own q p, where (their q p)
+/// q⁻¹ is a vector (real part 0), so that their q p could do the job.
 fn follow_through(ex: &Exercise, out: &mut [PartCheck]) {
     let wrong: Vec<bool> = out.iter().map(|c| !c.correct).collect();
     let quaternion = |v: &[f64]| (v.len() == 4).then(|| DQuat::from_xyzw(v[1], v[2], v[3], v[0]));
@@ -199,11 +233,12 @@ fn follow_through(ex: &Exercise, out: &mut [PartCheck]) {
             // times the inverse of their own q, q*: (q*)⁻¹ = q/‖q‖².
             let opposite = qp.diagnoses.iter().any(|d| d.code == Mistake::OppositeSense);
             let own = quaternion(&qp.parsed).map(|p| {
-                let mut fits = vec![xyz(mul(p, q.conjugate() / q.length_squared()).xyz())];
+                let mut inverses = vec![q.conjugate() / q.length_squared()];
                 if opposite {
-                    fits.push(xyz(mul(p, q / q.length_squared()).xyz()));
+                    inverses.push(q / q.length_squared());
                 }
-                fits
+                let pure = |r: &DQuat| r.w.abs() <= TOLERANCE * size(&wxyz(*r));
+                inverses.into_iter().map(|inverse| mul(p, inverse)).filter(pure).map(|r| xyz(r.xyz())).collect()
             });
             (1, own, vec![qp.part])
         }
@@ -212,7 +247,9 @@ fn follow_through(ex: &Exercise, out: &mut [PartCheck]) {
     if let (Some(expected), Some(c)) = (expected, out.get_mut(k)) {
         if expected.iter().any(|e| near(&c.parsed, e)) {
             c.credit = 0.5;
-            c.remarks.push(Remark { code: RemarkCode::FollowThrough, parts: from });
+            // Their own earlier answer explains this one: no read-back besides.
+            c.remarks.retain(|r| r.code != RemarkCode::ReadBack);
+            c.remarks.push(Remark { parts: from, ..Remark::new(RemarkCode::FollowThrough) });
         }
     }
 }
@@ -225,97 +262,4 @@ fn upper3(m: &[f64]) -> Vec<f64> {
     }
     let homogeneous = near(&[m[3], m[7], m[11], m[12], m[13], m[14], m[15]], &[0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0]);
     (0..9).map(|k| if homogeneous { m[(k / 3) * 4 + k % 3] } else { f64::NAN }).collect()
-}
-
-/// Every mistake that reproduces `value`, once each, in the order of [`Exercise::mistakes`].
-fn diagnose(ex: &Exercise, k: usize, part: &Part, value: &[f64], text: &str) -> Vec<Diagnosis> {
-    let mut out: Vec<Diagnosis> = Vec::new();
-    for c in ex.mistakes(k) {
-        if matches(value, &c.value, part.rotation) && !out.iter().any(|d| d.code == c.mistake) {
-            out.push(Diagnosis { code: c.mistake, step: c.step });
-        }
-    }
-    if part.answer == AnswerKind::Quaternion {
-        // A list of four read in the other order: the text reads differently then.
-        let other = if order_of(part) == ComponentOrder::Wxyz { ComponentOrder::Xyzw } else { ComponentOrder::Wxyz };
-        if let Ok(v) = read(text, Form::Quaternion(other)) {
-            if v != value && matches(&v, &part.solution, part.rotation) {
-                let step = match ex.kind {
-                    Kind::Multiply => "product",
-                    Kind::RotateVector => "qp",
-                    Kind::Compose => "product",
-                    _ => part.id,
-                };
-                out.push(Diagnosis { code: Mistake::ComponentOrder, step });
-            }
-        }
-    }
-    if out.is_empty() {
-        if let Some(d) = size_changed(ex, part, value) {
-            out.push(d);
-        }
-    }
-    out
-}
-
-/// The fallback when no mistake fits: a rotation quaternion that is not unit, or a rotated
-/// vector that is not as long as v (beyond [`NORM_TOLERANCE`]).
-fn size_changed(ex: &Exercise, part: &Part, value: &[f64]) -> Option<Diagnosis> {
-    let length = |v: &[f64]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
-    match (ex.problem, part.answer) {
-        (_, AnswerKind::Quaternion) if part.rotation && value.len() == 4 => {
-            let step = match ex.kind {
-                Kind::Compose => "product",
-                Kind::Slerp => "result",
-                _ => "q",
-            };
-            ((length(value) - 1.0).abs() > NORM_TOLERANCE).then_some(Diagnosis { code: Mistake::NotUnit, step })
-        }
-        (Problem::Rotate(_, v), AnswerKind::Vector) if value.len() == 3 => {
-            let want = v3(v).length();
-            ((length(value) - want).abs() > NORM_TOLERANCE * want.max(1.0)).then_some(Diagnosis { code: Mistake::LengthChanged, step: "result" })
-        }
-        _ => None,
-    }
-}
-
-/// Angle and axis are checked together: θ about n and −θ (or 360° − θ) about −n are the
-/// same rotation.
-fn check_axis_angle(ex: &Exercise, q: DQuat, read: &[Vec<f64>]) -> Vec<PartCheck> {
-    let get = |k: usize| ex.parts.get(k).map_or(&[][..], |p| &p.solution[..]);
-    let (theta, n) = (get(0).first().copied().unwrap_or(0.0), get(1));
-    let n = DVec3::new(n.first().copied().unwrap_or(1.0), n.get(1).copied().unwrap_or(0.0), n.get(2).copied().unwrap_or(0.0));
-    let angle = read.first().cloned().unwrap_or_default();
-    let axis = read.get(1).cloned().unwrap_or_default();
-    let a = DVec3::new(axis.first().copied().unwrap_or(0.0), axis.get(1).copied().unwrap_or(0.0), axis.get(2).copied().unwrap_or(0.0));
-    let (na, nn) = (n.to_array(), (-n).to_array());
-    // +1 along n, −1 along −n, 0 otherwise; then whether it is a unit vector.
-    let along = a.cross(n).length() <= TOLERANCE * a.length().max(1.0) && a.length() > TOLERANCE;
-    let sign = if along { a.dot(n).signum() } else { 0.0 };
-    let unit = near(&axis, &na) || near(&axis, &nn);
-    let mut axis_check = PartCheck::new("axis", unit, axis);
-    if !unit && along {
-        axis_check.diagnoses.push(Diagnosis { code: Mistake::UnnormalizedAxis, step: "axis" });
-    }
-    let (rad, written, unit_flag) = (angle.first().copied().unwrap_or(0.0), angle.get(1).copied().unwrap_or(0.0), angle.get(2).copied().unwrap_or(0.0));
-    // The angles that go with the axis given (either, when it is not along n).
-    let targets: Vec<f64> = if sign == 0.0 { vec![theta, -theta] } else { vec![sign * theta] };
-    let any = |f: &dyn Fn(f64) -> bool| targets.iter().any(|t| f(*t));
-    let mut angle_check = PartCheck::new("angle", any(&|t| same_angle(rad, t)), angle);
-    if angle_check.correct && !(-TOLERANCE..=PI + TOLERANCE).contains(&rad) {
-        // The same rotation, but the angle is outside the 0°–180° asked (300° about −n).
-        angle_check.remarks.push(Remark::new(RemarkCode::OutsideRange));
-    }
-    if !angle_check.correct {
-        // 2 arccos w of q as given, when q is not unit (and arccos w exists).
-        let raw = ((q.length() - 1.0).abs() > 1e-9 && q.w.abs() <= 1.0).then(|| 2.0 * q.w.acos());
-        let fits = [
-            (Mistake::OppositeSense, "axis", sign != 0.0 && same_angle(rad, -sign * theta)),
-            (Mistake::DegreesAsRadians, "angle", unit_flag == 2.0 && any(&|t| same_angle(radians(written), t))),
-            (Mistake::HalfAngle, "angle", any(&|t| same_angle(rad, t / 2.0) || same_angle(rad, -t / 2.0))),
-            (Mistake::UnnormalizedQuaternion, "normalize", raw.is_some_and(|r| same_angle(rad, r) || same_angle(rad, -r))),
-        ];
-        angle_check.diagnoses = fits.iter().filter(|f| f.2).map(|&(code, step, _)| Diagnosis { code, step }).collect();
-    }
-    vec![angle_check, axis_check]
 }

@@ -58,7 +58,7 @@ impl Rot {
     }
 
     /// The integer direction of the axis.
-    fn dir(self) -> [i32; 3] {
+    pub(super) fn dir(self) -> [i32; 3] {
         match self {
             Rot::AxisAngle { axis, .. } => axis,
             Rot::Int(c) => [c[1], c[2], c[3]],
@@ -336,13 +336,30 @@ impl Exercise {
         matches!(self.problem, Problem::Slerp(a, b, _) if a.dot(b).abs() < slerp::EQUAL_ARCS_DOT)
     }
 
-    /// The right answers of part `k` besides its solution: at equal arcs, the other arc.
+    /// The right answers of part `k` besides its solution: at equal arcs, the other arc; in
+    /// rotate-vector's steps, (−q) p, and for a q that is not unit (q/‖q‖) p and (−q/‖q‖) p
+    /// (the same rotation: the sign and ‖q‖ cancel in q p q⁻¹).
     #[must_use]
     pub fn other_solutions(&self, k: usize) -> Vec<Vec<f64>> {
+        self.alternatives(k).into_iter().map(|(s, _)| s).collect()
+    }
+
+    /// [`Self::other_solutions`], each with the remarks that say why it is right.
+    pub(super) fn alternatives(&self, k: usize) -> Vec<(Vec<f64>, Vec<RemarkCode>)> {
         match self.problem {
             Problem::Slerp(a, b, u) if k == 0 && self.equal_arcs() => {
                 let near = if a.dot(b) < 0.0 { -b } else { b };
-                vec![wxyz(slerp::slerp(a, -near, u, false).unwrap_or(a))]
+                vec![(wxyz(slerp::slerp(a, -near, u, false).unwrap_or(a)), Vec::new())]
+            }
+            Problem::Rotate(r, v) if self.parts.get(k).is_some_and(|p| p.id == "qp") => {
+                let (q, p) = (r.q(), pure(v3(v)));
+                let mut out = vec![(wxyz(mul(-q, p)), vec![RemarkCode::Negated])];
+                if (q.length() - 1.0).abs() > 1e-9 {
+                    let unit = q.normalize();
+                    out.push((wxyz(mul(unit, p)), vec![RemarkCode::Normalized]));
+                    out.push((wxyz(mul(-unit, p)), vec![RemarkCode::Negated, RemarkCode::Normalized]));
+                }
+                out
             }
             _ => Vec::new(),
         }
@@ -355,28 +372,28 @@ impl Exercise {
     pub fn mistakes(&self, k: usize) -> Vec<Candidate> {
         let mut out = Vec::new();
         let id = self.parts.get(k).map_or("", |p| p.id);
-        let mut add = |mistake, step, value: Vec<f64>, essential| candidate(&mut out, mistake, step, value, essential);
+        let mut add = |mistake, step, value: Vec<f64>, essential, form| candidate(&mut out, Candidate { mistake, step, value, essential, form });
         match self.problem {
             Problem::ToQuaternion(r) => {
                 let q = r.q();
                 for (m, wrong, essential) in r.mistaken() {
-                    add(m, if m == Mistake::UnnormalizedAxis { "axis" } else { "half-angle" }, wxyz(wrong), essential);
+                    add(m, if m == Mistake::UnnormalizedAxis { "axis" } else { "half-angle" }, wxyz(wrong), essential, "");
                 }
                 // θ about −n (−θ about n): the inverse rotation, q*; the sign of sin θ/2.
-                add(Mistake::OppositeSense, "half-angle", wxyz(q.conjugate()), false);
+                add(Mistake::OppositeSense, "half-angle", wxyz(q.conjugate()), false, "");
                 let n = DVec3::new(q.x, q.y, q.z).normalize_or_zero();
                 let (s, c) = (n.dot(DVec3::new(q.x, q.y, q.z)), q.w); // sin θ/2, cos θ/2
-                add(Mistake::SinCosSwapped, "q", vec![s, c * n.x, c * n.y, c * n.z], false);
+                add(Mistake::SinCosSwapped, "q", vec![s, c * n.x, c * n.y, c * n.z], false, "");
             }
             Problem::Multiply(a, b) => {
                 let (s, v, s2, v2) = (a.w, a.xyz(), b.w, b.xyz());
                 // q₂q₁ (the same as v′ × v for v × v′ in the vector part): the order first.
-                add(Mistake::ReversedOrder, "vector", wxyz(mul(b, a)), true);
+                add(Mistake::ReversedOrder, "vector", wxyz(mul(b, a)), true, "");
                 let no_cross = v2 * s + v * s2;
-                add(Mistake::MissingCross, "vector", vec![s * s2 - v.dot(v2), no_cross.x, no_cross.y, no_cross.z], true);
+                add(Mistake::MissingCross, "vector", vec![s * s2 - v.dot(v2), no_cross.x, no_cross.y, no_cross.z], true, "");
                 let p = mul(a, b);
-                add(Mistake::DotSign, "scalar", vec![s * s2 + v.dot(v2), p.x, p.y, p.z], true);
-                add(Mistake::ComponentwiseProduct, "product", componentwise(a, b), false);
+                add(Mistake::DotSign, "scalar", vec![s * s2 + v.dot(v2), p.x, p.y, p.z], true, "");
+                add(Mistake::ComponentwiseProduct, "product", componentwise(a, b), false, "");
             }
             Problem::Inverse(c) => {
                 let q = from_ints(c);
@@ -384,24 +401,28 @@ impl Exercise {
                 let v2 = n2 - q.w * q.w; // x² + y² + z²
                 match id {
                     "conjugate" => {
-                        add(Mistake::SignOfConjugate, "conjugate", wxyz(-q), true);
-                        add(Mistake::SignOfConjugate, "conjugate", wxyz(-conj), true);
-                        add(Mistake::Unchanged, "conjugate", wxyz(q), false);
+                        add(Mistake::SignOfConjugate, "conjugate", wxyz(-q), true, "");
+                        add(Mistake::SignOfConjugate, "conjugate", wxyz(-conj), true, "");
+                        add(Mistake::Unchanged, "conjugate", wxyz(q), false, "");
                     }
                     "norm" => {
-                        add(Mistake::NormSquaredForNorm, "norm", vec![n2], true);
-                        add(Mistake::NormWithoutScalar, "norm-squared", vec![v2.sqrt()], false);
-                        add(Mistake::NormWithoutScalar, "norm-squared", vec![v2], false);
+                        add(Mistake::NormSquaredForNorm, "norm", vec![n2], true, "");
+                        add(Mistake::NormWithoutScalar, "norm-squared", vec![v2.sqrt()], false, "");
+                        add(Mistake::NormWithoutScalar, "norm-squared", vec![v2], false, "");
                     }
                     _ => {
-                        add(Mistake::ConjugateForInverse, "inverse", wxyz(conj), true);
-                        add(Mistake::NormForNormSquared, "inverse", wxyz(conj / n2.sqrt()), true);
-                        add(Mistake::NormWithoutScalar, "norm-squared", wxyz(conj / v2), false);
-                        add(Mistake::SignOfConjugate, "conjugate", wxyz(q / n2), true);
-                        add(Mistake::SignOfConjugate, "conjugate", wxyz(-q / n2), true);
+                        add(Mistake::ConjugateForInverse, "inverse", wxyz(conj), true, "");
+                        add(Mistake::NormForNormSquared, "inverse", wxyz(conj / n2.sqrt()), true, "");
+                        add(Mistake::NormWithoutScalar, "norm-squared", wxyz(conj / v2), false, "");
+                        // The conjugate's signs wrong inside the inverse: named in the inverse
+                        // step, where they are (the conjugate part may be right): q itself,
+                        // every sign flipped, or the real part flipped instead of the vector.
+                        add(Mistake::SignOfConjugate, "inverse", wxyz(q / n2), true, "unconjugated");
+                        add(Mistake::SignOfConjugate, "inverse", wxyz(-q / n2), true, "all-negated");
+                        add(Mistake::SignOfConjugate, "inverse", wxyz(-conj / n2), true, "scalar-negated");
                         let recip = |x: f64| if x == 0.0 { 0.0 } else { 1.0 / x };
-                        add(Mistake::ComponentwiseReciprocal, "inverse", vec![recip(q.w), recip(q.x), recip(q.y), recip(q.z)], false);
-                        add(Mistake::Unchanged, "inverse", wxyz(q), false);
+                        add(Mistake::ComponentwiseReciprocal, "inverse", vec![recip(q.w), recip(q.x), recip(q.y), recip(q.z)], false, "");
+                        add(Mistake::Unchanged, "inverse", wxyz(q), false, "");
                     }
                 }
             }
@@ -412,61 +433,75 @@ impl Exercise {
                 // is; in the step where q is built.
                 let opposite_step = if let Rot::Int(_) = r { "q" } else { "half-angle" };
                 if id == "qp" {
-                    add(Mistake::CrossSign, "qp", wxyz(mul(p, q)), true);
+                    add(Mistake::CrossSign, "qp", wxyz(mul(p, q)), true, "");
                     // q* p: q taken for the other sense (never q p: v is not along the axis).
-                    add(Mistake::OppositeSense, opposite_step, wxyz(mul(q.conjugate(), p)), true);
+                    add(Mistake::OppositeSense, opposite_step, wxyz(mul(q.conjugate(), p)), true, "");
                     for (m, wrong, essential) in wrongs {
-                        add(m, if m == Mistake::UnnormalizedAxis { "axis" } else { "half-angle" }, wxyz(mul(wrong, p)), essential);
+                        add(m, if m == Mistake::UnnormalizedAxis { "axis" } else { "half-angle" }, wxyz(mul(wrong, p)), essential, "");
                     }
                 } else {
                     // The opposite turn q* p q and q⁻¹ p q are the same vector: for a rotation
                     // given as axis and angle the sign of θ is the likelier slip, so it leads.
                     if let Rot::AxisAngle { .. } = r {
-                        add(Mistake::OppositeSense, opposite_step, xyz(rotate(q.conjugate(), v)), true);
+                        add(Mistake::OppositeSense, opposite_step, xyz(rotate(q.conjugate(), v)), true, "");
                     }
-                    add(Mistake::ReversedOrder, "qp", xyz(rotate(q.conjugate(), v)), true);
+                    add(Mistake::ReversedOrder, "qp", xyz(rotate(q.conjugate(), v)), true, "");
                     // q p q: for v ⊥ n that is v itself, so it comes before "unchanged".
-                    add(Mistake::MissingInverse, "qpq-inverse", xyz(mul(mul(q, p), q).xyz()), false);
-                    add(Mistake::Unchanged, "result", xyz(v), false);
+                    add(Mistake::MissingInverse, "qpq-inverse", xyz(mul(mul(q, p), q).xyz()), false, "");
+                    add(Mistake::Unchanged, "result", xyz(v), false, "");
                     if let Rot::Int(_) = r {
-                        add(Mistake::ConjugateForInverse, "inverse", xyz(mul(mul(q, p), q.conjugate()).xyz()), true);
+                        add(Mistake::ConjugateForInverse, "inverse", xyz(mul(mul(q, p), q.conjugate()).xyz()), true, "");
                     }
                     for (m, wrong, essential) in wrongs {
                         let step = if m == Mistake::UnnormalizedAxis { "axis" } else { "half-angle" };
-                        add(m, step, xyz(rotate(wrong, v)), essential);
+                        add(m, step, xyz(rotate(wrong, v)), essential, "");
                         if m == Mistake::UnnormalizedAxis {
-                            add(m, step, xyz(mul(mul(wrong, p), wrong.conjugate()).xyz()), essential);
+                            add(m, step, xyz(mul(mul(wrong, p), wrong.conjugate()).xyz()), essential, "");
                         }
                     }
                 }
             }
             Problem::Compose(r1, r2) => {
                 let (q1, q2) = (r1.q(), r2.q());
-                add(Mistake::ReversedOrder, "product", wxyz(mul(q2, q1)), true);
+                add(Mistake::ReversedOrder, "product", wxyz(mul(q2, q1)), true, "");
                 // The inverse of the combined rotation, (q₁q₂)*, and both turns taken the
                 // other way, q₁*q₂* (the same rotation as q when both are half turns).
-                add(Mistake::OppositeSense, "product", wxyz(mul(q1, q2).conjugate()), false);
-                add(Mistake::OppositeSense, "q1", wxyz(mul(q1.conjugate(), q2.conjugate())), false);
-                add(Mistake::ComponentwiseProduct, "product", componentwise(q1, q2), false);
-                add(Mistake::AddedInsteadOfMultiplied, "product", wxyz(q1 + q2), false);
-                add(Mistake::AddedInsteadOfMultiplied, "product", wxyz((q1 + q2).normalize()), false);
+                add(Mistake::OppositeSense, "product", wxyz(mul(q1, q2).conjugate()), false, "inverse");
+                add(Mistake::OppositeSense, "q1", wxyz(mul(q1.conjugate(), q2.conjugate())), false, "both");
+                // One factor built with the opposite angle (only where it is built from one).
+                if !matches!(r1, Rot::AxisAngle { shown_q: true, .. }) {
+                    add(Mistake::OppositeSense, "q1", wxyz(mul(q1.conjugate(), q2)), false, "q1");
+                    add(Mistake::OppositeSense, "q2", wxyz(mul(q1, q2.conjugate())), false, "q2");
+                }
+                add(Mistake::ComponentwiseProduct, "product", componentwise(q1, q2), false, "");
+                add(Mistake::AddedInsteadOfMultiplied, "product", wxyz(q1 + q2), false, "");
+                add(Mistake::AddedInsteadOfMultiplied, "product", wxyz((q1 + q2).normalize()), false, "");
                 if let (Rot::AxisAngle { axis: a1, deg: d1, shown_q: false }, Rot::AxisAngle { axis: a2, deg: d2, shown_q: false }) = (r1, r2) {
                     // The rotation vectors θ₁n₁ + θ₂n₂ added, and read back as axis and angle.
                     let sum = v3(a1).normalize() * radians(f64::from(d1)) + v3(a2).normalize() * radians(f64::from(d2));
-                    add(Mistake::AddedInsteadOfMultiplied, "product", wxyz(raw_rotation(sum.normalize_or_zero(), sum.length())), false);
+                    add(Mistake::AddedInsteadOfMultiplied, "product", wxyz(raw_rotation(sum.normalize_or_zero(), sum.length())), false, "");
                 }
                 let (w1, w2) = (r1.mistaken(), r2.mistaken());
                 for (m, a, _) in &w1 {
                     if let Some((_, b, _)) = w2.iter().find(|(m2, ..)| m2 == m) {
-                        add(*m, "q1", wxyz(mul(*a, *b)), false);
+                        add(*m, "q1", wxyz(mul(*a, *b)), false, "both");
                     }
+                }
+                // The full angle in one factor only.
+                let full = |w: &[(Mistake, DQuat, bool)]| w.iter().find(|(m, ..)| *m == Mistake::FullAngle).map(|(_, q, _)| *q);
+                if let (Some(a), Some(b)) = (full(&w1), full(&w2)) {
+                    add(Mistake::FullAngle, "q1", wxyz(mul(a, q2)), false, "q1");
+                    add(Mistake::FullAngle, "q2", wxyz(mul(q1, b)), false, "q2");
                 }
             }
             Problem::ToMatrix(q, xyzw) => {
-                add(Mistake::Transpose, "matrix", matrix3(q.conjugate()), true);
+                add(Mistake::Transpose, "matrix", matrix3(q.conjugate()), true, "");
+                // The half angle of q (w = cos θ/2) taken for θ: the matrix of the turn by 2θ,
+                // that of q². 2θ is −θ for θ = ±120°: the transpose too, both named then.
+                add(Mistake::FullAngle, "matrix", matrix3(mul(q, q)), false, "");
                 if xyzw {
                     // The list x, y, z, w read as w, x, y, z.
-                    add(Mistake::ComponentOrder, "q", matrix3(DQuat::from_xyzw(q.y, q.z, q.w, q.x)), false);
+                    add(Mistake::ComponentOrder, "q", matrix3(DQuat::from_xyzw(q.y, q.z, q.w, q.x)), false, "");
                 }
             }
             Problem::Slerp(a, b, u) => {
@@ -474,7 +509,7 @@ impl Exercise {
                 // The inverse rotation of a right answer (the conjugate): the other sense.
                 let right = std::iter::once(self.parts.first().map_or_else(Vec::new, |p| p.solution.clone())).chain(self.other_solutions(0));
                 for s in right.filter(|s| s.len() == 4) {
-                    add(Mistake::OppositeSense, "result", vec![s[0], -s[1], -s[2], -s[3]], false);
+                    add(Mistake::OppositeSense, "result", vec![s[0], -s[1], -s[2], -s[3]], false, "");
                 }
             }
             Problem::ToAxisAngle(_) => {}
@@ -485,15 +520,15 @@ impl Exercise {
 
 /// The slerp mistakes, the most specific first: the long way (which at u = ½ is also the
 /// long-way nlerp), then the weights, then the straight lines.
-fn slerp_mistakes(a: DQuat, b: DQuat, u: f64, equal_arcs: bool, add: &mut impl FnMut(Mistake, &'static str, Vec<f64>, bool)) {
+fn slerp_mistakes(a: DQuat, b: DQuat, u: f64, equal_arcs: bool, add: &mut impl FnMut(Mistake, &'static str, Vec<f64>, bool, &'static str)) {
     let near = if a.dot(b) < 0.0 { -b } else { b };
     if near != b && !equal_arcs {
-        add(Mistake::LongWay, "dot", wxyz(slerp::slerp(a, b, u, false).unwrap_or(a)), true);
+        add(Mistake::LongWay, "dot", wxyz(slerp::slerp(a, b, u, false).unwrap_or(a)), true, "");
     }
     // At equal arcs either end is right, and so are the mistakes made on the way to either.
     let ends: &[DQuat] = if equal_arcs { &[near, -near] } else { &[near] };
     for &end in ends {
-        add(Mistake::SwappedWeights, "weights", wxyz(slerp::slerp(a, end, 1.0 - u, false).unwrap_or(a)), true);
+        add(Mistake::SwappedWeights, "weights", wxyz(slerp::slerp(a, end, 1.0 - u, false).unwrap_or(a)), true, "");
         let omega = slerp::angle_between(a, end);
         // ω taken as the rotation angle between them (twice the angle on the sphere), and
         // ω in degrees put into sin as if it were radians.
@@ -501,14 +536,14 @@ fn slerp_mistakes(a: DQuat, b: DQuat, u: f64, equal_arcs: bool, add: &mut impl F
             let sin = w.sin();
             if sin.abs() > 1e-9 {
                 let step = if m == Mistake::FullAngle { "omega" } else { "weights" };
-                add(m, step, wxyz(a * (((1.0 - u) * w).sin() / sin) + end * ((u * w).sin() / sin)), false);
+                add(m, step, wxyz(a * (((1.0 - u) * w).sin() / sin) + end * ((u * w).sin() / sin)), false, "");
             }
         }
     }
     for end in [near, -near] {
         let lerp = a * (1.0 - u) + end * u;
-        add(Mistake::LerpForSlerp, "weights", wxyz(lerp), true);
-        add(Mistake::LerpForSlerp, "weights", wxyz(lerp.normalize()), false);
+        add(Mistake::LerpForSlerp, "weights", wxyz(lerp), true, "");
+        add(Mistake::LerpForSlerp, "weights", wxyz(lerp.normalize()), false, "");
     }
 }
 
@@ -518,8 +553,8 @@ fn componentwise(a: DQuat, b: DQuat) -> Vec<f64> {
 }
 
 #[inline(never)]
-fn candidate(out: &mut Vec<Candidate>, mistake: Mistake, step: &'static str, value: Vec<f64>, essential: bool) {
-    if value.iter().all(|x| x.is_finite()) && !out.iter().any(|c: &Candidate| c.mistake == mistake && c.value == value) {
-        out.push(Candidate { mistake, step, value, essential });
+fn candidate(out: &mut Vec<Candidate>, c: Candidate) {
+    if c.value.iter().all(|x| x.is_finite()) && !out.iter().any(|o: &Candidate| o.mistake == c.mistake && o.value == c.value) {
+        out.push(c);
     }
 }

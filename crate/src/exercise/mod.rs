@@ -20,7 +20,7 @@
 //! ## Checking
 //! An answer is read with [`crate::parse`] in the notation of its part ([`AnswerKind`]);
 //! text that cannot be read is an [`ErrorCode::Parse`] error with its position, not a wrong
-//! answer. Values are compared within [`TOLERANCE`] (relative to max(1, |expected|)). Where a
+//! answer. Values are compared within [`TOLERANCE`], relative to the size of the answer ([`size`]). Where a
 //! part is about a rotation, q and −q are both right; where it is about a product, only q.
 //!
 //! ## Diagnosis
@@ -43,10 +43,14 @@
 //! The module is split at its two halves: [`generate`](self::generate()) (the problems and
 //! the mistakes of each) and [`check`] (reading and checking answers).
 
+mod axis_angle;
 mod check;
+mod diagnose;
 mod generate;
+mod readback;
 
 pub use check::{check, read_answer, Diagnosis, PartCheck, Remark, RemarkCode};
+pub use readback::Reading;
 pub use generate::generate;
 
 use crate::error::{Error, ErrorCode, Result};
@@ -62,9 +66,21 @@ use std::f64::consts::PI;
 /// called a wrong norm.
 pub const NORM_TOLERANCE: f64 = 0.02;
 
-/// How far a typed value may be from the exact one: 0.006 × max(1, |exact|), so that
-/// answers rounded to two or three decimals (0.707, 0.87) are right.
+/// How far each typed component may be from the exact one, relative to the size of the
+/// answer ([`size`]): 0.006 × ‖exact‖, so that a unit quaternion rounded to two decimals
+/// (0.71, 0.87) is right, and so is an inverse of norm 0.19 rounded to three significant
+/// figures (0.107), but not to two (0.11: `rounded-too-far`).
 pub const TOLERANCE: f64 = 0.006;
+
+/// The size of an answer, which its tolerance is relative to: the Euclidean length of a
+/// quaternion or vector, |x| of a number, the root-mean-square row length of a matrix (1
+/// for a rotation). Never below 10⁻⁹ (a zero answer is compared absolutely, nearly).
+#[must_use]
+pub fn size(exact: &[f64]) -> f64 {
+    let squares: f64 = exact.iter().map(|x| x * x).sum();
+    let rows = if exact.len() == 9 { 3.0 } else { 1.0 };
+    (squares / rows).sqrt().max(1e-9)
+}
 
 /// SplitMix64 (Steele, Lea and Flood, "Fast splittable pseudorandom number generators",
 /// 2014; the generator that seeds xoshiro). Integer arithmetic only: the same seed gives
@@ -267,11 +283,14 @@ pub enum Mistake {
     NotUnit,
     /// A rotated vector whose length is not ‖v‖ (beyond rounding), when no other mistake fits.
     LengthChanged,
+    /// Right but for the rounding: every component is the exact one, or it written to 1–3
+    /// decimals, rounded or cut (0.7 for √2/2), and at least one is beyond [`TOLERANCE`].
+    RoundedTooFar,
 }
 
 impl Mistake {
     /// Every mistake, in the order of the docs.
-    pub const ALL: [Mistake; 29] = [
+    pub const ALL: [Mistake; 30] = [
         Mistake::FullAngle,
         Mistake::HalfAngle,
         Mistake::DegreesAsRadians,
@@ -301,6 +320,7 @@ impl Mistake {
         Mistake::ComponentwiseReciprocal,
         Mistake::NotUnit,
         Mistake::LengthChanged,
+        Mistake::RoundedTooFar,
     ];
 
     /// The stable code: `full-angle`, `degrees-as-radians`, …
@@ -311,7 +331,7 @@ impl Mistake {
 }
 
 /// The codes of [`Mistake::ALL`], in its order.
-const MISTAKE_CODES: [&str; 29] = [
+const MISTAKE_CODES: [&str; 30] = [
     "full-angle",
     "half-angle",
     "degrees-as-radians",
@@ -341,6 +361,7 @@ const MISTAKE_CODES: [&str; 29] = [
     "componentwise-reciprocal",
     "not-unit",
     "length-changed",
+    "rounded-too-far",
 ];
 
 macro_rules! serialize_as_name {
@@ -410,6 +431,10 @@ pub struct Candidate {
     pub value: Vec<f64>,
     /// Whether the generator guarantees that it differs from the right answer.
     pub essential: bool,
+    /// Which wrong form gave it, where a mistake has several (empty otherwise): compose's
+    /// `inverse` ((q₁q₂)*), `both` (both factors), `q1`, `q2` (one factor); inverse's
+    /// `unconjugated` (q/‖q‖²), `all-negated` (−q/‖q‖²), `scalar-negated` ((−s, v)/‖q‖²).
+    pub form: &'static str,
 }
 
 /// A rotation as the problem gives it.
