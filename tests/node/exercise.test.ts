@@ -325,7 +325,7 @@ describe('the student\'s reports (issue 14)', () => {
     expect(big.correct).toBe(false);
     expect(codes(big)).toEqual(['not-unit']);
     expect(big.diagnosis?.message).toMatch(/not a unit quaternion/);
-    expect(codes(checkAnswer(ex, '0.7 - 0.7j')), 'rounded too far: not a wrong norm').toEqual([]);
+    expect(codes(checkAnswer(ex, '0.7 - 0.7j')), 'rounded too far: not a wrong norm').toEqual(['rounded-too-far']);
   });
 
   it('names the order first for q₂q₁ in multiply (seed 1), once', () => {
@@ -497,13 +497,13 @@ describe('the exercises page', () => {
       'norm-squared-for-norm', 'norm-for-norm-squared', 'transpose', 'lerp-for-slerp', 'long-way', 'swapped-weights',
       'opposite-sense', 'unchanged', 'missing-inverse', 'componentwise-product', 'degrees-in-weights',
       'unnormalized-quaternion', 'added-instead-of-multiplied', 'norm-without-scalar', 'componentwise-reciprocal',
-      'not-unit', 'length-changed',
+      'not-unit', 'length-changed', 'rounded-too-far',
     ];
     for (const code of codes) {
       expect(explain(code).length, `${code} has words`).toBeGreaterThan(20);
       expect(page, `${code} on the page`).toContain(`<code>${code}</code>`);
     }
-    for (const field of ['negated', 'equal-arcs', 'follow-through', 'diagnoses', 'remarks', 'parts[k].credit']) expect(page).toContain(`<code>${field}</code>`);
+    for (const field of ['negated', 'equal-arcs', 'follow-through', 'outside-range', 'normalized', 'read-back', 'diagnoses', 'remarks', 'parts[k].credit']) expect(page).toContain(`<code>${field}</code>`);
   });
 });
 
@@ -569,21 +569,23 @@ describe("the reviewer's student (opposite turns, bare angles, ranges, ambiguous
     const wide = checkAnswer(ex, ['300°', vText(n.map((x) => -x))]);
     expect(wide.correct).toBe(true);
     expect(wide.remarks.map((m) => [m.code, m.message])).toEqual([
-      ['outside-range', 'The same rotation: 300° about n is 60° about −n. The question asks for an angle from 0° to 180°: write 60° about −n.'],
+      ['outside-range', 'The same rotation: 300° about −n is 60° about n. The question asks for an angle from 0° to 180°: write 60° about n.'],
     ]);
     const over = checkAnswer(ex, ['420°', vText(n)]);
     expect(over.correct && over.remarks[0]?.message).toBe('The same rotation: 420° about n is 60° about n. The question asks for an angle from 0° to 180°: write 60°.');
     expect(checkAnswer(ex, ['60°', vText(n)]).remarks, 'in range: no remark').toEqual([]);
   });
 
-  it('compose seed 3 (a half turn q₂): q₂q₁ that is also the inverse rotation is said once', () => {
+  it('compose seed 3 (a half turn q₂): q₂q₁ that is also q₁*q₂* is said once, with why', () => {
     const ex = generateExercise('compose', { seed: 3, level: 2 });
     expect(ex.given.find((g) => g.name === 'angle2')!.values[1]).toBe(180);
     const r = checkAnswer(ex, '-√2/2 i - √2/2 j');
     expect(r.parts[0].diagnoses.map((d) => d.code)).toEqual(['reversed-order', 'opposite-sense']);
     const groups = explainPart(ex, r.parts[0]);
     expect(groups).toHaveLength(1);
-    expect(groups[0].message).toMatch(/^Here q₂q₁ and the inverse rotation give the same quaternion, so this answer fits either slip: /);
+    // The coincidence that holds: q₂q₁ is a half turn, so it is q₁*q₂* (not (q₁q₂)*).
+    expect(groups[0].message).toMatch(/^Here q₂q₁ is the same rotation as q₁\*q₂\*: your q₂q₁ is a half turn \(its real part is 0\)/);
+    expect(groups[0].message).toMatch(/So this answer fits either slip: /);
     expect(r.diagnosis!.message, 'no second explanation').not.toMatch(/also fits/);
   });
 });

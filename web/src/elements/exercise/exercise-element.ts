@@ -38,7 +38,7 @@ export interface ExerciseAnswerDetail {
   diagnoses: Diagnosis[];
   /** `diagnoses[0]`. */
   diagnosis?: Diagnosis;
-  /** The remarks: `negated`, `equal-arcs`, `follow-through`, `outside-range` (see `CheckResult.remarks`). */
+  /** The remarks: `negated`, `equal-arcs`, `follow-through`, `outside-range`, `normalized`, `read-back` (see `CheckResult.remarks`). */
   remarks: Remark[];
 }
 

@@ -129,7 +129,8 @@ export function solutionSteps(ex: Exercise): SolutionStep[] {
           tex: `q_1\\cdot q_2 = ${numberTex(t.dot)}${t.negated ? `\\ < 0 \\Rightarrow q_2 \\to -q_2 = ${quaternionTex(arr(t.toUsed))}` : ''}`,
           note: t.negated ? 'Negative: −q₂ is the same rotation and takes the short way.' : 'Not negative: the short way as it is.',
         },
-        { id: 'omega', title: 'The angle on the sphere', tex: `\\omega = \\arccos(q_1\\cdot q_2) = ${deg(t.omega)},\\quad \\sin\\omega = ${numberTex(t.sinOmega)}`, note: 'ω is the angle on the sphere, already half the rotation angle between the two orientations: use it as it is.' },
+        // After the negation ω comes from q₁·(−q₂) (arccos(−½) would be 120°, not 60°).
+        { id: 'omega', title: 'The angle on the sphere', tex: `\\omega = \\arccos(${t.negated ? 'q_1\\cdot(-q_2)' : 'q_1\\cdot q_2'}) = ${deg(t.omega)},\\quad \\sin\\omega = ${numberTex(t.sinOmega)}`, note: 'ω is the angle on the sphere, already half the rotation angle between the two orientations: use it as it is.' },
         { id: 'weights', title: 'The weights', tex: `\\frac{\\sin((1-u)\\omega)}{\\sin\\omega} = ${numberTex(t.weightFrom)},\\quad \\frac{\\sin(u\\omega)}{\\sin\\omega} = ${numberTex(t.weightTo)}` },
         {
           id: 'sum',
