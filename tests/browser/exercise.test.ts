@@ -277,7 +277,7 @@ describe('<quatlab-exercise>', () => {
     compose.submit('-√2/2 i - √2/2 j');
     const items = [...shadow(compose).querySelectorAll<HTMLElement>('.feedback .diagnoses li')];
     expect(items.map((li) => li.dataset.code)).toEqual(['reversed-order opposite-sense']);
-    expect(items[0].textContent).toMatch(/^Here q₂q₁ and the inverse rotation give the same quaternion, so this answer fits either slip: /);
+    expect(items[0].textContent).toMatch(/^Here q₂q₁ is the same rotation as q₁\*q₂\*: your q₂q₁ is a half turn \(its real part is 0\)/);
     compose.remove();
     const angle = await widget({ type: 'quaternion-to-axis-angle', seed: '9', level: '2' });
     const n = angle.exercise!.parts[1].solution;
@@ -286,7 +286,7 @@ describe('<quatlab-exercise>', () => {
     expect(feedback(angle)).toContain('Your angle has no unit, so it is read as radians: 60 means 60 rad (3437.75°). Write 60° (or π/3).');
     const wide = angle.submit(['300°', `(${n.map((x) => -x).join(', ')})`]);
     expect(wide.correct).toBe(true);
-    expect(shadow(angle).querySelector('.feedback .remarks li')!.textContent).toContain('The same rotation: 300° about n is 60° about −n. The question asks for an angle from 0° to 180°: write 60° about −n.');
+    expect(shadow(angle).querySelector('.feedback .remarks li')!.textContent).toContain('The same rotation: 300° about −n is 60° about n. The question asks for an angle from 0° to 180°: write 60° about n.');
   });
 
   it('writes every hint and note with one sign style: U+2212, no "+ -", no "1i"', () => {
@@ -449,5 +449,33 @@ describe('<quatlab-exercise>', () => {
     expect(again.exercise!.seed, 'the same problem after a reload').toBe(seed);
     expect(feedback(again)).toContain('solved this one before');
     expect(shadow(again).querySelector('.meta')!.textContent).toContain('2 attempts');
+  });
+});
+
+describe('<quatlab-exercise>: feedback that is true (issue 18)', () => {
+  it('says what holds: q₂q₁ a half turn, the axis to blame, a wrong rotation read back', async () => {
+    const compose = await widget({ type: 'compose', seed: '2', level: '2' });
+    compose.submit('0.7071j + 0.7071k');
+    const merged = [...shadow(compose).querySelectorAll<HTMLElement>('.feedback .diagnoses li')];
+    expect(merged.map((li) => li.dataset.code)).toEqual(['reversed-order opposite-sense']);
+    expect(merged[0].textContent).toMatch(/^Here q₂q₁ is the same rotation as q₁\*q₂\*: your q₂q₁ is a half turn/);
+    compose.remove();
+    // quaternion-to-axis-angle seed 9 level 2: 60° about −n: the axis box is the wrong one.
+    const axisAngle = await widget({ type: 'quaternion-to-axis-angle', seed: '9', level: '2' });
+    const n = axisAngle.exercise!.parts[1].solution;
+    axisAngle.submit(['60°', `(${n.map((c) => -c).join(', ')})`]);
+    const boxes = [...shadow(axisAngle).querySelectorAll('input')].map((i) => i.parentElement!.className);
+    expect(boxes[0]).toMatch(/\bright\b/);
+    expect(boxes[1]).toMatch(/\bwrong\b/);
+    expect(feedback(axisAngle)).toMatch(/the unit axis n: Your axis points the other way: it is −n/);
+    expect(feedback(axisAngle)).not.toMatch(/Flip the sign of one of them/);
+    axisAngle.remove();
+    // axis-angle-to-quaternion seed 0 (−90° about y): 120° about −z, no mistake: read back.
+    const aa = await widget({ type: 'axis-angle-to-quaternion', seed: '0', level: '1' });
+    aa.submit('0.5 - 0.8660254k');
+    const remark = shadow(aa).querySelector<HTMLElement>('.feedback .remarks li')!;
+    expect(remark.dataset.code).toBe('read-back');
+    expect(remark.textContent).toBe('Your q is the rotation by 120° about −z.');
+    aa.remove();
   });
 });
