@@ -117,7 +117,7 @@ describe('rotate-vector steps: the same rotation written otherwise', () => {
     const r = checkAnswer(ex, [qText(ex.parts[0].solution.map((c) => -c)), vText(ex.parts[1].solution)]);
     expect(r.correct).toBe(true);
     expect(r.parts[0].remarks.map((m) => m.message)).toEqual([
-      'Your q p is (−q) p: −q is the same rotation as q (a turn by θ + 360°, as 270° for −90°, gives −q), and the signs cancel in (−q) p (−q)⁻¹, so it is right too. For v′, multiply on the right by (−q)⁻¹ = −q⁻¹.',
+      'Your q p is (−q) p: −q is the same rotation as q (a turn by θ ± 360°, as −90° for 270°, gives −q), and the signs cancel in (−q) p (−q)⁻¹, so it is right too. For v′, multiply on the right by (−q)⁻¹ = −q⁻¹.',
     ]);
     const three = generateExercise('rotate-vector', { seed: 1, level: 3, mode: 'steps' });
     const norm = Math.hypot(...three.given[0].values);
@@ -145,6 +145,17 @@ describe('read-back of a wrong rotation no mistake explains', () => {
     const turned = Quaternion.fromAxisAngle(axis, Math.PI / 4).rotate(v);
     const r = checkAnswer(rv, vText(turned));
     expect(r.remarks.map((m) => m.code)).toEqual(['read-back']);
-    expect(r.remarks[0].message).toMatch(/^Your v′ is v turned by 45° about the axis [−]?[xyz]: the right axis, another angle\.$/);
+    expect(r.remarks[0].message).toMatch(/^Your v′ is v turned by 45° about the axis [−]?[xyz]\.$/);
+  });
+});
+
+describe('words true where w < 0', () => {
+  it('quaternion-to-axis-angle seed 9 level 2 (w < 0): the axis words do not send the student to q’s own vector part', () => {
+    const ex = generateExercise('quaternion-to-axis-angle', { seed: 9, level: 2 });
+    expect(ex.given[0].values[0], 'w < 0: −n is along the vector part of q as given').toBeLessThan(0);
+    const n = ex.parts[1].solution;
+    const message = checkAnswer(ex, ['60°', vText(n.map((c) => -c))]).parts[1].diagnosis!.message;
+    expect(message).not.toMatch(/n is the vector part of q divided/);
+    expect(message).toMatch(/Take the axis from the quaternion with w ≥ 0 \(q, or −q if w < 0: the same rotation\)/);
   });
 });

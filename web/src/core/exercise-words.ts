@@ -106,7 +106,7 @@ export function remarkMessage(r: { code: RemarkCode; parts?: string[]; reading?:
       if (part === 'qp') {
         return all.includes('normalized')
           ? 'The sign too: −q/‖q‖ is the same rotation as q/‖q‖ (the signs cancel in q p q⁻¹), so that is right as well.'
-          : 'Your q p is (−q) p: −q is the same rotation as q (a turn by θ + 360°, as 270° for −90°, gives −q), and the signs cancel in (−q) p (−q)⁻¹, so it is right too. For v′, multiply on the right by (−q)⁻¹ = −q⁻¹.';
+          : 'Your q p is (−q) p: −q is the same rotation as q (a turn by θ ± 360°, as −90° for 270°, gives −q), and the signs cancel in (−q) p (−q)⁻¹, so it is right too. For v′, multiply on the right by (−q)⁻¹ = −q⁻¹.';
       }
       return 'The same rotation: q and −q are the two quaternions of every rotation, so −q is right too.';
     case 'normalized':
@@ -164,7 +164,7 @@ function readBackMessage(reading: Reading, part: string, type: ExerciseType): st
         reflection: `${yours} is not a rotation: its determinant is −1, so it mirrors as well as turns.`,
       }[reading.reason];
     case 'turned':
-      return `${yours} is v turned by ${degreesWords(reading.angle)} about the axis ${axisWords(reading.axis)}: the right axis, another angle.`;
+      return `${yours} is v turned by ${degreesWords(reading.angle)} about the axis ${axisWords(reading.axis)}.`;
     case 'off-axis':
       return `${yours} is not v turned about the axis ${axisWords(reading.axis)}: its component along the axis is ${decimalText(reading.along)}, where v's is ${decimalText(reading.expected)}, and a turn about the axis keeps that component.`;
   }
@@ -311,8 +311,8 @@ const FORM_MESSAGES: Record<string, string> = {
 
 /** quaternion-to-axis-angle's opposite sense, blamed on the part that must change. */
 const AXIS_ANGLE_SENSE = {
-  axis: 'Your axis points the other way: it is −n, where n is the vector part of q divided by its length. With the angle from 0° to 180° asked, θ about −n is another rotation (the inverse of θ about n): keep the axis along the vector part of q.',
-  angle: 'Your angle has the wrong sign: −θ (or 360° − θ) about n turns the other way, the inverse rotation. The angle asked is from 0° to 180°: θ = 2·atan2(‖v‖, w) about n = v/‖v‖.',
+  axis: 'Your axis points the other way: it is −n. With the angle from 0° to 180° asked, θ about −n is another rotation (the inverse of θ about n). Take the axis from the quaternion with w ≥ 0 (q, or −q if w < 0: the same rotation): n is its vector part divided by its length.',
+  angle: 'Your angle has the wrong sign: −θ (or 360° − θ) about n turns the other way, the inverse rotation. The angle asked is from 0° to 180°: from the quaternion with w ≥ 0 (q, or −q if w < 0: the same rotation), θ = 2·atan2(‖v‖, w) about n = v/‖v‖.',
 };
 
 /**
