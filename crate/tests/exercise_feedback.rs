@@ -193,3 +193,21 @@ fn read_back_of_a_vector_turned_by_another_angle() {
         }
     }
 }
+
+#[test]
+fn an_angle_and_axis_no_mistake_explains_are_read_back_as_a_quaternion() {
+    let ex = Exercise::new(Kind::QuaternionToAxisAngle, 0, 1, false);
+    let v = check(&ex, &["45°", "(0, 0, 1)"]).unwrap();
+    let wrong: Vec<&PartCheck> = v.iter().filter(|p| !p.correct).collect();
+    assert!(!wrong.is_empty() && wrong.iter().all(|p| p.diagnoses.is_empty()), "{v:?}");
+    let readings: Vec<_> = v.iter().flat_map(|p| p.remarks.iter().filter_map(|r| r.reading.clone())).collect();
+    let s = (22.5f64).to_radians().sin_cos();
+    match readings.as_slice() {
+        [Reading::AxisAngle { quaternion }] => assert!((quaternion[0] - s.1).abs() < 1e-12 && (quaternion[3] - s.0).abs() < 1e-12, "{quaternion:?}"),
+        other => panic!("{other:?}"),
+    }
+    // A named mistake, or a right answer: no read-back.
+    let (deg, n) = (ex.parts[0].solution[1], ex.parts[1].solution.clone());
+    let right = check(&ex, &[&format!("{deg}°"), &format!("({}, {}, {})", n[0], n[1], n[2])]).unwrap();
+    assert!(right.iter().all(|p| p.correct && p.remarks.is_empty()));
+}

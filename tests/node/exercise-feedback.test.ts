@@ -146,6 +146,10 @@ describe('read-back of a wrong rotation no mistake explains', () => {
     const r = checkAnswer(rv, vText(turned));
     expect(r.remarks.map((m) => m.code)).toEqual(['read-back']);
     expect(r.remarks[0].message).toMatch(/^Your v′ is v turned by 45° about the axis [−]?[xyz]\.$/);
+    // quaternion-to-axis-angle: an angle and axis no mistake explains, as the quaternion they give.
+    const qa = generateExercise('quaternion-to-axis-angle', { seed: 0, level: 1 });
+    const pair = checkAnswer(qa, ['45°', '(0, 0, 1)']);
+    expect(pair.remarks.map((m) => m.message)).toEqual(['Your angle and axis are the turn whose unit quaternion is 0.9239 + 0.3827k (cos θ/2 + sin θ/2 · n, taken with w ≥ 0): compare it with q/‖q‖, or with −q/‖q‖ (the same rotation).']);
   });
 });
 

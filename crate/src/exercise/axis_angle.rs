@@ -3,6 +3,7 @@
 //! that must change, given that the angle asked is from 0° to 180°.
 
 use super::check::{near, same_angle};
+use super::readback::axis_angle_reading;
 use super::*;
 
 /// The verdicts on the angle and the axis of `q`, read as `read` (angle, axis).
@@ -51,5 +52,12 @@ pub(super) fn check_axis_angle(ex: &Exercise, q: DQuat, read: &[Vec<f64>]) -> Ve
         ];
         angle_check.diagnoses = fits.iter().filter(|f| f.2).map(|&(code, step, _)| Diagnosis::new(code, step)).collect();
     }
-    vec![angle_check, axis_check]
+    // A wrong pair no mistake explains: the rotation it is, as a unit quaternion.
+    let mut out = vec![angle_check, axis_check];
+    if out.iter().all(|c| c.diagnoses.is_empty()) {
+        if let (Some(c), Some(reading)) = (out.iter_mut().find(|c| !c.correct), axis_angle_reading(rad, a)) {
+            c.remarks.push(Remark { reading: Some(reading), ..Remark::new(RemarkCode::ReadBack) });
+        }
+    }
+    out
 }

@@ -20,6 +20,18 @@ pub enum Reading {
     /// A rotated vector that is not v turned about the problem's unit axis: its component
     /// `along` it, where v has `expected` (a turn about the axis keeps it).
     OffAxis { along: f64, expected: f64, axis: [f64; 3] },
+    /// An angle and axis (quaternion-to-axis-angle): the unit quaternion (w, x, y, z) of
+    /// that turn, with w ≥ 0, to compare with q/‖q‖ (the axis divided by its length).
+    AxisAngle { quaternion: [f64; 4] },
+}
+
+/// The unit quaternion of a turn by `angle` radians about `axis` (any length), w ≥ 0; none
+/// for a zero axis.
+pub(super) fn axis_angle_reading(angle: f64, axis: DVec3) -> Option<Reading> {
+    let n = axis.try_normalize()?;
+    let q = raw_rotation(n, angle);
+    let q = if q.w < 0.0 { -q } else { q };
+    angle.is_finite().then_some(Reading::AxisAngle { quaternion: [q.w, q.x, q.y, q.z] })
 }
 
 /// The rotation of a quaternion, as a reading (none for 0).

@@ -81,13 +81,15 @@ export type RemarkCode = 'negated' | 'equal-arcs' | 'follow-through' | 'outside-
  * `norm`) or matrix read as the rotation by `angle` degrees (0–180) about the unit `axis`
  * ((0, 0, 0): no turn); a matrix that is no rotation, and why; a rotated vector that is v
  * turned about the problem's axis by `angle` degrees (−180 to 180), or that is not (its
- * component `along` the axis is not v's, `expected`).
+ * component `along` the axis is not v's, `expected`); an angle and axis as the unit
+ * `quaternion` (w, x, y, z) of that turn, w ≥ 0.
  */
 export type Reading =
   | { kind: 'rotation'; angle: number; axis: [number, number, number]; norm: number }
   | { kind: 'not-rotation'; reason: 'columns-not-unit' | 'columns-not-perpendicular' | 'reflection' }
   | { kind: 'turned'; angle: number; axis: [number, number, number] }
-  | { kind: 'off-axis'; along: number; expected: number; axis: [number, number, number] };
+  | { kind: 'off-axis'; along: number; expected: number; axis: [number, number, number] }
+  | { kind: 'axis-angle'; quaternion: [number, number, number, number] };
 
 /** One given value of a problem. */
 export interface GivenValue {

@@ -1,6 +1,6 @@
 // The words of the exercises: prompts, part names, the explanation of each mistake and
 // remark, worded from what holds for the problem and the student's answer.
-import { decimal, decimalText, givenTex, minus, numberText, piText, rounded, vectorText } from './exercise-format.js';
+import { decimal, decimalText, givenTex, minus, numberText, piText, quaternionText, rounded, vectorText } from './exercise-format.js';
 import { type CoreExercise, type CorePart, type Diagnosis, type Exercise, type ExercisePart, type ExerciseType, EXERCISE_TYPES, type MistakeCode, type Reading, type RemarkCode, invalid, isType } from './exercise-types.js';
 
 /** What {@link explain} may know of an exercise: its type, and where known its givens and parts. */
@@ -165,6 +165,8 @@ function readBackMessage(reading: Reading, part: string, type: ExerciseType): st
       }[reading.reason];
     case 'turned':
       return `${yours} is v turned by ${degreesWords(reading.angle)} about the axis ${axisWords(reading.axis)}.`;
+    case 'axis-angle':
+      return `Your angle and axis are the turn whose unit quaternion is ${quaternionText(reading.quaternion, decimalText)} (cos θ/2 + sin θ/2 · n, taken with w ≥ 0): compare it with q/‖q‖, or with −q/‖q‖ (the same rotation).`;
     case 'off-axis':
       return `${yours} is not v turned about the axis ${axisWords(reading.axis)}: its component along the axis is ${decimalText(reading.along)}, where v's is ${decimalText(reading.expected)}, and a turn about the axis keeps that component.`;
   }
