@@ -264,7 +264,9 @@ describe('deriveRotation with { halfAngle: true }', () => {
         expect(d.steps.map((s) => s.id).slice(6, 11)).toEqual(['qpq-inverse', 'split', 'left-half', 'right-half', 'result']);
         const [split, left, right] = d.steps.slice(7, 10);
         if (split.id !== 'split' || left.id !== 'left-half' || right.id !== 'right-half') throw new Error('step order');
-        const tol = 1e-12 * (1 + Math.hypot(...v));
+        // Two routes (the trace's products and three.js's) each round a few times at the scale
+        // of 1 + ‖v‖: a few ulps of it apart (1e-12 alone failed at 1.0000000000010002e-12).
+        const tol = 1e-11 * (1 + Math.hypot(...v));
         const axis = new THREE.Vector3(...split.axis);
         const halfTurn = new THREE.Quaternion().setFromAxisAngle(axis, split.angle / 2);
         const once = new THREE.Vector3(...split.perpendicular).applyQuaternion(halfTurn);
