@@ -28,8 +28,10 @@ pub enum Reason {
     SpacesInList,
     /// A comma between digits where commas separate the numbers (`(0,5, 1)`).
     DecimalComma,
-    /// The real part, i, j or k written twice.
-    RepeatedTerm,
+    /// A product of two factors that both have i, j or k (`(1 + i)(1 + j)`, `i·j`): for
+    /// the student to multiply out (a multiply exercise must not be answered with its
+    /// question).
+    QuaternionProduct,
     DivisionByZero,
     /// A value beyond ±1.8e308.
     TooLarge,
@@ -47,11 +49,14 @@ pub enum Reason {
     Encoding,
     /// Nothing between two commas, or before the first or after the last (`(0, 1,, 0)`).
     MissingNumber,
+    /// i, j or k where only a real number may stand: in a divisor (`1/(1 + i)`), or in what
+    /// √, sqrt, sin, cos or tan take.
+    RealOnly,
 }
 
 impl Reason {
     /// Every reason, in the order of [`Reason::name`]'s table.
-    pub const ALL: [Reason; 20] = [
+    pub const ALL: [Reason; 21] = [
         Reason::Empty,
         Reason::UnexpectedEnd,
         Reason::UnexpectedCharacter,
@@ -62,7 +67,7 @@ impl Reason {
         Reason::VectorForQuaternion,
         Reason::SpacesInList,
         Reason::DecimalComma,
-        Reason::RepeatedTerm,
+        Reason::QuaternionProduct,
         Reason::DivisionByZero,
         Reason::TooLarge,
         Reason::NegativeRoot,
@@ -72,6 +77,7 @@ impl Reason {
         Reason::TooDeep,
         Reason::Encoding,
         Reason::MissingNumber,
+        Reason::RealOnly,
     ];
 
     /// The stable name, as JavaScript sees it: `unexpected-end`, `wrong-count`, …
@@ -81,7 +87,7 @@ impl Reason {
     }
 }
 
-const REASON_NAMES: [&str; 20] = [
+const REASON_NAMES: [&str; 21] = [
     "empty",
     "unexpected-end",
     "unexpected-character",
@@ -92,7 +98,7 @@ const REASON_NAMES: [&str; 20] = [
     "vector-for-quaternion",
     "spaces-in-list",
     "decimal-comma",
-    "repeated-term",
+    "quaternion-product",
     "division-by-zero",
     "too-large",
     "negative-root",
@@ -102,6 +108,7 @@ const REASON_NAMES: [&str; 20] = [
     "too-deep",
     "encoding",
     "missing-number",
+    "real-only",
 ];
 
 /// Why a text could not be read, and for a wrong count the counts (expected, found).
@@ -136,10 +143,13 @@ const ENCODING_HINT: &str =
     " — this looks like UTF-8 text read in another encoding: is the page missing <meta charset=\"utf-8\">?";
 
 /// The error for an unexpected character (or end) at `pos`, with its reason: the end, a
-/// word, UTF-8 read as Latin-1 (`Â°`), or another character.
+/// word, UTF-8 read as Latin-1 (`Â°`), or another character. Whitespace is never the
+/// unexpected character (it stands between any tokens): the error is at what follows it.
 #[cold]
 #[inline(never)]
 pub(super) fn unexpected(s: &[char], pos: usize, expected: &str) -> Error {
+    let after_space = (pos..s.len()).find(|&k| s.get(k).is_some_and(|&c| !space(c)));
+    let pos = if slice(s, (pos, s.len())).first().is_some_and(|&c| space(c)) { after_space.unwrap_or(pos) } else { pos };
     let rest = slice(s, (pos, s.len()));
     let reason = match rest {
         _ if s.iter().copied().all(space) => Reason::Empty,

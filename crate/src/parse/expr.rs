@@ -1,60 +1,40 @@
-//! Number expressions: a recursive-descent reader of sums, products, roots and decimals.
+//! Expressions: a recursive-descent reader of sums, products, quotients, roots, functions
+//! and decimals, whose values are quaternions (real ones unless i, j, k may be written).
 
 use super::*;
 
-/// The functions: the inverse ones first (`arcsin` before `asin`), then sin, cos, tan; the
-/// index mod 3 says which of sin, cos, tan. Then the constants, for [`has_units`].
-pub(super) const NAMES: [&str; 11] = ["arcsin", "arccos", "arctan", "asin", "acos", "atan", "sin", "cos", "tan", "sqrt", "pi"];
-
-/// The first function of [`NAMES`] that is not an inverse one.
-const SIN: usize = 6;
-/// Where the constants start in [`NAMES`].
-const SQRT: usize = 9;
-
-/// sin and cos at multiples of 30° and 45°, as the nearest f64: a computed value within
-/// 1e-15 of one is taken as it (π/6 is not exact, so sin(π/6) computes as
-/// 0.49999999999999994), so that `sin 30°` reads as 0.5 and `cos 45° + sin 45° k` has
-/// equal parts.
-const EXACT: [f64; 5] = [0.0, 0.5, std::f64::consts::FRAC_1_SQRT_2, 0.866_025_403_784_438_6, 1.0];
-
+/// Reads one real expression that must fill the span (whitespace around it aside); with
+/// `commas`, a comma between digits is a decimal comma.
 #[inline(never)]
-fn snap(v: f64) -> f64 {
-    match EXACT.iter().find(|&&e| (v.abs() - e).abs() <= 1e-15) {
-        Some(&e) if e > 0.0 => e.copysign(v),
-        Some(_) => 0.0,
-        None => v,
-    }
+pub(super) fn expression(s: &[char], span: Span, spaces: bool, commas: bool, expected: &str) -> Result<f64> {
+    let mut r = Reader::new(s, span, spaces);
+    r.commas = commas;
+    filled(r, expected).map(Value::w)
 }
 
-/// The function `k` of [`NAMES`] at `x` (radians for sin, cos, tan); NaN outside its domain.
+/// Reads a quaternion expression that fills the span: `1 + 2(i + j)`, `(1 + i)/2`,
+/// `cos(30°) + sin(30°)(-i - k)/√2`; with `commas`, a comma between digits is a decimal
+/// comma (`0,7071 - 0,7071j`). Returns (w, x, y, z).
 #[inline(never)]
-fn evaluate(k: usize, x: f64) -> f64 {
-    let (sin, cos) = (snap(x.sin()), snap(x.cos()));
-    match k {
-        // asin through atan2, which the text module has already (libm's asin would add
-        // 0.3 KB gzipped); (1 − x)(1 + x) keeps 1 − x² exact near ±1.
-        0 | 3 => x.atan2(((1.0 - x) * (1.0 + x)).sqrt()),
-        1 | 4 => x.acos(),
-        2 | 5 => x.atan(),
-        SIN => sin,
-        7 => cos,
-        _ if cos == 0.0 => f64::NAN,
-        _ => sin / cos,
-    }
+pub(super) fn quaternion_expression(s: &[char], span: Span, commas: bool) -> Result<[f64; 4]> {
+    let mut r = Reader::new(s, span, true);
+    (r.units, r.commas) = (true, commas);
+    filled(r, "").map(|v| v.q)
 }
 
-/// Reads one expression that must fill the span (whitespace around it aside).
-#[inline(never)]
-pub(super) fn expression(s: &[char], span: Span, spaces: bool, expected: &str) -> Result<f64> {
-    filled(Reader::new(s, span, spaces), expected)
-}
-
-/// The expression of `r`, which must fill its span.
-pub(super) fn filled(mut r: Reader, expected: &str) -> Result<f64> {
+/// The expression of `r`, which must fill its span; `expected` is what may follow it (the
+/// reader's own words when empty).
+pub(super) fn filled(mut r: Reader, expected: &str) -> Result<Value> {
     r.skip_ws();
     let v = r.sum();
     let v = r.check(v)?;
     r.skip_ws();
+    if expected.is_empty() && r.pos < r.end {
+        // After i, j or k only an operator can follow (`2ij` is refused); after a number
+        // or a parenthesis a unit could also.
+        let after_unit = r.at(r.pos.wrapping_sub(1)).is_some_and(|c| matches!(c, 'i' | 'j' | 'k'));
+        return Err(r.fail(if after_unit { "an operator or the end" } else { "i, j, k, an operator or the end" }));
+    }
     r.end(expected)?;
     Ok(v)
 }
@@ -63,14 +43,14 @@ pub(super) fn filled(mut r: Reader, expected: &str) -> Result<f64> {
 ///
 /// Its expression methods return the value, or NaN after recording the first error in
 /// `error` (values are always finite, so NaN marks a failure, and it propagates through the
-/// arithmetic by itself). A plain f64 return keeps the wasm much smaller than `Result`.
+/// arithmetic by itself). A plain return keeps the wasm much smaller than `Result`.
 pub(super) struct Reader<'a> {
     pub(super) s: &'a [char],
     pub(super) pos: usize,
     pub(super) end: usize,
     /// Whitespace may stand between tokens (else it ends the expression).
     pub(super) spaces: bool,
-    /// i, j, k end a product (Hamilton form), and so does a `*` before one.
+    /// i, j, k may be written: a quaternion is read.
     pub(super) units: bool,
     pub(super) depth: usize,
     /// A comma between digits is a decimal point (`0,5`): where no comma separates numbers.
@@ -129,10 +109,10 @@ impl<'a> Reader<'a> {
     }
 
     /// The value of an expression method, or the error it recorded.
-    pub(super) fn check(&mut self, v: f64) -> Result<f64> {
+    pub(super) fn check(&mut self, v: Value) -> Result<Value> {
         match self.error.take() {
             Some(e) => Err(e),
-            None if v.is_nan() => Err(self.fail("a number")),
+            None if v.failed() => Err(self.fail("a number")),
             None => Ok(v),
         }
     }
@@ -147,11 +127,11 @@ impl<'a> Reader<'a> {
 
     /// The index in [`NAMES`] of the function or constant here.
     #[inline(never)]
-    fn name_here(&self) -> Option<usize> {
+    pub(super) fn name_here(&self) -> Option<usize> {
         NAMES.iter().position(|n| self.looks(n))
     }
 
-    /// The quaternion unit here (0, 1, 2 for i, j, k) in Hamilton form.
+    /// The quaternion unit here (0, 1, 2 for i, j, k), where one may be written.
     pub(super) fn unit(&self) -> Option<usize> {
         match self.peek() {
             Some('i') if self.units => Some(0),
@@ -172,99 +152,9 @@ impl<'a> Reader<'a> {
         true
     }
 
-    /// `v`, or NaN with an error at `at` if it overflowed to ±∞.
-    #[inline(never)]
-    pub(super) fn finite(&mut self, at: usize, v: f64) -> f64 {
-        if v.is_infinite() {
-            return self.failed(error_at(at, "a result too large", ": the largest is about 1.8e308", Reason::TooLarge));
-        }
-        v
-    }
-
-    pub(super) fn starts_primary(&self) -> bool {
-        matches!(self.peek(), Some('0'..='9' | '.')) || self.starts_factor()
-    }
-
     /// Whether an implicit factor starts here: `π`, `√`, `(`, a function or a constant's name.
     pub(super) fn starts_factor(&self) -> bool {
         matches!(self.peek(), Some('(' | 'π' | '√')) || self.name_here().is_some()
-    }
-
-    /// The unit of an angle here, consumed: `Some(true)` for `°` or `deg`, `Some(false)` for
-    /// `rad` (whole words, any case, after optional whitespace); `None` if there is none.
-    #[inline(never)]
-    pub(super) fn angle_unit(&mut self) -> Option<bool> {
-        let before = self.pos;
-        self.skip_ws();
-        let word = slice(self.s, (self.pos, self.end)).iter().take_while(|c| c.is_ascii_alphabetic()).count();
-        let degrees = match self.peek() {
-            Some('°') => Some(true),
-            _ if word == 3 && self.looks("deg") => Some(true),
-            _ if word == 3 && self.looks("rad") => Some(false),
-            _ => None,
-        };
-        match degrees {
-            Some(_) => self.pos += if word == 3 { 3 } else { 1 },
-            None => self.pos = before,
-        }
-        degrees
-    }
-
-    /// `x` in radians, after its unit if one is written.
-    #[inline(never)]
-    fn in_radians(&mut self, x: f64) -> f64 {
-        if self.angle_unit() == Some(true) { x * PI / 180.0 } else { x }
-    }
-
-    /// function := name "(" sum [unit] ")" | name signed [unit], the function `k` of
-    /// [`NAMES`]. sin, cos and tan take an angle: radians unless a unit is written. The
-    /// inverse functions give radians, and stand only where an angle is read (or inside an
-    /// argument of sin, cos or tan). Without parentheses the argument is one number or
-    /// product without a function (`sin 30°`, `cos 2π`); an operator after it other than
-    /// + and − is an error, since `cos π/4` may mean cos(π/4) or (cos π)/4.
-    #[inline(never)]
-    fn function(&mut self, k: usize) -> f64 {
-        let at = self.pos;
-        let inverse = k < SIN;
-        if inverse && !self.angles && self.trig == 0 {
-            let e = error_at(at, "an inverse function", ": it gives an angle, and no angle is asked here", Reason::MisplacedAngle);
-            return self.failed(e);
-        }
-        self.pos += NAMES.get(k).map_or(0, |n| n.len());
-        if !self.nest(at) {
-            return f64::NAN;
-        }
-        self.trig += usize::from(!inverse);
-        self.skip_ws();
-        let parenthesized = self.peek() == Some('(');
-        let mut x = if parenthesized { self.group(!inverse) } else { self.signed_with(false) };
-        if x.is_nan() {
-            return x;
-        }
-        if !parenthesized {
-            if !inverse {
-                x = self.in_radians(x);
-            }
-            let before = self.pos;
-            self.skip_ws();
-            if matches!(self.peek(), Some('*' | '×' | '·' | '⋅' | '/' | '÷' | '∕')) {
-                let name = NAMES.get(k).copied().unwrap_or("sin");
-                let e = self.fail(&format!("the end of the argument: write it in parentheses, {name}(…)"));
-                return self.failed(e.because(Reason::NeedsParentheses));
-            }
-            self.pos = before;
-        }
-        self.trig -= usize::from(!inverse);
-        self.depth -= 1;
-        if inverse && self.trig == 0 {
-            self.inverse_at.get_or_insert(at);
-        }
-        let v = evaluate(k, x);
-        if v.is_nan() {
-            let why = if inverse { ": asin and acos take a number from -1 to 1" } else { ": tan is not defined at 90° (cos is 0)" };
-            return self.failed(error_at(at, "a value outside the function's domain", why, Reason::OutOfDomain));
-        }
-        v
     }
 
     /// The operator between two operands of [`Reader::sum`] or [`Reader::product`]: where it
@@ -284,145 +174,178 @@ impl<'a> Reader<'a> {
     }
 
     /// sum := product (("+" | "-") product)*
-    pub(super) fn sum(&mut self) -> f64 {
+    pub(super) fn sum(&mut self) -> Value {
         let mut v = self.product();
         loop {
-            if v.is_nan() {
+            if v.failed() {
                 return v;
             }
             let Some((at, negative)) = self.operator(|c| c == '+', |c| matches!(c, '-' | '−')) else {
                 return v;
             };
             let r = self.product();
-            v = self.finite(at, if negative { v - r } else { v + r });
+            if r.failed() {
+                return r;
+            }
+            v = self.add(at, v, if negative { r.neg() } else { r });
         }
     }
 
-    /// product := signed (("*" | "/" | "×" | "·" | "÷") signed)*
-    pub(super) fn product(&mut self) -> f64 {
-        let mut v = self.signed();
+    /// product := signed (("*" | "/" | "×" | "·" | "÷") signed)*; a divisor is real, or a
+    /// real implicit product followed by non-real factors, which multiply the quotient
+    /// (`1/2(1 + i)` and `√2/2k` are (1 + i)/2 and (√2/2)k).
+    pub(super) fn product(&mut self) -> Value {
+        let mut v = self.signed(true).whole();
         loop {
-            if v.is_nan() {
+            if v.failed() {
                 return v;
             }
-            let Some((at, divide)) = self.operator(|c| matches!(c, '*' | '×' | '·' | '⋅'), |c| matches!(c, '/' | '÷' | '∕')) else {
+            let Some((op, divide)) = self.operator(|c| matches!(c, '*' | '×' | '·' | '⋅'), |c| matches!(c, '/' | '÷' | '∕')) else {
                 return v;
             };
-            if !divide && self.unit().is_some() {
-                // `0.5*i`: the `*` belongs to the Hamilton term.
-                self.pos = at;
-                return v;
-            }
             let operand = self.pos;
-            let r = self.signed();
-            if divide && r == 0.0 {
-                return self.failed(error_at(operand, "division by zero", ": the divisor is 0", Reason::DivisionByZero));
-            }
-            v = self.finite(at, if divide { v / r } else { v * r });
+            let r = self.signed(true);
+            v = if divide {
+                let quotient = self.div(op, operand, v, r.head);
+                match r.tail {
+                    Some((tail_at, tail)) => self.mul(op, tail_at, quotient, tail),
+                    None => quotient,
+                }
+            } else {
+                self.mul(op, operand, v, r.whole())
+            };
         }
     }
 
-    /// signed := ("+" | "-")* juxtaposition
-    pub(super) fn signed(&mut self) -> f64 {
-        self.signed_with(true)
-    }
-
-    /// [`Reader::signed`], with functions among the implicit factors or not.
+    /// signed := ("+" | "-")* juxtaposition; `functions`: as [`Reader::juxtaposition`].
     #[inline(never)]
-    fn signed_with(&mut self, functions: bool) -> f64 {
+    pub(super) fn signed(&mut self, functions: bool) -> Split {
         let mut negative = false;
         while let Some(c @ ('+' | '-' | '−')) = self.peek() {
             negative ^= c != '+';
             self.pos += 1;
             self.skip_ws();
         }
-        let v = self.juxtaposition(functions);
-        if negative { -v } else { v }
+        let mut v = self.juxtaposition(functions);
+        if negative {
+            v.head = v.head.neg();
+        }
+        v
     }
 
     /// juxtaposition := primary factor*, where a factor is a primary that is not a number
-    /// (nor a function, without `functions`).
-    pub(super) fn juxtaposition(&mut self, functions: bool) -> f64 {
-        let mut v = self.primary();
+    /// (`2π`, `2(1 + i)`, `sin(30°)(-i - k)`), except right after a parenthesis
+    /// (`(i + j)2`); without `functions` (the argument of sin, cos, tan without parentheses)
+    /// no function nor i, j, k is a factor. Split at its first non-real factor.
+    pub(super) fn juxtaposition(&mut self, functions: bool) -> Split {
+        let mut last_unit = self.unit().is_some();
+        let mut v = Split { head: self.primary(), tail: None };
         loop {
-            if v.is_nan() {
+            if v.head.failed() || v.tail.is_some_and(|(_, t)| t.failed()) {
                 return v;
             }
             let before = self.pos;
-            self.skip_ws();
+            let after_group = self.at(before.wrapping_sub(1)) == Some(')') && matches!(self.peek(), Some('0'..='9' | '.'));
+            if !after_group {
+                self.skip_ws();
+            }
+            let unit = self.unit().is_some();
             let function = self.name_here().is_some_and(|k| k < SQRT);
-            if !self.starts_factor() || (function && !functions) {
+            if !(after_group || (functions && unit) || (self.starts_factor() && (functions || !function))) {
                 self.pos = before;
                 return v;
             }
+            if unit && last_unit && self.pos == before {
+                // `0.5jj`: a typo, not a product i·j that the student meant.
+                self.expect("an operator or the end");
+                return v;
+            }
+            last_unit = unit;
             let at = self.pos;
             let r = self.primary();
-            v = self.finite(at, v * r);
+            match v.tail {
+                Some((tail_at, t)) => v.tail = Some((tail_at, self.mul(at, at, t, r))),
+                None if r.units && !v.head.units => v.tail = Some((at, r)),
+                None => v.head = self.mul(at, at, v.head, r),
+            }
         }
     }
 
-    /// primary := decimal | π | pi | √ primary | sqrt "(" sum ")" | "(" sum ")" | function
-    pub(super) fn primary(&mut self) -> f64 {
+    /// primary := decimal | π | pi | i | j | k | √ primary | sqrt "(" sum ")" | "(" sum ")"
+    /// | function, with i, j, k only where a quaternion is read.
+    pub(super) fn primary(&mut self) -> Value {
         let at = self.pos;
         let name = self.name_here();
         let root = match self.peek() {
-            Some('0'..='9' | '.') => return self.decimal(),
+            Some('0'..='9' | '.') => return Value::real(self.decimal()),
             Some('π') => {
                 self.pos += 1;
-                return PI;
+                return Value::real(PI);
             }
             Some('(') => return self.group(false),
-            _ if name.is_some_and(|k| k < SQRT) => return self.function(name.unwrap_or(SIN)),
+            _ if name.is_some_and(|k| k < SQRT) => return Value::real(self.function(name.unwrap_or(SIN))),
             Some('√') => {
                 self.pos += 1;
                 if !self.nest(at) {
-                    return f64::NAN;
+                    return Value::real(f64::NAN);
                 }
                 self.skip_ws();
+                let operand = self.pos;
                 let x = self.primary();
                 self.depth -= 1;
-                x
+                self.real_only(operand, x)
             }
             _ if name == Some(SQRT + 1) => {
                 self.pos += 2;
-                return PI;
+                return Value::real(PI);
             }
             _ if name == Some(SQRT) => {
                 self.pos += 4;
                 self.skip_ws();
                 if self.peek() != Some('(') {
                     let e = self.fail("\"(\" after sqrt").because(Reason::NeedsParentheses);
-                    return self.failed(e);
+                    return Value::real(self.failed(e));
                 }
-                self.group(false)
+                let open = self.pos;
+                let x = self.group(false);
+                self.real_only(open + 1, x)
             }
-            _ => return self.expect("a number"),
+            _ => match self.unit() {
+                Some(u) => {
+                    self.pos += 1;
+                    return Value::unit(u);
+                }
+                None => return Value::real(self.expect(if self.units { "a number or i, j, k" } else { "a number" })),
+            },
         };
-        if root < 0.0 {
-            return self.failed(error_at(at, "the square root of a negative number", ": √ needs a number ≥ 0", Reason::NegativeRoot));
+        if root.is_nan() {
+            return Value::real(root);
         }
-        root.sqrt()
+        if root < 0.0 {
+            return Value::real(self.failed(error_at(at, "the square root of a negative number", ": √ needs a number ≥ 0", Reason::NegativeRoot)));
+        }
+        Value::real(root.sqrt())
     }
 
     /// "(" sum ")", or "(" sum [unit] ")" with `unit` (the argument of sin, cos, tan).
-    pub(super) fn group(&mut self, unit: bool) -> f64 {
+    pub(super) fn group(&mut self, unit: bool) -> Value {
         let open = self.pos;
         self.pos += 1;
         if !self.nest(open) {
-            return f64::NAN;
+            return Value::real(f64::NAN);
         }
         self.skip_ws();
         let mut v = self.sum();
-        if v.is_nan() {
+        if v.failed() {
             return v;
         }
-        if unit {
-            v = self.in_radians(v);
+        if unit && self.angle_unit() == Some(true) {
+            v = v.map(|x| x * PI / 180.0);
         }
         self.skip_ws();
         if self.peek() != Some(')') {
             let e = unclosed(self.s, self.pos, open, "an operator or ");
-            return self.failed(e);
+            return Value::real(self.failed(e));
         }
         self.pos += 1;
         self.depth -= 1;

@@ -11,29 +11,62 @@ pub(super) fn read_into(s: &[char], span: Span, count: Count, what: &str, out: &
         return Err(unexpected(s, s.len(), "a number"));
     }
     let inner = strip(s, trim(s, span))?;
-    let commas = split(s, inner, Sep::Comma, true);
+    let items = separated(s, inner).unwrap_or_else(|| split(s, inner, Sep::Comma, true));
     // Only with something around the group: `[[0, 0, 1]]` is no vector.
-    if commas.len() < 2 && !is_group(s, inner) {
-        if let Some(r) = around_group(s, inner, |s, g| split(s, g, Sep::Comma, true).len() > 1) {
+    if items.len() < 2 && !is_group(s, inner) {
+        if let Some(r) = around_group(s, inner, |s, g| separated(s, g).is_some() || split(s, g, Sep::Comma, true).len() > 1) {
             let scaling = r?;
             let (start, group) = (out.len(), scaling.inner);
-            read_items(s, group, split(s, group, Sep::Comma, true), count, what, out)?;
+            read_list(s, group, count, what, out)?;
             return scale(out.get_mut(start..).unwrap_or(&mut []), &scaling);
         }
     }
     // i, j or k where three numbers are asked: a quaternion written for a vector.
     let vector = matches!(count, Count::Exactly(3)) && has_units(s, inner);
-    read_items(s, inner, commas, count, what, out).map_err(|e| if vector { e.because(Reason::QuaternionForVector) } else { e })
+    read_list(s, inner, count, what, out).map_err(|e| if vector { e.because(Reason::QuaternionForVector) } else { e })
 }
 
-/// The items of a list (inside its brackets), split at `commas` when there are several.
+/// The parts of a list between top-level `;`, if it has any: a decimal-comma locale's list
+/// (`0,5; -0,5; 0`).
 #[inline(never)]
-fn read_items(s: &[char], inner: Span, commas: Vec<Span>, count: Count, what: &str, out: &mut Vec<f64>) -> Result<()> {
-    decimal_commas(s, inner, &commas)?;
+pub(super) fn separated(s: &[char], span: Span) -> Option<Vec<Span>> {
+    let parts = split(s, span, Sep::Semicolon, true);
+    (parts.len() > 1).then_some(parts)
+}
+
+/// The items of a list inside its brackets: between `;`, else between commas, else between
+/// spaces; a list whose commas all stand between digits and that cannot be read with them
+/// as separators is read with them as decimal commas, separated by spaces (`0,5 0 0`).
+#[inline(never)]
+fn read_list(s: &[char], inner: Span, count: Count, what: &str, out: &mut Vec<f64>) -> Result<()> {
+    if let Some(items) = separated(s, inner) {
+        return read_items(s, inner, items, true, count, what, out);
+    }
+    let start = out.len();
+    let commas = split(s, inner, Sep::Comma, true);
+    let tight_only = commas.len() > 1 && (inner.0..inner.1).all(|k| s.get(k) != Some(&',') || tight(s, k));
+    match read_items(s, inner, commas, false, count, what, out) {
+        Err(e) if tight_only && words(s, inner, true).len() > 1 => {
+            out.truncate(start);
+            read_items(s, inner, vec![inner], true, count, what, out).map_err(|_| e)
+        }
+        r => r,
+    }
+}
+
+/// The items of a list (inside its brackets), split at `separators` when there are several
+/// (`;` if `decimal`, where a comma between digits is a decimal comma, else commas).
+#[inline(never)]
+fn read_items(s: &[char], inner: Span, separators: Vec<Span>, decimal: bool, count: Count, what: &str, out: &mut Vec<f64>) -> Result<()> {
+    let commas = separators;
+    if !decimal {
+        decimal_commas(s, inner, &commas)?;
+    }
     let spaced = commas.len() < 2;
     // `(0, 1,, 0)` and `(1, 2, 3,)` lack a number, which says more than a count of four.
     if let Some(&(at, _)) = commas.iter().filter(|_| !spaced).find(|(a, b)| a >= b) {
-        return Err(error_at(at, "expected a number", ": nothing stands between these commas (or before the first, or after the last)", Reason::MissingNumber));
+        let why = if decimal { ": nothing stands between these semicolons (or before the first, or after the last)" } else { ": nothing stands between these commas (or before the first, or after the last)" };
+        return Err(error_at(at, "expected a number", why, Reason::MissingNumber));
     }
     let items = if spaced { words(s, inner, false) } else { commas };
     // `0.7071 +`: unfinished, not two numbers of three.
@@ -50,12 +83,16 @@ fn read_items(s: &[char], inner: Span, commas: Vec<Span>, count: Count, what: &s
         Count::AtMost(n) => (n, true),
     };
     let found = items.len();
-    let expected = if spaced { "an operator or a space" } else { "an operator or \",\"" };
+    let expected = match (spaced, decimal) {
+        (true, _) => "an operator or a space",
+        (false, true) => "an operator or \";\"",
+        (false, false) => "an operator or \",\"",
+    };
     if found > limit || (found < limit && !at_most) {
         // A word that is no number says more than the count (`1 2 3 x`: the x, not "got 4").
         if !hint {
             for &item in items.iter().filter(|&&(a, b)| trim(s, (a, b)).0 < trim(s, (a, b)).1) {
-                expression(s, item, !spaced, expected)?;
+                expression(s, item, !spaced, decimal, expected)?;
             }
         }
         return Err(wrong_count(&items, count, "number", what, inner.1, hint));
@@ -64,7 +101,7 @@ fn read_items(s: &[char], inner: Span, commas: Vec<Span>, count: Count, what: &s
         return Err(unexpected(s, inner.1, "a number"));
     }
     for &item in &items {
-        match expression(s, item, !spaced, expected) {
+        match expression(s, item, !spaced, decimal, expected) {
             Ok(v) => out.push(v),
             Err(e) => return Err(if hint { with_hint(e) } else { e }),
         }
@@ -118,7 +155,7 @@ pub(super) fn around_group(s: &[char], span: Span, holds: fn(&[char], Span) -> b
         match slice(s, (pa, pb)) {
             [] | ['+'] => {}
             ['-' | '−'] => factor = -1.0,
-            _ => factor = expression(s, (pa, pb), true, "an operator or \"(\"")?,
+            _ => factor = expression(s, (pa, pb), true, false, "an operator or \"(\"")?,
         }
         let (sa, sb) = trim(s, (close + 1, b));
         let mut divisor_at = sb;
@@ -129,7 +166,7 @@ pub(super) fn around_group(s: &[char], span: Span, holds: fn(&[char], Span) -> b
                 _ => return Err(unexpected(s, sa, "\"/\", \"*\" or the end")),
             };
             divisor_at = trim(s, (sa + 1, sb)).0;
-            let k = expression(s, (sa + 1, sb), true, "an operator or the end")?;
+            let k = expression(s, (sa + 1, sb), true, false, "an operator or the end")?;
             if divide && k == 0.0 {
                 return Err(error_at(divisor_at, "division by zero", ": the divisor is 0", Reason::DivisionByZero));
             }
@@ -186,6 +223,6 @@ fn decimal_commas(s: &[char], (a, b): Span, commas: &[Span]) -> Result<()> {
 #[cold]
 #[inline(never)]
 fn decimal_comma(k: usize) -> Error {
-    let why = ": commas separate the numbers here, so write decimals with a point (0.5)";
+    let why = ": commas separate the numbers here, so write decimals with a point (0.5), or separate the numbers with \";\"";
     error_at(k, "a comma between digits", why, Reason::DecimalComma)
 }

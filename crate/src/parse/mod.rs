@@ -64,14 +64,15 @@ use std::f64::consts::PI;
 mod decimal;
 mod errors;
 mod expr;
-mod hamilton;
+mod functions;
 mod list;
 mod span;
+mod value;
 #[cfg(test)]
 mod tests;
 
 pub use self::errors::{Detail, Reason};
-use self::{decimal::*, errors::*, expr::*, hamilton::*, list::*, span::*};
+use self::{decimal::*, errors::*, expr::*, functions::*, list::*, span::*, value::*};
 
 /// The deepest nesting of parentheses and roots in one expression.
 pub const MAX_DEPTH: usize = 64;
@@ -202,7 +203,7 @@ pub(crate) fn read(text: &str, form: Form) -> Result<Vec<f64>> {
         Form::Number => {
             let mut r = Reader::new(&s, whole, true);
             r.commas = true;
-            out.push(filled(r, "an operator or the end")?);
+            out.push(filled(r, "an operator or the end")?.w());
         }
         Form::Angle(unit) => read_angle(&s, whole, unit, &mut out)?,
         Form::List(count, what) => read_into(&s, whole, count, what, &mut out)?,
@@ -216,7 +217,7 @@ fn read_angle(s: &[char], whole: Span, default_unit: AngleUnit, out: &mut Vec<f6
     let mut r = Reader::new(s, whole, true);
     (r.commas, r.angles) = (true, true);
     let value = r.sum();
-    let value = r.check(value)?;
+    let value = r.check(value)?.w();
     r.skip_ws();
     let at = r.pos;
     let degrees = match r.angle_unit() {
@@ -250,24 +251,21 @@ fn read_quaternion(s: &[char], whole: Span, order: ComponentOrder) -> Result<[f6
     if parts.len() > 1 {
         if let [scalar, vector] = parts[..] {
             if is_group(s, vector) {
-                v.push(expression(s, scalar, true, "an operator or \",\"")?);
+                v.push(expression(s, scalar, true, false, "an operator or \",\"")?);
                 read_into(s, vector, Count::Exactly(3), "the vector part", &mut v)?;
                 return Ok([get(&v, 0), get(&v, 1), get(&v, 2), get(&v, 3)]);
             }
         }
-        // Hamilton form with decimal commas (`0,7071 - 0,7071j`): no list has i, j or k.
+        // An expression with decimal commas (`0,7071 - 0,7071j`): no list has i, j or k.
         if has_units(s, inner) && (inner.0..inner.1).all(|k| s.get(k) != Some(&',') || tight(s, k)) {
-            return hamilton(s, inner, true);
+            return quaternion_expression(s, whole, true);
         }
-    } else {
-        if let Some(q) = scaled(s, inner) {
-            return q;
-        }
+    } else if separated(s, inner).is_none() {
         // Without commas: numbers separated by spaces are a list, unless one has i, j, k
         // or a word is an operator (`0.5 + 0.5i`, `√2 / 2`).
         let words = words(s, inner, false);
         if words.len() < 2 || has_units(s, inner) || words.iter().any(|&w| looks_split(slice(s, w))) {
-            return hamilton(s, inner, false);
+            return quaternion_expression(s, whole, false);
         }
     }
     read_into(s, whole, Count::Exactly(4), "the quaternion", &mut v)?;

@@ -94,6 +94,8 @@ pub(super) fn is_group(s: &[char], (a, b): Span) -> bool {
 pub(super) enum Sep {
     Comma,
     Space,
+    /// `;`, between the numbers of a list written with decimal commas.
+    Semicolon,
     /// `;` or a line break, between the rows of a matrix.
     Row,
 }
@@ -103,6 +105,7 @@ impl Sep {
         match self {
             Sep::Comma => c == ',',
             Sep::Space => space(c),
+            Sep::Semicolon => c == ';',
             Sep::Row => matches!(c, ';' | '\n' | '\r'),
         }
     }

@@ -144,6 +144,7 @@ fn a_scaled_quaternion_in_parentheses() {
         ("-k/2 + 2i/3", q(0.0, 2.0 / 3.0, 0.0, -0.5)),
         ("1/2 - j / 2", q(0.5, 0.0, -0.5, 0.0)),
         ("√2/2 i/2", q(0.0, r2 / 2.0, 0.0, 0.0)),
+        ("(1 + i + i)/2", q(0.5, 1.0, 0.0, 0.0)),
     ] {
         let got = quaternion(text, wxyz).unwrap_or_else(|e| panic!("{text:?}: {}", e.message()));
         assert!(got.abs_diff_eq(expected, 1e-15), "{text:?}: {got:?}");
@@ -151,7 +152,7 @@ fn a_scaled_quaternion_in_parentheses() {
     // Not scaled groups: a list, and the (s, [v]) form, read as before.
     assert_eq!(quaternion("(1, [0, 0, 0])", wxyz), Ok(DQuat::IDENTITY));
     assert_eq!(quaternion("(0.5) 0 0 1", wxyz).map(|q| q.w), Ok(0.5));
-    for (text, position) in [("(1 + i)/0", 8), ("(1 + i)/", 8), ("(1 + i) 2", 8), ("(1 + i + i)/2", 9), ("k/0", 2), ("k/", 2), ("k/2/", 3)] {
+    for (text, position) in [("(1 + i)/0", 8), ("(1 + i)/", 8), ("(1 + i) 2", 8), ("k/0", 2), ("k/", 2), ("k/2/", 4)] {
         let e = quaternion(text, wxyz).expect_err(text);
         assert_eq!((e.code, e.position), (ErrorCode::Parse, Some(position)), "{text:?}: {}", e.message());
     }
@@ -189,7 +190,7 @@ fn notation_of_quaternions() {
         let got = quaternion(text, ComponentOrder::Wxyz).unwrap_or_else(|e| panic!("{text:?}: {e}"));
         assert_eq!(got, value, "{text:?}");
     }
-    assert!(quaternion("1 + 2", ComponentOrder::Wxyz).is_err(), "the real part is written once");
+    assert_eq!(quaternion("1 + 2", ComponentOrder::Wxyz), Ok(q(3.0, 0.0, 0.0, 0.0)), "terms add up");
     assert_eq!(quaternion("1 2 3 4", ComponentOrder::Xyzw), Ok(q(4.0, 1.0, 2.0, 3.0)));
     assert_eq!(quaternion("0.5 + 0.5i", ComponentOrder::Xyzw), Ok(q(0.5, 0.5, 0.0, 0.0)));
 }
@@ -267,10 +268,8 @@ fn errors_name_the_position() {
     expect_error(vector("1 2 3 x"), "1 2 3 x", 6, "\"x\"");
     expect_error(vector("1, 2, 3, 🙂"), "1, 2, 3, 🙂", 9, "🙂");
     for (text, position, word) in [
-        ("i + i", 4, "a second \"i\""),
         ("0.5 + 0.5q", 9, "expected i, j, k"),
-        ("1 + 2i + 3", 9, "a second real part"),
-        ("2ij", 2, "\"+\", \"-\" or the end"),
+        ("2ij", 2, "expected an operator or the end"),
         ("1 +", 3, "a number or i, j, k"),
         ("(0.5, [1, 2])", 11, "expected 3 numbers for the vector part, got 2"),
         ("1 2 3", 5, "expected 4 numbers for the quaternion, got 3"),
@@ -498,7 +497,7 @@ fn every_parse_error_has_a_reason() {
         ("1 / 2 0", 6, SpacesInList),
         ("1 / 2", 2, SpacesInList),
         ("[1, 2", 5, Unclosed),
-        ("√2/2 + √2/2k", 6, QuaternionForVector),
+        ("√2/2 + √2/2k", 7, QuaternionForVector),
         ("(0.5, 0.5i, 0)", 9, QuaternionForVector),
         ("(0, 1,, 0)", 6, MissingNumber),
         ("(1, 2, 3,)", 9, MissingNumber),
@@ -512,8 +511,8 @@ fn every_parse_error_has_a_reason() {
         expect_reason(vector(text), text, position, reason);
     }
     for (text, position, reason) in [
-        ("i + i", 4, RepeatedTerm),
-        ("1 + 2i + 3", 9, RepeatedTerm),
+        ("(1 + i)(1 + j)", 7, QuaternionProduct),
+        ("1/(1 + i)", 2, RealOnly),
         ("0,5, 0,5, 0,5, 0,5", 1, DecimalComma),
         ("cos(45°) - sin(45°)q", 19, UnknownWord),
         ("(1 + i)/0", 8, DivisionByZero),
