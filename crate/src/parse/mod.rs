@@ -248,6 +248,8 @@ fn read_quaternion(s: &[char], whole: Span, order: ComponentOrder) -> Result<[f6
     let inner = strip(s, whole)?;
     let parts = split(s, inner, Sep::Comma, true);
     let mut v = Vec::new();
+    // Decimal commas in an expression (`0,7071 - 0,7071j`): no list has i, j or k.
+    let decimal = has_units(s, inner) && (inner.0..inner.1).all(|k| s.get(k) != Some(&',') || tight(s, k));
     if parts.len() > 1 {
         if let [scalar, vector] = parts[..] {
             if is_group(s, vector) {
@@ -256,8 +258,7 @@ fn read_quaternion(s: &[char], whole: Span, order: ComponentOrder) -> Result<[f6
                 return Ok([get(&v, 0), get(&v, 1), get(&v, 2), get(&v, 3)]);
             }
         }
-        // An expression with decimal commas (`0,7071 - 0,7071j`): no list has i, j or k.
-        if has_units(s, inner) && (inner.0..inner.1).all(|k| s.get(k) != Some(&',') || tight(s, k)) {
+        if decimal {
             return quaternion_expression(s, whole, true);
         }
     } else if separated(s, inner).is_none() {
@@ -265,7 +266,7 @@ fn read_quaternion(s: &[char], whole: Span, order: ComponentOrder) -> Result<[f6
         // or a word is an operator (`0.5 + 0.5i`, `√2 / 2`).
         let words = words(s, inner, false);
         if words.len() < 2 || has_units(s, inner) || words.iter().any(|&w| looks_split(slice(s, w))) {
-            return quaternion_expression(s, whole, false);
+            return quaternion_expression(s, whole, decimal);
         }
     }
     read_into(s, whole, Count::Exactly(4), "the quaternion", &mut v)?;
