@@ -19,7 +19,8 @@ pub(super) fn expression(s: &[char], span: Span, spaces: bool, commas: bool, exp
 pub(super) fn quaternion_expression(s: &[char], span: Span, commas: bool) -> Result<[f64; 4]> {
     let mut r = Reader::new(s, span, true);
     (r.units, r.commas) = (true, commas);
-    filled(r, "").map(|v| v.q)
+    // + 0.0 turns −0 into 0: `-k` has no −0 parts, as a student would not see them.
+    filled(r, "").map(|v| v.q.map(|c| c + 0.0))
 }
 
 /// The expression of `r`, which must fill its span; `expected` is what may follow it (the
