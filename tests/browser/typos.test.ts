@@ -9,10 +9,11 @@ import { elementTests } from './page.js';
 
 elementTests();
 
-async function widget(type: string, seed: string): Promise<QuatlabExercise> {
+async function widget(type: string, seed: string, level?: string): Promise<QuatlabExercise> {
   const el = document.createElement('quatlab-exercise');
   el.setAttribute('type', type);
   el.setAttribute('seed', seed);
+  if (level) el.setAttribute('level', level);
   document.body.append(el);
   await expect.poll(() => el.exercise, { timeout: 5000 }).toBeTruthy();
   return el;
@@ -29,7 +30,8 @@ describe('typos in <quatlab-exercise>', () => {
     ['rotate-vector', '0.7071 +', "Looks unfinished after '+'."],
     ['rotate-vector', '0.5 0.5 0.5 0.5', 'A vector has three numbers: this looks like a quaternion.'],
     ['rotate-vector', '1 2', 'This has 2 numbers, and 3 are needed.'],
-    ['axis-angle-to-quaternion', '0.7071 + 0.7071', /^Two numbers without i, j or k/],
+    ['axis-angle-to-quaternion', '(0.7071 + 0.7071j)(0.7071 - 0.7071k)', 'Products are not worked out here: multiply them out and type the result.'],
+    ['axis-angle-to-quaternion', '(1 - j)/(1 + k)', 'Dividing by something with i, j or k is not worked out here: work out the quotient and type the result.'],
     ['axis-angle-to-quaternion', 'q = 0.7071 - 0.7071j', 'Write only the value, without “q =” in front.'],
     ['axis-angle-to-quaternion', '0.7071 - 0.7071J', 'Write i, j and k in lower case: j, not J.'],
     ['axis-angle-to-quaternion', '0.7071 - 0.7071jj', 'Two of i, j, k in a row: write one after each number (0.5j, not 0.5jj).'],
@@ -52,6 +54,20 @@ describe('typos in <quatlab-exercise>', () => {
       expect(shadow(el).activeElement, 'the input has the focus').toBe(input);
     });
   }
+
+  it('reads a right answer in factored form, with no false word about invisible characters', async () => {
+    const el = await widget('axis-angle-to-quaternion', '11', '2'); // 60° about (−1, 0, −1)
+    const input = shadow(el).querySelector('input')!;
+    await userEvent.type(input, '√3/2 + (-√2/4 i - √2/4 k)');
+    expect(shadow(el).querySelector('.preview')!.textContent).toBe('Read as 0.866 − 0.3536i − 0.3536k');
+    await userEvent.keyboard('{Enter}');
+    expect(feedback(el)).toMatch(/^Right/);
+    await userEvent.clear(input);
+    await userEvent.type(input, 'cos(30°) + sin(30°)(-i - k)/√2');
+    await userEvent.keyboard('{Enter}');
+    expect(feedback(el)).toMatch(/^Right/);
+    expect(feedback(el)).not.toMatch(/invisible|norm/);
+  });
 
   it('reads an en dash typed by a word processor as a minus', async () => {
     const el = await widget('axis-angle-to-quaternion', '0'); // −90° about y: 0.7071 − 0.7071j

@@ -146,6 +146,10 @@ describe('notations', () => {
       ['[1, 2, 3, 4]', [1, 2, 3, 4]],
       ['[1, 2, 3, 4]', [4, 1, 2, 3], 'xyzw'],
       ['0.5 + 0.5i', [0.5, 0.5, 0, 0], 'xyzw'],
+      ['1 + 2(i + j)', [1, 2, 2, 0]],
+      ['(1 + i)/2 + (j + k)/2', [0.5, 0.5, 0.5, 0.5]],
+      ['i + 2(j − k) + 3', [3, 1, 2, -2]],
+      ['0,5; 0,5; -0,5; 0,5', [0.5, 0.5, -0.5, 0.5]],
     ];
     for (const [text, wxyz, order] of table) {
       const q = parseQuaternion(text, order);
@@ -248,7 +252,8 @@ describe('errors', () => {
       [() => parseQuaternion('1, 0, 0'), '1, 0, 0', 7, 'vector-for-quaternion'],
       [() => parseVector('1 / 2 0'), '1 / 2 0', 6, 'spaces-in-list'],
       [() => parseVector('(0,5, 1)'), '(0,5, 1)', 2, 'decimal-comma'],
-      [() => parseQuaternion('i + i'), 'i + i', 4, 'repeated-term'],
+      [() => parseQuaternion('(1 + i)(1 + j)'), '(1 + i)(1 + j)', 7, 'quaternion-product'],
+      [() => parseQuaternion('1/(1 + i)'), '1/(1 + i)', 2, 'real-only'],
       [() => parseVector('(1, 1, 1)/0'), '(1, 1, 1)/0', 10, 'division-by-zero'],
       [() => parseNumber('1e400'), '1e400', 0, 'too-large'],
       [() => parseNumber('√(0-1)'), '√(0-1)', 0, 'negative-root'],
@@ -283,7 +288,7 @@ describe('errors', () => {
       [() => parseNumber('1..2'), '1..2', 2, '"."'],
       [() => parseNumber('1e400'), '1e400', 0, 'too large'],
       [() => parseAngle('90 degrees?'), '90 degrees?', 3, 'expected a unit'],
-      [() => parseQuaternion('i + i'), 'i + i', 4, 'a second "i"'],
+      [() => parseQuaternion('i·j'), 'i·j', 2, 'a product of quaternions is not worked out here'],
       [() => parseQuaternion('0.5 + 0.5q'), '0.5 + 0.5q', 9, 'expected i, j, k'],
       [() => parseVector('1 / 2 0'), '1 / 2 0', 6, 'separate numbers with commas'],
       [() => parseVector('1 2'), '1 2', 3, 'expected 3 numbers for the vector, got 2'],

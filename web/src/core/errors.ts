@@ -41,7 +41,8 @@ export const ERROR_CODES: readonly QuatErrorCode[] = [
  * - `'vector-for-quaternion'`: three numbers where a quaternion is asked;
  * - `'spaces-in-list'`: numbers separated by spaces that look like one expression (`'1 / 2 0'`);
  * - `'decimal-comma'`: a comma between digits where commas separate the numbers (`'(0,5, 1)'`);
- * - `'repeated-term'`: the real part, i, j or k written twice;
+ * - `'quaternion-product'`: a product of two factors that both have i, j or k
+ *   (`'(1 + i)(1 + j)'`, `'i·j'`): for the student to multiply out;
  * - `'division-by-zero'`, `'too-large'` (beyond ±1.8e308), `'negative-root'` (√ of a negative number);
  * - `'out-of-domain'`: asin or acos of a number outside [−1, 1], tan of 90°;
  * - `'needs-parentheses'`: a function whose argument needs them (`'sqrt 2'`, `'cos π/4'`);
@@ -50,7 +51,9 @@ export const ERROR_CODES: readonly QuatErrorCode[] = [
  * - `'encoding'`: UTF-8 text read in another encoding (`'45Â°'` for `'45°'`: a page without
  *   `<meta charset="utf-8">`);
  * - `'missing-number'`: nothing between two commas, or before the first or after the last
- *   (`'(0, 1,, 0)'`, `'(1, 2, 3,)'`).
+ *   (`'(0, 1,, 0)'`, `'(1, 2, 3,)'`);
+ * - `'real-only'`: i, j or k where only a real number may stand: a divisor (`'1/(1 + i)'`),
+ *   or what √, sqrt, sin, cos, tan take.
  */
 export type ParseReason = (typeof PARSE_REASONS)[number];
 
@@ -66,7 +69,7 @@ export const PARSE_REASONS = [
   'vector-for-quaternion',
   'spaces-in-list',
   'decimal-comma',
-  'repeated-term',
+  'quaternion-product',
   'division-by-zero',
   'too-large',
   'negative-root',
@@ -76,6 +79,7 @@ export const PARSE_REASONS = [
   'too-deep',
   'encoding',
   'missing-number',
+  'real-only',
 ] as const;
 
 /** The machine-readable detail of a `PARSE` error: its reason and, for a wrong count, the counts. */

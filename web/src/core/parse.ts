@@ -99,7 +99,9 @@ export function parseAngle(text: string, defaultUnit: AngleUnit = 'rad'): Parsed
  * spaces (`'1 / 2'` is three elements there); use commas for those. A bracketed list with
  * commas may have a number before it and/or a divisor after it: `'(1, -1, 1)/√3'`. Commas
  * separate the numbers, so a decimal comma among them (`'(0,5, 1)'`) is an error with
- * reason `'decimal-comma'`; `'0,0,1'` is three numbers.
+ * reason `'decimal-comma'`; `'0,0,1'` is three numbers. Numbers with decimal commas are
+ * separated by `;` (`'(0,5774; -0,5774; 0,5774)'`), or by spaces (`'0,5 0 0'`: commas that
+ * can only be decimal ones).
  *
  * @param count - how many numbers the text must hold (1–16); by default any count from 1 to 16.
  * @throws QuatError `PARSE` (with `position`) for an unreadable number or a wrong count
@@ -129,19 +131,24 @@ export function parseVector(text: string): [number, number, number] {
 
 /**
  * Reads a quaternion in any of the notations a student writes:
- * - `w + xi + yj + zk`: terms in any order, each at most once, missing ones 0; coefficients
- *   are numbers as {@link parseNumber} reads them: `'0.5 + 0.5i - 0.5j + 0.5k'`, `'i'`,
- *   `'-k'`, `'√2/2 + √2/2 k'`, `'(√2/2)i'`, `'0.5*j'`, `'√3/2 + k/2'`;
- * - the same in parentheses, times a number before it and/or divided after it:
- *   `'(1 + i + j + k)/2'`, `'(√2/2)(1 + k)'`, `'0.5(1 - j)'`;
- * - with sin and cos of angles and decimal commas: `'cos(45°) - sin(45°)j'`,
- *   `'cos 45° + sin 45° k'`, `'0,7071 - 0,7071j'`;
+ * - an expression over the real numbers (as {@link parseNumber} reads them) and i, j, k,
+ *   evaluated with quaternion arithmetic: sums and differences in any order
+ *   (`'0.5 + 0.5i - 0.5j + 0.5k'`, `'i + 2(j − k) + 3'`, `'i + i'` is 2i), real multiples
+ *   written or implicit, before or after (`'√2/2 k'`, `'0.5*j'`, `'1 + 2(i + j)'`,
+ *   `'(i + j)2'`), quotients by a real number (`'(1 + i)/2 + (j + k)/2'`, `'k/2'`),
+ *   parentheses, sin, cos, tan of angles and decimal commas: `'cos(30°) + sin(30°)(-i - k)/√2'`,
+ *   `'cos 45° + sin 45° k'`, `'0,7071 - 0,7071j'`. A non-real factor after a divisor
+ *   multiplies the quotient (`'1/2(1 + i)'` is (1 + i)/2, `'√2/2k'` is (√2/2)k);
  * - `(s, [x, y, z])` or `(s, (x, y, z))`: the scalar and the vector part;
  * - a plain list of four numbers, read in `listOrder` (`'wxyz'`: w first, display order;
- *   `'xyzw'`: w last, three.js and buffer order): `'1 0 0 0'`, `'[0.5, 0.5, -0.5, 0.5]'`.
+ *   `'xyzw'`: w last, three.js and buffer order): `'1 0 0 0'`, `'[0.5, 0.5, -0.5, 0.5]'`,
+ *   with `;` between them when they have decimal commas: `'0,5; 0,5; 0,5; 0,5'`.
  *
- * @throws QuatError `PARSE` (with `position`) for an unreadable text, e.g. a unit written
- *   twice (`'i + i'`); `INVALID_ARGUMENT` for a non-string `text` or an unknown `listOrder`.
+ * @throws QuatError `PARSE` (with `position`) for an unreadable text; with reason
+ *   `'quaternion-product'` for a product of two factors with i, j or k (`'(1 + i)(1 + j)'`,
+ *   which is for the student to multiply out), `'real-only'` for i, j or k in a divisor or
+ *   in what √, sin, cos, tan take; `INVALID_ARGUMENT` for a non-string `text` or an unknown
+ *   `listOrder`.
  */
 export function parseQuaternion(text: string, listOrder: ComponentOrder = 'wxyz'): Quaternion {
   const t = asText(text);

@@ -15,7 +15,9 @@ export interface ReadFailure {
 }
 
 const FUNCTION = /(sqrt|a(?:rc)?(?:sin|cos|tan)|sin|cos|tan)\s*$/i;
+// Control and format characters and spaces (a plain space shows as a gap: never called invisible).
 const INVISIBLE = /[\p{Cc}\p{Cf}\p{Z}]/u;
+const DIVIDE = /[/÷∕]$/;
 
 /** The message for each reason, from the text (as code points) and where reading stopped. */
 const MESSAGES: Record<ParseReason, (chars: string[], at: number, e: ReadFailure) => string> = {
@@ -26,7 +28,7 @@ const MESSAGES: Record<ParseReason, (chars: string[], at: number, e: ReadFailure
   },
   'unexpected-character': (chars, at) => {
     const c = chars[at] ?? '';
-    if (INVISIBLE.test(c)) return 'There is an invisible character here: delete it and type that part again.';
+    if (c !== ' ' && INVISIBLE.test(c)) return 'There is an invisible character here: delete it and type that part again.';
     if (c === '°') return 'No angle unit here: this answer is a plain number or a vector.';
     if (c === '=') return 'Write only the value, without “… =” in front.';
     // (a)(b): a product typed for its value.
@@ -50,7 +52,7 @@ const MESSAGES: Record<ParseReason, (chars: string[], at: number, e: ReadFailure
   'wrong-count': (chars, _at, e) => {
     const what = / rows? for /.test(e.message) ? 'rows' : 'numbers';
     const row = /numbers? for row (\d+)/.exec(e.message)?.[1];
-    const comma = (e.got ?? 0) > (e.expected ?? 0) && /\d,\d/.test(chars.join('')) ? ' Write decimals with a point (0.5, not 0,5).' : '';
+    const comma = (e.got ?? 0) > (e.expected ?? 0) && /\d,\d/.test(chars.join('')) ? ` Write decimals with a point (0.5, not 0,5), or put ';' between the numbers.` : '';
     if (e.expected === undefined) return `There are too many or too few ${what}.${comma}`;
     const has = `${e.got} ${e.got === 1 ? what.slice(0, -1) : what}`;
     return `${row ? `Row ${row} has ${has}` : `This has ${has}`}, and ${e.expected} are needed.${comma}`;
@@ -58,13 +60,13 @@ const MESSAGES: Record<ParseReason, (chars: string[], at: number, e: ReadFailure
   'quaternion-for-vector': () => 'A vector has three numbers: this looks like a quaternion.',
   'vector-for-quaternion': () => 'A quaternion has four numbers (w, x, y, z): this looks like a vector.',
   'spaces-in-list': () => 'Put commas between the numbers, like (0.5, 0, √3/2): with spaces alone it is not clear where one number ends.',
-  'decimal-comma': () => 'Write decimals with a point (0.5, not 0,5): here commas separate the numbers.',
-  'repeated-term': (chars, at) => {
-    const unit = chars[at];
-    return unit === 'i' || unit === 'j' || unit === 'k'
-      ? `'${unit}' appears twice: add those terms into one.`
-      : 'Two numbers without i, j or k: a quaternion has one real part. Did you leave out an i, j or k?';
-  },
+  'decimal-comma': () => "Write decimals with a point (0.5, not 0,5), or put ';' between the numbers (0,5; 0; 1): here commas separate them.",
+  // (1 + i)(1 + j), i·j: a multiply exercise is not answered with its question.
+  'quaternion-product': () => 'Products are not worked out here: multiply them out and type the result.',
+  'real-only': (chars, at) =>
+    DIVIDE.test(chars.slice(0, at).join('').trimEnd())
+      ? 'Dividing by something with i, j or k is not worked out here: work out the quotient and type the result.'
+      : '√, sqrt, sin, cos and tan take a real number: i, j and k cannot stand inside them.',
   'division-by-zero': () => 'This divides by zero.',
   'too-large': () => 'This number is too large.',
   'negative-root': () => 'This takes the square root of a negative number.',
@@ -83,8 +85,10 @@ const MESSAGES: Record<ParseReason, (chars: string[], at: number, e: ReadFailure
   'misplaced-angle': () => 'asin, acos and atan give an angle in radians: use them only where an angle is asked, and without °.',
   'too-deep': () => 'Too many brackets inside each other.',
   'missing-number': (chars, at) => {
-    if (chars.slice(0, at).join('').trimEnd().slice(-1) !== ',') return 'A number is missing before the first comma.';
-    return chars[at] === ',' ? 'Two commas in a row: a number is missing between them.' : 'A number is missing after the last comma: add it, or delete the comma.';
+    const before = chars.slice(0, at).join('').trimEnd().slice(-1);
+    const [one, two] = chars[at] === ';' || before === ';' ? ["';'", 'semicolons'] : ['comma', 'commas'];
+    if (before !== ',' && before !== ';') return `A number is missing before the first ${one}.`;
+    return chars[at] === before ? `Two ${two} in a row: a number is missing between them.` : `A number is missing after the last ${one}: add it, or delete the ${one}.`;
   },
   encoding: (chars, at) =>
     `“${chars.slice(at, at + 2).join('')}” is text read in the wrong encoding: the page is probably missing <meta charset="utf-8">. Writing deg instead of ° avoids it.`,
