@@ -5,10 +5,39 @@
 //! - A number is an expression: decimals (`0.5`, `.5`, `1.`, `1e-3`, `2E+5`), the operators
 //!   `+ - * / × · ÷`, unary signs, parentheses, `π` or `pi`, and square roots `√2`, `√(…)`,
 //!   `sqrt(…)`. The minus sign `−` (U+2212) is accepted wherever `-` is.
-//! - Precedence, tightest first: `√`, which takes the one number, constant, root or
-//!   parenthesis after it (`√2/2` is (√2)/2, `√2π` is (√2)·π); implicit multiplication
-//!   (`2π`, `3√3`, `2(1+1)`: a number may only come first), which binds tighter than the
-//!   written operators (`2π/3` is (2π)/3, `1/2π` is 1/(2π)); unary signs; `* / × · ÷`; `+ -`.
+//! - A quaternion is the same expression over the reals and the units `i`, `j`, `k`,
+//!   evaluated with quaternion arithmetic, with one rule of pedagogy: of the two factors of
+//!   a product, at least one is real (by its form: it has no i, j or k), and a divisor is
+//!   real. So sums and differences in any order combine (`i + 2(j − k) + 3`, `i + i` is 2i,
+//!   `(1 + i)/2 + (j + k)/2`), scalar multiples are written or implicit, before or after
+//!   (`2(i + j)`, `(i + j)2`, `(√2/4)(-i - k)`, `sin(30°)(-i - k)/√2`, `0.5*j`, `k/2`), but
+//!   `(1 + i)(1 + j)`, `i·j` and `2i(3j)` are refused ([`Reason::QuaternionProduct`]: a
+//!   multiply exercise is not answered with its question), as are `1/(1 + i)` and i, j, k in
+//!   what √, sin, cos, tan take ([`Reason::RealOnly`]).
+//!
+//! ## Grammar
+//! ```text
+//! sum           := product (("+" | "-") product)*
+//! product       := signed (("*" | "×" | "·" | "/" | "÷") signed)*
+//! signed        := ("+" | "-")* juxtaposition
+//! juxtaposition := primary factor*        factor: a primary that is no number, except
+//!                                         right after ")" ((i + j)2)
+//! primary       := decimal | π | pi | i | j | k | √ primary | sqrt "(" sum ")"
+//!                | "(" sum ")" | function
+//! function      := (sin | cos | tan) ("(" sum [unit] ")" | signed [unit])
+//!                | (asin | acos | atan …) ("(" sum ")" | signed)
+//! unit          := ° | deg | rad
+//! ```
+//! Precedence, tightest first: `√` (it takes the one primary after it: `√2/2` is (√2)/2,
+//! `√2π` is (√2)·π) and the functions; implicit multiplication, which binds tighter than
+//! the written operators (`2π/3` is (2π)/3, `1/2π` is 1/(2π), `2i(3j)` is a product of two
+//! quaternions); unary signs (`-2i` is −(2i)); `* / × · ÷`, left to right (`1/2/2` is ¼);
+//! `+ -`, left to right. One exception follows from the rule that divisors are real: an
+//! implicit product after `/` whose first factor is real and a later one is not divides by
+//! the real factors only, and the rest multiplies the quotient — `1/2(1 + i)` is
+//! (1 + i)/2 and `√2/2k` is (√2/2)k, as students mean them. i, j, k are units only where
+//! a quaternion is read; `pii` is π·i; two units in a row with nothing between (`0.5jj`)
+//! are a typo, not the product i·j.
 //! - Whitespace may stand between any two tokens, except in whitespace-separated lists,
 //!   where it separates the numbers (so there `1 / 2` is three elements: use commas).
 //! - Functions `sin`, `cos`, `tan` (any case) take an angle: radians, or a unit inside the
@@ -23,22 +52,24 @@
 //!   sin, cos, tan): `2acos(0.7071)` is an angle in radians whatever the default unit, and
 //!   degrees after it are an error.
 //! - A decimal comma (`0,5`: a comma between digits) is read as a point where no comma can
-//!   separate numbers: in a number, an angle, and a quaternion in Hamilton form
-//!   (`0,7071 - 0,7071j`). In lists commas separate the numbers: a list where some commas
+//!   separate numbers: in a number, an angle, and a quaternion expression with i, j or k
+//!   (`0,7071 - 0,7071j`). In lists commas separate the numbers, unless `;` does
+//!   (`(0,5774; -0,5774; 0,5774)`, `0,5; 0,5; 0,5; 0,5`: what a decimal-comma locale
+//!   writes), or the list cannot be read with commas as separators and all its commas stand
+//!   between digits of numbers separated by spaces (`0,5 0 0`); a list where some commas
 //!   have a space after them and others stand between digits (`(0,5, 1)`) is an error that
-//!   says to write a point; `0,0,1` is three numbers.
+//!   says to write a point or `;`; `0,0,1` is three numbers.
 //! - Values are finite: division by zero, overflow and √ of a negative number are errors.
 //! - An angle is a number with an optional unit `deg`, `°` or `rad`, in any case, with or
 //!   without a space: `90deg`, `90 °`, `π/2`, `1.57 rad`. Without a unit a default applies.
-//! - A list is numbers separated by commas or, when there is no comma, by whitespace, in at
-//!   most one pair of `[ ]` or `( )`: `0 0 1`, `[0, 0, 1]`, `(1/√2, 0, 1/√2)`; a bracketed
-//!   list with commas may have a number before it and/or a divisor after it:
-//!   `(1, -1, 1)/√3`, `1/√3 (1, -1, 1)`, `2·(0.5, 0, 0)`.
-//! - A quaternion is `w + xi + yj + zk` (terms in any order, each at most once, missing ones
-//!   0; `i`, `-k`, `√2/2 k`, `√2/2k`, `(√2/2)i`, `0.5*j`, `k/2`), also in parentheses with a
-//!   number before and/or a divisor after (`(1 + i + j + k)/2`, `(√2/2)(1 + k)`), or
-//!   `(s, [x, y, z])` with `[ ]` or `( )` around the vector, or a list of 4 in a stated
-//!   [`ComponentOrder`].
+//! - A list is numbers separated by `;`, or commas, or, when there is neither, by
+//!   whitespace, in at most one pair of `[ ]` or `( )`: `0 0 1`, `[0, 0, 1]`,
+//!   `(1/√2, 0, 1/√2)`; a bracketed list with `;` or commas may have a number before it
+//!   and/or a divisor after it: `(1, -1, 1)/√3`, `1/√3 (1, -1, 1)`, `2·(0.5, 0, 0)`.
+//! - A quaternion text is a quaternion expression (above), or `(s, [x, y, z])` with `[ ]` or
+//!   `( )` around the vector, or a list of 4 in a stated [`ComponentOrder`]. Without i, j, k
+//!   numbers separated by spaces are a list (`1 0 0 0`) unless a word is an operator
+//!   (`√2 / 2`).
 //! - A matrix is rows separated by `;` or line breaks, or bracketed rows
 //!   (`[[1, 0, 0], [0, 1, 0], [0, 0, 1]]`, `[1 0 0] [0 1 0] [0 0 1]`), or all size² numbers
 //!   in one list; it is read row-major, as written.
@@ -54,8 +85,9 @@
 //!
 //! ## Layout
 //! This file holds the readers of each form; `span` (trimming, brackets, splitting),
-//! `errors`, `list`, `hamilton`, `expr` (the expression reader) and `decimal` (decimal → f64)
-//! the parts they share.
+//! `errors`, `list`, `expr` (the expression reader), `value` (its quaternion values and
+//! their arithmetic), `functions` (sin, cos, tan and the inverse ones) and `decimal`
+//! (decimal → f64) the parts they share.
 
 use crate::error::{Error, ErrorCode, Result};
 use glam::{DQuat, DVec3};
@@ -155,11 +187,12 @@ pub fn vector(text: &str) -> Result<DVec3> {
     Ok(DVec3::new(get(&v, 0), get(&v, 1), get(&v, 2)))
 }
 
-/// Reads a quaternion: `w + xi + yj + zk`, `(s, [x, y, z])`, or a list of four numbers in
-/// `list_order`.
+/// Reads a quaternion: an expression such as `w + xi + yj + zk` or `1 + 2(i + j)`,
+/// `(s, [x, y, z])`, or a list of four numbers in `list_order`.
 ///
 /// # Errors
-/// [`ErrorCode::Parse`] at the offending character, e.g. at a unit written twice (`i + i`).
+/// [`ErrorCode::Parse`] at the offending character, e.g. at the second factor of a product
+/// of quaternions (`(1 + i)(1 + j)`).
 pub fn quaternion(text: &str, list_order: ComponentOrder) -> Result<DQuat> {
     let v = read(text, Form::Quaternion(list_order))?;
     Ok(DQuat::from_xyzw(get(&v, 1), get(&v, 2), get(&v, 3), get(&v, 0)))
