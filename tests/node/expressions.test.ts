@@ -5,6 +5,7 @@
 // value. Runs: QUATLAB_EXPRESSION_RUNS (a few hundred by default; `npm run fuzz` runs more),
 // seeded by QUATLAB_FUZZ_SEED.
 import fc from 'fast-check';
+import { readFileSync } from 'node:fs';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { thrown } from './thrown.js';
 import { studentMessage } from '../../web/src/elements/shared/student-messages.js';
@@ -82,6 +83,21 @@ describe('factored forms', () => {
     expect(read('0,5; 0,5; 0,5; 0,5')).toEqual([0.5, 0.5, 0.5, 0.5]);
     expect(parseMatrix('0,5 0 0; 0 1 0; 0 0 1', 3)).toEqual([0.5, 0, 0, 0, 1, 0, 0, 0, 1]);
     expect(parseMatrix('1 0 0; 0 1 0; 0 0 1', 3)).toEqual([1, 0, 0, 0, 1, 0, 0, 0, 1]);
+  });
+});
+
+describe('the notation list on the exercises page', () => {
+  it('reads every example it gives, and refuses the ones it says are refused', () => {
+    const page = readFileSync(new URL('../../web/site/exercises.html', import.meta.url), 'utf8');
+    const section = /<section aria-labelledby="notation">([\s\S]*?)<\/section>/.exec(page)?.[1] ?? '';
+    const examples = [...section.matchAll(/<code>([^<]*)<\/code>/g)].map((m) => m[1]);
+    expect(examples.length, 'the section and its examples').toBeGreaterThan(20);
+    const refused = new Set(['cos π/4', '(1 + i)(1 + j)', 'i·j']);
+    const symbols = /^(°|deg|\+|−|;|\(s, \[x, y, z\]\))$/; // named, not examples of an answer
+    const readers = [parseNumber, parseQuaternion, parseVector, (t: string) => parseMatrix(t, 3)];
+    const reads = (text: string) => readers.some((r) => { try { r(text); return true; } catch { return false; } });
+    for (const text of examples.filter((t) => !symbols.test(t))) expect(reads(text), text).toBe(!refused.has(text));
+    for (const text of refused) expect(examples, text).toContain(text);
   });
 });
 
