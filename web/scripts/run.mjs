@@ -425,7 +425,8 @@ function bench(extra) {
 }
 
 /**
- * The API fuzz suite at length: 1,000,000 calls (QUATLAB_FUZZ_CALLS, QUATLAB_FUZZ_SEED to change).
+ * The API fuzz suite at length: 1,000,000 calls (QUATLAB_FUZZ_CALLS, QUATLAB_FUZZ_SEED to change),
+ * and the expression-tree property of the answer reader: 200,000 trees (QUATLAB_EXPRESSION_RUNS).
  * @param {string[]} extra arguments for vitest
  */
 function fuzz(extra) {
@@ -433,6 +434,9 @@ function fuzz(extra) {
   const calls = process.env.QUATLAB_FUZZ_CALLS ?? '1000000';
   step(`fuzz: ${calls} calls (tests/node/fuzz.test.ts)`);
   run(npmBin('vitest'), ['run', '--project', 'node', 'tests/node/fuzz.test.ts', ...extra], { env: { QUATLAB_FUZZ_CALLS: calls } });
+  const trees = process.env.QUATLAB_EXPRESSION_RUNS ?? '200000';
+  step(`fuzz: ${trees} expression trees (tests/node/expressions.test.ts)`);
+  run(npmBin('vitest'), ['run', '--project', 'node', 'tests/node/expressions.test.ts', ...extra], { env: { QUATLAB_EXPRESSION_RUNS: trees } });
 }
 
 // ---------------------------------------------------------------------------------------
