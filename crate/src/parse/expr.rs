@@ -196,7 +196,7 @@ impl<'a> Reader<'a> {
     /// real implicit product followed by non-real factors, which multiply the quotient
     /// (`1/2(1 + i)` and `√2/2k` are (1 + i)/2 and (√2/2)k).
     pub(super) fn product(&mut self) -> Value {
-        let mut v = self.signed(true).whole();
+        let mut v = self.signed(true, false);
         loop {
             if v.failed() {
                 return v;
@@ -205,44 +205,46 @@ impl<'a> Reader<'a> {
                 return v;
             };
             let operand = self.pos;
-            let r = self.signed(true);
-            v = if divide {
-                let quotient = self.div(op, operand, v, r.head);
-                match r.tail {
-                    Some((tail_at, tail)) => self.mul(op, tail_at, quotient, tail),
-                    None => quotient,
-                }
+            let r = self.signed(true, divide);
+            v = if divide { self.div(op, operand, v, r) } else { self.mul(op, operand, v, r) };
+            let before = self.pos;
+            self.skip_ws();
+            if divide && !v.failed() && (self.unit().is_some() || self.starts_factor()) {
+                // The factors with i, j or k that the divisor stopped before.
+                let at = self.pos;
+                let r = self.juxtaposition(true, false);
+                v = self.mul(at, at, v, r);
             } else {
-                self.mul(op, operand, v, r.whole())
-            };
+                self.pos = before;
+            }
         }
     }
 
-    /// signed := ("+" | "-")* juxtaposition; `functions`: as [`Reader::juxtaposition`].
+    /// signed := ("+" | "-")* juxtaposition; `functions`, `divisor`: as
+    /// [`Reader::juxtaposition`].
     #[inline(never)]
-    pub(super) fn signed(&mut self, functions: bool) -> Split {
+    pub(super) fn signed(&mut self, functions: bool, divisor: bool) -> Value {
         let mut negative = false;
         while let Some(c @ ('+' | '-' | '−')) = self.peek() {
             negative ^= c != '+';
             self.pos += 1;
             self.skip_ws();
         }
-        let mut v = self.juxtaposition(functions);
-        if negative {
-            v.head = v.head.neg();
-        }
-        v
+        let v = self.juxtaposition(functions, divisor);
+        if negative { v.neg() } else { v }
     }
 
     /// juxtaposition := primary factor*, where a factor is a primary that is not a number
     /// (`2π`, `2(1 + i)`, `sin(30°)(-i - k)`), except right after a parenthesis
     /// (`(i + j)2`); without `functions` (the argument of sin, cos, tan without parentheses)
-    /// no function nor i, j, k is a factor. Split at its first non-real factor.
-    pub(super) fn juxtaposition(&mut self, functions: bool) -> Split {
+    /// no function nor i, j, k is a factor. A `divisor` stops before its first factor with
+    /// i, j or k (a unit, or a parenthesis with one written in it).
+    #[inline(never)]
+    pub(super) fn juxtaposition(&mut self, functions: bool, divisor: bool) -> Value {
         let mut last_unit = self.unit().is_some();
-        let mut v = Split { head: self.primary(), tail: None };
+        let mut v = self.primary();
         loop {
-            if v.head.failed() || v.tail.is_some_and(|(_, t)| t.failed()) {
+            if v.failed() {
                 return v;
             }
             let before = self.pos;
@@ -252,7 +254,8 @@ impl<'a> Reader<'a> {
             }
             let unit = self.unit().is_some();
             let function = self.name_here().is_some_and(|k| k < SQRT);
-            if !(after_group || (functions && unit) || (self.starts_factor() && (functions || !function))) {
+            let quaternion = divisor && (unit || (self.units && self.peek() == Some('(') && matching(self.s, self.pos, self.end).is_some_and(|c| has_units(self.s, (self.pos, c)))));
+            if quaternion || !(after_group || (functions && unit) || (self.starts_factor() && (functions || !function))) {
                 self.pos = before;
                 return v;
             }
@@ -264,31 +267,38 @@ impl<'a> Reader<'a> {
             last_unit = unit;
             let at = self.pos;
             let r = self.primary();
-            match v.tail {
-                Some((tail_at, t)) => v.tail = Some((tail_at, self.mul(at, at, t, r))),
-                None if r.units && !v.head.units => v.tail = Some((at, r)),
-                None => v.head = self.mul(at, at, v.head, r),
-            }
+            v = self.mul(at, at, v, r);
         }
     }
 
     /// primary := decimal | π | pi | i | j | k | √ primary | sqrt "(" sum ")" | "(" sum ")"
     /// | function, with i, j, k only where a quaternion is read.
     pub(super) fn primary(&mut self) -> Value {
+        if self.peek() == Some('(') {
+            return self.group(false);
+        }
+        if let Some(u) = self.unit() {
+            self.pos += 1;
+            return Value::unit(u);
+        }
+        Value::real(self.real_primary())
+    }
+
+    /// The real primaries: all but a parenthesis and a unit (one f64 result: a smaller wasm).
+    fn real_primary(&mut self) -> f64 {
         let at = self.pos;
         let name = self.name_here();
         let root = match self.peek() {
-            Some('0'..='9' | '.') => return Value::real(self.decimal()),
+            Some('0'..='9' | '.') => return self.decimal(),
             Some('π') => {
                 self.pos += 1;
-                return Value::real(PI);
+                return PI;
             }
-            Some('(') => return self.group(false),
-            _ if name.is_some_and(|k| k < SQRT) => return Value::real(self.function(name.unwrap_or(SIN))),
+            _ if name.is_some_and(|k| k < SQRT) => return self.function(name.unwrap_or(SIN)),
             Some('√') => {
                 self.pos += 1;
                 if !self.nest(at) {
-                    return Value::real(f64::NAN);
+                    return f64::NAN;
                 }
                 self.skip_ws();
                 let operand = self.pos;
@@ -298,37 +308,32 @@ impl<'a> Reader<'a> {
             }
             _ if name == Some(SQRT + 1) => {
                 self.pos += 2;
-                return Value::real(PI);
+                return PI;
             }
             _ if name == Some(SQRT) => {
                 self.pos += 4;
                 self.skip_ws();
                 if self.peek() != Some('(') {
                     let e = self.fail("\"(\" after sqrt").because(Reason::NeedsParentheses);
-                    return Value::real(self.failed(e));
+                    return self.failed(e);
                 }
                 let open = self.pos;
                 let x = self.group(false);
                 self.real_only(open + 1, x)
             }
-            _ => match self.unit() {
-                Some(u) => {
-                    self.pos += 1;
-                    return Value::unit(u);
-                }
-                None => return Value::real(self.expect(if self.units { "a number or i, j, k" } else { "a number" })),
-            },
+            _ => return self.expect(if self.units { "a number or i, j, k" } else { "a number" }),
         };
         if root.is_nan() {
-            return Value::real(root);
+            return root;
         }
         if root < 0.0 {
-            return Value::real(self.failed(error_at(at, "the square root of a negative number", ": √ needs a number ≥ 0", Reason::NegativeRoot)));
+            return self.failed(error_at(at, "the square root of a negative number", ": √ needs a number ≥ 0", Reason::NegativeRoot));
         }
-        Value::real(root.sqrt())
+        root.sqrt()
     }
 
     /// "(" sum ")", or "(" sum [unit] ")" with `unit` (the argument of sin, cos, tan).
+    #[inline(never)]
     pub(super) fn group(&mut self, unit: bool) -> Value {
         let open = self.pos;
         self.pos += 1;
@@ -341,7 +346,8 @@ impl<'a> Reader<'a> {
             return v;
         }
         if unit && self.angle_unit() == Some(true) {
-            v = v.map(|x| x * PI / 180.0);
+            // Only a real argument is taken (real_only), so the real part is the angle.
+            v.q[0] = v.q[0] * PI / 180.0;
         }
         self.skip_ws();
         if self.peek() != Some(')') {

@@ -93,7 +93,7 @@ impl Reader<'_> {
         self.skip_ws();
         let parenthesized = self.peek() == Some('(');
         let argument = self.pos + usize::from(parenthesized);
-        let x = if parenthesized { self.group(!inverse) } else { self.signed(false).whole() };
+        let x = if parenthesized { self.group(!inverse) } else { self.signed(false, false) };
         let mut x = self.real_only(argument, x);
         if x.is_nan() {
             return x;

@@ -36,34 +36,18 @@ impl Value {
         self.q[0].is_nan()
     }
 
+    /// self · k (one function, not a closure per use: a smaller wasm).
     #[inline(never)]
-    pub(super) fn map(self, f: impl Fn(f64) -> f64) -> Value {
-        Value { q: self.q.map(f), units: self.units }
+    pub(super) fn scaled(self, k: f64) -> Value {
+        let mut v = self;
+        for c in &mut v.q {
+            *c *= k;
+        }
+        v
     }
 
     pub(super) fn neg(self) -> Value {
-        self.map(|c| -c)
-    }
-}
-
-/// A juxtaposition (an implicit product) split where its first non-real factor starts,
-/// when a real one comes first: `2(1 + i)` is 2 and (1 + i). A divisor so written divides
-/// by its real part only (`1/2(1 + i)` is (1 + i)/2: dividing by a quaternion is refused,
-/// so that is the one reading left).
-#[derive(Clone, Copy)]
-pub(super) struct Split {
-    pub(super) head: Value,
-    /// Where the non-real factors start, and their product.
-    pub(super) tail: Option<(usize, Value)>,
-}
-
-impl Split {
-    /// The whole product: the real head times the tail.
-    pub(super) fn whole(self) -> Value {
-        match self.tail {
-            Some((_, t)) if !self.head.failed() => t.map(|c| self.head.w() * c),
-            _ => self.head,
-        }
+        self.scaled(-1.0)
     }
 }
 
@@ -99,7 +83,7 @@ impl Reader<'_> {
             let why = ": a product of quaternions is not worked out here, multiply it out";
             return Value::real(self.failed(error_at(at, "a second factor with i, j or k", why, Reason::QuaternionProduct)));
         }
-        let v = if b.units { b.map(|c| a.w() * c) } else { a.map(|c| c * b.w()) };
+        let v = if b.units { b.scaled(a.w()) } else { a.scaled(b.w()) };
         self.finite(op, v)
     }
 
@@ -116,7 +100,10 @@ impl Reader<'_> {
         if d.w() == 0.0 {
             return Value::real(self.failed(error_at(at, "division by zero", ": the divisor is 0", Reason::DivisionByZero)));
         }
-        let v = a.map(|c| c / d.w());
+        let mut v = a;
+        for c in &mut v.q {
+            *c /= d.w();
+        }
         self.finite(op, v)
     }
 
