@@ -167,6 +167,19 @@ fn semicolons_separate_numbers_written_with_decimal_commas() {
     }
 }
 
+#[test]
+fn quaternion_expressions_nest_to_the_limit_and_no_further() {
+    let nested = |d: usize, inner: &str| format!("{}{inner}{}", "2(".repeat(d), ")".repeat(d));
+    let got = read(&nested(quatlab::parse::MAX_DEPTH, "i"));
+    assert_eq!(got, [0.0, 2f64.powi(64), 0.0, 0.0]);
+    let e = quaternion(&nested(quatlab::parse::MAX_DEPTH + 1, "i"), ComponentOrder::Wxyz).expect_err("too deep");
+    assert_eq!(e.reason(), Some(Reason::TooDeep), "{}", e.message());
+    for text in ["(".repeat(100_000), "2(".repeat(50_000) + "i", format!("{}i", "-".repeat(100_000)), "i".repeat(100_000)] {
+        let r = quaternion(&text, ComponentOrder::Wxyz);
+        assert!(r.is_ok() || r.is_err_and(|e| e.code == ErrorCode::Parse && e.reason().is_some()));
+    }
+}
+
 // ---------------------------------------------------------------------------------------
 // The property: random expression trees, printed as students write them, read back.
 
