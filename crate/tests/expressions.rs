@@ -66,6 +66,9 @@ fn factored_forms_read_to_their_true_values() {
         // Decimal commas where no comma separates numbers.
         ("0,5(i + j)", [0.0, 0.5, 0.5, 0.0]),
         ("(1 + i)/2,5", [0.4, 0.4, 0.0, 0.0]),
+        // Square brackets around the whole, as before.
+        ("[1 + i]", [1.0, 1.0, 0.0, 0.0]),
+        ("[0,5 + 0,5k]", [0.5, 0.0, 0.0, 0.5]),
     ] {
         let got = read(text);
         assert!(close(got, expected, 1e-15), "{text:?} read as {got:?}, not {expected:?}");

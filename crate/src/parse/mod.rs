@@ -281,6 +281,8 @@ fn read_quaternion(s: &[char], whole: Span, order: ComponentOrder) -> Result<[f6
     let inner = strip(s, whole)?;
     let parts = split(s, inner, Sep::Comma, true);
     let mut v = Vec::new();
+    // `[1 + i]`: square brackets around a whole expression, which has only parentheses.
+    let unbracketed = if s.get(whole.0) == Some(&'[') { inner } else { whole };
     // Decimal commas in an expression (`0,7071 - 0,7071j`): no list has i, j or k.
     let decimal = has_units(s, inner) && (inner.0..inner.1).all(|k| s.get(k) != Some(&',') || tight(s, k));
     if parts.len() > 1 {
@@ -292,14 +294,14 @@ fn read_quaternion(s: &[char], whole: Span, order: ComponentOrder) -> Result<[f6
             }
         }
         if decimal {
-            return quaternion_expression(s, whole, true);
+            return quaternion_expression(s, unbracketed, true);
         }
     } else if separated(s, inner).is_none() {
         // Without commas: numbers separated by spaces are a list, unless one has i, j, k
         // or a word is an operator (`0.5 + 0.5i`, `√2 / 2`).
         let words = words(s, inner, false);
         if words.len() < 2 || has_units(s, inner) || words.iter().any(|&w| looks_split(slice(s, w))) {
-            return quaternion_expression(s, whole, decimal);
+            return quaternion_expression(s, unbracketed, decimal);
         }
     }
     read_into(s, whole, Count::Exactly(4), "the quaternion", &mut v)?;
