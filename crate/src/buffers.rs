@@ -15,6 +15,8 @@ use crate::error::{Error, ErrorCode, Num, Result};
 pub const QUAT: usize = 4;
 /// Floats per element of a vector buffer (x, y, z).
 pub const VEC3: usize = 3;
+/// Floats per element of a matrix buffer (a column-major 4×4).
+pub const MAT4: usize = 16;
 
 const INDEX_BITS: u32 = 20;
 const INDEX_MASK: u32 = (1 << INDEX_BITS) - 1;
@@ -50,6 +52,8 @@ pub struct Place {
 fn kind(stride: usize) -> &'static str {
     if stride == QUAT {
         "a QuaternionBuffer"
+    } else if stride == MAT4 {
+        "a Matrix4Buffer"
     } else {
         "a Vector3Buffer"
     }
@@ -99,10 +103,10 @@ impl Buffers {
     /// allocation fails softly, it never aborts); [`ErrorCode::InvalidArgument`] for a
     /// stride other than 3 or 4.
     pub fn create(&mut self, count: usize, stride: usize) -> Result<u32> {
-        if stride != QUAT && stride != VEC3 {
+        if stride != QUAT && stride != VEC3 && stride != MAT4 {
             return Err(Error::new(
                 ErrorCode::InvalidArgument,
-                format!("a buffer holds 3 or 4 floats an element, not {}", Num(stride as f64)),
+                format!("a buffer holds 3, 4 or 16 floats an element, not {}", Num(stride as f64)),
             ));
         }
         let too_big = || {
@@ -222,8 +226,32 @@ impl Buffers {
         Ok(())
     }
 
-    fn places(&mut self, op: &str, args: [(&str, u32, usize); 3]) -> Result<[Place; 3]> {
-        let mut places = [Place { ptr: std::ptr::null_mut(), count: 0 }; 3];
+    /// out_i = T(p_i) R(q_i) S(s_i), column-major f32 matrices, for unit q_i.
+    ///
+    /// # Errors
+    /// As [`Buffers::multiply`].
+    pub fn compose(&mut self, p: u32, q: u32, s: u32, out: u32) -> Result<()> {
+        let op = "composeMatrixBuffer";
+        let [p, q, s, out] =
+            self.places(op, [("positions", p, VEC3), ("quaternions", q, QUAT), ("scales", s, VEC3), ("out", out, MAT4)])?;
+        // SAFETY: as in `multiply`; `out` holds matrices, so it is never an input buffer.
+        unsafe { bulk::compose_raw(p.ptr, q.ptr, s.ptr, out.ptr, q.count) };
+        Ok(())
+    }
+
+    /// out_i = q_i / ‖q_i‖ (a zero q_i becomes the identity); `out` may be `q`.
+    ///
+    /// # Errors
+    /// As [`Buffers::multiply`].
+    pub fn normalize(&mut self, q: u32, out: u32) -> Result<()> {
+        let [q, out] = self.places("normalizeBuffer", [("q", q, QUAT), ("out", out, QUAT)])?;
+        // SAFETY: as in `multiply`.
+        unsafe { bulk::normalize_raw(q.ptr, out.ptr, q.count) };
+        Ok(())
+    }
+
+    fn places<const N: usize>(&mut self, op: &str, args: [(&str, u32, usize); N]) -> Result<[Place; N]> {
+        let mut places = [Place { ptr: std::ptr::null_mut(), count: 0 }; N];
         for (place, (name, handle, stride)) in places.iter_mut().zip(args) {
             *place = self.place(op, name, handle, stride)?;
         }

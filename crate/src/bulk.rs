@@ -358,6 +358,112 @@ pub unsafe fn slerp_raw(a: *const f32, b: *const f32, u: f32, out: *mut f32, cou
     }
 }
 
+/// Floats per 4×4 matrix.
+pub const MAT4: usize = 16;
+
+/// Reads 4 consecutive 3-vectors as x, y, z lanes (one vector per lane).
+#[inline(always)]
+unsafe fn load_vec3x4(p: *const f32) -> [Vec4; 3] {
+    let v: [f32; 12] = ptr::read_unaligned(p.cast());
+    [
+        Vec4::new(v[0], v[3], v[6], v[9]),
+        Vec4::new(v[1], v[4], v[7], v[10]),
+        Vec4::new(v[2], v[5], v[8], v[11]),
+    ]
+}
+
+/// Column-major 4×4 matrices M_i = T(p_i) R(q_i) S(s_i) (three.js `Matrix4.compose`), f32,
+/// 16 floats each: what an `InstancedMesh.instanceMatrix` holds. The quaternions are assumed
+/// unit (as three.js assumes); 4 elements at a time, one per SIMD lane.
+///
+/// # Safety
+/// - `p` and `s` must be valid for reads of `count` vectors (`3 * count` f32), `q` of `count`
+///   quaternions (`4 * count` f32), and `out` valid for writes of `16 * count` f32.
+/// - `out` must not overlap any input (it holds another kind of element).
+pub unsafe fn compose_raw(p: *const f32, q: *const f32, s: *const f32, out: *mut f32, count: usize) {
+    let full = count / 4;
+    for g in 0..full {
+        let m = compose4(load_vec3x4(p.add(g * 12)), load_quat4(q.add(g * 16)), load_vec3x4(s.add(g * 12)));
+        ptr::write_unaligned(out.add(g * 4 * MAT4).cast::<[f32; 64]>(), m);
+    }
+    let rest = count % 4;
+    if rest > 0 {
+        // Zero-padded locals, as in rotate_raw: the same 4-lane code, only `rest` written.
+        let (mut tp, mut tq, mut ts) = ([0.0f32; 12], [0.0f32; 16], [0.0f32; 12]);
+        ptr::copy_nonoverlapping(p.add(full * 12), tp.as_mut_ptr(), rest * VEC3);
+        ptr::copy_nonoverlapping(q.add(full * 16), tq.as_mut_ptr(), rest * QUAT);
+        ptr::copy_nonoverlapping(s.add(full * 12), ts.as_mut_ptr(), rest * VEC3);
+        let m = compose4(load_vec3x4(tp.as_ptr()), load_quat4(tq.as_ptr()), load_vec3x4(ts.as_ptr()));
+        ptr::copy_nonoverlapping(m.as_ptr(), out.add(full * 4 * MAT4), rest * MAT4);
+    }
+}
+
+/// 4 TRS matrices at once (structure of arrays), written element after element.
+#[inline(always)]
+fn compose4(p: [Vec4; 3], q: [Vec4; 4], s: [Vec4; 3]) -> [f32; 64] {
+    let q = Mat4::from_cols(q[0], q[1], q[2], q[3]).transpose();
+    let (x, y, z, w) = (q.x_axis, q.y_axis, q.z_axis, q.w_axis);
+    let (x2, y2, z2) = (x + x, y + y, z + z);
+    let (xx, xy, xz) = (x * x2, x * y2, x * z2);
+    let (yy, yz, zz) = (y * y2, y * z2, z * z2);
+    let (wx, wy, wz) = (w * x2, w * y2, w * z2);
+    let one = Vec4::ONE;
+    let c0 = Mat4::from_cols((one - (yy + zz)) * s[0], (xy + wz) * s[0], (xz - wy) * s[0], Vec4::ZERO).transpose();
+    let c1 = Mat4::from_cols((xy - wz) * s[1], (one - (xx + zz)) * s[1], (yz + wx) * s[1], Vec4::ZERO).transpose();
+    let c2 = Mat4::from_cols((xz + wy) * s[2], (yz - wx) * s[2], (one - (xx + yy)) * s[2], Vec4::ZERO).transpose();
+    let c3 = Mat4::from_cols(p[0], p[1], p[2], one).transpose();
+    let mut out = [0.0f32; 64];
+    for j in 0..4 {
+        let o = &mut out[j * 16..j * 16 + 16];
+        o[0..4].copy_from_slice(&c0.col(j).to_array());
+        o[4..8].copy_from_slice(&c1.col(j).to_array());
+        o[8..12].copy_from_slice(&c2.col(j).to_array());
+        o[12..16].copy_from_slice(&c3.col(j).to_array());
+    }
+    out
+}
+
+/// out_i = q_i / ‖q_i‖; a zero quaternion becomes the identity (0, 0, 0, 1), as in three.js.
+/// 4 elements at a time.
+///
+/// # Safety
+/// `q` valid for reads and `out` for writes of `count` quaternions; `out` may be exactly `q`
+/// (in-place), not partially overlap it.
+pub unsafe fn normalize_raw(q: *const f32, out: *mut f32, count: usize) {
+    const QS: usize = 4 * QUAT;
+    let full = count / 4;
+    for g in 0..full {
+        let r = normalize4(load_quat4(q.add(g * QS)));
+        for (k, v) in r.iter().enumerate() {
+            store4(out.add(g * QS + k * QUAT), v.to_array());
+        }
+    }
+    for i in full * 4..count {
+        let o = i * QUAT;
+        let v = Vec4::from_array(load4(q.add(o)));
+        let n2 = v.dot(v);
+        store4(out.add(o), if n2 == 0.0 { [0.0, 0.0, 0.0, 1.0] } else { (v / n2.sqrt()).to_array() });
+    }
+}
+
+#[inline(always)]
+fn normalize4(q: [Vec4; 4]) -> [Vec4; 4] {
+    let t = Mat4::from_cols(q[0], q[1], q[2], q[3]).transpose();
+    let n2 = t.x_axis * t.x_axis + t.y_axis * t.y_axis + t.z_axis * t.z_axis + t.w_axis * t.w_axis;
+    let zero = n2.cmpeq(Vec4::ZERO);
+    let inv = Vec4::ONE / n2.sqrt();
+    let (x, y, z) = (t.x_axis * inv, t.y_axis * inv, t.z_axis * inv);
+    let w = t.w_axis * inv;
+    let r = Mat4::from_cols(
+        Vec4::select(zero, Vec4::ZERO, x),
+        Vec4::select(zero, Vec4::ZERO, y),
+        Vec4::select(zero, Vec4::ZERO, z),
+        Vec4::select(zero, Vec4::ONE, w),
+    )
+    .transpose();
+    [r.x_axis, r.y_axis, r.z_axis, r.w_axis]
+}
+
 /// Checks that `len` is a whole number of `stride`-float elements; returns the count.
 fn elements(op: &str, name: &str, len: usize, stride: usize, what: &str) -> Result<usize> {
     if len.is_multiple_of(stride) {

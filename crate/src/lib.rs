@@ -20,10 +20,13 @@ pub mod bulk;
 pub mod error;
 pub mod euler;
 pub mod exercise;
+pub mod interp;
+pub mod ops;
 pub mod parse;
 pub mod quat;
 pub mod slerp;
 pub mod stereo;
 pub mod trace;
+pub mod trs;
 
 pub use error::{Error, ErrorCode, Result};

@@ -193,7 +193,17 @@ pub fn trace_slerp(from: DQuat, to: DQuat, u: f64, shortest: bool) -> Result<Sle
 /// As [`trace_slerp`].
 pub fn slerp(from: DQuat, to: DQuat, u: f64, shortest: bool) -> Result<DQuat> {
     let u = check_u(u)?;
-    Ok(arc(normalize(from)?, normalize(to)?, u, shortest)?.result)
+    let (a, b) = (normalize(from)?, normalize(to)?);
+    // Exact ends: an input that is already unit comes back as given, component for
+    // component (normalizing it again may move it by an ulp), as in three.js and gl-matrix.
+    if u == 0.0 {
+        return Ok(if is_unit(from, UNIT_TOLERANCE) { from } else { a });
+    }
+    if u == 1.0 {
+        let end = if is_unit(to, UNIT_TOLERANCE) { to } else { b };
+        return Ok(if shortest && a.dot(b) < 0.0 { -end } else { end });
+    }
+    Ok(arc(a, b, u, shortest)?.result)
 }
 
 /// Normalized linear interpolation: normalize((1−u) q₁ + u q₂), u ∈ [0, 1] (closed interval).

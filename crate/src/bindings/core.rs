@@ -3,7 +3,7 @@
 use super::{fail, traced, write, SCRATCH};
 use crate::buffers::Buffers;
 use crate::error::Result;
-use crate::{euler, quat, slerp, stereo, trace};
+use crate::{euler, interp, ops, quat, slerp, stereo, trace, trs};
 use glam::{DQuat, DVec3};
 use wasm_bindgen::prelude::*;
 
@@ -307,4 +307,147 @@ pub fn rotate_buffer(q: u32, v: u32, out: u32) -> u32 {
 #[wasm_bindgen]
 pub fn slerp_buffers(a: u32, b: u32, u: f64, out: u32) -> u32 {
     done(buffers(|bs| bs.slerp(a, b, u, out)))
+}
+
+/// out_i = T(p_i) R(q_i) S(s_i) into a matrix buffer (handles); returns a status.
+#[wasm_bindgen]
+pub fn compose_matrix_buffer(p: u32, q: u32, s: u32, out: u32) -> u32 {
+    done(buffers(|bs| bs.compose(p, q, s, out)))
+}
+
+/// out_i = q_i / ‖q_i‖ (handles; a zero q_i becomes the identity); returns a status.
+#[wasm_bindgen]
+pub fn normalize_buffer(q: u32, out: u32) -> u32 {
+    done(buffers(|bs| bs.normalize(q, out)))
+}
+
+// ---- the operations of crate::ops, crate::interp and crate::trs (scalars in, scratch out) ----
+
+fn vec_status(r: Result<DVec3>) -> u32 {
+    match r {
+        Ok(v) => {
+            write4([v.x, v.y, v.z, 0.0]);
+            0
+        }
+        Err(e) => fail(e),
+    }
+}
+
+#[wasm_bindgen]
+pub fn q_from_unit_vectors(ax: f64, ay: f64, az: f64, bx: f64, by: f64, bz: f64) -> u32 {
+    quat_status(ops::from_unit_vectors(DVec3::new(ax, ay, az), DVec3::new(bx, by, bz)))
+}
+
+#[wasm_bindgen]
+#[allow(clippy::too_many_arguments)]
+pub fn q_rotate_towards(aw: f64, ax: f64, ay: f64, az: f64, bw: f64, bx: f64, by: f64, bz: f64, max_angle: f64) -> u32 {
+    quat_status(ops::rotate_towards(q(aw, ax, ay, az), q(bw, bx, by, bz), max_angle))
+}
+
+/// Reads the axes x, y, z (9 values) from the scratch area; writes the quaternion.
+#[wasm_bindgen]
+pub fn q_from_basis() -> u32 {
+    let m = read::<9>();
+    let v = |i: usize| DVec3::new(m[i], m[i + 1], m[i + 2]);
+    quat_status(ops::from_basis(v(0), v(3), v(6)))
+}
+
+#[wasm_bindgen]
+pub fn q_look_rotation(fx: f64, fy: f64, fz: f64, ux: f64, uy: f64, uz: f64) -> u32 {
+    quat_status(ops::look_rotation(DVec3::new(fx, fy, fz), DVec3::new(ux, uy, uz)))
+}
+
+/// A uniform random rotation from a seed (a whole number 0 – 2³² − 1, checked by the caller).
+#[wasm_bindgen]
+pub fn q_random(seed: u32) -> u32 {
+    quat_status(Ok(ops::random(u64::from(seed))))
+}
+
+#[wasm_bindgen]
+pub fn q_exp(w: f64, x: f64, y: f64, z: f64) -> u32 {
+    quat_status(ops::exp(q(w, x, y, z)))
+}
+
+#[wasm_bindgen]
+pub fn q_log(w: f64, x: f64, y: f64, z: f64) -> u32 {
+    quat_status(ops::log(q(w, x, y, z)))
+}
+
+#[wasm_bindgen]
+pub fn q_pow(w: f64, x: f64, y: f64, z: f64, t: f64) -> u32 {
+    quat_status(ops::pow(q(w, x, y, z), t))
+}
+
+#[wasm_bindgen]
+pub fn q_from_rotation_vector(x: f64, y: f64, z: f64) -> u32 {
+    quat_status(ops::from_rotation_vector(DVec3::new(x, y, z)))
+}
+
+/// Writes the rotation vector (x, y, z).
+#[wasm_bindgen]
+pub fn q_to_rotation_vector(w: f64, x: f64, y: f64, z: f64) -> u32 {
+    vec_status(ops::to_rotation_vector(q(w, x, y, z)))
+}
+
+/// Writes ω (x, y, z).
+#[wasm_bindgen]
+#[allow(clippy::too_many_arguments)]
+pub fn q_angular_velocity(aw: f64, ax: f64, ay: f64, az: f64, bw: f64, bx: f64, by: f64, bz: f64, dt: f64) -> u32 {
+    vec_status(ops::angular_velocity(q(aw, ax, ay, az), q(bw, bx, by, bz), dt))
+}
+
+/// Writes swing (w, x, y, z) then twist (w, x, y, z).
+#[wasm_bindgen]
+pub fn q_swing_twist(w: f64, x: f64, y: f64, z: f64, ax: f64, ay: f64, az: f64) -> u32 {
+    status(ops::swing_twist(q(w, x, y, z), DVec3::new(ax, ay, az)), |(s, t)| vec![s.w, s.x, s.y, s.z, t.w, t.x, t.y, t.z])
+}
+
+/// Writes 16 values, column-major.
+#[wasm_bindgen]
+#[allow(clippy::too_many_arguments)]
+pub fn q_compose_matrix4(tx: f64, ty: f64, tz: f64, w: f64, x: f64, y: f64, z: f64, sx: f64, sy: f64, sz: f64) -> u32 {
+    status(trs::compose(DVec3::new(tx, ty, tz), q(w, x, y, z), DVec3::new(sx, sy, sz)), |m| m.to_vec())
+}
+
+/// Reads 16 values (column-major); writes translation (3), rotation (w, x, y, z), scale (3).
+#[wasm_bindgen]
+pub fn q_decompose_matrix4() -> u32 {
+    status(trs::decompose(&read::<16>()), |(t, r, s)| vec![t.x, t.y, t.z, r.w, r.x, r.y, r.z, s.x, s.y, s.z])
+}
+
+thread_local! {
+    /// The keys of [`q_squad`], w, x, y, z each, written by JavaScript at [`squad_keys`].
+    static KEYS: std::cell::RefCell<Vec<f64>> = const { std::cell::RefCell::new(Vec::new()) };
+}
+
+/// Room for `count` keys (4 f64 each) of [`q_squad`]: their address, or 0 after recording the
+/// error (too many, or no memory). Write the keys there at once (growth detaches views).
+#[wasm_bindgen]
+pub fn squad_keys(count: u32) -> usize {
+    let count = count as usize;
+    if count > interp::MAX_KEYS {
+        return fail_zero(crate::Error::new(
+            crate::ErrorCode::InvalidArgument,
+            format!("squad takes at most {} keys", crate::error::Num(interp::MAX_KEYS as f64)),
+        )) as usize;
+    }
+    KEYS.with(|k| {
+        let mut keys = k.borrow_mut();
+        keys.clear();
+        if keys.try_reserve(count * 4).is_err() {
+            return fail_zero(crate::Error::new(crate::ErrorCode::OutOfRange, "no memory for the squad keys")) as usize;
+        }
+        keys.resize(count * 4, 0.0);
+        keys.as_ptr() as usize
+    })
+}
+
+/// squad through the `count` keys written at [`squad_keys`], at t.
+#[wasm_bindgen]
+pub fn q_squad(count: u32, t: f64) -> u32 {
+    let keys = KEYS.with(|k| {
+        let keys = k.borrow();
+        keys.chunks_exact(4).take(count as usize).map(|c| q(c[0], c[1], c[2], c[3])).collect::<Vec<_>>()
+    });
+    quat_status(interp::squad(&keys, t))
 }
