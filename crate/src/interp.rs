@@ -2,12 +2,19 @@
 
 use crate::error::{Error, ErrorCode, Num, Result};
 use crate::ops::{exp, log};
-use crate::quat::{finite_scalar, mul, normalize};
+use crate::quat::{finite_scalar, is_unit, mul, normalize as normalized, UNIT_TOLERANCE};
 use crate::slerp::slerp;
 use glam::DQuat;
 
 /// The most keys [`squad`] takes at once (what the wasm binding's key area holds).
 pub const MAX_KEYS: usize = 1 << 20;
+
+/// q / ‖q‖, or q itself when it is unit already (normalizing it again may move it by an ulp:
+/// squad returns the keys exactly at t = i).
+fn normalize(q: DQuat) -> Result<DQuat> {
+    let n = normalized(q)?;
+    Ok(if is_unit(q, UNIT_TOLERANCE) { q } else { n })
+}
 
 /// Key `i` of `keys`, normalized and sign-aligned with every key before it (each key is
 /// negated where its dot product with the previous aligned key is < 0: the same rotations,

@@ -148,12 +148,17 @@ const method = ([name, params]: [string, Kind[]]): Target => [
 const statics: [string, Kind[]][] = [
   ['fromWXYZ', ['num', 'num', 'num', 'num']], ['fromXYZW', ['num', 'num', 'num', 'num']], ['fromScalarVector', ['num', 'vec']],
   ['fromAxisAngle', ['vec', 'num', 'unit']], ['fromMatrix4', ['matrix']], ['fromEuler', ['vec', 'order', 'frame']], ['identity', []],
+  // issue 22: the app developers' operations and conveniences
+  ['fromArray', ['matrix', 'text']], ['fromUnitVectors', ['vec', 'vec']], ['fromBasis', ['vec', 'vec', 'vec']], ['lookRotation', ['vec', 'vec']],
+  ['random', ['options']], ['fromRotationVector', ['vec']], ['angularVelocity', ['quat', 'quat', 'num']],
 ];
 const methods: [string, Kind[]][] = [
   ['add', ['quat']], ['sub', ['quat']], ['mul', ['quat']], ['scale', ['num']], ['conjugate', []], ['normSquared', []], ['norm', []],
   ['normalize', []], ['inverse', []], ['dot', ['quat']], ['isUnit', ['num']], ['rotate', ['vec']], ['toAxisAngle', []],
   ['toMatrix4', []], ['toEuler', ['order', 'frame']], ['equals', ['quat', 'num']], ['sameRotation', ['quat', 'num']], ['angleTo', ['quat']],
   ['toArray', ['text']], ['toString', ['num']],
+  ['rotateTowards', ['quat', 'num']], ['exp', []], ['log', []], ['pow', ['num']], ['toRotationVector', []], ['swingTwist', ['vec']],
+  ['toMatrix3', []], ['toMatrix3ColumnMajor', []],
 ];
 
 const targets: Target[] = [
@@ -185,6 +190,23 @@ const targets: Target[] = [
   fn('previewAnswer', ['exercise', 'text', 'count']),
   fn('explain', ['code', 'exercise']),
   fn('randomSeed', []),
+  ['squad', ['quat', 'quat', 'num'], (a) => quatlab.squad([a[0], a[1], a[0]] as Quaternion[], a[2] as number)],
+  ['squad (any keys)', ['text', 'num'], (a) => quatlab.squad(a[0] as Quaternion[], a[1] as number)],
+  fn('composeMatrix4', ['vec', 'quat', 'vec']),
+  fn('decomposeMatrix4', ['matrix']),
+  ['composeMatrixBuffer', ['vbuffer', 'qbuffer', 'vbuffer', 'count'], (a) => {
+    const n = a[3];
+    const out = new quatlab.Matrix4Buffer(Number.isInteger(n) && (n as number) >= 0 && (n as number) < 64 ? (n as number) : 1);
+    try {
+      return quatlab.composeMatrixBuffer(a[0] as Vector3Buffer, a[1] as QuaternionBuffer, a[2] as Vector3Buffer, out);
+    } finally {
+      out.free();
+    }
+  }],
+  fn('normalizeBuffer', ['qbuffer', 'qbuffer']),
+  ['new Matrix4Buffer', ['count'], (a) => new quatlab.Matrix4Buffer(a[0] as number).free()],
+  ['QuaternionBuffer.from', ['matrix'], (a) => QuaternionBuffer.from(a[0] as number[]).free()],
+  ['Vector3Buffer.from', ['vec'], (a) => Vector3Buffer.from(a[0] as number[]).free()],
   fn('buildInfo', []),
   fn('simdSupported', []),
 ];

@@ -24,8 +24,11 @@ export {
   type EulerOrder,
   type EulerFrame,
   type ComponentOrder,
+  type EulerOptions,
   toDegrees,
 } from './core/quaternion.js';
+export { type Vector3Like } from './core/args.js';
+export { squad, composeMatrix4, decomposeMatrix4, MAX_SQUAD_KEYS } from './core/ops.js';
 export { slerp, nlerp, interpolateInto, traceSlerp, type SlerpTrace, type InterpolationOptions, type Wxyz } from './core/interpolate.js';
 export {
   deriveRotation,
@@ -39,7 +42,16 @@ export {
   type AxisAngleInput,
 } from './core/derivation.js';
 export { stereographic, inverseStereographic } from './core/stereographic.js';
-export { QuaternionBuffer, Vector3Buffer, multiplyBuffers, rotateBuffer, slerpBuffers } from './core/buffers.js';
+export {
+  QuaternionBuffer,
+  Vector3Buffer,
+  Matrix4Buffer,
+  multiplyBuffers,
+  rotateBuffer,
+  slerpBuffers,
+  composeMatrixBuffer,
+  normalizeBuffer,
+} from './core/buffers.js';
 export { parseNumber, parseAngle, parseNumbers, parseVector, parseQuaternion, parseMatrix, type ParsedAngle } from './core/parse.js';
 export {
   generateExercise,

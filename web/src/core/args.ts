@@ -109,3 +109,33 @@ function nonFinite(value: unknown, path: string): string | undefined {
   }
   return undefined;
 }
+
+/** A 3D vector as the API takes it: any `ArrayLike` of 3 numbers (an array, a `Float32Array`) or any `{ x, y, z }` (a `THREE.Vector3`). */
+export type Vector3Like = ArrayLike<number> | { readonly x: number; readonly y: number; readonly z: number };
+
+/**
+ * The three numbers of a {@link Vector3Like} argument (an array of 3 numbers is returned as
+ * it is: no copy on the hot path); else INVALID_ARGUMENT naming the argument.
+ */
+export function vector3(name: string, v: unknown): readonly [number, number, number] {
+  if (Array.isArray(v) && v.length === 3 && typeof v[0] === 'number' && typeof v[1] === 'number' && typeof v[2] === 'number') {
+    return v as unknown as readonly [number, number, number];
+  }
+  let xyz: [unknown, unknown, unknown] | undefined;
+  try {
+    // Getters may throw, and a Proxy may lie: read each value once.
+    if (typeof v === 'object' && v !== null) {
+      const o = v as { length?: unknown; x?: unknown; y?: unknown; z?: unknown } & Record<number, unknown>;
+      // A THREE.Vector3 has a length() method: only a numeric length makes an ArrayLike.
+      const length = o.length;
+      if (length === 3) xyz = [o[0], o[1], o[2]];
+      else if (typeof length !== 'number') xyz = [o.x, o.y, o.z];
+    }
+  } catch {
+    xyz = undefined;
+  }
+  if (xyz === undefined || typeof xyz[0] !== 'number' || typeof xyz[1] !== 'number' || typeof xyz[2] !== 'number') {
+    throw new QuatError('INVALID_ARGUMENT', `${name} must be three numbers: [x, y, z], a Float32Array of 3, or { x, y, z }; got ${describe(v)}`);
+  }
+  return xyz as [number, number, number];
+}

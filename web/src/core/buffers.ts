@@ -7,7 +7,7 @@
 // no `Float32Array` from `array()` is reachable any more. A view kept by mistake after
 // `free()` (or after the buffer was collected) therefore still shows the old, now unused,
 // data, never another buffer's. Buffers never viewed are returned at `free()` at once.
-import { describe } from './args.js';
+import { describe, num, quat, type Vector3Like, vector3 } from './args.js';
 import { QuatError } from './errors.js';
 import { check, core, coreGeneration } from './wasm.js';
 
@@ -36,7 +36,7 @@ abstract class WasmBuffer {
   #viewed = false;
   #view = new Float32Array(0);
 
-  protected constructor(count: unknown, stride: 3 | 4) {
+  protected constructor(count: unknown, stride: 3 | 4 | 16) {
     const what = new.target.name;
     if (typeof count !== 'number' || !Number.isSafeInteger(count) || count < 0) {
       throw new QuatError('INVALID_ARGUMENT', `${what} count must be a non-negative integer, got ${describe(count)}`);
@@ -122,6 +122,20 @@ export class QuaternionBuffer extends WasmBuffer {
   constructor(count: number) {
     super(count, 4);
   }
+
+  /**
+   * A buffer holding a copy of `source`: flat numbers x, y, z, w per quaternion (a
+   * `Float32Array`, three.js arrays), or an array of Quaternions or `{ x, y, z, w }` objects
+   * (`THREE.Quaternion`s).
+   * @throws QuatError `INVALID_ARGUMENT` for a length that is not a multiple of 4 or an element
+   *   that is no number / quaternion; `OUT_OF_RANGE` if it does not fit in wasm memory.
+   */
+  static from(source: ArrayLike<number> | readonly { x: number; y: number; z: number; w: number }[]): QuaternionBuffer {
+    return filled(source, 4, (n) => new QuaternionBuffer(n), (item, i) => {
+      const q = quat(`source[${i}]`, item);
+      return [q.x, q.y, q.z, q.w];
+    });
+  }
 }
 
 /** `count` 3D vectors in wasm memory, f32, stored x, y, z. */
@@ -133,10 +147,95 @@ export class Vector3Buffer extends WasmBuffer {
   constructor(count: number) {
     super(count, 3);
   }
+
+  /**
+   * A buffer holding a copy of `source`: flat numbers x, y, z per vector, or an array of
+   * `[x, y, z]`, `{ x, y, z }` (`THREE.Vector3`s) or other {@link Vector3Like}s.
+   * @throws QuatError `INVALID_ARGUMENT` for a length that is not a multiple of 3 or an element
+   *   that is no number / vector; `OUT_OF_RANGE` if it does not fit in wasm memory.
+   */
+  static from(source: ArrayLike<number> | readonly Vector3Like[]): Vector3Buffer {
+    return filled(source, 3, (n) => new Vector3Buffer(n), (item, i) => vector3(`source[${i}]`, item));
+  }
+}
+
+/**
+ * `count` 4×4 matrices in wasm memory, f32, 16 floats each, column-major: the layout of a
+ * three.js `InstancedMesh.instanceMatrix` (see {@link composeMatrixBuffer}).
+ */
+export class Matrix4Buffer extends WasmBuffer {
+  /**
+   * @throws QuatError `INVALID_ARGUMENT` if count is not a non-negative integer;
+   *   `OUT_OF_RANGE` if it does not fit in wasm memory.
+   */
+  constructor(count: number) {
+    super(count, 16);
+  }
+}
+
+/** A new buffer of `source`: flat numbers (stride per element) or an array of elements. */
+function filled<B extends WasmBuffer>(source: unknown, stride: number, make: (count: number) => B, element: (item: unknown, i: number) => ArrayLike<number>): B {
+  let length: unknown;
+  try {
+    length = typeof source === 'object' && source !== null ? (source as ArrayLike<unknown>).length : undefined;
+  } catch {
+    length = undefined;
+  }
+  if (typeof length !== 'number' || !Number.isSafeInteger(length) || length < 0) {
+    throw new QuatError('INVALID_ARGUMENT', `source must be an array or typed array, got ${describe(source)}`);
+  }
+  const items = source as ArrayLike<unknown>;
+  const flat = ArrayBuffer.isView(source) || length === 0 || typeof items[0] === 'number';
+  let values: ArrayLike<number>;
+  if (flat) {
+    if (length % stride !== 0) throw new QuatError('INVALID_ARGUMENT', `source holds ${length} numbers, not a multiple of ${stride}`);
+    if (!ArrayBuffer.isView(source)) {
+      for (let i = 0; i < length; i++) num(`source[${i}]`, items[i]);
+    }
+    values = items as ArrayLike<number>;
+  } else {
+    const out = new Float64Array(length * stride);
+    for (let i = 0; i < length; i++) out.set(element(items[i], i), i * stride);
+    values = out;
+  }
+  const buffer = make(flat ? length / stride : length);
+  buffer.array().set(values);
+  return buffer;
+}
+
+/**
+ * out_i = T(p_i) R(q_i) S(s_i): a column-major 4×4 f32 matrix per element, as three.js
+ * `Matrix4.compose` writes, for unit q_i (normalize them first with {@link normalizeBuffer}
+ * if in doubt). The matrices can back an `InstancedMesh` without a copy:
+ * `mesh.instanceMatrix = new THREE.InstancedBufferAttribute(out.array(), 16)`, then after each
+ * call `mesh.instanceMatrix.needsUpdate = true`. Growth of wasm memory (making another buffer)
+ * detaches every view: then set `mesh.instanceMatrix.array = out.array()` again.
+ * @throws QuatError `INVALID_ARGUMENT` for buffers of other kinds or counts, or freed;
+ *   `CORE_RESET` for buffers lost in a restart of the core.
+ */
+export function composeMatrixBuffer(positions: Vector3Buffer, quaternions: QuaternionBuffer, scales: Vector3Buffer, out: Matrix4Buffer): void {
+  const handles = [
+    handleOf('positions', positions, Vector3Buffer),
+    handleOf('quaternions', quaternions, QuaternionBuffer),
+    handleOf('scales', scales, Vector3Buffer),
+    handleOf('out', out, Matrix4Buffer),
+  ];
+  check(core().compose_matrix_buffer(handles[0], handles[1], handles[2], handles[3]));
+}
+
+/**
+ * out_i = q_i / ‖q_i‖ for every i (in place by default); a zero quaternion becomes the
+ * identity (0, 0, 0, 1), as three.js `normalize` makes it.
+ * @throws QuatError `INVALID_ARGUMENT` for buffers of other kinds or counts, or freed;
+ *   `CORE_RESET` for buffers lost in a restart of the core.
+ */
+export function normalizeBuffer(q: QuaternionBuffer, out: QuaternionBuffer = q): void {
+  const handles = [handleOf('q', q, QuaternionBuffer), handleOf('out', out, QuaternionBuffer)];
+  check(core().normalize_buffer(handles[0], handles[1]));
 }
 
 /** The handle of argument `name`, which must be a live buffer of class `kind`. */
-function handleOf(name: string, buffer: unknown, kind: typeof QuaternionBuffer | typeof Vector3Buffer): number {
+function handleOf(name: string, buffer: unknown, kind: typeof QuaternionBuffer | typeof Vector3Buffer | typeof Matrix4Buffer): number {
   if (!(buffer instanceof kind) || !WasmBuffer.made(buffer)) {
     const got = buffer instanceof WasmBuffer ? `a ${buffer.constructor.name}${WasmBuffer.made(buffer) ? '' : ' not made by its constructor'}` : describe(buffer);
     throw new QuatError('INVALID_ARGUMENT', `${name} must be a ${kind.name}, got ${got}`);

@@ -1,5 +1,5 @@
 import { q_from_euler as rawFromEuler, q_to_euler as rawToEuler } from '../generated/quatlab.js';
-import { describe, num, quat, tolerance as checkTolerance } from './args.js';
+import { describe, num, quat, tolerance as checkTolerance, type Vector3Like, vector3 } from './args.js';
 import { QuatError } from './errors.js';
 import { check, core, coreCall, results } from './wasm.js';
 
@@ -167,10 +167,10 @@ export class Quaternion {
    * (s, v): the scalar part s and the vector part v = [x, y, z].
    * @throws QuatError `NOT_FINITE`, or `INVALID_ARGUMENT` if v is not `[x, y, z]`.
    */
-  static fromScalarVector(s: number, v: Vec3): Quaternion {
+  static fromScalarVector(s: number, v: Vector3Like): Quaternion {
     num('scalar part', s);
-    vec3('vector part', v);
-    return resultQuaternion(core().q_new(s, v[0], v[1], v[2]));
+    const u = vector3('vector part', v);
+    return resultQuaternion(core().q_new(s, u[0], u[1], u[2]));
   }
 
   /** The identity rotation 1 = (1, 0). */
@@ -185,10 +185,10 @@ export class Quaternion {
    *   counter-clockwise looking down the axis (right-hand rule).
    * @throws QuatError `ZERO_AXIS` for a zero axis, `NOT_FINITE` for NaN or ±∞.
    */
-  static fromAxisAngle(axis: Vec3, angle: number, unit: AngleUnit = 'rad'): Quaternion {
-    vec3('axis', axis);
+  static fromAxisAngle(axis: Vector3Like, angle: number, unit: AngleUnit = 'rad'): Quaternion {
+    const n = vector3('axis', axis);
     num('angle', angle);
-    return resultQuaternion(core().q_from_axis_angle(axis[0], axis[1], axis[2], toRadians(angle, unit)));
+    return resultQuaternion(core().q_from_axis_angle(n[0], n[1], n[2], toRadians(angle, unit)));
   }
 
   /**
@@ -213,14 +213,18 @@ export class Quaternion {
    *   (three.js `Euler(x, y, z, order)` takes x, y, z whatever the order: for its 'ZYX',
    *   pass `[z, y, x]`).
    * @param order - one of the 12 axis sequences; default 'XYZ'.
-   * @param frame - 'intrinsic' (default; the rotation three.js `Euler` means) or 'extrinsic'.
+   * @param options - {@link EulerOptions} by name: `{ frame, unit }`, e.g.
+   *   `fromEuler([90, 0, 0], 'XYZ', { unit: 'deg' })`. The frame alone may still be given as a
+   *   string: 'intrinsic' (default; the rotation three.js `Euler` means) or 'extrinsic'.
    *   Intrinsic 'XYZ' is q = qx(a) qy(b) qz(c); extrinsic 'XYZ' is qz(c) qy(b) qx(a).
-   * @throws QuatError `NOT_FINITE`; `INVALID_ARGUMENT` for an unknown order or frame.
+   * @throws QuatError `NOT_FINITE`; `INVALID_ARGUMENT` for an unknown order, frame or unit.
    */
-  static fromEuler(angles: Vec3, order: EulerOrder = 'XYZ', frame: EulerFrame = 'intrinsic'): Quaternion {
-    vec3('Euler angles', angles);
+  static fromEuler(angles: Vector3Like, order: EulerOrder = 'XYZ', options: EulerFrame | EulerOptions = 'intrinsic'): Quaternion {
+    const a = vector3('Euler angles', angles);
+    const { frame, unit } = eulerOptions(options);
     names(order, frame);
-    return resultQuaternion(q_from_euler(angles[0], angles[1], angles[2], order, frame));
+    const k = unit === 'deg' ? Math.PI / 180 : 1;
+    return resultQuaternion(q_from_euler(a[0] * k, a[1] * k, a[2] * k, order, frame as string));
   }
 
   /**
@@ -324,9 +328,9 @@ export class Quaternion {
    * @throws QuatError `ZERO_QUATERNION` for q = 0; `NOT_FINITE`; `INVALID_ARGUMENT` if v is
    *   not `[x, y, z]`.
    */
-  rotate(v: Vec3): [number, number, number] {
-    vec3('vector', v);
-    check(core().q_rotate(this.#w, this.#x, this.#y, this.#z, v[0], v[1], v[2]));
+  rotate(v: Vector3Like): [number, number, number] {
+    const u = vector3('vector', v);
+    check(core().q_rotate(this.#w, this.#x, this.#y, this.#z, u[0], u[1], u[2]));
     const r = results();
     return [r[0], r[1], r[2]];
   }
@@ -357,13 +361,17 @@ export class Quaternion {
    * The Euler angles `[a, b, c]` (radians) of this rotation, inverse of
    * {@link Quaternion.fromEuler}. Tait–Bryan orders give b in [−π/2, π/2], proper Euler
    * orders b in [0, π]; a and c in (−π, π]. At gimbal lock the third angle is 0.
-   * @throws QuatError `ZERO_QUATERNION`; `INVALID_ARGUMENT` for an unknown order or frame.
+   * @param options - {@link EulerOptions} by name (`{ frame, unit }`: `{ unit: 'deg' }` gives
+   *   degrees), or the frame alone as a string, as {@link Quaternion.fromEuler}.
+   * @throws QuatError `ZERO_QUATERNION`; `INVALID_ARGUMENT` for an unknown order, frame or unit.
    */
-  toEuler(order: EulerOrder = 'XYZ', frame: EulerFrame = 'intrinsic'): [number, number, number] {
+  toEuler(order: EulerOrder = 'XYZ', options: EulerFrame | EulerOptions = 'intrinsic'): [number, number, number] {
+    const { frame, unit } = eulerOptions(options);
     names(order, frame);
-    check(q_to_euler(this.#w, this.#x, this.#y, this.#z, order, frame));
+    check(q_to_euler(this.#w, this.#x, this.#y, this.#z, order, frame as string));
     const r = results();
-    return [r[0], r[1], r[2]];
+    const k = unit === 'deg' ? 180 / Math.PI : 1;
+    return [r[0] * k, r[1] * k, r[2] * k];
   }
 
   /** Whether every component differs from `other`'s by at most `tolerance` (default 0). */
@@ -402,8 +410,13 @@ export class Quaternion {
     return results()[0];
   }
 
-  /** The four components in the given order: 'wxyz' (display) or 'xyzw' (storage). */
-  toArray(order: ComponentOrder): [number, number, number, number] {
+  /**
+   * The four components in the given order: 'xyzw' (storage order: the default, as three.js
+   * `toArray`, gl-matrix and GPU buffers, so that `new THREE.Quaternion().fromArray(q.toArray())`
+   * and {@link Quaternion.fromArray} round-trip) or 'wxyz' (display order).
+   * @throws QuatError `INVALID_ARGUMENT` for another order.
+   */
+  toArray(order: ComponentOrder = 'xyzw'): [number, number, number, number] {
     if (order === 'wxyz') return [this.#w, this.#x, this.#y, this.#z];
     if (order === 'xyzw') return [this.x, this.y, this.z, this.w];
     throw new QuatError('INVALID_ARGUMENT', `component order must be 'wxyz' or 'xyzw', got ${describe(order)}`);
@@ -411,14 +424,241 @@ export class Quaternion {
 
   /**
    * `w + xi + yj + zk`, e.g. `0.7071 + 0i + 0j + 0.7071k`, with `digits` significant digits if given.
+   * With `digits`, a component too small to show at that precision beside the largest one
+   * (|c| < 10^−digits · max |component|, such as the 2.22e-16 of a rounded 90° turn) prints as 0.
+   * Without `digits`, every component prints exactly.
    * @throws QuatError `OUT_OF_RANGE` for `digits` other than a whole number 1–100.
    */
   toString(digits?: number): string {
     if (digits !== undefined && !(Number.isInteger(digits) && digits >= 1 && digits <= 100)) {
       throw new QuatError('OUT_OF_RANGE', `digits must be a whole number from 1 to 100, got ${describe(digits)}`);
     }
-    const f = (n: number) => (digits === undefined ? String(n) : String(Number(n.toPrecision(digits))));
-    const term = (n: number, unit: string) => `${n < 0 || Object.is(n, -0) ? '-' : '+'} ${f(Math.abs(n))}${unit}`;
+    const largest = Math.max(Math.abs(this.#w), Math.abs(this.#x), Math.abs(this.#y), Math.abs(this.#z));
+    const tiny = digits === undefined ? 0 : largest * 10 ** -digits;
+    const f = (n: number) => (digits === undefined ? String(n) : Math.abs(n) < tiny ? '0' : String(Number(n.toPrecision(digits))));
+    const term = (n: number, unit: string) => `${(n < 0 && !(Math.abs(n) < tiny)) || Object.is(n, -0) ? '-' : '+'} ${f(Math.abs(n))}${unit}`;
     return `${f(this.w)} ${term(this.x, 'i')} ${term(this.y, 'j')} ${term(this.z, 'k')}`;
   }
+
+  // ---- For app developers: the operations and conveniences of the peer libraries ----
+
+  /**
+   * The quaternion of a flat array (the inverse of {@link Quaternion.toArray}).
+   * @param a - any `ArrayLike` of 4 numbers (an array, a `Float32Array`, three.js `toArray()`).
+   * @param order - 'xyzw' (default, as {@link Quaternion.toArray}, three.js and gl-matrix) or 'wxyz'.
+   * @throws QuatError `NOT_FINITE`; `INVALID_ARGUMENT` for anything but 4 numbers or another order.
+   */
+  static fromArray(a: ArrayLike<number>, order: ComponentOrder = 'xyzw'): Quaternion {
+    let c: unknown[] | undefined;
+    try {
+      if (typeof a === 'object' && a !== null && a.length === 4) c = [a[0], a[1], a[2], a[3]];
+    } catch {
+      c = undefined;
+    }
+    if (c === undefined || !c.every((n) => typeof n === 'number')) {
+      throw new QuatError('INVALID_ARGUMENT', `a quaternion array is 4 numbers, got ${describe(a)}`);
+    }
+    const [p, q, r, t] = c as number[];
+    if (order === 'xyzw') return Quaternion.fromXYZW(p, q, r, t);
+    if (order === 'wxyz') return Quaternion.fromWXYZ(p, q, r, t);
+    throw new QuatError('INVALID_ARGUMENT', `component order must be 'wxyz' or 'xyzw', got ${describe(order)}`);
+  }
+
+  /**
+   * The shortest rotation taking the direction of `from` to the direction of `to` (three.js
+   * `setFromUnitVectors`, gl-matrix `rotationTo`); neither need be unit (both are normalized).
+   * For opposite directions every axis ⊥ `from` is as short: the half turn about
+   * (−y, x, 0)/‖…‖ if |x| > |z|, else (0, −z, y)/‖…‖, with (x, y, z) = `from` normalized (three.js's choice).
+   * @throws QuatError `ZERO_AXIS` for a zero vector; `NOT_FINITE`; `INVALID_ARGUMENT`.
+   */
+  static fromUnitVectors(from: Vector3Like, to: Vector3Like): Quaternion {
+    const a = vector3('from', from);
+    const b = vector3('to', to);
+    return resultQuaternion(core().q_from_unit_vectors(a[0], a[1], a[2], b[0], b[1], b[2]));
+  }
+
+  /**
+   * The rotation whose matrix has the columns `x`, `y`, `z`: it takes the world axes to them.
+   * @throws QuatError `NOT_A_ROTATION` unless they are unit and pairwise perpendicular within
+   *   1e-6 (|‖v‖² − 1| and |u·v|) and right-handed (x × y = z); `NOT_FINITE`; `INVALID_ARGUMENT`.
+   */
+  static fromBasis(x: Vector3Like, y: Vector3Like, z: Vector3Like): Quaternion {
+    const axes = [vector3('x', x), vector3('y', y), vector3('z', z)];
+    const wasm = core();
+    const r = results();
+    axes.forEach((v, i) => r.set(v, 3 * i));
+    return resultQuaternion(wasm.q_from_basis());
+  }
+
+  /**
+   * The rotation that turns the local +z axis to `forward`, with the local +y axis as near
+   * `up` as it can be (right-handed: x = up × z, y = z × x). This is three.js `Object3D.lookAt`
+   * for an object (not a camera), and Unity's `LookRotation` in a right-handed frame. A camera
+   * looks along its −z: pass the opposite direction for one. When `up` is parallel to
+   * `forward`, the shortest turn from +z to `forward`.
+   * @param up - default [0, 1, 0].
+   * @throws QuatError `ZERO_AXIS` for a zero vector; `NOT_FINITE`; `INVALID_ARGUMENT`.
+   */
+  static lookRotation(forward: Vector3Like, up: Vector3Like = [0, 1, 0]): Quaternion {
+    const f = vector3('forward', forward);
+    const u = vector3('up', up);
+    return resultQuaternion(core().q_look_rotation(f[0], f[1], f[2], u[0], u[1], u[2]));
+  }
+
+  /**
+   * A rotation drawn uniformly over all rotations (uniform on the unit sphere S³), by Shoemake's
+   * method, from the core's SplitMix64 generator. Its angle θ has the density (1 − cos θ)/π on
+   * [0, π] (mean ≈ 2.207 rad), not that of a uniform axis with a uniform angle.
+   * @param options - `{ seed }`: a whole number 0 – 4294967295, the same seed giving the same
+   *   rotation everywhere; without it, a seed from `crypto.getRandomValues` (or Math.random).
+   * @throws QuatError `INVALID_ARGUMENT` for another seed or options that are not an object.
+   */
+  static random(options?: { seed?: number }): Quaternion {
+    if (options !== undefined && (typeof options !== 'object' || options === null)) {
+      throw new QuatError('INVALID_ARGUMENT', `options must be { seed } or left out, got ${describe(options)}`);
+    }
+    const seed = options && Object.hasOwn(options, 'seed') ? options.seed : undefined;
+    if (seed !== undefined && !(Number.isInteger(seed) && seed >= 0 && seed <= 0xffff_ffff)) {
+      throw new QuatError('INVALID_ARGUMENT', `seed must be a whole number from 0 to 4294967295, got ${describe(seed)}`);
+    }
+    return resultQuaternion(core().q_random(seed ?? freshSeed()));
+  }
+
+  /**
+   * The rotation of ‖v‖ radians about v/‖v‖ (axis × angle); the identity for v = 0.
+   * @throws QuatError `NOT_FINITE`; `INVALID_ARGUMENT`.
+   */
+  static fromRotationVector(v: Vector3Like): Quaternion {
+    const u = vector3('rotation vector', v);
+    return resultQuaternion(core().q_from_rotation_vector(u[0], u[1], u[2]));
+  }
+
+  /**
+   * The angular velocity ω (radians per unit of `dt`, world frame) that turns `from` into
+   * `to` in time `dt`: to = exp(ω dt/2) · from, on the short way (|ω| dt ≤ π).
+   * @throws QuatError `OUT_OF_RANGE` for dt ≤ 0; `ZERO_QUATERNION`; `NOT_FINITE`; `INVALID_ARGUMENT`.
+   */
+  static angularVelocity(from: Quaternion, to: Quaternion, dt: number): [number, number, number] {
+    const [a, b] = [Quaternion.#of(from), Quaternion.#of(to)];
+    num('dt', dt);
+    check(core().q_angular_velocity(a.#w, a.#x, a.#y, a.#z, b.#w, b.#x, b.#y, b.#z, dt));
+    const r = results();
+    return [r[0], r[1], r[2]];
+  }
+
+  /**
+   * This rotation turned towards `target` by at most `maxAngle` radians, on the short way
+   * (three.js `rotateTowards`): `target` itself once it is nearer than that. See {@link Quaternion.angleTo}.
+   * @throws QuatError `OUT_OF_RANGE` for a negative maxAngle; `ZERO_QUATERNION`; `NOT_FINITE`.
+   */
+  rotateTowards(target: Quaternion, maxAngle: number): Quaternion {
+    const o = Quaternion.#of(target);
+    num('maxAngle', maxAngle);
+    return resultQuaternion(core().q_rotate_towards(this.#w, this.#x, this.#y, this.#z, o.#w, o.#x, o.#y, o.#z, maxAngle));
+  }
+
+  /**
+   * The exponential exp(s, v) = eˢ (cos ‖v‖, sin ‖v‖ · v/‖v‖), for any quaternion.
+   * @throws QuatError `NOT_FINITE` when eˢ overflows (s beyond ~709).
+   */
+  exp(): Quaternion {
+    return resultQuaternion(core().q_exp(this.#w, this.#x, this.#y, this.#z));
+  }
+
+  /**
+   * The principal logarithm (ln ‖q‖, φ · v/‖v‖) with φ = atan2(‖v‖, s) in [0, π]; exp(log q) = q.
+   * A negative real number has no single axis: (ln |s|, π, 0, 0) is returned.
+   * @throws QuatError `ZERO_QUATERNION` for q = 0.
+   */
+  log(): Quaternion {
+    return resultQuaternion(core().q_log(this.#w, this.#x, this.#y, this.#z));
+  }
+
+  /**
+   * The power qᵗ = exp(t log q), for any real t. For a unit q it turns t times as far about
+   * the same axis; q and −q (the same rotation) have different powers (−q goes the other way round).
+   * @throws QuatError `ZERO_QUATERNION` for q = 0; `NOT_FINITE`.
+   */
+  pow(t: number): Quaternion {
+    num('t', t);
+    return resultQuaternion(core().q_pow(this.#w, this.#x, this.#y, this.#z, t));
+  }
+
+  /**
+   * The rotation vector: axis × angle, the angle in [0, π] radians (q and −q give the same;
+   * the identity gives [0, 0, 0]).
+   * @throws QuatError `ZERO_QUATERNION` for q = 0.
+   */
+  toRotationVector(): [number, number, number] {
+    check(core().q_to_rotation_vector(this.#w, this.#x, this.#y, this.#z));
+    const r = results();
+    return [r[0], r[1], r[2]];
+  }
+
+  /**
+   * The swing–twist split about `axis`: q = swing · twist (twist first), twist a turn about
+   * the axis (w ≥ 0), swing a turn about an axis ⊥ it. q is normalized first. For a 180°
+   * swing (q a half turn about an axis ⊥ `axis`) the twist is undefined: it is the identity,
+   * and the swing is q.
+   * @throws QuatError `ZERO_AXIS`; `ZERO_QUATERNION`; `NOT_FINITE`; `INVALID_ARGUMENT`.
+   */
+  swingTwist(axis: Vector3Like): { swing: Quaternion; twist: Quaternion } {
+    const n = vector3('axis', axis);
+    check(core().q_swing_twist(this.#w, this.#x, this.#y, this.#z, n[0], n[1], n[2]));
+    const r = results();
+    return { swing: new Quaternion(r[0], r[1], r[2], r[3]), twist: new Quaternion(r[4], r[5], r[6], r[7]) };
+  }
+
+  /**
+   * The 3×3 rotation matrix as 9 numbers, row-major, in the order it is printed (row 0, then
+   * row 1, then row 2). For WebGL's `uniformMatrix3fv` and three.js `Matrix3.fromArray`, use
+   * {@link Quaternion.toMatrix3ColumnMajor}. A non-unit q is normalized first.
+   * @throws QuatError `ZERO_QUATERNION` for q = 0.
+   */
+  toMatrix3(): number[] {
+    const m = this.toMatrix4();
+    return [m[0], m[4], m[8], m[1], m[5], m[9], m[2], m[6], m[10]];
+  }
+
+  /**
+   * The 3×3 rotation matrix as 9 numbers, column-major (WebGL, three.js `Matrix3.elements`).
+   * @throws QuatError `ZERO_QUATERNION` for q = 0.
+   */
+  toMatrix3ColumnMajor(): number[] {
+    const m = this.toMatrix4();
+    return [m[0], m[1], m[2], m[4], m[5], m[6], m[8], m[9], m[10]];
+  }
+}
+
+/** Options of {@link Quaternion.fromEuler} and {@link Quaternion.toEuler}, by name. */
+export interface EulerOptions {
+  /** 'intrinsic' (default) or 'extrinsic'. */
+  frame?: EulerFrame;
+  /** The unit of the angles: 'rad' (default) or 'deg'. */
+  unit?: AngleUnit;
+}
+
+/** The frame and unit of an Euler call's last argument: a frame name or {@link EulerOptions}. */
+function eulerOptions(options: unknown): { frame: unknown; unit: AngleUnit } {
+  if (typeof options === 'string') {
+    if (options === 'deg' || options === 'rad') {
+      throw new QuatError('INVALID_ARGUMENT', `the third argument is the frame or { frame, unit }: pass { unit: '${options}' } for ${options === 'deg' ? 'degrees' : 'radians'}`);
+    }
+    return { frame: options, unit: 'rad' };
+  }
+  if (typeof options !== 'object' || options === null || Array.isArray(options)) {
+    throw new QuatError('INVALID_ARGUMENT', `Euler options must be a frame name or { frame, unit }, got ${describe(options)}`);
+  }
+  const own = (key: string): unknown => (Object.hasOwn(options, key) ? (options as Record<string, unknown>)[key] : undefined);
+  const frame = own('frame') ?? 'intrinsic';
+  const unit = own('unit') ?? 'rad';
+  if (unit !== 'rad' && unit !== 'deg') throw new QuatError('INVALID_ARGUMENT', `angle unit must be 'rad' or 'deg', got ${describe(unit)}`);
+  return { frame, unit };
+}
+
+/** A seed for an unseeded {@link Quaternion.random}. */
+function freshSeed(): number {
+  const c = (globalThis as { crypto?: { getRandomValues?(a: Uint32Array): Uint32Array } }).crypto;
+  if (typeof c?.getRandomValues === 'function') return c.getRandomValues(new Uint32Array(1))[0];
+  return Math.floor(Math.random() * 2 ** 32);
 }
