@@ -4,11 +4,11 @@
 // library; the ratios are what to read.
 import { readFileSync, readdirSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
-import { quat, vec3 } from 'gl-matrix';
+import { mat4, quat, vec3 } from 'gl-matrix';
 import * as THREE from 'three';
 import * as quatlab from '../../dist/index.js';
 
-const { Quaternion, QuaternionBuffer, Vector3Buffer, multiplyBuffers, rotateBuffer, slerpBuffers, slerp } = quatlab;
+const { Quaternion, QuaternionBuffer, Vector3Buffer, Matrix4Buffer, multiplyBuffers, rotateBuffer, slerpBuffers, composeMatrixBuffer, normalizeBuffer, slerp } = quatlab;
 const simd = !process.argv.includes('--scalar');
 await quatlab.init({ simd });
 
@@ -71,6 +71,7 @@ const single = {
 const M = 1_000_000;
 const qa = new QuaternionBuffer(M), qb = new QuaternionBuffer(M), qo = new QuaternionBuffer(M);
 const va = new Vector3Buffer(M), vo = new Vector3Buffer(M);
+const vs = new Vector3Buffer(M), mo = new Matrix4Buffer(M);
 {
   const r = rng(2), t = new THREE.Quaternion();
   for (const buffer of [qa, qb]) {
@@ -79,10 +80,13 @@ const va = new Vector3Buffer(M), vo = new Vector3Buffer(M);
   }
   const v = va.array();
   for (let i = 0; i < v.length; i++) v[i] = r() * 2 - 1;
+  const sc = vs.array();
+  for (let i = 0; i < sc.length; i++) sc[i] = 0.5 + r();
 }
 // Plain Float32Array copies for the JS peers (same data).
 const A = qa.array().slice(), B = qb.array().slice(), O = new Float32Array(M * 4);
 const V = va.array().slice(), VO = new Float32Array(M * 3);
+const S = vs.array().slice(), MO = new Float32Array(M * 16);
 
 // @types/three types the flat helpers' arrays as number[]; three.js only indexes them, so
 // the Float32Arrays above are what they get.
@@ -123,6 +127,36 @@ const bulk = {
         v[0] = V[k]; v[1] = V[k + 1]; v[2] = V[k + 2];
         vec3.transformQuat(o, v, q);
         VO[k] = o[0]; VO[k + 1] = o[1]; VO[k + 2] = o[2];
+      }
+    },
+  },
+  'compose 1M': {
+    quatlab: () => composeMatrixBuffer(va, qa, vs, mo),
+    three: () => {
+      const p = new THREE.Vector3(), q = new THREE.Quaternion(), s = new THREE.Vector3(), m = new THREE.Matrix4();
+      for (let i = 0; i < M; i++) m.compose(p.fromArray(V, i * 3), q.fromArray(A, i * 4), s.fromArray(S, i * 3)).toArray(MO, i * 16);
+    },
+    'gl-matrix': () => {
+      const q = quat.create(), p = vec3.create(), s = vec3.create(), m = new Float32Array(16);
+      for (let i = 0; i < M; i++) {
+        const j = i * 4, k = i * 3;
+        q[0] = A[j]; q[1] = A[j + 1]; q[2] = A[j + 2]; q[3] = A[j + 3];
+        p[0] = V[k]; p[1] = V[k + 1]; p[2] = V[k + 2];
+        s[0] = S[k]; s[1] = S[k + 1]; s[2] = S[k + 2];
+        mat4.fromRotationTranslationScale(m, q, p, s);
+        MO.set(m, i * 16);
+      }
+    },
+  },
+  'normalize 1M': {
+    quatlab: () => normalizeBuffer(qa, qo),
+    three: () => { const q = new THREE.Quaternion(); for (let i = 0; i < M; i++) q.fromArray(A, i * 4).normalize().toArray(O, i * 4); },
+    'gl-matrix': () => {
+      const q = quat.create();
+      for (let i = 0, j = 0; i < M; i++, j += 4) {
+        q[0] = A[j]; q[1] = A[j + 1]; q[2] = A[j + 2]; q[3] = A[j + 3];
+        quat.normalize(q, q);
+        O[j] = q[0]; O[j + 1] = q[1]; O[j + 2] = q[2]; O[j + 3] = q[3];
       }
     },
   },
@@ -180,7 +214,14 @@ console.log('Ratios < 1 mean quatlab is faster. Bulk targets: multiply and rotat
   /** @param {number} bytes */
   const floor = (bytes) => `${(perByte * bytes).toFixed(2)} ms`;
   console.log(`Memory floor on this machine (${((2 * A.byteLength) / copy / 1e6).toFixed(1)} GB/s copy): ` +
-    `multiply 1M moves 48 MB (≥ ${floor(48 * M)}), rotate 1M 40 MB (≥ ${floor(40 * M)}), slerp 1M 48 MB (≥ ${floor(48 * M)}).`);
+    `multiply 1M moves 48 MB (≥ ${floor(48 * M)}), rotate 1M 40 MB (≥ ${floor(40 * M)}), slerp 1M 48 MB (≥ ${floor(48 * M)}), ` +
+    `compose 1M 104 MB (≥ ${floor(104 * M)}), normalize 1M 32 MB (≥ ${floor(32 * M)}).`);
+  // Each bulk row's quatlab time over its floor (the target is ≤ 1.2).
+  const moved = { 'multiply 1M': 48, 'rotate 1M': 40, 'slerp 1M': 48, 'compose 1M': 104, 'normalize 1M': 32 };
+  console.log('quatlab / floor: ' + Object.entries(moved).map(([op, mb]) => {
+    const row = rows.find((r) => r.operation === op);
+    return row ? `${op} ${(Number.parseFloat(row.quatlab) / (perByte * mb * M)).toFixed(2)}` : '';
+  }).join(', ') + '.');
 }
 
 // ---- exercises: generateExercise + checkAnswer of a wrong answer (so that every mistake is
@@ -220,5 +261,5 @@ for (const file of readdirSync(generated).filter((f) => f.endsWith('.wasm') || f
   sizes.push({ file: `dist/generated/${file}`, bytes: bytes.length, gzip: gzipSync(bytes, { level: 9 }).length });
 }
 console.table(sizes);
-for (const b of [qa, qb, qo, va, vo]) b.free();
+for (const b of [qa, qb, qo, va, vo, vs, mo]) b.free();
 if (Number.isNaN(sink)) console.log('(sink)');
