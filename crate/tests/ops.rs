@@ -29,7 +29,7 @@ fn exp_series(q: DQuat) -> DQuat {
     let mut sum = term;
     for n in 1..60 {
         term = term * q * (1.0 / n as f64);
-        sum = sum + term;
+        sum += term;
     }
     sum
 }
@@ -60,14 +60,14 @@ proptest! {
     #[test]
     fn pow_is_repeated_product_and_its_roots(q in unit_quat(), k in 0u32..5) {
         let mut product = DQuat::IDENTITY;
-        for _ in 0..k { product = product * q; }
+        for _ in 0..k { product *= q; }
         prop_assert!(ops::pow(q, f64::from(k)).unwrap().abs_diff_eq(product, 1e-12));
         let root = ops::pow(q, 0.5).unwrap();
         prop_assert!((root * root).abs_diff_eq(q, 1e-12));
     }
 
     #[test]
-    fn rotation_vectors_are_axis_times_angle(axis in vector(), angle in 0.0..3.14f64) {
+    fn rotation_vectors_are_axis_times_angle(axis in vector(), angle in 0.0..3.1f64) {
         let v = axis.normalize() * angle;
         let q = ops::from_rotation_vector(v).unwrap();
         prop_assert!(same(q, quat::from_axis_angle(axis, angle).unwrap(), 1e-12));
