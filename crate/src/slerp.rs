@@ -6,8 +6,10 @@
 //! - q and −q are the same rotation. When q₁·q₂ < 0 the raw formula turns the long way
 //!   round; with `shortest` (the usual fix) q₂ is negated first.
 //! - The formula divides by sin ω. Near ω = 0 (q₁ ≈ q₂) the division is replaced by nlerp,
-//!   which agrees with slerp to O(ω³) there; at ω = π on the long way (q₂ = −q₁) every
-//!   great circle joins them, and one is chosen (a turn about q₁'s body z axis).
+//!   which agrees with slerp to O(ω³) there; at ω = π on the long way (q₂ = −q₁, up to
+//!   rounding: q₂ − (q₁·q₂)q₁ is numerically zero) every great circle joins them, and one is
+//!   chosen (a turn about q₁'s body z axis). Short of that, near ω = π, the formula is
+//!   evaluated as a turn of q₁ towards q₂'s part perpendicular to it, on their great circle.
 
 use crate::error::{Error, ErrorCode, Num, Result};
 use crate::quat::{finite_scalar, is_unit, normalize, UNIT_TOLERANCE};
@@ -17,6 +19,11 @@ use serde::Serialize;
 /// Below this ω (radians on the unit sphere of quaternions), slerp falls back to nlerp:
 /// the two differ by less than ω³ ≈ 1e-18 there, while the division loses digits.
 pub const NEAR_PARALLEL_OMEGA: f64 = 1e-6;
+
+/// At or below this length of q₂ − (q₁·q₂)q₁ (q₁, q₂ unit), q₂ is −q₁ up to rounding (a few
+/// ulps of a unit component): no great circle is picked by the inputs, and the long way
+/// uses the [`SlerpMethod::Antipodal`] turn.
+pub const ANTIPODAL_PERPENDICULAR: f64 = 1e-14;
 
 /// A quaternion in display order, as trace data.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
@@ -41,7 +48,8 @@ pub enum SlerpMethod {
     Slerp,
     /// ω < [`NEAR_PARALLEL_OMEGA`]: nlerp replaces the division by a tiny sin ω.
     NlerpFallback,
-    /// The long way between q and −q (ω = π): a full turn about q₁'s body z axis.
+    /// The long way between q and −q (q₂ − (q₁·q₂)q₁ numerically zero, at most
+    /// [`ANTIPODAL_PERPENDICULAR`]): a full turn about q₁'s body z axis; u = 1 gives q₂.
     Antipodal,
 }
 
@@ -130,17 +138,33 @@ fn arc(a: DQuat, b: DQuat, u: f64, shortest: bool) -> Result<Arc> {
     let (chord, sum) = ((a - b).length(), (a + b).length());
     let omega = 2.0 * chord.atan2(sum);
     let sin_omega = 0.5 * chord * sum;
+    // The part of b perpendicular to a: with a, it spans the great circle from a to b.
+    let perpendicular = b - a * a.dot(b);
     let (method, weight_from, weight_to, result) = if omega < NEAR_PARALLEL_OMEGA {
         let (wa, wb) = (1.0 - u, u);
         (SlerpMethod::NlerpFallback, wa, wb, normalize(a * wa + b * wb)?)
-    } else if std::f64::consts::PI - omega < NEAR_PARALLEL_OMEGA {
-        // b ≈ −a: a · (cos uπ, sin uπ · k) turns a about its own z axis by 2uπ. It has no
-        // weight of q₂ (0 is reported).
+    } else if perpendicular.length() <= ANTIPODAL_PERPENDICULAR {
+        // b = −a up to rounding: every great circle through a reaches it, and the inputs
+        // pick none. a · (cos uπ, sin uπ · k) turns a about its own z axis by 2uπ, ending
+        // at b itself. It has no weight of q₂ (0 is reported).
         let (sin, cos) = (u * std::f64::consts::PI).sin_cos();
-        (SlerpMethod::Antipodal, cos, 0.0, a * DQuat::from_xyzw(0.0, 0.0, sin, cos))
+        let result = if u == 1.0 { b } else { a * DQuat::from_xyzw(0.0, 0.0, sin, cos) };
+        (SlerpMethod::Antipodal, cos, 0.0, result)
     } else if u == 0.0 || u == 1.0 {
         // The ends, exactly.
         (SlerpMethod::Slerp, 1.0 - u, u, if u == 0.0 { a } else { b })
+    } else if std::f64::consts::PI - omega < NEAR_PARALLEL_OMEGA {
+        // Near ω = π the weights below grow like 1/sin ω and a + b cancels: turning a
+        // towards the unit perpendicular e by uω (a cos uω + e sin uω) stays on the unit
+        // sphere and on the great circle through a and b. Reported as weights of a and b.
+        // A second pass removes the part along a that rounding left (~10⁻¹⁶, large next
+        // to a perpendicular of length ~π − ω).
+        let length = perpendicular.length();
+        let unit_perpendicular = normalize(perpendicular - a * a.dot(perpendicular))?;
+        let (sin_u, cos_u) = (u * omega).sin_cos();
+        let wb = sin_u / length;
+        let wa = cos_u - a.dot(b) * wb;
+        (SlerpMethod::Slerp, wa, wb, a * cos_u + unit_perpendicular * sin_u)
     } else {
         // sin((1−u)ω) = sin ω cos uω − cos ω sin uω: one sin and one cos instead of three sines.
         let (sin_u, cos_u) = (u * omega).sin_cos();
@@ -285,7 +309,33 @@ mod tests {
         assert_eq!(t.method, SlerpMethod::Antipodal);
         let r = DQuat::from_xyzw(t.result.x, t.result.y, t.result.z, t.result.w);
         assert!((r.length() - 1.0).abs() < 1e-15 && r.dot(a).abs() < 1e-15, "half-way on the long way is perpendicular to q₁");
-        assert!(close(slerp(a, -a, 1.0, false).unwrap(), -a, 1e-15), "the long way ends at −q₁");
+        assert_eq!(slerp(a, -a, 1.0, false).unwrap(), -a, "the long way ends at q₂ = −q₁ itself");
+    }
+
+    #[test]
+    fn long_way_near_antipodal_stays_on_the_great_circle() {
+        // q₂ at ω = π − gap from q₁ along the great circle towards e = q₁ i (unit, ⊥ q₁): short
+        // of q₂ = −q₁ the inputs pick that circle, and the long way must stay on it.
+        let a = q([0.0, 1.0, 0.0], 1.0);
+        let e = a * DQuat::from_xyzw(1.0, 0.0, 0.0, 0.0);
+        for gap in [1e-7, 1e-9, 1e-11] {
+            let omega = PI - gap;
+            let b = a * omega.cos() + e * omega.sin();
+            // Rounding b (an ulp, ~10⁻¹⁶) turns the circle by up to ~10⁻¹⁶/gap.
+            let tolerance = 1e-15 / gap;
+            for u in [0.1, 0.25, 0.5, 0.75, 0.9, 0.999] {
+                let t = trace_slerp(a, b, u, false).unwrap();
+                assert_eq!(t.method, SlerpMethod::Slerp, "gap {gap:e}, u = {u}: the formula, not the antipodal turn");
+                let r = slerp(a, b, u, false).unwrap();
+                let off_circle = (r - a * r.dot(a) - e * r.dot(e)).length();
+                assert!(off_circle < tolerance, "gap {gap:e}, u = {u}: {off_circle:e} off the great circle of q₁ and q₂");
+                let want = a * (u * omega).cos() + e * (u * omega).sin();
+                assert!(close(r, want, tolerance), "gap {gap:e}, u = {u}: {r} vs {want}");
+                assert!((r.length() - 1.0).abs() < 1e-15, "unit: {}", r.length());
+            }
+            assert_eq!(slerp(a, b, 1.0, false).unwrap(), b, "gap {gap:e}: u = 1 gives q₂ itself");
+            assert_eq!(slerp(a, b, 0.0, false).unwrap(), a, "gap {gap:e}: u = 0 gives q₁ itself");
+        }
     }
 
     #[test]

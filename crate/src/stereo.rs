@@ -10,10 +10,12 @@ use glam::{DQuat, DVec3};
 /// The stereographic projection v / (1 + w) of q / ‖q‖ (a non-unit q is normalized first).
 ///
 /// For w < 0 it computes the same point as v (1 − w) / ‖v‖² (1 + w = ‖v‖² / (1 − w) on
-/// S³), which does not lose the digits that 1 + w loses near −1.
+/// S³), which does not lose the digits that 1 + w loses near −1, and stays finite where
+/// 1 + w rounds to 0 but v does not.
 ///
 /// # Errors
-/// [`ErrorCode::OutOfRange`] for q / ‖q‖ = −1 exactly (projected to infinity);
+/// [`ErrorCode::OutOfRange`] for q / ‖q‖ = −1 exactly (projected to infinity; also where v is
+/// so small, under ~10⁻³⁰⁸, that the point is beyond the largest f64);
 /// [`ErrorCode::ZeroQuaternion`] for q = 0; [`ErrorCode::NotFinite`] for NaN or ±∞.
 pub fn stereographic(q: DQuat) -> Result<DVec3> {
     let q = quat::normalize(q)?;
@@ -21,14 +23,23 @@ pub fn stereographic(q: DQuat) -> Result<DVec3> {
     if q.w >= 0.0 {
         return Ok(v / (1.0 + q.w));
     }
-    let v2 = v.length_squared();
-    if v2 == 0.0 || 1.0 + q.w == 0.0 {
+    // v (1 − w) / ‖v‖² as (v / ‖v‖)((1 − w) / ‖v‖): finite wherever v ≠ 0, even where 1 + w
+    // rounds to 0 (w = −1 + 10⁻¹⁷ has a vector part near 4.5·10⁻⁹) or ‖v‖² would underflow.
+    let length = v.x.hypot(v.y).hypot(v.z);
+    let p = (v / length) * ((1.0 - q.w) / length);
+    if length == 0.0 {
         return Err(Error::new(
             ErrorCode::OutOfRange,
             format!("the quaternion {} is −1 once normalized: it projects to infinity", quat::show(q)),
         ));
     }
-    Ok(v * ((1.0 - q.w) / v2))
+    if !p.is_finite() {
+        return Err(Error::new(
+            ErrorCode::OutOfRange,
+            format!("the quaternion {} is so near −1 that its image is beyond the largest number", quat::show(q)),
+        ));
+    }
+    Ok(p)
 }
 
 /// The unit quaternion that projects to `p`: ((1 − ‖p‖²) / (1 + ‖p‖²), 2p / (1 + ‖p‖²)).
@@ -94,9 +105,8 @@ mod tests {
         let e = stereographic(DQuat::from_xyzw(0.0, 0.0, 0.0, -1.0)).unwrap_err();
         assert_eq!(e.code, ErrorCode::OutOfRange, "−1 ↦ infinity");
         assert!(e.message().contains("−1"), "message names −1: {}", e.message());
-        // A tiny vector part rounds away in normalizing: still −1.
-        let e = stereographic(DQuat::from_xyzw(1e-10, 0.0, 0.0, -2.0)).unwrap_err();
-        assert_eq!(e.code, ErrorCode::OutOfRange);
+        let e = stereographic(DQuat::from_xyzw(0.0, -0.0, 0.0, -2.0)).unwrap_err();
+        assert_eq!(e.code, ErrorCode::OutOfRange, "−2 is −1 once normalized");
         let near = DQuat::from_xyzw(1e-6, 0.0, 0.0, -(1.0f64 - 1e-12).sqrt());
         let p = stereographic(near).unwrap();
         assert!((p.x - 2e6).abs() < 1e-3 * 2e6, "near −1 projects far out along +x: {p}");
@@ -120,6 +130,28 @@ mod tests {
         assert!(inf.message().contains("point"), "message names the point: {}", inf.message());
         let far = inverse_stereographic(DVec3::new(1e300, 0.0, 0.0)).unwrap();
         assert!(far.is_finite() && far.abs_diff_eq(DQuat::from_xyzw(0.0, 0.0, 0.0, -1.0), 1e-15), "far ↦ ≈ −1: {far}");
+    }
+
+    #[test]
+    fn where_one_plus_w_rounds_to_zero_the_point_is_still_finite() {
+        // Normalized, −1 + 10⁻⁸ i has w = −1 in f64 (1 + w = 5·10⁻¹⁷ is lost), yet its image
+        // v (1 − w) / ‖v‖² = 2·10⁸ i is an ordinary number: only −1 exactly has none.
+        let p = stereographic(DQuat::from_xyzw(1e-8, 0.0, 0.0, -1.0)).unwrap();
+        assert!((p - DVec3::new(2e8, 0.0, 0.0)).length() < 1e-7 * 2e8, "−1 + 10⁻⁸ i ↦ 2·10⁸ i: {p}");
+        let p = stereographic(DQuat::from_xyzw(1e-10, 0.0, 0.0, -2.0)).unwrap();
+        assert!((p - DVec3::new(4e10, 0.0, 0.0)).length() < 1e-7 * 4e10, "−2 + 10⁻¹⁰ i ↦ 4·10¹⁰ i: {p}");
+        // A vector part under ~10⁻³⁰⁸ puts the image beyond the largest f64: said, not ∞.
+        let e = stereographic(DQuat::from_xyzw(1e-310, 0.0, 0.0, -1.0)).unwrap_err();
+        assert_eq!(e.code, ErrorCode::OutOfRange);
+        assert!(e.message().contains("largest number"), "{}", e.message());
+        // Far points (‖p‖ ≥ 2·10⁸ gives w = −1 in f64) come back to themselves.
+        for r in [2e8, 1e9, 3.7e12, 1e20, 1e150, 1e300] {
+            for dir in [DVec3::X, DVec3::new(0.6, -0.8, 0.0), DVec3::new(1.0, 2.0, -2.0) / 3.0] {
+                let p = dir * r;
+                let back = stereographic(inverse_stereographic(p).unwrap()).unwrap();
+                assert!(((back - p) / r).length() <= 1e-12, "p → q → p at ‖p‖ = {r:e}: {p} → {back}");
+            }
+        }
     }
 
     proptest! {

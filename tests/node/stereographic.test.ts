@@ -72,9 +72,27 @@ describe('stereographic projection', () => {
     expect(far[0], 'near −1 projects to ≈ 2/1e-6 along x').toBeCloseTo(2e6, -1);
   });
 
+  it('is finite where 1 + w rounds to 0 but v does not (only −1 exactly has no image)', () => {
+    // Normalized, −1 + 10⁻⁸ i has w = −1 in f64, yet v (1 − w) / ‖v‖² = 2·10⁸ i.
+    const p = stereographic(Quaternion.fromWXYZ(-1, 1e-8, 0, 0));
+    expect(Math.abs(p[0] - 2e8) / 2e8, `−1 + 10⁻⁸ i ↦ 2·10⁸ i, got [${p}]`).toBeLessThan(1e-7);
+    expect(p[1] === 0 && p[2] === 0, `on the x axis: [${p}]`).toBe(true);
+    const q = stereographic(Quaternion.fromWXYZ(-2, 1e-10, 0, 0));
+    expect(Math.abs(q[0] - 4e10) / 4e10, `−2 + 10⁻¹⁰ i ↦ 4·10¹⁰ i, got [${q}]`).toBeLessThan(1e-7);
+  });
+
+  it('far points (‖p‖ ≥ 2·10⁸, where the quaternion has w = −1 in f64) round-trip', () => {
+    for (const r of [2e8, 5e8, 1e10, 3.7e12, 1e20, 1e150, 1e300]) {
+      for (const dir of [[1, 0, 0], [0.6, -0.8, 0], [1 / 3, 2 / 3, -2 / 3]]) {
+        const p = dir.map((c) => c * r);
+        expectNear(stereographic(inverseStereographic(p as [number, number, number])), p, 1e-12 * r, `‖p‖ = ${r}`);
+      }
+    }
+  });
+
   it('throws OUT_OF_RANGE at −1, NOT_FINITE for NaN and ∞, INVALID_ARGUMENT for a non-quaternion', () => {
     expect(codeOf(() => stereographic(Quaternion.fromWXYZ(-1, 0, 0, 0)))).toBe('OUT_OF_RANGE');
-    expect(codeOf(() => stereographic(Quaternion.fromWXYZ(-2, 1e-10, 0, 0))), 'a vector part lost in normalizing').toBe('OUT_OF_RANGE');
+    expect(codeOf(() => stereographic(Quaternion.fromWXYZ(-2, -0, 0, 0))), '−2 is −1 once normalized').toBe('OUT_OF_RANGE');
     expect(codeOf(() => stereographic({ w: Number.NaN, x: 0, y: 0, z: 0 } as Quaternion))).toBe('NOT_FINITE');
     expect(codeOf(() => stereographic(Quaternion.fromWXYZ(0, 0, 0, 0)))).toBe('ZERO_QUATERNION');
     expect(codeOf(() => inverseStereographic([Number.POSITIVE_INFINITY, 0, 0]))).toBe('NOT_FINITE');

@@ -59,7 +59,8 @@ export interface SlerpTrace {
   weightTo: number;
   /**
    * 'slerp': the formula; 'nlerp-fallback': ω < 1e-6, where dividing by sin ω loses digits;
-   * 'antipodal': the long way from q to −q, a full turn about q₁'s body z axis.
+   * 'antipodal': the long way from q to −q (q₂ − (q₁·q₂)q₁ numerically zero, so no great circle
+   * is picked by the inputs), a full turn about q₁'s body z axis ending at q₂.
    */
   method: 'slerp' | 'nlerp-fallback' | 'antipodal';
   result: Wxyz;
