@@ -95,14 +95,16 @@ pub enum RotationStep {
     Qp(HamiltonTerms),
     /// (q p) q⁻¹, expanded.
     QpqInverse(HamiltonTerms),
-    /// v = v∥ + v⊥ about the unit axis n of q / ‖q‖ = (cos θ/2, sin θ/2 · n) (half-angle
-    /// derivation only). For q = ±1 every axis fits; n = z then.
-    Split { axis: [f64; 3], angle: f64, dot: f64, parallel: [f64; 3], perpendicular: [f64; 3], normalized: bool },
-    /// q p = q (0, v∥) + q (0, v⊥) for the unit q: the first is (−sin θ/2 · n·v, cos θ/2 · v∥),
-    /// no longer pure; the second is (0, v⊥ turned by θ/2 about n). `turn` = θ/2.
+    /// v = v∥ + v⊥ about the unit axis n of q̂ = q / ‖q‖ = (cos θ/2, sin θ/2 · n) (half-angle
+    /// derivation only). For q = ±1 every axis fits; n = z then. `unit` is q̂, the quaternion
+    /// the two products below use; `normalized` says whether it differs from q (q not unit).
+    Split { axis: [f64; 3], angle: f64, dot: f64, parallel: [f64; 3], perpendicular: [f64; 3], normalized: bool, unit: Wxyz },
+    /// q̂ p = q̂ (0, v∥) + q̂ (0, v⊥) for the unit q̂ (q itself when q is unit; for another q,
+    /// q p is ‖q‖ times this): the first is (−sin θ/2 · n·v, cos θ/2 · v∥), no longer pure;
+    /// the second is (0, v⊥ turned by θ/2 about n). `turn` = θ/2.
     LeftHalf(HalfTurn),
-    /// (q p) q⁻¹, the same two parts times q⁻¹: the first is (0, v∥) again, the second is
-    /// (0, v⊥ turned by θ/2 once more). `turn` = θ/2.
+    /// (q̂ p) q̂⁻¹ (= q p q⁻¹), the same two parts times q̂⁻¹: the first is (0, v∥) again, the
+    /// second is (0, v⊥ turned by θ/2 once more). `turn` = θ/2.
     RightHalf(HalfTurn),
     /// r = (real, vector): the real part is 0 up to rounding (`real` is that residue).
     Result { real: f64, vector: [f64; 3], length_before: f64, length_after: f64 },
@@ -126,8 +128,8 @@ pub struct HalfTurn {
     pub turn: f64,
 }
 
-/// The steps `split`, `left-half` and `right-half`: q p and (q p) q⁻¹ worked on v∥ and v⊥
-/// separately, for the unit q (a non-unit q is normalized; q p q⁻¹ is the same).
+/// The steps `split`, `left-half` and `right-half`: q̂ p and (q̂ p) q̂⁻¹ worked on v∥ and v⊥
+/// separately, for the unit q̂ = q / ‖q‖ (q itself when unit; q p q⁻¹ = q̂ p q̂⁻¹, ‖q‖ cancels).
 fn half_angle_steps(input: RotationInput, q: DQuat, v: DVec3) -> Result<[RotationStep; 3]> {
     let unit = quat::normalize(q)?;
     let (axis, angle) = match input {
@@ -157,6 +159,7 @@ fn half_angle_steps(input: RotationInput, q: DQuat, v: DVec3) -> Result<[Rotatio
             parallel: parallel.to_array(),
             perpendicular: perpendicular.to_array(),
             normalized: (norm(q) - 1.0).abs() > UNIT_TOLERANCE,
+            unit: unit.into(),
         },
         RotationStep::LeftHalf(HalfTurn { parallel: lp.into(), perpendicular: lq.into(), product: (lp + lq).into(), turn }),
         RotationStep::RightHalf(HalfTurn { parallel: rp.into(), perpendicular: rq.into(), product: (rp + rq).into(), turn }),
@@ -363,6 +366,28 @@ mod tests {
         assert_eq!((n, angle), (DVec3::Z, 2.0 * std::f64::consts::PI), "−1: any axis (z), θ = 360°");
         assert!(quat(left.perpendicular).abs_diff_eq(DQuat::from_xyzw(-1.0, 0.0, 0.0, 0.0), 1e-15), "v⊥ turned 180°: {perp}");
         assert!(d.steps.iter().any(|s| matches!(s, RotationStep::Split { normalized: true, .. })), "‖q‖ = 3 is normalized");
+    }
+
+    #[test]
+    fn half_angle_of_a_non_unit_q_names_the_unit_quaternion_it_uses() {
+        // q = 2 + 2k, v = (1, 0, 1): the products are of q̂ = (1 + k)/√2, and the split says so.
+        let q = DQuat::from_xyzw(0.0, 0.0, 2.0, 2.0);
+        let d = derive_rotation(RotationInput::Quaternion(q), DVec3::new(1.0, 0.0, 1.0), true).unwrap();
+        let h = std::f64::consts::FRAC_1_SQRT_2;
+        let unit = d.steps.iter().find_map(|s| match s {
+            RotationStep::Split { unit, normalized: true, .. } => Some(quat(*unit)),
+            _ => None,
+        });
+        let unit = unit.expect("a split step that says q was normalized, with q̂");
+        assert!(unit.abs_diff_eq(DQuat::from_xyzw(0.0, 0.0, h, h), 1e-15), "q̂ = (1 + k)/√2: {unit}");
+        let (_, _, _, _, left, _) = half_steps(&d);
+        let qp = quat(hamilton(unit, DQuat::from_xyzw(1.0, 0.0, 1.0, 0.0)).product);
+        assert!(quat(left.product).abs_diff_eq(qp, 1e-15), "left-half is q̂ p: {:?} vs {qp}", left.product);
+        let unit_of_unit = derive_rotation(RotationInput::Quaternion(unit), DVec3::X, true).unwrap();
+        assert!(
+            unit_of_unit.steps.iter().any(|s| matches!(s, RotationStep::Split { normalized: false, unit: u, .. } if quat(*u).abs_diff_eq(unit, 1e-15))),
+            "a unit q is its own q̂"
+        );
     }
 
     proptest! {

@@ -308,6 +308,32 @@ describe('<quatlab-rotation mode="half-angle">', () => {
     expect(alertText(el)).toBe('');
   });
 
+  it('for a non-unit q the products are labelled q̂ p and (q̂ p) q̂⁻¹, with q̂ = q/‖q‖ given', async () => {
+    // q = 2 + 2k, v = (1, 0, 1): the trace's left half is q̂ p = (1 + k)/√2 · p, not q p (twice ‖q‖ = 2√2 larger).
+    const el = await widget({ mode: 'half-angle', quaternion: '2 0 0 2', vector: '1 0 1' });
+    const part = (id: string, name: string) => steps(el).find((s) => s.dataset.step === id)!.querySelector(`.${name}`)!;
+    const tex = (id: string, name: string) => part(id, name).querySelector('annotation')?.textContent ?? part(id, name).textContent!;
+    expect(tex('left-half', 'result').replace(/\s+/g, '')).toMatch(/^\\hatq\\,p=/);
+    expect(tex('left-half', 'formula').match(/\\hat q\\,\(0/g), 'both parts are q̂ (0, v∥) and q̂ (0, v⊥)').toHaveLength(2);
+    expect(tex('right-half', 'result').replace(/\s+/g, '')).toMatch(/^\(\\hatq\\,p\)\\,\\hatq\^\{-1\}=/);
+    expect(tex('split', 'substituted').replace(/\s+/g, '')).toContain('\\hatq=q/\\lVertq\\rVert&=0.7071+0.7071k');
+    expect(part('split', 'note').textContent).toContain('the products below use the unit quaternion q̂ = q/‖q‖');
+    expect(part('left-half', 'note').textContent).toContain('q p itself is ‖q‖ times this');
+    expect(steps(el).find((s) => s.dataset.step === 'left-half')!.textContent).toContain('First product: q̂ p');
+    // A unit q is its own q̂: plain q, no hat.
+    el.setAttribute('quaternion', '0.7071067811865476 0 0 0.7071067811865476');
+    expect(tex('left-half', 'result').replace(/\s+/g, '')).toMatch(/^q\\,p=/);
+    expect(tex('split', 'substituted')).not.toContain('hat q');
+    expect(alertText(el)).toBe('');
+  });
+
+  it('the split step shows n and n·v, not a stray θ', async () => {
+    const el = await widget({ mode: 'half-angle', axis: '1 1 1', angle: '120deg', vector: '1 0 0' });
+    const split = steps(el).find((s) => s.dataset.step === 'split')!;
+    expect(split.querySelector('.substituted annotation')!.textContent).not.toContain('theta');
+    expect(split.textContent).not.toContain('2.0944');
+  });
+
   it('the default mode has no half-angle steps; the half-angle note switches to the mode', async () => {
     const el = await widget();
     expect(steps(el).some((s) => s.dataset.step === 'split')).toBe(false);

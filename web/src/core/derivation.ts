@@ -74,13 +74,17 @@ export type RotationStep =
   /** (q p) q⁻¹, expanded. */
   | ({ id: 'qpq-inverse' } & HamiltonTerms)
   /**
-   * v = v∥ + v⊥ about the unit axis n of q/‖q‖ = (cos θ/2, sin θ/2 · n), θ in radians
-   * (`{ halfAngle: true }` only; for q = ±1 every axis fits and n = z). `dot` = n·v.
+   * v = v∥ + v⊥ about the unit axis n of q̂ = q/‖q‖ = (cos θ/2, sin θ/2 · n), θ in radians
+   * (`{ halfAngle: true }` only; for q = ±1 every axis fits and n = z). `dot` = n·v. `unit`
+   * is q̂, which the two products below use; `normalized` says q is not unit (q̂ ≠ q).
    */
-  | { id: 'split'; axis: V3; angle: number; dot: number; parallel: V3; perpendicular: V3; normalized: boolean }
-  /** q p = q (0, v∥) + q (0, v⊥): the first is (−sin θ/2 · n·v, cos θ/2 · v∥), out of the pure quaternions; the second is v⊥ turned by θ/2. */
+  | { id: 'split'; axis: V3; angle: number; dot: number; parallel: V3; perpendicular: V3; normalized: boolean; unit: Wxyz }
+  /**
+   * q̂ p = q̂ (0, v∥) + q̂ (0, v⊥) (q̂ = q for a unit q; else q p = ‖q‖ q̂ p): the first is
+   * (−sin θ/2 · n·v, cos θ/2 · v∥), out of the pure quaternions; the second is v⊥ turned by θ/2.
+   */
   | ({ id: 'left-half' } & HalfTurn)
-  /** (q p) q⁻¹ on the same two parts: (0, v∥) again, and v⊥ turned by θ/2 once more. */
+  /** (q̂ p) q̂⁻¹ = q p q⁻¹ on the same two parts: (0, v∥) again, and v⊥ turned by θ/2 once more. */
   | ({ id: 'right-half' } & HalfTurn)
   /** r = (real, vector); `real` is 0 up to rounding (the residue). */
   | { id: 'result'; real: number; vector: V3; lengthBefore: number; lengthAfter: number }

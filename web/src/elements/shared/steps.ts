@@ -169,7 +169,7 @@ export function stepContent(step: RotationStep, d: RotationDerivation, n: Number
     case 'split':
     case 'left-half':
     case 'right-half':
-      return halfAngleContent(step, n, find(d, 'split').dot);
+      return halfAngleContent(step, n, find(d, 'split'));
     case 'qpq-conjugate':
       return {
         id: step.id,
