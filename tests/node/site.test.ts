@@ -113,12 +113,12 @@ describe('the conventions page', () => {
   const page = readFileSync(join(siteDir, 'conventions.html'), 'utf8');
   const section = (id: string) => new RegExp(`<section aria-labelledby="${id}">([\\s\\S]*?)</section>`).exec(page)?.[1] ?? '';
 
-  it("says what the source's matrix gives for a non-unit q, with the core's numbers", async () => {
+  it("says what the notes' matrix gives for a non-unit q, with the core's numbers", async () => {
     const { init, Quaternion } = await import(dist);
     await init();
     const q = Quaternion.fromWXYZ(0, 0, 0, 2);
     const { w: s, x, y, z } = q;
-    // The source's diagonal, 1 − 2(y² + z²) …, is not ‖q‖² times the rotation's (from the core).
+    // The notes' diagonal, 1 − 2(y² + z²) …, is not ‖q‖² times the rotation's (from the core).
     const source = [1 - 2 * (y * y + z * z), 1 - 2 * (x * x + z * z), 1 - 2 * (x * x + y * y)];
     const m = q.toMatrix4();
     const scaled = [m[0], m[5], m[10]].map((c: number) => c * q.normSquared());
@@ -130,7 +130,46 @@ describe('the conventions page', () => {
     expect(text).not.toMatch(/also scales/);
   });
 
-  it("corrects the source's words for what quaternions are", () => {
+  it("says what the notes' matrix is for any q, ‖q‖² R + (1 − ‖q‖²) I, and that holds for the core's R", async () => {
+    const { init, Quaternion } = await import(dist);
+    await init();
+    const text = section('matrix').replace(/\s+/g, ' ');
+    expect(text).toContain('the matrix is <strong>‖q‖² R + (1 − ‖q‖²) I</strong>, where R is the rotation of q/‖q‖');
+    expect(text, 'the old claim, false for a real q').not.toMatch(/not a rotation, and not a scaled one/);
+    expect(text).toContain('q = 2 gives I');
+    // The notes' matrix, row by row, from the components of q as given (not normalized).
+    const notes = ({ w: s, x, y, z }: { w: number; x: number; y: number; z: number }) => [
+      [1 - 2 * (y * y + z * z), 2 * x * y - 2 * s * z, 2 * s * y + 2 * x * z],
+      [2 * x * y + 2 * s * z, 1 - 2 * (x * x + z * z), -2 * s * x + 2 * y * z],
+      [-2 * s * y + 2 * x * z, 2 * s * x + 2 * y * z, 1 - 2 * (x * x + y * y)],
+    ];
+    const cases = [[2, 0, 0, 0], [0, 0, 0, 2], [2, 0, 0, 2], [0.5, -1, 2, 0.25], [-3, 0.1, 0, 7], [0.3, 0.4, 0, 0]];
+    for (let i = 0; i < 200; i++) cases.push([0, 0, 0, 0].map(() => (Math.random() - 0.5) * 6));
+    for (const [w, x, y, z] of cases) {
+      const q = Quaternion.fromWXYZ(w, x, y, z);
+      const n2 = q.normSquared();
+      const m = q.toMatrix4(); // R, column-major: row r, column c is m[4c + r]
+      const given = notes(q);
+      for (let r = 0; r < 3; r++) {
+        for (let c = 0; c < 3; c++) {
+          const claimed = n2 * m[4 * c + r] + (r === c ? 1 - n2 : 0);
+          expect(Math.abs(given[r][c] - claimed), `q = ${q}, row ${r + 1}, column ${c + 1}`).toBeLessThan(1e-12 * (1 + n2));
+        }
+      }
+    }
+    expect(notes(Quaternion.fromWXYZ(2, 0, 0, 0)), 'q = 2 gives I').toEqual([[1, 0, 0], [0, 1, 0], [0, 0, 1]]);
+  });
+
+  it("names the notes in its own words, and the navigation does too", () => {
+    expect(page).toContain('<h1>Conventions, and corrections to the quaternion notes</h1>');
+    expect(page).not.toMatch(/source document|the source's/);
+    expect(page.replace(/\s+/g, ' ')).toContain('quaternion notes, one page for computer graphics');
+    const label = NAV.find((entry: string[]) => entry[0] === 'conventions.html')![1];
+    expect(label).toBe('Conventions & corrections to the notes');
+    for (const [file, title] of NAV) expect(title, `${file} in the navigation`).not.toMatch(/source/i);
+  });
+
+  it("corrects the notes' words for what quaternions are", () => {
     expect(section('dimensions')).toMatch(/four-dimensional/);
     expect(section('real-vector')).toMatch(/v is a real 3-vector/);
     expect(section('three-sphere')).toMatch(/3-sphere S³ in ℝ⁴/);

@@ -9,7 +9,7 @@ export const NAV = [
   ['slerp.html', 'Slerp'],
   ['exercises.html', 'Exercises'],
   ['course.html', 'A course page'],
-  ['conventions.html', 'Conventions & the source’s slips'],
+  ['conventions.html', 'Conventions & corrections to the notes'],
   ['reference.html', 'API reference'],
   ['api.html', 'The API, live'],
   ['accessibility.html', 'Accessibility'],
