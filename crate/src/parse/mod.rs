@@ -22,6 +22,8 @@
 //!   angle in radians, so they stand only where an angle is read (or inside the argument of
 //!   sin, cos, tan): `2acos(0.7071)` is an angle in radians whatever the default unit, and
 //!   degrees after it are an error.
+//! - π (or `pi`) in an angle also makes it radians by its notation (`π/3` is 60° whatever
+//!   the default unit); a unit written after it still counts (`π/3 rad`).
 //! - A decimal comma (`0,5`: a comma between digits) is read as a point where no comma can
 //!   separate numbers: in a number, an angle, and a quaternion in Hamilton form
 //!   (`0,7071 - 0,7071j`). In lists commas separate the numbers: a list where some commas
@@ -230,7 +232,7 @@ fn read_angle(s: &[char], whole: Span, default_unit: AngleUnit, out: &mut Vec<f6
             return Err(unexpected(s, r.pos, "a unit (deg, ° or rad) or the end"));
         }
         None if r.peek().is_some() => return Err(r.fail("an operator, a unit (deg, ° or rad) or the end")),
-        None => default_unit == AngleUnit::Degrees && r.inverse_at.is_none(),
+        None => default_unit == AngleUnit::Degrees && r.inverse_at.is_none() && !mentions_pi(s, whole),
     };
     r.skip_ws();
     r.end("the end")?;
@@ -299,4 +301,31 @@ fn read_matrix(s: &[char], whole: Span, size: usize, out: &mut Vec<f64>) -> Resu
         read_into(s, row, Count::Exactly(size), what, out)?;
     }
     Ok(())
+}
+
+/// Whether the text has π in it (`π` or the name `pi`, any case): an angle written with π
+/// is in radians by its notation, as one with an inverse function is.
+fn mentions_pi(s: &[char], (start, end): Span) -> bool {
+    let text = s.get(start..end.min(s.len())).unwrap_or_default();
+    text.contains(&'π') || text.windows(2).any(|w| w[0].eq_ignore_ascii_case(&'p') && w[1].eq_ignore_ascii_case(&'i'))
+}
+
+#[cfg(test)]
+mod pi_tests {
+    use super::*;
+
+    #[test]
+    fn an_angle_with_pi_is_radians_whatever_the_default() {
+        for text in ["π/3", "pi/3", "PI / 3", "2π/6", "(π/3)"] {
+            let v = read(text, Form::Angle(AngleUnit::Degrees)).unwrap_or_else(|e| panic!("{text:?}: {e}"));
+            assert!((v[0] - PI / 3.0).abs() < 1e-15, "{text:?} with degrees by default is π/3 rad: {v:?}");
+            assert_eq!(v[2], 0.0, "{text:?}: radians");
+            let r = read(text, Form::Angle(AngleUnit::Radians)).unwrap();
+            assert_eq!(r, v, "{text:?} reads alike with either default");
+        }
+        // A bare number still takes the default, and a written unit still counts.
+        assert_eq!(read("60", Form::Angle(AngleUnit::Degrees)).unwrap()[2], 1.0, "60 with degrees by default");
+        let written = read("180/π deg", Form::Angle(AngleUnit::Radians)).unwrap();
+        assert!((written[0] - 1.0).abs() < 1e-15 && written[2] == 1.0, "180/π deg is 1 rad, in degrees: {written:?}");
+    }
 }
