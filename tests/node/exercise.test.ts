@@ -202,7 +202,7 @@ describe('previewAnswer', () => {
     const read = previewAnswer(angle, '90', 0);
     expect(read.ok && read.text, 'a bare number is radians, and the preview says so').toMatch(/no unit: read as radians/);
     expect(previewAnswer(angle, '1.4142', 0), 'degrees to two decimals').toMatchObject({ ok: true, text: '1.4142 rad = 81.03° (no unit: read as radians)' });
-    expect(previewAnswer(angle, '2π/3', 0)).toMatchObject({ ok: true, text: '2.0944 rad = 120° (no unit: read as radians)' });
+    expect(previewAnswer(angle, '2π/3', 0), 'π says radians: no note').toMatchObject({ ok: true, text: '2.0944 rad = 120°' });
     const degrees = previewAnswer(angle, '90°', 0);
     expect(degrees.ok && degrees.values[0]).toBeCloseTo(Math.PI / 2, 12);
     const m = generateExercise('to-matrix', { seed: 1, level: 1 });

@@ -99,7 +99,9 @@ describe('notations', () => {
   it('angles say whether a unit was written', () => {
     const table: [string, 'rad' | 'deg' | undefined, boolean][] = [
       ['90°', undefined, true], ['90deg', 'deg', true], ['1.57 rad', undefined, true], ['π/2 rad', 'deg', true],
-      ['90', undefined, false], ['90', 'deg', false], ['π/2', 'rad', false], [' -45 ', 'deg', false],
+      ['90', undefined, false], ['90', 'deg', false], [' -45 ', 'deg', false],
+      // π says radians by its notation, as an inverse function does.
+      ['π/2', 'rad', true], ['π/2', 'deg', true],
     ];
     for (const [text, unit, written] of table) expect(parseAngle(text, unit).unitWritten, `${text} (default ${unit ?? 'rad'})`).toBe(written);
   });
