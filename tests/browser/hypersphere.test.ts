@@ -120,6 +120,32 @@ describe('<quatlab-hypersphere>', () => {
     }
   });
 
+  it('left and right captions say where the two multiplications agree and differ, and the legend says m·1 or 1·m', async () => {
+    // The claims, checked: with m = (cos α, sin α n), m p and p m agree on the 1–n plane and
+    // turn the plane ⊥ n opposite ways; q p q⁻¹ fixes 1 and n and turns ⊥ n by 2α.
+    const alpha = 0.7;
+    const n = [0, 0.6, 0.8];
+    const m = Quaternion.fromScalarVector(Math.cos(alpha), n.map((c) => c * Math.sin(alpha)) as [number, number, number]);
+    const pure = (v: number[]) => Quaternion.fromScalarVector(0, v as [number, number, number]);
+    for (const p of [Quaternion.identity(), pure(n)]) expect(m.mul(p).equals(p.mul(m), 1e-15), `on the 1–n plane: ${p}`).toBe(true);
+    const u = pure([1, 0, 0]);
+    const [left, right] = [m.mul(u), u.mul(m)];
+    expect(left.w === 0 && right.w === 0 && Math.abs(left.dot(right) - Math.cos(2 * alpha)) < 1e-15, 'opposite turns ⊥ n').toBe(true);
+    const el = await widget({ mode: 'right', by: 'axis 1 0 0 angle 120deg', u: '0.5' });
+    const caption = $(el, '.caption').textContent!;
+    expect(caption).toContain('On the plane of 1 and n it agrees with m p');
+    expect(caption).toContain('on the plane of the pure quaternions ⊥ n it turns by α the other way (a right-isoclinic rotation)');
+    expect(caption).toContain('which is why it fixes 1 and n');
+    expect(caption).not.toContain('turning the other way. q p q⁻¹');
+    expect($(el, '[data-key="current"] .math').textContent).toBe('m = 1·m, where 1 goes');
+    el.setAttribute('mode', 'left');
+    expect($(el, '.caption').textContent).toContain('(a left-isoclinic rotation)');
+    expect($(el, '[data-key="current"] .math').textContent).toBe('m = m·1, where 1 goes');
+    el.setAttribute('mode', 'double-cover');
+    expect($(el, '.caption').textContent).toContain('because the signs cancel in (−q) p (−q)⁻¹ = (−q) p (−q⁻¹) = q p q⁻¹');
+    expect($(el, '[data-key="current"] .math').textContent).toBe('q');
+  });
+
   it('double cover: q = −1 at 360° (at infinity), the same orientation as θ − 360° past it', async () => {
     const el = await widget({ mode: 'double-cover', axis: '0 0 1', angle: '360deg' });
     expect(readout(el)).toMatch(/θ = 360° · q = −1, at infinity/);

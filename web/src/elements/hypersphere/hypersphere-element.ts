@@ -73,17 +73,21 @@ const CAPTIONS: Record<HypersphereMode, string> = {
     'i, j, k. slerp moves q along the great circle through q₁ and q₂ (solid: the way it takes; dashed: the rest of the ' +
     'circle). −q₁ and −q₂ are the same rotations as q₁ and q₂: each rotation is on S³ twice.',
   left:
-    'Multiplying every point p of S³ on the left, p ↦ m p, with m going from 1 to the given unit quaternion: a rotation of ' +
-    'ℝ⁴ (a 4D rotation). It moves every point, 1 included, and turns the great circles 1–i, 1–j, 1–k into other great ' +
-    'circles. q p q⁻¹ is the composite of such a left multiplication (by q) and a right one (by q⁻¹).',
+    'Multiplying every point p of S³ on the left, p ↦ m p, with m = (cos α, sin α · n) going from 1 to the given unit ' +
+    'quaternion: a rotation of ℝ⁴ (a 4D rotation) that turns two perpendicular planes by the same angle α, the plane of 1 ' +
+    'and n (1 goes to m) and the plane of the pure quaternions ⊥ n (a left-isoclinic rotation). It moves every point, 1 ' +
+    'included, and turns the great circles 1–i, 1–j, 1–k into other great circles.',
   right:
-    'Multiplying every point p of S³ on the right, p ↦ p m, with m going from 1 to the given unit quaternion: another 4D ' +
-    'rotation, turning the other way. q p q⁻¹ composes a left multiplication by q with a right one by q⁻¹: together they ' +
-    'fix 1 and turn only the pure quaternions, the rotation of 3D space.',
+    'Multiplying every point p of S³ on the right, p ↦ p m, with m = (cos α, sin α · n) going from 1 to the given unit ' +
+    'quaternion: another 4D rotation. On the plane of 1 and n it agrees with m p (1 goes to 1·m = m·1 = m, n to n m = m n); on the plane of the ' +
+    'pure quaternions ⊥ n it turns by α the other way (a right-isoclinic rotation). So q p q⁻¹, a left multiplication by q ' +
+    'and a right one by q⁻¹, undoes its turn on the 1–n plane, which is why it fixes 1 and n, and doubles it on the plane ' +
+    '⊥ n: the rotation of 3D space by θ = 2α about n.',
   'double-cover':
     'As θ goes from 0 to 720°, q = (cos θ/2, sin θ/2 · n) goes once around a great circle of S³ (projected: the line along ' +
-    'n): through n at 180°, −1 (at infinity) at 360°, −n at 540° and back to 1. The body turns twice meanwhile: q and −q ' +
-    'are the same rotation, so each orientation is reached by two quaternions.',
+    'n): through n at 180°, −1 (at infinity) at 360°, −n at 540° and back to 1. The body turns twice meanwhile: −q is the ' +
+    'same rotation as q, because the signs cancel in (−q) p (−q)⁻¹ = (−q) p (−q⁻¹) = q p q⁻¹, so each orientation is ' +
+    'reached by two quaternions.',
 };
 
 const TEMPLATE = `
@@ -634,7 +638,9 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
     this.#note.textContent = notes.join(' ');
     const legend = (key: string) => this.$(`[data-key="${key}"]`);
     for (const key of ['ends', 'antipode', 'short', 'long']) legend(key).hidden = mode !== 'slerp';
-    legend('current').querySelector('.math')!.textContent = mode === 'left' || mode === 'right' ? 'm = m·1, where 1 goes' : 'q';
+    // Where 1 goes: m·1 = m on the left, 1·m = m on the right.
+    const current = { left: 'm = m·1, where 1 goes', right: 'm = 1·m, where 1 goes' } as Partial<Record<HypersphereMode, string>>;
+    legend('current').querySelector('.math')!.textContent = current[mode] ?? 'q';
     this.$('.caption').textContent = CAPTIONS[mode];
     this.$('.canvases').dataset.body = mode === 'left' || mode === 'right' ? 'off' : 'on';
     const dc = mode === 'double-cover';
