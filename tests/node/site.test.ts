@@ -196,6 +196,21 @@ describe('site pages', () => {
   });
 });
 
+describe("the students' half-angle page", () => {
+  const page = readFileSync(join(siteDir, 'half-angle.html'), 'utf8');
+  const main = page.slice(page.indexOf('<body>'));
+
+  it('shows no code: no API call, no markup written out, no code sample (the Rotation page has them)', () => {
+    expect(main).not.toMatch(/<code|<pre|deriveRotation|&lt;|halfAngle/);
+    expect(main).not.toMatch(/column-major|three\.js|WebGL/);
+    expect(main, 'the widgets are still there').toMatch(/<quatlab-rotation mode="half-angle"/);
+    const rotation = readFileSync(join(siteDir, 'rotation.html'), 'utf8');
+    expect(rotation, 'the markup is on the Rotation page, where the link points').toContain('<h2 id="half-angle">');
+    expect(rotation).toContain('&lt;quatlab-rotation mode="half-angle"');
+    expect(main).toContain('href="./rotation.html#half-angle"');
+  });
+});
+
 describe('site structure', () => {
   const navPages = NAV.map((entry: string[]) => entry[0]);
 
