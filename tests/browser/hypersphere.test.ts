@@ -199,7 +199,11 @@ describe('<quatlab-hypersphere>', () => {
   });
 
   it('reports bad attributes inline and keeps working', async () => {
-    const el = await widget({ mode: 'spin', from: 'axis 0 0 0 angle 1', u: '2' });
+    const el = document.createElement('quatlab-hypersphere');
+    for (const [k, v] of Object.entries({ mode: 'spin', from: 'axis 0 0 0 angle 1', u: '2' })) el.setAttribute(k, v);
+    document.body.append(el);
+    await expect.poll(() => alertText(el), { timeout: 5000 }).not.toBe('');
+    expect(el.points, 'a refused mode, ends and u: nothing shown').toBeUndefined();
     const text = alertText(el);
     expect(text).toContain('mode="spin"');
     expect(text).toContain('from="axis 0 0 0 angle 1"');

@@ -3,7 +3,7 @@
 // it is bad) as text only. One test, run over every element and every attribute.
 import { describe, expect, it } from 'vitest';
 import type { QuatlabExercise, QuatlabHypersphere, QuatlabRotation, QuatlabSlerp } from '../../web/src/elements.js';
-import { alertText, elementTests, frames, mount } from './page.js';
+import { alertText, elementTests, frames, mount, readyOrRefused } from './page.js';
 
 elementTests();
 
@@ -25,7 +25,7 @@ describe('never inserts attribute text as HTML', () => {
       expect(observed().length, 'the element observes attributes').toBeGreaterThan(0);
       for (const name of observed()) {
         // On mount (read by the set-up) …
-        const el = await mount(tag, { ...attributes, [name]: MARKUP }, ready);
+        const el = await mount(tag, { ...attributes, [name]: MARKUP }, readyOrRefused(ready));
         // … and changed afterwards (read by attributeChangedCallback).
         const other = await mount(tag, attributes, ready);
         other.setAttribute(name, MARKUP);
@@ -45,7 +45,7 @@ describe('never inserts attribute text as HTML', () => {
 
   it('the value is quoted in the alert of a parsed attribute of each element', async () => {
     for (const [tag, attributes, ready, name] of [...ELEMENTS.map((e, i) => [...e, ['axis', 'from', 'type', 'by'][i]] as const)]) {
-      const el = await mount(tag, { ...attributes, [name]: MARKUP }, ready);
+      const el = await mount(tag, { ...attributes, [name]: MARKUP }, readyOrRefused(ready));
       expect(alertText(el), `<${tag} ${name}>`).toContain(`${name}="${MARKUP}"`);
     }
   });

@@ -43,5 +43,12 @@ export async function mount<E extends HTMLElement>(tag: string, attributes: Reco
   return el;
 }
 
+/**
+ * `ready`, or `true` once the element shows that a refused value attribute hides what it
+ * derives (shared/refusals.ts): an element mounted with such a value computes nothing to wait for.
+ */
+export const readyOrRefused = <E extends Element>(ready: (el: E) => unknown) => (el: E) =>
+  ready(el) ?? (el.shadowRoot?.querySelector('.refused:not([hidden])') ? true : undefined);
+
 /** The text of an element's inline alert. */
 export const alertText = (el: Element) => el.shadowRoot!.querySelector('[role="alert"]')!.textContent ?? '';

@@ -6,6 +6,7 @@ import { afterEach, beforeAll, describe, expect, it, vi } from 'vitest';
 import { init } from '../../web/src/index.js';
 import '../../web/src/elements.js';
 import { mountEmbed } from '../../web/src/elements/shared/share.js';
+import { readyOrRefused } from './page.js';
 
 const pages = import.meta.glob('../../web/site/*.html', { query: '?raw', import: 'default', eager: true }) as Record<string, string>;
 
@@ -48,7 +49,9 @@ describe('site HTML samples', () => {
     expect(elements.length, 'the sample shows a quatlab element').toBeGreaterThan(0);
     for (const el of elements) {
       const ready = READY[el.localName];
-      await expect.poll(() => (el as unknown as Record<string, unknown>)[ready], { timeout: 10_000, message: `${el.localName}.${ready}` }).toBeDefined();
+      // A sample about a bad attribute may show nothing derived (a refused value with no good one before it).
+      const computed = (e: HTMLElement) => (e as unknown as Record<string, unknown>)[ready];
+      await expect.poll(() => (s.expectAlert ? readyOrRefused(computed)(el) : computed(el)), { timeout: 10_000, message: `${el.localName}.${ready}` }).toBeDefined();
       const alert = [...el.shadowRoot!.querySelectorAll('[role="alert"]')].map((a) => a.textContent ?? '').join('').trim();
       if (s.expectAlert) expect(alert, 'the bad attribute is reported').not.toBe('');
       else expect(alert, 'no inline error').toBe('');

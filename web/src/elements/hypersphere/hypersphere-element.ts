@@ -11,6 +11,7 @@ import { degreesText } from '../shared/angles.js';
 import { parseOrientation } from '../shared/orientation.js';
 import { Curve, type Side, projectMoved } from './curves.js';
 import { hypersphereCss } from './styles.js';
+import { Refusals } from '../shared/refusals.js';
 
 type V3 = [number, number, number];
 
@@ -57,6 +58,13 @@ export interface HypersphereChangeDetail {
 const ATTRIBUTES = ['mode', 'from', 'to', 'u', 'by', 'axis', 'angle'] as const;
 type Attribute = (typeof ATTRIBUTES)[number];
 const MODES: readonly HypersphereMode[] = ['slerp', 'left', 'right', 'double-cover'];
+/** The value attributes each mode shows (a refused one hides the view: shared/refusals.ts); the mode decides which. */
+const NEEDED: Record<HypersphereMode, readonly string[]> = {
+  slerp: ['mode', 'from', 'to', 'u'],
+  left: ['mode', 'by', 'u'],
+  right: ['mode', 'by', 'u'],
+  'double-cover': ['mode', 'axis', 'angle'],
+};
 
 const DEFAULTS = { from: '1 0 0 0', to: 'axis 0 0 1 angle 90deg', by: 'axis 0 0 1 angle 90deg' };
 const FOUR_PI = 4 * Math.PI;
@@ -100,6 +108,7 @@ const TEMPLATE = `
   </div>
   <p class="readout" part="readout"></p>
   <p class="alert" role="alert" part="alert"></p>
+  <p class="refused" hidden></p>
   <p class="note" part="note"></p>
   <figure class="view" part="view">
     <div class="canvases">
@@ -214,12 +223,14 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
   #angle = 0;
   #current = Quaternion.identity();
   readonly #point = new Float64Array(3);
+  readonly #refusals: Refusals;
 
   constructor() {
     super(TEMPLATE, hypersphereCss());
     this.#readout = this.$('.readout');
     this.#note = this.$('.note');
     this.#bodyCanvas = this.$('canvas.body-view');
+    this.#refusals = new Refusals(this.$('.layout'), this.$('.refused'));
     this.$('.controls').append(this.shareControls(() => ({ tag: 'quatlab-hypersphere', attributes: this.#shareAttributes(), height: 1000 })));
   }
 
@@ -398,7 +409,7 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
 
   /** The projected points (null at infinity); undefined until the core has loaded. */
   get points(): HyperspherePoints | undefined {
-    if (!this.ready) return undefined;
+    if (!this.ready || !this.#refusals.shown) return undefined;
     const [from, to] = this.#ends();
     const at = (q: Quaternion): V3 | null => {
       if (q.equals(MINUS_ONE, INFINITY_TOLERANCE)) return null;
@@ -438,7 +449,7 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
   }
 
   #readAttribute(name: Attribute, value: string | null): void {
-    if (this.refusedAsTooLong(name, value)) return;
+    if (this.refusedAsTooLong(name, value)) return this.#refusals.refuse(name);
     try {
       switch (name) {
         case 'mode':
@@ -475,8 +486,10 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
           break;
         }
       }
+      this.#refusals.accept(name);
     } catch (error) {
       this.attributeError(name, value, error);
+      this.#refusals.refuse(name);
     }
   }
 
@@ -498,10 +511,12 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
 
   protected slid(): void {
     const v = this.slider.valueAsNumber;
+    this.#refusals.replace(this.#mode === 'double-cover' ? 'angle' : 'u');
     this.#setT(this.#mode === 'double-cover' ? v / 720 : v);
     this.#show();
     this.#describe();
-    this.emit('quatlab-change', { mode: this.#mode, quaternion: this.#current, points: this.points! });
+    const points = this.points;
+    if (points) this.emit('quatlab-change', { mode: this.#mode, quaternion: this.#current, points });
   }
 
   protected override tick(ms: number): void {
@@ -625,6 +640,7 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
   /** Recomputes what does not depend on u: the great circle of slerp, the notes, the legend. */
   #rebuild(): void {
     if (!this.ready) return;
+    this.#refusals.apply(NEEDED[this.#mode]);
     const mode = this.#mode;
     const notes: string[] = [];
     if (mode === 'slerp') {
@@ -702,6 +718,7 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
   /** Shows the current parameter: q, the moved sphere and circles, the marks, the body, the readout. */
   #show(): void {
     if (!this.ready) return;
+    this.#refusals.apply(NEEDED[this.#mode]);
     const mode = this.#mode;
     const wasm = core();
     const r = results();
@@ -805,8 +822,8 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
 
   /** The view in words, for screen readers (the canvases are images to them); not per frame. */
   #describe(): void {
-    if (!this.ready) return;
-    const p = this.points!;
+    const p = this.points;
+    if (!p) return; // not loaded, or nothing shown (a refused attribute)
     const n = new Numbers(3, 'hamilton');
     const at = (v: V3 | null) => (v ? `(${v.map((c) => n.num(c).replace('-', '−')).join(', ')})` : 'infinity');
     const base = 'Unit quaternions (S³) projected from −1: 1 at the origin, the pure unit quaternions on the unit sphere, −1 at infinity.';

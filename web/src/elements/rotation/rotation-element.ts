@@ -20,6 +20,7 @@ import { type Notation, Numbers } from '../shared/tex.js';
 import { type ComposeStepId, type Composition, compose, composeAfter, composeBefore } from './compose.js';
 import { renderStep, renderSteps } from '../shared/steps.js';
 import { HALF_ANGLE_STEPS, drawHalfAngle, halfAngleObjects, linkHalfAngleMode } from './half-angle.js';
+import { Refusals } from '../shared/refusals.js';
 import { rotationCss } from './styles.js';
 
 type V3 = [number, number, number];
@@ -45,6 +46,16 @@ export interface RotationChangeDetail {
   vector: V3;
   result: V3;
 }
+
+/** The form's boxes of each value attribute. */
+const BOXES: Record<string, readonly string[]> = {
+  axis: ['axis-x', 'axis-y', 'axis-z'],
+  angle: ['angle-number'],
+  vector: ['v-x', 'v-y', 'v-z'],
+  quaternion: ['q-w', 'q-x', 'q-y', 'q-z'],
+  axis2: ['axis2-x', 'axis2-y', 'axis2-z'],
+  angle2: ['angle2-number'],
+};
 
 const ATTRIBUTES = ['axis', 'angle', 'vector', 'quaternion', 'mode', 'axis2', 'angle2', 'notation', 'precision', 'compare', 'layout'] as const;
 type Attribute = (typeof ATTRIBUTES)[number];
@@ -129,6 +140,7 @@ const TEMPLATE = `
     <label class="compare"><input type="checkbox" name="compare" /> compare with q p q*</label>
   </form>
   <p class="alert" role="alert" part="alert"></p>
+  <p class="refused" hidden></p>
   <p class="print-summary" part="print-summary"></p>
   <figure class="view" part="view">
     <canvas tabindex="0" part="canvas" role="img"></canvas>
@@ -227,6 +239,7 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
   readonly #form: HTMLFormElement;
   readonly #steps: HTMLOListElement;
   readonly #canvas: HTMLCanvasElement;
+  readonly #refusals: Refusals;
   #objects: ({ v: Arrow; r: Arrow; scaled: Arrow; mid: Arrow; axis: Path; axis2: Path; arc: Path } & ReturnType<typeof halfAngleObjects>) | undefined;
 
   // The last good state; bad input never replaces it. The rotation is the quaternion when
@@ -253,6 +266,7 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
     this.#form = this.$('form');
     this.#steps = this.$('.steps');
     this.#canvas = this.$('canvas');
+    this.#refusals = new Refusals(this.$('.layout'), this.$('.refused'));
     this.#form.addEventListener('input', this.#onInput);
     this.#form.addEventListener('keydown', this.#onKeyDown);
     this.#form.addEventListener('submit', (e) => e.preventDefault());
@@ -297,15 +311,19 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
     this.#update({ animate: name !== 'layout' }); // shows the alert, and the layout
   }
 
-  /** The core's derivation of the current r = q p q⁻¹ (undefined until the core is loaded). */
+  /**
+   * The core's derivation of the current r = q p q⁻¹ (undefined until the core is loaded, and
+   * while a value attribute it needs is refused with no good value before it).
+   */
   get derivation(): RotationDerivation | undefined {
-    return this.#derivation;
+    return this.#refusals.shown ? this.#derivation : undefined;
   }
 
-  /** The rotation as a quaternion (undefined until the core is loaded). */
+  /** The rotation as a quaternion (undefined when `derivation` is). */
   get quaternion(): Quaternion | undefined {
-    if (!this.#derivation) return undefined;
-    const { w, x, y, z } = this.#derivation.q;
+    const d = this.derivation;
+    if (!d) return undefined;
+    const { w, x, y, z } = d.q;
     return Quaternion.fromWXYZ(w, x, y, z);
   }
 
@@ -333,7 +351,7 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
   /** Parses one attribute into the state; a bad value is reported and changes nothing. */
   #readAttribute(name: Attribute, value: string | null): void {
     const key = `attr:${name}`;
-    if (this.refusedAsTooLong(name, value)) return;
+    if (this.refusedAsTooLong(name, value)) return this.#refusals.refuse(name);
     try {
       switch (name) {
         case 'axis': {
@@ -396,8 +414,10 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
           if (value !== null && !['auto', 'stacked', 'wide'].includes(value)) throw new QuatError('INVALID_ARGUMENT', 'expected "auto", "stacked" or "wide"');
           break;
       }
+      this.#refusals.accept(name);
     } catch (error) {
       this.attributeError(name, value, error);
+      this.#refusals.refuse(name);
     }
   }
 
@@ -441,6 +461,7 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
     const attempt = (what: string, apply: () => void) => {
       try {
         apply();
+        this.#refusals.replace(what); // the user's value stands where the page's was refused
       } catch (error) {
         this.setError(`form:${what}`, `${what}: ${messageOf(error)}`);
       }
@@ -448,6 +469,8 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
     if (target.name === 'kind') {
       const d = this.#derivation;
       if (target.value === 'quaternion' && d) this.#q = Quaternion.fromWXYZ(d.q.w, d.q.x, d.q.y, d.q.z);
+      // Axis and angle chosen instead: a refused quaternion attribute no longer decides.
+      if (target.value === 'axis-angle') this.#refusals.replace('quaternion');
       if (target.value === 'axis-angle' && this.#q) {
         const { axis, angle } = this.#q.toAxisAngle();
         this.#axis = axis;
@@ -506,7 +529,10 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
       });
     } else if (target.name.startsWith('v-')) {
       const v = numbers(['v-x', 'v-y', 'v-z'], 'vector');
-      if (v) this.#vector = v as V3;
+      if (v) {
+        this.#vector = v as V3;
+        this.#refusals.replace('vector');
+      }
     } else if (target.name === 'compare') {
       // keepForm: the box holds the state; refilling the form from the attribute undid the click.
       this.#update({ animate: false, user: true, keepForm: true });
@@ -594,6 +620,9 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
   /** Recomputes everything from the state through the core, and redraws. */
   #update({ animate, user = false, keepForm = false }: { animate: boolean; user?: boolean; keepForm?: boolean }): void {
     if (!this.ready) return;
+    // The attributes the state is computed from now: a refused one (with no good value before) hides the rest.
+    const needed = ['vector', 'quaternion', ...(this.#q ? [] : ['axis', 'angle']), ...(this.#compose ? ['axis2', 'angle2'] : [])];
+    const shown = this.#refusals.apply(needed, 'Type the value in its boxes to see the derivation.');
     let derivation: RotationDerivation;
     let composition: Composition | undefined;
     try {
@@ -639,7 +668,7 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
     this.#fillPrintSummary(derivation);
     this.#showSelection();
     this.#draw(derivation, animate);
-    if (user) {
+    if (user && shown) {
       const { w, x, y, z } = derivation.q;
       this.emit('quatlab-change', { quaternion: Quaternion.fromWXYZ(w, x, y, z), vector: [...derivation.vector], result: [...derivation.result] });
     }
@@ -674,7 +703,8 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
     const set = (name: string, value: number | string) => {
       (f.namedItem(name) as HTMLInputElement).value = typeof value === 'number' ? String(Number(value.toFixed(6))) : value;
     };
-    const kind = this.#q ? 'quaternion' : 'axis-angle';
+    // A refused quaternion attribute: its boxes, empty, are where the user can give one.
+    const kind = this.#q || this.#refusals.blocks('quaternion') ? 'quaternion' : 'axis-angle';
     (f.namedItem('kind') as RadioNodeList).value = kind;
     for (const fs of this.#form.querySelectorAll<HTMLFieldSetElement>('[data-for]')) fs.hidden = fs.dataset.for !== kind;
     if (this.#q) {
@@ -690,6 +720,8 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
     set('angle2-unit', this.#angle.unit === 'deg' ? '°' : 'rad');
     const compare = f.namedItem('compare') as HTMLInputElement;
     compare.checked = this.getAttribute('compare') === 'conjugate' || this.getAttribute('compare') === '';
+    // The boxes of a refused attribute stay empty: a default there would look like the page's value.
+    for (const [name, boxes] of Object.entries(BOXES)) if (this.#refusals.blocks(name)) for (const box of boxes) set(box, '');
   }
 
   /**
@@ -721,7 +753,7 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
     const { radians, unit } = this.#angle;
     const n = (x: number) => shownNumber(x).replace('-', '−');
     // Both units, always: the trigonometry takes radians, people think in degrees.
-    out.value = unit === 'deg' ? `= ${n(radians)} rad` : `= ${degreesText(toDegrees(radians))}°`;
+    out.value = this.#refusals.blocks('angle') ? '' : unit === 'deg' ? `= ${n(radians)} rad` : `= ${degreesText(toDegrees(radians))}°`;
     // The slider says the angle (the state's, with its unit), not its grid point.
     const slider = this.#form.elements.namedItem('angle-slider') as HTMLInputElement;
     slider.setAttribute('aria-valuetext', unit === 'deg' ? `${degreesText(toDegrees(radians))}°` : `${n(radians)} rad`);

@@ -10,6 +10,7 @@ import { turnWords } from '../shared/angles.js';
 import { type Box, type Disc, type Segment, fromScreen, layoutLabels, leaderLine, leaderSegment, pixelsPerUnit, screenSegments, showLeader, spriteTextBox, toScreen } from '../shared/label-layout.js';
 import { parseOrientation } from '../shared/orientation.js';
 import { AnglePlot, type Samples, differenceWords, differences, extremes } from './plot.js';
+import { Refusals } from '../shared/refusals.js';
 import { slerpCss } from './styles.js';
 
 /** Detail of the `quatlab-change` event. */
@@ -22,6 +23,9 @@ export interface SlerpChangeDetail {
   path: 'shortest' | 'long';
   compare: boolean;
 }
+
+/** The value attributes what is shown is computed from (a refused one hides it: shared/refusals.ts). */
+const NEEDED = ['from', 'to', 'u'] as const;
 
 const ATTRIBUTES = ['from', 'to', 'u', 'autoplay', 'duration', 'path', 'compare', 'loop'] as const;
 type Attribute = (typeof ATTRIBUTES)[number];
@@ -70,6 +74,7 @@ const TEMPLATE = `
     </fieldset>
   </form>
   <p class="alert" role="alert" part="alert"></p>
+  <p class="refused" hidden></p>
   <p class="note" part="note"></p>
   <figure class="view" part="view">
     <canvas tabindex="0" part="canvas" role="img"
@@ -206,6 +211,7 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
   #direction = 1;
   #speed = 1;
   #trace: SlerpTrace | undefined;
+  readonly #refusals: Refusals;
   #drag: Drag = 'view';
   #formulaAt = 0;
   #formulaStale = false;
@@ -223,6 +229,7 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
     this.#form = this.$('form');
     this.#note = this.$('p.note');
     this.#formula = this.$('.formula');
+    this.#refusals = new Refusals(this.$('.layout'), this.$('.refused'));
     this.#plotFigure = this.$('.plot');
     this.#plotFigure.prepend(this.#plot.svg);
     this.#form.addEventListener('change', this.#onOption);
@@ -302,8 +309,12 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
     return Quaternion.fromWXYZ(c[0], c[1], c[2], c[3]);
   }
 
-  /** The core's trace of slerp at the current state (undefined until the core is loaded). */
+  /**
+   * The core's trace of slerp at the current state (undefined until the core is loaded, and
+   * while `from`, `to` or `u` is refused with no good value from the page before it).
+   */
   get trace(): SlerpTrace | undefined {
+    if (!this.#refusals.shown) return undefined;
     if (this.#formulaStale) this.#renderFormula();
     return this.#trace;
   }
@@ -356,7 +367,7 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
   // ---- attributes ----
 
   #readAttribute(name: Attribute, value: string | null): void {
-    if (this.refusedAsTooLong(name, value)) return;
+    if (this.refusedAsTooLong(name, value)) return this.#refusals.refuse(name);
     try {
       switch (name) {
         case 'from':
@@ -390,8 +401,10 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
         case 'autoplay':
           break;
       }
+      this.#refusals.accept(name);
     } catch (error) {
       this.attributeError(name, value, error);
+      this.#refusals.refuse(name);
     }
   }
 
@@ -415,6 +428,7 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
 
   protected slid(): void {
     this.#u = this.slider.valueAsNumber;
+    this.#refusals.replace('u');
     this.#show(true);
     this.#changed();
   }
@@ -502,6 +516,7 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
     if (this.#drag === 'from') this.#from = turn.mul(this.#from.normalize());
     else this.#to = turn.mul(this.#to.normalize());
     this.#endText[this.#drag === 'from' ? 'from' : 'to'] = undefined;
+    this.#refusals.replace(this.#drag === 'from' ? 'from' : 'to');
     this.#rebuild();
     this.#changed();
   }
@@ -575,6 +590,7 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
   /** Recomputes what depends on the ends, the path and compare (not on u), then shows u. */
   #rebuild(): void {
     if (!this.ready) return;
+    this.#refusals.apply(NEEDED);
     const from = this.#from;
     const to = this.#to;
     const options = this.#path;
@@ -762,6 +778,7 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
   /** Shows u: the body, the nlerp body, the slider, the plot marker; the formula now or soon. */
   #show(formulaNow: boolean): void {
     if (!this.ready) return;
+    this.#refusals.apply(NEEDED);
     const u = this.#u;
     const c = this.#current;
     try {
