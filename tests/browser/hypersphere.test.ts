@@ -216,6 +216,33 @@ describe('<quatlab-hypersphere>', () => {
     expect(readout(el)).toContain('θ = 90°');
   });
 
+  it('a phone (375 px) gets a layout of its own: the S³ view full width and square, the sphere larger, the labels sized for it', async () => {
+    // How big a unit is on the screen (from 1 to the farthest of i, j, k), and the labels' height against it.
+    const measure = (el: QuatlabHypersphere) => {
+      const { dots, labels, names } = el.labelBoxes!;
+      const at = (name: string) => dots[names.indexOf(name)];
+      const unit = Math.max(...['i', 'j', 'k'].map((n) => Math.hypot(at(n).x - at('1').x, at(n).y - at('1').y)));
+      return { unit, label: Math.max(...labels.map((l) => l.h)) / unit };
+    };
+    const holder = document.createElement('div');
+    holder.style.width = '375px';
+    const el = await widget({ from: 'axis 1 0 0 angle 60deg', to: 'axis 0 1 1 angle 150deg', u: '0.4' }, holder);
+    holder.append(el);
+    await frames(4);
+    const canvas = $<HTMLCanvasElement>(el, 'canvas.s3').getBoundingClientRect();
+    const inner = el.getBoundingClientRect().width;
+    expect(canvas.width, 'the S³ view takes the width').toBeGreaterThan(0.9 * inner - 30);
+    expect(Math.abs(canvas.height - canvas.width), 'and is square').toBeLessThan(2);
+    const phone = measure(el);
+    expect(phone.unit, 'a unit of S³ is large enough to tell the marks apart').toBeGreaterThan(60);
+    expect(phone.label, 'labels small next to the sphere').toBeLessThan(0.3);
+    // Wider again: the wide view (4:3, the camera farther back).
+    holder.style.width = '1000px';
+    await expect.poll(() => Math.round($<HTMLCanvasElement>(el, 'canvas.s3').getBoundingClientRect().height / $<HTMLCanvasElement>(el, 'canvas.s3').getBoundingClientRect().width * 100)).toBe(75);
+    await frames(4);
+    expect(measure(el).label, 'the wide view keeps its label size').toBeGreaterThan(0.33);
+  });
+
   it('mode reflects to its attribute', async () => {
     const el = await widget({ mode: 'left' });
     el.mode = 'double-cover';

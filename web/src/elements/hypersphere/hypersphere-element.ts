@@ -73,6 +73,13 @@ const CIRCLE_SAMPLES = 121;
 const SPHERE_LINES = 5; // meridians and parallels each
 const INFINITY_TOLERANCE = 1e-12;
 const EDGE = 3; // about how far from the origin the S³ view reaches at its default zoom
+const VIEW_DISTANCE = 8.5; // the camera's: the lines run out to the projection's far points
+/**
+ * A phone's S³ view (narrower than this, CSS px; square there, as the styles make it): the
+ * camera nearer, so that the sphere and the marks are not crowded into the middle, and the
+ * labels smaller, sized for that view.
+ */
+const PHONE = { width: 450, distance: 6, labels: 0.7 };
 
 const CAPTIONS: Record<HypersphereMode, string> = {
   slerp:
@@ -224,6 +231,9 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
   #current = Quaternion.identity();
   readonly #point = new Float64Array(3);
   readonly #refusals: Refusals;
+  /** Whether the view is laid out for a phone (undefined: not yet measured). */
+  #phone: boolean | undefined;
+  #resize: ResizeObserver | undefined;
 
   constructor() {
     super(TEMPLATE, hypersphereCss());
@@ -237,10 +247,16 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
   protected setUp(): void {
     for (const name of ATTRIBUTES) this.#readAttribute(name, this.getAttribute(name));
     this.#setupStages();
+    this.#phone = undefined;
+    this.#resize = new ResizeObserver(() => this.#fitToWidth());
+    this.#resize.observe(this.canvas);
+    this.#fitToWidth();
     this.#rebuild();
   }
 
   protected override tearDown(): void {
+    this.#resize?.disconnect();
+    this.#resize = undefined;
     this.#bodyStage?.dispose();
     this.#bodyStage = undefined;
     this.#scene = undefined;
@@ -597,7 +613,7 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
       moved: true,
     };
     (scene.sphere.object.material as THREE.LineBasicMaterial).opacity = 0.45;
-    s3.camera.position.setLength(8.5); // the lines run out to the projection's far points
+    s3.camera.position.setLength(VIEW_DISTANCE);
     s3.scene.add(scene.sphere.object, ...scene.circles.map((c) => c.object), scene.short.object, scene.long.object, ...marks, ...basis, ...leaders.values());
     // The labels are laid out on the screen just before each draw: the points and the camera move.
     s3.scene.onBeforeRender = () => this.#layoutLabels();
@@ -606,6 +622,28 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
     bodyStage.visible = s3.visible;
     this.#bodyStage = bodyStage;
     this.#scene = scene;
+  }
+
+  /** The phone's view or the wider one, when the S³ view's width crosses {@link PHONE}'s (not every resize: a zoom stays). */
+  #fitToWidth(): void {
+    const scene = this.#scene;
+    const stage = this.stage;
+    const width = this.canvas.clientWidth;
+    if (!scene || !stage || !width) return;
+    const phone = width < PHONE.width;
+    if (phone === this.#phone) return;
+    this.#phone = phone;
+    stage.camera.position.setLength(phone ? PHONE.distance : VIEW_DISTANCE);
+    stage.controls.update();
+    const k = phone ? PHONE.labels : 1;
+    for (const mark of [...scene.marks, ...scene.basis]) {
+      for (const child of mark.children) {
+        if (!(child instanceof THREE.Sprite)) continue;
+        const size = (child.userData.size ??= child.scale.y) as number;
+        child.scale.set(2 * size * k, size * k, 1);
+      }
+    }
+    stage.render();
   }
 
   /** The unit sphere of pure quaternions and the great circles 1–i, 1–j, 1–k, as samples (once). */

@@ -21,10 +21,12 @@ input[type='range'] { flex: 1 1 10rem; min-width: 8rem; accent-color: var(--quat
 .canvases { display: grid; gap: 0.5rem; grid-template-columns: minmax(0, 3fr) minmax(0, 2fr); }
 .canvases[data-body='off'] { grid-template-columns: minmax(0, 1fr); }
 .canvases[data-body='off'] .body-view { display: none; }
+.canvases canvas { aspect-ratio: 4 / 3; }
+/* A phone: each view the full width, the S³ view square (more room above and below the sphere; the camera nearer: hypersphere-element.ts PHONE). */
 @container (max-width: 480px) {
   .canvases { grid-template-columns: minmax(0, 1fr); }
+  .canvases canvas.s3 { aspect-ratio: 1 / 1; }
 }
-.canvases canvas { aspect-ratio: 4 / 3; }
 .swatch { height: 0.55rem; }
 .swatch.short { background: var(--quatlab-arc-color); height: 0.3rem; }
 .swatch.long { height: 0.3rem; background: repeating-linear-gradient(90deg, var(--quatlab-arc-color) 0 3px, transparent 3px 5px); }
