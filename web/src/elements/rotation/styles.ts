@@ -20,6 +20,11 @@ const css = `
   grid-template-columns: minmax(0, 5fr) minmax(0, 6fr);
   grid-template-areas: 'inputs inputs' 'alert alert' 'view derivation';
 }
+/* hide="steps": no derivation column, so the view takes the width (whatever the layout). */
+.layout:has(> .derivation[data-quatlab-hidden]) {
+  grid-template-columns: minmax(0, 1fr);
+  grid-template-areas: 'inputs' 'alert' 'view';
+}
 .inputs { grid-area: inputs; display: flex; flex-wrap: wrap; gap: 0.5rem 1rem; align-items: flex-end; margin: 0; }
 .alert { grid-area: alert; }
 .view { grid-area: view; margin: 0; min-width: 0; }

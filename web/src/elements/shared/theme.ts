@@ -79,7 +79,7 @@ figcaption { font-size: 0.85rem; color: var(--quatlab-muted); }
 .alert:empty { display: none; }
 /* A value attribute refused with no good value before it (shared/refusals.ts): nothing derived is shown. */
 [data-refused] :is(.view, .derivation, .formula, .plot, .readout, .print-summary, .dot-sign) { display: none !important; }
-.refused { margin: 0; padding: 0.5rem 0.75rem; border-radius: 6px; background: var(--quatlab-panel); }
+.refused { grid-column: 1 / -1; margin: 0; padding: 0.5rem 0.75rem; border-radius: 6px; background: var(--quatlab-panel); }
 .refused[hidden] { display: none; }
 .alert {
   margin: 0;

@@ -18,6 +18,12 @@ ${bodyColorsCss('nlerp-color')}
     grid-template-rows: auto auto auto auto auto 1fr;
   }
 }
+/* hide="formula": no formula column, so the view (and the plot) take the width. */
+.layout:has(> .formula[data-quatlab-hidden]) {
+  grid-template-columns: minmax(0, 1fr);
+  grid-template-areas: 'controls' 'options' 'alert' 'note' 'view' 'plot';
+  grid-template-rows: none;
+}
 .controls { grid-area: controls; display: flex; align-items: center; gap: 0.6rem; flex-wrap: wrap; }
 .options { grid-area: options; display: flex; flex-wrap: wrap; gap: 0.35rem 1.1rem; align-items: center; color: var(--quatlab-fg); }
 .alert { grid-area: alert; }
