@@ -30,7 +30,7 @@ function pixels(el: Element): number {
 }
 
 /** The centroid of the view's pixels of a theme colour, relative to the canvas centre (where the origin is). */
-function centroid(el: Element, name: string): [number, number] {
+function centroid(el: Element, name: string, fewest = 50): [number, number] {
   const canvas = shadow(el).querySelector('canvas')!;
   const { data, width, height } = canvas.getContext('2d')!.getImageData(0, 0, canvas.width, canvas.height);
   const probe = document.createElement('canvas').getContext('2d')!;
@@ -45,7 +45,7 @@ function centroid(el: Element, name: string): [number, number] {
       y += Math.floor(i / 4 / width) - height / 2;
     }
   }
-  expect(n, `${name} pixels`).toBeGreaterThan(50);
+  expect(n, `${name} pixels`).toBeGreaterThan(fewest);
   return [x / n, y / n];
 }
 
@@ -271,8 +271,9 @@ describe('<quatlab-rotation>', () => {
     await frames(30); // past the sweep's animation
     for (const el of [long, short]) shadow(el).querySelector('canvas')!.scrollIntoView();
     await expect.poll(() => long.derivation!.result.every((c, i) => Math.abs(c - short.derivation!.result[i]) < 1e-12)).toBe(true);
-    // The arc has r's colour; r is the same in both, so what differs is the arc drawn.
-    const [a, b] = [centroid(long, '--quatlab-arc-color'), centroid(short, '--quatlab-arc-color')];
+    // The arc in its own colour: what differs between the two is the arc drawn.
+    // (A thin dashed line: fewer pixels of its exact colour than an arrow has.)
+    const [a, b] = [centroid(long, '--quatlab-sweep-color', 8), centroid(short, '--quatlab-sweep-color', 8)];
     const { width } = shadow(long).querySelector('canvas')!;
     expect(Math.hypot(a[0] - b[0], a[1] - b[1]), 'the two arcs lie in different places').toBeGreaterThan(width * 0.015); // 0 when both go the short way
   });
@@ -325,6 +326,25 @@ describe('<quatlab-rotation mode="half-angle">', () => {
     expect(tex('left-half', 'result').replace(/\s+/g, '')).toMatch(/^q\\,p=/);
     expect(tex('split', 'substituted')).not.toContain('hat q');
     expect(alertText(el)).toBe('');
+  });
+
+  it('draws r, the sweep and the second half turn each in its own colour, as the legend says', async () => {
+    const el = await widget({ mode: 'half-angle', axis: '0 0 1', angle: '120deg', vector: '1 0 1' });
+    await frames(30); // past the sweep's animation
+    const style = getComputedStyle(el);
+    const colour = (name: string) => style.getPropertyValue(name).trim();
+    expect(new Set(['--quatlab-r-color', '--quatlab-sweep-color', '--quatlab-second-half-color'].map(colour)).size, 'three colours').toBe(3);
+    const swatch = (key: string) => getComputedStyle(shadow(el).querySelector(`[data-key="${key}"] .swatch`)!);
+    const probe = document.createElement('div');
+    document.body.append(probe);
+    const rgb = (name: string) => ((probe.style.color = colour(name)), getComputedStyle(probe).color);
+    expect(swatch('secondHalf').backgroundColor, 'the legend of the second half').toBe(rgb('--quatlab-second-half-color'));
+    expect(swatch('r').backgroundColor).toBe(rgb('--quatlab-r-color'));
+    expect(swatch('arc').backgroundImage, 'the sweep, dashed in its colour').toContain(rgb('--quatlab-sweep-color'));
+    // Each is drawn (the centroid helper counts the view's pixels of the colour).
+    centroid(el, '--quatlab-r-color');
+    centroid(el, '--quatlab-second-half-color', 8); // thin lines: fewer pixels of their exact colour than an arrow
+    centroid(el, '--quatlab-sweep-color', 8);
   });
 
   it('the split step shows n and n·v, not a stray θ', async () => {

@@ -32,7 +32,7 @@ export function halfAngleObjects(palette: Palette) {
     perpendicular: new Arrow(palette.mid, 0.03),
     halfway: new Arrow(palette.mid, 0.022),
     firstHalf: new Path(palette.mid),
-    secondHalf: new Path(palette.r),
+    secondHalf: new Path(palette.secondHalf),
     columns: new Columns(palette),
   };
 }

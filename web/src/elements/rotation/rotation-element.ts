@@ -156,7 +156,7 @@ const TEMPLATE = `
         <li data-key="axis2" hidden><span class="swatch axis2"></span>axis <span class="math">n₂</span></li>
         <li data-key="parallel" hidden><span class="swatch scaled"></span><span class="math">v∥</span> (not turned)</li>
         <li data-key="perpendicular" hidden><span class="swatch mid"></span><span class="math">v⊥</span>, turned <span class="math">θ/2</span> by q</li>
-        <li data-key="secondHalf" hidden><span class="swatch r"></span>… and <span class="math">θ/2</span> more by q⁻¹</li>
+        <li data-key="secondHalf" hidden><span class="swatch second-half"></span>… and <span class="math">θ/2</span> more by q⁻¹</li>
         <li data-key="columns" hidden>col 1, 2, 3 of <span class="math">M</span>: <span class="math">q eₓ q⁻¹, q e<sub>y</sub> q⁻¹, q e<sub>z</sub> q⁻¹</span></li>
       </ul>
       <p class="hint">Drag, or focus the view and use the arrow keys, to turn it; wheel or + and − to zoom.</p>
@@ -226,7 +226,8 @@ const TEMPLATE = `
  * @cssproperty --quatlab-v-color - the vector v.
  * @cssproperty --quatlab-r-color - the result r = q p q⁻¹ (p = (0, v)), drawn as a vector.
  * @cssproperty --quatlab-axis-color - the rotation axis n.
- * @cssproperty --quatlab-arc-color - the arc that v sweeps.
+ * @cssproperty --quatlab-sweep-color - the arc that v sweeps.
+ * @cssproperty --quatlab-second-half-color - half-angle mode: the second half turn of v⊥ (by q⁻¹).
  * @cssproperty --quatlab-scaled-color - q p q* (compare mode).
  * @cssproperty --quatlab-mid-color - the intermediate vector and the axis of q₂ (compose mode).
  * @cssproperty --quatlab-radius - corner radius of the widget.
@@ -606,7 +607,7 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
     const objects = {
       axis: new Path(palette.axis, true),
       axis2: new Path(palette.mid, true),
-      arc: new Path(palette.arc, true),
+      arc: new Path(palette.sweep, true),
       mid: new Arrow(palette.mid, 0.028),
       v: new Arrow(palette.v, undefined, 'v'),
       r: new Arrow(palette.r, undefined, 'r'),

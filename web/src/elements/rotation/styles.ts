@@ -55,7 +55,8 @@ input.number { width: 5rem; color: var(--quatlab-fg); }
 .swatch.v { background: var(--quatlab-v-color); }
 .swatch.r { background: var(--quatlab-r-color); }
 .swatch.axis { background: repeating-linear-gradient(90deg, var(--quatlab-axis-color) 0 3px, transparent 3px 5px); }
-.swatch.arc { background: repeating-linear-gradient(90deg, var(--quatlab-arc-color) 0 3px, transparent 3px 5px); }
+.swatch.arc { background: repeating-linear-gradient(90deg, var(--quatlab-sweep-color) 0 3px, transparent 3px 5px); }
+.swatch.second-half { background: var(--quatlab-second-half-color); }
 .swatch.scaled { background: var(--quatlab-scaled-color); }
 .swatch.mid { background: var(--quatlab-mid-color); }
 .swatch.axis2 { background: repeating-linear-gradient(90deg, var(--quatlab-mid-color) 0 4px, transparent 4px 6px); }

@@ -16,6 +16,9 @@ export interface Palette {
   scaled: string;
   /** The intermediate vector of a composition. */
   mid: string;
+  /** The rotation's sweep of v, and the half-angle mode's second half turn. */
+  sweep: string;
+  secondHalf: string;
   label: string;
 }
 
@@ -29,6 +32,8 @@ const PALETTE_PROPERTIES: Record<keyof Palette, string> = {
   arc: '--quatlab-arc-color',
   scaled: '--quatlab-scaled-color',
   mid: '--quatlab-mid-color',
+  sweep: '--quatlab-sweep-color',
+  secondHalf: '--quatlab-second-half-color',
   label: '--quatlab-fg',
 };
 

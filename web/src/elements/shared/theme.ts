@@ -22,6 +22,12 @@ export const themeCss = `
   --quatlab-arc-color: #c26100;
   --quatlab-scaled-color: #c2185b;
   --quatlab-mid-color: #0f8a80;
+  /* The rotation's sweep of v and the half-angle mode's second half turn: each its own colour,
+     far in lightness from the mid-tone hues around them (r's orange, v⊥'s teal, v's purple),
+     so that they stay apart under red–green and blue–yellow colour blindness too
+     (tests/node/theme-colours.test.ts). */
+  --quatlab-sweep-color: #5c3d00;
+  --quatlab-second-half-color: #182a78;
   --quatlab-radius: 10px;
   --quatlab-font: system-ui, -apple-system, 'Segoe UI', sans-serif;
   display: block;
@@ -52,6 +58,8 @@ export const themeCss = `
     --quatlab-arc-color: #ffa94d;
     --quatlab-scaled-color: #f48fb1;
     --quatlab-mid-color: #4fd1c5;
+    --quatlab-sweep-color: #ffe94d;
+    --quatlab-second-half-color: #3366ff;
   }
 }
 :host([hidden]) { display: none; }
