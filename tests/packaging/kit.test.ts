@@ -139,11 +139,20 @@ describe('the course kit', () => {
     const letters = await visit(browser, url('no-charset-deg.html'));
     try {
       expect(await misread.page.evaluate(() => document.characterSet), 'read as windows-1252').toBe('windows-1252');
-      const bad = await rotationOn(misread.page);
+      // The widget reports the attribute it could not read and derives nothing (no default 90° as if the page's).
+      const bad = (await (
+        await misread.page.waitForFunction(() => {
+          const el = document.querySelector('quatlab-rotation') as (HTMLElement & { derivation?: unknown }) | null;
+          const alert = el?.shadowRoot?.querySelector('[role="alert"]')?.textContent ?? '';
+          const refused = el?.shadowRoot?.querySelector<HTMLElement>('.refused');
+          return alert && refused && !refused.hidden ? { alert, derivation: el!.derivation === undefined ? 'none' : 'some', steps: getComputedStyle(el!.shadowRoot!.querySelector('.derivation')!).display } : undefined;
+        }, undefined, { timeout: 20_000 })
+      ).jsonValue()) as { alert: string; derivation: string; steps: string };
       expect(await misread.page.evaluate(() => document.querySelector('quatlab-rotation')!.getAttribute('angle')), 'the attribute as the browser read it').toBe('45Â°');
       // (What it says is the student messages' to word: that the page's encoding is probably missing.)
       expect(bad.alert, 'the widget reports the attribute it could not read').toContain('angle');
-      expect(round(bad.result), 'and does not rotate by 45°').not.toEqual(round([Math.SQRT1_2, Math.SQRT1_2, 0]));
+      expect(bad.derivation, 'and derives nothing from a default').toBe('none');
+      expect(bad.steps, 'no steps shown').toBe('none');
       const good = await rotationOn(letters.page);
       expect(good.alert).toBe('');
       expect(round(good.result), '45deg is read without a charset').toEqual(round([Math.SQRT1_2, Math.SQRT1_2, 0]));
