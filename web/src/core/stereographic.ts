@@ -9,7 +9,10 @@ import { check, core, results } from './wasm.js';
  * 3-sphere S³ become circles or lines. A non-unit q is normalized first.
  * @param q - a non-zero {@link Quaternion} (or `{ w, x, y, z }`).
  * @returns the point `[x, y, z]`.
- * @throws QuatError `OUT_OF_RANGE` where q / ‖q‖ is −1 exactly (it projects to infinity);
+ * Near −1 it computes v (1 − w) / ‖v‖², the same point, so that any q with a vector part
+ * (−1 + 10⁻⁸ i goes to 2·10⁸ i) has its finite image.
+ * @throws QuatError `OUT_OF_RANGE` where q / ‖q‖ is −1 exactly (it projects to infinity), or
+ *   so near it (a vector part under ~10⁻³⁰⁸) that the point is beyond the largest number;
  *   `ZERO_QUATERNION`; `NOT_FINITE`; `INVALID_ARGUMENT`.
  */
 export function stereographic(q: Quaternion): [number, number, number] {
