@@ -128,7 +128,7 @@ const TEMPLATE = `
         <li><span class="swatch sphere"></span>unit sphere (pure quaternions)</li>
         <li><span class="swatch x"></span><span class="swatch y"></span><span class="swatch z"></span>great circles 1–i, 1–j, 1–k</li>
         <li data-key="ends"><span class="swatch ends"></span><span class="math">q₁, q₂</span></li>
-        <li data-key="current"><span class="swatch current"></span><span class="math">q</span> (at the edge of the view when farther out)</li>
+        <li data-key="current"><span class="swatch current"></span><span><span class="math">q</span> (at the edge of the view when farther out)</span></li>
         <li data-key="antipode"><span class="swatch antipode"></span><span class="math">−q₁, −q₂</span>: the same rotations</li>
         <li data-key="short"><span class="swatch short"></span>the arc slerp takes</li>
         <li data-key="long"><span class="swatch long"></span>the rest of the great circle</li>
