@@ -236,6 +236,19 @@ describe('<quatlab-hypersphere>', () => {
     const phone = measure(el);
     expect(phone.unit, 'a unit of S³ is large enough to tell the marks apart').toBeGreaterThan(60);
     expect(phone.label, 'labels small next to the sphere').toBeLessThan(0.3);
+    // A q far out (θ = 400°: −5.67 along n) is drawn at the edge of this view, with its label, not beyond it.
+    el.setAttribute('mode', 'double-cover');
+    el.setAttribute('angle', '400deg');
+    await frames(3);
+    const { dots, labels, names } = el.labelBoxes!;
+    const q = names.indexOf('q');
+    expect(q, 'q is labelled').toBeGreaterThanOrEqual(0);
+    const box = $<HTMLCanvasElement>(el, 'canvas.s3').getBoundingClientRect();
+    for (const [what, p, half] of [['the mark', dots[q], dots[q].r], ['the label', labels[q], labels[q].h / 2]] as const) {
+      expect(p.y + half, `${what} of q inside the view`).toBeLessThanOrEqual(box.height);
+      expect(p.y - half, `${what} of q inside the view`).toBeGreaterThanOrEqual(0);
+    }
+    el.setAttribute('mode', 'slerp');
     // Wider again: the wide view (4:3, the camera farther back).
     holder.style.width = '1000px';
     await expect.poll(() => Math.round($<HTMLCanvasElement>(el, 'canvas.s3').getBoundingClientRect().height / $<HTMLCanvasElement>(el, 'canvas.s3').getBoundingClientRect().width * 100)).toBe(75);

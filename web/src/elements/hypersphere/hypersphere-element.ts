@@ -79,7 +79,7 @@ const VIEW_DISTANCE = 8.5; // the camera's: the lines run out to the projection'
  * camera nearer, so that the sphere and the marks are not crowded into the middle, and the
  * labels smaller, sized for that view.
  */
-const PHONE = { width: 450, distance: 6, labels: 0.7 };
+const PHONE = { width: 450, distance: 6, labels: 0.7, edge: 1.9 };
 
 const CAPTIONS: Record<HypersphereMode, string> = {
   slerp:
@@ -635,6 +635,7 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
     this.#phone = phone;
     stage.camera.position.setLength(phone ? PHONE.distance : VIEW_DISTANCE);
     stage.controls.update();
+    this.#show(); // the mark of a q far out goes to this view's edge
     const k = phone ? PHONE.labels : 1;
     for (const mark of [...scene.marks, ...scene.basis]) {
       for (const child of mark.children) {
@@ -826,7 +827,8 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
     mesh.visible = !q.equals(MINUS_ONE, INFINITY_TOLERANCE) && wasm.q_stereographic(q.w, q.x, q.y, q.z) === 0;
     if (!mesh.visible) return;
     const length = Math.hypot(r[0], r[1], r[2]);
-    const k = length > EDGE ? EDGE / length : 1;
+    const edge = this.#phone ? PHONE.edge : EDGE; // the phone's nearer camera sees less far out
+    const k = length > edge ? edge / length : 1;
     mesh.position.set(r[0] * k, r[1] * k, r[2] * k);
   }
 
