@@ -120,6 +120,32 @@ describe('<quatlab-hypersphere>', () => {
     }
   });
 
+  it('left and right captions say where the two multiplications agree and differ, and the legend says m·1 or 1·m', async () => {
+    // The claims, checked: with m = (cos α, sin α n), m p and p m agree on the 1–n plane and
+    // turn the plane ⊥ n opposite ways; q p q⁻¹ fixes 1 and n and turns ⊥ n by 2α.
+    const alpha = 0.7;
+    const n = [0, 0.6, 0.8];
+    const m = Quaternion.fromScalarVector(Math.cos(alpha), n.map((c) => c * Math.sin(alpha)) as [number, number, number]);
+    const pure = (v: number[]) => Quaternion.fromScalarVector(0, v as [number, number, number]);
+    for (const p of [Quaternion.identity(), pure(n)]) expect(m.mul(p).equals(p.mul(m), 1e-15), `on the 1–n plane: ${p}`).toBe(true);
+    const u = pure([1, 0, 0]);
+    const [left, right] = [m.mul(u), u.mul(m)];
+    expect(left.w === 0 && right.w === 0 && Math.abs(left.dot(right) - Math.cos(2 * alpha)) < 1e-15, 'opposite turns ⊥ n').toBe(true);
+    const el = await widget({ mode: 'right', by: 'axis 1 0 0 angle 120deg', u: '0.5' });
+    const caption = $(el, '.caption').textContent!;
+    expect(caption).toContain('On the plane of 1 and n it agrees with m p');
+    expect(caption).toContain('on the plane of the pure quaternions ⊥ n it turns by α the other way (a right-isoclinic rotation)');
+    expect(caption).toContain('which is why it fixes 1 and n');
+    expect(caption).not.toContain('turning the other way. q p q⁻¹');
+    expect($(el, '[data-key="current"] .math').textContent).toBe('m = 1·m, where 1 goes');
+    el.setAttribute('mode', 'left');
+    expect($(el, '.caption').textContent).toContain('(a left-isoclinic rotation)');
+    expect($(el, '[data-key="current"] .math').textContent).toBe('m = m·1, where 1 goes');
+    el.setAttribute('mode', 'double-cover');
+    expect($(el, '.caption').textContent).toContain('because the signs cancel in (−q) p (−q)⁻¹ = (−q) p (−q⁻¹) = q p q⁻¹');
+    expect($(el, '[data-key="current"] .math').textContent).toBe('q');
+  });
+
   it('double cover: q = −1 at 360° (at infinity), the same orientation as θ − 360° past it', async () => {
     const el = await widget({ mode: 'double-cover', axis: '0 0 1', angle: '360deg' });
     expect(readout(el)).toMatch(/θ = 360° · q = −1, at infinity/);
@@ -173,7 +199,11 @@ describe('<quatlab-hypersphere>', () => {
   });
 
   it('reports bad attributes inline and keeps working', async () => {
-    const el = await widget({ mode: 'spin', from: 'axis 0 0 0 angle 1', u: '2' });
+    const el = document.createElement('quatlab-hypersphere');
+    for (const [k, v] of Object.entries({ mode: 'spin', from: 'axis 0 0 0 angle 1', u: '2' })) el.setAttribute(k, v);
+    document.body.append(el);
+    await expect.poll(() => alertText(el), { timeout: 5000 }).not.toBe('');
+    expect(el.points, 'a refused mode, ends and u: nothing shown').toBeUndefined();
     const text = alertText(el);
     expect(text).toContain('mode="spin"');
     expect(text).toContain('from="axis 0 0 0 angle 1"');
@@ -184,6 +214,46 @@ describe('<quatlab-hypersphere>', () => {
     expect(() => (el.u = 3)).toThrow(/OUT_OF_RANGE|closed interval/);
     el.setAttribute('angle', '90deg');
     expect(readout(el)).toContain('θ = 90°');
+  });
+
+  it('a phone (375 px) gets a layout of its own: the S³ view full width and square, the sphere larger, the labels sized for it', async () => {
+    // How big a unit is on the screen (from 1 to the farthest of i, j, k), and the labels' height against it.
+    const measure = (el: QuatlabHypersphere) => {
+      const { dots, labels, names } = el.labelBoxes!;
+      const at = (name: string) => dots[names.indexOf(name)];
+      const unit = Math.max(...['i', 'j', 'k'].map((n) => Math.hypot(at(n).x - at('1').x, at(n).y - at('1').y)));
+      return { unit, label: Math.max(...labels.map((l) => l.h)) / unit };
+    };
+    const holder = document.createElement('div');
+    holder.style.width = '375px';
+    const el = await widget({ from: 'axis 1 0 0 angle 60deg', to: 'axis 0 1 1 angle 150deg', u: '0.4' }, holder);
+    holder.append(el);
+    await frames(4);
+    const canvas = $<HTMLCanvasElement>(el, 'canvas.s3').getBoundingClientRect();
+    const inner = el.getBoundingClientRect().width;
+    expect(canvas.width, 'the S³ view takes the width').toBeGreaterThan(0.9 * inner - 30);
+    expect(Math.abs(canvas.height - canvas.width), 'and is square').toBeLessThan(2);
+    const phone = measure(el);
+    expect(phone.unit, 'a unit of S³ is large enough to tell the marks apart').toBeGreaterThan(60);
+    expect(phone.label, 'labels small next to the sphere').toBeLessThan(0.3);
+    // A q far out (θ = 400°: −5.67 along n) is drawn at the edge of this view, with its label, not beyond it.
+    el.setAttribute('mode', 'double-cover');
+    el.setAttribute('angle', '400deg');
+    await frames(3);
+    const { dots, labels, names } = el.labelBoxes!;
+    const q = names.indexOf('q');
+    expect(q, 'q is labelled').toBeGreaterThanOrEqual(0);
+    const box = $<HTMLCanvasElement>(el, 'canvas.s3').getBoundingClientRect();
+    for (const [what, p, half] of [['the mark', dots[q], dots[q].r], ['the label', labels[q], labels[q].h / 2]] as const) {
+      expect(p.y + half, `${what} of q inside the view`).toBeLessThanOrEqual(box.height);
+      expect(p.y - half, `${what} of q inside the view`).toBeGreaterThanOrEqual(0);
+    }
+    el.setAttribute('mode', 'slerp');
+    // Wider again: the wide view (4:3, the camera farther back).
+    holder.style.width = '1000px';
+    await expect.poll(() => Math.round($<HTMLCanvasElement>(el, 'canvas.s3').getBoundingClientRect().height / $<HTMLCanvasElement>(el, 'canvas.s3').getBoundingClientRect().width * 100)).toBe(75);
+    await frames(4);
+    expect(measure(el).label, 'the wide view keeps its label size').toBeGreaterThan(0.33);
   });
 
   it('mode reflects to its attribute', async () => {

@@ -11,6 +11,7 @@ import { degreesText } from '../shared/angles.js';
 import { parseOrientation } from '../shared/orientation.js';
 import { Curve, type Side, projectMoved } from './curves.js';
 import { hypersphereCss } from './styles.js';
+import { Refusals } from '../shared/refusals.js';
 
 type V3 = [number, number, number];
 
@@ -57,6 +58,13 @@ export interface HypersphereChangeDetail {
 const ATTRIBUTES = ['mode', 'from', 'to', 'u', 'by', 'axis', 'angle'] as const;
 type Attribute = (typeof ATTRIBUTES)[number];
 const MODES: readonly HypersphereMode[] = ['slerp', 'left', 'right', 'double-cover'];
+/** The value attributes each mode shows (a refused one hides the view: shared/refusals.ts); the mode decides which. */
+const NEEDED: Record<HypersphereMode, readonly string[]> = {
+  slerp: ['mode', 'from', 'to', 'u'],
+  left: ['mode', 'by', 'u'],
+  right: ['mode', 'by', 'u'],
+  'double-cover': ['mode', 'axis', 'angle'],
+};
 
 const DEFAULTS = { from: '1 0 0 0', to: 'axis 0 0 1 angle 90deg', by: 'axis 0 0 1 angle 90deg' };
 const FOUR_PI = 4 * Math.PI;
@@ -65,6 +73,13 @@ const CIRCLE_SAMPLES = 121;
 const SPHERE_LINES = 5; // meridians and parallels each
 const INFINITY_TOLERANCE = 1e-12;
 const EDGE = 3; // about how far from the origin the S³ view reaches at its default zoom
+const VIEW_DISTANCE = 8.5; // the camera's: the lines run out to the projection's far points
+/**
+ * A phone's S³ view (narrower than this, CSS px; square there, as the styles make it): the
+ * camera nearer, so that the sphere and the marks are not crowded into the middle, and the
+ * labels smaller, sized for that view.
+ */
+const PHONE = { width: 450, distance: 6, labels: 0.7, edge: 1.9 };
 
 const CAPTIONS: Record<HypersphereMode, string> = {
   slerp:
@@ -73,17 +88,21 @@ const CAPTIONS: Record<HypersphereMode, string> = {
     'i, j, k. slerp moves q along the great circle through q₁ and q₂ (solid: the way it takes; dashed: the rest of the ' +
     'circle). −q₁ and −q₂ are the same rotations as q₁ and q₂: each rotation is on S³ twice.',
   left:
-    'Multiplying every point p of S³ on the left, p ↦ m p, with m going from 1 to the given unit quaternion: a rotation of ' +
-    'ℝ⁴ (a 4D rotation). It moves every point, 1 included, and turns the great circles 1–i, 1–j, 1–k into other great ' +
-    'circles. q p q⁻¹ is the composite of such a left multiplication (by q) and a right one (by q⁻¹).',
+    'Multiplying every point p of S³ on the left, p ↦ m p, with m = (cos α, sin α · n) going from 1 to the given unit ' +
+    'quaternion: a rotation of ℝ⁴ (a 4D rotation) that turns two perpendicular planes by the same angle α, the plane of 1 ' +
+    'and n (1 goes to m) and the plane of the pure quaternions ⊥ n (a left-isoclinic rotation). It moves every point, 1 ' +
+    'included, and turns the great circles 1–i, 1–j, 1–k into other great circles.',
   right:
-    'Multiplying every point p of S³ on the right, p ↦ p m, with m going from 1 to the given unit quaternion: another 4D ' +
-    'rotation, turning the other way. q p q⁻¹ composes a left multiplication by q with a right one by q⁻¹: together they ' +
-    'fix 1 and turn only the pure quaternions, the rotation of 3D space.',
+    'Multiplying every point p of S³ on the right, p ↦ p m, with m = (cos α, sin α · n) going from 1 to the given unit ' +
+    'quaternion: another 4D rotation. On the plane of 1 and n it agrees with m p (1 goes to 1·m = m·1 = m, n to n m = m n); on the plane of the ' +
+    'pure quaternions ⊥ n it turns by α the other way (a right-isoclinic rotation). So q p q⁻¹, a left multiplication by q ' +
+    'and a right one by q⁻¹, undoes its turn on the 1–n plane, which is why it fixes 1 and n, and doubles it on the plane ' +
+    '⊥ n: the rotation of 3D space by θ = 2α about n.',
   'double-cover':
     'As θ goes from 0 to 720°, q = (cos θ/2, sin θ/2 · n) goes once around a great circle of S³ (projected: the line along ' +
-    'n): through n at 180°, −1 (at infinity) at 360°, −n at 540° and back to 1. The body turns twice meanwhile: q and −q ' +
-    'are the same rotation, so each orientation is reached by two quaternions.',
+    'n): through n at 180°, −1 (at infinity) at 360°, −n at 540° and back to 1. The body turns twice meanwhile: −q is the ' +
+    'same rotation as q, because the signs cancel in (−q) p (−q)⁻¹ = (−q) p (−q⁻¹) = q p q⁻¹, so each orientation is ' +
+    'reached by two quaternions.',
 };
 
 const TEMPLATE = `
@@ -96,6 +115,7 @@ const TEMPLATE = `
   </div>
   <p class="readout" part="readout"></p>
   <p class="alert" role="alert" part="alert"></p>
+  <p class="refused" hidden></p>
   <p class="note" part="note"></p>
   <figure class="view" part="view">
     <div class="canvases">
@@ -108,7 +128,7 @@ const TEMPLATE = `
         <li><span class="swatch sphere"></span>unit sphere (pure quaternions)</li>
         <li><span class="swatch x"></span><span class="swatch y"></span><span class="swatch z"></span>great circles 1–i, 1–j, 1–k</li>
         <li data-key="ends"><span class="swatch ends"></span><span class="math">q₁, q₂</span></li>
-        <li data-key="current"><span class="swatch current"></span><span class="math">q</span> (at the edge of the view when farther out)</li>
+        <li data-key="current"><span class="swatch current"></span><span><span class="math">q</span> (at the edge of the view when farther out)</span></li>
         <li data-key="antipode"><span class="swatch antipode"></span><span class="math">−q₁, −q₂</span>: the same rotations</li>
         <li data-key="short"><span class="swatch short"></span>the arc slerp takes</li>
         <li data-key="long"><span class="swatch long"></span>the rest of the great circle</li>
@@ -210,22 +230,33 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
   #angle = 0;
   #current = Quaternion.identity();
   readonly #point = new Float64Array(3);
+  readonly #refusals: Refusals;
+  /** Whether the view is laid out for a phone (undefined: not yet measured). */
+  #phone: boolean | undefined;
+  #resize: ResizeObserver | undefined;
 
   constructor() {
     super(TEMPLATE, hypersphereCss());
     this.#readout = this.$('.readout');
     this.#note = this.$('.note');
     this.#bodyCanvas = this.$('canvas.body-view');
+    this.#refusals = new Refusals(this.$('.layout'), this.$('.refused'));
     this.$('.controls').append(this.shareControls(() => ({ tag: 'quatlab-hypersphere', attributes: this.#shareAttributes(), height: 1000 })));
   }
 
   protected setUp(): void {
     for (const name of ATTRIBUTES) this.#readAttribute(name, this.getAttribute(name));
     this.#setupStages();
+    this.#phone = undefined;
+    this.#resize = new ResizeObserver(() => this.#fitToWidth());
+    this.#resize.observe(this.canvas);
+    this.#fitToWidth();
     this.#rebuild();
   }
 
   protected override tearDown(): void {
+    this.#resize?.disconnect();
+    this.#resize = undefined;
     this.#bodyStage?.dispose();
     this.#bodyStage = undefined;
     this.#scene = undefined;
@@ -394,7 +425,7 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
 
   /** The projected points (null at infinity); undefined until the core has loaded. */
   get points(): HyperspherePoints | undefined {
-    if (!this.ready) return undefined;
+    if (!this.ready || !this.#refusals.shown) return undefined;
     const [from, to] = this.#ends();
     const at = (q: Quaternion): V3 | null => {
       if (q.equals(MINUS_ONE, INFINITY_TOLERANCE)) return null;
@@ -434,7 +465,7 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
   }
 
   #readAttribute(name: Attribute, value: string | null): void {
-    if (this.refusedAsTooLong(name, value)) return;
+    if (this.refusedAsTooLong(name, value)) return this.#refusals.refuse(name);
     try {
       switch (name) {
         case 'mode':
@@ -471,8 +502,10 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
           break;
         }
       }
+      this.#refusals.accept(name);
     } catch (error) {
       this.attributeError(name, value, error);
+      this.#refusals.refuse(name);
     }
   }
 
@@ -494,10 +527,12 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
 
   protected slid(): void {
     const v = this.slider.valueAsNumber;
+    this.#refusals.replace(this.#mode === 'double-cover' ? 'angle' : 'u');
     this.#setT(this.#mode === 'double-cover' ? v / 720 : v);
     this.#show();
     this.#describe();
-    this.emit('quatlab-change', { mode: this.#mode, quaternion: this.#current, points: this.points! });
+    const points = this.points;
+    if (points) this.emit('quatlab-change', { mode: this.#mode, quaternion: this.#current, points });
   }
 
   protected override tick(ms: number): void {
@@ -578,7 +613,7 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
       moved: true,
     };
     (scene.sphere.object.material as THREE.LineBasicMaterial).opacity = 0.45;
-    s3.camera.position.setLength(8.5); // the lines run out to the projection's far points
+    s3.camera.position.setLength(VIEW_DISTANCE);
     s3.scene.add(scene.sphere.object, ...scene.circles.map((c) => c.object), scene.short.object, scene.long.object, ...marks, ...basis, ...leaders.values());
     // The labels are laid out on the screen just before each draw: the points and the camera move.
     s3.scene.onBeforeRender = () => this.#layoutLabels();
@@ -587,6 +622,29 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
     bodyStage.visible = s3.visible;
     this.#bodyStage = bodyStage;
     this.#scene = scene;
+  }
+
+  /** The phone's view or the wider one, when the S³ view's width crosses {@link PHONE}'s (not every resize: a zoom stays). */
+  #fitToWidth(): void {
+    const scene = this.#scene;
+    const stage = this.stage;
+    const width = this.canvas.clientWidth;
+    if (!scene || !stage || !width) return;
+    const phone = width < PHONE.width;
+    if (phone === this.#phone) return;
+    this.#phone = phone;
+    stage.camera.position.setLength(phone ? PHONE.distance : VIEW_DISTANCE);
+    stage.controls.update();
+    this.#show(); // the mark of a q far out goes to this view's edge
+    const k = phone ? PHONE.labels : 1;
+    for (const mark of [...scene.marks, ...scene.basis]) {
+      for (const child of mark.children) {
+        if (!(child instanceof THREE.Sprite)) continue;
+        const size = (child.userData.size ??= child.scale.y) as number;
+        child.scale.set(2 * size * k, size * k, 1);
+      }
+    }
+    stage.render();
   }
 
   /** The unit sphere of pure quaternions and the great circles 1–i, 1–j, 1–k, as samples (once). */
@@ -621,6 +679,7 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
   /** Recomputes what does not depend on u: the great circle of slerp, the notes, the legend. */
   #rebuild(): void {
     if (!this.ready) return;
+    this.#refusals.apply(NEEDED[this.#mode]);
     const mode = this.#mode;
     const notes: string[] = [];
     if (mode === 'slerp') {
@@ -634,7 +693,9 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
     this.#note.textContent = notes.join(' ');
     const legend = (key: string) => this.$(`[data-key="${key}"]`);
     for (const key of ['ends', 'antipode', 'short', 'long']) legend(key).hidden = mode !== 'slerp';
-    legend('current').querySelector('.math')!.textContent = mode === 'left' || mode === 'right' ? 'm = m·1, where 1 goes' : 'q';
+    // Where 1 goes: m·1 = m on the left, 1·m = m on the right.
+    const current = { left: 'm = m·1, where 1 goes', right: 'm = 1·m, where 1 goes' } as Partial<Record<HypersphereMode, string>>;
+    legend('current').querySelector('.math')!.textContent = current[mode] ?? 'q';
     this.$('.caption').textContent = CAPTIONS[mode];
     this.$('.canvases').dataset.body = mode === 'left' || mode === 'right' ? 'off' : 'on';
     const dc = mode === 'double-cover';
@@ -696,6 +757,7 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
   /** Shows the current parameter: q, the moved sphere and circles, the marks, the body, the readout. */
   #show(): void {
     if (!this.ready) return;
+    this.#refusals.apply(NEEDED[this.#mode]);
     const mode = this.#mode;
     const wasm = core();
     const r = results();
@@ -765,7 +827,8 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
     mesh.visible = !q.equals(MINUS_ONE, INFINITY_TOLERANCE) && wasm.q_stereographic(q.w, q.x, q.y, q.z) === 0;
     if (!mesh.visible) return;
     const length = Math.hypot(r[0], r[1], r[2]);
-    const k = length > EDGE ? EDGE / length : 1;
+    const edge = this.#phone ? PHONE.edge : EDGE; // the phone's nearer camera sees less far out
+    const k = length > edge ? edge / length : 1;
     mesh.position.set(r[0] * k, r[1] * k, r[2] * k);
   }
 
@@ -799,8 +862,8 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
 
   /** The view in words, for screen readers (the canvases are images to them); not per frame. */
   #describe(): void {
-    if (!this.ready) return;
-    const p = this.points!;
+    const p = this.points;
+    if (!p) return; // not loaded, or nothing shown (a refused attribute)
     const n = new Numbers(3, 'hamilton');
     const at = (v: V3 | null) => (v ? `(${v.map((c) => n.num(c).replace('-', '−')).join(', ')})` : 'infinity');
     const base = 'Unit quaternions (S³) projected from −1: 1 at the origin, the pure unit quaternions on the unit sphere, −1 at infinity.';
