@@ -41,7 +41,12 @@ describe('operations against three.js', () => {
       fc.property(vector, vector, (a, b) => {
         const va = new THREE.Vector3(...a).normalize(), vb = new THREE.Vector3(...b).normalize();
         const t = new THREE.Quaternion().setFromUnitVectors(va, vb);
-        expect(Quaternion.fromUnitVectors(a, b).sameRotation(fromThree(t), 1e-9)).toBe(true);
+        const q = Quaternion.fromUnitVectors(a, b);
+        // three.js treats 1 + a·b < 1e-8 (within 0.008° of antiparallel) as antiparallel and
+        // turns a half turn, which misses b by up to 1.4e-4; the core computes that band too.
+        if (va.dot(vb) + 1 >= 1e-8) expect(q.sameRotation(fromThree(t), 1e-9), 'as three.js').toBe(true);
+        const turned = q.rotate(va.toArray());
+        expect(Math.hypot(...turned.map((c, i) => c - vb.getComponent(i))), 'a turned onto b').toBeLessThan(1e-9);
       }),
     );
     // Antiparallel: the same perpendicular axis as three.js.
