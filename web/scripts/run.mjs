@@ -37,14 +37,14 @@ const GLUES = [...new Set(VARIANTS.map((v) => v.glue))];
 
 // How the pinned wasm-bindgen CLI is installed (.ci/run does the same). Only the
 // `wasm-bindgen` binary, without TLS (its default feature builds rustls and ring, for the
-// test runner's downloads, which quatlab does not use), at opt-level 1: it turns a small
-// .wasm into glue in well under a second either way, and this compiles in about half the
-// time. No --locked: a locked dependency of the CLI (webpki-roots) is not served by every
+// test runner's downloads, which quatlab does not use), unoptimized: it turns quatlab's
+// .wasm into glue in 0.5 s instead of 0.1 s, and compiles with a quarter of the CPU time
+// (1.4 min instead of 5.3 here). No --locked: a locked dependency of the CLI (webpki-roots) is not served by every
 // registry mirror.
 /** @param {string} version */
 const WASM_BINDGEN_INSTALL = (version) => ['install', 'wasm-bindgen-cli', '--version', version, '--no-default-features', '--bin', 'wasm-bindgen'];
 /** @type {EnvChanges} */
-const WASM_BINDGEN_INSTALL_ENV = { CARGO_PROFILE_RELEASE_OPT_LEVEL: '1', CARGO_PROFILE_RELEASE_CODEGEN_UNITS: '16', CARGO_PROFILE_RELEASE_LTO: 'false', CARGO_PROFILE_RELEASE_DEBUG: '0' };
+const WASM_BINDGEN_INSTALL_ENV = { CARGO_PROFILE_RELEASE_OPT_LEVEL: '0', CARGO_PROFILE_RELEASE_CODEGEN_UNITS: '16', CARGO_PROFILE_RELEASE_LTO: 'false', CARGO_PROFILE_RELEASE_DEBUG: '0' };
 
 // rustc target_feature name -> binaryen flag. wasm-opt must be told every feature the input
 // uses or it rejects the module; we ask rustc which ones it enables instead of guessing.
