@@ -296,8 +296,20 @@ function buildWasm() {
     if (!glue.includes(glueDefault)) stop(`the wasm-bindgen glue no longer contains ${glueDefault}; update run.mjs`);
     // After a trap the instance is broken for good (web/src/core/wasm.ts): the glue gets a
     // way to replace it with a fresh one of the module it compiled.
-    const reinit = '\n// Added by run.mjs: a fresh instance of the same module, after a trap.\n' +
-      'export function __quatlab_reinit() { wasm = undefined; return initSync({ module: wasmModule }); }\n';
+    // All or nothing: the new instance is made and started before it replaces the old one,
+    // and if starting it fails (a stack overflow half-way), the old one is put back, so the
+    // glue never holds an undefined or half-started instance (plain assignments in the
+    // catch: no call there that a full stack could cut short).
+    const reinit = '\n// Added by run.mjs: a fresh instance of the same module, after a trap (all or nothing).\n' +
+      'export function __quatlab_reinit() {\n' +
+      '  const instance = new WebAssembly.Instance(wasmModule, __wbg_get_imports());\n' +
+      '  const oldInstance = wasmInstance, oldWasm = wasm;\n' +
+      '  try { return __wbg_finalize_init(instance, wasmModule); }\n' +
+      '  catch (error) { wasmInstance = oldInstance; wasm = oldWasm; cachedDataViewMemory0 = null; cachedUint8ArrayMemory0 = null; throw error; }\n' +
+      '}\n';
+    for (const needed of ['function __wbg_get_imports()', 'function __wbg_finalize_init(instance, module)', 'let cachedDataViewMemory0 = null;', 'let cachedUint8ArrayMemory0 = null;']) {
+      if (!glue.includes(needed)) stop(`the wasm-bindgen glue no longer contains ${needed}; update run.mjs`);
+    }
     if (!/^let wasmModule, wasmInstance, wasm;$/m.test(glue)) stop('the wasm-bindgen glue no longer declares `let wasmModule, wasmInstance, wasm;`; update run.mjs');
     fs.writeFileSync(abs(`${GENERATED}/${g}.js`), glue.replace(glueDefault, "throw new Error('quatlab: init() passes the .wasm to load');") + reinit);
     const types = fs.readFileSync(path.join(outDir(first), `${g}.d.ts`), 'utf8');

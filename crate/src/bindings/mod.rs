@@ -77,6 +77,16 @@ pub fn scratch_ptr() -> *const f64 {
     std::ptr::addr_of!(SCRATCH).cast()
 }
 
+/// An address on the shadow stack (in linear memory) of this call's frame: the same number
+/// for every call made while no other wasm call is under way. JavaScript compares it after a
+/// `RangeError`: a JS stack overflow leaves it as it was (the instance is intact), one that
+/// unwound through wasm frames leaves the stack pointer lowered (the instance is broken).
+#[wasm_bindgen]
+pub fn stack_probe() -> usize {
+    let mark = 0u8;
+    std::hint::black_box(&mark) as *const u8 as usize
+}
+
 /// The code of the last error (0 if none).
 #[wasm_bindgen]
 pub fn last_error_code() -> u32 {

@@ -8,6 +8,7 @@ import initTextGlue, {
   __quatlab_reinit as reinitText,
   last_error_message as textErrorMessage,
 } from '../generated/quatlab_text.js';
+import { options as optionsOf } from './args.js';
 import { ERROR_CODES, PARSE_REASONS, type ParseDetail, QuatError } from './errors.js';
 import { wasmFiles } from './wasm-files.js';
 
@@ -33,11 +34,22 @@ export interface InitOptions {
 interface RawModule {
   memory: WebAssembly.Memory;
   scratch_ptr(): number;
+  stack_probe(): number;
   last_error_code(): number;
   last_error_position(): number;
   /** The text module only: the reason of a parse error (1 + its index in PARSE_REASONS, 0 for none), and its counts. */
   last_error_reason?(): number;
   last_error_count?(found: number): number;
+}
+
+/**
+ * Whether `error` is the engine's "the JavaScript stack is full": a `RangeError` in V8 and
+ * JavaScriptCore ("Maximum call stack size exceeded"), an `InternalError` in Firefox
+ * ("too much recursion").
+ */
+export function isStackOverflow(error: unknown): boolean {
+  if (error instanceof RangeError) return /call stack/i.test(error.message);
+  return error instanceof Error && error.name === 'InternalError' && /recursion/i.test(error.message);
 }
 
 /**
@@ -48,14 +60,31 @@ interface RawModule {
  * trap, replaces the instance with a fresh one of the same compiled module and throws
  * `CORE_RESET`; the next call works, and no widget on the page stays broken. Buffers of the
  * old instance are gone ({@link Module.generation} tells them so).
+ *
+ * A full JavaScript stack is not a crash: a call made near the stack's end throws the
+ * engine's own stack-overflow error (a `RangeError` in V8), unchanged, and the instance is
+ * kept, its buffers with it. Only when that error unwound through wasm frames (the wasm
+ * stack pointer, {@link RawModule.stack_probe}, is not where it rests between calls) is the
+ * instance broken and replaced. Deciding and replacing are themselves calls that the full
+ * stack can cut short: until they are done the module is held as unsettled (`exports`
+ * undefined), so the next call, at whatever depth, settles it first; a replacement is built
+ * completely before it is swapped in (the glue's `__quatlab_reinit` puts the old instance
+ * back if starting the new one fails).
  */
 class Module<E extends RawModule> {
+  /** The exports behind the guard; undefined before loading, and while a crash is unsettled. */
   exports: E | undefined;
   loading: Promise<void> | undefined;
   /** How many times the instance was replaced after a crash. */
   generation = 0;
   #scratch = new Float64Array(0);
   #scratchPtr = 0;
+  #raw: E | undefined;
+  #guarded: E | undefined;
+  /** What `stack_probe()` gives while no wasm call is under way. */
+  #stackAtRest = 0;
+  /** A crash not yet settled: 'check' whether the instance is intact, or 'restart' it. */
+  #unsettled: 'check' | 'restart' | undefined;
 
   constructor(
     readonly name: string,
@@ -64,33 +93,64 @@ class Module<E extends RawModule> {
     readonly reinit: () => E,
   ) {}
 
+  /** Takes a loaded (or fresh) instance: everything is computed first, then swapped in. */
   set(exports: E): void {
-    this.#scratchPtr = exports.scratch_ptr();
+    const scratchPtr = exports.scratch_ptr() >>> 0;
+    const stackAtRest = exports.stack_probe() >>> 0;
+    const guarded = guardAll(exports, this);
+    this.#raw = exports;
+    this.#guarded = guarded;
+    this.#scratchPtr = scratchPtr;
+    this.#stackAtRest = stackAtRest;
     this.#scratch = new Float64Array(0);
-    this.exports = guardAll(exports, this);
+    this.#unsettled = undefined;
+    this.exports = guarded;
   }
 
   /**
-   * Turns what a wasm call threw into the error to throw: a trap (or a stack overflow)
-   * replaces the instance and becomes `CORE_RESET`; anything else, `INVALID_ARGUMENT`.
+   * Turns what a wasm call threw into the error to throw: a trap (or an error that unwound
+   * through wasm frames) replaces the instance and becomes `CORE_RESET`; a stack overflow
+   * in JavaScript is thrown as it is; anything else becomes `INVALID_ARGUMENT`.
    */
-  crashed(error: unknown, where = 'a call'): QuatError {
+  crashed(error: unknown, where = 'a call'): unknown {
     if (error instanceof QuatError) return error;
-    const detail = `${error instanceof Error ? `${error.name}: ${error.message}` : 'an unknown error'}, in ${where}`;
-    if (!(error instanceof WebAssembly.RuntimeError || error instanceof RangeError)) {
-      return new QuatError('INVALID_ARGUMENT', `quatlab's ${this.name} could not take the arguments (${detail})`);
+    const trap = error instanceof WebAssembly.RuntimeError;
+    const overflow = isStackOverflow(error);
+    let restarted = false;
+    if (trap || overflow || error instanceof RangeError) {
+      // Unsettled from here: if the stack cuts what follows short, the next call settles it.
+      this.exports = undefined;
+      this.#unsettled = trap ? 'restart' : 'check';
+      restarted = this.#settle();
     }
-    this.generation++;
-    this.set(this.reinit());
+    if (overflow && !restarted) return error;
+    const detail = `${error instanceof Error ? `${error.name}: ${error.message}` : 'an unknown error'}, in ${where}`;
+    if (!restarted) return new QuatError('INVALID_ARGUMENT', `quatlab's ${this.name} could not take the arguments (${detail})`);
     return new QuatError(
       'CORE_RESET',
       `quatlab's ${this.name} crashed (${detail}) and was restarted: try again; quaternion and vector buffers made before are gone`,
     );
   }
 
+  /** Settles an unsettled crash: keeps an intact instance, or replaces a broken one. Whether it replaced it. */
+  #settle(): boolean {
+    if (this.#unsettled === 'check') {
+      if ((this.#raw!.stack_probe() >>> 0) === this.#stackAtRest) {
+        this.#unsettled = undefined;
+        this.exports = this.#guarded;
+        return false;
+      }
+      this.#unsettled = 'restart';
+    }
+    this.set(this.reinit());
+    this.generation++;
+    return true;
+  }
+
   /** `f` (a function of the wasm-bindgen glue) behind the guard. */
   guard<A extends unknown[], R>(f: (...args: A) => R): (...args: A) => R {
     return (...args) => {
+      if (this.exports === undefined) this.get();
       try {
         return f(...args);
       } catch (error) {
@@ -101,8 +161,14 @@ class Module<E extends RawModule> {
 
   /** The raw exports; throws `NOT_INITIALIZED` before the module is loaded. */
   get(): E {
-    if (this.exports === undefined) throw new QuatError('NOT_INITIALIZED', this.notLoaded);
-    return this.exports;
+    const exports = this.exports;
+    if (exports !== undefined) return exports;
+    if (this.#unsettled === undefined) throw new QuatError('NOT_INITIALIZED', this.notLoaded);
+    // A crash the stack cut short: settle it now (a restart says so, as after a trap).
+    if (this.#settle()) {
+      throw new QuatError('CORE_RESET', `quatlab's ${this.name} crashed and was restarted: try again; quaternion and vector buffers made before are gone`);
+    }
+    return this.exports!;
   }
 
   /** The f64 results area of the last operation; the view is re-made after memory growth. */
@@ -212,7 +278,14 @@ async function fromFile(url: URL | Uint8Array): Promise<WasmSource> {
  * @returns a promise that resolves once the modules asked for are ready.
  */
 export function init(input?: WasmSource | InitOptions): Promise<void> {
-  const options: InitOptions = isOptions(input) ? input : { wasm: input };
+  // Own properties only (a null-prototype copy): a polluted Object.prototype.textWasm must
+  // not choose what is compiled.
+  let options: InitOptions;
+  try {
+    options = optionsOf<InitOptions>('init options', isOptions(input) ? input : { wasm: input });
+  } catch (error) {
+    return Promise.reject(error);
+  }
   const core = load(coreModule, () => loadCore(options));
   const text = options.text === false ? undefined : load(textModule, () => loadText(options));
   // The same loads give the same promise, so that init() === init().
