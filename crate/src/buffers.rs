@@ -5,8 +5,9 @@
 //! writes to someone else's memory.
 //!
 //! A handle is the slot's index + 1 in its low 20 bits and the slot's generation in the
-//! high 12, so that a freed handle stays invalid after its slot is reused (until the
-//! generation wraps, 4096 reuses later).
+//! 33 bits above: 53 bits, so that it crosses to JavaScript exactly as an f64. A freed
+//! handle stays invalid after its slot is reused; a slot whose generation would wrap (after
+//! 2³³ reuses) is retired, never reused, so no freed handle ever becomes valid again.
 
 use crate::bulk;
 use crate::error::{Error, ErrorCode, Num, Result};
@@ -17,7 +18,9 @@ pub const QUAT: usize = 4;
 pub const VEC3: usize = 3;
 
 const INDEX_BITS: u32 = 20;
-const INDEX_MASK: u32 = (1 << INDEX_BITS) - 1;
+const INDEX_MASK: u64 = (1 << INDEX_BITS) - 1;
+/// The largest generation: a handle is at most 2⁵³ − 1, an integer an f64 holds exactly.
+const MAX_GENERATION: u64 = (1 << (53 - INDEX_BITS)) - 1;
 /// The most buffers alive at once (the handle's index bits, 0 meaning "no buffer").
 const MAX_BUFFERS: usize = INDEX_MASK as usize;
 /// Memory that buffers leave free, for error messages and traces.
@@ -29,7 +32,7 @@ const MAX_BYTES: usize = u32::MAX as usize;
 struct Slot {
     data: Box<[f32]>,
     stride: usize,
-    generation: u32,
+    generation: u64,
     live: bool,
 }
 
@@ -98,7 +101,7 @@ impl Buffers {
     /// [`ErrorCode::OutOfRange`] if the size overflows or the memory cannot be had (the
     /// allocation fails softly, it never aborts); [`ErrorCode::InvalidArgument`] for a
     /// stride other than 3 or 4.
-    pub fn create(&mut self, count: usize, stride: usize) -> Result<u32> {
+    pub fn create(&mut self, count: usize, stride: usize) -> Result<u64> {
         if stride != QUAT && stride != VEC3 {
             return Err(Error::new(
                 ErrorCode::InvalidArgument,
@@ -141,31 +144,34 @@ impl Buffers {
         slot.data = data;
         slot.stride = stride;
         slot.live = true;
-        Ok((slot.generation << INDEX_BITS) | (index as u32 + 1))
+        Ok((slot.generation << INDEX_BITS) | (index as u64 + 1))
     }
 
-    fn slot(&self, handle: u32) -> Option<(usize, &Slot)> {
+    fn slot(&self, handle: u64) -> Option<(usize, &Slot)> {
         let index = (handle & INDEX_MASK).checked_sub(1)? as usize;
         let slot = self.slots.get(index)?;
         (slot.live && slot.generation == handle >> INDEX_BITS).then_some((index, slot))
     }
 
     /// Frees a buffer; false if the handle names none (freed already, or never made).
-    pub fn release(&mut self, handle: u32) -> bool {
+    /// A slot that has used up its generations is retired instead of reused.
+    pub fn release(&mut self, handle: u64) -> bool {
         let Some((index, _)) = self.slot(handle) else {
             return false;
         };
         let slot = &mut self.slots[index];
         slot.data = Box::new([]);
         slot.live = false;
-        slot.generation = (slot.generation + 1) & (u32::MAX >> INDEX_BITS);
-        self.free.push(index);
+        if slot.generation < MAX_GENERATION {
+            slot.generation += 1;
+            self.free.push(index);
+        }
         true
     }
 
     /// Where the buffer of `handle` is, if it is live (for the JavaScript view).
     #[must_use]
-    pub fn address(&self, handle: u32) -> Option<*const f32> {
+    pub fn address(&self, handle: u64) -> Option<*const f32> {
         self.slot(handle).map(|(_, s)| s.data.as_ptr())
     }
 
@@ -174,7 +180,7 @@ impl Buffers {
     ///
     /// # Errors
     /// [`ErrorCode::InvalidArgument`] naming the argument for a dead handle or the wrong kind.
-    pub fn place(&mut self, op: &str, name: &str, handle: u32, stride: usize) -> Result<Place> {
+    pub fn place(&mut self, op: &str, name: &str, handle: u64, stride: usize) -> Result<Place> {
         let wrong = |what: &str| Error::new(ErrorCode::InvalidArgument, format!("{op}: {name} {what}"));
         let index = match self.slot(handle) {
             Some((index, _)) => index,
@@ -191,7 +197,7 @@ impl Buffers {
     ///
     /// # Errors
     /// As [`Buffers::place`], and [`ErrorCode::InvalidArgument`] naming both counts if they differ.
-    pub fn multiply(&mut self, a: u32, b: u32, out: u32) -> Result<()> {
+    pub fn multiply(&mut self, a: u64, b: u64, out: u64) -> Result<()> {
         let [a, b, out] = self.places("multiplyBuffers", [("a", a, QUAT), ("b", b, QUAT), ("out", out, QUAT)])?;
         // SAFETY: each place holds `count` quaternions of a live buffer; distinct buffers never
         // overlap and equal ones alias exactly, which the kernel allows.
@@ -203,7 +209,7 @@ impl Buffers {
     ///
     /// # Errors
     /// As [`Buffers::multiply`].
-    pub fn rotate(&mut self, q: u32, v: u32, out: u32) -> Result<()> {
+    pub fn rotate(&mut self, q: u64, v: u64, out: u64) -> Result<()> {
         let [q, v, out] = self.places("rotateBuffer", [("q", q, QUAT), ("v", v, VEC3), ("out", out, VEC3)])?;
         // SAFETY: as in `multiply`.
         unsafe { bulk::rotate_raw(q.ptr, v.ptr, out.ptr, q.count) };
@@ -214,7 +220,7 @@ impl Buffers {
     ///
     /// # Errors
     /// As [`Buffers::multiply`], and those of [`crate::slerp::check_u`] for `u`.
-    pub fn slerp(&mut self, a: u32, b: u32, u: f64, out: u32) -> Result<()> {
+    pub fn slerp(&mut self, a: u64, b: u64, u: f64, out: u64) -> Result<()> {
         let [a, b, out] = self.places("slerpBuffers", [("a", a, QUAT), ("b", b, QUAT), ("out", out, QUAT)])?;
         crate::slerp::check_u(u)?;
         // SAFETY: as in `multiply`.
@@ -222,7 +228,7 @@ impl Buffers {
         Ok(())
     }
 
-    fn places(&mut self, op: &str, args: [(&str, u32, usize); 3]) -> Result<[Place; 3]> {
+    fn places(&mut self, op: &str, args: [(&str, u64, usize); 3]) -> Result<[Place; 3]> {
         let mut places = [Place { ptr: std::ptr::null_mut(), count: 0 }; 3];
         for (place, (name, handle, stride)) in places.iter_mut().zip(args) {
             *place = self.place(op, name, handle, stride)?;
@@ -283,6 +289,31 @@ mod tests {
         assert_eq!(q & INDEX_MASK, q2 & INDEX_MASK);
         assert_eq!(code(b.place("op", "a", q, QUAT)), ErrorCode::InvalidArgument);
         assert_eq!(b.place("op", "a", q2, QUAT).unwrap().count, 5);
+    }
+
+    #[test]
+    fn a_freed_handle_never_becomes_valid_again() {
+        let mut b = Buffers::default();
+        let first = b.create(1, QUAT).unwrap();
+        assert!(b.release(first));
+        // 4096 reuses wrapped the old 12-bit generation back to the first handle.
+        for _ in 0..5000 {
+            let h = b.create(1, QUAT).unwrap();
+            assert_eq!(h & INDEX_MASK, first & INDEX_MASK, "the one free slot is reused");
+            assert_eq!(code(b.place("op", "a", first, QUAT)), ErrorCode::InvalidArgument);
+            assert!(b.release(h));
+        }
+        assert!(!b.release(first));
+        // A slot at its last generation is retired: the next buffer takes a new slot.
+        let reused = b.create(1, QUAT).unwrap();
+        assert_eq!(reused & INDEX_MASK, 1);
+        b.slots[0].generation = MAX_GENERATION;
+        let last = (MAX_GENERATION << INDEX_BITS) | 1;
+        assert!(last < 1 << 53, "a handle is an integer an f64 holds exactly");
+        assert!(b.release(last));
+        let next = b.create(1, QUAT).unwrap();
+        assert_ne!(next & INDEX_MASK, 1, "the retired slot is not reused");
+        assert_eq!(code(b.place("op", "a", last, QUAT)), ErrorCode::InvalidArgument);
     }
 
     #[test]

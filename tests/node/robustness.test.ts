@@ -69,15 +69,16 @@ describe('buffer sizes', () => {
 });
 
 describe('views and freed memory', () => {
-  it('a view kept after free() keeps its own memory: another buffer never shows through it', () => {
+  it('a view kept after free() is detached: it reads as empty, and another buffer never shows through it', () => {
     const old = new QuaternionBuffer(8);
     const view = old.array();
     view.fill(1);
     old.free();
     const next = new QuaternionBuffer(8);
     next.array().fill(7);
-    view[0] = 5;
-    expect(Array.from(view).slice(1)).toEqual(Array(31).fill(1));
+    expect(view.length, 'the kept view is detached').toBe(0);
+    view[0] = 5; // a write to a detached view goes nowhere
+    expect(view[0]).toBeUndefined();
     expect(next.array()[0], 'a write through the old view did not reach the new buffer').toBe(7);
     next.free();
   });

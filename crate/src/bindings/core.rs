@@ -262,16 +262,27 @@ fn buffers<T>(f: impl FnOnce(&mut Buffers) -> T) -> T {
     f(unsafe { &mut *std::ptr::addr_of_mut!(BUFFERS) })
 }
 
-/// A zeroed buffer of `count` elements of `stride` floats (3 or 4) in wasm memory; returns
-/// its handle, or 0 after recording the error (a size that overflows or does not fit).
-#[wasm_bindgen]
-pub fn buffer_create(count: u32, stride: u32) -> u32 {
-    buffers(|b| b.create(count as usize, stride as usize)).unwrap_or_else(fail_zero)
+/// A handle as JavaScript passes it (an f64 holding an integer below 2⁵³); anything else is
+/// 0, which names no buffer.
+fn handle(h: f64) -> u64 {
+    if (1.0..9_007_199_254_740_992.0).contains(&h) && h.fract() == 0.0 {
+        h as u64
+    } else {
+        0
+    }
 }
 
-fn fail_zero(e: crate::error::Error) -> u32 {
+/// A zeroed buffer of `count` elements of `stride` floats (3 or 4) in wasm memory; returns
+/// its handle (an integer below 2⁵³), or 0 after recording the error (a size that overflows
+/// or does not fit).
+#[wasm_bindgen]
+pub fn buffer_create(count: u32, stride: u32) -> f64 {
+    buffers(|b| b.create(count as usize, stride as usize)).map_or_else(fail_zero, |h| h as f64)
+}
+
+fn fail_zero(e: crate::error::Error) -> f64 {
     fail(e);
-    0
+    0.0
 }
 
 /// 0, or the code of the error recorded.
@@ -279,32 +290,33 @@ fn done(r: Result<()>) -> u32 {
     r.map_or_else(fail, |()| 0)
 }
 
-/// Where the buffer of `handle` starts in wasm memory (0 if it is not live).
+/// Where the buffer of `handle` starts in wasm memory (0 if it is not live). Above 2 GiB the
+/// raw export's i32 is negative: read it as unsigned (`>>> 0`).
 #[wasm_bindgen]
-pub fn buffer_address(handle: u32) -> usize {
-    buffers(|b| b.address(handle).map_or(0, |p| p as usize))
+pub fn buffer_address(h: f64) -> usize {
+    buffers(|b| b.address(handle(h)).map_or(0, |p| p as usize))
 }
 
 /// Frees a buffer; a dead handle does nothing.
 #[wasm_bindgen]
-pub fn buffer_release(handle: u32) {
-    buffers(|b| b.release(handle));
+pub fn buffer_release(h: f64) {
+    buffers(|b| b.release(handle(h)));
 }
 
 /// out_i = a_i b_i over the quaternions of three buffers (handles); returns a status.
 #[wasm_bindgen]
-pub fn multiply_buffers(a: u32, b: u32, out: u32) -> u32 {
-    done(buffers(|bs| bs.multiply(a, b, out)))
+pub fn multiply_buffers(a: f64, b: f64, out: f64) -> u32 {
+    done(buffers(|bs| bs.multiply(handle(a), handle(b), handle(out))))
 }
 
 /// out_i = q_i v_i q_i⁻¹ over unit quaternions and vectors (handles); returns a status.
 #[wasm_bindgen]
-pub fn rotate_buffer(q: u32, v: u32, out: u32) -> u32 {
-    done(buffers(|bs| bs.rotate(q, v, out)))
+pub fn rotate_buffer(q: f64, v: f64, out: f64) -> u32 {
+    done(buffers(|bs| bs.rotate(handle(q), handle(v), handle(out))))
 }
 
 /// out_i = slerp(a_i, b_i, u), shortest path, for unit quaternions (handles); returns a status.
 #[wasm_bindgen]
-pub fn slerp_buffers(a: u32, b: u32, u: f64, out: u32) -> u32 {
-    done(buffers(|bs| bs.slerp(a, b, u, out)))
+pub fn slerp_buffers(a: f64, b: f64, u: f64, out: f64) -> u32 {
+    done(buffers(|bs| bs.slerp(handle(a), handle(b), u, handle(out))))
 }

@@ -3,10 +3,14 @@
 // Rust owns each buffer and its length (crate/src/buffers.rs); this side holds a handle, so
 // no size or pointer computed here is trusted by the kernels.
 //
-// Memory and views: a buffer's memory goes back to the core when the buffer is freed and
-// no `Float32Array` from `array()` is reachable any more. A view kept by mistake after
-// `free()` (or after the buffer was collected) therefore still shows the old, now unused,
-// data, never another buffer's. Buffers never viewed are returned at `free()` at once.
+// Memory and views: free() returns a buffer's memory to the core at once. A view of it
+// kept by mistake must then never show the next buffer placed there, so free() of a buffer
+// whose view is live detaches every view of wasm memory (as memory growth does, with
+// `memory.grow(0)`): the kept view reads as empty. Detaching, not views of a copy: a view
+// is the way to write a buffer, and a copy would make writes go nowhere. The cost is that
+// views of other buffers must be re-acquired with array() after a free(), as after any
+// allocation. A buffer dropped without free() is returned when neither it nor any view of
+// it is reachable.
 import { describe } from './args.js';
 import { QuatError } from './errors.js';
 import { check, core, coreGeneration } from './wasm.js';
@@ -27,13 +31,16 @@ const leaseOfView = new WeakMap<Float32Array, Lease>();
 // The largest count the core can be asked for (a u32); larger ones cannot fit anyway.
 const MAX_COUNT = 0xffff_ffff;
 
+/** INVALID_ARGUMENT for a method called on something its class did not make. */
+function foreign(what: string, receiver: unknown): QuatError {
+  return new QuatError('INVALID_ARGUMENT', `${what} must be called on a buffer made by new QuaternionBuffer() or new Vector3Buffer(), got ${describe(receiver, true)}`);
+}
+
 abstract class WasmBuffer {
-  /** How many quaternions or vectors the buffer holds. */
-  readonly count: number;
+  readonly #count: number;
   #lease: Lease | undefined;
   #address: number;
   #length: number;
-  #viewed = false;
   #view = new Float32Array(0);
 
   protected constructor(count: unknown, stride: 3 | 4) {
@@ -45,32 +52,43 @@ abstract class WasmBuffer {
     const wasm = core();
     const handle = wasm.buffer_create(count, stride);
     check(handle === 0 ? wasm.last_error_code() : 0);
-    this.count = count;
+    this.#count = count;
     this.#length = count * stride;
-    this.#address = wasm.buffer_address(handle);
+    // Unsigned: above 2 GiB the raw i32 is negative.
+    this.#address = wasm.buffer_address(handle) >>> 0;
     this.#lease = { handle, generation: coreGeneration() };
     finalizer.register(this.#lease, { ...this.#lease }, this.#lease);
+    // Nothing about a buffer can be redefined (its state is in private fields anyway).
+    Object.freeze(this);
+  }
+
+  /** How many quaternions or vectors the buffer holds (read-only). */
+  get count(): number {
+    if (!WasmBuffer.made(this)) throw foreign('count', this);
+    return this.#count;
   }
 
   /**
    * The contents as a `Float32Array` view into wasm memory. Re-acquire it after any call
-   * that may grow memory (allocating another buffer): a view made before growth is detached.
+   * that may grow memory (allocating another buffer) or free a viewed buffer: a view made
+   * before is detached (empty).
    * @throws QuatError `INVALID_ARGUMENT` after {@link free}; `CORE_RESET` if the core was
    *   restarted after a crash since the buffer was made.
    */
   array(): Float32Array {
+    if (!WasmBuffer.made(this)) throw foreign('array()', this);
     const lease = this.live();
     const memory = core().memory;
     if (this.#view.buffer !== memory.buffer) {
       this.#view = new Float32Array(memory.buffer, this.#address, this.#length);
       leaseOfView.set(this.#view, lease);
-      this.#viewed = true;
     }
     return this.#view;
   }
 
   /** @internal The handle the core knows the buffer by. */
   handle(): number {
+    if (!WasmBuffer.made(this)) throw foreign('handle()', this);
     return this.live().handle;
   }
 
@@ -87,19 +105,24 @@ abstract class WasmBuffer {
   }
 
   /**
-   * Ends the buffer: it cannot be used afterwards (calling free() twice is harmless). Its
-   * memory is reused once no view of it from {@link array} is reachable, so a view kept by
-   * mistake never shows another buffer's data.
+   * Ends the buffer and returns its memory at once: it cannot be used afterwards (calling
+   * free() twice is harmless). If a view from {@link array} is live, every view of wasm
+   * memory is detached (a view kept by mistake reads as empty, never as another buffer's
+   * data): re-acquire other buffers' views with array() afterwards.
    */
   free(): void {
+    if (!WasmBuffer.made(this)) throw foreign('free()', this);
     const lease = this.#lease;
     if (lease === undefined) return;
     this.#lease = undefined;
+    const view = this.#view;
     this.#view = new Float32Array(0);
-    if (!this.#viewed) {
-      finalizer.unregister(lease);
-      if (lease.generation === coreGeneration()) core().buffer_release(lease.handle);
-    }
+    finalizer.unregister(lease);
+    if (lease.generation !== coreGeneration()) return; // its instance, and memory, are gone
+    const wasm = core();
+    wasm.buffer_release(lease.handle);
+    // A view of the current memory would show whatever is placed there next: detach it.
+    if (view.length > 0 && view.buffer === wasm.memory.buffer) wasm.memory.grow(0);
   }
 
   /** @internal Whether `value` was made by this class (not merely given its prototype). */
