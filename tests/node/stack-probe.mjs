@@ -10,7 +10,10 @@ const { Quaternion, QuatError, QuaternionBuffer } = quatlab;
 await quatlab.init();
 
 let deepest = 0;
-/** Calls `f` `target` frames down (one helper for filling and for calling, so frames match). */
+/**
+ * Calls `f` `target` frames down (one helper for filling and for calling, so frames match).
+ * @returns {unknown}
+ */
 function dive(/** @type {number} */ depth, /** @type {number} */ target, /** @type {() => unknown} */ f) {
   deepest = depth;
   return depth < target ? dive(depth + 1, target, f) : f();

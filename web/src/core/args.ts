@@ -47,13 +47,47 @@ export function tolerance(name: string, value: unknown): number {
   return value;
 }
 
-/** An options object: undefined gives `{}`; anything but a plain object is INVALID_ARGUMENT. */
+/**
+ * An options object as a null-prototype copy of its own enumerable properties: undefined
+ * gives an empty one; anything but a plain object is INVALID_ARGUMENT. Options are never
+ * read through the prototype chain, so that a polluted `Object.prototype` (another
+ * library's bug) cannot set them.
+ */
 export function options<T extends object>(name: string, value: T | undefined): Partial<T> {
-  if (value === undefined) return {};
+  const copy = Object.create(null) as Partial<T>;
+  if (value === undefined) return copy;
   if (typeof value !== 'object' || value === null || Array.isArray(value)) {
     throw new QuatError('INVALID_ARGUMENT', `${name} must be an object or left out, got ${describe(value)}`);
   }
-  return value;
+  try {
+    return Object.assign(copy, value);
+  } catch {
+    // a getter that throws, a revoked Proxy
+    throw new QuatError('INVALID_ARGUMENT', `${name} could not be read (a property threw)`);
+  }
+}
+
+/**
+ * A null-prototype copy of the own enumerable properties of `value` (an empty one for
+ * anything but an object, or when a property throws): for objects read field by field.
+ */
+export function ownFields(value: unknown): Record<string, unknown> {
+  const copy = Object.create(null) as Record<string, unknown>;
+  if (typeof value !== 'object' || value === null) return copy;
+  try {
+    return Object.assign(copy, value);
+  } catch {
+    return Object.create(null) as Record<string, unknown>;
+  }
+}
+
+/** The own property `key` of `value` (undefined when only its prototype chain has one); never throws. */
+export function own(value: object, key: string): unknown {
+  try {
+    return Object.hasOwn(value, key) ? (value as Record<string, unknown>)[key] : undefined;
+  } catch {
+    return undefined;
+  }
 }
 
 /** An optional boolean option: `fallback` when undefined. */
@@ -71,18 +105,24 @@ export interface Wxyz {
   readonly z: number;
 }
 
-/** `value` if it has number components w, x, y, z; else INVALID_ARGUMENT naming the argument. */
+/**
+ * The number components w, x, y, z of `value`, read once into a new object (a getter is not
+ * asked twice); else INVALID_ARGUMENT naming the argument. Quaternions are read through
+ * their private fields by `Quaternion.components` before this.
+ */
 export function quat(name: string, value: unknown): Wxyz {
-  const q = value as Wxyz | null | undefined;
-  let ok = false;
+  let q: Wxyz | undefined;
   try {
     // A getter may throw (a Quaternion's, called on an object that only has its prototype).
-    ok = typeof q === 'object' && q !== null && typeof q.w === 'number' && typeof q.x === 'number' && typeof q.y === 'number' && typeof q.z === 'number';
+    if (typeof value === 'object' && value !== null) {
+      const { w, x, y, z } = value as Record<string, unknown>;
+      if (typeof w === 'number' && typeof x === 'number' && typeof y === 'number' && typeof z === 'number') q = { w, x, y, z };
+    }
   } catch {
-    ok = false;
+    q = undefined;
   }
-  if (!ok) throw new QuatError('INVALID_ARGUMENT', `${name} must be a Quaternion, got ${describe(value)}`);
-  return q as Wxyz;
+  if (!q) throw new QuatError('INVALID_ARGUMENT', `${name} must be a Quaternion, got ${describe(value)}`);
+  return q;
 }
 
 /**

@@ -1,5 +1,5 @@
 import * as glue from '../generated/quatlab.js';
-import { describe, finite, flag, options as optionsOf, quat } from './args.js';
+import { describe, finite, flag, options as optionsOf, own } from './args.js';
 import { QuatError } from './errors.js';
 import type { Wxyz } from './interpolate.js';
 import { type AngleUnit, Quaternion, type Vec3, toRadians, vec3 } from './quaternion.js';
@@ -121,13 +121,15 @@ export function deriveRotation(rotation: Quaternion | AxisAngleInput, v: Vec3, o
   core();
   let derivation: unknown;
   if (Quaternion.made(rotation)) {
-    const q = rotation;
+    const q = Quaternion.components('rotation', rotation);
     derivation = derive_rotation_quaternion(q.w, q.x, q.y, q.z, v[0], v[1], v[2], halfAngle);
   } else {
     if (typeof rotation !== 'object' || rotation === null) {
       throw new QuatError('INVALID_ARGUMENT', `rotation must be a Quaternion or { axis, angle }, got ${describe(rotation)}`);
     }
-    const { axis, angle, unit = 'rad' } = rotation;
+    // Own properties only: a polluted Object.prototype.unit must not turn radians into degrees.
+    const [axis, angle, givenUnit] = [own(rotation, 'axis') as Vec3, own(rotation, 'angle') as number, own(rotation, 'unit') as AngleUnit | undefined];
+    const unit = givenUnit === undefined ? 'rad' : givenUnit;
     vec3('axis', axis);
     derivation = derive_rotation_axis_angle(axis[0], axis[1], axis[2], toRadians(angle, unit), v[0], v[1], v[2], halfAngle);
   }
@@ -143,10 +145,9 @@ export function deriveRotation(rotation: Quaternion | AxisAngleInput, v: Vec3, o
  * @throws QuatError `NOT_FINITE` (a non-finite component or an overflowing product), `INVALID_ARGUMENT`.
  */
 export function deriveProduct(a: Quaternion, b: Quaternion): HamiltonTerms {
-  quat('a', a);
-  quat('b', b);
+  const [p, q] = [Quaternion.components('a', a), Quaternion.components('b', b)];
   core();
-  const terms: unknown = derive_product(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z);
+  const terms: unknown = derive_product(p.w, p.x, p.y, p.z, q.w, q.x, q.y, q.z);
   if (terms === undefined) throw lastError();
   return finite('the product', terms as HamiltonTerms);
 }

@@ -1,17 +1,17 @@
 import { trace_slerp as rawTraceSlerp } from '../generated/quatlab.js';
-import { describe, finite, flag, num, options as optionsOf, quat } from './args.js';
-import { type Quaternion, resultQuaternion } from './quaternion.js';
+import { type Wxyz as Components, describe, finite, flag, num, options as optionsOf } from './args.js';
+import { Quaternion, resultQuaternion } from './quaternion.js';
 import { QuatError } from './errors.js';
 import { check, core, coreCall, lastError, results } from './wasm.js';
 
 const trace_slerp = coreCall(rawTraceSlerp);
 
-/** The checked arguments of slerp, nlerp and traceSlerp. */
-function args(from: Quaternion, to: Quaternion, u: number, options: InterpolationOptions | undefined): boolean {
-  quat('from', from);
-  quat('to', to);
+/** The checked arguments of slerp, nlerp and traceSlerp: the components (read once, a Quaternion's own) and `shortest`. */
+function args(from: Quaternion, to: Quaternion, u: number, options: InterpolationOptions | undefined): [Components, Components, boolean] {
+  const a = Quaternion.components('from', from);
+  const b = Quaternion.components('to', to);
   num('u', u);
-  return flag('options.shortest', optionsOf('options', options).shortest, true);
+  return [a, b, flag('options.shortest', optionsOf('options', options).shortest, true)];
 }
 
 /** A quaternion as plain data, in display order. */
@@ -73,10 +73,8 @@ export interface SlerpTrace {
  * @throws QuatError `OUT_OF_RANGE` for u outside [0, 1]; `ZERO_QUATERNION`; `NOT_FINITE`.
  */
 export function slerp(from: Quaternion, to: Quaternion, u: number, options?: InterpolationOptions): Quaternion {
-  const shortest = args(from, to, u, options);
-  return resultQuaternion(
-    core().q_slerp(from.w, from.x, from.y, from.z, to.w, to.x, to.y, to.z, u, shortest ? 1 : 0),
-  );
+  const [a, b, shortest] = args(from, to, u, options);
+  return resultQuaternion(core().q_slerp(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z, u, shortest ? 1 : 0));
 }
 
 /**
@@ -87,10 +85,8 @@ export function slerp(from: Quaternion, to: Quaternion, u: number, options?: Int
  *   q₂ = −q₁ on the long way at u = ½); `NOT_FINITE`.
  */
 export function nlerp(from: Quaternion, to: Quaternion, u: number, options?: InterpolationOptions): Quaternion {
-  const shortest = args(from, to, u, options);
-  return resultQuaternion(
-    core().q_nlerp(from.w, from.x, from.y, from.z, to.w, to.x, to.y, to.z, u, shortest ? 1 : 0),
-  );
+  const [a, b, shortest] = args(from, to, u, options);
+  return resultQuaternion(core().q_nlerp(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z, u, shortest ? 1 : 0));
 }
 
 /**
@@ -109,9 +105,9 @@ export function interpolateInto(
 ): Float64Array {
   if (!(out instanceof Float64Array) || out.length < 4) throw new QuatError('INVALID_ARGUMENT', `out must be a Float64Array of at least 4 numbers, got ${describe(out)}`);
   if (method !== 'slerp' && method !== 'nlerp') throw new QuatError('INVALID_ARGUMENT', `method must be 'slerp' or 'nlerp', got ${describe(method)}`);
-  const shortest = args(from, to, u, options) ? 1 : 0;
+  const [a, b, shortest] = args(from, to, u, options);
   const c = core();
-  check((method === 'slerp' ? c.q_slerp : c.q_nlerp)(from.w, from.x, from.y, from.z, to.w, to.x, to.y, to.z, u, shortest));
+  check((method === 'slerp' ? c.q_slerp : c.q_nlerp)(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z, u, shortest ? 1 : 0));
   out.set(results().subarray(0, 4));
   return out;
 }
@@ -121,9 +117,9 @@ export function interpolateInto(
  * @throws QuatError as {@link slerp}.
  */
 export function traceSlerp(from: Quaternion, to: Quaternion, u: number, options?: InterpolationOptions): SlerpTrace {
-  const shortest = args(from, to, u, options);
+  const [a, b, shortest] = args(from, to, u, options);
   core();
-  const trace: unknown = trace_slerp(from.w, from.x, from.y, from.z, to.w, to.x, to.y, to.z, u, shortest);
+  const trace: unknown = trace_slerp(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z, u, shortest);
   if (trace === undefined) throw lastError();
   return finite('the slerp trace', trace as SlerpTrace);
 }

@@ -1,5 +1,5 @@
 import { q_from_euler as rawFromEuler, q_to_euler as rawToEuler } from '../generated/quatlab.js';
-import { describe, num, quat, tolerance as checkTolerance } from './args.js';
+import { type Wxyz, describe, num, quat, tolerance as checkTolerance } from './args.js';
 import { QuatError } from './errors.js';
 import { check, core, coreCall, results } from './wasm.js';
 
@@ -42,6 +42,17 @@ function components(w: unknown, x: unknown, y: unknown, z: unknown): void {
   if (typeof w !== 'number' || typeof x !== 'number' || typeof y !== 'number' || typeof z !== 'number') {
     throw new QuatError('INVALID_ARGUMENT', `quaternion components must be numbers, got ${describe([w, x, y, z])}`);
   }
+}
+
+/** The constructor's refusal of a component that is not a finite number (apart, so that the constructor stays small to inline). */
+function notFinite(w: unknown, x: unknown, y: unknown, z: unknown): never {
+  components(w, x, y, z);
+  throw new QuatError('NOT_FINITE', `quaternion components must be finite, got (${[w, x, y, z].join(', ')})`);
+}
+
+/** INVALID_ARGUMENT for a method or getter called on something not made by the Quaternion constructor. */
+function foreign(what: string, receiver: unknown): QuatError {
+  return new QuatError('INVALID_ARGUMENT', `Quaternion ${what} must be called on a Quaternion (made by its named constructors), got ${describe(receiver, true)}`);
 }
 
 /** Checks that an Euler order and frame are strings (the core checks the names). */
@@ -88,7 +99,10 @@ export function resultQuaternion(status: number): Quaternion {
  */
 export class Quaternion {
   // Private fields behind getters: no script can make a quaternion NaN after the fact
-  // (Object.freeze does the same, at 3× the cost of a whole mul).
+  // (Object.freeze does the same, at 3× the cost of a whole mul). A property redefined on
+  // an instance (Object.defineProperty(q, 'w', …)) changes what that script reads, never
+  // what quatlab computes: every function reads the private fields
+  // ({@link Quaternion.components}). Methods called on anything else throw INVALID_ARGUMENT.
   readonly #w: number;
   readonly #x: number;
   readonly #y: number;
@@ -98,10 +112,7 @@ export class Quaternion {
    * @internal Use the named constructors. Takes finite numbers only (the core's results).
    */
   constructor(w: number, x: number, y: number, z: number) {
-    if (!(Number.isFinite(w) && Number.isFinite(x) && Number.isFinite(y) && Number.isFinite(z))) {
-      components(w, x, y, z);
-      throw new QuatError('NOT_FINITE', `quaternion components must be finite, got (${[w, x, y, z].join(', ')})`);
-    }
+    if (!(Number.isFinite(w) && Number.isFinite(x) && Number.isFinite(y) && Number.isFinite(z))) notFinite(w, x, y, z);
     this.#w = w;
     this.#x = x;
     this.#y = y;
@@ -110,26 +121,43 @@ export class Quaternion {
 
   /** The real (scalar) part s. */
   get w(): number {
-    return this.#w;
+    try {
+      return this.#w;
+    } catch {
+      throw foreign('w', this);
+    }
   }
 
   /** The i component. */
   get x(): number {
-    return this.#x;
+    try {
+      return this.#x;
+    } catch {
+      throw foreign('x', this);
+    }
   }
 
   /** The j component. */
   get y(): number {
-    return this.#y;
+    try {
+      return this.#y;
+    } catch {
+      throw foreign('y', this);
+    }
   }
 
   /** The k component. */
   get z(): number {
-    return this.#z;
+    try {
+      return this.#z;
+    } catch {
+      throw foreign('z', this);
+    }
   }
 
   /** `{ w, x, y, z }`, for JSON.stringify (the components are getters, not own properties). */
   toJSON(): { w: number; x: number; y: number; z: number } {
+    Quaternion.#check(this, 'toJSON()');
     return { w: this.#w, x: this.#x, y: this.#y, z: this.#z };
   }
 
@@ -138,9 +166,27 @@ export class Quaternion {
     return typeof value === 'object' && value !== null && #w in value;
   }
 
+  /** Throws INVALID_ARGUMENT unless `q` was made by the constructor (a method's receiver). */
+  static #check(q: unknown, what: string): void {
+    if (typeof q !== 'object' || q === null || !(#w in q)) throw foreign(what, q);
+  }
+
+  /**
+   * @internal The components of a quaternion argument, read once into a new object: a
+   * Quaternion's private fields (whatever was redefined on it), or the numbers w, x, y, z of
+   * a `{ w, x, y, z }` object; else INVALID_ARGUMENT naming the argument.
+   */
+  static components(name: string, value: unknown): Wxyz {
+    if (Quaternion.made(value)) return { w: value.#w, x: value.#x, y: value.#y, z: value.#z };
+    return quat(name, value);
+  }
+
   /** The quaternion argument `other`: a Quaternion, or { w, x, y, z } numbers made one. */
   static #of(other: unknown): Quaternion {
-    if (Quaternion.made(other)) return other;
+    return Quaternion.made(other) ? other : Quaternion.#coerce(other);
+  }
+
+  static #coerce(other: unknown): Quaternion {
     const q = quat('other', other);
     return new Quaternion(q.w, q.x, q.y, q.z);
   }
@@ -228,6 +274,7 @@ export class Quaternion {
    * @throws QuatError `NOT_FINITE` on overflow.
    */
   add(other: Quaternion): Quaternion {
+    Quaternion.#check(this, 'add()');
     const o = Quaternion.#of(other);
     return resultQuaternion(core().q_add(this.#w, this.#x, this.#y, this.#z, o.#w, o.#x, o.#y, o.#z));
   }
@@ -237,6 +284,7 @@ export class Quaternion {
    * @throws QuatError `NOT_FINITE` on overflow.
    */
   sub(other: Quaternion): Quaternion {
+    Quaternion.#check(this, 'sub()');
     const o = Quaternion.#of(other);
     return resultQuaternion(core().q_sub(this.#w, this.#x, this.#y, this.#z, o.#w, o.#x, o.#y, o.#z));
   }
@@ -247,6 +295,7 @@ export class Quaternion {
    * @throws QuatError `NOT_FINITE` on overflow.
    */
   mul(other: Quaternion): Quaternion {
+    Quaternion.#check(this, 'mul()');
     const o = Quaternion.#of(other);
     return resultQuaternion(core().q_mul(this.#w, this.#x, this.#y, this.#z, o.#w, o.#x, o.#y, o.#z));
   }
@@ -256,12 +305,14 @@ export class Quaternion {
    * @throws QuatError `NOT_FINITE` for a non-finite k or on overflow.
    */
   scale(k: number): Quaternion {
+    Quaternion.#check(this, 'scale()');
     num('k', k);
     return resultQuaternion(core().q_scale(this.#w, this.#x, this.#y, this.#z, k));
   }
 
   /** The conjugate q* = (s, −v). */
   conjugate(): Quaternion {
+    Quaternion.#check(this, 'conjugate()');
     return resultQuaternion(core().q_conjugate(this.#w, this.#x, this.#y, this.#z));
   }
 
@@ -270,8 +321,9 @@ export class Quaternion {
    * @throws QuatError `NOT_FINITE` when it overflows (components beyond ~1e154).
    */
   normSquared(): number {
+    Quaternion.#check(this, 'normSquared()');
     const n = core().q_norm_squared(this.#w, this.#x, this.#y, this.#z);
-    if (!Number.isFinite(n)) throw new QuatError('NOT_FINITE', `‖q‖² of ${this.toString()} overflows`);
+    if (!Number.isFinite(n)) throw new QuatError('NOT_FINITE', `‖q‖² of ${Quaternion.prototype.toString.call(this)} overflows`);
     return n;
   }
 
@@ -280,8 +332,9 @@ export class Quaternion {
    * @throws QuatError `NOT_FINITE` when it overflows (components near the largest double).
    */
   norm(): number {
+    Quaternion.#check(this, 'norm()');
     const n = core().q_norm(this.#w, this.#x, this.#y, this.#z);
-    if (!Number.isFinite(n)) throw new QuatError('NOT_FINITE', `‖q‖ of ${this.toString()} overflows`);
+    if (!Number.isFinite(n)) throw new QuatError('NOT_FINITE', `‖q‖ of ${Quaternion.prototype.toString.call(this)} overflows`);
     return n;
   }
 
@@ -290,6 +343,7 @@ export class Quaternion {
    * @throws QuatError `ZERO_QUATERNION` for q = 0.
    */
   normalize(): Quaternion {
+    Quaternion.#check(this, 'normalize()');
     return resultQuaternion(core().q_normalize(this.#w, this.#x, this.#y, this.#z));
   }
 
@@ -298,6 +352,7 @@ export class Quaternion {
    * @throws QuatError `ZERO_QUATERNION` for q = 0.
    */
   inverse(): Quaternion {
+    Quaternion.#check(this, 'inverse()');
     return resultQuaternion(core().q_inverse(this.#w, this.#x, this.#y, this.#z));
   }
 
@@ -306,14 +361,16 @@ export class Quaternion {
    * @throws QuatError `NOT_FINITE` when it overflows; `INVALID_ARGUMENT` if other is no quaternion.
    */
   dot(other: Quaternion): number {
+    Quaternion.#check(this, 'dot()');
     const o = Quaternion.#of(other);
     const d = core().q_dot(this.#w, this.#x, this.#y, this.#z, o.#w, o.#x, o.#y, o.#z);
-    if (!Number.isFinite(d)) throw new QuatError('NOT_FINITE', `the dot product of ${this.toString()} and ${describe(other)} overflows`);
+    if (!Number.isFinite(d)) throw new QuatError('NOT_FINITE', `the dot product of ${Quaternion.prototype.toString.call(this)} and ${describe(other)} overflows`);
     return d;
   }
 
   /** Whether |‖q‖ − 1| ≤ tolerance (default 1e-9). */
   isUnit(tolerance: number = DEFAULT_TOLERANCE): boolean {
+    Quaternion.#check(this, 'isUnit()');
     checkTolerance('tolerance', tolerance);
     return core().q_is_unit(this.#w, this.#x, this.#y, this.#z, tolerance) !== 0;
   }
@@ -325,6 +382,7 @@ export class Quaternion {
    *   not `[x, y, z]`.
    */
   rotate(v: Vec3): [number, number, number] {
+    Quaternion.#check(this, 'rotate()');
     vec3('vector', v);
     check(core().q_rotate(this.#w, this.#x, this.#y, this.#z, v[0], v[1], v[2]));
     const r = results();
@@ -337,6 +395,7 @@ export class Quaternion {
    * @throws QuatError `ZERO_QUATERNION` for q = 0.
    */
   toAxisAngle(): { axis: [number, number, number]; angle: number } {
+    Quaternion.#check(this, 'toAxisAngle()');
     check(core().q_to_axis_angle(this.#w, this.#x, this.#y, this.#z));
     const r = results();
     return { axis: [r[0], r[1], r[2]], angle: r[3] };
@@ -349,6 +408,7 @@ export class Quaternion {
    * @throws QuatError `ZERO_QUATERNION` for q = 0.
    */
   toMatrix4(): number[] {
+    Quaternion.#check(this, 'toMatrix4()');
     check(core().q_to_matrix4(this.#w, this.#x, this.#y, this.#z));
     return Array.from(results());
   }
@@ -360,6 +420,7 @@ export class Quaternion {
    * @throws QuatError `ZERO_QUATERNION`; `INVALID_ARGUMENT` for an unknown order or frame.
    */
   toEuler(order: EulerOrder = 'XYZ', frame: EulerFrame = 'intrinsic'): [number, number, number] {
+    Quaternion.#check(this, 'toEuler()');
     names(order, frame);
     check(q_to_euler(this.#w, this.#x, this.#y, this.#z, order, frame));
     const r = results();
@@ -368,6 +429,7 @@ export class Quaternion {
 
   /** Whether every component differs from `other`'s by at most `tolerance` (default 0). */
   equals(other: Quaternion, tolerance = 0): boolean {
+    Quaternion.#check(this, 'equals()');
     const o = Quaternion.#of(other);
     checkTolerance('tolerance', tolerance);
     return (
@@ -384,6 +446,7 @@ export class Quaternion {
    * @throws QuatError `ZERO_QUATERNION` if either is zero.
    */
   sameRotation(other: Quaternion, tolerance: number = DEFAULT_TOLERANCE): boolean {
+    Quaternion.#check(this, 'sameRotation()');
     const o = Quaternion.#of(other);
     checkTolerance('tolerance', tolerance);
     check(core().q_same_rotation(this.#w, this.#x, this.#y, this.#z, o.#w, o.#x, o.#y, o.#z, tolerance));
@@ -397,6 +460,7 @@ export class Quaternion {
    * @throws QuatError `ZERO_QUATERNION` if either is zero; `NOT_FINITE`.
    */
   angleTo(other: Quaternion): number {
+    Quaternion.#check(this, 'angleTo()');
     const o = Quaternion.#of(other);
     check(core().q_angle_between(this.#w, this.#x, this.#y, this.#z, o.#w, o.#x, o.#y, o.#z));
     return results()[0];
@@ -404,8 +468,9 @@ export class Quaternion {
 
   /** The four components in the given order: 'wxyz' (display) or 'xyzw' (storage). */
   toArray(order: ComponentOrder): [number, number, number, number] {
+    Quaternion.#check(this, 'toArray()');
     if (order === 'wxyz') return [this.#w, this.#x, this.#y, this.#z];
-    if (order === 'xyzw') return [this.x, this.y, this.z, this.w];
+    if (order === 'xyzw') return [this.#x, this.#y, this.#z, this.#w];
     throw new QuatError('INVALID_ARGUMENT', `component order must be 'wxyz' or 'xyzw', got ${describe(order)}`);
   }
 
@@ -414,11 +479,12 @@ export class Quaternion {
    * @throws QuatError `OUT_OF_RANGE` for `digits` other than a whole number 1–100.
    */
   toString(digits?: number): string {
+    Quaternion.#check(this, 'toString()');
     if (digits !== undefined && !(Number.isInteger(digits) && digits >= 1 && digits <= 100)) {
       throw new QuatError('OUT_OF_RANGE', `digits must be a whole number from 1 to 100, got ${describe(digits)}`);
     }
     const f = (n: number) => (digits === undefined ? String(n) : String(Number(n.toPrecision(digits))));
     const term = (n: number, unit: string) => `${n < 0 || Object.is(n, -0) ? '-' : '+'} ${f(Math.abs(n))}${unit}`;
-    return `${f(this.w)} ${term(this.x, 'i')} ${term(this.y, 'j')} ${term(this.z, 'k')}`;
+    return `${f(this.#w)} ${term(this.#x, 'i')} ${term(this.#y, 'j')} ${term(this.#z, 'k')}`;
   }
 }

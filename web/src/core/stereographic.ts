@@ -1,5 +1,4 @@
-import { quat } from './args.js';
-import { type Quaternion, type Vec3, resultQuaternion, vec3 } from './quaternion.js';
+import { Quaternion, type Vec3, resultQuaternion, vec3 } from './quaternion.js';
 import { check, core, results } from './wasm.js';
 
 /**
@@ -13,8 +12,8 @@ import { check, core, results } from './wasm.js';
  *   `ZERO_QUATERNION`; `NOT_FINITE`; `INVALID_ARGUMENT`.
  */
 export function stereographic(q: Quaternion): [number, number, number] {
-  quat('q', q);
-  check(core().q_stereographic(q.w, q.x, q.y, q.z));
+  const c = Quaternion.components('q', q);
+  check(core().q_stereographic(c.w, c.x, c.y, c.z));
   const r = results();
   return [r[0], r[1], r[2]];
 }

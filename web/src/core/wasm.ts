@@ -161,10 +161,14 @@ class Module<E extends RawModule> {
 
   /** The raw exports; throws `NOT_INITIALIZED` before the module is loaded. */
   get(): E {
-    const exports = this.exports;
-    if (exports !== undefined) return exports;
+    // Small on purpose: it is inlined into every call (the rest is in #unavailable).
+    return this.exports ?? this.#unavailable();
+  }
+
+  /** Why there are no exports: not loaded, or a crash the stack cut short (settled now). */
+  #unavailable(): E {
     if (this.#unsettled === undefined) throw new QuatError('NOT_INITIALIZED', this.notLoaded);
-    // A crash the stack cut short: settle it now (a restart says so, as after a trap).
+    // A restart says so, as after a trap.
     if (this.#settle()) {
       throw new QuatError('CORE_RESET', `quatlab's ${this.name} crashed and was restarted: try again; quaternion and vector buffers made before are gone`);
     }
