@@ -48,6 +48,7 @@ export {
   explain,
   randomSeed,
   EXERCISE_TYPES,
+  MAX_ANSWER_LENGTH,
   type Exercise,
   type ExerciseType,
   type ExerciseMode,

@@ -1,7 +1,9 @@
 // Exercises: generation, checking and diagnosis run in the core (crate/src/exercise.rs);
 // this layer adds the words: the prompt, the labels, and the explanation of each mistake.
 import * as glue from '../generated/quatlab_text.js';
-import { describe } from './args.js';
+import { checkAnswerLengths, exerciseFields } from './answer-limits.js';
+export { MAX_ANSWER_LENGTH } from './answer-limits.js';
+import { describe, options as optionsOf, ownFields } from './args.js';
 import { type ParseDetail, QuatError } from './errors.js';
 import { textModule } from './wasm.js';
 
@@ -250,7 +252,7 @@ export function generateExercise(type: ExerciseType, options: ExerciseOptions = 
   textModule.get();
   if (!isType(type)) throw invalid('exercise type', `one of ${EXERCISE_TYPES.join(', ')}`, type);
   if (typeof options !== 'object' || options === null) throw invalid('options', 'an object { seed?, level?, mode? }', options);
-  const { seed = randomSeed(), level = 1, mode = 'final' } = options;
+  const { seed = randomSeed(), level = 1, mode = 'final' } = optionsOf('options', options);
   if (!isSeed(seed)) throw invalid('seed', 'a whole number from 0 to 4294967295', seed);
   if (typeof level !== 'number') throw invalid('level', 'the number 1, 2 or 3', level);
   if (!Number.isInteger(level) || level < 1 || level > 3) throw new QuatError('OUT_OF_RANGE', `level must be 1, 2 or 3, got ${describe(level, true)}`);
@@ -272,7 +274,7 @@ const regenerated = new Map<string, CoreExercise>();
 function problemOf(exercise: unknown): CoreExercise {
   textModule.get();
   if (typeof exercise !== 'object' || exercise === null) throw invalid('exercise', 'an exercise from generateExercise()', exercise);
-  const { type, seed, level, mode } = exercise as Record<string, unknown>;
+  const { type, seed, level, mode } = exerciseFields(exercise);
   if (!isType(type)) throw invalid('exercise.type', `one of ${EXERCISE_TYPES.join(', ')}`, type);
   if (!isSeed(seed)) throw invalid('exercise.seed', 'a whole number from 0 to 4294967295', seed);
   if (level !== 1 && level !== 2 && level !== 3) throw invalid('exercise.level', '1, 2 or 3', level);
@@ -311,7 +313,8 @@ function preview(data: CoreExercise, text: string, part: number): AnswerPreview 
  * @param part - the index of the part (default 0).
  * @returns the values read and a plain-text rendering, or the error message and position.
  * @throws QuatError `INVALID_ARGUMENT` naming the argument (or the field of the exercise)
- *   for a non-exercise, a part that does not exist, or a text that is not a string.
+ *   for a non-exercise, a part that does not exist, or a text that is not a string;
+ *   `OUT_OF_RANGE` for a text longer than `MAX_ANSWER_LENGTH` (2000) characters.
  */
 export function previewAnswer(exercise: Exercise, text: string, part = 0): AnswerPreview {
   const data = problemOf(exercise);
@@ -319,6 +322,7 @@ export function previewAnswer(exercise: Exercise, text: string, part = 0): Answe
     throw invalid('part', `a part index from 0 to ${data.parts.length - 1}`, part);
   }
   if (typeof text !== 'string') throw invalid('the answer', 'a string', text);
+  checkAnswerLengths(text);
   return preview(data, text, part);
 }
 
@@ -338,10 +342,12 @@ export function previewAnswer(exercise: Exercise, text: string, part = 0): Answe
  * @returns the verdict; with `parseError` (and no verdict) when an answer cannot be read.
  * @throws QuatError `INVALID_ARGUMENT` naming the argument (or the field of the exercise)
  *   for a non-exercise, answers that are not strings, or an array of answers whose length
- *   is not the number of parts.
+ *   is not the number of parts; `OUT_OF_RANGE` for an answer longer than
+ *   `MAX_ANSWER_LENGTH` (2000) characters, checked before any answer is read.
  */
 export function checkAnswer(exercise: Exercise, answer: string | readonly string[]): CheckResult {
   const data = problemOf(exercise);
+  checkAnswerLengths(answer);
   const texts: readonly unknown[] | undefined = typeof answer === 'string' ? [answer] : Array.isArray(answer) ? answer : undefined;
   if (!texts) throw invalid('the answer', 'a string or an array of strings', answer);
   const bad = texts.findIndex((t) => typeof t !== 'string');
@@ -557,24 +563,24 @@ export function explain(
   if (!isMistake(code)) throw invalid('the mistake code', 'one of the MistakeCode strings', code);
   if (exercise === undefined) return MESSAGES[code];
   if (typeof exercise !== 'object' || exercise === null) throw invalid('exercise', 'an exercise (or undefined)', exercise);
-  const type: unknown = exercise.type;
+  const { type, given } = exerciseFields(exercise);
+  const { part: answerPart, parsed } = ownFields(answer);
   if (!isType(type)) throw invalid('exercise.type', `one of ${EXERCISE_TYPES.join(', ')}`, type);
   if (code === 'opposite-sense' && type === 'axis-angle-to-quaternion') {
     // With the exercise's own angle, when it is given: "+90° where −90° was asked".
-    const angle = Array.isArray(exercise.given) ? exercise.given.find((g) => g?.name === 'angle')?.values : undefined;
+    const angle = Array.isArray(given) ? (given as GivenValue[]).find((g) => g?.name === 'angle')?.values : undefined;
     const degrees = Array.isArray(angle) ? angle[1] : undefined;
     if (typeof degrees === 'number' && Number.isFinite(degrees) && degrees !== 0) {
       const signed = (d: number) => `${d < 0 ? '−' : '+'}${decimal(Math.abs(d))}°`;
       return `Your quaternion turns the other way: it is the rotation by ${signed(-degrees)} where ${signed(degrees)} was asked, the conjugate q* = (cos θ/2, −sin θ/2 · n). Keep the sign of θ when you halve it: here θ/2 = ${signed(degrees / 2)}, and sin θ/2 has that sign.`;
     }
   }
-  if (code === 'opposite-sense' && type === 'rotate-vector' && typeof answer === 'object' && answer !== null && answer.part === 'qp') {
-    const shown = Array.isArray(exercise.given) && exercise.given.some((g) => g?.name === 'q');
+  if (code === 'opposite-sense' && type === 'rotate-vector' && answerPart === 'qp') {
+    const shown = Array.isArray(given) && (given as GivenValue[]).some((g) => g?.name === 'q');
     return shown
       ? 'Your q p is q* p: the conjugate of q, the rotation the other way. Multiply by q as given, on the left: q p.'
       : 'Your q p is q* p: q built for the other sense, by −θ instead of θ. Check the sign of sin θ/2 in q (it has the sign of θ), and keep q on the left.';
   }
-  const parsed: unknown = typeof answer === 'object' && answer !== null ? answer.parsed : undefined;
   const angle = Array.isArray(parsed) && parsed.length === 3 && parsed.every((x) => typeof x === 'number' && Number.isFinite(x)) ? (parsed as number[]) : undefined;
   if (code === 'degrees-as-radians' && type === 'quaternion-to-axis-angle' && angle && angle[2] === 2) {
     // A bare number, read as radians: the student's own number, from the core's reading.

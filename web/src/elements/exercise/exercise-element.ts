@@ -3,6 +3,7 @@ import {
   type Diagnosis,
   EXERCISE_TYPES,
   type Exercise,
+  MAX_ANSWER_LENGTH,
   type ExerciseMode,
   type ExerciseOptions,
   type ExerciseType,
@@ -332,6 +333,7 @@ export class QuatlabExercise extends QuatlabElement<{ 'quatlab-answer': Exercise
         input.id = `${id}-${k}`;
         input.name = p.id;
         input.autocomplete = 'off';
+        input.maxLength = MAX_ANSWER_LENGTH; // what the core reads: a pasted essay is cut, not re-read per keystroke
         input.spellcheck = false;
         input.setAttribute('autocapitalize', 'off');
         input.setAttribute('part', 'input');
