@@ -120,11 +120,15 @@ describe('hide: every token of every element', () => {
     }
   });
 
-  it('a misspelt token still alerts: hide="solutoin"', async () => {
+  it('a misspelt token still alerts, and fails closed: hide="solutoin" hides the solution and the hints', async () => {
     const { attributes, ready } = ELEMENTS['quatlab-exercise'];
     const el = await mount('quatlab-exercise', { ...attributes, hide: 'solutoin' }, ready);
     expect(alertText(el)).toContain('"solutoin" is not a part of this element that can be hidden');
-    expect(partsOf(el, 'solution').some(rendered), 'the solution is not hidden').toBe(true);
+    expect(alertText(el)).toContain('until that is corrected, the solution and the hints are hidden too');
+    for (const token of ['solution', 'hints']) expect(partsOf(el, token).filter(rendered), token).toEqual([]);
+    for (const token of ['new', 'share']) expect(partsOf(el, token).some(rendered), `${token}: still shown`).toBe(true);
+    el.setAttribute('hide', 'share');
+    expect(partsOf(el, 'solution').some(rendered), 'corrected: the solution is back').toBe(true);
   });
 
   it("the exercise's own problems do not clear the hide alert, nor it theirs", async () => {
@@ -136,6 +140,68 @@ describe('hide: every token of every element', () => {
     expect(alertText(el)).toContain('"answers" is not a part');
     el.removeAttribute('hide');
     expect(alertText(el)).toBe('');
+  });
+});
+
+/** Each element's tokens joined by `separator`. */
+const joined = (tokens: string[], separator: string) => tokens.join(separator);
+// Commas, no-break and ideographic spaces, and invisible ones: zero-width space, word joiner, BOM, soft hyphen.
+const SEPARATORS = [',', ', ', ' ,', '\u00a0', '\u3000', '\u2003', '\u200b', '\u2060', '\ufeff', '\u00ad', ',\u200b'];
+
+describe('hide: separators and fail-closed (issue 19)', () => {
+  it('commas and every Unicode space or invisible separator separate tokens, for every element', { timeout: 60_000 }, async () => {
+    for (const [tag, { attributes, ready, tokens }] of Object.entries(ELEMENTS)) {
+      const el = await mount(tag, attributes, ready);
+      for (const separator of SEPARATORS) {
+        const value = joined(tokens, separator);
+        el.setAttribute('hide', value);
+        expect(alertText(el), `${tag} hide=${JSON.stringify(value)}: no alert`).toBe('');
+        for (const token of tokens) expect(partsOf(el, token).filter(rendered), `${tag} ${JSON.stringify(value)}: ${token} hidden`).toEqual([]);
+      }
+      el.remove();
+    }
+  });
+
+  it('a look-alike letter (Cyrillic о in sоlution) is named with its code point, and the solution and hints are hidden', async () => {
+    const { attributes, ready } = ELEMENTS['quatlab-exercise'];
+    const el = await mount('quatlab-exercise', { ...attributes, hide: 's\u043elution' }, ready);
+    expect(alertText(el)).toContain('"s\u043elution" (\u043e is U+043E) is not a part');
+    for (const token of ['solution', 'hints']) expect(partsOf(el, token).filter(rendered), token).toEqual([]);
+  });
+
+  it('every element: a token that names no part alerts, and hides what gives answers away (exercise: solution, hints; rotation: steps)', { timeout: 60_000 }, async () => {
+    const revealing: Record<string, string[]> = { 'quatlab-exercise': ['solution', 'hints'], 'quatlab-rotation': ['steps'], 'quatlab-slerp': [], 'quatlab-hypersphere': [] };
+    for (const [tag, { attributes, ready, tokens }] of Object.entries(ELEMENTS)) {
+      const el = await mount(tag, { ...attributes, hide: 'share\u200bnope' }, ready);
+      expect(alertText(el), tag).toContain('"nope" is not a part of this element that can be hidden');
+      for (const token of ['share', ...revealing[tag]]) expect(partsOf(el, token).filter(rendered), `${tag}: ${token} hidden`).toEqual([]);
+      for (const token of tokens.filter((t) => t !== 'share' && !revealing[tag].includes(t))) {
+        expect(partsOf(el, token).some(rendered), `${tag}: ${token} still shown`).toBe(true);
+      }
+      expect(ready(el), `${tag}: still works`).toBeDefined();
+      el.remove();
+    }
+  });
+
+  it('embed.html links: commas, a zero-width space and a misspelt token hide the solution and hints; a typo in a rotation link hides its steps', { timeout: 60_000 }, async () => {
+    for (const hide of ['solution,hints', 'solution%E2%80%8Bhints', 'solutoin', 's%D0%BElution']) {
+      const main = document.createElement('main');
+      document.body.append(main);
+      const el = mountEmbed(`?widget=exercise&type=multiply&seed=3&hide=${hide}`, main) as QuatlabExercise;
+      await expect.poll(() => el.exercise, { timeout: 5000 }).toBeDefined();
+      await frames();
+      expect(partsOf(el, 'solution').filter(rendered), `hide=${hide}: solution`).toEqual([]);
+      expect(partsOf(el, 'hints').filter(rendered), `hide=${hide}: hints`).toEqual([]);
+      main.remove();
+    }
+    const main = document.createElement('main');
+    document.body.append(main);
+    const rotation = mountEmbed('?widget=rotation&axis=0+0+1&angle=90deg&hide=stpes', main) as QuatlabRotation;
+    await expect.poll(() => rotation.derivation, { timeout: 5000 }).toBeDefined();
+    await frames();
+    expect(partsOf(rotation, 'steps').filter(rendered)).toEqual([]);
+    expect(alertText(rotation)).toContain('"stpes" is not a part');
+    main.remove();
   });
 });
 

@@ -29,9 +29,30 @@ export const HIDE_ATTRIBUTE = 'hide';
 /** The marker the base sets on what `hide` hides: the theme gives it `display: none !important`. */
 const HIDDEN_MARK = 'data-quatlab-hidden';
 
-/** The words of a `hide` value: split at whitespace, lower-cased, each once. */
+/**
+ * What separates the words of `hide`: commas, and any Unicode space or invisible format
+ * character (a zero-width space or word joiner pasted with the text is a separator, not
+ * part of a word).
+ */
+const HIDE_SEPARATORS = /[\s,\p{Z}\p{Cf}]+/u;
+
+/** The words of a `hide` value: split at separators, lower-cased, each once. */
 export function hideTokens(value: string | null): string[] {
-  return [...new Set((value ?? '').toLowerCase().split(/\s+/).filter(Boolean))];
+  return [...new Set((value ?? '').toLowerCase().split(HIDE_SEPARATORS).filter(Boolean))];
+}
+
+/**
+ * The parts that give answers away. While `hide` holds a word that names no part (a typo, a
+ * look-alike letter), these are hidden as well: a lecturer who wrote `hide` wanted something
+ * out of the students' sight, most likely these (fail closed).
+ */
+export const REVEALING_PARTS: readonly string[] = ['solution', 'hints', 'steps'];
+
+/** A word with what makes it unreadable shown: `"sоlution" (о is U+043E)`. */
+function showWord(word: string): string {
+  const odd = [...new Set([...word].filter((c) => !/[a-z0-9-]/.test(c)))];
+  const codes = odd.map((c) => `${c} is U+${c.codePointAt(0)!.toString(16).toUpperCase().padStart(4, '0')}`);
+  return `"${word}"${codes.length ? ` (${codes.join(', ')})` : ''}`;
 }
 
 /**
@@ -149,7 +170,8 @@ export abstract class QuatlabElement<Events extends Record<string, unknown> = Re
 
   /**
    * Hides what the tokens of `value` name, shows the rest, and reports unknown tokens (the
-   * known ones still apply). Hidden parts get a marker the theme gives `display: none
+   * known ones still apply, and the {@link REVEALING_PARTS} are hidden too until the value
+   * is corrected). Hidden parts get a marker the theme gives `display: none
    * !important`: out of the tab order and the accessibility tree, and the element's own
    * code setting `hidden = false` on them does not show them.
    */
@@ -160,13 +182,20 @@ export abstract class QuatlabElement<Events extends Record<string, unknown> = Re
     const tokens = long ? [] : hideTokens(value);
     const unknown = tokens.filter((t) => hidePart(t, valid) === undefined);
     this.#hidden = new Set(tokens.flatMap((t) => hidePart(t, valid) ?? []));
+    // Fail closed: a word not understood (or a value too long to read) hides what gives answers away.
+    const unsure = long !== undefined || unknown.length > 0;
+    const closed = unsure ? valid.filter((part) => REVEALING_PARTS.includes(part) && !this.#hidden.has(part)) : [];
+    for (const part of closed) this.#hidden.add(part);
     for (const [token, selectors] of Object.entries(hideable)) {
       for (const el of this.root.querySelectorAll(selectors)) el.toggleAttribute(HIDDEN_MARK, this.#hidden.has(token));
     }
-    const quoted = (words: string[]) => inWords(words.map((w) => `"${w}"`));
-    this.#hideProblem = long ?? (unknown.length
-      ? `${HIDE_ATTRIBUTE}="${value}": ${quoted(unknown)} ${unknown.length > 1 ? 'are not parts' : 'is not a part'} of this element that can be hidden; it can hide ${inWords(valid)}`
-      : undefined);
+    const quoted = (words: string[]) => inWords(words.map(showWord));
+    const meanwhile = closed.length ? `; until that is corrected, ${inWords(closed.map((p) => `the ${p}`))} ${closed.length > 1 ? 'are' : 'is'} hidden too` : '';
+    this.#hideProblem = long !== undefined
+      ? `${long}${meanwhile}`
+      : unknown.length
+        ? `${HIDE_ATTRIBUTE}="${value}": ${quoted(unknown)} ${unknown.length > 1 ? 'are not parts' : 'is not a part'} of this element that can be hidden; it can hide ${inWords(valid)}${meanwhile}`
+        : undefined;
     this.#showErrors();
     this.hideChanged();
   }
