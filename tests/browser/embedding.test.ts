@@ -2,11 +2,11 @@
 // "quatlab:" + storage-key, never overwrites a value quatlab did not write, and is checked
 // when read back; answers go to the parent window only at the target origin given, and the
 // parent can tell them apart by event.origin and event.source (the README's sample).
-import { beforeAll, describe, expect, it } from 'vitest';
+import { beforeAll, describe, expect, it, vi } from 'vitest';
 import { init } from '../../web/src/index.js';
 import '../../web/src/elements.js';
 import type { ExerciseAnswerDetail, QuatlabExercise } from '../../web/src/elements.js';
-import { readTargetOrigin } from '../../web/src/elements/exercise/parent.js';
+import { embeddingOrigin, readTargetOrigin } from '../../web/src/elements/exercise/parent.js';
 import { mountEmbed } from '../../web/src/elements/shared/share.js';
 import { thrown } from '../node/thrown.js';
 import readme from '../../README.md?raw';
@@ -107,7 +107,7 @@ async function embedFrame(query: string, id?: string): Promise<{ frame: HTMLIFra
 
 describe('target-origin', () => {
   it('reads "*" or an http(s) origin, and refuses anything else naming it', () => {
-    expect(readTargetOrigin(null)).toBe('*');
+    expect(readTargetOrigin(null), 'absent: the embedding page').toBeUndefined();
     expect(readTargetOrigin(' * ')).toBe('*');
     expect(readTargetOrigin('https://course.example.org')).toBe('https://course.example.org');
     expect(readTargetOrigin('https://course.example.org/')).toBe('https://course.example.org');
@@ -149,6 +149,46 @@ describe('target-origin', () => {
     } finally {
       window.removeEventListener('message', listen);
     }
+  });
+});
+
+describe('target-origin left out (issue 19)', () => {
+  /** The target origins the iframe's posts to this window named, while `act` runs. */
+  async function postedTo(query: string): Promise<{ targets: unknown[]; received: MessageEvent[] }> {
+    const { exercise: inner } = await embedFrame(query);
+    const received: MessageEvent[] = [];
+    const listen = (e: MessageEvent) => received.push(e);
+    window.addEventListener('message', listen);
+    const spy = vi.spyOn(window, 'postMessage');
+    try {
+      inner.submit(right(inner));
+      await expect.poll(() => received.length, { timeout: 10_000 }).toBeGreaterThan(0);
+      return { targets: spy.mock.calls.map((c) => c[1]), received };
+    } finally {
+      spy.mockRestore();
+      window.removeEventListener('message', listen);
+    }
+  }
+
+  it("posts to the embedding page's origin, not to any parent", { timeout: 30_000 }, async () => {
+    const { targets, received } = await postedTo('type=multiply&seed=3');
+    expect(targets).toEqual([location.origin]);
+    expect(received[0].data).toMatchObject({ source: 'quatlab', type: 'quatlab-answer', detail: { correct: true } });
+  });
+
+  it('posts to "*" only when target-origin="*" is written', { timeout: 30_000 }, async () => {
+    const { targets } = await postedTo('type=multiply&seed=3&target-origin=*');
+    expect(targets).toEqual(['*']);
+  });
+
+  it('the embedding origin: ancestorOrigins where the browser has it, else the referrer; unknown for an opaque one or none', () => {
+    const where = (ancestors: string[] | undefined, referrer: string) => ({ location: { ancestorOrigins: ancestors }, document: { referrer } });
+    expect(embeddingOrigin(where(['https://lms.example', 'https://top.example'], 'https://other.example/x'))).toBe('https://lms.example');
+    expect(embeddingOrigin(where(undefined, 'https://lms.example/course/1?x'))).toBe('https://lms.example');
+    expect(embeddingOrigin(where(['null'], 'https://lms.example/'))).toBeUndefined();
+    expect(embeddingOrigin(where(undefined, ''))).toBeUndefined();
+    expect(embeddingOrigin(where([], ''))).toBeUndefined();
+    expect(embeddingOrigin(where(undefined, 'file:///course.html'))).toBeUndefined();
   });
 });
 

@@ -20,7 +20,7 @@ import { QuatlabElement, messageOf } from '../shared/quatlab-element.js';
 import { studentMessage } from '../shared/student-messages.js';
 import { explainPart } from '../../core/exercise.js';
 import { Numbers, tex } from '../shared/tex.js';
-import { postToParent, readTargetOrigin } from './parent.js';
+import { embeddingOrigin, framed, postToParent, readTargetOrigin } from './parent.js';
 import { ProgressStore } from './progress.js';
 import { EXERCISE_WORDS, rotationDerivation, solutionSteps, unmatchedWords } from './solution.js';
 import { exerciseCss } from './styles.js';
@@ -90,8 +90,10 @@ const TEMPLATE = `
  * @attr mode - `final` (default) or, for rotate-vector, `steps` (q p first, then the result).
  * @attr storage-key - when set, progress (attempts, solved, the seed drawn) is kept in localStorage, in the item
  *   `quatlab:<storage-key>`; an item there that quatlab did not write is left alone (and progress not saved).
- * @attr target-origin - inside an iframe, the origin the answers are posted to: `*` (default: any parent) or
- *   the course page's, e.g. `https://lms.example`, so that no other page framing the exercise receives them.
+ * @attr target-origin - inside an iframe, the origin the answers are posted to: the course page's, e.g.
+ *   `https://lms.example`, so that no other page framing the exercise receives them, or `*` (any parent, only when
+ *   written). Default: the embedding page's origin (`location.ancestorOrigins`, else the referrer's); when neither is
+ *   known nothing is posted and an inline note says so.
  * @attr hide - what students are not shown, a list of: `solution` (no Show solution button, and the worked solution
  *   is never shown, not even after a right answer), `hints` (no Hint button, no hints), `new` (no New problem button),
  *   `share` (no Copy link / Copy embed code). E.g. `hide="solution hints"` for a test. Tokens are separated by spaces, in any case; an unknown one is named in the inline alert (the others still apply). Removing the attribute shows everything again.
@@ -154,8 +156,8 @@ export class QuatlabExercise extends QuatlabElement<{ 'quatlab-answer': Exercise
   #last: CheckResult | undefined;
   // The attributes the problem shown was made from: a reconnection with the same ones keeps it.
   #loadedFrom: string | undefined;
-  /** Where answers are posted; undefined while `target-origin` is not valid (then they are not posted). */
-  #targetOrigin: string | undefined = '*';
+  /** Where answers are posted; undefined while `target-origin` is not valid or no origin is known (then they are not posted). */
+  #targetOrigin: string | undefined;
 
   constructor() {
     super(TEMPLATE, exerciseCss());
@@ -255,7 +257,12 @@ export class QuatlabExercise extends QuatlabElement<{ 'quatlab-answer': Exercise
     // A value too long is not read: as if absent.
     const attr = (name: Attribute) => (tooLong(name, this.getAttribute(name)) ? null : this.getAttribute(name));
     try {
-      this.#targetOrigin = readTargetOrigin(attr('target-origin'));
+      // Without target-origin: the embedding page's origin, never any parent ('*').
+      const written = readTargetOrigin(attr('target-origin'));
+      this.#targetOrigin = written ?? (framed() ? embeddingOrigin() : undefined);
+      if (written === undefined && framed() && this.#targetOrigin === undefined) {
+        errors.push('Answers are not posted to the embedding page: its origin cannot be known here (no ancestor origin, no referrer). Give it with target-origin (or target-origin="*" for any page).');
+      }
     } catch (error) {
       this.#targetOrigin = undefined;
       errors.push((error as Error).message);
