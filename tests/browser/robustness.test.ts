@@ -67,3 +67,64 @@ describe('numbers too large to compute with', () => {
     await expect.poll(() => el.shadowRoot!.querySelector('[role="alert"]')!.textContent).toBe('');
   });
 });
+
+// Issue 19, items 6 and 9: what an element takes from a script, a paste or storage.
+const alertOf = (el: Element) => el.shadowRoot!.querySelector('[role="alert"]')!.textContent ?? '';
+
+describe('issue 19: element inputs', () => {
+  it('rotation.quaternion = null (or a string) is an alert, as the attribute is, not a TypeError', async () => {
+    const el = await mount<QuatlabRotation>('quatlab-rotation', { axis: '0 0 1', angle: '90deg', vector: '1 0 0' }, (e) => e.derivation);
+    const good = el.derivation;
+    for (const bad of [null, undefined, 'x', {}, Symbol('q')]) {
+      expect(() => {
+        (el as unknown as { quaternion: unknown }).quaternion = bad;
+      }, String(bad)).not.toThrow();
+      await frames();
+      expect(alertOf(el), String(bad)).toContain('quaternion="');
+      expect(el.derivation, 'the last good derivation is kept').toEqual(good);
+    }
+    el.quaternion = Quaternion.fromAxisAngle([0, 0, 1], Math.PI);
+    await expect.poll(() => el.derivation?.result[0]).toBeCloseTo(-1, 12);
+  });
+
+  it('the answer box takes at most MAX_ANSWER_LENGTH characters (a pasted essay is cut)', async () => {
+    const { MAX_ANSWER_LENGTH } = await import('../../web/src/index.js');
+    const el = await mount<QuatlabExercise>('quatlab-exercise', { type: 'multiply', seed: '4' }, (e) => e.exercise);
+    const inputs = [...el.shadowRoot!.querySelectorAll('input[type="text"]')] as HTMLInputElement[];
+    expect(inputs.length).toBeGreaterThan(0);
+    for (const input of inputs) expect(input.maxLength).toBe(MAX_ANSWER_LENGTH);
+  });
+});
+
+describe('issue 19: stored progress', () => {
+  afterEach(() => localStorage.clear());
+  const meta = (el: Element) => el.shadowRoot!.querySelector('.meta')!.textContent ?? '';
+  const entry = (attempts: number) => ({ seed: 4, attempts, correct: false, score: 0 });
+
+  it('an entry with attempts out of range (2⁵³ − 1) counts for nothing: never "9007199254740992 attempts"', async () => {
+    localStorage.setItem('quatlab:ranges', JSON.stringify({ quatlab: 'progress', entries: { 'multiply:1:final': entry(Number.MAX_SAFE_INTEGER) } }));
+    const el = await mount<QuatlabExercise>('quatlab-exercise', { type: 'multiply', seed: '4', 'storage-key': 'ranges' }, (e) => e.exercise);
+    expect(meta(el)).not.toMatch(/attempt/);
+    el.submit('0');
+    expect(meta(el)).toContain('1 attempt');
+  });
+
+  it('an item of 2 MB or 50,000 entries is not read (it is not one quatlab wrote): each check stays fast, and it says so', async () => {
+    const many = Object.fromEntries(Array.from({ length: 50_000 }, (_, i) => [`multiply:1:final${i}`, entry(1)]));
+    const items: [string, string][] = [
+      ['big', JSON.stringify({ quatlab: 'progress', entries: { 'multiply:1:final': entry(1) }, padding: 'x'.repeat(2_000_000) })],
+      ['many', JSON.stringify({ quatlab: 'progress', entries: many })],
+    ];
+    for (const [key, value] of items) {
+      localStorage.setItem(`quatlab:${key}`, value);
+      const el = await mount<QuatlabExercise>('quatlab-exercise', { type: 'multiply', seed: '4', 'storage-key': key }, (e) => e.exercise);
+      const started = performance.now();
+      for (let i = 0; i < 5; i++) el.submit('0');
+      expect((performance.now() - started) / 5, `${key}: ms per check`).toBeLessThan(40);
+      expect(alertOf(el), key).toContain('more than quatlab keeps');
+      expect(localStorage.getItem(`quatlab:${key}`), `${key}: left alone`).toBe(value);
+      el.remove();
+      localStorage.removeItem(`quatlab:${key}`); // both at once pass the origin's quota
+    }
+  });
+});

@@ -21,7 +21,7 @@ import { studentMessage } from '../shared/student-messages.js';
 import { explainPart } from '../../core/exercise.js';
 import { Numbers, tex } from '../shared/tex.js';
 import { embeddingOrigin, framed, postToParent, readTargetOrigin } from './parent.js';
-import { ProgressStore } from './progress.js';
+import { MAX_ATTEMPTS, ProgressStore } from './progress.js';
 import { EXERCISE_WORDS, rotationDerivation, solutionSteps, unmatchedWords } from './solution.js';
 import { exerciseCss } from './styles.js';
 
@@ -404,7 +404,7 @@ export class QuatlabExercise extends QuatlabElement<{ 'quatlab-answer': Exercise
       this.#feedback.textContent = `Could not read ${ex.parts[r.parseError.part].name}: ${studentMessage(r.parseError, input.value)} (Not counted as an attempt.)`;
       return r;
     }
-    this.#attempts += 1;
+    this.#attempts = Math.min(this.#attempts + 1, MAX_ATTEMPTS); // as many as the stored entry can say
     r.parts.forEach((p, k) => {
       inputs[k]?.parentElement?.classList.toggle('right', p.correct);
       inputs[k]?.parentElement?.classList.toggle('wrong', !p.correct);

@@ -11,6 +11,7 @@ import {
   type RotationStepId,
   type Vec3,
 } from '../../index.js';
+import { describe } from '../../core/args.js';
 import { toRadians } from '../../core/quaternion.js';
 import { quaternionTex } from '../../core/exercise.js';
 import { type Given, degreesText, turnWords } from '../shared/angles.js';
@@ -310,7 +311,15 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
   }
 
   set quaternion(q: Quaternion) {
-    this.setAttribute('quaternion', `${q.w} ${q.x} ${q.y} ${q.z}`);
+    let text: string;
+    try {
+      const c = Quaternion.components('quaternion', q);
+      text = `${c.w} ${c.x} ${c.y} ${c.z}`;
+    } catch {
+      // Not a quaternion (null, a string): the attribute's own reading says so in the alert.
+      text = describe(q);
+    }
+    this.setAttribute('quaternion', text);
   }
 
   // Attributes reflected as string properties.
