@@ -3,10 +3,19 @@
 // a documented code, never another exception; after each call the core still computes a
 // known rotation. `npm test` runs 50,000 calls; `npm run fuzz` runs 1,000,000
 // (QUATLAB_FUZZ_CALLS), both seeded (QUATLAB_FUZZ_SEED) so that a failure can be replayed.
+//
+// The attacks of issue 19 ride along: every call runs with wasm memory past 2 GiB (the
+// buffers live above 2³¹); some run with Object.prototype polluted by an option name, or
+// with a property of their quaternion arguments redefined, and must give what the clean
+// call gives; methods are called on foreign receivers; and a share of calls runs near the
+// end of the JS stack (fuzz-deep.mjs, in a plain Node process against dist/).
+import { execFileSync } from 'node:child_process';
+import { fileURLToPath } from 'node:url';
 import fc from 'fast-check';
 import { beforeAll, expect, it } from 'vitest';
 import * as quatlab from '../../web/src/index.js';
 import { ERROR_CODES, EXERCISE_TYPES, Quaternion, QuatError, QuaternionBuffer, Vector3Buffer, init } from '../../web/src/index.js';
+import { core } from '../../web/src/core/wasm.js';
 
 const CALLS = Number(process.env.QUATLAB_FUZZ_CALLS ?? 50_000);
 const SEED = Number(process.env.QUATLAB_FUZZ_SEED ?? 20261215);
@@ -134,7 +143,7 @@ function kinds(hostile: unknown[], buffers: unknown[], exercises: unknown[]): Re
 // What is called: every public function and method (on real quaternions), with the kinds
 // of its parameters.
 
-type Target = [name: string, params: Kind[], call: (a: unknown[]) => unknown];
+type Target = [name: string, params: (Kind | 'any')[], call: (a: unknown[]) => unknown];
 const call4 = (f: unknown) => (a: unknown[]) => (f as (...x: unknown[]) => unknown)(a[0], a[1], a[2], a[3]);
 const fn = (name: keyof typeof quatlab, params: Kind[]): Target => [name, params, call4(quatlab[name])];
 const method = ([name, params]: [string, Kind[]]): Target => [
@@ -156,7 +165,27 @@ const methods: [string, Kind[]][] = [
   ['toArray', ['text']], ['toString', ['num']],
 ];
 
+/** A method (or getter) of a class's prototype called on whatever `a[0]` is; returns nothing (a view's data is not judged). */
+const foreign = (cls: { prototype: object }, label: string, name: string): Target => [
+  `foreign ${label}.${name}`,
+  ['any', 'any', 'any'],
+  (a) => {
+    let proto: object | null = cls.prototype;
+    let d: PropertyDescriptor | undefined;
+    while (proto && !d) {
+      d = Object.getOwnPropertyDescriptor(proto, name);
+      proto = Object.getPrototypeOf(proto) as object | null;
+    }
+    (d!.get ?? (d!.value as (...x: unknown[]) => unknown)).call(a[0], a[1], a[2]);
+  },
+];
+const foreignTargets: Target[] = [
+  ...[...methods.map(([name]) => name), 'w', 'x', 'y', 'z', 'toJSON'].map((name) => foreign(Quaternion, 'Quaternion', name)),
+  ...['array', 'handle', 'count', 'free'].flatMap((name) => [foreign(QuaternionBuffer, 'QuaternionBuffer', name), foreign(Vector3Buffer, 'Vector3Buffer', name)]),
+];
+
 const targets: Target[] = [
+  ...foreignTargets,
   ...statics.map(([name, params]): Target => [`Quaternion.${name}`, params, call4((Quaternion as unknown as Record<string, unknown>)[name])]),
   ...methods.map(method),
   ['new Quaternion', ['num', 'num', 'num', 'num'], (a) => new Quaternion(a[0] as number, a[1] as number, a[2] as number, a[3] as number)],
@@ -190,7 +219,7 @@ const targets: Target[] = [
 ];
 
 /** The arguments of a call: each its kind 6 times in 7, anything otherwise; now and then one too few or one more. */
-function argumentsFor(params: Kind[], kind: Record<Kind | 'any', fc.Arbitrary<unknown>>): fc.Arbitrary<unknown[]> {
+function argumentsFor(params: (Kind | 'any')[], kind: Record<Kind | 'any', fc.Arbitrary<unknown>>): fc.Arbitrary<unknown[]> {
   const each = params.map((p) => fc.oneof({ weight: 6, arbitrary: kind[p] }, { weight: 1, arbitrary: kind.any }));
   return fc.tuple(fc.tuple(...each), fc.integer({ min: 0, max: 19 }), kind.any).map(([args, shape, extra]) =>
     shape === 0 ? args.slice(0, -1) : shape === 1 ? [...args, extra] : args,
@@ -217,19 +246,77 @@ function coreHealthy(): boolean {
   return Math.abs(x) < 1e-12 && Math.abs(y - 1) < 1e-12 && z === 0;
 }
 
+/** Every name read from an options or argument object in the public API, and values another library might leave there. */
+const OPTION_NAMES = ['wasm', 'simd', 'text', 'textWasm', 'shortest', 'halfAngle', 'axis', 'angle', 'unit', 'seed', 'level', 'mode', 'type', 'given', 'part', 'parsed'];
+const POLLUTANTS: unknown[] = [false, true, 'deg', 'steps', 3, 0, 'multiply', [0, 0, 1], 'qp', new Uint8Array([0, 97, 115, 109, 1, 0, 0, 0])];
+type Attack = { kind: 'plain' } | { kind: 'polluted'; name: string; value: unknown } | { kind: 'redefined'; component: 'w' | 'x' | 'y' | 'z'; getter: boolean };
+const attacks: fc.Arbitrary<Attack> = fc.oneof(
+  { weight: 16, arbitrary: fc.constant({ kind: 'plain' as const }) },
+  { weight: 1, arbitrary: fc.record({ kind: fc.constant('polluted' as const), name: fc.constantFrom(...OPTION_NAMES), value: fc.constantFrom(...POLLUTANTS) }) },
+  { weight: 1, arbitrary: fc.record({ kind: fc.constant('redefined' as const), component: fc.constantFrom('w' as const, 'x' as const, 'y' as const, 'z' as const), getter: fc.boolean() }) },
+);
+
+/** What a call gave, as text to compare ('throws CODE' for a QuatError). */
+function outcomeOf(call: (a: unknown[]) => unknown, args: unknown[]): string {
+  try {
+    const r = call(args);
+    return `gives ${JSON.stringify(r instanceof Quaternion ? r.toArray('wxyz') : r, (_, v: unknown) => (typeof v === 'bigint' ? `${v}n` : v))}`;
+  } catch (e) {
+    return e instanceof QuatError ? `throws ${e.code}` : `throws ${String(e)}`;
+  }
+}
+
+/** The arguments with each Quaternion replaced by a twin whose `component` is redefined (a value, or a getter). */
+function redefined(args: unknown[], component: string, getter: boolean): unknown[] {
+  return args.map((a) => {
+    if (!Quaternion.made(a)) return a;
+    const twin = Quaternion.fromWXYZ(...a.toArray('wxyz'));
+    Object.defineProperty(twin, component, getter ? { get: () => NaN } : { value: 1e300 });
+    return twin;
+  });
+}
+
+/** Runs a call under an attack; throws if the attack changed what it gives. */
+function attacked(attack: Attack, name: string, call: (a: unknown[]) => unknown, args: unknown[]): unknown {
+  if (attack.kind === 'plain') return call(args);
+  if (name.startsWith('new ') || name.startsWith('foreign ') || name.includes('Buffer') || name === 'randomSeed') return call(args);
+  const clean = outcomeOf(call, args);
+  // A call that gives another answer each time (a random seed) cannot be compared.
+  if (outcomeOf(call, args) !== clean) return call(args);
+  let under: string;
+  if (attack.kind === 'polluted') {
+    const proto = Object.prototype as Record<string, unknown>;
+    proto[attack.name] = attack.value;
+    try {
+      under = outcomeOf(call, args);
+    } finally {
+      delete proto[attack.name];
+    }
+    if (under !== clean) throw new Error(`${name} changed with Object.prototype.${attack.name} = ${String(attack.value)}: ${clean} became ${under}`);
+  } else {
+    under = outcomeOf(call, redefined(args, attack.component, attack.getter));
+    if (under !== clean) throw new Error(`${name} changed with a quaternion's ${attack.component} redefined: ${clean} became ${under}`);
+  }
+  return call(args);
+}
+
 it(`${CALLS} calls with random and adversarial arguments: finite results or documented QuatErrors, and a working core after each`, { timeout: 3_600_000 }, () => {
   const outcomes = new Map<string, number>();
   const count = (key: string) => outcomes.set(key, (outcomes.get(key) ?? 0) + 1);
+  // Wasm memory past 2 GiB, for the whole run: two 1 GiB fillers (fresh pages, never
+  // written), so that the buffers made from here on are placed above 2³¹.
+  const fillers = [new QuaternionBuffer(2 ** 30 / 16), new QuaternionBuffer(2 ** 30 / 16)];
   const buffers = liveBuffers();
+  expect(core().buffer_address(buffers[1].handle()) >>> 0, 'the live buffers are above 2 GiB').toBeGreaterThanOrEqual(2 ** 31);
   const exercises = EXERCISE_TYPES.flatMap((type) => [1, 2, 3].map((level) => quatlab.generateExercise(type, { seed: level * 7, level })));
   const hostile = hostileValues();
   const kind = kinds(hostile, buffers, [...exercises, ...hostile.filter((h) => typeof h === 'object')]);
-  const call = fc.constantFrom(...targets).chain((target) => fc.tuple(fc.constant(target), argumentsFor(target[1], kind)));
+  const call = fc.constantFrom(...targets).chain((target) => fc.tuple(fc.constant(target), argumentsFor(target[1], kind), attacks));
   fc.assert(
-    fc.property(call, ([[name, , call], args]) => {
+    fc.property(call, ([[name, , call], args, attack]) => {
       let result: unknown;
       try {
-        result = call(args);
+        result = attacked(attack, name, call, args);
       } catch (error) {
         if (!(error instanceof QuatError)) throw new Error(`${name} threw ${String(error)}`);
         if (!ERROR_CODES.includes(error.code)) throw new Error(`${name} threw the undocumented code ${error.code}`);
@@ -245,8 +332,18 @@ it(`${CALLS} calls with random and adversarial arguments: finite results or docu
     }),
     { numRuns: CALLS, seed: SEED },
   );
-  for (const b of buffers) b.free();
+  for (const b of [...buffers, ...fillers]) b.free();
   const summary = [...outcomes].sort((a, b) => b[1] - a[1]).map(([k, n]) => `${k} ${n}`).join(', ');
   console.log(`fuzz: ${CALLS} calls (seed ${SEED}) over ${targets.length} functions: ${summary}`);
   expect([...outcomes.values()].reduce((a, b) => a + b, 0)).toBe(CALLS);
+});
+
+it('deep stacks: calls k frames above the bottom of the JS stack give a result, a QuatError or the stack overflow itself, and the core works after each', { timeout: 3_600_000 }, () => {
+  const deepCalls = Math.max(500, Math.round(CALLS / 50));
+  const script = fileURLToPath(new URL('./fuzz-deep.mjs', import.meta.url));
+  const report = JSON.parse(execFileSync(process.execPath, [script, String(deepCalls), String(SEED)], { encoding: 'utf8', maxBuffer: 1 << 24 })) as { calls: number; outcomes: Record<string, number>; bad: string[] };
+  const summary = Object.entries(report.outcomes).sort((a, b) => b[1] - a[1]).map(([k, n]) => `${k} ${n}`).join(', ');
+  console.log(`fuzz (deep stacks): ${report.calls} calls (seed ${SEED}): ${summary}`);
+  expect(report.bad).toEqual([]);
+  expect(report.outcomes['stack overflow'], 'some calls met the full stack').toBeGreaterThan(0);
 });
