@@ -185,7 +185,6 @@ const foreignTargets: Target[] = [
 ];
 
 const targets: Target[] = [
-  ...foreignTargets,
   ...statics.map(([name, params]): Target => [`Quaternion.${name}`, params, call4((Quaternion as unknown as Record<string, unknown>)[name])]),
   ...methods.map(method),
   ['new Quaternion', ['num', 'num', 'num', 'num'], (a) => new Quaternion(a[0] as number, a[1] as number, a[2] as number, a[3] as number)],
@@ -311,7 +310,9 @@ it(`${CALLS} calls with random and adversarial arguments: finite results or docu
   const exercises = EXERCISE_TYPES.flatMap((type) => [1, 2, 3].map((level) => quatlab.generateExercise(type, { seed: level * 7, level })));
   const hostile = hostileValues();
   const kind = kinds(hostile, buffers, [...exercises, ...hostile.filter((h) => typeof h === 'object')]);
-  const call = fc.constantFrom(...targets).chain((target) => fc.tuple(fc.constant(target), argumentsFor(target[1], kind), attacks));
+  // Foreign receivers: one call in eleven, so that the API's own functions keep most of the calls.
+  const target = fc.oneof({ weight: 10, arbitrary: fc.constantFrom(...targets) }, { weight: 1, arbitrary: fc.constantFrom(...foreignTargets) });
+  const call = target.chain((target) => fc.tuple(fc.constant(target), argumentsFor(target[1], kind), attacks));
   fc.assert(
     fc.property(call, ([[name, , call], args, attack]) => {
       let result: unknown;
@@ -334,7 +335,7 @@ it(`${CALLS} calls with random and adversarial arguments: finite results or docu
   );
   for (const b of [...buffers, ...fillers]) b.free();
   const summary = [...outcomes].sort((a, b) => b[1] - a[1]).map(([k, n]) => `${k} ${n}`).join(', ');
-  console.log(`fuzz: ${CALLS} calls (seed ${SEED}) over ${targets.length} functions: ${summary}`);
+  console.log(`fuzz: ${CALLS} calls (seed ${SEED}) over ${targets.length} functions and ${foreignTargets.length} on foreign receivers: ${summary}`);
   expect([...outcomes.values()].reduce((a, b) => a + b, 0)).toBe(CALLS);
 });
 

@@ -89,14 +89,17 @@ const TEMPLATE = `
  * @attr level - difficulty 1, 2 or 3. Default 1.
  * @attr mode - `final` (default) or, for rotate-vector, `steps` (q p first, then the result).
  * @attr storage-key - when set, progress (attempts, solved, the seed drawn) is kept in localStorage, in the item
- *   `quatlab:<storage-key>`; an item there that quatlab did not write is left alone (and progress not saved).
+ *   `quatlab:<storage-key>`; an item there that quatlab did not write is left alone (and progress not saved). Per key at most
+ *   64 problems and 8192 characters are kept, and at most 9999 attempts counted per problem.
  * @attr target-origin - inside an iframe, the origin the answers are posted to: the course page's, e.g.
  *   `https://lms.example`, so that no other page framing the exercise receives them, or `*` (any parent, only when
  *   written). Default: the embedding page's origin (`location.ancestorOrigins`, else the referrer's); when neither is
  *   known nothing is posted and an inline note says so.
  * @attr hide - what students are not shown, a list of: `solution` (no Show solution button, and the worked solution
  *   is never shown, not even after a right answer), `hints` (no Hint button, no hints), `new` (no New problem button),
- *   `share` (no Copy link / Copy embed code). E.g. `hide="solution hints"` for a test. Tokens are separated by spaces, in any case; an unknown one is named in the inline alert (the others still apply). Removing the attribute shows everything again.
+ *   `share` (no Copy link / Copy embed code). E.g. `hide="solution hints"` for a test. Tokens are separated by spaces, commas or
+ *   any invisible separator, in any case; an unknown one is named in the inline alert (the others still apply) and, until it is
+ *   corrected, the solution and the hints are hidden too. Removing the attribute shows everything again.
  *
  * @prop exercise - the problem as data (see `generateExercise`), undefined until the core is loaded.
  * @method submit(answer) - checks a text (or one per part) as if typed and submitted; returns
