@@ -168,7 +168,13 @@ export class Quaternion {
 
   /** Throws INVALID_ARGUMENT unless `q` was made by the constructor (a method's receiver). */
   static #check(q: unknown, what: string): void {
-    if (typeof q !== 'object' || q === null || !(#w in q)) throw foreign(what, q);
+    // `in` throws for a primitive receiver (null, 5): caught with the rest, and cheaper on
+    // the hot path than testing typeof first (measured on mul).
+    try {
+      if (!(#w in (q as object))) throw 0;
+    } catch {
+      throw foreign(what, q);
+    }
   }
 
   /**
