@@ -108,7 +108,8 @@ abstract class WasmBuffer {
    * Ends the buffer and returns its memory at once: it cannot be used afterwards (calling
    * free() twice is harmless). If a view from {@link array} is live, every view of wasm
    * memory is detached (a view kept by mistake reads as empty, never as another buffer's
-   * data): re-acquire other buffers' views with array() afterwards.
+   * data): re-acquire other buffers' views with array() afterwards. Detached rather than
+   * handed out as copies, because writing through the view is how a buffer is filled.
    */
   free(): void {
     if (!WasmBuffer.made(this)) throw foreign('free()', this);
