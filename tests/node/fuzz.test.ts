@@ -157,12 +157,17 @@ const method = ([name, params]: [string, Kind[]]): Target => [
 const statics: [string, Kind[]][] = [
   ['fromWXYZ', ['num', 'num', 'num', 'num']], ['fromXYZW', ['num', 'num', 'num', 'num']], ['fromScalarVector', ['num', 'vec']],
   ['fromAxisAngle', ['vec', 'num', 'unit']], ['fromMatrix4', ['matrix']], ['fromEuler', ['vec', 'order', 'frame']], ['identity', []],
+  // issue 22: the app developers' operations and conveniences
+  ['fromArray', ['matrix', 'text']], ['fromUnitVectors', ['vec', 'vec']], ['fromBasis', ['vec', 'vec', 'vec']], ['lookRotation', ['vec', 'vec']],
+  ['random', ['options']], ['fromRotationVector', ['vec']], ['angularVelocity', ['quat', 'quat', 'num']],
 ];
 const methods: [string, Kind[]][] = [
   ['add', ['quat']], ['sub', ['quat']], ['mul', ['quat']], ['scale', ['num']], ['conjugate', []], ['normSquared', []], ['norm', []],
   ['normalize', []], ['inverse', []], ['dot', ['quat']], ['isUnit', ['num']], ['rotate', ['vec']], ['toAxisAngle', []],
   ['toMatrix4', []], ['toEuler', ['order', 'frame']], ['equals', ['quat', 'num']], ['sameRotation', ['quat', 'num']], ['angleTo', ['quat']],
   ['toArray', ['text']], ['toString', ['num']],
+  ['rotateTowards', ['quat', 'num']], ['exp', []], ['log', []], ['pow', ['num']], ['toRotationVector', []], ['swingTwist', ['vec']],
+  ['toMatrix3', []], ['toMatrix3ColumnMajor', []],
 ];
 
 /** A method (or getter) of a class's prototype called on whatever `a[0]` is; returns nothing (a view's data is not judged). */
@@ -213,6 +218,23 @@ const targets: Target[] = [
   fn('previewAnswer', ['exercise', 'text', 'count']),
   fn('explain', ['code', 'exercise']),
   fn('randomSeed', []),
+  ['squad', ['quat', 'quat', 'num'], (a) => quatlab.squad([a[0], a[1], a[0]] as Quaternion[], a[2] as number)],
+  ['squad (any keys)', ['text', 'num'], (a) => quatlab.squad(a[0] as Quaternion[], a[1] as number)],
+  fn('composeMatrix4', ['vec', 'quat', 'vec']),
+  fn('decomposeMatrix4', ['matrix']),
+  ['composeMatrixBuffer', ['vbuffer', 'qbuffer', 'vbuffer', 'count'], (a) => {
+    const n = a[3];
+    const out = new quatlab.Matrix4Buffer(Number.isInteger(n) && (n as number) >= 0 && (n as number) < 64 ? (n as number) : 1);
+    try {
+      return quatlab.composeMatrixBuffer(a[0] as Vector3Buffer, a[1] as QuaternionBuffer, a[2] as Vector3Buffer, out);
+    } finally {
+      out.free();
+    }
+  }],
+  fn('normalizeBuffer', ['qbuffer', 'qbuffer']),
+  ['new Matrix4Buffer', ['count'], (a) => new quatlab.Matrix4Buffer(a[0] as number).free()],
+  ['QuaternionBuffer.from', ['matrix'], (a) => QuaternionBuffer.from(a[0] as number[]).free()],
+  ['Vector3Buffer.from', ['vec'], (a) => Vector3Buffer.from(a[0] as number[]).free()],
   fn('buildInfo', []),
   fn('simdSupported', []),
 ];
@@ -246,7 +268,7 @@ function coreHealthy(): boolean {
 }
 
 /** Every name read from an options or argument object in the public API, and values another library might leave there. */
-const OPTION_NAMES = ['wasm', 'simd', 'text', 'textWasm', 'shortest', 'halfAngle', 'axis', 'angle', 'unit', 'seed', 'level', 'mode', 'type', 'given', 'part', 'parsed'];
+const OPTION_NAMES = ['wasm', 'simd', 'text', 'textWasm', 'shortest', 'halfAngle', 'axis', 'angle', 'unit', 'frame', 'seed', 'level', 'mode', 'type', 'given', 'part', 'parsed'];
 const POLLUTANTS: unknown[] = [false, true, 'deg', 'steps', 3, 0, 'multiply', [0, 0, 1], 'qp', new Uint8Array([0, 97, 115, 109, 1, 0, 0, 0])];
 type Attack = { kind: 'plain' } | { kind: 'polluted'; name: string; value: unknown } | { kind: 'redefined'; component: 'w' | 'x' | 'y' | 'z'; getter: boolean };
 const attacks: fc.Arbitrary<Attack> = fc.oneof(

@@ -18,7 +18,7 @@ import {
 } from '../../web/src/index.js';
 
 /** Every name read from an options or argument object in the public API. */
-const OPTION_NAMES = ['wasm', 'simd', 'text', 'textWasm', 'shortest', 'halfAngle', 'axis', 'angle', 'unit', 'seed', 'level', 'mode', 'type', 'given', 'part', 'parsed'];
+const OPTION_NAMES = ['wasm', 'simd', 'text', 'textWasm', 'shortest', 'halfAngle', 'axis', 'angle', 'unit', 'frame', 'seed', 'level', 'mode', 'type', 'given', 'part', 'parsed'];
 /** Values another library might leave there: each flips some option if it is read. */
 const POLLUTANTS: unknown[] = [false, true, 'deg', 'steps', 3, 2, 0, 'multiply', [0, 0, 1], 'qp', [1, 60, 2], new Uint8Array([0, 97, 115, 109, 1, 0, 0, 0])];
 
