@@ -3,7 +3,9 @@
 // dist/: vitest's module wrappers catch a stack overflow in their own getters and would add
 // errors of their own). Each call runs k frames above the bottom of the JS stack, k drawn
 // from 0 … 3000, with arguments drawn from valid and hostile ones. What may come out: a
-// result, a QuatError with a documented code, or the engine's stack overflow itself; and
+// result, a QuatError with a documented code (CORE_RESET included: an overflow inside a wasm
+// call, such as the parser's recursion, leaves that instance's stack pointer lowered, and it
+// is replaced), or the engine's stack overflow itself; and
 // after each call, at a normal depth, the core computes a known rotation (the first call
 // there may say CORE_RESET, settling a restart the stack cut short).
 // Usage: node tests/node/fuzz-deep.mjs <calls> <seed>; prints { calls, outcomes, bad }.
@@ -78,7 +80,16 @@ function stackDepth() {
   }
   return deepest;
 }
-const isStackOverflow = (/** @type {unknown} */ e) => (e instanceof RangeError && /call stack/i.test(e.message)) || (e instanceof Error && e.name === 'InternalError');
+/**
+ * The engine's "stack full" error: V8's RangeError, or its SyntaxError for a regular expression
+ * compiled on a full stack; Firefox's InternalError.
+ */
+function isStackOverflow(/** @type {unknown} */ error) {
+  if (!(error instanceof Error)) return false;
+  if (error instanceof RangeError) return error.message.includes('call stack');
+  if (error instanceof SyntaxError) return error.message.includes('Maximum call stack size exceeded') || error.message.endsWith(': Stack overflow');
+  return error.name === 'InternalError';
+}
 
 function healthy() {
   for (let attempt = 0; attempt < 2; attempt++) {
@@ -91,11 +102,6 @@ function healthy() {
   }
   return false;
 }
-
-// The calls in which wasm calls back into JS (to build the object returned): an overflow
-// there unwinds through wasm frames and rightly restarts the module. Anywhere else a
-// CORE_RESET would be a restart for a JS stack overflow: a bad outcome.
-const CALLS_BACK = new Set(['traceSlerp', 'deriveRotation', 'deriveProduct', 'generateExercise', 'checkAnswer']);
 
 /** @type {Record<string, number>} */
 const outcomes = {};
@@ -121,7 +127,6 @@ for (let i = 0; i < calls; i++) {
   }
   outcomes[outcome] = (outcomes[outcome] ?? 0) + 1;
   if (outcome.startsWith('raw')) bad.push(`${name} at k = ${k}: ${outcome}`);
-  if (outcome === 'CORE_RESET' && !CALLS_BACK.has(name)) bad.push(`${name} at k = ${k}: restarted for a JS stack overflow`);
   if (!healthy()) bad.push(`after ${name} at k = ${k}: the core no longer computes`);
   if (bad.length > 20) break;
 }

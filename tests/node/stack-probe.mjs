@@ -29,8 +29,15 @@ function stackDepth() {
 }
 
 /** The engine's "stack full" error (V8's RangeError; Firefox's InternalError). */
+/**
+ * The engine's "stack full" error: V8's RangeError, or its SyntaxError for a regular expression
+ * compiled on a full stack; Firefox's InternalError.
+ */
 function isStackOverflow(/** @type {unknown} */ error) {
-  return (error instanceof RangeError && /call stack/i.test(error.message)) || (error instanceof Error && error.name === 'InternalError');
+  if (!(error instanceof Error)) return false;
+  if (error instanceof RangeError) return error.message.includes('call stack');
+  if (error instanceof SyntaxError) return error.message.includes('Maximum call stack size exceeded') || error.message.endsWith(': Stack overflow');
+  return error.name === 'InternalError';
 }
 
 function nearTheLimit(/** @type {number} */ k, /** @type {() => unknown} */ f) {

@@ -45,11 +45,16 @@ interface RawModule {
 /**
  * Whether `error` is the engine's "the JavaScript stack is full": a `RangeError` in V8 and
  * JavaScriptCore ("Maximum call stack size exceeded"), an `InternalError` in Firefox
- * ("too much recursion").
+ * ("too much recursion"), and V8's `SyntaxError` "Invalid regular expression: …: Maximum call
+ * stack size exceeded" (a regular expression compiled when the stack is full). No regular
+ * expression here: this runs when the stack is full.
  */
 export function isStackOverflow(error: unknown): boolean {
-  if (error instanceof RangeError) return /call stack/i.test(error.message);
-  return error instanceof Error && error.name === 'InternalError' && /recursion/i.test(error.message);
+  if (!(error instanceof Error)) return false;
+  const message = String(error.message);
+  if (error instanceof RangeError) return message.includes('call stack');
+  if (error instanceof SyntaxError) return message.includes('Maximum call stack size exceeded') || message.endsWith(': Stack overflow');
+  return error.name === 'InternalError' && message.includes('recursion');
 }
 
 /**
@@ -361,14 +366,25 @@ function parseDetail(raw: RawModule): ParseDetail | undefined {
 // The core writes each number of a message as \u0001 + the f64's 16 hex bits + \u0001, so
 // that it is shown here exactly as JavaScript shows numbers (and the wasm needs no float
 // formatting).
-const NUMBER_MARK = /\u0001([0-9a-f]{16})\u0001/g;
+// No regular expression: near a full stack V8 may fail to compile one (a SyntaxError).
+const MARK = '\u0001';
 const bits = new DataView(new ArrayBuffer(8));
 
 function showNumbers(message: string): string {
-  return message.replace(NUMBER_MARK, (_, hex: string) => {
+  let out = '';
+  let from = 0;
+  for (let at = message.indexOf(MARK); at >= 0; at = message.indexOf(MARK, from)) {
+    const hex = message.slice(at + 1, at + 17);
+    if (message[at + 17] !== MARK || hex.length !== 16 || ![...hex].every((c) => '0123456789abcdef'.includes(c))) {
+      out += message.slice(from, at + 1);
+      from = at + 1;
+      continue;
+    }
     bits.setBigUint64(0, BigInt(`0x${hex}`));
-    return String(bits.getFloat64(0));
-  });
+    out += message.slice(from, at) + String(bits.getFloat64(0));
+    from = at + 18;
+  }
+  return out + message.slice(from);
 }
 
 /** The error the core recorded with status `code` (with its position in the text read, if any). */
