@@ -30,7 +30,7 @@ function pixels(el: Element): number {
 }
 
 /** The centroid of the view's pixels of a theme colour, relative to the canvas centre (where the origin is). */
-function centroid(el: Element, name: string): [number, number] {
+function centroid(el: Element, name: string, fewest = 50): [number, number] {
   const canvas = shadow(el).querySelector('canvas')!;
   const { data, width, height } = canvas.getContext('2d')!.getImageData(0, 0, canvas.width, canvas.height);
   const probe = document.createElement('canvas').getContext('2d')!;
@@ -45,7 +45,7 @@ function centroid(el: Element, name: string): [number, number] {
       y += Math.floor(i / 4 / width) - height / 2;
     }
   }
-  expect(n, `${name} pixels`).toBeGreaterThan(50);
+  expect(n, `${name} pixels`).toBeGreaterThan(fewest);
   return [x / n, y / n];
 }
 
@@ -271,8 +271,9 @@ describe('<quatlab-rotation>', () => {
     await frames(30); // past the sweep's animation
     for (const el of [long, short]) shadow(el).querySelector('canvas')!.scrollIntoView();
     await expect.poll(() => long.derivation!.result.every((c, i) => Math.abs(c - short.derivation!.result[i]) < 1e-12)).toBe(true);
-    // The arc has r's colour; r is the same in both, so what differs is the arc drawn.
-    const [a, b] = [centroid(long, '--quatlab-arc-color'), centroid(short, '--quatlab-arc-color')];
+    // The arc in its own colour: what differs between the two is the arc drawn.
+    // (A thin dashed line: fewer pixels of its exact colour than an arrow has.)
+    const [a, b] = [centroid(long, '--quatlab-sweep-color', 8), centroid(short, '--quatlab-sweep-color', 8)];
     const { width } = shadow(long).querySelector('canvas')!;
     expect(Math.hypot(a[0] - b[0], a[1] - b[1]), 'the two arcs lie in different places').toBeGreaterThan(width * 0.015); // 0 when both go the short way
   });
@@ -306,6 +307,51 @@ describe('<quatlab-rotation mode="half-angle">', () => {
     expect(text('left-half')).toContain('-0.7071+0.7071i+0.7071j+0.7071k');
     expect(text('right-half'), 'r = j + k').toContain('=j+k');
     expect(alertText(el)).toBe('');
+  });
+
+  it('for a non-unit q the products are labelled q̂ p and (q̂ p) q̂⁻¹, with q̂ = q/‖q‖ given', async () => {
+    // q = 2 + 2k, v = (1, 0, 1): the trace's left half is q̂ p = (1 + k)/√2 · p, not q p (twice ‖q‖ = 2√2 larger).
+    const el = await widget({ mode: 'half-angle', quaternion: '2 0 0 2', vector: '1 0 1' });
+    const part = (id: string, name: string) => steps(el).find((s) => s.dataset.step === id)!.querySelector(`.${name}`)!;
+    const tex = (id: string, name: string) => part(id, name).querySelector('annotation')?.textContent ?? part(id, name).textContent!;
+    expect(tex('left-half', 'result').replace(/\s+/g, '')).toMatch(/^\\hatq\\,p=/);
+    expect(tex('left-half', 'formula').match(/\\hat q\\,\(0/g), 'both parts are q̂ (0, v∥) and q̂ (0, v⊥)').toHaveLength(2);
+    expect(tex('right-half', 'result').replace(/\s+/g, '')).toMatch(/^\(\\hatq\\,p\)\\,\\hatq\^\{-1\}=/);
+    expect(tex('split', 'substituted').replace(/\s+/g, '')).toContain('\\hatq=q/\\lVertq\\rVert&=0.7071+0.7071k');
+    expect(part('split', 'note').textContent).toContain('the products below use the unit quaternion q̂ = q/‖q‖');
+    expect(part('left-half', 'note').textContent).toContain('q p itself is ‖q‖ times this');
+    expect(steps(el).find((s) => s.dataset.step === 'left-half')!.textContent).toContain('First product: q̂ p');
+    // A unit q is its own q̂: plain q, no hat.
+    el.setAttribute('quaternion', '0.7071067811865476 0 0 0.7071067811865476');
+    expect(tex('left-half', 'result').replace(/\s+/g, '')).toMatch(/^q\\,p=/);
+    expect(tex('split', 'substituted')).not.toContain('hat q');
+    expect(alertText(el)).toBe('');
+  });
+
+  it('draws r, the sweep and the second half turn each in its own colour, as the legend says', async () => {
+    const el = await widget({ mode: 'half-angle', axis: '0 0 1', angle: '120deg', vector: '1 0 1' });
+    await frames(30); // past the sweep's animation
+    const style = getComputedStyle(el);
+    const colour = (name: string) => style.getPropertyValue(name).trim();
+    expect(new Set(['--quatlab-r-color', '--quatlab-sweep-color', '--quatlab-second-half-color'].map(colour)).size, 'three colours').toBe(3);
+    const swatch = (key: string) => getComputedStyle(shadow(el).querySelector(`[data-key="${key}"] .swatch`)!);
+    const probe = document.createElement('div');
+    document.body.append(probe);
+    const rgb = (name: string) => ((probe.style.color = colour(name)), getComputedStyle(probe).color);
+    expect(swatch('secondHalf').backgroundColor, 'the legend of the second half').toBe(rgb('--quatlab-second-half-color'));
+    expect(swatch('r').backgroundColor).toBe(rgb('--quatlab-r-color'));
+    expect(swatch('arc').backgroundImage, 'the sweep, dashed in its colour').toContain(rgb('--quatlab-sweep-color'));
+    // Each is drawn (the centroid helper counts the view's pixels of the colour).
+    centroid(el, '--quatlab-r-color');
+    centroid(el, '--quatlab-second-half-color', 8); // thin lines: fewer pixels of their exact colour than an arrow
+    centroid(el, '--quatlab-sweep-color', 8);
+  });
+
+  it('the split step shows n and n·v, not a stray θ', async () => {
+    const el = await widget({ mode: 'half-angle', axis: '1 1 1', angle: '120deg', vector: '1 0 0' });
+    const split = steps(el).find((s) => s.dataset.step === 'split')!;
+    expect(split.querySelector('.substituted annotation')!.textContent).not.toContain('theta');
+    expect(split.textContent).not.toContain('2.0944');
   });
 
   it('the default mode has no half-angle steps; the half-angle note switches to the mode', async () => {

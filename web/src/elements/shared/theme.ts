@@ -22,6 +22,12 @@ export const themeCss = `
   --quatlab-arc-color: #c26100;
   --quatlab-scaled-color: #c2185b;
   --quatlab-mid-color: #0f8a80;
+  /* The rotation's sweep of v and the half-angle mode's second half turn: each its own colour,
+     far in lightness from the mid-tone hues around them (r's orange, v⊥'s teal, v's purple),
+     so that they stay apart under red–green and blue–yellow colour blindness too
+     (tests/node/theme-colours.test.ts). */
+  --quatlab-sweep-color: #5c3d00;
+  --quatlab-second-half-color: #182a78;
   --quatlab-radius: 10px;
   --quatlab-font: system-ui, -apple-system, 'Segoe UI', sans-serif;
   display: block;
@@ -52,6 +58,8 @@ export const themeCss = `
     --quatlab-arc-color: #ffa94d;
     --quatlab-scaled-color: #f48fb1;
     --quatlab-mid-color: #4fd1c5;
+    --quatlab-sweep-color: #ffe94d;
+    --quatlab-second-half-color: #3366ff;
   }
 }
 :host([hidden]) { display: none; }
@@ -77,6 +85,10 @@ figcaption { font-size: 0.85rem; color: var(--quatlab-muted); }
 .legend li[hidden] { display: none; }
 .swatch { width: 0.9rem; height: 0.3rem; border-radius: 2px; display: inline-block; }
 .alert:empty { display: none; }
+/* A value attribute refused with no good value before it (shared/refusals.ts): nothing derived is shown. */
+[data-refused] :is(.view, .derivation, .formula, .plot, .readout, .print-summary, .dot-sign) { display: none !important; }
+.refused { grid-column: 1 / -1; margin: 0; padding: 0.5rem 0.75rem; border-radius: 6px; background: var(--quatlab-panel); }
+.refused[hidden] { display: none; }
 .alert {
   margin: 0;
   padding: 0.5rem 0.75rem;
