@@ -170,6 +170,9 @@ export function vector3(name: string, v: unknown): readonly [number, number, num
   if (Array.isArray(v) && v.length === 3 && typeof v[0] === 'number' && typeof v[1] === 'number' && typeof v[2] === 'number') {
     return v as unknown as readonly [number, number, number];
   }
+  // A Quaternion given as a vector: its private x, y, z, whatever was redefined on it.
+  const q = privateComponents?.(v);
+  if (q) return [q.x, q.y, q.z];
   let xyz: [unknown, unknown, unknown] | undefined;
   try {
     // Getters may throw, and a Proxy may lie: read each value once.
