@@ -47,13 +47,47 @@ export function tolerance(name: string, value: unknown): number {
   return value;
 }
 
-/** An options object: undefined gives `{}`; anything but a plain object is INVALID_ARGUMENT. */
+/**
+ * An options object as a null-prototype copy of its own enumerable properties: undefined
+ * gives an empty one; anything but a plain object is INVALID_ARGUMENT. Options are never
+ * read through the prototype chain, so that a polluted `Object.prototype` (another
+ * library's bug) cannot set them.
+ */
 export function options<T extends object>(name: string, value: T | undefined): Partial<T> {
-  if (value === undefined) return {};
+  const copy = Object.create(null) as Partial<T>;
+  if (value === undefined) return copy;
   if (typeof value !== 'object' || value === null || Array.isArray(value)) {
     throw new QuatError('INVALID_ARGUMENT', `${name} must be an object or left out, got ${describe(value)}`);
   }
-  return value;
+  try {
+    return Object.assign(copy, value);
+  } catch {
+    // a getter that throws, a revoked Proxy
+    throw new QuatError('INVALID_ARGUMENT', `${name} could not be read (a property threw)`);
+  }
+}
+
+/**
+ * A null-prototype copy of the own enumerable properties of `value` (an empty one for
+ * anything but an object, or when a property throws): for objects read field by field.
+ */
+export function ownFields(value: unknown): Record<string, unknown> {
+  const copy = Object.create(null) as Record<string, unknown>;
+  if (typeof value !== 'object' || value === null) return copy;
+  try {
+    return Object.assign(copy, value);
+  } catch {
+    return Object.create(null) as Record<string, unknown>;
+  }
+}
+
+/** The own property `key` of `value` (undefined when only its prototype chain has one); never throws. */
+export function own(value: object, key: string): unknown {
+  try {
+    return Object.hasOwn(value, key) ? (value as Record<string, unknown>)[key] : undefined;
+  } catch {
+    return undefined;
+  }
 }
 
 /** An optional boolean option: `fallback` when undefined. */
@@ -71,18 +105,33 @@ export interface Wxyz {
   readonly z: number;
 }
 
-/** `value` if it has number components w, x, y, z; else INVALID_ARGUMENT naming the argument. */
+let privateComponents: ((value: unknown) => Wxyz | undefined) | undefined;
+
+/** @internal Set by quaternion.ts: how a Quaternion's private fields are read (undefined for anything else). */
+export function setPrivateComponents(read: (value: unknown) => Wxyz | undefined): void {
+  privateComponents = read;
+}
+
+/**
+ * The number components w, x, y, z of `value`, read once into a new object (a getter is not
+ * asked twice); else INVALID_ARGUMENT naming the argument. Quaternions are read through
+ * their private fields by `Quaternion.components` before this.
+ */
 export function quat(name: string, value: unknown): Wxyz {
-  const q = value as Wxyz | null | undefined;
-  let ok = false;
+  // A Quaternion: its private fields, whatever was redefined on it.
+  let q: Wxyz | undefined = privateComponents?.(value);
+  if (q) return q;
   try {
     // A getter may throw (a Quaternion's, called on an object that only has its prototype).
-    ok = typeof q === 'object' && q !== null && typeof q.w === 'number' && typeof q.x === 'number' && typeof q.y === 'number' && typeof q.z === 'number';
+    if (typeof value === 'object' && value !== null) {
+      const { w, x, y, z } = value as Record<string, unknown>;
+      if (typeof w === 'number' && typeof x === 'number' && typeof y === 'number' && typeof z === 'number') q = { w, x, y, z };
+    }
   } catch {
-    ok = false;
+    q = undefined;
   }
-  if (!ok) throw new QuatError('INVALID_ARGUMENT', `${name} must be a Quaternion, got ${describe(value)}`);
-  return q as Wxyz;
+  if (!q) throw new QuatError('INVALID_ARGUMENT', `${name} must be a Quaternion, got ${describe(value)}`);
+  return q;
 }
 
 /**
@@ -121,6 +170,9 @@ export function vector3(name: string, v: unknown): readonly [number, number, num
   if (Array.isArray(v) && v.length === 3 && typeof v[0] === 'number' && typeof v[1] === 'number' && typeof v[2] === 'number') {
     return v as unknown as readonly [number, number, number];
   }
+  // A Quaternion given as a vector: its private x, y, z, whatever was redefined on it.
+  const q = privateComponents?.(v);
+  if (q) return [q.x, q.y, q.z];
   let xyz: [unknown, unknown, unknown] | undefined;
   try {
     // Getters may throw, and a Proxy may lie: read each value once.

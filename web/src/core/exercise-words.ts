@@ -1,5 +1,6 @@
 // The words of the exercises: prompts, part names, the explanation of each mistake and
 // remark, worded from what holds for the problem and the student's answer.
+import { ownFields } from './args.js';
 import { decimal, decimalText, givenTex, minus, numberText, piText, quaternionText, rounded, vectorText } from './exercise-format.js';
 import { type CoreExercise, type CorePart, type Diagnosis, type Exercise, type ExercisePart, type ExerciseType, EXERCISE_TYPES, type MistakeCode, type Reading, type RemarkCode, invalid, isType } from './exercise-types.js';
 
@@ -260,6 +261,9 @@ export function explain(
   if (!isMistake(code)) throw invalid('the mistake code', 'one of the MistakeCode strings', code);
   if (exercise === undefined) return MESSAGES[code];
   if (typeof exercise !== 'object' || exercise === null) throw invalid('exercise', 'an exercise (or undefined)', exercise);
+  // Own properties only: a polluted Object.prototype.type (or .part, .parsed) must not choose the words.
+  exercise = ownFields(exercise) as unknown as ExerciseWords;
+  if (typeof answer === 'object' && answer !== null) answer = ownFields(answer) as AnswerWords;
   const type: unknown = exercise.type;
   if (!isType(type)) throw invalid('exercise.type', `one of ${EXERCISE_TYPES.join(', ')}`, type);
   if (code === 'opposite-sense' && type === 'axis-angle-to-quaternion') {

@@ -2,14 +2,16 @@
 // this layer is the API. The words are in exercise-words.ts, the number formatting in
 // exercise-format.ts, the data types in exercise-types.ts (all re-exported here).
 import * as glue from '../generated/quatlab_text.js';
+import { checkAnswerLengths, exerciseFields } from './answer-limits.js';
 import { showValues } from './exercise-format.js';
 import { type AnswerPreview, type CheckResult, type CoreExercise, type CorePart, type Exercise, type ExerciseOptions, type ExerciseType, EXERCISE_TYPES, type PartResult, invalid, isSeed, isType } from './exercise-types.js';
 import { described, describePart, promptOf, remarkMessage } from './exercise-words.js';
 import { QuatError } from './errors.js';
-import { describe } from './args.js';
+import { describe, options as optionsOf } from './args.js';
 import { textModule } from './wasm.js';
 
 export { EXERCISE_TYPES } from './exercise-types.js';
+export { MAX_ANSWER_LENGTH } from './answer-limits.js';
 export type { AnswerKind, AnswerPreview, CheckResult, Diagnosis, Exercise, ExerciseMode, ExerciseOptions, ExercisePart, ExerciseType, GivenValue, MistakeCode, PartResult, Reading, Remark, RemarkCode } from './exercise-types.js';
 export { decimalText, givenTex, matrixTex, numberTex, numberText, quaternionTex, quaternionText, vectorTex, vectorText } from './exercise-format.js';
 export { explain, explainPart, type PartExplanation } from './exercise-words.js';
@@ -42,7 +44,7 @@ export function generateExercise(type: ExerciseType, options: ExerciseOptions = 
   textModule.get();
   if (!isType(type)) throw invalid('exercise type', `one of ${EXERCISE_TYPES.join(', ')}`, type);
   if (typeof options !== 'object' || options === null) throw invalid('options', 'an object { seed?, level?, mode? }', options);
-  const { seed = randomSeed(), level = 1, mode = 'final' } = options;
+  const { seed = randomSeed(), level = 1, mode = 'final' } = optionsOf('options', options);
   if (!isSeed(seed)) throw invalid('seed', 'a whole number from 0 to 4294967295', seed);
   if (typeof level !== 'number') throw invalid('level', 'the number 1, 2 or 3', level);
   if (!Number.isInteger(level) || level < 1 || level > 3) throw new QuatError('OUT_OF_RANGE', `level must be 1, 2 or 3, got ${describe(level, true)}`);
@@ -64,7 +66,7 @@ const regenerated = new Map<string, CoreExercise>();
 function problemOf(exercise: unknown): CoreExercise {
   textModule.get();
   if (typeof exercise !== 'object' || exercise === null) throw invalid('exercise', 'an exercise from generateExercise()', exercise);
-  const { type, seed, level, mode } = exercise as Record<string, unknown>;
+  const { type, seed, level, mode } = exerciseFields(exercise);
   if (!isType(type)) throw invalid('exercise.type', `one of ${EXERCISE_TYPES.join(', ')}`, type);
   if (!isSeed(seed)) throw invalid('exercise.seed', 'a whole number from 0 to 4294967295', seed);
   if (level !== 1 && level !== 2 && level !== 3) throw invalid('exercise.level', '1, 2 or 3', level);
@@ -103,7 +105,8 @@ function preview(data: CoreExercise, text: string, part: number): AnswerPreview 
  * @param part - the index of the part (default 0).
  * @returns the values read and a plain-text rendering, or the error message and position.
  * @throws QuatError `INVALID_ARGUMENT` naming the argument (or the field of the exercise)
- *   for a non-exercise, a part that does not exist, or a text that is not a string.
+ *   for a non-exercise, a part that does not exist, or a text that is not a string;
+ *   `OUT_OF_RANGE` for a text longer than `MAX_ANSWER_LENGTH` (2000) characters.
  */
 export function previewAnswer(exercise: Exercise, text: string, part = 0): AnswerPreview {
   const data = problemOf(exercise);
@@ -111,6 +114,7 @@ export function previewAnswer(exercise: Exercise, text: string, part = 0): Answe
     throw invalid('part', `a part index from 0 to ${data.parts.length - 1}`, part);
   }
   if (typeof text !== 'string') throw invalid('the answer', 'a string', text);
+  checkAnswerLengths(text);
   return preview(data, text, part);
 }
 
@@ -133,10 +137,12 @@ export function previewAnswer(exercise: Exercise, text: string, part = 0): Answe
  * @returns the verdict; with `parseError` (and no verdict) when an answer cannot be read.
  * @throws QuatError `INVALID_ARGUMENT` naming the argument (or the field of the exercise)
  *   for a non-exercise, answers that are not strings, or an array of answers whose length
- *   is not the number of parts.
+ *   is not the number of parts; `OUT_OF_RANGE` for an answer longer than
+ *   `MAX_ANSWER_LENGTH` (2000) characters, checked before any answer is read.
  */
 export function checkAnswer(exercise: Exercise, answer: string | readonly string[]): CheckResult {
   const data = problemOf(exercise);
+  checkAnswerLengths(answer);
   const texts: readonly unknown[] | undefined = typeof answer === 'string' ? [answer] : Array.isArray(answer) ? answer : undefined;
   if (!texts) throw invalid('the answer', 'a string or an array of strings', answer);
   const bad = texts.findIndex((t) => typeof t !== 'string');

@@ -3,6 +3,7 @@ import {
   type Diagnosis,
   EXERCISE_TYPES,
   type Exercise,
+  MAX_ANSWER_LENGTH,
   type ExerciseMode,
   type ExerciseOptions,
   type ExerciseType,
@@ -19,8 +20,8 @@ import { QuatlabElement, messageOf } from '../shared/quatlab-element.js';
 import { studentMessage } from '../shared/student-messages.js';
 import { explainPart } from '../../core/exercise.js';
 import { Numbers, tex } from '../shared/tex.js';
-import { postToParent, readTargetOrigin } from './parent.js';
-import { ProgressStore } from './progress.js';
+import { embeddingOrigin, framed, postToParent, readTargetOrigin } from './parent.js';
+import { MAX_ATTEMPTS, ProgressStore } from './progress.js';
 import { EXERCISE_WORDS, rotationDerivation, solutionSteps, unmatchedWords } from './solution.js';
 import { exerciseCss } from './styles.js';
 
@@ -88,12 +89,17 @@ const TEMPLATE = `
  * @attr level - difficulty 1, 2 or 3. Default 1.
  * @attr mode - `final` (default) or, for rotate-vector, `steps` (q p first, then the result).
  * @attr storage-key - when set, progress (attempts, solved, the seed drawn) is kept in localStorage, in the item
- *   `quatlab:<storage-key>`; an item there that quatlab did not write is left alone (and progress not saved).
- * @attr target-origin - inside an iframe, the origin the answers are posted to: `*` (default: any parent) or
- *   the course page's, e.g. `https://lms.example`, so that no other page framing the exercise receives them.
+ *   `quatlab:<storage-key>`; an item there that quatlab did not write is left alone (and progress not saved). Per key at most
+ *   64 problems and 8192 characters are kept, and at most 9999 attempts counted per problem.
+ * @attr target-origin - inside an iframe, the origin the answers are posted to: the course page's, e.g.
+ *   `https://lms.example`, so that no other page framing the exercise receives them, or `*` (any parent, only when
+ *   written). Default: the embedding page's origin (`location.ancestorOrigins`, else the referrer's); when neither is
+ *   known nothing is posted and an inline note says so.
  * @attr hide - what students are not shown, a list of: `solution` (no Show solution button, and the worked solution
  *   is never shown, not even after a right answer), `hints` (no Hint button, no hints), `new` (no New problem button),
- *   `share` (no Copy link / Copy embed code). E.g. `hide="solution hints"` for a test. Tokens are separated by spaces, in any case; an unknown one is named in the inline alert (the others still apply). Removing the attribute shows everything again.
+ *   `share` (no Copy link / Copy embed code). E.g. `hide="solution hints"` for a test. Tokens are separated by spaces, commas or
+ *   any invisible separator, in any case; an unknown one is named in the inline alert (the others still apply) and, until it is
+ *   corrected, the solution and the hints are hidden too. Removing the attribute shows everything again.
  *
  * @prop exercise - the problem as data (see `generateExercise`), undefined until the core is loaded.
  * @method submit(answer) - checks a text (or one per part) as if typed and submitted; returns
@@ -153,8 +159,8 @@ export class QuatlabExercise extends QuatlabElement<{ 'quatlab-answer': Exercise
   #last: CheckResult | undefined;
   // The attributes the problem shown was made from: a reconnection with the same ones keeps it.
   #loadedFrom: string | undefined;
-  /** Where answers are posted; undefined while `target-origin` is not valid (then they are not posted). */
-  #targetOrigin: string | undefined = '*';
+  /** Where answers are posted; undefined while `target-origin` is not valid or no origin is known (then they are not posted). */
+  #targetOrigin: string | undefined;
 
   constructor() {
     super(TEMPLATE, exerciseCss());
@@ -254,7 +260,12 @@ export class QuatlabExercise extends QuatlabElement<{ 'quatlab-answer': Exercise
     // A value too long is not read: as if absent.
     const attr = (name: Attribute) => (tooLong(name, this.getAttribute(name)) ? null : this.getAttribute(name));
     try {
-      this.#targetOrigin = readTargetOrigin(attr('target-origin'));
+      // Without target-origin: the embedding page's origin, never any parent ('*').
+      const written = readTargetOrigin(attr('target-origin'));
+      this.#targetOrigin = written ?? (framed() ? embeddingOrigin() : undefined);
+      if (written === undefined && framed() && this.#targetOrigin === undefined) {
+        errors.push('Answers are not posted to the embedding page: its origin cannot be known here (no ancestor origin, no referrer). Give it with target-origin (or target-origin="*" for any page).');
+      }
     } catch (error) {
       this.#targetOrigin = undefined;
       errors.push((error as Error).message);
@@ -332,6 +343,7 @@ export class QuatlabExercise extends QuatlabElement<{ 'quatlab-answer': Exercise
         input.id = `${id}-${k}`;
         input.name = p.id;
         input.autocomplete = 'off';
+        input.maxLength = MAX_ANSWER_LENGTH; // what the core reads: a pasted essay is cut, not re-read per keystroke
         input.spellcheck = false;
         input.setAttribute('autocapitalize', 'off');
         input.setAttribute('part', 'input');
@@ -395,7 +407,7 @@ export class QuatlabExercise extends QuatlabElement<{ 'quatlab-answer': Exercise
       this.#feedback.textContent = `Could not read ${ex.parts[r.parseError.part].name}: ${studentMessage(r.parseError, input.value)} (Not counted as an attempt.)`;
       return r;
     }
-    this.#attempts += 1;
+    this.#attempts = Math.min(this.#attempts + 1, MAX_ATTEMPTS); // as many as the stored entry can say
     r.parts.forEach((p, k) => {
       inputs[k]?.parentElement?.classList.toggle('right', p.correct);
       inputs[k]?.parentElement?.classList.toggle('wrong', !p.correct);
