@@ -368,11 +368,11 @@ export function describePart(data: CoreExercise, id: string, order: string): Pic
   let format = '';
   switch (p?.answer) {
     case 'quaternion':
-      format = `w + xi + yj + zk (also (1 + i)/2), (s, [x, y, z]), or a list of four in the order ${order === 'xyzw' ? '[x, y, z, w] (w last)' : '[w, x, y, z] (w first)'}`;
+      format = `w + xi + yj + zk, also factored (1 + 2(i + j), (1 + i)/2), or (s, [x, y, z]), or a list of four in the order ${order === 'xyzw' ? '[x, y, z, w] (w last)' : '[w, x, y, z] (w first)'}`;
       break;
     case 'vector':
     case 'axis':
-      format = '(x, y, z)';
+      format = '(x, y, z), or (x; y; z) with decimal commas';
       break;
     case 'number':
       format = 'a number, e.g. √2 or 3/2';
