@@ -79,7 +79,7 @@ pub struct Error {
     pub position: Option<usize>,
     /// Why a [`ErrorCode::Parse`] error happened, and the counts of a wrong count (`None` for
     /// other errors); see [`Error::reason`]. Boxed, so that every `Result` stays as small.
-    pub detail: Option<Box<crate::parse::Detail>>,
+    pub detail: Option<Box<Detail>>,
     text: String,
 }
 
@@ -136,6 +136,141 @@ impl fmt::Display for Error {
 }
 
 impl std::error::Error for Error {}
+
+/// Why a text could not be read: a stable name (`Reason::name`) that crosses to JavaScript
+/// as `QuatError.reason`, so that a page can say it in its own words.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Reason {
+    /// Nothing but whitespace.
+    Empty,
+    /// The text ends where more is needed (`1 +`).
+    UnexpectedEnd,
+    /// A character that cannot stand there.
+    UnexpectedCharacter,
+    /// A word that is no number, constant, function or unit (`abc`, `90 degrees`).
+    UnknownWord,
+    /// A `(` or `[` that is not closed (or closed by the other kind).
+    Unclosed,
+    /// Too many or too few numbers or rows ([`Error::counts`] says how many).
+    WrongCount,
+    /// Four numbers where a vector (three) is asked.
+    QuaternionForVector,
+    /// Three numbers where a quaternion (four) is asked.
+    VectorForQuaternion,
+    /// Numbers separated by spaces that look like one expression (`1 / 2 0`).
+    SpacesInList,
+    /// A comma between digits where commas separate the numbers (`(0,5, 1)`).
+    DecimalComma,
+    /// A product of two factors that both have i, j or k (`(1 + i)(1 + j)`, `i·j`): for
+    /// the student to multiply out (a multiply exercise must not be answered with its
+    /// question).
+    QuaternionProduct,
+    DivisionByZero,
+    /// A value beyond ±1.8e308.
+    TooLarge,
+    /// √ of a negative number.
+    NegativeRoot,
+    /// asin or acos of a number outside [−1, 1], tan of 90°.
+    OutOfDomain,
+    /// A function whose argument needs parentheses (`sqrt 2`, `cos π/4`).
+    NeedsParentheses,
+    /// An angle function or unit where no angle is asked (`acos` in a vector, `acos(x)°`).
+    MisplacedAngle,
+    /// Nested deeper than [`MAX_DEPTH`](crate::parse::MAX_DEPTH).
+    TooDeep,
+    /// UTF-8 text read in another encoding (`45Â°` for `45°`).
+    Encoding,
+    /// Nothing between two commas, or before the first or after the last (`(0, 1,, 0)`).
+    MissingNumber,
+    /// i, j or k where only a real number may stand: in a divisor (`1/(1 + i)`), or in what
+    /// √, sqrt, sin, cos or tan take.
+    RealOnly,
+}
+
+impl Reason {
+    /// Every reason, in the order of [`Reason::name`]'s table.
+    pub const ALL: [Reason; 21] = [
+        Reason::Empty,
+        Reason::UnexpectedEnd,
+        Reason::UnexpectedCharacter,
+        Reason::UnknownWord,
+        Reason::Unclosed,
+        Reason::WrongCount,
+        Reason::QuaternionForVector,
+        Reason::VectorForQuaternion,
+        Reason::SpacesInList,
+        Reason::DecimalComma,
+        Reason::QuaternionProduct,
+        Reason::DivisionByZero,
+        Reason::TooLarge,
+        Reason::NegativeRoot,
+        Reason::OutOfDomain,
+        Reason::NeedsParentheses,
+        Reason::MisplacedAngle,
+        Reason::TooDeep,
+        Reason::Encoding,
+        Reason::MissingNumber,
+        Reason::RealOnly,
+    ];
+
+    /// The stable name, as JavaScript sees it: `unexpected-end`, `wrong-count`, …
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        REASON_NAMES[self as usize]
+    }
+}
+
+const REASON_NAMES: [&str; 21] = [
+    "empty",
+    "unexpected-end",
+    "unexpected-character",
+    "unknown-word",
+    "unclosed",
+    "wrong-count",
+    "quaternion-for-vector",
+    "vector-for-quaternion",
+    "spaces-in-list",
+    "decimal-comma",
+    "quaternion-product",
+    "division-by-zero",
+    "too-large",
+    "negative-root",
+    "out-of-domain",
+    "needs-parentheses",
+    "misplaced-angle",
+    "too-deep",
+    "encoding",
+    "missing-number",
+    "real-only",
+];
+
+/// Why a text could not be read, and for a wrong count the counts (expected, found).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Detail {
+    pub reason: Reason,
+    pub counts: Option<(usize, usize)>,
+}
+
+impl Error {
+    /// Why a [`ErrorCode::Parse`] error happened, for messages in other words.
+    #[must_use]
+    pub fn reason(&self) -> Option<Reason> {
+        self.detail.as_ref().map(|d| d.reason)
+    }
+
+    /// For a wrong count: the count expected and the count found.
+    #[must_use]
+    pub fn counts(&self) -> Option<(usize, usize)> {
+        self.detail.as_ref().and_then(|d| d.counts)
+    }
+
+    /// The same error with `reason` (and the counts it had).
+    #[must_use]
+    pub(crate) fn because(mut self, reason: Reason) -> Self {
+        self.detail = Some(Box::new(Detail { reason, counts: self.counts() }));
+        self
+    }
+}
 
 const MARK: char = '\u{1}';
 

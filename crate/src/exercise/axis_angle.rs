@@ -2,7 +2,7 @@
 //! and −θ (or 360° − θ) about −n are the same rotation; a wrong pair is blamed on the part
 //! that must change, given that the angle asked is from 0° to 180°.
 
-use super::check::{near, same_angle};
+use super::verdict::{near, same_angle};
 use super::readback::axis_angle_reading;
 use super::*;
 

@@ -1,7 +1,7 @@
 //! Diagnosis: which classic mistakes reproduce a wrong answer, then the fallbacks (an
 //! answer right but for its rounding, a rotation of the wrong size).
 
-use super::check::{matches, near, negated, order_of};
+use super::verdict::{matches, near, negated, order_of};
 use super::*;
 
 /// Every mistake that reproduces `value`, once each, in the order of [`Exercise::mistakes`];

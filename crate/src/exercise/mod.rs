@@ -48,8 +48,10 @@ mod check;
 mod diagnose;
 mod generate;
 mod readback;
+mod verdict;
 
-pub use check::{check, read_answer, Diagnosis, PartCheck, Remark, RemarkCode};
+pub use check::check;
+pub use verdict::{read_answer, Diagnosis, PartCheck, Remark, RemarkCode};
 pub use readback::Reading;
 pub use generate::generate;
 

@@ -90,6 +90,8 @@
 //! (decimal → f64) the parts they share.
 
 use crate::error::{Error, ErrorCode, Result};
+// Re-exported where the parser's users have always found them.
+pub use crate::error::{Detail, Reason};
 use glam::{DQuat, DVec3};
 use std::f64::consts::PI;
 
@@ -103,7 +105,6 @@ mod value;
 #[cfg(test)]
 mod tests;
 
-pub use self::errors::{Detail, Reason};
 use self::{decimal::*, errors::*, expr::*, functions::*, list::*, span::*, value::*};
 
 /// The deepest nesting of parentheses and roots in one expression.
