@@ -75,7 +75,7 @@ pub fn rotate_towards(from: DQuat, to: DQuat, max_angle: f64) -> Result<DQuat> {
             format!("the maximum angle must be ≥ 0 radians, got {}", Num(max_angle)),
         ));
     }
-    let angle = crate::quat::angle_between(from, to)?;
+    let angle = crate::quat::rotation_angle_between(from, to)?;
     let t = if angle <= max_angle { 1.0 } else { max_angle / angle };
     crate::slerp::slerp(from, to, t, true)
 }

@@ -398,13 +398,14 @@ pub fn from_matrix4(m: &[f64; 16]) -> Result<DQuat> {
 
 /// The angle of the rotation that turns a into b (the turn b a⁻¹), in radians in [0, π]:
 /// 0 for the same rotation (b = a or b = −a), π for a half turn apart. The inputs need not
-/// be unit (they are normalized). Computed as 4·atan2(‖a − b‖, ‖a + b‖) with b or −b,
+/// be unit (they are normalized). Not the arc between them on S³ (see
+/// [`crate::slerp::arc_angle_between`]). Computed as 4·atan2(‖a − b‖, ‖a + b‖) with b or −b,
 /// whichever is nearer to a: the 4D angle between them is half the rotation angle, and
 /// atan2 keeps full precision near 0 and π, where 2·acos(|a·b|) loses half the digits.
 ///
 /// # Errors
 /// [`ErrorCode::ZeroQuaternion`] or [`ErrorCode::NotFinite`] for an input that is no rotation.
-pub fn angle_between(a: DQuat, b: DQuat) -> Result<f64> {
+pub fn rotation_angle_between(a: DQuat, b: DQuat) -> Result<f64> {
     let (a, b) = (normalize(a)?, normalize(b)?);
     let b = if a.dot(b) < 0.0 { -b } else { b };
     Ok(4.0 * (a - b).length().atan2((a + b).length()))

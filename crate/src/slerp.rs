@@ -100,10 +100,12 @@ pub fn check_u(u: f64) -> Result<f64> {
     }
 }
 
-/// The angle between two unit quaternions, ω = arccos(a·b), computed as
+/// The angle between two unit quaternions as 4-vectors on S³, ω = arccos(a·b) in [0, π]:
+/// the arc that slerp travels from a to b, with no choice of sign (not the rotation angle
+/// between them: see [`crate::quat::rotation_angle_between`]). Computed as
 /// 2·atan2(‖a − b‖, ‖a + b‖): the same value, without acos's loss of digits near ±1.
 #[must_use]
-pub fn angle_between(a: DQuat, b: DQuat) -> f64 {
+pub fn arc_angle_between(a: DQuat, b: DQuat) -> f64 {
     2.0 * (a - b).length().atan2((a + b).length())
 }
 
@@ -337,7 +339,7 @@ mod tests {
             let t = trace_slerp(a, b, u, shortest).unwrap();
             prop_assume!(t.method == SlerpMethod::Slerp);
             let r = slerp(a, b, u, shortest).unwrap();
-            let travelled = angle_between(a, r);
+            let travelled = arc_angle_between(a, r);
             prop_assert!((travelled - u * t.omega).abs() < 1e-9, "angle from q₁ is u·ω: {travelled} vs {}", u * t.omega);
         }
 
@@ -347,7 +349,7 @@ mod tests {
             let t = trace_slerp(a, b, 0.5, true).unwrap();
             let to = DQuat::from_xyzw(t.to_used.x, t.to_used.y, t.to_used.z, t.to_used.w);
             // n lies on the great-circle arc between q₁ and the q₂ used: the angles add up.
-            let total = angle_between(a, n) + angle_between(n, to);
+            let total = arc_angle_between(a, n) + arc_angle_between(n, to);
             prop_assert!((total - t.omega).abs() < 1e-9, "nlerp lies on the arc between q₁ and q₂: {total} vs {}", t.omega);
         }
     }

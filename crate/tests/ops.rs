@@ -153,10 +153,10 @@ proptest! {
     #[test]
     fn rotate_towards_moves_by_at_most_the_step(a in unit_quat(), b in unit_quat(), step in 0.0..4.0f64) {
         let r = ops::rotate_towards(a, b, step).unwrap();
-        let total = quat::angle_between(a, b).unwrap();
-        let moved = quat::angle_between(a, r).unwrap();
+        let total = quat::rotation_angle_between(a, b).unwrap();
+        let moved = quat::rotation_angle_between(a, r).unwrap();
         prop_assert!((moved - step.min(total)).abs() < 1e-9, "moved {moved}, step {step}, total {total}");
-        prop_assert!((quat::angle_between(r, b).unwrap() - (total - step).max(0.0)).abs() < 1e-9);
+        prop_assert!((quat::rotation_angle_between(r, b).unwrap() - (total - step).max(0.0)).abs() < 1e-9);
     }
 }
 

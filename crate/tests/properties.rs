@@ -1107,29 +1107,29 @@ proptest! {
     #![proptest_config(ProptestConfig::with_cases(500))]
 
     #[test]
-    fn angle_between_is_the_angle_of_the_turn_from_a_to_b(a in nonzero_quat(), b in nonzero_quat()) {
-        let angle = quat::angle_between(dq(a), dq(b)).unwrap();
+    fn rotation_angle_between_is_the_angle_of_the_turn_from_a_to_b(a in nonzero_quat(), b in nonzero_quat()) {
+        let angle = quat::rotation_angle_between(dq(a), dq(b)).unwrap();
         let expected = turn_angle(hamilton(b, inv(a)));
         // acos loses digits near 0 and π: compare at the precision it keeps there.
         prop_assert!((angle - expected).abs() < 1e-6, "{angle} vs {expected} for {a:?}, {b:?}");
         prop_assert!((0.0..=PI).contains(&angle), "{angle} in [0, π]");
-        let back = quat::angle_between(dq(b), dq(a)).unwrap();
+        let back = quat::rotation_angle_between(dq(b), dq(a)).unwrap();
         prop_assert!((angle - back).abs() < 1e-12, "symmetric: {angle} vs {back}");
     }
 }
 
 #[test]
-fn angle_between_named_cases() {
+fn rotation_angle_between_named_cases() {
     let z = |deg: f64| quat::from_axis_angle(DVec3::Z, deg.to_radians()).unwrap();
     let close = |a: f64, b: f64| (a - b).abs() < 1e-12;
-    assert!(close(quat::angle_between(DQuat::IDENTITY, z(90.0)).unwrap(), FRAC_PI_2), "identity to 90° about z");
-    assert!(close(quat::angle_between(DQuat::IDENTITY, z(270.0)).unwrap(), FRAC_PI_2), "270° is 90° the other way");
-    assert!(close(quat::angle_between(z(10.0), z(190.0)).unwrap(), PI), "a half turn apart");
-    assert_eq!(quat::angle_between(z(30.0), -z(30.0)).unwrap(), 0.0, "q and −q are the same rotation");
-    assert!(close(quat::angle_between(z(90.0) * 3.0, z(0.0) * 0.5).unwrap(), FRAC_PI_2), "non-unit inputs are normalized");
+    assert!(close(quat::rotation_angle_between(DQuat::IDENTITY, z(90.0)).unwrap(), FRAC_PI_2), "identity to 90° about z");
+    assert!(close(quat::rotation_angle_between(DQuat::IDENTITY, z(270.0)).unwrap(), FRAC_PI_2), "270° is 90° the other way");
+    assert!(close(quat::rotation_angle_between(z(10.0), z(190.0)).unwrap(), PI), "a half turn apart");
+    assert_eq!(quat::rotation_angle_between(z(30.0), -z(30.0)).unwrap(), 0.0, "q and −q are the same rotation");
+    assert!(close(quat::rotation_angle_between(z(90.0) * 3.0, z(0.0) * 0.5).unwrap(), FRAC_PI_2), "non-unit inputs are normalized");
     // Near 0, where 2·acos(|a·b|) would give 0 or 2e-8 instead.
-    let tiny = quat::angle_between(DQuat::IDENTITY, quat::from_axis_angle(DVec3::X, 1e-10).unwrap()).unwrap();
+    let tiny = quat::rotation_angle_between(DQuat::IDENTITY, quat::from_axis_angle(DVec3::X, 1e-10).unwrap()).unwrap();
     assert!((tiny - 1e-10).abs() < 1e-22, "1e-10 rad apart: {tiny}");
-    assert_eq!(quat::angle_between(DQuat::from_xyzw(0.0, 0.0, 0.0, 0.0), DQuat::IDENTITY).unwrap_err().code, ErrorCode::ZeroQuaternion);
-    assert_eq!(quat::angle_between(DQuat::IDENTITY, DQuat::from_xyzw(f64::NAN, 0.0, 0.0, 1.0)).unwrap_err().code, ErrorCode::NotFinite);
+    assert_eq!(quat::rotation_angle_between(DQuat::from_xyzw(0.0, 0.0, 0.0, 0.0), DQuat::IDENTITY).unwrap_err().code, ErrorCode::ZeroQuaternion);
+    assert_eq!(quat::rotation_angle_between(DQuat::IDENTITY, DQuat::from_xyzw(f64::NAN, 0.0, 0.0, 1.0)).unwrap_err().code, ErrorCode::NotFinite);
 }

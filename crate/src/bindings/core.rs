@@ -187,7 +187,7 @@ pub fn q_same_rotation(aw: f64, ax: f64, ay: f64, az: f64, bw: f64, bx: f64, by:
 #[wasm_bindgen]
 #[allow(clippy::too_many_arguments)]
 pub fn q_angle_between(aw: f64, ax: f64, ay: f64, az: f64, bw: f64, bx: f64, by: f64, bz: f64) -> u32 {
-    status(quat::angle_between(q(aw, ax, ay, az), q(bw, bx, by, bz)), |angle| vec![angle])
+    status(quat::rotation_angle_between(q(aw, ax, ay, az), q(bw, bx, by, bz)), |angle| vec![angle])
 }
 
 #[wasm_bindgen]

@@ -529,7 +529,7 @@ fn slerp_mistakes(a: DQuat, b: DQuat, u: f64, equal_arcs: bool, add: &mut impl F
     let ends: &[DQuat] = if equal_arcs { &[near, -near] } else { &[near] };
     for &end in ends {
         add(Mistake::SwappedWeights, "weights", wxyz(slerp::slerp(a, end, 1.0 - u, false).unwrap_or(a)), true, "");
-        let omega = slerp::angle_between(a, end);
+        let omega = slerp::arc_angle_between(a, end);
         // ω taken as the rotation angle between them (twice the angle on the sphere), and
         // ω in degrees put into sin as if it were radians.
         for (m, w) in [(Mistake::FullAngle, 2.0 * omega), (Mistake::DegreesInWeights, omega * (180.0 / PI))] {

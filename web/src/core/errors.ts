@@ -30,7 +30,7 @@ export const ERROR_CODES: readonly QuatErrorCode[] = [
 /**
  * Why a text could not be read (`QuatError.reason` of a `PARSE` error), so that a page can
  * say it in its own words; the message stays the precise one. Defined by the core
- * (crate/src/parse/errors.rs `Reason`):
+ * (crate/src/error.rs `Reason`):
  * - `'empty'`: nothing but whitespace;
  * - `'unexpected-end'`: the text ends where more is needed (`'1 +'`);
  * - `'unexpected-character'`: a character that cannot stand there;
