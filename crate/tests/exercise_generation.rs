@@ -4,7 +4,7 @@
 mod exercise_common;
 
 use exercise_common::*;
-use quatlab::exercise::{self, AnswerKind, Exercise, Kind, Mistake, Rng, TOLERANCE};
+use quatlab::exercise::{self, AnswerKind, Exercise, Kind, Mistake, RemarkCode, Rng, TOLERANCE};
 use quatlab::ErrorCode;
 use std::collections::HashSet;
 
@@ -61,6 +61,22 @@ fn names_and_codes_are_distinct_and_in_order() {
         assert_eq!(AnswerKind::parse(name).map(AnswerKind::name), Ok(name));
     }
     assert_eq!(AnswerKind::parse("tensor").unwrap_err().code, ErrorCode::InvalidArgument);
+}
+
+/// The tables the TypeScript unions are generated from (examples/exercise_tables.rs) list
+/// every kind and remark once, in declaration order.
+#[test]
+fn answer_kinds_and_remark_codes_are_all_listed_in_order() {
+    for (i, a) in AnswerKind::ALL.iter().enumerate() {
+        assert_eq!(*a as usize, i, "AnswerKind::ALL is in declaration order");
+        assert_eq!(AnswerKind::parse(a.name()), Ok(*a));
+    }
+    for (i, r) in RemarkCode::ALL.iter().enumerate() {
+        assert_eq!(*r as usize, i, "RemarkCode::ALL is in declaration order (the code table is indexed by it)");
+    }
+    let codes: HashSet<&str> = RemarkCode::ALL.iter().map(|r| r.code()).collect();
+    assert_eq!(codes.len(), RemarkCode::ALL.len(), "every remark code is distinct");
+    assert_eq!(RemarkCode::ReadBack.code(), "read-back");
 }
 
 #[test]

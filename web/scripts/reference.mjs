@@ -325,7 +325,10 @@ export function apiReference() {
       const members = checker.getPropertiesOfType(checker.getDeclaredTypeOfSymbol(symbol)).filter((m) => !isHidden(m, checker)).map((m) => member(m, checker, false));
       items.push({ kind: 'interface', name, source, signatures: [`interface ${name}`], doc, tags, members });
     } else if (ts.isTypeAliasDeclaration(decl)) {
-      const text = decl.type.getText().replace(/\s+/g, ' ');
+      // An alias of a union generated from the Rust tables (web/src/generated/) shows that union.
+      const target = ts.isTypeReferenceNode(decl.type) ? checker.getTypeAtLocation(decl.type).aliasSymbol?.declarations?.[0] : undefined;
+      const shown = target && ts.isTypeAliasDeclaration(target) && target.getSourceFile().fileName.includes('/generated/') ? target : decl;
+      const text = shown.type.getText().replace(/\s+/g, ' ').replace(/^\| /, '');
       items.push({ kind: 'type', name, source, signatures: [`type ${name} = ${text}`], doc, tags, members: [] });
     } else if (ts.isVariableDeclaration(decl)) {
       const type = checker.typeToString(checker.getTypeOfSymbol(symbol), undefined, FORMAT);

@@ -200,6 +200,10 @@ pub enum AnswerKind {
 }
 
 impl AnswerKind {
+    /// Every kind, in declaration order (the order of its name table).
+    pub const ALL: [AnswerKind; 6] =
+        [AnswerKind::Quaternion, AnswerKind::Vector, AnswerKind::Axis, AnswerKind::Number, AnswerKind::Angle, AnswerKind::Matrix];
+
     /// The stable name, as the exercise data shows it.
     #[must_use]
     pub fn name(self) -> &'static str {
@@ -211,9 +215,8 @@ impl AnswerKind {
     /// # Errors
     /// [`ErrorCode::InvalidArgument`] for an unknown name.
     pub fn parse(name: &str) -> Result<AnswerKind> {
-        use AnswerKind::*;
         match ANSWER_NAMES.iter().position(|n| *n == name) {
-            Some(k) => Ok([Quaternion, Vector, Axis, Number, Angle, Matrix][k]),
+            Some(k) => Ok(AnswerKind::ALL[k]),
             None => Err(Error::new(ErrorCode::InvalidArgument, format!("unknown answer kind \"{name}\""))),
         }
     }

@@ -81,6 +81,16 @@ pub enum RemarkCode {
 }
 
 impl RemarkCode {
+    /// Every remark, in declaration order (the order of its code table).
+    pub const ALL: [RemarkCode; 6] = [
+        RemarkCode::Negated,
+        RemarkCode::EqualArcs,
+        RemarkCode::FollowThrough,
+        RemarkCode::OutsideRange,
+        RemarkCode::Normalized,
+        RemarkCode::ReadBack,
+    ];
+
     /// The stable code: `negated`, `equal-arcs`, `follow-through`, `outside-range`,
     /// `normalized`, `read-back`.
     #[must_use]

@@ -2,68 +2,24 @@
 // and the element, and the checks of the fields a caller passes.
 import { describe } from './args.js';
 import { type ParseDetail, QuatError } from './errors.js';
+// The names and codes, generated from the Rust tables at build time (web/scripts/run.mjs).
+import type * as Generated from '../generated/exercise-codes.js';
+import { EXERCISE_TYPE_NAMES } from '../generated/exercise-codes.js';
 
-/** The exercise types. */
-export type ExerciseType =
-  | 'axis-angle-to-quaternion'
-  | 'multiply'
-  | 'inverse'
-  | 'rotate-vector'
-  | 'compose'
-  | 'to-matrix'
-  | 'slerp'
-  | 'quaternion-to-axis-angle';
+/** The exercise types (generated from the Rust table, `Kind::ALL`). */
+export type ExerciseType = Generated.ExerciseType;
 
 /** Every exercise type, in the order of the docs. */
-export const EXERCISE_TYPES: readonly ExerciseType[] = [
-  'axis-angle-to-quaternion',
-  'multiply',
-  'inverse',
-  'rotate-vector',
-  'compose',
-  'to-matrix',
-  'slerp',
-  'quaternion-to-axis-angle',
-];
+export const EXERCISE_TYPES: readonly ExerciseType[] = EXERCISE_TYPE_NAMES;
 
 /** `final`: one answer; `steps` (rotate-vector only): q p first, then the result. */
 export type ExerciseMode = 'final' | 'steps';
 
 /** What an answer is, which decides how it is read. */
-export type AnswerKind = 'quaternion' | 'vector' | 'axis' | 'number' | 'angle' | 'matrix';
+export type AnswerKind = Generated.AnswerKind;
 
-/** The stable codes of the mistakes the checker recognizes. */
-export type MistakeCode =
-  | 'full-angle'
-  | 'half-angle'
-  | 'degrees-as-radians'
-  | 'unnormalized-axis'
-  | 'reversed-order'
-  | 'conjugate-for-inverse'
-  | 'component-order'
-  | 'cross-sign'
-  | 'sin-cos-swapped'
-  | 'missing-cross'
-  | 'dot-sign'
-  | 'sign-of-conjugate'
-  | 'norm-squared-for-norm'
-  | 'norm-for-norm-squared'
-  | 'transpose'
-  | 'lerp-for-slerp'
-  | 'long-way'
-  | 'swapped-weights'
-  | 'opposite-sense'
-  | 'unchanged'
-  | 'missing-inverse'
-  | 'componentwise-product'
-  | 'degrees-in-weights'
-  | 'unnormalized-quaternion'
-  | 'added-instead-of-multiplied'
-  | 'norm-without-scalar'
-  | 'componentwise-reciprocal'
-  | 'not-unit'
-  | 'length-changed'
-  | 'rounded-too-far';
+/** The stable codes of the mistakes the checker recognizes (generated from `Mistake::ALL`). */
+export type MistakeCode = Generated.MistakeCode;
 
 /**
  * The stable codes of remarks: `negated` (−q accepted for q: the same rotation),
@@ -74,7 +30,7 @@ export type MistakeCode =
  * (q/‖q‖) p accepted for q p, the same rotation), `read-back` (a wrong rotation answer no
  * named mistake explains: what it is, see {@link Reading}).
  */
-export type RemarkCode = 'negated' | 'equal-arcs' | 'follow-through' | 'outside-range' | 'normalized' | 'read-back';
+export type RemarkCode = Generated.RemarkCode;
 
 /**
  * What a wrong rotation answer is (the `read-back` remark): a quaternion (divided by its

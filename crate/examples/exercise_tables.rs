@@ -1,0 +1,16 @@
+//! Prints the exercise tables as JSON: the type names, answer kinds, mistake codes and
+//! remark codes, each in the order of its `ALL`. `web/scripts/run.mjs` turns this into the
+//! TypeScript unions (web/src/generated/exercise-codes.*), so that the two languages
+//! cannot name different codes. Run: `cargo run -q -p quatlab --example exercise_tables`.
+
+use quatlab::exercise::{AnswerKind, Kind, Mistake, RemarkCode};
+
+fn main() {
+    let tables = serde_json::json!({
+        "types": Kind::ALL.map(Kind::name),
+        "answerKinds": AnswerKind::ALL.map(AnswerKind::name),
+        "mistakes": Mistake::ALL.map(Mistake::code),
+        "remarks": RemarkCode::ALL.map(RemarkCode::code),
+    });
+    println!("{tables}");
+}
