@@ -5,7 +5,7 @@ mod exercise_common;
 
 use exercise_common::*;
 use proptest::prelude::*;
-use quatlab::exercise::{check, Exercise, Kind};
+use quatlab::exercise::{check, check_parts, Exercise, Kind};
 use quatlab::ErrorCode;
 
 #[test]
@@ -169,4 +169,15 @@ proptest! {
         let v = check(&ex, &refs);
         prop_assert!(v.is_ok(), "{:?}: {:?}", answers, v);
     }
+}
+
+#[test]
+fn check_parts_names_the_part_that_cannot_be_read() {
+    let ex = find("inverse", 1, "", |e| e.given[0].values == [1.0, 1.0, 0.0, 0.0]);
+    let (part, e) = check_parts(&ex, &["1 - i", "√2 +", "(1 - i)/"]).unwrap_err();
+    assert_eq!((part, e.code, e.position), (1, ErrorCode::Parse, Some(4)), "the first unreadable answer: {e}");
+    assert_eq!(check(&ex, &["1 - i", "√2 +", "(1 - i)/"]).unwrap_err(), e, "check gives the same error");
+    let (part, _) = check_parts(&ex, &["1 - i", "√2"]).unwrap_err();
+    assert_eq!(part, 2, "a missing answer is empty, and cannot be read");
+    assert_eq!(check_parts(&ex, &["1 - i", "√2", "(1 - i)/2"]).map(|v| v.len()), Ok(3));
 }

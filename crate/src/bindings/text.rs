@@ -114,7 +114,9 @@ pub fn exercise_generate(kind: &str, seed: u32, level: u32, mode: &str) -> JsVal
 }
 
 /// Checks the answers, one per part, separated by U+001E (record separator); returns the
-/// verdicts per part (`undefined` on error, with the position of a parse error).
+/// verdicts per part; for an answer that cannot be read, the index of its part (a number;
+/// the parse error is the last error), so that an answer crosses once per check;
+/// `undefined` on other errors.
 #[wasm_bindgen]
 pub fn exercise_check(kind: &str, seed: u32, level: u32, mode: &str, answers: &str) -> JsValue {
     // Split by hand at the ASCII separator: str::split would add a char searcher to the wasm.
@@ -128,7 +130,15 @@ pub fn exercise_check(kind: &str, seed: u32, level: u32, mode: &str, answers: &s
     }
     parts.push(answers.get(start..).unwrap_or(""));
     let answers = parts;
-    traced(|| crate::exercise::generate(kind, seed, level, mode).and_then(|ex| crate::exercise::check(&ex, &answers)))
+    let mut unreadable = None;
+    let verdicts = traced(|| {
+        let ex = crate::exercise::generate(kind, seed, level, mode)?;
+        crate::exercise::check_parts(&ex, &answers).map_err(|(k, e)| {
+            unreadable = Some(k);
+            e
+        })
+    });
+    unreadable.map_or(verdicts, |k| JsValue::from(k as u32))
 }
 
 /// Reads one answer as the checker reads it (`answer`: quaternion, vector, axis, number,

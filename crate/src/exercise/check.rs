@@ -12,9 +12,17 @@ use super::*;
 /// [`ErrorCode::Parse`] (with the position) for the first answer that cannot be read: no
 /// verdict is given then, and nothing should count as an attempt.
 pub fn check(ex: &Exercise, answers: &[&str]) -> Result<Vec<PartCheck>> {
+    check_parts(ex, answers).map_err(|(_, e)| e)
+}
+
+/// [`check`], saying which answer could not be read: the index of its part, and why.
+///
+/// # Errors
+/// The index of the first answer that cannot be read and its [`ErrorCode::Parse`] error.
+pub fn check_parts(ex: &Exercise, answers: &[&str]) -> std::result::Result<Vec<PartCheck>, (usize, Error)> {
     let mut read = Vec::with_capacity(ex.parts.len());
     for (k, part) in ex.parts.iter().enumerate() {
-        read.push(read_answer(part.answer, order_of(part), answers.get(k).copied().unwrap_or(""))?);
+        read.push(read_answer(part.answer, order_of(part), answers.get(k).copied().unwrap_or("")).map_err(|e| (k, e))?);
     }
     if let Problem::ToAxisAngle(q) = ex.problem {
         return Ok(check_axis_angle(ex, q, &read));

@@ -50,7 +50,7 @@ mod generate;
 mod readback;
 mod verdict;
 
-pub use check::check;
+pub use check::{check, check_parts};
 pub use verdict::{read_answer, Diagnosis, PartCheck, Remark, RemarkCode};
 pub use readback::Reading;
 pub use generate::generate;

@@ -5,7 +5,7 @@ import * as glue from '../generated/quatlab_text.js';
 import { showValues } from './exercise-format.js';
 import { type AnswerPreview, type CheckResult, type CoreExercise, type CorePart, type Exercise, type ExerciseOptions, type ExerciseType, EXERCISE_TYPES, type PartResult, invalid, isSeed, isType } from './exercise-types.js';
 import { described, describePart, promptOf, remarkMessage } from './exercise-words.js';
-import { QuatError } from './errors.js';
+import { type ParseDetail, QuatError } from './errors.js';
 import { describe } from './args.js';
 import { textModule } from './wasm.js';
 
@@ -145,13 +145,21 @@ export function checkAnswer(exercise: Exercise, answer: string | readonly string
     throw new QuatError('INVALID_ARGUMENT', `the exercise has ${data.parts.length} part(s), got ${texts.length} answers`);
   }
   const strings = texts as readonly string[];
-  for (let k = 0; k < data.parts.length; k++) {
-    const read = preview(data, strings[k] ?? '', k);
-    if (!read.ok) {
-      return { correct: false, score: 0, diagnoses: [], remarks: [], parts: [], parseError: { part: k, message: read.message, position: read.position, reason: read.reason, expected: read.expected, got: read.got } };
+  /** No verdict: the answer to part `k` cannot be read (`e`, or the core's last error). */
+  const unreadable = (k: number, e: { message: string; position?: number } & Partial<ParseDetail> = textModule.error()): CheckResult =>
+    ({ correct: false, score: 0, diagnoses: [], remarks: [], parts: [], parseError: { part: k, message: e.message, position: e.position, reason: e.reason, expected: e.expected, got: e.got } });
+  // The answers cross joined by U+001E; one that holds U+001E itself (which no answer can
+  // contain and be read) is found by reading the parts one by one.
+  if (strings.some((t) => t.includes('\u001e'))) {
+    for (let k = 0; k < data.parts.length; k++) {
+      const read = preview(data, strings[k] ?? '', k);
+      if (!read.ok) return unreadable(k, read);
     }
   }
-  const raw = exercise_check(data.type, data.seed, data.level, data.mode, strings.join('\u001e')) as CorePart[] | undefined;
+  // The core reads the answers and checks them in one call: an unreadable answer comes back
+  // as the index of its part.
+  const raw = exercise_check(data.type, data.seed, data.level, data.mode, strings.join('\u001e')) as CorePart[] | number | undefined;
+  if (typeof raw === 'number') return unreadable(raw);
   if (raw === undefined) throw textModule.error();
   const parts: PartResult[] = raw.map((r) => {
     const diagnoses = described(r, data);
