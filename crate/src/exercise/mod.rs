@@ -160,14 +160,15 @@ impl Kind {
     /// # Errors
     /// [`ErrorCode::InvalidArgument`] naming the accepted names.
     pub fn parse(name: &str) -> Result<Kind> {
-        match KIND_NAMES.iter().position(|n| *n == name) {
-            Some(k) => Ok(Kind::ALL[k]),
-            None => Err(Error::new(
-                ErrorCode::InvalidArgument,
-                format!("unknown exercise type \"{name}\": expected one of {}", KIND_NAMES.join(", ")),
-            )),
-        }
+        named(&Kind::ALL, &KIND_NAMES, name).ok_or_else(|| {
+            Error::new(ErrorCode::InvalidArgument, format!("unknown exercise type \"{name}\": expected one of {}", KIND_NAMES.join(", ")))
+        })
     }
+}
+
+/// The item of `all` whose name (at the same index of `names`) is `name`.
+fn named<T: Copy>(all: &[T], names: &[&str], name: &str) -> Option<T> {
+    names.iter().position(|n| *n == name).and_then(|k| all.get(k).copied())
 }
 
 /// The names of [`Kind::ALL`], in its order (one table: smaller wasm than a match).
@@ -215,10 +216,8 @@ impl AnswerKind {
     /// # Errors
     /// [`ErrorCode::InvalidArgument`] for an unknown name.
     pub fn parse(name: &str) -> Result<AnswerKind> {
-        match ANSWER_NAMES.iter().position(|n| *n == name) {
-            Some(k) => Ok(AnswerKind::ALL[k]),
-            None => Err(Error::new(ErrorCode::InvalidArgument, format!("unknown answer kind \"{name}\""))),
-        }
+        named(&AnswerKind::ALL, &ANSWER_NAMES, name)
+            .ok_or_else(|| Error::new(ErrorCode::InvalidArgument, format!("unknown answer kind \"{name}\"")))
     }
 }
 
