@@ -1,7 +1,7 @@
 //! Checking: reading typed answers, comparing them with the solution, naming every mistake
 //! that reproduces a wrong one, and the remarks (−q, equal arcs, follow-through).
 
-use super::axis_angle::check_axis_angle;
+use super::types::quaternion_to_axis_angle;
 use super::diagnose::diagnose;
 use super::verdict::{matches, near, negated, order_of};
 use super::*;
@@ -25,7 +25,7 @@ pub fn check_parts(ex: &Exercise, answers: &[&str]) -> std::result::Result<Vec<P
         read.push(read_answer(part.answer, order_of(part), answers.get(k).copied().unwrap_or("")).map_err(|e| (k, e))?);
     }
     if let Problem::ToAxisAngle(q) = ex.problem {
-        return Ok(check_axis_angle(ex, q, &read));
+        return Ok(quaternion_to_axis_angle::check(ex, q, &read));
     }
     let mut out = Vec::with_capacity(ex.parts.len());
     for (k, (part, value)) in ex.parts.iter().zip(read).enumerate() {

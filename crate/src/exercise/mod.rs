@@ -41,13 +41,16 @@
 //! half its credit, as in STACK's potential-response trees).
 //!
 //! The module is split at its two halves: [`generate`](self::generate()) (the problems and
-//! the mistakes of each) and [`check`] (reading and checking answers).
+//! the mistakes of each) and [`check`] (reading and checking answers). What is one type's
+//! own (how its problems are drawn, its parts, its mistakes, its other right answers) is in
+//! `types/`, one file per type; `nice` holds the tables and building blocks they share.
 
-mod axis_angle;
 mod check;
 mod diagnose;
 mod generate;
+mod nice;
 mod readback;
+mod types;
 mod verdict;
 
 pub use check::{check, check_parts};
@@ -57,7 +60,7 @@ pub use generate::generate;
 
 use crate::error::{Error, ErrorCode, Result};
 use crate::parse::{read, AngleUnit, ComponentOrder, Count, Form};
-use crate::{quat, slerp};
+use crate::quat;
 use glam::{DQuat, DVec3};
 use serde::{Serialize, Serializer};
 use std::f64::consts::PI;

@@ -1,13 +1,36 @@
-//! quaternion-to-axis-angle: the angle and the axis are checked together, since θ about n
-//! and −θ (or 360° − θ) about −n are the same rotation; a wrong pair is blamed on the part
-//! that must change, given that the angle asked is from 0° to 180°.
+//! quaternion-to-axis-angle: the angle (0°–180°) and unit axis of a quaternion (not unit at
+//! level 3). The angle and the axis are checked together, since θ about n and −θ (or
+//! 360° − θ) about −n are the same rotation; a wrong pair is blamed on the part that must
+//! change, given that the angle asked is from 0° to 180°.
 
-use super::verdict::{near, same_angle};
-use super::readback::axis_angle_reading;
+use super::super::readback::axis_angle_reading;
+use super::super::verdict::{near, same_angle};
 use super::*;
 
+/// The problem of a level, every choice an integer from `rng`.
+pub(in crate::exercise) fn draw(level: u8, rng: &mut Rng) -> Problem {
+    match level {
+        1 => Problem::ToAxisAngle(turn(rng, &[&COORD, &DIAG2], &TURNS_POSITIVE)),
+        2 => Problem::ToAxisAngle(turn(rng, &[&DIAG2, &DIAG3, &DIAG122], &TURNS_POSITIVE)),
+        _ => {
+            // Not unit: k times a rotation, with k = √2 giving integers such as 1 + i.
+            let k = rng.pick(&[2.0, 3.0, 0.5, std::f64::consts::SQRT_2]);
+            Problem::ToAxisAngle(turn(rng, &[&COORD, &DIAG2, &DIAG3], &TURNS_POSITIVE) * k)
+        }
+    }
+}
+
+/// The given values and the parts, with their solutions.
+pub(in crate::exercise) fn fill(ex: &mut Exercise, q: DQuat) {
+    let g = &mut ex.given;
+    g.push(Given { name: "q", kind: "quaternion", values: wxyz(q) });
+    let (axis, angle) = quat::to_axis_angle(q).unwrap_or((DVec3::X, 0.0));
+    ex.part("angle", AnswerKind::Angle, "", false, vec![angle, angle * (180.0 / PI)]);
+    ex.part("axis", AnswerKind::Axis, "", false, xyz(axis));
+}
+
 /// The verdicts on the angle and the axis of `q`, read as `read` (angle, axis).
-pub(super) fn check_axis_angle(ex: &Exercise, q: DQuat, read: &[Vec<f64>]) -> Vec<PartCheck> {
+pub(in crate::exercise) fn check(ex: &Exercise, q: DQuat, read: &[Vec<f64>]) -> Vec<PartCheck> {
     let get = |k: usize| ex.parts.get(k).map_or(&[][..], |p| &p.solution[..]);
     let (theta, n) = (get(0).first().copied().unwrap_or(0.0), get(1));
     let n = DVec3::new(n.first().copied().unwrap_or(1.0), n.get(1).copied().unwrap_or(0.0), n.get(2).copied().unwrap_or(0.0));
