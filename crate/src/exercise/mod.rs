@@ -41,21 +41,26 @@
 //! half its credit, as in STACK's potential-response trees).
 //!
 //! The module is split at its two halves: [`generate`](self::generate()) (the problems and
-//! the mistakes of each) and [`check`] (reading and checking answers).
+//! the mistakes of each) and [`check`] (reading and checking answers). What is one type's
+//! own (how its problems are drawn, its parts, its mistakes, its other right answers) is in
+//! `types/`, one file per type; `nice` holds the tables and building blocks they share.
 
-mod axis_angle;
 mod check;
 mod diagnose;
 mod generate;
+mod nice;
 mod readback;
+mod types;
+mod verdict;
 
-pub use check::{check, read_answer, Diagnosis, PartCheck, Remark, RemarkCode};
+pub use check::{check, check_parts};
+pub use verdict::{read_answer, Diagnosis, PartCheck, Remark, RemarkCode};
 pub use readback::Reading;
 pub use generate::generate;
 
 use crate::error::{Error, ErrorCode, Result};
 use crate::parse::{read, AngleUnit, ComponentOrder, Count, Form};
-use crate::{quat, slerp};
+use crate::quat;
 use glam::{DQuat, DVec3};
 use serde::{Serialize, Serializer};
 use std::f64::consts::PI;
@@ -158,14 +163,15 @@ impl Kind {
     /// # Errors
     /// [`ErrorCode::InvalidArgument`] naming the accepted names.
     pub fn parse(name: &str) -> Result<Kind> {
-        match KIND_NAMES.iter().position(|n| *n == name) {
-            Some(k) => Ok(Kind::ALL[k]),
-            None => Err(Error::new(
-                ErrorCode::InvalidArgument,
-                format!("unknown exercise type \"{name}\": expected one of {}", KIND_NAMES.join(", ")),
-            )),
-        }
+        named(&Kind::ALL, &KIND_NAMES, name).ok_or_else(|| {
+            Error::new(ErrorCode::InvalidArgument, format!("unknown exercise type \"{name}\": expected one of {}", KIND_NAMES.join(", ")))
+        })
     }
+}
+
+/// The item of `all` whose name (at the same index of `names`) is `name`.
+fn named<T: Copy>(all: &[T], names: &[&str], name: &str) -> Option<T> {
+    names.iter().position(|n| *n == name).and_then(|k| all.get(k).copied())
 }
 
 /// The names of [`Kind::ALL`], in its order (one table: smaller wasm than a match).
@@ -198,6 +204,10 @@ pub enum AnswerKind {
 }
 
 impl AnswerKind {
+    /// Every kind, in declaration order (the order of its name table).
+    pub const ALL: [AnswerKind; 6] =
+        [AnswerKind::Quaternion, AnswerKind::Vector, AnswerKind::Axis, AnswerKind::Number, AnswerKind::Angle, AnswerKind::Matrix];
+
     /// The stable name, as the exercise data shows it.
     #[must_use]
     pub fn name(self) -> &'static str {
@@ -209,11 +219,8 @@ impl AnswerKind {
     /// # Errors
     /// [`ErrorCode::InvalidArgument`] for an unknown name.
     pub fn parse(name: &str) -> Result<AnswerKind> {
-        use AnswerKind::*;
-        match ANSWER_NAMES.iter().position(|n| *n == name) {
-            Some(k) => Ok([Quaternion, Vector, Axis, Number, Angle, Matrix][k]),
-            None => Err(Error::new(ErrorCode::InvalidArgument, format!("unknown answer kind \"{name}\""))),
-        }
+        named(&AnswerKind::ALL, &ANSWER_NAMES, name)
+            .ok_or_else(|| Error::new(ErrorCode::InvalidArgument, format!("unknown answer kind \"{name}\"")))
     }
 }
 
