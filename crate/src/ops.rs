@@ -43,20 +43,24 @@ pub fn perpendicular(a: DVec3) -> DVec3 {
 }
 
 /// The shortest rotation taking the direction of `a` to the direction of `b` (both are
-/// normalized): q = normalize(1 + a·b, a × b). For antiparallel directions (a·b = −1 within
-/// 1e-15) every axis ⊥ a is as short: the half turn about [`perpendicular`]`(a)`.
+/// normalized): q = normalize(1 + a·b, a × b). Where a·b < 0, 1 + a·b is computed as
+/// ‖a × b‖² / (1 − a·b) (the same for unit vectors), which keeps its precision as the
+/// directions near antiparallel: three.js's `1 + a·b` loses it there and calls everything
+/// within 1e-8 of −1 antiparallel, missing `b` by up to 1.4e-4. Only where a × b is zero
+/// (below 1e-150: exactly antiparallel, as far as f64 can tell) is every axis ⊥ a as short:
+/// the half turn about [`perpendicular`]`(a)`, as three.js.
 ///
 /// # Errors
 /// [`ErrorCode::ZeroAxis`] for a zero vector; [`ErrorCode::NotFinite`] for NaN or ±∞.
 pub fn from_unit_vectors(a: DVec3, b: DVec3) -> Result<DQuat> {
     let a = unit_vector("from vector", a)?;
     let b = unit_vector("to vector", b)?;
-    let w = 1.0 + a.dot(b);
-    if w < 1e-15 {
+    let (c, v) = (a.dot(b), a.cross(b));
+    if c < 0.0 && v.length() < 1e-150 {
         let p = perpendicular(a);
         return Ok(DQuat::from_xyzw(p.x, p.y, p.z, 0.0));
     }
-    let v = a.cross(b);
+    let w = if c < 0.0 { v.length_squared() / (1.0 - c) } else { 1.0 + c };
     normalize(DQuat::from_xyzw(v.x, v.y, v.z, w))
 }
 

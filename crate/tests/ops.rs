@@ -217,6 +217,14 @@ fn named_edge_cases() {
         let q = ops::from_unit_vectors(a, -a * 2.0).unwrap();
         assert!(q.w.abs() < 1e-15 && (q.mul_vec3(a.normalize()) + a.normalize()).length() < 1e-12, "{a:?}");
     }
+    // Nearly antiparallel (π − 1e-9 … π − 1e-100): still the turn onto b, not a half turn that
+    // misses it (1 + a·b has cancelled to rounding noise there; three.js misses by up to 1.4e-4).
+    for off in [1e-4, 1e-9, 1e-12, 1e-20, 1e-100] {
+        let b = DVec3::new(-1.0, off, 0.0);
+        let q = ops::from_unit_vectors(DVec3::X, b).unwrap();
+        let miss = (q.mul_vec3(DVec3::X) - b.normalize()).length();
+        assert!(miss < 1e-15, "π − {off}: a lands {miss} from b");
+    }
     let zero = DVec3::ZERO;
     assert_eq!(ops::from_unit_vectors(zero, DVec3::X).unwrap_err().code, ErrorCode::ZeroAxis);
     assert_eq!(ops::from_unit_vectors(DVec3::new(f64::NAN, 0.0, 0.0), DVec3::X).unwrap_err().code, ErrorCode::NotFinite);

@@ -46,7 +46,7 @@ describe('operations against three.js', () => {
         // turns a half turn, which misses b by up to 1.4e-4; the core computes that band too.
         if (va.dot(vb) + 1 >= 1e-8) expect(q.sameRotation(fromThree(t), 1e-9), 'as three.js').toBe(true);
         const turned = q.rotate(va.toArray());
-        expect(Math.hypot(...turned.map((c, i) => c - vb.getComponent(i))), 'a turned onto b').toBeLessThan(1e-9);
+        expect(Math.hypot(...turned.map((c, i) => c - vb.getComponent(i))), 'a turned onto b').toBeLessThan(1e-12);
       }),
     );
     // Antiparallel: the same perpendicular axis as three.js.
