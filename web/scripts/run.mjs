@@ -489,8 +489,8 @@ function bench(extra) {
 function fuzz(extra) {
   build({ site: false });
   const calls = process.env.QUATLAB_FUZZ_CALLS ?? '1000000';
-  step(`fuzz: ${calls} calls (tests/node/fuzz.test.ts)`);
-  run(npmBin('vitest'), ['run', '--project', 'node', 'tests/node/fuzz.test.ts', ...extra], { env: { QUATLAB_FUZZ_CALLS: calls } });
+  step(`fuzz: ${calls} calls (tests/node/fuzz.test.ts, the last tenth past 2 GiB in fuzz-high.test.ts)`);
+  run(npmBin('vitest'), ['run', '--project', 'node', 'tests/node/fuzz.test.ts', 'tests/node/fuzz-high.test.ts', ...extra], { env: { QUATLAB_FUZZ_CALLS: calls } });
   const trees = process.env.QUATLAB_EXPRESSION_RUNS ?? '200000';
   step(`fuzz: ${trees} expression trees (tests/node/expressions.test.ts)`);
   run(npmBin('vitest'), ['run', '--project', 'node', 'tests/node/expressions.test.ts', ...extra], { env: { QUATLAB_EXPRESSION_RUNS: trees } });
