@@ -5,6 +5,7 @@
 import { userEvent } from 'vitest/browser';
 import { describe, expect, it, vi } from 'vitest';
 import type { QuatlabExercise, QuatlabHypersphere, QuatlabRotation, QuatlabSlerp } from '../../web/src/elements.js';
+import type { ElementTag } from '../../web/src/elements/registry.js';
 import { mountEmbed } from '../../web/src/elements/shared/share.js';
 import { canvasPixels } from './helpers.js';
 import { alertText, elementTests, frames, mount } from './page.js';
@@ -12,7 +13,8 @@ import { alertText, elementTests, frames, mount } from './page.js';
 elementTests();
 
 type Ready = (el: HTMLElement) => unknown;
-const ELEMENTS: Record<string, { attributes: Record<string, string>; ready: Ready; tokens: string[] }> = {
+// One per registered element: tsc fails on a registered tag without one.
+const ELEMENTS: Record<ElementTag, { attributes: Record<string, string>; ready: Ready; tokens: string[] }> = {
   'quatlab-exercise': { attributes: { type: 'multiply', seed: '3' }, ready: (el) => (el as QuatlabExercise).exercise, tokens: ['solution', 'hints', 'new', 'share'] },
   'quatlab-rotation': { attributes: { axis: '0 0 1', angle: '90deg', vector: '1 0 0' }, ready: (el) => (el as QuatlabRotation).derivation, tokens: ['inputs', 'steps', 'legend', 'share'] },
   'quatlab-slerp': { attributes: { from: '1 0 0 0', to: 'axis 0 0 1 angle 90deg', u: '0.5' }, ready: (el) => (el as QuatlabSlerp).trace, tokens: ['inputs', 'formula', 'legend', 'share'] },

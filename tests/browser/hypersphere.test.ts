@@ -7,6 +7,7 @@ import { afterEach, beforeAll, describe, expect, it, vi } from 'vitest';
 import { Quaternion, init, slerp, stereographic } from '../../web/src/index.js';
 import '../../web/src/elements.js';
 import { mountEmbed } from '../../web/src/elements.js';
+import { ELEMENT_TAGS } from '../../web/src/elements/registry.js';
 import type { HypersphereChangeDetail, QuatlabHypersphere } from '../../web/src/elements.js';
 
 // Count WebGL contexts from the start: the shared renderer must make exactly one.
@@ -265,7 +266,7 @@ describe('<quatlab-hypersphere>', () => {
 
   it('a page with every element has one WebGL context', async () => {
     const before = contexts.length;
-    for (const tag of ['quatlab-rotation', 'quatlab-slerp', 'quatlab-exercise', 'quatlab-hypersphere']) {
+    for (const tag of ELEMENT_TAGS) {
       document.body.append(document.createElement(tag));
     }
     const el = document.querySelector('quatlab-hypersphere')!;

@@ -6,6 +6,7 @@ import { beforeAll, describe, expect, it } from 'vitest';
 import { init } from '../../web/src/index.js';
 import '../../web/src/elements.js';
 import type { QuatlabExercise, QuatlabHypersphere, QuatlabRotation, QuatlabSlerp } from '../../web/src/elements.js';
+import type { ElementTag } from '../../web/src/elements/registry.js';
 import { viewCount } from '../../web/src/elements/shared/renderer.js';
 import { webglContexts as contexts, frames, elementTests } from './page.js';
 
@@ -52,7 +53,8 @@ interface Case {
   still?(el: HTMLElement): void;
 }
 
-const CASES: Record<'quatlab-rotation' | 'quatlab-slerp' | 'quatlab-exercise' | 'quatlab-hypersphere', Case> = {
+// One case per registered element: tsc fails on a registered tag without one.
+const CASES: Record<ElementTag, Case> = {
   'quatlab-rotation': {
     attributes: { axis: '0 0 1', angle: '90deg', vector: '1 0 0' },
     view: true,

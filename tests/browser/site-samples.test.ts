@@ -5,6 +5,7 @@
 import { afterEach, beforeAll, describe, expect, it, vi } from 'vitest';
 import { init } from '../../web/src/index.js';
 import '../../web/src/elements.js';
+import { ELEMENT_TAGS, type ElementTag } from '../../web/src/elements/registry.js';
 import { mountEmbed } from '../../web/src/elements/shared/share.js';
 import { readyOrRefused } from './page.js';
 
@@ -18,8 +19,8 @@ const samples: Sample[] = Object.entries(pages).flatMap(([file, html]) => {
     .map((code) => ({ page: file.split('/').pop()!, code: code.textContent ?? '', expectAlert: code.getAttribute('data-expect') === 'alert' }));
 });
 
-// What each element exposes once the core has loaded and it has computed something.
-const READY: Record<string, string> = { 'quatlab-rotation': 'derivation', 'quatlab-slerp': 'trace', 'quatlab-exercise': 'exercise', 'quatlab-hypersphere': 'points' };
+// What each registered element exposes once the core has loaded and it has computed something.
+const READY: Record<ElementTag, string> = { 'quatlab-rotation': 'derivation', 'quatlab-slerp': 'trace', 'quatlab-exercise': 'exercise', 'quatlab-hypersphere': 'points' };
 
 const errors = vi.spyOn(console, 'error');
 beforeAll(() => init());
@@ -45,10 +46,10 @@ describe('site HTML samples', () => {
       // Our own samples (script tags in them do not run here; the elements are already registered).
       container.innerHTML = s.code;
     }
-    const elements = [...container.querySelectorAll<HTMLElement>(Object.keys(READY).join(','))];
+    const elements = [...container.querySelectorAll<HTMLElement>(ELEMENT_TAGS.join(','))];
     expect(elements.length, 'the sample shows a quatlab element').toBeGreaterThan(0);
     for (const el of elements) {
-      const ready = READY[el.localName];
+      const ready = READY[el.localName as ElementTag];
       // A sample about a bad attribute may show nothing derived (a refused value with no good one before it).
       const computed = (e: HTMLElement) => (e as unknown as Record<string, unknown>)[ready];
       await expect.poll(() => (s.expectAlert ? readyOrRefused(computed)(el) : computed(el)), { timeout: 10_000, message: `${el.localName}.${ready}` }).toBeDefined();
@@ -69,7 +70,7 @@ async function declarations(): Promise<Decl[]> {
 describe('the generated element reference', () => {
   it('lists every part each element shows', async () => {
     const decls = await declarations();
-    for (const tag of Object.keys(READY)) {
+    for (const tag of ELEMENT_TAGS) {
       const el = document.createElement(tag);
       document.body.append(el);
       await expect.poll(() => (el as unknown as Record<string, unknown>)[READY[tag]], { timeout: 10_000 }).toBeDefined();
@@ -96,7 +97,7 @@ describe('the generated element reference', () => {
 
   it('lists every attribute each element observes', async () => {
     const manifest = { modules: [{ declarations: await declarations() }] };
-    for (const tag of Object.keys(READY)) {
+    for (const tag of ELEMENT_TAGS) {
       const decl = manifest.modules.flatMap((m) => m.declarations).find((d) => d.tagName === tag);
       expect(decl, `${tag} is in dist/custom-elements.json`).toBeDefined();
       const observed = (customElements.get(tag) as unknown as { observedAttributes: string[] }).observedAttributes;

@@ -6,6 +6,7 @@ import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { afterAll, describe, expect, it } from 'vitest';
+import { ELEMENT_TAGS } from '../../web/src/elements/registry.js';
 
 const dir = mkdtempSync(path.join(tmpdir(), 'quatlab-reference-'));
 afterAll(() => rmSync(dir, { recursive: true, force: true }));
@@ -22,8 +23,8 @@ function manifest(): Declaration[] {
 
 describe('the element reference', () => {
   const elements = manifest();
-  it('covers the four elements', () => {
-    expect(elements.map((d) => d.tagName)).toEqual(['quatlab-rotation', 'quatlab-slerp', 'quatlab-exercise', 'quatlab-hypersphere']);
+  it('covers every registered element, in the registry order', () => {
+    expect(elements.map((d) => d.tagName)).toEqual(ELEMENT_TAGS);
   });
   for (const d of elements) {
     it(`${d.tagName}: every attribute, member, event, CSS part and property has a description`, () => {

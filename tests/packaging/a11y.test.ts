@@ -6,6 +6,7 @@ import { copyFileSync, readFileSync, readdirSync, writeFileSync } from 'node:fs'
 import path from 'node:path';
 import type { Browser, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { ELEMENT_TAGS } from '../../web/src/elements/registry.js';
 import { ROOT, WIDGET, axeViolations, cleanUp, launch, page as html, serve, temp, widgetsReady, type Server } from './helpers.js';
 
 const SITE = path.join(ROOT, 'dist-site');
@@ -143,8 +144,8 @@ for (const colorScheme of ['light', 'dark'] as const) {
         const page = await context.newPage();
         await page.goto(`${states.url}/states.html`);
         await widgetsReady(page);
-        const alerts = await page.evaluate(() =>
-          [...document.querySelectorAll('quatlab-rotation, quatlab-slerp, quatlab-exercise, quatlab-hypersphere')].filter((e) => e.shadowRoot!.querySelector('[role="alert"]')!.textContent).length);
+        const alerts = await page.evaluate((selector) =>
+          [...document.querySelectorAll(selector)].filter((e) => e.shadowRoot!.querySelector('[role="alert"]')!.textContent).length, ELEMENT_TAGS.join(', '));
         expect(alerts, 'the elements given bad attributes show their errors').toBeGreaterThanOrEqual(4);
         expect(await axeViolations(page), 'as loaded').toEqual([]);
         await useElements(page);

@@ -10,6 +10,7 @@ import { createRequire } from 'node:module';
 import { fileURLToPath } from 'node:url';
 import { chromium, type Browser, type Page } from 'playwright-core';
 import { CHROMIUM_ARGS, chromiumPath } from '../../web/scripts/chromium.mjs';
+import { ELEMENT_TAGS } from '../../web/src/elements/registry.js';
 
 export const ROOT = fileURLToPath(new URL('../../', import.meta.url));
 
@@ -176,9 +177,9 @@ export async function axeViolations(page: Page): Promise<string[]> {
 
 /** Waits until every quatlab element on the page has computed (or shows its alert). */
 export async function widgetsReady(page: Page): Promise<void> {
-  await page.waitForFunction(() =>
-    [...document.querySelectorAll('quatlab-rotation, quatlab-slerp, quatlab-exercise, quatlab-hypersphere')].every((e) => {
+  await page.waitForFunction((selector) =>
+    [...document.querySelectorAll(selector)].every((e) => {
       const el = e as unknown as { derivation?: unknown; trace?: unknown; exercise?: unknown; points?: unknown };
       return el.derivation ?? el.trace ?? el.exercise ?? el.points ?? e.shadowRoot?.querySelector('[role="alert"]')?.textContent;
-    }), undefined, { timeout: 20_000 });
+    }), ELEMENT_TAGS.join(', '), { timeout: 20_000 });
 }

@@ -8,6 +8,7 @@ import { existsSync, readFileSync, readdirSync, writeFileSync } from 'node:fs';
 import path from 'node:path';
 import type { Browser } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { ELEMENT_TAGS } from '../../web/src/elements/registry.js';
 import { ROOT, STEPS, WIDGET, cleanUp, launch, pack, packedFiles, page, project, rotationOn, round, serve, visit, type Visit } from './helpers.js';
 
 
@@ -118,7 +119,7 @@ Quaternion.fromAxisAngle([0, 0, 1]);`,
     const run = (file: string) => JSON.parse(execFileSync(process.execPath, [file], { cwd: dir, encoding: 'utf8' }));
     expect(run('main.mjs'), 'default init (reads the .wasm beside the module)').toEqual({ r: [0, 1, 0], simd: true });
     expect(run('asset.mjs'), 'init with quatlab/wasm/quatlab_bg.wasm: 180° about x takes y to −y').toEqual({ r: [0, -1, 0], simd: false });
-    expect(run('exports.mjs'), 'the exports map').toEqual({ missing: [], tags: ['quatlab-rotation', 'quatlab-slerp', 'quatlab-exercise', 'quatlab-hypersphere'] });
+    expect(run('exports.mjs'), 'the exports map').toEqual({ missing: [], tags: ELEMENT_TAGS });
     // The package's types resolve through its exports map (tsc exits non-zero on any error).
     execFileSync(path.join(ROOT, 'node_modules/.bin/tsc'), ['-p', dir], { cwd: dir, encoding: 'utf8' });
   });

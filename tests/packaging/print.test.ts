@@ -7,6 +7,7 @@ import { writeFileSync } from 'node:fs';
 import path from 'node:path';
 import type { Browser, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { ELEMENT_TAGS } from '../../web/src/elements/registry.js';
 import { ROOT, launch, serve, widgetsReady, type Server } from './helpers.js';
 
 const SITE = path.join(ROOT, 'dist-site');
@@ -92,7 +93,7 @@ describe('printing', () => {
       const page = await printed('course.html', colorScheme);
       try {
         const elements = await page.evaluate(whatPrints);
-        expect(new Set(elements.map((e) => e.tag)), 'one of each kind').toEqual(new Set(['quatlab-rotation', 'quatlab-slerp', 'quatlab-exercise', 'quatlab-hypersphere']));
+        expect(new Set(elements.map((e) => e.tag)), 'one of each kind').toEqual(new Set(ELEMENT_TAGS));
         for (const [i, e] of elements.entries()) {
           const what = `${e.tag} #${i}`;
           expect(e.controls, `${what}: no control printed`).toEqual([]);

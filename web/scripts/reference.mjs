@@ -1,7 +1,8 @@
 // @ts-check
 // The generated reference, read from the TSDoc in the sources (nothing here is written by hand):
-//   elementsManifest()  a custom-elements manifest (schema 1.0.0) of every element that
-//                       web/src/elements.ts registers, from the class doc's @attr @prop
+//   elementsManifest()  a custom-elements manifest (schema 1.0.0) of every element of the
+//                       registry (web/src/elements/registry.ts, in its order; the classes
+//                       from web/src/elements.ts), from the class doc's @attr @prop
 //                       @method @event @csspart @cssproperty tags; shipped as
 //                       dist/custom-elements.json (package.json "customElements");
 //   apiReference()      every export of web/src/index.ts: kind, signature, doc, @param,
@@ -21,6 +22,7 @@ import ts from 'typescript6';
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const CORE_ENTRY = path.join(ROOT, 'web/src/index.ts');
 const ELEMENTS_ENTRY = path.join(ROOT, 'web/src/elements.ts');
+const ELEMENT_REGISTRY_FILE = path.join(ROOT, 'web/src/elements/registry.ts');
 
 /**
  * @param {string[]} entries
@@ -182,25 +184,43 @@ function describeElement(cls, name, tagName, modulePath) {
 }
 
 /**
- * The manifest of every element that elements.ts registers (its `[tag, Class]` list).
+ * The string-keyed properties `'key': value` of the object literals under `node`.
+ * @param {ts.Node} node
+ * @returns {[string, ts.Expression][]}
+ */
+function stringKeyedProperties(node) {
+  /** @type {[string, ts.Expression][]} */
+  const found = [];
+  /** @param {ts.Node} n */
+  const visit = (n) => {
+    if (ts.isPropertyAssignment(n) && (ts.isStringLiteral(n.name) || ts.isIdentifier(n.name))) found.push([n.name.text, n.initializer]);
+    ts.forEachChild(n, visit);
+  };
+  visit(node);
+  return found;
+}
+
+/**
+ * The manifest of every element of the registry (its `tag`s, in order), each described from
+ * the class that elements.ts gives its tag (`ELEMENT_CLASSES`).
  * @returns {Manifest}
  */
 export function elementsManifest() {
   const p = program([ELEMENTS_ENTRY]);
   const checker = p.getTypeChecker();
-  // A root file of the program, so it is there.
+  // Root files of the program (elements.ts imports the registry), so they are there.
   const entry = /** @type {ts.SourceFile} */ (p.getSourceFile(ELEMENTS_ENTRY));
+  const registry = p.getSourceFile(ELEMENT_REGISTRY_FILE);
+  if (!registry) throw new Error('web/src/elements.ts does not import web/src/elements/registry.ts');
+  const tags = stringKeyedProperties(registry).flatMap(([key, value]) => (key === 'tag' && ts.isStringLiteral(value) ? [value.text] : []));
+  if (!tags.length) throw new Error('web/src/elements/registry.ts registers no element: the reference would be empty');
+  const classes = new Map(stringKeyedProperties(entry).flatMap(([key, value]) => (ts.isIdentifier(value) ? [/** @type {[string, ts.Identifier]} */ ([key, value])] : [])));
   /** @type {[string, ts.Identifier][]} */
-  const pairs = [];
-  /** @param {ts.Node} node */
-  const visit = (node) => {
-    if (ts.isArrayLiteralExpression(node) && node.elements.length === 2 && ts.isStringLiteral(node.elements[0]) && ts.isIdentifier(node.elements[1])) {
-      pairs.push([node.elements[0].text, node.elements[1]]);
-    }
-    ts.forEachChild(node, visit);
-  };
-  visit(entry);
-  if (!pairs.length) throw new Error('web/src/elements.ts registers no [tag, Class] pairs: the reference would be empty');
+  const pairs = tags.map((tag) => {
+    const id = classes.get(tag);
+    if (!id) throw new Error(`${tag} is registered but web/src/elements.ts gives it no class`);
+    return [tag, id];
+  });
   const modules = pairs.map(([tag, id]) => {
     let symbol = checker.getSymbolAtLocation(id);
     if (symbol && symbol.flags & ts.SymbolFlags.Alias) symbol = checker.getAliasedSymbol(symbol);
@@ -449,7 +469,7 @@ function table(caption, rows, note) {
  */
 export function renderElementHtml(tag, manifest = elementsManifest()) {
   const decl = manifest.modules.flatMap((m) => m.declarations).find((d) => d.tagName === tag);
-  if (!decl) throw new Error(`no element ${tag} in the manifest (is it registered in web/src/elements.ts?)`);
+  if (!decl) throw new Error(`no element ${tag} in the manifest (is it registered in web/src/elements/registry.ts?)`);
   return [
     `<div class="element-reference" data-element="${escapeHtml(tag)}">`,
     docHtml(decl.description),

@@ -1,19 +1,40 @@
 // @ts-check
-// The site's navigation: one list, put at the top of every page by vite.config.mjs.
+// The site's navigation: one list, put at the top of every page by vite.config.mjs. An
+// element's page and its name come from the element registry (web/src/elements/registry.ts);
+// here is only where it goes in the list.
+import { ELEMENT_REGISTRY } from '../src/elements/registry.js';
+
+/**
+ * An element's page as the registry names it.
+ * @param {string} widget
+ * @returns {[string, string]}
+ */
+function elementPage(widget) {
+  const record = ELEMENT_REGISTRY.find((e) => e.widget === widget);
+  if (!record) throw new Error(`web/site/nav.mjs: no element "${widget}" in web/src/elements/registry.ts`);
+  return [record.page, record.navTitle];
+}
+
+/** @type {[string, string][]} */
 export const NAV = [
   ['index.html', 'Home'],
   ['start.html', 'Get started'],
-  ['hypersphere.html', 'S³, the hypersphere'],
-  ['rotation.html', 'Rotation'],
+  elementPage('hypersphere'),
+  elementPage('rotation'),
   ['half-angle.html', 'Why the half angle'],
-  ['slerp.html', 'Slerp'],
-  ['exercises.html', 'Exercises'],
+  elementPage('slerp'),
+  elementPage('exercise'),
   ['course.html', 'A course page'],
   ['conventions.html', 'Conventions & corrections to the notes'],
   ['reference.html', 'API reference'],
   ['api.html', 'The API, live'],
   ['accessibility.html', 'Accessibility'],
 ];
+
+// A registered element without a place above would have no link: stop the build instead.
+for (const { page, tag } of ELEMENT_REGISTRY) {
+  if (!NAV.some(([href]) => href === page)) throw new Error(`web/site/nav.mjs: ${tag}'s page ${page} is not in the navigation`);
+}
 
 /** @param {string} s */
 const escapeHtml = (s) => s.replace(/&/g, '&amp;').replace(/</g, '&lt;');

@@ -1,6 +1,7 @@
 /**
  * Registers quatlab's custom elements: `<quatlab-rotation>`, `<quatlab-slerp>`,
- * `<quatlab-exercise>` and `<quatlab-hypersphere>`. Loading it twice is harmless.
+ * `<quatlab-exercise>` and `<quatlab-hypersphere>` (the list: elements/registry.ts).
+ * Loading it twice is harmless.
  *
  * @packageDocumentation
  */
@@ -8,6 +9,7 @@ import { QuatlabRotation } from './elements/rotation/rotation-element.js';
 import { QuatlabSlerp } from './elements/slerp/slerp-element.js';
 import { QuatlabExercise } from './elements/exercise/exercise-element.js';
 import { QuatlabHypersphere } from './elements/hypersphere/hypersphere-element.js';
+import { ELEMENT_REGISTRY, type ElementTag } from './elements/registry.js';
 
 export { QuatlabRotation, QuatlabSlerp, QuatlabExercise, QuatlabHypersphere };
 export type { RotationChangeDetail } from './elements/rotation/rotation-element.js';
@@ -17,23 +19,23 @@ export type { HypersphereChangeDetail, HypersphereMode, HyperspherePoints } from
 // The embed links every element's Copy link / Copy embed code makes, for pages that build their own.
 export { embedUrl, embedCode, embedPageUrl, mountEmbed, type EmbedCodeOptions } from './elements/shared/share.js';
 
-const ELEMENTS: [string, CustomElementConstructor][] = [
-  ['quatlab-rotation', QuatlabRotation],
-  ['quatlab-slerp', QuatlabSlerp],
-  ['quatlab-exercise', QuatlabExercise],
-  ['quatlab-hypersphere', QuatlabHypersphere],
-];
+// The class of each tag in the registry (elements/registry.ts): tsc fails here if a
+// registered element has no class or a class has no registered tag.
+const ELEMENT_CLASSES = {
+  'quatlab-rotation': QuatlabRotation,
+  'quatlab-slerp': QuatlabSlerp,
+  'quatlab-exercise': QuatlabExercise,
+  'quatlab-hypersphere': QuatlabHypersphere,
+} satisfies Record<ElementTag, CustomElementConstructor>;
 
-for (const [name, element] of ELEMENTS) {
+for (const { tag } of ELEMENT_REGISTRY) {
   // A page may load quatlab twice (two bundles, a course page and a widget): keep the first.
-  if (!customElements.get(name)) customElements.define(name, element);
+  if (!customElements.get(tag)) customElements.define(tag, ELEMENT_CLASSES[tag]);
 }
 
+/** Each registered tag's element, for `document.createElement` and `querySelector`. */
+type QuatlabTagNameMap = { [Tag in ElementTag]: InstanceType<(typeof ELEMENT_CLASSES)[Tag]> };
+
 declare global {
-  interface HTMLElementTagNameMap {
-    'quatlab-rotation': QuatlabRotation;
-    'quatlab-slerp': QuatlabSlerp;
-    'quatlab-exercise': QuatlabExercise;
-    'quatlab-hypersphere': QuatlabHypersphere;
-  }
+  interface HTMLElementTagNameMap extends QuatlabTagNameMap {}
 }

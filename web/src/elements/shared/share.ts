@@ -4,6 +4,7 @@
 // values back as attributes, with setAttribute only.
 import { QuatError } from '../../index.js';
 import { tooLong } from './attributes.js';
+import { ELEMENT_REGISTRY, elementByTag, elementByWidget } from '../registry.js';
 import { constructedSheet } from './sheet.js';
 
 /** The query parameter that names the element (`rotation` → `<quatlab-rotation>`). */
@@ -33,10 +34,11 @@ function describe(value: unknown): string {
   return `a ${typeof value}`;
 }
 
-/** The widget name of a tag: `quatlab-rotation` → `rotation`. */
+/** The widget name of a registered tag (web/src/elements/registry.ts): `quatlab-rotation` → `rotation`. */
 export function widgetName(tag: string): string {
-  if (typeof tag !== 'string' || !/^quatlab-[a-z]+$/.test(tag)) throw new QuatError('INVALID_ARGUMENT', `not a quatlab element tag: ${describe(tag)}`);
-  return tag.slice('quatlab-'.length);
+  const record = typeof tag === 'string' ? elementByTag(tag) : undefined;
+  if (!record) throw new QuatError('INVALID_ARGUMENT', `not a quatlab element tag: ${describe(tag)}`);
+  return record.widget;
 }
 
 /**
@@ -73,12 +75,14 @@ export function embedUrl(tag: string, attributes: Record<string, string | null>,
 export function mountEmbed(search: string, container: HTMLElement): HTMLElement | undefined {
   const params = new URLSearchParams(search);
   const widget = params.get(WIDGET_PARAM) ?? 'rotation';
-  const tag = `quatlab-${widget}`;
-  const element = /^[a-z]+$/.test(widget) ? customElements.get(tag) : undefined;
-  if (!element) {
+  const tag = elementByWidget(widget)?.tag;
+  const element = tag ? customElements.get(tag) : undefined;
+  if (!tag || !element) {
     const message = document.createElement('p');
     message.setAttribute('role', 'alert');
-    message.textContent = `Unknown widget "${widget.slice(0, 40)}". Use widget=rotation${customElements.get('quatlab-slerp') ? ', slerp' : ''}${customElements.get('quatlab-exercise') ? ', exercise' : ''}${customElements.get('quatlab-hypersphere') ? ', hypersphere' : ''}.`;
+    // Only the widgets this page has defined (a page may load some elements only).
+    const known = ELEMENT_REGISTRY.filter((e) => customElements.get(e.tag)).map((e) => e.widget);
+    message.textContent = `Unknown widget "${widget.slice(0, 40)}". Use widget=${known.join(', ')}.`;
     container.replaceChildren(message);
     return undefined;
   }
