@@ -3,20 +3,13 @@
 // step list (the rotation element's derivation, the exercise's worked solutions).
 import { type HamiltonTerms, type RotationDerivation, type RotationStep, type RotationStepId, toDegrees } from '../../index.js';
 import { degreesText } from './angles.js';
-import { halfAngleContent, quatRows, rows } from './half-angle-steps.js';
+import { halfAngleContent } from './half-angle-steps.js';
 import { MATRIX_COLUMNS } from './matrix-columns.js';
+import { type StepContent, quatRows, rows } from './step-content.js';
 import { type Numbers, tex, unitUpToRounding } from './tex.js';
 
-/** One rendered step: what it shows, as TeX, and a short note in words. */
-export interface StepContent {
-  /** The core's step id, or an element's own block id (e.g. `compose`). */
-  id: string;
-  title: string;
-  formula: string;
-  substituted: string;
-  result: string;
-  note?: string;
-}
+// The step lists' importers take StepContent from here, as before it moved.
+export type { StepContent } from './step-content.js';
 
 const V = '\\mathbf v';
 
