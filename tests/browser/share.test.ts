@@ -5,6 +5,7 @@ import { afterEach, beforeAll, describe, expect, it, vi } from 'vitest';
 import { init } from '../../web/src/index.js';
 import '../../web/src/elements.js';
 import type { QuatlabExercise, QuatlabRotation, QuatlabSlerp } from '../../web/src/elements.js';
+import { ELEMENT_REGISTRY } from '../../web/src/elements/registry.js';
 import { embedCode, embedUrl, mountEmbed } from '../../web/src/elements/shared/share.js';
 import { thrown } from '../node/thrown.js';
 
@@ -119,6 +120,19 @@ describe('share.ts', () => {
     expect(el.getAttributeNames().sort()).toEqual(['angle', 'axis', 'vector']);
     await ready(el);
     expect(el.derivation!.result.map((c) => +c.toFixed(9))).toEqual([0, 1, 0]);
+  });
+
+  it('every registered element has its widget name in links, and embed.html shows it from that name', () => {
+    const main = document.createElement('main');
+    document.body.append(main);
+    for (const { tag, widget } of ELEMENT_REGISTRY) {
+      expect(new URL(embedUrl(tag, {}, BASE)).searchParams.get('widget'), tag).toBe(widget);
+      expect(mountEmbed(`?widget=${widget}`, main)?.localName, widget).toBe(tag);
+    }
+    // A quatlab-looking tag that no element has would make a link embed.html cannot show.
+    expect(thrown(() => embedUrl('quatlab-euler', {}, BASE)).code).toBe('INVALID_ARGUMENT');
+    mountEmbed('?widget=euler', main);
+    expect(main.querySelector('[role="alert"]')!.textContent).toBe(`Unknown widget "euler". Use widget=${ELEMENT_REGISTRY.map((e) => e.widget).join(', ')}.`);
   });
 
   it('mountEmbed reports an unknown widget as text', () => {

@@ -10,6 +10,7 @@ import { fileURLToPath, pathToFileURL } from 'node:url';
 import { describe, expect, it } from 'vitest';
 import { apiReference, elementsManifest, renderElementHtml } from '../../web/scripts/reference.mjs';
 import { NAV } from '../../web/site/nav.mjs';
+import { ELEMENT_REGISTRY } from '../../web/src/elements/registry.js';
 
 const root = fileURLToPath(new URL('../../', import.meta.url));
 const siteDir = join(root, 'web/site');
@@ -219,6 +220,10 @@ describe('site structure', () => {
     const site = readFileSync(join(siteDir, 'embed.html'), 'utf8');
     const shipped = readFileSync(join(root, 'dist/embed.html'), 'utf8');
     expect(site.replace('./embed-page.ts', './embed-page.js')).toBe(shipped);
+  });
+
+  it("every registered element's page is in the navigation, under the registry's name", () => {
+    for (const { tag, page, navTitle } of ELEMENT_REGISTRY) expect(NAV.find((entry: string[]) => entry[0] === page)?.[1], tag).toBe(navTitle);
   });
 
   it('every page is in the navigation (but the embed page), and every link there is a page', () => {

@@ -20,22 +20,24 @@ export type { HypersphereChangeDetail, HypersphereMode, HyperspherePoints } from
 export { embedUrl, embedCode, embedPageUrl, mountEmbed, type EmbedCodeOptions } from './elements/shared/share.js';
 
 // The class of each tag in the registry (elements/registry.ts): tsc fails here if a
-// registered element has no class or a class has no registered tag.
+// registered element has no class, or none in HTMLElementTagNameMap below.
 const ELEMENT_CLASSES = {
   'quatlab-rotation': QuatlabRotation,
   'quatlab-slerp': QuatlabSlerp,
   'quatlab-exercise': QuatlabExercise,
   'quatlab-hypersphere': QuatlabHypersphere,
-} satisfies Record<ElementTag, CustomElementConstructor>;
+} satisfies { [Tag in ElementTag]: new () => HTMLElementTagNameMap[Tag] };
 
 for (const { tag } of ELEMENT_REGISTRY) {
   // A page may load quatlab twice (two bundles, a course page and a widget): keep the first.
   if (!customElements.get(tag)) customElements.define(tag, ELEMENT_CLASSES[tag]);
 }
 
-/** Each registered tag's element, for `document.createElement` and `querySelector`. */
-type QuatlabTagNameMap = { [Tag in ElementTag]: InstanceType<(typeof ELEMENT_CLASSES)[Tag]> };
-
 declare global {
-  interface HTMLElementTagNameMap extends QuatlabTagNameMap {}
+  interface HTMLElementTagNameMap {
+    'quatlab-rotation': QuatlabRotation;
+    'quatlab-slerp': QuatlabSlerp;
+    'quatlab-exercise': QuatlabExercise;
+    'quatlab-hypersphere': QuatlabHypersphere;
+  }
 }
