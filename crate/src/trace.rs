@@ -136,7 +136,9 @@ fn half_angle_steps(input: RotationInput, q: DQuat, v: DVec3) -> Result<[Rotatio
         RotationInput::AxisAngle { axis, angle } => (quat::unit_axis(axis)?, angle),
         RotationInput::Quaternion(_) => {
             let vector = DVec3::new(unit.x, unit.y, unit.z);
-            let length = vector.length();
+            // hypot, not length(): a vector part below ~1e-154 squares to nothing, and the
+            // axis it gave was not unit (q = −0.001 − 1.6e-165k split about 0.7 z).
+            let length = vector.x.hypot(vector.y).hypot(vector.z);
             let axis = if length == 0.0 { DVec3::Z } else { vector / length };
             (axis, 2.0 * length.atan2(unit.w))
         }
@@ -366,6 +368,17 @@ mod tests {
         assert_eq!((n, angle), (DVec3::Z, 2.0 * std::f64::consts::PI), "−1: any axis (z), θ = 360°");
         assert!(quat(left.perpendicular).abs_diff_eq(DQuat::from_xyzw(-1.0, 0.0, 0.0, 0.0), 1e-15), "v⊥ turned 180°: {perp}");
         assert!(d.steps.iter().any(|s| matches!(s, RotationStep::Split { normalized: true, .. })), "‖q‖ = 3 is normalized");
+    }
+
+    #[test]
+    fn half_angle_split_axis_is_unit_for_a_tiny_vector_part() {
+        // q = −0.001 − 1.6e-165k (found by the API's property test): ‖v‖² underflows, and the
+        // axis it gave was 0.7 z; the turn is 360° less a hair about −z.
+        let q = DQuat::from_xyzw(0.0, 0.0, -1.571_727_784_702_629_1e-165, -0.001);
+        let d = derive_rotation(RotationInput::Quaternion(q), DVec3::new(0.0, -1e-11, 0.0), true).unwrap();
+        let (n, angle, ..) = half_steps(&d);
+        assert!((n.length() - 1.0).abs() < 1e-15 && n.z < 0.0, "a unit axis along −z: {n}");
+        assert!((angle - 2.0 * std::f64::consts::PI).abs() < 1e-15, "θ = 360°: {angle}");
     }
 
     #[test]
