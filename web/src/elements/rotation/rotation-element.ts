@@ -15,7 +15,8 @@ import { describe } from '../../core/args.js';
 import { toRadians } from '../../core/quaternion.js';
 import { quaternionTex } from '../../core/exercise.js';
 import { type Given, degreesText, turnWords } from '../shared/angles.js';
-import { QuatlabElement, messageOf } from '../shared/quatlab-element.js';
+import { messageOf } from '../shared/quatlab-element.js';
+import { ViewElement } from '../shared/view-element.js';
 import { Arrow, Axes, Path, describeView, prefersReducedMotion, readPalette } from '../shared/scene.js';
 import { type Notation, Numbers } from '../shared/tex.js';
 import { type ComposeStepId, type Composition, compose, composeAfter, composeBefore } from './compose.js';
@@ -234,7 +235,7 @@ const TEMPLATE = `
  * @cssproperty --quatlab-radius - corner radius of the widget.
  * @cssproperty --quatlab-font - font family.
  */
-export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': RotationChangeDetail }> {
+export class QuatlabRotation extends ViewElement<{ 'quatlab-change': RotationChangeDetail }> {
   static override readonly ownAttributes = ATTRIBUTES;
   static override readonly hideable = { inputs: '.inputs > :not(.share)', steps: '.derivation', legend: '.legend', share: '.share' };
 
@@ -264,7 +265,7 @@ export class QuatlabRotation extends QuatlabElement<{ 'quatlab-change': Rotation
   #shownResult: V3 | undefined;
 
   constructor() {
-    super(TEMPLATE, rotationCss(), true);
+    super(TEMPLATE, rotationCss());
     this.#form = this.$('form');
     this.#steps = this.$('.steps');
     this.#canvas = this.$('canvas');

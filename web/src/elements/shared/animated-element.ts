@@ -2,7 +2,7 @@
 // button and Space on a 3D view, the slider of how far along it is, the `playing` and
 // `animating` properties, and reading the `u` attribute.
 import { QuatError, parseNumber } from '../../index.js';
-import { QuatlabElement } from './quatlab-element.js';
+import { ViewElement } from './view-element.js';
 
 /** The `u` attribute: how far along, in [0, 1]; 0 when absent. */
 export function parseU(value: string | null): number {
@@ -15,7 +15,7 @@ export function parseU(value: string | null): number {
  * An element with a 3D view and an animation started by the template's `.play` button and
  * positioned by its one range input.
  */
-export abstract class AnimatedElement<Events extends Record<string, unknown> = Record<string, never>> extends QuatlabElement<Events> {
+export abstract class AnimatedElement<Events extends Record<string, unknown> = Record<string, never>> extends ViewElement<Events> {
   readonly #play: HTMLButtonElement;
   /** The main 3D view (the template's first canvas: the base's stage draws on it). */
   protected readonly canvas: HTMLCanvasElement;
@@ -25,7 +25,7 @@ export abstract class AnimatedElement<Events extends Record<string, unknown> = R
   protected readonly sliderValue: HTMLOutputElement;
 
   constructor(template: string, sheet: CSSStyleSheet) {
-    super(template, sheet, true);
+    super(template, sheet);
     this.#play = this.$('.play');
     this.slider = this.$('input[type="range"]');
     this.sliderValue = this.$('output');

@@ -1,14 +1,12 @@
-// The one base of every quatlab element (as ModelViewerElementBase and ShoelaceElement are):
-// the shadow root and its sheets, the template, loading the core on connect, the inline
-// alert, events, and for elements with a 3D view the stage and the frame loop. Each element
-// keeps only what it shows.
+// The base of every quatlab element (as ModelViewerElementBase and ShoelaceElement are): the
+// shadow root and its sheets, the template, loading the core on connect, `hide`, the share
+// controls, the inline alert, events. An element with a 3D view builds on ViewElement
+// (view-element.ts: the stage and the frame loop), an animated one on AnimatedElement; each
+// element keeps only what it shows.
 import { QuatError, init } from '../../index.js';
 import { tooLong } from './attributes.js';
 import { studentComputeMessage, studentMessage } from './student-messages.js';
-import { FrameLoop } from './frame-loop.js';
 import { adoptMathStyles } from './tex.js';
-import { webglAvailable } from './renderer.js';
-import { Stage } from './scene.js';
 import { type ShareState, shareControls, shareSheet } from './share.js';
 import { themeSheet } from './theme.js';
 
@@ -79,11 +77,6 @@ const inWords = (words: readonly string[]) => (words.length < 2 ? words.join('')
  */
 export abstract class QuatlabElement<Events extends Record<string, unknown> = Record<string, never>> extends HTMLElement {
   protected readonly root: ShadowRoot;
-  /** The 3D view, while connected (none without WebGL or for elements with no view). */
-  protected stage: Stage | undefined;
-  /** Animation frames, drawn only while wanted, on screen and in a visible tab. */
-  protected readonly frames: FrameLoop;
-  readonly #view: boolean;
   readonly #alert: HTMLElement;
   readonly #errors = new Map<string, string>();
   /** What is wrong with the `hide` value (kept apart: an element clearing its own problems keeps it). */
@@ -94,20 +87,16 @@ export abstract class QuatlabElement<Events extends Record<string, unknown> = Re
   #ready = false;
 
   /**
-   * @param template - the shadow DOM's HTML: it holds one `[role="alert"]`; with a view, a
-   *   `canvas` and a `.no-webgl` note.
+   * @param template - the shadow DOM's HTML: it holds one `[role="alert"]`.
    * @param sheet - the element's own styles (after the theme's, before KaTeX's and the share controls').
-   * @param view - whether it has a 3D view (then it gets a frame loop calling {@link tick}).
    */
-  constructor(template: string, sheet: CSSStyleSheet, view = false) {
+  constructor(template: string, sheet: CSSStyleSheet) {
     super();
     this.root = this.attachShadow({ mode: 'open' });
     this.root.adoptedStyleSheets = [themeSheet(), sheet, shareSheet()];
     adoptMathStyles(this.root);
     this.root.innerHTML = template;
     this.#alert = this.$('[role="alert"]');
-    this.#view = view;
-    this.frames = new FrameLoop(this, (ms) => this.tick(ms), (onScreen) => this.onScreenChange(onScreen));
   }
 
   /** The first element of the shadow DOM that matches `selector` (the template has it). */
@@ -121,7 +110,6 @@ export abstract class QuatlabElement<Events extends Record<string, unknown> = Re
   }
 
   connectedCallback(): void {
-    if (this.#view) this.frames.connect(); // an element with no view need not watch the viewport
     const id = ++this.#connection;
     init().then(
       () => {
@@ -136,9 +124,6 @@ export abstract class QuatlabElement<Events extends Record<string, unknown> = Re
   disconnectedCallback(): void {
     this.#connection++; // a set-up still waiting for the core will not run
     this.#ready = false;
-    this.frames.disconnect();
-    this.stage?.dispose();
-    this.stage = undefined;
     this.tearDown();
   }
 
@@ -218,40 +203,11 @@ export abstract class QuatlabElement<Events extends Record<string, unknown> = Re
   /** Reads every attribute and shows the element (the core is loaded). */
   protected abstract setUp(): void;
 
-  /** Lets go of what {@link setUp} made beyond the stage (which the base disposes). */
+  /** Lets go of what {@link setUp} made (beyond a view's stage, which ViewElement disposes). */
   protected tearDown(): void {}
 
   /** An observed attribute changed while {@link ready}. */
   protected abstract attributeChanged(name: string, old: string | null, value: string | null): void;
-
-  /** One animation frame, `ms` after the last one (elements with a view). */
-  protected tick(_ms: number): void {}
-
-  /** The host entered or left the viewport: the stage draws only while on screen. */
-  protected onScreenChange(onScreen: boolean): void {
-    if (!this.stage) return;
-    this.stage.visible = onScreen;
-    if (onScreen) this.stage.render();
-  }
-
-  /** Whether the host is in the viewport now (before the first report of the frame loop too). */
-  protected isOnScreen(): boolean {
-    const r = this.getBoundingClientRect();
-    return this.frames.onScreen || (r.bottom > 0 && r.top < innerHeight && r.width > 0);
-  }
-
-  /** Makes the 3D view on the template's canvas, or shows the no-WebGL note instead. */
-  protected makeStage(): Stage | undefined {
-    const canvas = this.$<HTMLCanvasElement>('canvas');
-    if (!webglAvailable()) {
-      this.$('.no-webgl').hidden = false;
-      canvas.hidden = true;
-      return undefined;
-    }
-    this.stage = new Stage(canvas);
-    this.stage.visible = this.isOnScreen();
-    return this.stage;
-  }
 
   // ---- the inline alert: every problem at once, each under its own key ----
 
