@@ -3,7 +3,6 @@ import {
   Quaternion,
   deriveRotation,
   parseAngle,
-  parseNumber,
   parseQuaternion,
   parseVector,
   toDegrees,
@@ -12,7 +11,6 @@ import {
   type Vec3,
 } from '../../index.js';
 import { describe } from '../../core/args.js';
-import { toRadians } from '../../core/quaternion.js';
 import { quaternionTex } from '../../core/exercise.js';
 import { type Given, degreesText, turnWords } from '../shared/angles.js';
 import { messageOf } from '../shared/quatlab-element.js';
@@ -23,23 +21,8 @@ import { type ComposeStepId, type Composition, compose, composeAfter, composeBef
 import { renderStep, renderSteps } from '../shared/steps.js';
 import { HALF_ANGLE_STEPS, drawHalfAngle, halfAngleObjects, linkHalfAngleMode } from './half-angle.js';
 import { Refusals } from '../shared/refusals.js';
+import { type RotationState, type V3, RotationForm, shownNumber } from './form.js';
 import { rotationCss } from './styles.js';
-
-type V3 = [number, number, number];
-
-type AngleUnit = 'deg' | 'rad';
-
-/** Why a box's text could not be read, in students' words, naming the box and (unless the message does) the text. */
-function unreadable(box: string, raw: string, error: unknown): string {
-  const message = messageOf(error, raw);
-  return message.includes(raw.trim()) ? `${box}: ${message}` : `${box}, "${raw}": ${message}`;
-}
-
-/** A number for a box: at most `decimals` decimals, no float noise (−0 is 0). */
-function shownNumber(x: number, decimals = 4): string {
-  const s = String(Number(x.toFixed(decimals)));
-  return s === '-0' ? '0' : s;
-}
 
 
 /** Detail of the `quatlab-change` event. */
@@ -48,16 +31,6 @@ export interface RotationChangeDetail {
   vector: V3;
   result: V3;
 }
-
-/** The form's boxes of each value attribute. */
-const BOXES: Record<string, readonly string[]> = {
-  axis: ['axis-x', 'axis-y', 'axis-z'],
-  angle: ['angle-number'],
-  vector: ['v-x', 'v-y', 'v-z'],
-  quaternion: ['q-w', 'q-x', 'q-y', 'q-z'],
-  axis2: ['axis2-x', 'axis2-y', 'axis2-z'],
-  angle2: ['angle2-number'],
-};
 
 const ATTRIBUTES = ['axis', 'angle', 'vector', 'quaternion', 'mode', 'axis2', 'angle2', 'notation', 'precision', 'compare', 'layout'] as const;
 type Attribute = (typeof ATTRIBUTES)[number];
@@ -239,24 +212,25 @@ export class QuatlabRotation extends ViewElement<{ 'quatlab-change': RotationCha
   static override readonly ownAttributes = ATTRIBUTES;
   static override readonly hideable = { inputs: '.inputs > :not(.share)', steps: '.derivation', legend: '.legend', share: '.share' };
 
-  readonly #form: HTMLFormElement;
+  readonly #inputs: RotationForm;
   readonly #steps: HTMLOListElement;
   readonly #canvas: HTMLCanvasElement;
   readonly #refusals: Refusals;
   #objects: ({ v: Arrow; r: Arrow; scaled: Arrow; mid: Arrow; axis: Path; axis2: Path; arc: Path } & ReturnType<typeof halfAngleObjects>) | undefined;
 
-  // The last good state; bad input never replaces it. The rotation is the quaternion when
-  // one is given, else axis and angle.
-  #axis: V3 = [0, 0, 1];
-  #angle = { radians: Math.PI / 2, unit: 'deg' as AngleUnit };
-  #q: Quaternion | undefined;
-  #vector: V3 = [1, 0, 0];
-  #compose = false;
-  #halfAngle = false;
+  // The last good state; bad input never replaces it (the form reads into it too).
+  readonly #state: RotationState = {
+    axis: [0, 0, 1],
+    angle: { radians: Math.PI / 2, unit: 'deg' },
+    q: undefined,
+    vector: [1, 0, 0],
+    compose: false,
+    halfAngle: false,
+    axis2: [1, 0, 0],
+    angle2: Math.PI / 2,
+  };
   /** The mode attribute before the "Why half?" link switched to half-angle (undefined: not switched so). */
   #modeBefore: string | null | undefined;
-  #axis2: V3 = [1, 0, 0];
-  #angle2 = Math.PI / 2;
   #derivation: RotationDerivation | undefined;
   #composition: Composition | undefined;
   #selected: RotationStepId | undefined;
@@ -266,34 +240,43 @@ export class QuatlabRotation extends ViewElement<{ 'quatlab-change': RotationCha
 
   constructor() {
     super(TEMPLATE, rotationCss());
-    this.#form = this.$('form');
+    const form = this.$<HTMLFormElement>('form');
     this.#steps = this.$('.steps');
     this.#canvas = this.$('canvas');
     this.#refusals = new Refusals(this.$('.layout'), this.$('.refused'));
-    this.#form.addEventListener('input', this.#onInput);
-    this.#form.addEventListener('keydown', this.#onKeyDown);
-    this.#form.addEventListener('submit', (e) => e.preventDefault());
+    this.#inputs = new RotationForm(form, this.#state, {
+      refusals: this.#refusals,
+      derivation: () => this.#derivation,
+      update: (options) => this.#update(options),
+      unitChanged: () => this.#derivation && this.#fillPrintSummary(this.#derivation),
+      setError: (key, message) => this.setError(key, message),
+      clearErrors: (prefix) => this.clearErrors(prefix),
+      attribute: (name) => this.getAttribute(name),
+    });
+    form.addEventListener('input', this.#inputs.onInput);
+    form.addEventListener('keydown', this.#inputs.onKeyDown);
+    form.addEventListener('submit', (e) => e.preventDefault());
     this.#steps.addEventListener('click', this.#onStepClick);
     this.$('[data-mode-back]').addEventListener('click', this.#backToAllSteps);
-    this.#form.append(this.shareControls(() => ({ tag: 'quatlab-rotation', attributes: this.#shareAttributes() })));
+    form.append(this.shareControls(() => ({ tag: 'quatlab-rotation', attributes: this.#shareAttributes() })));
   }
 
   /** The current state, user edits included, as attributes (for the embed link). */
   #shareAttributes(): Record<string, string | null> {
     const n = (x: number) => String(Number(x.toPrecision(12)));
     const list = (v: readonly number[]) => v.map(n).join(' ');
-    const { radians, unit } = this.#angle;
+    const { radians, unit } = this.#state.angle;
     const attr = (name: string) => this.getAttribute(name);
     return {
-      ...(this.#q
-        ? { quaternion: list(this.#q.toArray('wxyz')) }
-        : { axis: list(this.#axis), angle: unit === 'deg' ? `${n(toDegrees(radians))}deg` : `${n(radians)}rad` }),
-      vector: list(this.#vector),
-      ...(this.#halfAngle ? { mode: 'half-angle' } : {}),
-      ...(this.#compose ? { mode: 'compose', axis2: list(this.#axis2), angle2: `${n(toDegrees(this.#angle2))}deg` } : {}),
+      ...(this.#state.q
+        ? { quaternion: list(this.#state.q.toArray('wxyz')) }
+        : { axis: list(this.#state.axis), angle: unit === 'deg' ? `${n(toDegrees(radians))}deg` : `${n(radians)}rad` }),
+      vector: list(this.#state.vector),
+      ...(this.#state.halfAngle ? { mode: 'half-angle' } : {}),
+      ...(this.#state.compose ? { mode: 'compose', axis2: list(this.#state.axis2), angle2: `${n(toDegrees(this.#state.angle2))}deg` } : {}),
       notation: attr('notation'),
       precision: attr('precision'),
-      compare: this.#compare() ? 'conjugate' : null,
+      compare: this.#inputs.compare() ? 'conjugate' : null,
       layout: attr('layout'),
     };
   }
@@ -368,13 +351,13 @@ export class QuatlabRotation extends ViewElement<{ 'quatlab-change': RotationCha
         case 'axis': {
           const axis: V3 = value === null ? [0, 0, 1] : parseVector(value);
           Quaternion.fromAxisAngle(axis, 0); // the core rejects a zero axis
-          this.#axis = axis;
+          this.#state.axis = axis;
           break;
         }
         case 'angle': {
           const { radians, unit, unitWritten } = value === null ? { radians: Math.PI / 2, unit: 'deg' as const, unitWritten: true } : parseAngle(value);
           toDegrees(radians); // shown in degrees too: NOT_FINITE past ~3e306 rad
-          this.#angle = { radians, unit };
+          this.#state.angle = { radians, unit };
           // angle="90" is 90 radians: applied, but said, as it is most likely meant as degrees.
           if (value !== null && !unitWritten && Math.abs(radians) > 2 * Math.PI) {
             this.setError(key, `angle="${value}": read as ${value.trim()} rad, since a number without a unit is in radians; write ${value.trim()}deg for degrees`);
@@ -382,32 +365,32 @@ export class QuatlabRotation extends ViewElement<{ 'quatlab-change': RotationCha
           break;
         }
         case 'vector':
-          this.#vector = value === null ? [1, 0, 0] : (parseVector(value) as V3);
+          this.#state.vector = value === null ? [1, 0, 0] : (parseVector(value) as V3);
           break;
         case 'quaternion': {
           const q = value === null ? undefined : parseQuaternion(value);
           q?.normalize(); // the core rejects the zero quaternion
-          this.#q = q;
+          this.#state.q = q;
           break;
         }
         case 'mode':
           if (value !== null && !['rotate', 'compose', 'half-angle'].includes(value)) {
             throw new QuatError('INVALID_ARGUMENT', 'expected "rotate", "compose" or "half-angle"');
           }
-          this.#compose = value === 'compose';
-          this.#halfAngle = value === 'half-angle';
-          if (!this.#halfAngle) this.#modeBefore = undefined;
+          this.#state.compose = value === 'compose';
+          this.#state.halfAngle = value === 'half-angle';
+          if (!this.#state.halfAngle) this.#modeBefore = undefined;
           break;
         case 'axis2': {
           const axis: V3 = value === null ? [1, 0, 0] : parseVector(value);
           Quaternion.fromAxisAngle(axis, 0);
-          this.#axis2 = axis;
+          this.#state.axis2 = axis;
           break;
         }
         case 'angle2': {
           const radians = value === null ? Math.PI / 2 : parseAngle(value).radians;
           toDegrees(radians);
-          this.#angle2 = radians;
+          this.#state.angle2 = radians;
           break;
         }
         case 'notation':
@@ -431,142 +414,6 @@ export class QuatlabRotation extends ViewElement<{ 'quatlab-change': RotationCha
       this.#refusals.refuse(name);
     }
   }
-
-  /** Reads the form after a user edit; bad fields are reported and change nothing. */
-  #onInput = (event: Event) => {
-    const target = event.target as HTMLInputElement;
-    const f = this.#form.elements;
-    const field = (name: string) => f.namedItem(name) as HTMLInputElement;
-    // Each box read as students write numbers (the core's parseNumber: 0,5, √2/2, π/4); what
-    // cannot be read is said in their words, and the last good value stays.
-    const numbers = (names: string[], what: string): V3 | number[] | undefined => {
-      this.setError(`form:${what}`, undefined);
-      const values: number[] = [];
-      for (const name of names) {
-        const raw = field(name).value;
-        const where = names.length > 1 ? `${what} ${name.split('-')[1]}` : what;
-        if (!raw.trim()) {
-          this.setError(`form:${what}`, `${where}: empty, or not a number: type a number`);
-          return undefined;
-        }
-        try {
-          values.push(parseNumber(raw));
-        } catch (error) {
-          this.setError(`form:${what}`, unreadable(where, raw, error));
-          return undefined;
-        }
-      }
-      return values;
-    };
-    // An angle box: a number in the unit chosen, or with its own (π/2, 90°, 1.2 rad), read by the core's parseAngle.
-    const angle = (name: string, what: string): number | undefined => {
-      const raw = field(name).value;
-      this.setError(`form:${what}`, undefined);
-      if (!raw.trim()) return void this.setError(`form:${what}`, `${what}: empty, or not a number: type a number`);
-      try {
-        return parseAngle(raw, this.#angle.unit).radians;
-      } catch (error) {
-        return void this.setError(`form:${what}`, unreadable(what, raw, error));
-      }
-    };
-    const attempt = (what: string, apply: () => void) => {
-      try {
-        apply();
-        this.#refusals.replace(what); // the user's value stands where the page's was refused
-      } catch (error) {
-        this.setError(`form:${what}`, `${what}: ${messageOf(error)}`);
-      }
-    };
-    if (target.name === 'kind') {
-      const d = this.#derivation;
-      if (target.value === 'quaternion' && d) this.#q = Quaternion.fromWXYZ(d.q.w, d.q.x, d.q.y, d.q.z);
-      // Axis and angle chosen instead: a refused quaternion attribute no longer decides.
-      if (target.value === 'axis-angle') this.#refusals.replace('quaternion');
-      if (target.value === 'axis-angle' && this.#q) {
-        const { axis, angle } = this.#q.toAxisAngle();
-        this.#axis = axis;
-        this.#angle = { radians: angle, unit: this.#angle.unit };
-        this.#q = undefined;
-      }
-      this.#update({ animate: false, user: true });
-      return;
-    } else if (target.name === 'angle-unit') {
-      // The same angle (the state is in radians, unchanged), shown in the other unit.
-      this.#angle = { ...this.#angle, unit: target.value as AngleUnit };
-      this.clearErrors('form:angle');
-      this.#fillAngle();
-      this.#fillAngleOther();
-      if (this.#derivation) this.#fillPrintSummary(this.#derivation);
-      return;
-    } else if (target.name.startsWith('axis-')) {
-      const axis = numbers(['axis-x', 'axis-y', 'axis-z'], 'axis');
-      if (axis) attempt('axis', () => {
-        Quaternion.fromAxisAngle(axis as V3, 0);
-        this.#axis = axis as V3;
-      });
-    } else if (target.name.startsWith('axis2-')) {
-      const axis = numbers(['axis2-x', 'axis2-y', 'axis2-z'], 'axis2');
-      if (axis) attempt('axis2', () => {
-        Quaternion.fromAxisAngle(axis as V3, 0);
-        this.#axis2 = axis as V3;
-      });
-    } else if (target.name === 'angle2-number') {
-      const radians = angle('angle2-number', 'angle2');
-      if (radians !== undefined) attempt('angle2', () => {
-        toDegrees(radians); // shown in degrees too
-        this.#angle2 = radians;
-      });
-    } else if (target.name === 'angle-slider') {
-      // The slider's value is on its grid (whole degrees, or hundredths of a radian): the box shows it as such.
-      const value = Number(field('angle-slider').value);
-      field('angle-number').value = shownNumber(value);
-      attempt('angle', () => {
-        this.setError('form:angle', undefined);
-        this.#angle = { radians: toRadians(value, this.#angle.unit), unit: this.#angle.unit };
-      });
-    } else if (target.name === 'angle-number') {
-      const radians = angle('angle-number', 'angle');
-      if (radians !== undefined) attempt('angle', () => {
-        const degrees = toDegrees(radians);
-        this.#angle = { radians, unit: this.#angle.unit };
-        field('angle-slider').value = String(this.#angle.unit === 'deg' ? degrees : radians);
-      });
-    } else if (target.name.startsWith('q-')) {
-      const c = numbers(['q-w', 'q-x', 'q-y', 'q-z'], 'quaternion');
-      if (c) attempt('quaternion', () => {
-        const q = Quaternion.fromWXYZ(c[0], c[1], c[2], c[3]);
-        q.normalize();
-        this.#q = q;
-      });
-    } else if (target.name.startsWith('v-')) {
-      const v = numbers(['v-x', 'v-y', 'v-z'], 'vector');
-      if (v) {
-        this.#vector = v as V3;
-        this.#refusals.replace('vector');
-      }
-    } else if (target.name === 'compare') {
-      // keepForm: the box holds the state; refilling the form from the attribute undid the click.
-      this.#update({ animate: false, user: true, keepForm: true });
-      return;
-    }
-    this.#update({ animate: target.name !== 'angle-slider', user: true, keepForm: true });
-  };
-
-  /** ArrowUp / ArrowDown in a number box: one step up or down (as the slider steps, in the angle boxes). */
-  #onKeyDown = (event: KeyboardEvent) => {
-    const box = event.target as HTMLInputElement;
-    if ((event.key !== 'ArrowUp' && event.key !== 'ArrowDown') || !box.classList?.contains('number')) return;
-    event.preventDefault();
-    let value: number;
-    try {
-      value = parseNumber(box.value);
-    } catch {
-      return; // unreadable: the alert already says why; the key changes nothing
-    }
-    const step = Number(box.dataset.increment ?? 1) * (event.key === 'ArrowUp' ? 1 : -1);
-    box.value = shownNumber(value + step, 6);
-    box.dispatchEvent(new Event('input', { bubbles: true }));
-  };
 
   /** The "Back to all steps" button: the mode the "Why half?" link left, and focus where the link was. */
   #backToAllSteps = () => {
@@ -632,18 +479,18 @@ export class QuatlabRotation extends ViewElement<{ 'quatlab-change': RotationCha
   #update({ animate, user = false, keepForm = false }: { animate: boolean; user?: boolean; keepForm?: boolean }): void {
     if (!this.ready) return;
     // The attributes the state is computed from now: a refused one (with no good value before) hides the rest.
-    const needed = ['vector', 'quaternion', ...(this.#q ? [] : ['axis', 'angle']), ...(this.#compose ? ['axis2', 'angle2'] : [])];
+    const needed = ['vector', 'quaternion', ...(this.#state.q ? [] : ['axis', 'angle']), ...(this.#state.compose ? ['axis2', 'angle2'] : [])];
     const shown = this.#refusals.apply(needed, 'Type the value in its boxes to see the derivation.');
     let derivation: RotationDerivation;
     let composition: Composition | undefined;
     try {
-      const rotation = this.#q ?? { axis: this.#axis, angle: this.#angle.radians };
-      if (this.#compose) {
+      const rotation = this.#state.q ?? { axis: this.#state.axis, angle: this.#state.angle.radians };
+      if (this.#state.compose) {
         const q1 = rotation instanceof Quaternion ? rotation : Quaternion.fromAxisAngle(rotation.axis, rotation.angle);
-        composition = compose(q1, Quaternion.fromAxisAngle(this.#axis2, this.#angle2), this.#vector);
-        derivation = deriveRotation(composition.q, this.#vector);
+        composition = compose(q1, Quaternion.fromAxisAngle(this.#state.axis2, this.#state.angle2), this.#state.vector);
+        derivation = deriveRotation(composition.q, this.#state.vector);
       } else {
-        derivation = deriveRotation(rotation, this.#vector, { halfAngle: this.#halfAngle });
+        derivation = deriveRotation(rotation, this.#state.vector, { halfAngle: this.#state.halfAngle });
       }
       this.setError('compute', undefined);
     } catch (error) {
@@ -653,11 +500,11 @@ export class QuatlabRotation extends ViewElement<{ 'quatlab-change': RotationCha
     this.#derivation = derivation;
     // The controls are about to show the state: what was wrong in them is gone.
     if (!keepForm) this.clearErrors('form:');
-    if (!keepForm) this.#fillForm();
-    this.#fillAngleOther();
-    const compare = this.#compare();
+    if (!keepForm) this.#inputs.fill();
+    this.#inputs.fillAngleOther();
+    const compare = this.#inputs.compare();
     const numbers = new Numbers(this.#precision(), this.notation);
-    const steps = this.#halfAngle
+    const steps = this.#state.halfAngle
       ? renderSteps(derivation, numbers, (id) => HALF_ANGLE_STEPS.includes(id))
       : renderSteps(derivation, numbers, (id) => id !== 'qpq-conjugate' || compare);
     linkHalfAngleMode(steps);
@@ -671,11 +518,11 @@ export class QuatlabRotation extends ViewElement<{ 'quatlab-change': RotationCha
     const legend = (key: string) => this.$(`[data-key="${key}"]`);
     legend('scaled').hidden = !compare;
     legend('mid').hidden = legend('axis2').hidden = !composition;
-    legend('parallel').hidden = legend('perpendicular').hidden = legend('secondHalf').hidden = !this.#halfAngle;
+    legend('parallel').hidden = legend('perpendicular').hidden = legend('secondHalf').hidden = !this.#state.halfAngle;
     legend('r').querySelector('.math')!.textContent = composition ? 'r = q p q⁻¹, q = q₁ q₂' : 'r = q p q⁻¹';
     legend('axis').lastElementChild!.textContent = composition ? 'n₁' : 'n';
     this.$('.layout').setAttribute('data-layout', this.getAttribute('layout') ?? 'auto');
-    this.$('.mode-back').hidden = !(this.#halfAngle && this.#modeBefore !== undefined);
+    this.$('.mode-back').hidden = !(this.#state.halfAngle && this.#modeBefore !== undefined);
     this.#fillPrintSummary(derivation);
     this.#showSelection();
     this.#draw(derivation, animate);
@@ -693,81 +540,14 @@ export class QuatlabRotation extends ViewElement<{ 'quatlab-change': RotationCha
   #fillPrintSummary(d: RotationDerivation): void {
     const n = (x: number) => shownNumber(x).replace('-', '−');
     const vec = (v: readonly number[]) => `(${v.map(n).join(', ')})`;
-    const angle = (radians: number) => (this.#angle.unit === 'deg' ? `${degreesText(toDegrees(radians))}°` : `${n(radians)} rad`);
+    const angle = (radians: number) => (this.#state.angle.unit === 'deg' ? `${degreesText(toDegrees(radians))}°` : `${n(radians)} rad`);
     const quat = (q: Quaternion) => quaternionTex(q.toArray('wxyz'), (x) => shownNumber(x)).replace(/-/g, '−');
-    const sub = this.#compose ? '₁' : '';
-    const first = this.#q ? `q${sub} = ${quat(this.#q)}` : `θ${sub} = ${angle(this.#angle.radians)} about the axis ${vec(this.#axis)}`;
-    const text = this.#compose
-      ? `Rotate v = ${vec(d.vector)} by q = q₁ q₂: first by θ₂ = ${angle(this.#angle2)} about the axis ${vec(this.#axis2)}, then by ${first}.`
+    const sub = this.#state.compose ? '₁' : '';
+    const first = this.#state.q ? `q${sub} = ${quat(this.#state.q)}` : `θ${sub} = ${angle(this.#state.angle.radians)} about the axis ${vec(this.#state.axis)}`;
+    const text = this.#state.compose
+      ? `Rotate v = ${vec(d.vector)} by q = q₁ q₂: first by θ₂ = ${angle(this.#state.angle2)} about the axis ${vec(this.#state.axis2)}, then by ${first}.`
       : `Rotate v = ${vec(d.vector)} by ${first}.`;
     this.$('.print-summary').textContent = text;
-  }
-
-  #compare(): boolean {
-    const box = this.#form.elements.namedItem('compare') as HTMLInputElement;
-    return box.checked;
-  }
-
-  /** Puts the state into the controls (after attribute changes and on start). */
-  #fillForm(): void {
-    const f = this.#form.elements;
-    const set = (name: string, value: number | string) => {
-      (f.namedItem(name) as HTMLInputElement).value = typeof value === 'number' ? String(Number(value.toFixed(6))) : value;
-    };
-    // A refused quaternion attribute: its boxes, empty, are where the user can give one.
-    const kind = this.#q || this.#refusals.blocks('quaternion') ? 'quaternion' : 'axis-angle';
-    (f.namedItem('kind') as RadioNodeList).value = kind;
-    for (const fs of this.#form.querySelectorAll<HTMLFieldSetElement>('[data-for]')) fs.hidden = fs.dataset.for !== kind;
-    if (this.#q) {
-      this.#q.toArray('wxyz').forEach((c, i) => set(`q-${'wxyz'[i]}`, c));
-    } else {
-      this.#axis.forEach((c, i) => set(`axis-${'xyz'[i]}`, c));
-      this.#fillAngle();
-    }
-    this.#vector.forEach((c, i) => set(`v-${'xyz'[i]}`, c));
-    for (const el of this.#form.querySelectorAll<HTMLElement>('[data-mode]')) el.hidden = !this.#compose;
-    this.#axis2.forEach((c, i) => set(`axis2-${'xyz'[i]}`, c));
-    set('angle2-number', shownNumber(this.#angle.unit === 'deg' ? toDegrees(this.#angle2) : this.#angle2));
-    set('angle2-unit', this.#angle.unit === 'deg' ? '°' : 'rad');
-    const compare = f.namedItem('compare') as HTMLInputElement;
-    compare.checked = this.getAttribute('compare') === 'conjugate' || this.getAttribute('compare') === '';
-    // The boxes of a refused attribute stay empty: a default there would look like the page's value.
-    for (const [name, boxes] of Object.entries(BOXES)) if (this.#refusals.blocks(name)) for (const box of boxes) set(box, '');
-  }
-
-  /**
-   * The angle's box, slider and unit from the state, in its unit: the box at most 4 decimals;
-   * the slider's grid whole degrees or hundredths of a radian (from −6.28 to 6.28, so that its
-   * steps are round numbers), its value the grid point nearest the angle.
-   */
-  #fillAngle(): void {
-    const f = this.#form.elements;
-    const { radians, unit } = this.#angle;
-    const shown = unit === 'deg' ? toDegrees(radians) : radians;
-    const slider = f.namedItem('angle-slider') as HTMLInputElement;
-    slider.min = unit === 'deg' ? '-360' : '-6.28';
-    slider.max = unit === 'deg' ? '360' : '6.28';
-    slider.step = unit === 'deg' ? '1' : '0.01';
-    slider.value = String(shown);
-    (f.namedItem('angle-unit') as HTMLSelectElement).value = unit;
-    const box = f.namedItem('angle-number') as HTMLInputElement;
-    box.value = shownNumber(shown);
-    // The arrow keys in the angle boxes step as the slider does.
-    box.dataset.increment = slider.step;
-    (f.namedItem('angle2-number') as HTMLInputElement).dataset.increment = slider.step;
-    if (this.#compose) (f.namedItem('angle2-number') as HTMLInputElement).value = shownNumber(unit === 'deg' ? toDegrees(this.#angle2) : this.#angle2);
-    (f.namedItem('angle2-unit') as HTMLOutputElement).value = unit === 'deg' ? '°' : 'rad';
-  }
-
-  #fillAngleOther(): void {
-    const out = this.#form.elements.namedItem('angle-other') as HTMLOutputElement;
-    const { radians, unit } = this.#angle;
-    const n = (x: number) => shownNumber(x).replace('-', '−');
-    // Both units, always: the trigonometry takes radians, people think in degrees.
-    out.value = this.#refusals.blocks('angle') ? '' : unit === 'deg' ? `= ${n(radians)} rad` : `= ${degreesText(toDegrees(radians))}°`;
-    // The slider says the angle (the state's, with its unit), not its grid point.
-    const slider = this.#form.elements.namedItem('angle-slider') as HTMLInputElement;
-    slider.setAttribute('aria-valuetext', unit === 'deg' ? `${degreesText(toDegrees(radians))}°` : `${n(radians)} rad`);
   }
 
   /** Points the 3D objects at the new values; animates r from v along the sweep. */
@@ -783,9 +563,9 @@ export class QuatlabRotation extends ViewElement<{ 'quatlab-change': RotationCha
     // Each leg also keeps the angle and axis it was given as (toAxisAngle gives the shortest form).
     const turn = (q: Quaternion, from: V3, given?: Given) => ({ ...q.toAxisAngle(), from, given });
     const axisStep = d.steps.find((s) => s.id === 'axis');
-    const main: Given | undefined = this.#q ? undefined : { angle: this.#angle.radians, axis: c ? this.#axis : axisStep?.id === 'axis' ? axisStep.unit : this.#axis };
+    const main: Given | undefined = this.#state.q ? undefined : { angle: this.#state.angle.radians, axis: c ? this.#state.axis : axisStep?.id === 'axis' ? axisStep.unit : this.#state.axis };
     const legs = c
-      ? [turn(c.q2, d.vector, { angle: this.#angle2, axis: this.#axis2 }), turn(c.q1, c.middle, main)]
+      ? [turn(c.q2, d.vector, { angle: this.#state.angle2, axis: this.#state.axis2 }), turn(c.q1, c.middle, main)]
       : [turn(Quaternion.fromWXYZ(d.q.w, d.q.x, d.q.y, d.q.z), d.vector, main)];
     const line = (a: readonly number[]): V3[] => [[-1.6 * a[0], -1.6 * a[1], -1.6 * a[2]], [1.6 * a[0], 1.6 * a[1], 1.6 * a[2]]];
     objects.axis.set(line(legs[legs.length - 1].axis));
@@ -812,7 +592,7 @@ export class QuatlabRotation extends ViewElement<{ 'quatlab-change': RotationCha
     describeView(this.#canvas, `3D view: v = ${n(d.vector)} turned ${turns} to r = ${n(d.result)}. Arrow keys turn the view.`);
     const scaled = d.steps.find((s) => s.id === 'qpq-conjugate');
     objects.scaled.set(scaled && scaled.id === 'qpq-conjugate' ? scaled.vector : [0, 0, 0]);
-    objects.scaled.object.visible &&= this.#compare();
+    objects.scaled.object.visible &&= this.#inputs.compare();
     const extent = Math.max(1.2, Math.hypot(...d.vector), Math.hypot(...d.result));
     stage.camera.position.setLength(Math.max(stage.camera.position.length(), 4 * extent));
     const changed = !this.#shownResult || this.#shownResult.some((c, i) => Math.abs(c - d.result[i]) > 1e-9);
