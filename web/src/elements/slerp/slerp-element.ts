@@ -11,6 +11,7 @@ import { type Box, type Disc, type Segment, fromScreen, layoutLabels, leaderLine
 import { parseOrientation } from '../shared/orientation.js';
 import { AnglePlot, type Samples, differenceWords, differences, extremes } from './plot.js';
 import { Refusals } from '../shared/refusals.js';
+import { type Drag, EndDrag } from './drag.js';
 import { slerpCss } from './styles.js';
 
 /** Detail of the `quatlab-change` event. */
@@ -30,8 +31,6 @@ const NEEDED = ['from', 'to', 'u'] as const;
 const ATTRIBUTES = ['from', 'to', 'u', 'autoplay', 'duration', 'path', 'compare', 'loop'] as const;
 type Attribute = (typeof ATTRIBUTES)[number];
 
-type Drag = 'view' | 'from' | 'to';
-
 const DEFAULT_FROM = '1 0 0 0';
 const DEFAULT_TO = 'axis 0 0 1 angle 90deg';
 const DEFAULT_DURATION_MS = 4000;
@@ -39,7 +38,6 @@ const PATH_SAMPLES = 96;
 const DOTS = 11; // u = 0, 0.1, …, 1: equal steps of u, equal steps of angle for slerp only
 const PLOT_SAMPLES = 81;
 const FORMULA_MS = 100; // the KaTeX panel is redrawn at most this often while playing
-const KEY_TURN = THREE.MathUtils.degToRad(5);
 // The embed iframe's height: the widget stacked at 400–700 px wide (measured), with and
 // without compare mode's plot (with its difference panel and words: up to 1570 px at 700 px wide).
 const EMBED_HEIGHT = { plain: 1050, compare: 1600 };
@@ -212,7 +210,7 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
   #speed = 1;
   #trace: SlerpTrace | undefined;
   readonly #refusals: Refusals;
-  #drag: Drag = 'view';
+  readonly #drag: EndDrag;
   #formulaAt = 0;
   #formulaStale = false;
   // The attribute text each end was last read from (null: the default), or undefined once a
@@ -222,7 +220,6 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
   // The current orientations (w, x, y, z) of slerp and nlerp, written each frame without allocating.
   readonly #current = new Float64Array([1, 0, 0, 0]);
   readonly #nlerpCurrent = new Float64Array(4);
-  readonly #arcball = { pointer: -1, from: new THREE.Vector3(), to: new THREE.Vector3() };
 
   constructor() {
     super(TEMPLATE, slerpCss());
@@ -234,12 +231,7 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
     this.#plotFigure.prepend(this.#plot.svg);
     this.#form.addEventListener('change', this.#onOption);
     this.#form.addEventListener('submit', (e) => e.preventDefault());
-    // Capture on the shadow root runs before the stage's own key handler on the canvas.
-    this.root.addEventListener('keydown', (e) => this.#onKeyTurn(e as KeyboardEvent), { capture: true });
-    this.canvas.addEventListener('pointerdown', this.#onPointerDown);
-    this.canvas.addEventListener('pointermove', this.#onPointerMove);
-    this.canvas.addEventListener('pointerup', this.#onPointerUp);
-    this.canvas.addEventListener('pointercancel', this.#onPointerUp);
+    this.#drag = new EndDrag(this.canvas, this.root, () => this.stage?.camera, (end, axis, angle) => this.#turnEnd(end, axis, angle));
     this.#form.append(this.shareControls(() => ({ tag: 'quatlab-slerp', attributes: this.#shareAttributes(), height: EMBED_HEIGHT[this.#compare ? 'compare' : 'plain'] })));
   }
 
@@ -450,73 +442,20 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
         this.#speed = Number(target.value) || 1;
         break;
       case 'drag':
-        this.#drag = target.value as Drag;
-        if (this.stage) this.stage.controls.enabled = this.#drag === 'view';
-        this.canvas.style.cursor = this.#drag === 'view' ? '' : 'move';
+        this.#drag.mode = target.value as Drag;
+        if (this.stage) this.stage.controls.enabled = this.#drag.mode === 'view';
+        this.canvas.style.cursor = this.#drag.mode === 'view' ? '' : 'move';
         break;
     }
   };
 
-  /** Arrow keys on the view turn the end being dragged (Space plays: the base's). */
-  #onKeyTurn = (event: KeyboardEvent) => {
-    if (event.target !== this.canvas) return;
-    if (this.#drag === 'view' || !this.stage) return; // the stage orbits
-    const turns: Record<string, [number, number]> = { ArrowLeft: [0, -1], ArrowRight: [0, 1], ArrowUp: [-1, 0], ArrowDown: [1, 0] };
-    const t = turns[event.key];
-    if (!t) return;
-    event.preventDefault();
-    event.stopPropagation();
-    // About the camera's right axis (up/down) or its up axis (left/right), as a drag would.
-    const camera = this.stage.camera;
-    const axis = new THREE.Vector3(t[1] ? 0 : 1, t[1] ? 1 : 0, 0).applyQuaternion(camera.quaternion);
-    this.#turnEnd(axis, (t[0] + t[1]) * KEY_TURN * (event.shiftKey ? 3 : 1));
-  };
-
-  /** A point on the arcball (Shoemake): the canvas as a unit sphere, in world coordinates. */
-  #arcballPoint(event: PointerEvent, out: THREE.Vector3): THREE.Vector3 {
-    const rect = this.canvas.getBoundingClientRect();
-    const r = Math.min(rect.width, rect.height) / 2 || 1;
-    const x = (event.clientX - rect.left - rect.width / 2) / r;
-    const y = -(event.clientY - rect.top - rect.height / 2) / r;
-    const d = x * x + y * y;
-    out.set(x, y, d < 1 ? Math.sqrt(1 - d) : 0).normalize();
-    return out.applyQuaternion(this.stage!.camera.quaternion);
-  }
-
-  #onPointerDown = (event: PointerEvent) => {
-    if (this.#drag === 'view' || !this.stage) return;
-    this.#arcball.pointer = event.pointerId;
-    try {
-      this.canvas.setPointerCapture(event.pointerId); // keep the drag when the pointer leaves the canvas
-    } catch {
-      // not an active pointer (a synthetic event): the drag still works inside the canvas
-    }
-    this.#arcballPoint(event, this.#arcball.from);
-  };
-
-  #onPointerMove = (event: PointerEvent) => {
-    const a = this.#arcball;
-    if (event.pointerId !== a.pointer || !this.stage) return;
-    this.#arcballPoint(event, a.to);
-    const angle = a.from.angleTo(a.to);
-    if (angle < 1e-6) return;
-    const axis = new THREE.Vector3().crossVectors(a.from, a.to);
-    a.from.copy(a.to);
-    if (axis.lengthSq() < 1e-18) return;
-    this.#turnEnd(axis, angle);
-  };
-
-  #onPointerUp = (event: PointerEvent) => {
-    if (event.pointerId === this.#arcball.pointer) this.#arcball.pointer = -1;
-  };
-
   /** Turns the dragged end orientation by `angle` about the world `axis` (through the core). */
-  #turnEnd(axis: THREE.Vector3, angle: number): void {
+  #turnEnd(end: 'from' | 'to', axis: THREE.Vector3, angle: number): void {
     const turn = Quaternion.fromAxisAngle([axis.x, axis.y, axis.z], angle);
-    if (this.#drag === 'from') this.#from = turn.mul(this.#from.normalize());
+    if (end === 'from') this.#from = turn.mul(this.#from.normalize());
     else this.#to = turn.mul(this.#to.normalize());
-    this.#endText[this.#drag === 'from' ? 'from' : 'to'] = undefined;
-    this.#refusals.replace(this.#drag === 'from' ? 'from' : 'to');
+    this.#endText[end] = undefined;
+    this.#refusals.replace(end);
     this.#rebuild();
     this.#changed();
   }
@@ -580,7 +519,7 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
       ...scene.nlerpDots,
       sphere,
     );
-    stage.controls.enabled = this.#drag === 'view';
+    stage.controls.enabled = this.#drag.mode === 'view';
     stage.camera.position.setLength(4.6); // closer than the default: the body is the subject
     // The labels are laid out on the screen just before each draw (the camera may have moved).
     stage.scene.onBeforeRender = () => this.#layoutLabels();
