@@ -31,3 +31,37 @@ export function inverseStereographic(p: Vec3): Quaternion {
   vec3('point', p);
   return resultQuaternion(core().q_inverse_stereographic(p[0], p[1], p[2]));
 }
+
+/**
+ * {@link stereographic} for a per-frame drawing path, allocating nothing and throwing nothing:
+ * (w, x, y, z), first multiplied by `m` on the `side` given (m p or p m) when there is one,
+ * projected into `out` at `i`. False, with `out` unchanged, where the point is −1 (it projects
+ * to infinity) or a number is not finite. Not exported by the package (index.ts): the
+ * 3-sphere view's curves and marks draw through it, so that no element calls the raw core.
+ */
+export function stereographicInto(
+  w: number,
+  x: number,
+  y: number,
+  z: number,
+  out: Float32Array | Float64Array,
+  i: number,
+  m?: { readonly w: number; readonly x: number; readonly y: number; readonly z: number },
+  side: 'left' | 'right' = 'left',
+): boolean {
+  const wasm = core();
+  const r = results();
+  if (m) {
+    const status = side === 'left' ? wasm.q_mul(m.w, m.x, m.y, m.z, w, x, y, z) : wasm.q_mul(w, x, y, z, m.w, m.x, m.y, m.z);
+    if (status !== 0) return false;
+    w = r[0];
+    x = r[1];
+    y = r[2];
+    z = r[3];
+  }
+  if (wasm.q_stereographic(w, x, y, z) !== 0) return false;
+  out[i] = r[0];
+  out[i + 1] = r[1];
+  out[i + 2] = r[2];
+  return true;
+}

@@ -1,9 +1,9 @@
 // Curves and points of S³ drawn by stereographic projection from −1, moved by a unit
-// quaternion m on the left (p ↦ m p) or the right (p ↦ p m). The per-frame path calls the
-// core's raw exports, which write into its scratch area: a frame allocates nothing.
+// quaternion m on the left (p ↦ m p) or the right (p ↦ p m). The per-frame path projects
+// through the core's stereographicInto, which writes into a given array: a frame allocates nothing.
 import * as THREE from 'three';
 import type { Quaternion } from '../../index.js';
-import { core, results } from '../../core/wasm.js';
+import { stereographicInto } from '../../core/stereographic.js';
 
 /** How a curve's points are moved before projecting: not at all, m p or p m. */
 export type Side = 'none' | 'left' | 'right';
@@ -11,27 +11,20 @@ export type Side = 'none' | 'left' | 'right';
 /** Points farther out than this are not drawn: near −1 the projection runs off to infinity. */
 const FAR = 6;
 
+/** Where a point is projected before it is known to be near enough to draw (a frame allocates nothing). */
+const PROJECTED = new Float64Array(3);
+
 /**
  * Multiplies (w, x, y, z) by m on `side` and projects it; writes the point into `out` at `i`.
  * @returns false where the point is −1 or projects beyond {@link FAR}.
  */
 export function projectMoved(m: Quaternion, side: Side, w: number, x: number, y: number, z: number, out: Float32Array | Float64Array, i: number): boolean {
-  const wasm = core();
-  const r = results();
-  if (side !== 'none') {
-    const status =
-      side === 'left' ? wasm.q_mul(m.w, m.x, m.y, m.z, w, x, y, z) : wasm.q_mul(w, x, y, z, m.w, m.x, m.y, m.z);
-    if (status !== 0) return false;
-    w = r[0];
-    x = r[1];
-    y = r[2];
-    z = r[3];
-  }
-  if (wasm.q_stereographic(w, x, y, z) !== 0) return false;
-  if (!(Math.abs(r[0]) < FAR && Math.abs(r[1]) < FAR && Math.abs(r[2]) < FAR)) return false;
-  out[i] = r[0];
-  out[i + 1] = r[1];
-  out[i + 2] = r[2];
+  const p = PROJECTED;
+  if (!stereographicInto(w, x, y, z, p, 0, side === 'none' ? undefined : m, side === 'none' ? undefined : side)) return false;
+  if (!(Math.abs(p[0]) < FAR && Math.abs(p[1]) < FAR && Math.abs(p[2]) < FAR)) return false;
+  out[i] = p[0];
+  out[i + 1] = p[1];
+  out[i + 2] = p[2];
   return true;
 }
 

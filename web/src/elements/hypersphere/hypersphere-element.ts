@@ -1,6 +1,6 @@
 import * as THREE from 'three';
-import { QuatError, Quaternion, parseAngle, parseVector, slerp, stereographic, toDegrees, traceSlerp } from '../../index.js';
-import { check, core, results } from '../../core/wasm.js';
+import { QuatError, Quaternion, interpolateInto, parseAngle, parseVector, slerp, stereographic, toDegrees, traceSlerp } from '../../index.js';
+import { stereographicInto } from '../../core/stereographic.js';
 import { Body, type BodyColors } from '../shared/body.js';
 import { AnimatedElement, parseU } from '../shared/animated-element.js';
 import { messageOf } from '../shared/quatlab-element.js';
@@ -230,6 +230,8 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
   #angle = 0;
   #current = Quaternion.identity();
   readonly #point = new Float64Array(3);
+  /** The current q as computed (w, x, y, z), before it is known to differ from the last. */
+  readonly #computed = new Float64Array(4);
   readonly #refusals: Refusals;
   /** Whether the view is laid out for a phone (undefined: not yet measured). */
   #phone: boolean | undefined;
@@ -759,20 +761,11 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
     if (!this.ready) return;
     this.#refusals.apply(NEEDED[this.#mode]);
     const mode = this.#mode;
-    const wasm = core();
-    const r = results();
-    let status: number;
-    if (mode === 'slerp') {
-      const [a, b] = [this.#from, this.#to];
-      status = wasm.q_slerp(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z, this.#u, 1);
-    } else if (mode === 'double-cover') {
-      status = wasm.q_from_axis_angle(this.#axis[0], this.#axis[1], this.#axis[2], this.#angle);
-    } else {
-      const m = this.#by;
-      status = wasm.q_slerp(1, 0, 0, 0, m.w, m.x, m.y, m.z, this.#u, 1);
-    }
+    const r = this.#computed;
     try {
-      check(status);
+      if (mode === 'slerp') interpolateInto(r, 'slerp', this.#from, this.#to, this.#u);
+      else if (mode === 'double-cover') r.set(Quaternion.fromAxisAngle(this.#axis, this.#angle).toArray('wxyz'));
+      else interpolateInto(r, 'slerp', IDENTITY, this.#by, this.#u);
       this.setError('compute', undefined);
     } catch (error) {
       this.setError('compute', messageOf(error));
@@ -822,9 +815,8 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
 
   /** Puts the mark of q at its projection; one farther out than the view reaches is drawn at the view's edge, in its direction. */
   #placeCurrent(mesh: THREE.Object3D, q: Quaternion): void {
-    const wasm = core();
-    const r = results();
-    mesh.visible = !q.equals(MINUS_ONE, INFINITY_TOLERANCE) && wasm.q_stereographic(q.w, q.x, q.y, q.z) === 0;
+    const r = this.#point;
+    mesh.visible = !q.equals(MINUS_ONE, INFINITY_TOLERANCE) && stereographicInto(q.w, q.x, q.y, q.z, r, 0);
     if (!mesh.visible) return;
     const length = Math.hypot(r[0], r[1], r[2]);
     const edge = this.#phone ? PHONE.edge : EDGE; // the phone's nearer camera sees less far out
@@ -837,9 +829,8 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
   #showReadout(q: Quaternion, degrees: number): void {
     const n = READOUT;
     const quat = n.quat(q).replace(/-/g, '−');
-    const wasm = core();
-    const infinite = q.equals(MINUS_ONE, INFINITY_TOLERANCE) || wasm.q_stereographic(q.w, q.x, q.y, q.z) !== 0;
-    const r = results();
+    const r = this.#point;
+    const infinite = q.equals(MINUS_ONE, INFINITY_TOLERANCE) || !stereographicInto(q.w, q.x, q.y, q.z, r, 0);
     const where = infinite ? 'at infinity' : `projected to (${[r[0], r[1], r[2]].map((c) => n.num(c).replace('-', '−')).join(', ')})`;
     let text: string;
     switch (this.#mode) {
