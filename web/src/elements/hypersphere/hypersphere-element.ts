@@ -6,7 +6,9 @@ import { AnimatedElement, parseU } from '../shared/animated-element.js';
 import { messageOf } from '../shared/quatlab-element.js';
 import { Stage, readPalette, textSprite } from '../shared/scene.js';
 import { Numbers } from '../shared/tex.js';
-import { type Box, type Disc, type Segment, fromScreen, layoutLabels, leaderLine, leaderSegment, pixelsPerUnit, screenSegments, showLeader, spriteTextBox, toScreen } from '../shared/label-layout.js';
+import { leaderLine } from '../shared/label-layout.js';
+import { type HypersphereProbes, HypersphereLabels } from './labels.js';
+import { defineProbes, testHook } from '../shared/test-hook.js';
 import { degreesText } from '../shared/angles.js';
 import { parseOrientation } from '../shared/orientation.js';
 import { Curve, type Side, projectMoved } from './curves.js';
@@ -139,16 +141,6 @@ const TEMPLATE = `
   </figure>
 </div>`;
 
-/** A number for each object, for cache keys (a replaced buffer attribute gets a new one). */
-const objectIds = new WeakMap<object, number>();
-let lastObjectId = 0;
-function objectId(o: object): number {
-  const known = objectIds.get(o);
-  if (known !== undefined) return known;
-  objectIds.set(o, ++lastObjectId);
-  return lastObjectId;
-}
-
 /**
  * `<quatlab-hypersphere>`: where unit quaternions live. The 3-sphere S³ in ℝ⁴, drawn by
  * stereographic projection from −1 (the core's `stereographic`), with slerp on it, left and
@@ -215,8 +207,7 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
   /** The body's view beside the S³ view (the base owns the S³ stage). */
   #bodyStage: Stage | undefined;
   #scene: Scene | undefined;
-  /** The curves' segments on the canvas, and what they were projected for. */
-  #curves: { key: string; segments: Segment[] } | undefined;
+  readonly #labels: HypersphereLabels;
 
   // The last good state; bad input never replaces it.
   #mode: HypersphereMode = 'slerp';
@@ -243,6 +234,7 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
     this.#note = this.$('.note');
     this.#bodyCanvas = this.$('canvas.body-view');
     this.#refusals = new Refusals(this.$('.layout'), this.$('.refused'));
+    this.#labels = new HypersphereLabels(this.canvas, () => (this.#scene && this.stage ? { scene: this.#scene, camera: this.stage.camera } : undefined));
     this.$('.controls').append(this.shareControls(() => ({ tag: 'quatlab-hypersphere', attributes: this.#shareAttributes(), height: 1000 })));
   }
 
@@ -319,110 +311,9 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
     return this.#current;
   }
 
-  /** The marks and points drawn now, each with its label shown (q or m for the moving point). */
-  #labelled(): { mark: THREE.Mesh; label: THREE.Sprite }[] {
-    const scene = this.#scene;
-    if (!scene) return [];
-    return [...scene.marks, ...scene.basis]
-      .filter((mark) => mark.visible)
-      .map((mark) => ({ mark: mark as THREE.Mesh, label: mark.children.find((c) => c.visible) as THREE.Sprite }))
-      .filter(({ label }) => label !== undefined);
-  }
-
-  /**
-   * Puts each label next to its point on the screen, away from 1 (the origin), clear of the
-   * other labels and of the points (1 and q₁ are often at the same place).
-   */
-  #layoutLabels(): void {
-    const camera = this.stage?.camera;
-    const canvas = this.canvas;
-    if (!camera || !canvas.clientWidth || !canvas.clientHeight) return;
-    const items = this.#labelled();
-    const world = new THREE.Vector3();
-    const anchors = items.map(({ mark }) => toScreen(mark.getWorldPosition(world), camera, canvas));
-    const sizes = items.map(({ mark, label }) => {
-      const k = pixelsPerUnit(mark.getWorldPosition(world), camera, canvas);
-      return { w: 0.5 * label.scale.x * k, h: 0.75 * label.scale.y * k };
-    });
-    const dots = items.map(({ mark }, i) => ({ ...anchors[i], r: (mark.geometry as THREE.SphereGeometry).parameters.radius * pixelsPerUnit(mark.getWorldPosition(world), camera, canvas) }));
-    const lines = this.#curveSegments();
-    const places = layoutLabels(anchors, sizes, dots, toScreen(world.set(0, 0, 0), camera, canvas), { w: canvas.clientWidth, h: canvas.clientHeight }, { lines, anchorRadii: dots.map((d) => d.r) });
-    const scene = this.#scene!;
-    for (const line of scene.leaders.values()) line.visible = false;
-    items.forEach(({ mark, label }, i) => {
-      mark.worldToLocal(fromScreen(places[i], anchors[i].z, camera, canvas, label.position));
-      label.updateMatrixWorld();
-      const line = scene.leaders.get(mark);
-      if (line) showLeader(line, places[i], anchors[i].z, camera, canvas);
-    });
-  }
-
-  /**
-   * The drawn great circles and arcs (not the sphere's wire lines), as segments on the S³ view's canvas.
-   * Projected again only when the camera, the canvas or a curve changed: in slerp mode the
-   * curves stand still while the point moves, and projecting them is half of a layout's cost.
-   */
-  #curveSegments(): Segment[] {
-    const scene = this.#scene;
-    const camera = this.stage?.camera;
-    if (!scene || !camera) return [];
-    const lines = [...scene.circles, scene.short, scene.long].map((curve) => curve.object);
-    const key = [
-      ...camera.matrixWorld.elements,
-      ...camera.projectionMatrix.elements,
-      this.canvas.clientWidth,
-      this.canvas.clientHeight,
-      ...lines.flatMap((line) => {
-        const position = line.geometry.getAttribute('position') as THREE.BufferAttribute | undefined;
-        return [line.visible ? 1 : 0, position ? objectId(position) : 0, position?.version ?? 0, line.geometry.drawRange.start, line.geometry.drawRange.count, ...line.matrixWorld.elements];
-      }),
-    ].join();
-    if (this.#curves?.key !== key) this.#curves = { key, segments: lines.flatMap((line) => screenSegments(line, camera, this.canvas)) };
-    return this.#curves.segments;
-  }
-
-  /**
-   * The leader lines shown now, as segments on the canvas (CSS pixels), with the label each leads to.
-   * @internal
-   */
-  get labelLeaders(): { label: Box; leader: Segment }[] {
-    const camera = this.stage?.camera;
-    if (!this.#scene || !camera) return [];
-    return this.#labelled().flatMap(({ mark, label }) => {
-      const line = this.#scene!.leaders.get(mark);
-      return line?.visible ? [{ label: spriteTextBox(label, camera, this.canvas), leader: leaderSegment(line, camera, this.canvas) }] : [];
-    });
-  }
-
-  /** The drawn great circles and arcs on the canvas (CSS pixels), for tests that check the labels keep off them. @internal */
-  get curveSegments(): Segment[] {
-    this.stage?.camera.updateMatrixWorld();
-    return this.#curveSegments();
-  }
-
-  /**
-   * The shown labels' and the points' boxes on the S³ view as drawn now (CSS pixels): for tests
-   * that check the labels are clear of each other and of the points. Undefined without a view.
-   * @internal
-   */
-  get labelBoxes(): { labels: Box[]; dots: Disc[]; names: string[] } | undefined {
-    const camera = this.stage?.camera;
-    if (!this.#scene || !camera) return undefined;
-    camera.updateMatrixWorld();
-    this.#scene.marks.forEach((m) => m.updateMatrixWorld());
-    this.#scene.basis.forEach((m) => m.updateMatrixWorld());
-    this.#layoutLabels();
-    const canvas = this.canvas;
-    const world = new THREE.Vector3();
-    const items = this.#labelled();
-    return {
-      labels: items.map(({ label }) => spriteTextBox(label, camera, canvas)),
-      names: items.map(({ label }) => label.name),
-      dots: items.map(({ mark }) => {
-        const p = toScreen(mark.getWorldPosition(world), camera, canvas);
-        return { x: p.x, y: p.y, r: (mark.geometry as THREE.SphereGeometry).parameters.radius * pixelsPerUnit(world, camera, canvas) };
-      }),
-    };
+  /** The tests' probes of the labels (not public API: shared/test-hook.ts). @internal */
+  [testHook](): HypersphereProbes {
+    return this.#labels.probes;
   }
 
   /** The projected points (null at infinity); undefined until the core has loaded. */
@@ -618,7 +509,7 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
     s3.camera.position.setLength(VIEW_DISTANCE);
     s3.scene.add(scene.sphere.object, ...scene.circles.map((c) => c.object), scene.short.object, scene.long.object, ...marks, ...basis, ...leaders.values());
     // The labels are laid out on the screen just before each draw: the points and the camera move.
-    s3.scene.onBeforeRender = () => this.#layoutLabels();
+    s3.scene.onBeforeRender = () => this.#labels.layout();
     bodyStage.scene.add(scene.body.object);
     this.#setFixedCurves(scene);
     bodyStage.visible = s3.visible;
@@ -869,6 +760,11 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
     this.#bodyCanvas.setAttribute('aria-label', `The body in the orientation q = ${n.quat(q).replace(/-/g, '−')}.`);
   }
 }
+
+// The probes, as the tests read them (el.labelBoxes), through the one test hook: not public API.
+// The interface below merges their types into the class (an empty body: only what it extends).
+defineProbes<HypersphereProbes>(QuatlabHypersphere, ['labelBoxes', 'labelLeaders', 'curveSegments']);
+export interface QuatlabHypersphere extends HypersphereProbes {}
 
 const IDENTITY = Quaternion.identity();
 const BASIS = [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]];
