@@ -7,7 +7,9 @@ import { Axes, Path, describeView, prefersReducedMotion, readPalette, textSprite
 import { Numbers, unitUpToRounding } from '../shared/tex.js';
 import { formulaHtml, uText } from './formula.js';
 import { turnWords } from '../shared/angles.js';
-import { type Box, type Disc, type Segment, fromScreen, layoutLabels, leaderLine, leaderSegment, pixelsPerUnit, screenSegments, showLeader, spriteTextBox, toScreen } from '../shared/label-layout.js';
+import { leaderLine } from '../shared/label-layout.js';
+import { type SlerpProbes, SlerpLabels } from './labels.js';
+import { defineProbes, testHook } from '../shared/test-hook.js';
 import { parseOrientation } from '../shared/orientation.js';
 import { AnglePlot, type Samples, differenceWords, differences, extremes } from './plot.js';
 import { Refusals } from '../shared/refusals.js';
@@ -181,6 +183,7 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
   readonly #formula: HTMLElement;
   readonly #plotFigure: HTMLElement;
   readonly #plot = new AnglePlot();
+  readonly #labels: SlerpLabels;
   #scene:
     | {
         body: Body;
@@ -231,6 +234,7 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
     this.#plotFigure.prepend(this.#plot.svg);
     this.#form.addEventListener('change', this.#onOption);
     this.#form.addEventListener('submit', (e) => e.preventDefault());
+    this.#labels = new SlerpLabels(this.canvas, () => this.#scene, () => this.stage?.camera);
     this.#drag = new EndDrag(this.canvas, this.root, () => this.stage?.camera, (end, axis, angle) => this.#turnEnd(end, axis, angle));
     this.#form.append(this.shareControls(() => ({ tag: 'quatlab-slerp', attributes: this.#shareAttributes(), height: EMBED_HEIGHT[this.#compare ? 'compare' : 'plain'] })));
   }
@@ -522,7 +526,7 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
     stage.controls.enabled = this.#drag.mode === 'view';
     stage.camera.position.setLength(4.6); // closer than the default: the body is the subject
     // The labels are laid out on the screen just before each draw (the camera may have moved).
-    stage.scene.onBeforeRender = () => this.#layoutLabels();
+    stage.scene.onBeforeRender = () => this.#labels.layout();
     this.#scene = scene;
   }
 
@@ -610,8 +614,7 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
       const tip: [number, number, number] = [BODY_TIP, 0, 0];
       const points = Array.from({ length: PATH_SAMPLES + 1 }, (_, i) => slerp(from, to, i / PATH_SAMPLES, options).rotate(tip));
       scene.path.set(points);
-      this.#pathPoints = points.map((p) => new THREE.Vector3(p[0], p[1], p[2]));
-      this.#labelsFor.version = -1; // lay the labels out again
+      this.#labels.pathChanged(points);
       scene.dots.forEach((d, i) => d.position.fromArray(slerp(from, to, i / (DOTS - 1), options).rotate(tip)));
       scene.nlerpDots.forEach((d, i) => {
         const q = this.#compare ? nlerpAt(i / (DOTS - 1)) : null;
@@ -625,93 +628,9 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
     this.#show(true);
   }
 
-  // The path's samples (for the labels to keep clear of), and what the labels were last laid out for.
-  #pathPoints: THREE.Vector3[] = [];
-  readonly #labelsFor = { camera: new THREE.Matrix4(), projection: new THREE.Matrix4(), width: 0, height: 0, version: -1 };
-
-  /**
-   * Puts the labels q₁ and q₂ next to the ends of the path on the screen, clear of each other,
-   * of the path's dots and of the path: outward from the path's centre, nearer when free.
-   * Only when the camera, the canvas or the ends changed (a frame of the animation allocates nothing).
-   */
-  #layoutLabels(): void {
-    const scene = this.#scene;
-    const camera = this.stage?.camera;
-    const canvas = this.canvas;
-    if (!scene || !camera || !canvas.clientWidth || !canvas.clientHeight) return;
-    const last = this.#labelsFor;
-    if (last.version === 0 && last.camera.equals(camera.matrixWorld) && last.projection.equals(camera.projectionMatrix) && last.width === canvas.clientWidth && last.height === canvas.clientHeight) return;
-    last.camera.copy(camera.matrixWorld);
-    last.projection.copy(camera.projectionMatrix);
-    last.width = canvas.clientWidth;
-    last.height = canvas.clientHeight;
-    last.version = 0;
-    const ends = [scene.dots[0].position, scene.dots[DOTS - 1].position];
-    const anchors = ends.map((p) => toScreen(p, camera, canvas));
-    const sizes = scene.labels.map((label, i) => {
-      const k = pixelsPerUnit(ends[i], camera, canvas);
-      return { w: 0.5 * label.scale.x * k, h: 0.75 * label.scale.y * k };
-    });
-    const obstacles: Disc[] = [];
-    let cx = 0;
-    let cy = 0;
-    for (const dot of [...scene.dots, ...scene.nlerpDots]) {
-      if (!dot.visible) continue;
-      const p = toScreen(dot.position, camera, canvas);
-      const radius = (dot.geometry as THREE.SphereGeometry).parameters.radius;
-      obstacles.push({ x: p.x, y: p.y, r: radius * pixelsPerUnit(dot.position, camera, canvas) });
-    }
-    for (const point of this.#pathPoints) {
-      const p = toScreen(point, camera, canvas);
-      obstacles.push({ x: p.x, y: p.y, r: 2 });
-      cx += p.x / this.#pathPoints.length;
-      cy += p.y / this.#pathPoints.length;
-    }
-    const { letters, lines } = this.#axesOnScreen();
-    const anchorRadii = ends.map((p) => (scene.dots[0].geometry as THREE.SphereGeometry).parameters.radius * pixelsPerUnit(p, camera, canvas));
-    const places = layoutLabels(anchors, sizes, obstacles, { x: cx, y: cy }, { w: canvas.clientWidth, h: canvas.clientHeight }, { lines, fixed: letters, anchorRadii });
-    scene.labels.forEach((label, i) => {
-      fromScreen(places[i], anchors[i].z, camera, canvas, label.position);
-      label.updateMatrixWorld();
-      showLeader(scene.leaders[i], places[i], anchors[i].z, camera, canvas);
-    });
-  }
-
-  /** The world axes' letters (boxes) and lines, and the rotation axis, on the canvas (CSS pixels). */
-  #axesOnScreen(): { letters: Box[]; lines: Segment[] } {
-    const scene = this.#scene;
-    const camera = this.stage?.camera;
-    if (!scene || !camera) return { letters: [], lines: [] };
-    scene.world.object.updateMatrixWorld();
-    const letters: Box[] = [];
-    const lines: Segment[] = [];
-    for (const child of scene.world.object.children) {
-      if (child instanceof THREE.Sprite) letters.push(spriteTextBox(child, camera, this.canvas));
-      else if (child instanceof THREE.Line) lines.push(...screenSegments(child, camera, this.canvas));
-    }
-    lines.push(...screenSegments(scene.axis.object, camera, this.canvas));
-    return { letters, lines };
-  }
-
-  /**
-   * The labels' and the dots' boxes on the canvas as drawn now (CSS pixels): for tests that
-   * check the labels are clear of each other and of the dots. Undefined without a 3D view.
-   * @internal
-   */
-  get labelBoxes(): { labels: Box[]; dots: Disc[]; axisLabels: Box[]; lines: Segment[]; leaders: (Segment | undefined)[] } | undefined {
-    const scene = this.#scene;
-    const camera = this.stage?.camera;
-    if (!scene || !camera) return undefined;
-    camera.updateMatrixWorld();
-    this.#layoutLabels();
-    const canvas = this.canvas;
-    const dots = [...scene.dots, ...scene.nlerpDots].filter((d) => d.visible).map((d) => {
-      const p = toScreen(d.position, camera, canvas);
-      return { x: p.x, y: p.y, r: (d.geometry as THREE.SphereGeometry).parameters.radius * pixelsPerUnit(d.position, camera, canvas) };
-    });
-    const { letters, lines } = this.#axesOnScreen();
-    const leaders = scene.leaders.map((l) => (l.visible ? leaderSegment(l, camera, canvas) : undefined));
-    return { labels: scene.labels.map((l) => spriteTextBox(l, camera, canvas)), dots, axisLabels: letters, lines, leaders };
+  /** The tests' probes of the labels (not public API: shared/test-hook.ts). @internal */
+  [testHook](): SlerpProbes {
+    return this.#labels.probes;
   }
 
   /** Shows u: the body, the nlerp body, the slider, the plot marker; the formula now or soon. */
@@ -797,6 +716,11 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
     this.#show(!this.frames.wanted);
   }
 }
+
+// The probes, as the tests read them (el.labelBoxes), through the one test hook: not public API.
+// The interface below merges their types into the class (an empty body: only what it extends).
+defineProbes<SlerpProbes>(QuatlabSlerp, ['labelBoxes']);
+export interface QuatlabSlerp extends SlerpProbes {}
 
 /**
  * The angle the body has turned from q₁ (degrees, 0 to 720° … in practice 0 to 360°) at each
