@@ -1,53 +1,24 @@
 import * as THREE from 'three';
-import { QuatError, Quaternion, interpolateInto, parseAngle, parseVector, slerp, stereographic, toDegrees, traceSlerp } from '../../index.js';
+import { QuatError, Quaternion, interpolateInto, parseAngle, parseVector, stereographic, toDegrees } from '../../index.js';
 import { stereographicInto } from '../../core/stereographic.js';
-import { Body, type BodyColors } from '../shared/body.js';
 import { AnimatedElement, parseU } from '../shared/animated-element.js';
 import { messageOf } from '../shared/quatlab-element.js';
-import { Stage, readPalette, textSprite } from '../shared/scene.js';
-import { Numbers } from '../shared/tex.js';
-import { leaderLine } from '../shared/label-layout.js';
+import { Stage } from '../shared/scene.js';
 import { type HypersphereProbes, HypersphereLabels } from './labels.js';
 import { defineProbes, testHook } from '../shared/test-hook.js';
-import { degreesText } from '../shared/angles.js';
 import { parseOrientation } from '../shared/orientation.js';
-import { Curve, type Side, projectMoved } from './curves.js';
+import { type Side, projectMoved } from './curves.js';
+import { bodyWords, readoutWords, viewWords } from './words.js';
+import type { HypersphereMode, HyperspherePoints } from './modes.js';
+import { setDoubleCoverCircle, setSlerpCircle } from './circles.js';
+import { type HypersphereScene, buildScene, sceneColors } from './scene.js';
 import { hypersphereCss } from './styles.js';
 import { Refusals } from '../shared/refusals.js';
 
 type V3 = [number, number, number];
 
-/** What the S³ view and the body view hold. */
-interface Scene {
-  sphere: Curve;
-  /** The great circles 1–i, 1–j, 1–k. */
-  circles: Curve[];
-  short: Curve;
-  long: Curve;
-  /** q₁, q₂, q, −q₁, −q₂. */
-  marks: THREE.Object3D[];
-  /** The moving point's labels: q (slerp, double cover) and m (left and right modes), one shown. */
-  currentLabels: { q: THREE.Sprite; m: THREE.Sprite };
-  /** 1, i, j, k. */
-  basis: THREE.Mesh[];
-  /** Each mark's and basis point's leader line, shown when its label had to go a little away from it. */
-  leaders: Map<THREE.Object3D, THREE.Line>;
-  body: Body;
-  /** Whether the sphere and circles were last drawn moved (or not drawn yet). */
-  moved: boolean;
-}
 
-/** The modes of `<quatlab-hypersphere>`. */
-export type HypersphereMode = 'slerp' | 'left' | 'right' | 'double-cover';
-
-/** Projected points, `[x, y, z]`, or null where a point is −1 (at infinity). */
-export interface HyperspherePoints {
-  from: V3 | null;
-  to: V3 | null;
-  current: V3 | null;
-  fromAntipode: V3 | null;
-  toAntipode: V3 | null;
-}
+export type { HypersphereMode, HyperspherePoints } from './modes.js';
 
 /** Detail of the `quatlab-change` event. */
 export interface HypersphereChangeDetail {
@@ -71,8 +42,6 @@ const NEEDED: Record<HypersphereMode, readonly string[]> = {
 const DEFAULTS = { from: '1 0 0 0', to: 'axis 0 0 1 angle 90deg', by: 'axis 0 0 1 angle 90deg' };
 const FOUR_PI = 4 * Math.PI;
 const DURATION_MS = { slerp: 4000, left: 4000, right: 4000, 'double-cover': 8000 };
-const CIRCLE_SAMPLES = 121;
-const SPHERE_LINES = 5; // meridians and parallels each
 const INFINITY_TOLERANCE = 1e-12;
 const EDGE = 3; // about how far from the origin the S³ view reaches at its default zoom
 const VIEW_DISTANCE = 8.5; // the camera's: the lines run out to the projection's far points
@@ -206,7 +175,7 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
   readonly #bodyCanvas: HTMLCanvasElement;
   /** The body's view beside the S³ view (the base owns the S³ stage). */
   #bodyStage: Stage | undefined;
-  #scene: Scene | undefined;
+  #scene: HypersphereScene | undefined;
   readonly #labels: HypersphereLabels;
 
   // The last good state; bad input never replaces it.
@@ -440,78 +409,20 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
 
   // ---- drawing ----
 
-  #colors(): { palette: ReturnType<typeof readPalette>; body: BodyColors; antipode: string } {
-    const palette = readPalette(this);
-    const style = getComputedStyle(this);
-    const read = (name: string, fallback: string) => style.getPropertyValue(name).trim() || fallback;
-    return {
-      palette,
-      body: { body: read('--quatlab-body-color', '#888888'), x: palette.x, y: palette.y, z: palette.z },
-      antipode: read('--quatlab-antipode-color', '#c2185b'),
-    };
-  }
-
   #setupStages(): void {
     const s3 = this.makeStage();
     if (!s3) {
       this.#bodyCanvas.hidden = true;
       return;
     }
-    const { palette, body, antipode } = this.#colors();
+    const scene = buildScene(sceneColors(this));
     const bodyStage = new Stage(this.#bodyCanvas);
     bodyStage.camera.position.setLength(4.2);
-    const dot = (color: string, radius: number) =>
-      new THREE.Mesh(new THREE.SphereGeometry(radius, 14, 10), new THREE.MeshBasicMaterial({ color: new THREE.Color(color) }));
-    const ring = (color: string) => {
-      const mesh = new THREE.Mesh(new THREE.SphereGeometry(0.075, 12, 8), new THREE.MeshBasicMaterial({ color: new THREE.Color(color), wireframe: true }));
-      return mesh;
-    };
-    // Marks: q₁, q₂, q, −q₁, −q₂, each with its label.
-    const marks: THREE.Object3D[] = [dot(palette.v, 0.06), dot(palette.v, 0.06), dot(palette.r, 0.075), ring(antipode), ring(antipode)];
-    const labels = ['q₁', 'q₂', 'q', '−q₁', '−q₂'].map((name, i) => {
-      const label = textSprite(name, i >= 3 ? antipode : palette.label, 0.42);
-      label.name = name;
-      label.position.set(0.3, 0, 0.2);
-      marks[i].add(label);
-      return label;
-    });
-    // In left and right modes the moving point is m (the legend's name): a second label.
-    const m = textSprite('m', palette.label, 0.42);
-    m.name = 'm';
-    m.position.copy(labels[2].position);
-    marks[2].add(m);
-    // 1, i, j, k: moved with the sphere in left and right modes.
-    const basis = ['1', 'i', 'j', 'k'].map((name) => {
-      const mesh = dot(palette.axis, 0.045);
-      const label = textSprite(name, palette.label, 0.36);
-      label.name = name;
-      label.position.set(0.22, 0, 0.16);
-      mesh.add(label);
-      return mesh;
-    });
-    // A leader line for each labelled point, in its label's colour (drawn only when needed).
-    const leaders = new Map<THREE.Object3D, THREE.Line>(
-      [...marks, ...basis].map((mark, i) => [mark, leaderLine(i === 3 || i === 4 ? antipode : palette.label)]),
-    );
-    const scene = {
-      sphere: new Curve(palette.axis, SPHERE_LINES * 2 * CIRCLE_SAMPLES),
-      circles: [palette.x, palette.y, palette.z].map((c) => new Curve(c, CIRCLE_SAMPLES)),
-      short: new Curve(palette.arc, CIRCLE_SAMPLES),
-      long: new Curve(palette.arc, 3 * CIRCLE_SAMPLES, true),
-      marks,
-      currentLabels: { q: labels[2], m },
-      basis,
-      leaders,
-      body: new Body(body),
-      moved: true,
-    };
-    (scene.sphere.object.material as THREE.LineBasicMaterial).opacity = 0.45;
     s3.camera.position.setLength(VIEW_DISTANCE);
-    s3.scene.add(scene.sphere.object, ...scene.circles.map((c) => c.object), scene.short.object, scene.long.object, ...marks, ...basis, ...leaders.values());
+    s3.scene.add(scene.sphere.object, ...scene.circles.map((c) => c.object), scene.short.object, scene.long.object, ...scene.marks, ...scene.basis, ...scene.leaders.values());
     // The labels are laid out on the screen just before each draw: the points and the camera move.
     s3.scene.onBeforeRender = () => this.#labels.layout();
     bodyStage.scene.add(scene.body.object);
-    this.#setFixedCurves(scene);
     bodyStage.visible = s3.visible;
     this.#bodyStage = bodyStage;
     this.#scene = scene;
@@ -538,35 +449,6 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
       }
     }
     stage.render();
-  }
-
-  /** The unit sphere of pure quaternions and the great circles 1–i, 1–j, 1–k, as samples (once). */
-  #setFixedCurves(scene: Scene): void {
-    const around = (axis: V3, turns: number, start: Quaternion | undefined, out: Float64Array, offset: number) => {
-      for (let k = 0; k < CIRCLE_SAMPLES; k++) {
-        const turn = Quaternion.fromAxisAngle(axis, (turns * 2 * Math.PI * k) / (CIRCLE_SAMPLES - 1));
-        // A point of a great circle through 1: (cos s, sin s · axis); else `start` turned about the axis.
-        const q = start ? Quaternion.fromScalarVector(0, turn.rotate([start.x, start.y, start.z])) : turn;
-        out.set(q.toArray('wxyz'), offset + 4 * k);
-      }
-    };
-    ([[1, 0, 0], [0, 1, 0], [0, 0, 1]] as V3[]).forEach((e, i) => {
-      const circle = new Float64Array(CIRCLE_SAMPLES * 4);
-      // Angle 4π: the quaternion angle s = θ/2 goes once around the circle.
-      around(e, 2, undefined, circle, 0);
-      scene.circles[i].setSamples(circle);
-    });
-    // Meridians (half circles from the pole, turned about z) and parallels (circles about z).
-    const sphere = new Float64Array(SPHERE_LINES * 2 * CIRCLE_SAMPLES * 4);
-    const sphereBreaks = new Uint8Array(SPHERE_LINES * 2 * CIRCLE_SAMPLES);
-    for (let i = 0; i < SPHERE_LINES; i++) {
-      const meridianStart = Quaternion.fromAxisAngle([0, 0, 1], (Math.PI * i) / SPHERE_LINES).rotate([1, 0, 0]);
-      around([-meridianStart[1], meridianStart[0], 0], 1, Quaternion.fromWXYZ(0, 0, 0, 1), sphere, i * CIRCLE_SAMPLES * 4);
-      const parallelStart = Quaternion.fromAxisAngle([0, 1, 0], (Math.PI * (i + 1)) / (SPHERE_LINES + 1)).rotate([0, 0, 1]);
-      around([0, 0, 1], 1, Quaternion.fromWXYZ(0, ...parallelStart), sphere, (SPHERE_LINES + i) * CIRCLE_SAMPLES * 4);
-    }
-    for (let i = 1; i <= 2 * SPHERE_LINES; i++) sphereBreaks[i * CIRCLE_SAMPLES - 1] = 1;
-    scene.sphere.setSamples(sphere, sphereBreaks);
   }
 
   /** Recomputes what does not depend on u: the great circle of slerp, the notes, the legend. */
@@ -599,52 +481,12 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
     const scene = this.#scene;
     if (scene) {
       scene.short.object.visible = scene.long.object.visible = mode === 'slerp' || dc;
-      if (mode === 'slerp') this.#setSlerpCircle(scene);
-      if (dc) this.#setDoubleCoverCircle(scene);
+      if (mode === 'slerp') setSlerpCircle(scene, this.#from, this.#to);
+      if (dc) setDoubleCoverCircle(scene, this.#axis);
       for (const mark of scene.marks.slice(0, 2).concat(scene.marks.slice(3))) mark.visible = mode === 'slerp';
     }
     this.#show();
     this.#describe();
-  }
-
-  /** The great circle through q₁ and q₂: the arc slerp takes (solid) and the rest (dashed). */
-  #setSlerpCircle(scene: Scene): void {
-    let trace;
-    try {
-      trace = traceSlerp(this.#from, this.#to, 0);
-    } catch {
-      return; // reported by #show
-    }
-    const a = Quaternion.fromWXYZ(trace.fromUnit.w, trace.fromUnit.x, trace.fromUnit.y, trace.fromUnit.z);
-    const b = Quaternion.fromWXYZ(trace.toUsed.w, trace.toUsed.x, trace.toUsed.y, trace.toUsed.z);
-    // q₁ = ±q₂: every great circle through q₁ passes q₂; none is drawn.
-    const degenerate = trace.method !== 'slerp';
-    scene.short.object.visible = scene.long.object.visible = !degenerate;
-    if (degenerate) return;
-    const arc = (x: Quaternion, y: Quaternion, out: Float64Array, offset: number) => {
-      for (let k = 0; k < CIRCLE_SAMPLES; k++) out.set(slerp(x, y, k / (CIRCLE_SAMPLES - 1), { shortest: false }).toArray('wxyz'), offset + 4 * k);
-    };
-    const short = new Float64Array(CIRCLE_SAMPLES * 4);
-    arc(a, b, short, 0);
-    scene.short.setSamples(short);
-    // b → −a → −b → a: three arcs of the raw formula, each less than half the circle.
-    const long = new Float64Array(3 * CIRCLE_SAMPLES * 4);
-    const [na, nb] = [a.scale(-1), b.scale(-1)];
-    arc(b, na, long, 0);
-    arc(na, nb, long, CIRCLE_SAMPLES * 4);
-    arc(nb, a, long, 2 * CIRCLE_SAMPLES * 4);
-    scene.long.setSamples(long);
-    scene.short.update(Quaternion.identity(), 'none');
-    scene.long.update(Quaternion.identity(), 'none');
-  }
-
-  /** Double cover: the great circle of the rotations about n (projected: the line along n). */
-  #setDoubleCoverCircle(scene: Scene): void {
-    const samples = new Float64Array(CIRCLE_SAMPLES * 4);
-    for (let k = 0; k < CIRCLE_SAMPLES; k++) samples.set(Quaternion.fromAxisAngle(this.#axis, (FOUR_PI * k) / (CIRCLE_SAMPLES - 1)).toArray('wxyz'), 4 * k);
-    scene.short.setSamples(samples);
-    scene.short.update(Quaternion.identity(), 'none');
-    scene.long.object.visible = false;
   }
 
   /** Shows the current parameter: q, the moved sphere and circles, the marks, the body, the readout. */
@@ -718,27 +560,9 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
   #readoutText = '';
 
   #showReadout(q: Quaternion, degrees: number): void {
-    const n = READOUT;
-    const quat = n.quat(q).replace(/-/g, '−');
     const r = this.#point;
     const infinite = q.equals(MINUS_ONE, INFINITY_TOLERANCE) || !stereographicInto(q.w, q.x, q.y, q.z, r, 0);
-    const where = infinite ? 'at infinity' : `projected to (${[r[0], r[1], r[2]].map((c) => n.num(c).replace('-', '−')).join(', ')})`;
-    let text: string;
-    switch (this.#mode) {
-      case 'slerp':
-        text = `u = ${this.#u.toFixed(2)} · q = slerp(q₁, q₂, u) = ${quat}, ${where}`;
-        break;
-      case 'left':
-      case 'right':
-        text = `u = ${this.#u.toFixed(2)} · m = ${quat}: p ↦ ${this.#mode === 'left' ? 'm p' : 'p m'} takes 1 to m, ${where}`;
-        break;
-      case 'double-cover': {
-        const past = degrees > 360 + 1e-9 ? ` · the same orientation as θ − 360° = ${degreesText(degrees - 360)}°, with −q` : '';
-        const at = infinite ? ', at infinity: the body is back where it started, but q is not 1' : `, ${where}`;
-        text = `θ = ${degreesText(degrees)}° · q = ${infinite ? '−1' : quat}${at}${past}`;
-        break;
-      }
-    }
+    const text = readoutWords(this.#mode, q, degrees, this.#u, infinite ? undefined : r);
     if (text !== this.#readoutText) this.#readout.textContent = this.#readoutText = text;
   }
 
@@ -746,18 +570,8 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
   #describe(): void {
     const p = this.points;
     if (!p) return; // not loaded, or nothing shown (a refused attribute)
-    const n = new Numbers(3, 'hamilton');
-    const at = (v: V3 | null) => (v ? `(${v.map((c) => n.num(c).replace('-', '−')).join(', ')})` : 'infinity');
-    const base = 'Unit quaternions (S³) projected from −1: 1 at the origin, the pure unit quaternions on the unit sphere, −1 at infinity.';
-    const text: Record<HypersphereMode, string> = {
-      slerp: `${base} q₁ at ${at(p.from)}, q₂ at ${at(p.to)}, q = slerp(q₁, q₂, ${this.#u.toFixed(2)}) at ${at(p.current)} on their great circle; −q₁ at ${at(p.fromAntipode)} and −q₂ at ${at(p.toAntipode)} are the same rotations.`,
-      left: `${base} Every point p moved to m p, m at ${at(p.current)}: the sphere and the circles through 1 and i, j, k move with it.`,
-      right: `${base} Every point p moved to p m, m at ${at(p.current)}: the sphere and the circles through 1 and i, j, k move with it.`,
-      'double-cover': `${base} ${this.#readoutText}.`,
-    };
-    this.canvas.setAttribute('aria-label', text[this.#mode]);
-    const q = this.#current;
-    this.#bodyCanvas.setAttribute('aria-label', `The body in the orientation q = ${n.quat(q).replace(/-/g, '−')}.`);
+    this.canvas.setAttribute('aria-label', viewWords(this.#mode, p, this.#u, this.#readoutText));
+    this.#bodyCanvas.setAttribute('aria-label', bodyWords(this.#current));
   }
 }
 
@@ -769,4 +583,3 @@ export interface QuatlabHypersphere extends HypersphereProbes {}
 const IDENTITY = Quaternion.identity();
 const BASIS = [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]];
 const MINUS_ONE = new Quaternion(-1, 0, 0, 0);
-const READOUT = new Numbers(4, 'hamilton');
