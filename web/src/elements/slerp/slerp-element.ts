@@ -1,19 +1,19 @@
 import * as THREE from 'three';
 import { QuatError, Quaternion, type SlerpTrace, interpolateInto, nlerp, slerp, toDegrees, traceSlerp } from '../../index.js';
-import { BODY_TIP, Body, type BodyColors } from '../shared/body.js';
 import { AnimatedElement, parseU } from '../shared/animated-element.js';
 import { messageOf } from '../shared/quatlab-element.js';
-import { Axes, Path, describeView, prefersReducedMotion, readPalette, textSprite } from '../shared/scene.js';
-import { Numbers, unitUpToRounding } from '../shared/tex.js';
+import { describeView, prefersReducedMotion } from '../shared/scene.js';
+import { Numbers } from '../shared/tex.js';
 import { formulaHtml, uText } from './formula.js';
 import { turnWords } from '../shared/angles.js';
-import { leaderLine } from '../shared/label-layout.js';
 import { type SlerpProbes, SlerpLabels } from './labels.js';
 import { defineProbes, testHook } from '../shared/test-hook.js';
 import { parseOrientation } from '../shared/orientation.js';
 import { AnglePlot, type Samples, differenceWords, differences, extremes } from './plot.js';
 import { Refusals } from '../shared/refusals.js';
 import { type Drag, EndDrag } from './drag.js';
+import { type SlerpScene, buildSlerpScene, drawPath, slerpColors } from './scene.js';
+import { dotSignWords, normalizedWords } from './words.js';
 import { slerpCss } from './styles.js';
 
 /** Detail of the `quatlab-change` event. */
@@ -36,8 +36,6 @@ type Attribute = (typeof ATTRIBUTES)[number];
 const DEFAULT_FROM = '1 0 0 0';
 const DEFAULT_TO = 'axis 0 0 1 angle 90deg';
 const DEFAULT_DURATION_MS = 4000;
-const PATH_SAMPLES = 96;
-const DOTS = 11; // u = 0, 0.1, …, 1: equal steps of u, equal steps of angle for slerp only
 const PLOT_SAMPLES = 81;
 const FORMULA_MS = 100; // the KaTeX panel is redrawn at most this often while playing
 // The embed iframe's height: the widget stacked at 400–700 px wide (measured), with and
@@ -184,22 +182,7 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
   readonly #plotFigure: HTMLElement;
   readonly #plot = new AnglePlot();
   readonly #labels: SlerpLabels;
-  #scene:
-    | {
-        body: Body;
-        nlerpBody: Body;
-        ghosts: [Body, Body];
-        labels: [THREE.Sprite, THREE.Sprite];
-        /** The labels' leader lines, shown when a label had to go a little away from its end. */
-        leaders: [THREE.Line, THREE.Line];
-        /** The world axes: their lines and letters x, y, z the labels keep clear of. */
-        world: Axes;
-        path: Path;
-        axis: Path;
-        dots: THREE.Mesh[];
-        nlerpDots: THREE.Mesh[];
-      }
-    | undefined;
+  #scene: SlerpScene | undefined;
 
   // The last good state; bad input never replaces it.
   #from = Quaternion.identity();
@@ -470,59 +453,10 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
 
   // ---- drawing ----
 
-  #colors(): { palette: ReturnType<typeof readPalette>; body: BodyColors; nlerp: BodyColors; nlerpColor: string } {
-    const palette = readPalette(this);
-    const style = getComputedStyle(this);
-    const bodyColor = style.getPropertyValue('--quatlab-body-color').trim() || '#888888';
-    const nlerpColor = style.getPropertyValue('--quatlab-nlerp-color').trim() || '#c2185b';
-    return {
-      palette,
-      body: { body: bodyColor, x: palette.x, y: palette.y, z: palette.z },
-      nlerp: { body: nlerpColor, x: nlerpColor, y: nlerpColor, z: nlerpColor },
-      nlerpColor,
-    };
-  }
-
   #setupStage(): void {
     const stage = this.makeStage();
     if (!stage) return;
-    const { palette, body, nlerp: nlerpColors, nlerpColor } = this.#colors();
-    // World axes in one muted colour, so that the coloured axes are the body's.
-    const world = new Axes({ ...palette, x: palette.axis, y: palette.axis, z: palette.axis });
-    const sphere = new THREE.Mesh(
-      new THREE.SphereGeometry(BODY_TIP, 48, 24),
-      new THREE.MeshBasicMaterial({ color: new THREE.Color(palette.axis), transparent: true, opacity: 0.07, depthWrite: false }),
-    );
-    sphere.renderOrder = 1;
-    const dot = (color: string, radius: number) => {
-      const mesh = new THREE.Mesh(new THREE.SphereGeometry(radius, 12, 8), new THREE.MeshBasicMaterial({ color: new THREE.Color(color) }));
-      return mesh;
-    };
-    const scene = {
-      body: new Body(body),
-      nlerpBody: new Body(nlerpColors, 'outline'),
-      ghosts: [new Body(body, 'ghost'), new Body(body, 'ghost')] as [Body, Body],
-      labels: [textSprite('q₁', palette.label), textSprite('q₂', palette.label)] as [THREE.Sprite, THREE.Sprite],
-      leaders: [leaderLine(palette.label), leaderLine(palette.label)] as [THREE.Line, THREE.Line],
-      world,
-      path: new Path(palette.arc),
-      axis: new Path(palette.axis, true),
-      dots: Array.from({ length: DOTS }, () => dot(palette.arc, 0.04)),
-      nlerpDots: Array.from({ length: DOTS }, () => dot(nlerpColor, 0.028)),
-    };
-    stage.scene.add(
-      world.object,
-      scene.body.object,
-      scene.nlerpBody.object,
-      ...scene.ghosts.map((g) => g.object),
-      ...scene.labels,
-      ...scene.leaders,
-      scene.path.object,
-      scene.axis.object,
-      ...scene.dots,
-      ...scene.nlerpDots,
-      sphere,
-    );
+    const scene = buildSlerpScene(stage.scene, slerpColors(this));
     stage.controls.enabled = this.#drag.mode === 'view';
     stage.camera.position.setLength(4.6); // closer than the default: the body is the subject
     // The labels are laid out on the screen just before each draw (the camera may have moved).
@@ -545,28 +479,11 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
       this.setError('compute', messageOf(error));
       return;
     }
-    const shown = new Numbers(4, 'hamilton');
     // The dot product's sign, next to the toggle it decides about.
     const dotSign = this.$('.dot-sign');
-    // At q₁·q₂ = 0 (the core's rule, as the exercise's) neither way is shorter: "= 0", not "≥ 0".
-    const equal = trace.equalArcs;
-    dotSign.dataset.sign = equal ? 'zero' : trace.dot < 0 ? 'negative' : 'positive';
-    dotSign.textContent = equal
-      ? `q₁·q₂ = 0: q₂ and −q₂ equally near${trace.negated ? ', −q₂ taken' : ''}`
-      : `q₁·q₂ = ${shown.num(trace.dot).replace('-', '−')} ${trace.dot < 0 ? '< 0' : '≥ 0'}${trace.negated ? ': q₂ negated' : trace.dot < 0 ? ': the long way' : ''}`;
-    // Which inputs were not unit (as the core decided), with enough digits to see why.
-    const offUnit = ([['from', from], ['to', to]] as const).filter(([, q]) => !q.isUnit());
-    const notUnit = offUnit.map(([name, q]) => `‖${name}‖ = ${Number(q.norm().toPrecision(10))}`);
-    const rounding = offUnit.every(([, q]) => unitUpToRounding(q.norm()));
-    this.#setNote(
-      'normalized',
-      !trace.normalized
-        ? undefined
-        : rounding
-          ? `Unit up to the rounding of the digits given (${notUnit.join(', ')}): normalized before interpolating.`
-          : `Not unit: ${notUnit.join(', ')}. Slerp works on unit quaternions, so ${notUnit.length > 1 ? 'each is' : 'it is'} ` +
-            'divided by its norm first (the rotation it stands for is unchanged).',
-    );
+    dotSign.dataset.sign = trace.equalArcs ? 'zero' : trace.dot < 0 ? 'negative' : 'positive';
+    dotSign.textContent = dotSignWords(trace);
+    this.#setNote('normalized', normalizedWords(trace, from, to));
     this.$('[data-key="nlerp"]').hidden = !this.#compare;
     this.#plotFigure.hidden = !this.#compare;
 
@@ -604,27 +521,7 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
       ? 'nlerp is undefined at u = ½ here: (1 − u) q₁ + u q₂ = ½ (q₁ − q₁) = 0 has no direction, and the nlerp body jumps from q₁ to −q₁.'
       : '';
 
-    const scene = this.#scene;
-    if (scene) {
-      const colors = this.#colors();
-      scene.body.setColors(colors.body);
-      for (const ghost of scene.ghosts) ghost.setColors(colors.body);
-      const ends = [trace.fromUnit, trace.toUnit];
-      scene.ghosts.forEach((g, i) => g.setQuaternion(ends[i].w, ends[i].x, ends[i].y, ends[i].z));
-      const tip: [number, number, number] = [BODY_TIP, 0, 0];
-      const points = Array.from({ length: PATH_SAMPLES + 1 }, (_, i) => slerp(from, to, i / PATH_SAMPLES, options).rotate(tip));
-      scene.path.set(points);
-      this.#labels.pathChanged(points);
-      scene.dots.forEach((d, i) => d.position.fromArray(slerp(from, to, i / (DOTS - 1), options).rotate(tip)));
-      scene.nlerpDots.forEach((d, i) => {
-        const q = this.#compare ? nlerpAt(i / (DOTS - 1)) : null;
-        d.visible = q !== null;
-        if (q) d.position.fromArray(q.rotate(tip));
-      });
-      scene.axis.object.visible = half.angle > 1e-9;
-      const n = half.axis.map((c) => 1.6 * c) as [number, number, number];
-      scene.axis.set([[-n[0], -n[1], -n[2]], n]);
-    }
+    if (this.#scene) this.#labels.pathChanged(drawPath(this.#scene, slerpColors(this).body, trace, (u) => slerp(from, to, u, options), this.#compare ? nlerpAt : () => null, half));
     this.#show(true);
   }
 
