@@ -203,7 +203,7 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
     this.#note = this.$('.note');
     this.#bodyCanvas = this.$('canvas.body-view');
     this.#refusals = new Refusals(this.$('.layout'), this.$('.refused'));
-    this.#labels = new HypersphereLabels(this.canvas, () => (this.#scene && this.stage ? { scene: this.#scene, camera: this.stage.camera } : undefined));
+    this.#labels = new HypersphereLabels(this.canvas, () => this.#scene, () => this.stage?.camera);
     this.$('.controls').append(this.shareControls(() => ({ tag: 'quatlab-hypersphere', attributes: this.#shareAttributes(), height: 1000 })));
   }
 

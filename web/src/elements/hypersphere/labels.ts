@@ -42,12 +42,21 @@ export class HypersphereLabels {
 
   /**
    * @param canvas - the S³ view.
-   * @param view - its scene and camera (undefined without a view).
+   * @param scene - the objects drawn (undefined without a view).
+   * @param camera - the stage's camera (undefined without a view).
    */
   constructor(
     readonly canvas: HTMLCanvasElement,
-    readonly view: () => { scene: LabelledScene; camera: THREE.PerspectiveCamera } | undefined,
+    readonly scene: () => LabelledScene | undefined,
+    readonly camera: () => THREE.PerspectiveCamera | undefined,
   ) {}
+
+  /** The scene and the camera, when there is a view. */
+  view(): { scene: LabelledScene; camera: THREE.PerspectiveCamera } | undefined {
+    const scene = this.scene();
+    const camera = this.camera();
+    return scene && camera ? { scene, camera } : undefined;
+  }
 
   /** The marks and points drawn now, each with its label shown (q or m for the moving point). */
   #labelled(scene: LabelledScene): { mark: THREE.Mesh; label: THREE.Sprite }[] {
