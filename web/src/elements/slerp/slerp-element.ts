@@ -1,16 +1,19 @@
 import * as THREE from 'three';
 import { QuatError, Quaternion, type SlerpTrace, interpolateInto, nlerp, slerp, toDegrees, traceSlerp } from '../../index.js';
-import { BODY_TIP, Body, type BodyColors } from '../shared/body.js';
 import { AnimatedElement, parseU } from '../shared/animated-element.js';
 import { messageOf } from '../shared/quatlab-element.js';
-import { Axes, Path, describeView, prefersReducedMotion, readPalette, textSprite } from '../shared/scene.js';
-import { Numbers, unitUpToRounding } from '../shared/tex.js';
+import { describeView, prefersReducedMotion } from '../shared/scene.js';
+import { Numbers } from '../shared/tex.js';
 import { formulaHtml, uText } from './formula.js';
 import { turnWords } from '../shared/angles.js';
-import { type Box, type Disc, type Segment, fromScreen, layoutLabels, leaderLine, leaderSegment, pixelsPerUnit, screenSegments, showLeader, spriteTextBox, toScreen } from '../shared/label-layout.js';
+import { type SlerpProbes, SlerpLabels } from './labels.js';
+import { defineProbes, testHook } from '../shared/test-hook.js';
 import { parseOrientation } from '../shared/orientation.js';
 import { AnglePlot, type Samples, differenceWords, differences, extremes } from './plot.js';
 import { Refusals } from '../shared/refusals.js';
+import { type Drag, EndDrag } from './drag.js';
+import { type SlerpScene, buildSlerpScene, drawPath, slerpColors } from './scene.js';
+import { dotSignWords, normalizedWords } from './words.js';
 import { slerpCss } from './styles.js';
 
 /** Detail of the `quatlab-change` event. */
@@ -30,16 +33,11 @@ const NEEDED = ['from', 'to', 'u'] as const;
 const ATTRIBUTES = ['from', 'to', 'u', 'autoplay', 'duration', 'path', 'compare', 'loop'] as const;
 type Attribute = (typeof ATTRIBUTES)[number];
 
-type Drag = 'view' | 'from' | 'to';
-
 const DEFAULT_FROM = '1 0 0 0';
 const DEFAULT_TO = 'axis 0 0 1 angle 90deg';
 const DEFAULT_DURATION_MS = 4000;
-const PATH_SAMPLES = 96;
-const DOTS = 11; // u = 0, 0.1, …, 1: equal steps of u, equal steps of angle for slerp only
 const PLOT_SAMPLES = 81;
 const FORMULA_MS = 100; // the KaTeX panel is redrawn at most this often while playing
-const KEY_TURN = THREE.MathUtils.degToRad(5);
 // The embed iframe's height: the widget stacked at 400–700 px wide (measured), with and
 // without compare mode's plot (with its difference panel and words: up to 1570 px at 700 px wide).
 const EMBED_HEIGHT = { plain: 1050, compare: 1600 };
@@ -183,22 +181,8 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
   readonly #formula: HTMLElement;
   readonly #plotFigure: HTMLElement;
   readonly #plot = new AnglePlot();
-  #scene:
-    | {
-        body: Body;
-        nlerpBody: Body;
-        ghosts: [Body, Body];
-        labels: [THREE.Sprite, THREE.Sprite];
-        /** The labels' leader lines, shown when a label had to go a little away from its end. */
-        leaders: [THREE.Line, THREE.Line];
-        /** The world axes: their lines and letters x, y, z the labels keep clear of. */
-        world: Axes;
-        path: Path;
-        axis: Path;
-        dots: THREE.Mesh[];
-        nlerpDots: THREE.Mesh[];
-      }
-    | undefined;
+  readonly #labels: SlerpLabels;
+  #scene: SlerpScene | undefined;
 
   // The last good state; bad input never replaces it.
   #from = Quaternion.identity();
@@ -212,7 +196,7 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
   #speed = 1;
   #trace: SlerpTrace | undefined;
   readonly #refusals: Refusals;
-  #drag: Drag = 'view';
+  readonly #drag: EndDrag;
   #formulaAt = 0;
   #formulaStale = false;
   // The attribute text each end was last read from (null: the default), or undefined once a
@@ -222,7 +206,6 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
   // The current orientations (w, x, y, z) of slerp and nlerp, written each frame without allocating.
   readonly #current = new Float64Array([1, 0, 0, 0]);
   readonly #nlerpCurrent = new Float64Array(4);
-  readonly #arcball = { pointer: -1, from: new THREE.Vector3(), to: new THREE.Vector3() };
 
   constructor() {
     super(TEMPLATE, slerpCss());
@@ -234,12 +217,8 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
     this.#plotFigure.prepend(this.#plot.svg);
     this.#form.addEventListener('change', this.#onOption);
     this.#form.addEventListener('submit', (e) => e.preventDefault());
-    // Capture on the shadow root runs before the stage's own key handler on the canvas.
-    this.root.addEventListener('keydown', (e) => this.#onKeyTurn(e as KeyboardEvent), { capture: true });
-    this.canvas.addEventListener('pointerdown', this.#onPointerDown);
-    this.canvas.addEventListener('pointermove', this.#onPointerMove);
-    this.canvas.addEventListener('pointerup', this.#onPointerUp);
-    this.canvas.addEventListener('pointercancel', this.#onPointerUp);
+    this.#labels = new SlerpLabels(this.canvas, () => this.#scene, () => this.stage?.camera);
+    this.#drag = new EndDrag(this.canvas, this.root, () => this.stage?.camera, (end, axis, angle) => this.#turnEnd(end, axis, angle));
     this.#form.append(this.shareControls(() => ({ tag: 'quatlab-slerp', attributes: this.#shareAttributes(), height: EMBED_HEIGHT[this.#compare ? 'compare' : 'plain'] })));
   }
 
@@ -450,73 +429,20 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
         this.#speed = Number(target.value) || 1;
         break;
       case 'drag':
-        this.#drag = target.value as Drag;
-        if (this.stage) this.stage.controls.enabled = this.#drag === 'view';
-        this.canvas.style.cursor = this.#drag === 'view' ? '' : 'move';
+        this.#drag.mode = target.value as Drag;
+        if (this.stage) this.stage.controls.enabled = this.#drag.mode === 'view';
+        this.canvas.style.cursor = this.#drag.mode === 'view' ? '' : 'move';
         break;
     }
   };
 
-  /** Arrow keys on the view turn the end being dragged (Space plays: the base's). */
-  #onKeyTurn = (event: KeyboardEvent) => {
-    if (event.target !== this.canvas) return;
-    if (this.#drag === 'view' || !this.stage) return; // the stage orbits
-    const turns: Record<string, [number, number]> = { ArrowLeft: [0, -1], ArrowRight: [0, 1], ArrowUp: [-1, 0], ArrowDown: [1, 0] };
-    const t = turns[event.key];
-    if (!t) return;
-    event.preventDefault();
-    event.stopPropagation();
-    // About the camera's right axis (up/down) or its up axis (left/right), as a drag would.
-    const camera = this.stage.camera;
-    const axis = new THREE.Vector3(t[1] ? 0 : 1, t[1] ? 1 : 0, 0).applyQuaternion(camera.quaternion);
-    this.#turnEnd(axis, (t[0] + t[1]) * KEY_TURN * (event.shiftKey ? 3 : 1));
-  };
-
-  /** A point on the arcball (Shoemake): the canvas as a unit sphere, in world coordinates. */
-  #arcballPoint(event: PointerEvent, out: THREE.Vector3): THREE.Vector3 {
-    const rect = this.canvas.getBoundingClientRect();
-    const r = Math.min(rect.width, rect.height) / 2 || 1;
-    const x = (event.clientX - rect.left - rect.width / 2) / r;
-    const y = -(event.clientY - rect.top - rect.height / 2) / r;
-    const d = x * x + y * y;
-    out.set(x, y, d < 1 ? Math.sqrt(1 - d) : 0).normalize();
-    return out.applyQuaternion(this.stage!.camera.quaternion);
-  }
-
-  #onPointerDown = (event: PointerEvent) => {
-    if (this.#drag === 'view' || !this.stage) return;
-    this.#arcball.pointer = event.pointerId;
-    try {
-      this.canvas.setPointerCapture(event.pointerId); // keep the drag when the pointer leaves the canvas
-    } catch {
-      // not an active pointer (a synthetic event): the drag still works inside the canvas
-    }
-    this.#arcballPoint(event, this.#arcball.from);
-  };
-
-  #onPointerMove = (event: PointerEvent) => {
-    const a = this.#arcball;
-    if (event.pointerId !== a.pointer || !this.stage) return;
-    this.#arcballPoint(event, a.to);
-    const angle = a.from.angleTo(a.to);
-    if (angle < 1e-6) return;
-    const axis = new THREE.Vector3().crossVectors(a.from, a.to);
-    a.from.copy(a.to);
-    if (axis.lengthSq() < 1e-18) return;
-    this.#turnEnd(axis, angle);
-  };
-
-  #onPointerUp = (event: PointerEvent) => {
-    if (event.pointerId === this.#arcball.pointer) this.#arcball.pointer = -1;
-  };
-
   /** Turns the dragged end orientation by `angle` about the world `axis` (through the core). */
-  #turnEnd(axis: THREE.Vector3, angle: number): void {
+  #turnEnd(end: 'from' | 'to', axis: THREE.Vector3, angle: number): void {
     const turn = Quaternion.fromAxisAngle([axis.x, axis.y, axis.z], angle);
-    if (this.#drag === 'from') this.#from = turn.mul(this.#from.normalize());
+    if (end === 'from') this.#from = turn.mul(this.#from.normalize());
     else this.#to = turn.mul(this.#to.normalize());
-    this.#endText[this.#drag === 'from' ? 'from' : 'to'] = undefined;
-    this.#refusals.replace(this.#drag === 'from' ? 'from' : 'to');
+    this.#endText[end] = undefined;
+    this.#refusals.replace(end);
     this.#rebuild();
     this.#changed();
   }
@@ -527,63 +453,14 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
 
   // ---- drawing ----
 
-  #colors(): { palette: ReturnType<typeof readPalette>; body: BodyColors; nlerp: BodyColors; nlerpColor: string } {
-    const palette = readPalette(this);
-    const style = getComputedStyle(this);
-    const bodyColor = style.getPropertyValue('--quatlab-body-color').trim() || '#888888';
-    const nlerpColor = style.getPropertyValue('--quatlab-nlerp-color').trim() || '#c2185b';
-    return {
-      palette,
-      body: { body: bodyColor, x: palette.x, y: palette.y, z: palette.z },
-      nlerp: { body: nlerpColor, x: nlerpColor, y: nlerpColor, z: nlerpColor },
-      nlerpColor,
-    };
-  }
-
   #setupStage(): void {
     const stage = this.makeStage();
     if (!stage) return;
-    const { palette, body, nlerp: nlerpColors, nlerpColor } = this.#colors();
-    // World axes in one muted colour, so that the coloured axes are the body's.
-    const world = new Axes({ ...palette, x: palette.axis, y: palette.axis, z: palette.axis });
-    const sphere = new THREE.Mesh(
-      new THREE.SphereGeometry(BODY_TIP, 48, 24),
-      new THREE.MeshBasicMaterial({ color: new THREE.Color(palette.axis), transparent: true, opacity: 0.07, depthWrite: false }),
-    );
-    sphere.renderOrder = 1;
-    const dot = (color: string, radius: number) => {
-      const mesh = new THREE.Mesh(new THREE.SphereGeometry(radius, 12, 8), new THREE.MeshBasicMaterial({ color: new THREE.Color(color) }));
-      return mesh;
-    };
-    const scene = {
-      body: new Body(body),
-      nlerpBody: new Body(nlerpColors, 'outline'),
-      ghosts: [new Body(body, 'ghost'), new Body(body, 'ghost')] as [Body, Body],
-      labels: [textSprite('q₁', palette.label), textSprite('q₂', palette.label)] as [THREE.Sprite, THREE.Sprite],
-      leaders: [leaderLine(palette.label), leaderLine(palette.label)] as [THREE.Line, THREE.Line],
-      world,
-      path: new Path(palette.arc),
-      axis: new Path(palette.axis, true),
-      dots: Array.from({ length: DOTS }, () => dot(palette.arc, 0.04)),
-      nlerpDots: Array.from({ length: DOTS }, () => dot(nlerpColor, 0.028)),
-    };
-    stage.scene.add(
-      world.object,
-      scene.body.object,
-      scene.nlerpBody.object,
-      ...scene.ghosts.map((g) => g.object),
-      ...scene.labels,
-      ...scene.leaders,
-      scene.path.object,
-      scene.axis.object,
-      ...scene.dots,
-      ...scene.nlerpDots,
-      sphere,
-    );
-    stage.controls.enabled = this.#drag === 'view';
+    const scene = buildSlerpScene(stage.scene, slerpColors(this));
+    stage.controls.enabled = this.#drag.mode === 'view';
     stage.camera.position.setLength(4.6); // closer than the default: the body is the subject
     // The labels are laid out on the screen just before each draw (the camera may have moved).
-    stage.scene.onBeforeRender = () => this.#layoutLabels();
+    stage.scene.onBeforeRender = () => this.#labels.layout();
     this.#scene = scene;
   }
 
@@ -602,28 +479,11 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
       this.setError('compute', messageOf(error));
       return;
     }
-    const shown = new Numbers(4, 'hamilton');
     // The dot product's sign, next to the toggle it decides about.
     const dotSign = this.$('.dot-sign');
-    // At q₁·q₂ = 0 (the core's rule, as the exercise's) neither way is shorter: "= 0", not "≥ 0".
-    const equal = trace.equalArcs;
-    dotSign.dataset.sign = equal ? 'zero' : trace.dot < 0 ? 'negative' : 'positive';
-    dotSign.textContent = equal
-      ? `q₁·q₂ = 0: q₂ and −q₂ equally near${trace.negated ? ', −q₂ taken' : ''}`
-      : `q₁·q₂ = ${shown.num(trace.dot).replace('-', '−')} ${trace.dot < 0 ? '< 0' : '≥ 0'}${trace.negated ? ': q₂ negated' : trace.dot < 0 ? ': the long way' : ''}`;
-    // Which inputs were not unit (as the core decided), with enough digits to see why.
-    const offUnit = ([['from', from], ['to', to]] as const).filter(([, q]) => !q.isUnit());
-    const notUnit = offUnit.map(([name, q]) => `‖${name}‖ = ${Number(q.norm().toPrecision(10))}`);
-    const rounding = offUnit.every(([, q]) => unitUpToRounding(q.norm()));
-    this.#setNote(
-      'normalized',
-      !trace.normalized
-        ? undefined
-        : rounding
-          ? `Unit up to the rounding of the digits given (${notUnit.join(', ')}): normalized before interpolating.`
-          : `Not unit: ${notUnit.join(', ')}. Slerp works on unit quaternions, so ${notUnit.length > 1 ? 'each is' : 'it is'} ` +
-            'divided by its norm first (the rotation it stands for is unchanged).',
-    );
+    dotSign.dataset.sign = trace.equalArcs ? 'zero' : trace.dot < 0 ? 'negative' : 'positive';
+    dotSign.textContent = dotSignWords(trace);
+    this.#setNote('normalized', normalizedWords(trace, from, to));
     this.$('[data-key="nlerp"]').hidden = !this.#compare;
     this.#plotFigure.hidden = !this.#compare;
 
@@ -661,118 +521,13 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
       ? 'nlerp is undefined at u = ½ here: (1 − u) q₁ + u q₂ = ½ (q₁ − q₁) = 0 has no direction, and the nlerp body jumps from q₁ to −q₁.'
       : '';
 
-    const scene = this.#scene;
-    if (scene) {
-      const colors = this.#colors();
-      scene.body.setColors(colors.body);
-      for (const ghost of scene.ghosts) ghost.setColors(colors.body);
-      const ends = [trace.fromUnit, trace.toUnit];
-      scene.ghosts.forEach((g, i) => g.setQuaternion(ends[i].w, ends[i].x, ends[i].y, ends[i].z));
-      const tip: [number, number, number] = [BODY_TIP, 0, 0];
-      const points = Array.from({ length: PATH_SAMPLES + 1 }, (_, i) => slerp(from, to, i / PATH_SAMPLES, options).rotate(tip));
-      scene.path.set(points);
-      this.#pathPoints = points.map((p) => new THREE.Vector3(p[0], p[1], p[2]));
-      this.#labelsFor.version = -1; // lay the labels out again
-      scene.dots.forEach((d, i) => d.position.fromArray(slerp(from, to, i / (DOTS - 1), options).rotate(tip)));
-      scene.nlerpDots.forEach((d, i) => {
-        const q = this.#compare ? nlerpAt(i / (DOTS - 1)) : null;
-        d.visible = q !== null;
-        if (q) d.position.fromArray(q.rotate(tip));
-      });
-      scene.axis.object.visible = half.angle > 1e-9;
-      const n = half.axis.map((c) => 1.6 * c) as [number, number, number];
-      scene.axis.set([[-n[0], -n[1], -n[2]], n]);
-    }
+    if (this.#scene) this.#labels.pathChanged(drawPath(this.#scene, slerpColors(this).body, trace, (u) => slerp(from, to, u, options), this.#compare ? nlerpAt : () => null, half));
     this.#show(true);
   }
 
-  // The path's samples (for the labels to keep clear of), and what the labels were last laid out for.
-  #pathPoints: THREE.Vector3[] = [];
-  readonly #labelsFor = { camera: new THREE.Matrix4(), projection: new THREE.Matrix4(), width: 0, height: 0, version: -1 };
-
-  /**
-   * Puts the labels q₁ and q₂ next to the ends of the path on the screen, clear of each other,
-   * of the path's dots and of the path: outward from the path's centre, nearer when free.
-   * Only when the camera, the canvas or the ends changed (a frame of the animation allocates nothing).
-   */
-  #layoutLabels(): void {
-    const scene = this.#scene;
-    const camera = this.stage?.camera;
-    const canvas = this.canvas;
-    if (!scene || !camera || !canvas.clientWidth || !canvas.clientHeight) return;
-    const last = this.#labelsFor;
-    if (last.version === 0 && last.camera.equals(camera.matrixWorld) && last.projection.equals(camera.projectionMatrix) && last.width === canvas.clientWidth && last.height === canvas.clientHeight) return;
-    last.camera.copy(camera.matrixWorld);
-    last.projection.copy(camera.projectionMatrix);
-    last.width = canvas.clientWidth;
-    last.height = canvas.clientHeight;
-    last.version = 0;
-    const ends = [scene.dots[0].position, scene.dots[DOTS - 1].position];
-    const anchors = ends.map((p) => toScreen(p, camera, canvas));
-    const sizes = scene.labels.map((label, i) => {
-      const k = pixelsPerUnit(ends[i], camera, canvas);
-      return { w: 0.5 * label.scale.x * k, h: 0.75 * label.scale.y * k };
-    });
-    const obstacles: Disc[] = [];
-    let cx = 0;
-    let cy = 0;
-    for (const dot of [...scene.dots, ...scene.nlerpDots]) {
-      if (!dot.visible) continue;
-      const p = toScreen(dot.position, camera, canvas);
-      const radius = (dot.geometry as THREE.SphereGeometry).parameters.radius;
-      obstacles.push({ x: p.x, y: p.y, r: radius * pixelsPerUnit(dot.position, camera, canvas) });
-    }
-    for (const point of this.#pathPoints) {
-      const p = toScreen(point, camera, canvas);
-      obstacles.push({ x: p.x, y: p.y, r: 2 });
-      cx += p.x / this.#pathPoints.length;
-      cy += p.y / this.#pathPoints.length;
-    }
-    const { letters, lines } = this.#axesOnScreen();
-    const anchorRadii = ends.map((p) => (scene.dots[0].geometry as THREE.SphereGeometry).parameters.radius * pixelsPerUnit(p, camera, canvas));
-    const places = layoutLabels(anchors, sizes, obstacles, { x: cx, y: cy }, { w: canvas.clientWidth, h: canvas.clientHeight }, { lines, fixed: letters, anchorRadii });
-    scene.labels.forEach((label, i) => {
-      fromScreen(places[i], anchors[i].z, camera, canvas, label.position);
-      label.updateMatrixWorld();
-      showLeader(scene.leaders[i], places[i], anchors[i].z, camera, canvas);
-    });
-  }
-
-  /** The world axes' letters (boxes) and lines, and the rotation axis, on the canvas (CSS pixels). */
-  #axesOnScreen(): { letters: Box[]; lines: Segment[] } {
-    const scene = this.#scene;
-    const camera = this.stage?.camera;
-    if (!scene || !camera) return { letters: [], lines: [] };
-    scene.world.object.updateMatrixWorld();
-    const letters: Box[] = [];
-    const lines: Segment[] = [];
-    for (const child of scene.world.object.children) {
-      if (child instanceof THREE.Sprite) letters.push(spriteTextBox(child, camera, this.canvas));
-      else if (child instanceof THREE.Line) lines.push(...screenSegments(child, camera, this.canvas));
-    }
-    lines.push(...screenSegments(scene.axis.object, camera, this.canvas));
-    return { letters, lines };
-  }
-
-  /**
-   * The labels' and the dots' boxes on the canvas as drawn now (CSS pixels): for tests that
-   * check the labels are clear of each other and of the dots. Undefined without a 3D view.
-   * @internal
-   */
-  get labelBoxes(): { labels: Box[]; dots: Disc[]; axisLabels: Box[]; lines: Segment[]; leaders: (Segment | undefined)[] } | undefined {
-    const scene = this.#scene;
-    const camera = this.stage?.camera;
-    if (!scene || !camera) return undefined;
-    camera.updateMatrixWorld();
-    this.#layoutLabels();
-    const canvas = this.canvas;
-    const dots = [...scene.dots, ...scene.nlerpDots].filter((d) => d.visible).map((d) => {
-      const p = toScreen(d.position, camera, canvas);
-      return { x: p.x, y: p.y, r: (d.geometry as THREE.SphereGeometry).parameters.radius * pixelsPerUnit(d.position, camera, canvas) };
-    });
-    const { letters, lines } = this.#axesOnScreen();
-    const leaders = scene.leaders.map((l) => (l.visible ? leaderSegment(l, camera, canvas) : undefined));
-    return { labels: scene.labels.map((l) => spriteTextBox(l, camera, canvas)), dots, axisLabels: letters, lines, leaders };
+  /** The tests' probes of the labels (not public API: shared/test-hook.ts). @internal */
+  [testHook](): SlerpProbes {
+    return this.#labels.probes;
   }
 
   /** Shows u: the body, the nlerp body, the slider, the plot marker; the formula now or soon. */
@@ -858,6 +613,11 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
     this.#show(!this.frames.wanted);
   }
 }
+
+// The probes, as the tests read them (el.labelBoxes), through the one test hook: not public API.
+// The interface below merges their types into the class (an empty body: only what it extends).
+defineProbes<SlerpProbes>(QuatlabSlerp, ['labelBoxes']);
+export interface QuatlabSlerp extends SlerpProbes {}
 
 /**
  * The angle the body has turned from q₁ (degrees, 0 to 720° … in practice 0 to 360°) at each
