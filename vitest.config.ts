@@ -22,6 +22,9 @@ export default defineConfig({
           name: 'packaging',
           include: ['tests/packaging/**/*.test.ts'],
           environment: 'node',
+          // Two files at a time: much of their time is waiting (npm installs, page loads,
+          // the network going idle), which the other file's Chromium fills.
+          maxWorkers: 2,
           testTimeout: 180_000,
           hookTimeout: 180_000,
         },
