@@ -10,6 +10,7 @@
 // there may say CORE_RESET, settling a restart the stack cut short).
 // Usage: node tests/node/fuzz-deep.mjs <calls> <seed>; prints { calls, outcomes, bad }.
 import * as quatlab from '../../dist/index.js';
+import { dive, isStackOverflow, stackDepth } from './deep-stack.mjs';
 
 const { Quaternion, QuatError, QuaternionBuffer, Vector3Buffer, ERROR_CODES } = quatlab;
 /** The API with its argument types off: the point is to pass what they refuse. */
@@ -65,31 +66,6 @@ const targets = [
     };
   }],
 ];
-
-let deepest = 0;
-/** @returns {unknown} */
-function dive(/** @type {number} */ depth, /** @type {number} */ target, /** @type {() => unknown} */ f) {
-  deepest = depth;
-  return depth < target ? dive(depth + 1, target, f) : f();
-}
-function stackDepth() {
-  try {
-    dive(0, Infinity, () => 0);
-  } catch {
-    // full
-  }
-  return deepest;
-}
-/**
- * The engine's "stack full" error: V8's RangeError, or its SyntaxError for a regular expression
- * compiled on a full stack; Firefox's InternalError.
- */
-function isStackOverflow(/** @type {unknown} */ error) {
-  if (!(error instanceof Error)) return false;
-  if (error instanceof RangeError) return error.message.includes('call stack');
-  if (error instanceof SyntaxError) return error.message.includes('Maximum call stack size exceeded') || error.message.endsWith(': Stack overflow');
-  return error.name === 'InternalError';
-}
 
 function healthy() {
   for (let attempt = 0; attempt < 2; attempt++) {

@@ -5,40 +5,10 @@
 // what came out, then whether everything works again at a normal depth.
 import { core } from '../../dist/core/wasm.js';
 import * as quatlab from '../../dist/index.js';
+import { dive, isStackOverflow, stackDepth } from './deep-stack.mjs';
 
 const { Quaternion, QuatError, QuaternionBuffer } = quatlab;
 await quatlab.init();
-
-let deepest = 0;
-/**
- * Calls `f` `target` frames down (one helper for filling and for calling, so frames match).
- * @returns {unknown}
- */
-function dive(/** @type {number} */ depth, /** @type {number} */ target, /** @type {() => unknown} */ f) {
-  deepest = depth;
-  return depth < target ? dive(depth + 1, target, f) : f();
-}
-
-function stackDepth() {
-  try {
-    dive(0, Infinity, () => 0);
-  } catch {
-    // full: `deepest` is how far it went
-  }
-  return deepest;
-}
-
-/** The engine's "stack full" error (V8's RangeError; Firefox's InternalError). */
-/**
- * The engine's "stack full" error: V8's RangeError, or its SyntaxError for a regular expression
- * compiled on a full stack; Firefox's InternalError.
- */
-function isStackOverflow(/** @type {unknown} */ error) {
-  if (!(error instanceof Error)) return false;
-  if (error instanceof RangeError) return error.message.includes('call stack');
-  if (error instanceof SyntaxError) return error.message.includes('Maximum call stack size exceeded') || error.message.endsWith(': Stack overflow');
-  return error.name === 'InternalError';
-}
 
 function nearTheLimit(/** @type {number} */ k, /** @type {() => unknown} */ f) {
   const bottom = stackDepth();
