@@ -1,8 +1,10 @@
 //! Prints the exercise tables as JSON: the type names, answer kinds, mistake codes and
-//! remark codes, each in the order of its `ALL`. `web/scripts/run.mjs` turns this into the
-//! TypeScript unions (web/src/generated/exercise-codes.*), so that the two languages
-//! cannot name different codes. Run: `cargo run -q -p quatlab --example exercise_tables`.
+//! remark codes, and the parse errors' reasons, each in the order of its `ALL`.
+//! `web/scripts/run.mjs` turns this into the TypeScript unions
+//! (web/src/generated/exercise-codes.*), so that the two languages cannot name different
+//! codes. Run: `cargo run -q -p quatlab --example exercise_tables`.
 
+use quatlab::error::Reason;
 use quatlab::exercise::{AnswerKind, Kind, Mistake, RemarkCode};
 
 fn main() {
@@ -11,6 +13,7 @@ fn main() {
         "answerKinds": AnswerKind::ALL.map(AnswerKind::name),
         "mistakes": Mistake::ALL.map(Mistake::code),
         "remarks": RemarkCode::ALL.map(RemarkCode::code),
+        "parseReasons": Reason::ALL.map(Reason::name),
     });
     println!("{tables}");
 }

@@ -1,3 +1,7 @@
+// The parse reasons, generated from the Rust table at build time (web/scripts/run.mjs).
+import type * as Generated from '../generated/exercise-codes.js';
+import { PARSE_REASON_NAMES } from '../generated/exercise-codes.js';
+
 /**
  * The stable error codes of quatlab. The Rust core defines them (crate/src/error.rs);
  * `NOT_INITIALIZED` and `CORE_RESET` (the wasm crashed and was restarted) are raised by this
@@ -30,7 +34,8 @@ export const ERROR_CODES: readonly QuatErrorCode[] = [
 /**
  * Why a text could not be read (`QuatError.reason` of a `PARSE` error), so that a page can
  * say it in its own words; the message stays the precise one. Defined by the core
- * (crate/src/error.rs `Reason`):
+ * (crate/src/error.rs `Reason`; the union is generated from its table at build time, so the
+ * two cannot drift):
  * - `'empty'`: nothing but whitespace;
  * - `'unexpected-end'`: the text ends where more is needed (`'1 +'`);
  * - `'unexpected-character'`: a character that cannot stand there;
@@ -55,32 +60,10 @@ export const ERROR_CODES: readonly QuatErrorCode[] = [
  * - `'real-only'`: i, j or k where only a real number may stand: a divisor (`'1/(1 + i)'`),
  *   or what √, sqrt, sin, cos, tan take.
  */
-export type ParseReason = (typeof PARSE_REASONS)[number];
+export type ParseReason = Generated.ParseReason;
 
-/** Every {@link ParseReason}, in the core's order. */
-export const PARSE_REASONS = [
-  'empty',
-  'unexpected-end',
-  'unexpected-character',
-  'unknown-word',
-  'unclosed',
-  'wrong-count',
-  'quaternion-for-vector',
-  'vector-for-quaternion',
-  'spaces-in-list',
-  'decimal-comma',
-  'quaternion-product',
-  'division-by-zero',
-  'too-large',
-  'negative-root',
-  'out-of-domain',
-  'needs-parentheses',
-  'misplaced-angle',
-  'too-deep',
-  'encoding',
-  'missing-number',
-  'real-only',
-] as const;
+/** Every {@link ParseReason}, in the core's order (generated from `Reason::ALL`). */
+export const PARSE_REASONS: readonly ParseReason[] = PARSE_REASON_NAMES;
 
 /** The machine-readable detail of a `PARSE` error: its reason and, for a wrong count, the counts. */
 export interface ParseDetail {
