@@ -1,7 +1,8 @@
 // The words of the exercises: prompts, part names, the explanation of each mistake and
 // remark, worded from what holds for the problem and the student's answer.
 import { ownFields } from './args.js';
-import { decimal, decimalText, givenTex, minus, numberText, piText, quaternionText, rounded, vectorText } from './exercise-format.js';
+import { givenTex } from './exercise-format.js';
+import { decimalText, numberText, piText, quaternionText, roundedText, signText, signedText, vectorText } from './format.js';
 import { type CoreExercise, type CorePart, type Diagnosis, type Exercise, type ExercisePart, type ExerciseType, EXERCISE_TYPES, type MistakeCode, type Reading, type RemarkCode, invalid, isType } from './exercise-types.js';
 
 /** What {@link explain} may know of an exercise: its type, and where known its givens and parts. */
@@ -129,7 +130,7 @@ export function remarkMessage(r: { code: RemarkCode; parts?: string[]; reading?:
       // −n for 60° about n): then the axis written is −n.
       const turns = (degrees - theta) / 360;
       const flip = Math.abs(turns - Math.round(turns)) > 1e-3;
-      const d = (x: number) => `${minus(rounded(x, 2))}°`;
+      const d = (x: number) => `${roundedText(x, 2)}°`;
       return flip
         ? `The same rotation: ${d(degrees)} about −n is ${d(theta)} about n. The question asks for an angle from 0° to 180°: write ${d(theta)} about n.`
         : `The same rotation: ${d(degrees)} about n is ${d(theta)} about n. The question asks for an angle from 0° to 180°: write ${d(theta)}.`;
@@ -140,13 +141,13 @@ export function remarkMessage(r: { code: RemarkCode; parts?: string[]; reading?:
 /** A unit axis in words: x, −z for the coordinate axes, else its components (exact where nice). */
 function axisWords(axis: readonly number[]): string {
   const k = axis.findIndex((c) => Math.abs(Math.abs(c) - 1) < 1e-9);
-  if (k >= 0 && axis.every((c, j) => j === k || Math.abs(c) < 1e-9)) return `${axis[k] < 0 ? '−' : ''}${'xyz'[k]}`;
+  if (k >= 0 && axis.every((c, j) => j === k || Math.abs(c) < 1e-9)) return `${signText(axis[k])}${'xyz'[k]}`;
   return vectorText(axis.map((c) => Math.round(c * 1e9) / 1e9));
 }
 
 /** Degrees as a student reads them: whole where they are, else two decimals. */
 function degreesWords(x: number): string {
-  return `${minus(rounded(Math.abs(x - Math.round(x)) < 1e-6 ? Math.round(x) : x, 2))}°`;
+  return `${roundedText(Math.abs(x - Math.round(x)) < 1e-6 ? Math.round(x) : x, 2)}°`;
 }
 
 /** What a wrong rotation answer is, from the core's reading. */
@@ -155,7 +156,7 @@ function readBackMessage(reading: Reading, part: string, type: ExerciseType): st
   switch (reading.kind) {
     case 'rotation': {
       const turn = reading.angle < 1e-6 ? 'no turn at all (the identity)' : `the rotation by ${degreesWords(reading.angle)} about ${axisWords(reading.axis)}`;
-      if (Math.abs(reading.norm - 1) > 0.005) return `${yours} has norm ${decimal(reading.norm)}, so it is no rotation quaternion; divided by its norm it is ${turn}.`;
+      if (Math.abs(reading.norm - 1) > 0.005) return `${yours} has norm ${decimalText(reading.norm)}, so it is no rotation quaternion; divided by its norm it is ${turn}.`;
       return `${yours} is ${turn}.`;
     }
     case 'not-rotation':
@@ -271,7 +272,7 @@ export function explain(
     const angle = Array.isArray(exercise.given) ? exercise.given.find((g) => g?.name === 'angle')?.values : undefined;
     const degrees = Array.isArray(angle) ? angle[1] : undefined;
     if (typeof degrees === 'number' && Number.isFinite(degrees) && degrees !== 0) {
-      const signed = (d: number) => `${d < 0 ? '−' : '+'}${decimal(Math.abs(d))}°`;
+      const signed = (d: number) => `${signedText(d)}°`;
       return `Your quaternion turns the other way: it is the rotation by ${signed(-degrees)} where ${signed(degrees)} was asked, the conjugate q* = (cos θ/2, −sin θ/2 · n). Keep the sign of θ when you halve it: here θ/2 = ${signed(degrees / 2)}, and sin θ/2 has that sign.`;
     }
   }
@@ -296,7 +297,7 @@ export function explain(
     // A bare number, read as radians: the student's own number, from the core's reading.
     const [radians, written] = angle;
     const pi = piText(written / 180);
-    return `Your angle has no unit, so it is read as radians: ${decimalText(written)} means ${decimalText(written)} rad (${minus(rounded((radians * 180) / Math.PI, 2))}°). Write ${decimalText(written)}°${pi ? ` (or ${pi})` : ''}.`;
+    return `Your angle has no unit, so it is read as radians: ${decimalText(written)} means ${decimalText(written)} rad (${roundedText((radians * 180) / Math.PI, 2)}°). Write ${decimalText(written)}°${pi ? ` (or ${pi})` : ''}.`;
   }
   return TYPE_MESSAGES[type]?.[code] ?? MESSAGES[code];
 }

@@ -1,6 +1,6 @@
 // Exercises: generation, checking and diagnosis run in the core (crate/src/exercise/);
-// this layer is the API. The words are in exercise-words.ts, the number formatting in
-// exercise-format.ts, the data types in exercise-types.ts (all re-exported here).
+// this layer is the API. The words are in exercise-words.ts, the formatting in format.ts
+// (the given values and previews in exercise-format.ts), the data types in exercise-types.ts.
 import * as glue from '../generated/quatlab_text.js';
 import { checkAnswerLengths, exerciseFields } from './answer-limits.js';
 import { showValues } from './exercise-format.js';
@@ -13,7 +13,8 @@ import { textModule } from './wasm.js';
 export { EXERCISE_TYPES } from './exercise-types.js';
 export { MAX_ANSWER_LENGTH } from './answer-limits.js';
 export type { AnswerKind, AnswerPreview, CheckResult, Diagnosis, Exercise, ExerciseMode, ExerciseOptions, ExercisePart, ExerciseType, GivenValue, MistakeCode, PartResult, Reading, Remark, RemarkCode } from './exercise-types.js';
-export { decimalText, givenTex, matrixTex, numberTex, numberText, quaternionTex, quaternionText, vectorTex, vectorText } from './exercise-format.js';
+export { givenTex } from './exercise-format.js';
+export { decimalText, matrixTex, numberTex, numberText, quaternionTex, quaternionText, vectorTex, vectorText } from './format.js';
 export { explain, explainPart, type PartExplanation } from './exercise-words.js';
 
 const exercise_check = textModule.guard(glue.exercise_check);

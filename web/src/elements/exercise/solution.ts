@@ -4,10 +4,9 @@
 // solutions): nothing is computed here but TeX. Each step has the id that a diagnosis points
 // at (`data-step`), so the student's wrong step can be marked.
 import { type Exercise, Quaternion, type RotationDerivation, type RotationStep, deriveProduct, deriveRotation, toDegrees, traceSlerp } from '../../index.js';
-import { decimalText, matrixTex, numberTex, numberText, quaternionTex, quaternionText, vectorTex, vectorText } from '../../core/exercise.js';
+import { ExactNumbers, decimalText, matrixTex, numberTex, numberText, quaternionTex, quaternionText, vectorTex, vectorText } from '../../core/format.js';
 import { MATRIX_COLUMNS } from '../shared/matrix-columns.js';
 import { productContent } from '../shared/steps.js';
-import { ExactNumbers } from '../shared/tex.js';
 
 const EXACT = new ExactNumbers();
 

@@ -1,8 +1,7 @@
 // The S³ view in words: the readout under it (per frame while playing) and what the two
 // canvases show, for screen readers.
 import type { Quaternion } from '../../index.js';
-import { degreesText } from '../shared/angles.js';
-import { Numbers } from '../shared/tex.js';
+import { Numbers, degreesText } from '../../core/format.js';
 import type { HypersphereMode, HyperspherePoints } from './modes.js';
 
 type V3 = [number, number, number];
@@ -16,9 +15,9 @@ const DESCRIPTION = new Numbers(3, 'hamilton');
  */
 export function readoutWords(mode: HypersphereMode, q: Quaternion, degrees: number, u: number, projected: ArrayLike<number> | undefined): string {
   const n = READOUT;
-  const quat = n.quat(q).replace(/-/g, '−');
+  const quat = n.quatText(q);
   const infinite = projected === undefined;
-  const where = infinite ? 'at infinity' : `projected to (${[projected[0], projected[1], projected[2]].map((c) => n.num(c).replace('-', '−')).join(', ')})`;
+  const where = infinite ? 'at infinity' : `projected to ${n.vecText([projected[0], projected[1], projected[2]])}`;
   switch (mode) {
     case 'slerp':
       return `u = ${u.toFixed(2)} · q = slerp(q₁, q₂, u) = ${quat}, ${where}`;
@@ -36,7 +35,7 @@ export function readoutWords(mode: HypersphereMode, q: Quaternion, degrees: numb
 /** What the S³ view shows (double cover: its readout, `readout`). */
 export function viewWords(mode: HypersphereMode, p: HyperspherePoints, u: number, readout: string): string {
   const n = DESCRIPTION;
-  const at = (v: V3 | null) => (v ? `(${v.map((c) => n.num(c).replace('-', '−')).join(', ')})` : 'infinity');
+  const at = (v: V3 | null) => (v ? n.vecText(v) : 'infinity');
   const base = 'Unit quaternions (S³) projected from −1: 1 at the origin, the pure unit quaternions on the unit sphere, −1 at infinity.';
   const text: Record<HypersphereMode, string> = {
     slerp: `${base} q₁ at ${at(p.from)}, q₂ at ${at(p.to)}, q = slerp(q₁, q₂, ${u.toFixed(2)}) at ${at(p.current)} on their great circle; −q₁ at ${at(p.fromAntipode)} and −q₂ at ${at(p.toAntipode)} are the same rotations.`,
@@ -49,5 +48,5 @@ export function viewWords(mode: HypersphereMode, p: HyperspherePoints, u: number
 
 /** What the body's view shows. */
 export function bodyWords(q: Quaternion): string {
-  return `The body in the orientation q = ${DESCRIPTION.quat(q).replace(/-/g, '−')}.`;
+  return `The body in the orientation q = ${DESCRIPTION.quatText(q)}.`;
 }

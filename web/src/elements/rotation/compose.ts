@@ -1,7 +1,7 @@
 // Compose mode of <quatlab-rotation>: two rotations q₁ and q₂ made into one, q = q₁ q₂,
 // and the check that q₁ q₂ applies q₂ first. Every value comes from the core.
 import { type HamiltonTerms, Quaternion, deriveProduct } from '../../index.js';
-import type { Numbers } from '../shared/tex.js';
+import type { Numbers } from '../../core/format.js';
 import { type StepContent, productContent } from '../shared/steps.js';
 
 type V3 = [number, number, number];

@@ -4,7 +4,7 @@
 // form changes the state and asks the element to update.
 import { Quaternion, parseAngle, parseNumber, toDegrees, type RotationDerivation } from '../../index.js';
 import { toRadians } from '../../core/quaternion.js';
-import { degreesText } from '../shared/angles.js';
+import { degreesText, shortest, shortestText } from '../../core/format.js';
 import { messageOf } from '../shared/quatlab-element.js';
 import type { Refusals } from '../shared/refusals.js';
 
@@ -42,12 +42,6 @@ export interface RotationFormHost {
 function unreadable(box: string, raw: string, error: unknown): string {
   const message = messageOf(error, raw);
   return message.includes(raw.trim()) ? `${box}: ${message}` : `${box}, "${raw}": ${message}`;
-}
-
-/** A number for a box: at most `decimals` decimals, no float noise (−0 is 0). */
-export function shownNumber(x: number, decimals = 4): string {
-  const s = String(Number(x.toFixed(decimals)));
-  return s === '-0' ? '0' : s;
 }
 
 
@@ -153,7 +147,7 @@ export class RotationForm {
     } else if (target.name === 'angle-slider') {
       // The slider's value is on its grid (whole degrees, or hundredths of a radian): the box shows it as such.
       const value = Number(field('angle-slider').value);
-      field('angle-number').value = shownNumber(value);
+      field('angle-number').value = shortest(value);
       attempt('angle', () => {
         this.host.setError('form:angle', undefined);
         this.state.angle = { radians: toRadians(value, this.state.angle.unit), unit: this.state.angle.unit };
@@ -198,7 +192,7 @@ export class RotationForm {
       return; // unreadable: the alert already says why; the key changes nothing
     }
     const step = Number(box.dataset.increment ?? 1) * (event.key === 'ArrowUp' ? 1 : -1);
-    box.value = shownNumber(value + step, 6);
+    box.value = shortest(value + step, 6);
     box.dispatchEvent(new Event('input', { bubbles: true }));
   };
 
@@ -211,7 +205,7 @@ export class RotationForm {
   fill(): void {
     const f = this.form.elements;
     const set = (name: string, value: number | string) => {
-      (f.namedItem(name) as HTMLInputElement).value = typeof value === 'number' ? String(Number(value.toFixed(6))) : value;
+      (f.namedItem(name) as HTMLInputElement).value = typeof value === 'number' ? shortest(value, 6) : value;
     };
     // A refused quaternion attribute: its boxes, empty, are where the user can give one.
     const kind = this.state.q || this.host.refusals.blocks('quaternion') ? 'quaternion' : 'axis-angle';
@@ -226,7 +220,7 @@ export class RotationForm {
     this.state.vector.forEach((c, i) => set(`v-${'xyz'[i]}`, c));
     for (const el of this.form.querySelectorAll<HTMLElement>('[data-mode]')) el.hidden = !this.state.compose;
     this.state.axis2.forEach((c, i) => set(`axis2-${'xyz'[i]}`, c));
-    set('angle2-number', shownNumber(this.state.angle.unit === 'deg' ? toDegrees(this.state.angle2) : this.state.angle2));
+    set('angle2-number', shortest(this.state.angle.unit === 'deg' ? toDegrees(this.state.angle2) : this.state.angle2));
     set('angle2-unit', this.state.angle.unit === 'deg' ? '°' : 'rad');
     const compare = f.namedItem('compare') as HTMLInputElement;
     compare.checked = this.host.attribute('compare') === 'conjugate' || this.host.attribute('compare') === '';
@@ -250,22 +244,21 @@ export class RotationForm {
     slider.value = String(shown);
     (f.namedItem('angle-unit') as HTMLSelectElement).value = unit;
     const box = f.namedItem('angle-number') as HTMLInputElement;
-    box.value = shownNumber(shown);
+    box.value = shortest(shown);
     // The arrow keys in the angle boxes step as the slider does.
     box.dataset.increment = slider.step;
     (f.namedItem('angle2-number') as HTMLInputElement).dataset.increment = slider.step;
-    if (this.state.compose) (f.namedItem('angle2-number') as HTMLInputElement).value = shownNumber(unit === 'deg' ? toDegrees(this.state.angle2) : this.state.angle2);
+    if (this.state.compose) (f.namedItem('angle2-number') as HTMLInputElement).value = shortest(unit === 'deg' ? toDegrees(this.state.angle2) : this.state.angle2);
     (f.namedItem('angle2-unit') as HTMLOutputElement).value = unit === 'deg' ? '°' : 'rad';
   }
 
   fillAngleOther(): void {
     const out = this.form.elements.namedItem('angle-other') as HTMLOutputElement;
     const { radians, unit } = this.state.angle;
-    const n = (x: number) => shownNumber(x).replace('-', '−');
     // Both units, always: the trigonometry takes radians, people think in degrees.
-    out.value = this.host.refusals.blocks('angle') ? '' : unit === 'deg' ? `= ${n(radians)} rad` : `= ${degreesText(toDegrees(radians))}°`;
+    out.value = this.host.refusals.blocks('angle') ? '' : unit === 'deg' ? `= ${shortestText(radians)} rad` : `= ${degreesText(toDegrees(radians))}°`;
     // The slider says the angle (the state's, with its unit), not its grid point.
     const slider = this.form.elements.namedItem('angle-slider') as HTMLInputElement;
-    slider.setAttribute('aria-valuetext', unit === 'deg' ? `${degreesText(toDegrees(radians))}°` : `${n(radians)} rad`);
+    slider.setAttribute('aria-valuetext', unit === 'deg' ? `${degreesText(toDegrees(radians))}°` : `${shortestText(radians)} rad`);
   }
 }

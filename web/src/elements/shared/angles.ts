@@ -1,19 +1,7 @@
-// Angles for students: degrees (as the core's toDegrees gives them) to at most one decimal,
-// two below 1° (and two significant digits below 0.01°), trailing zeros dropped.
+// Turns in words for the view descriptions: degrees (as the core's toDegrees gives them,
+// written by core/format.ts's degreesText) about an axis.
+import { degreesText } from '../../core/format.js';
 import { toDegrees } from '../../index.js';
-
-/**
- * An angle in degrees as text, without the ° sign: `"243"`, `"161.7"`, `"0.25"`, `"−90"`.
- * @param degrees - the angle, in degrees.
- * @param minus - the minus sign: `'−'` for text (default), `'-'` for TeX.
- */
-export function degreesText(degrees: number, minus = '−'): string {
-  if (!Number.isFinite(degrees)) return String(degrees);
-  const a = Math.abs(degrees);
-  const s = a >= 0.995 ? a.toFixed(1) : a >= 0.00995 ? a.toFixed(2) : a === 0 ? '0' : a.toPrecision(2);
-  const shown = s.includes('e') ? s : s.replace(/(\.\d*?)0+$/, '$1').replace(/\.$/, '');
-  return shown === '0' || degrees >= 0 ? shown : `${minus}${shown}`;
-}
 
 /** A turn: the angle (radians) and the axis, as given or as the core's toAxisAngle gives it. */
 export interface Given {

@@ -3,7 +3,7 @@
 // separately, which shows why q holds θ/2.
 import type { RotationStep } from '../../index.js';
 import { type StepContent, quatRows, rows } from './step-content.js';
-import type { Numbers } from './tex.js';
+import type { Numbers } from '../../core/format.js';
 
 type HalfStep = Extract<RotationStep, { id: 'split' | 'left-half' | 'right-half' }>;
 
@@ -19,8 +19,8 @@ function leftHalfReal(step: Extract<HalfStep, { id: 'left-half' }>, dot: number,
   const real = n.num(step.product.w);
   if (real === '0') return `Here sin(θ/2) = 0, so ${q} p stays a pure quaternion; ${general}.`;
   return (
-    `${q} moves v∥ out of the pure quaternions: ${q} p has the real part −sin(θ/2) n·v = ${real.replace('-', '−')} ` +
-    '(n·v = ' + n.num(dot).replace('-', '−') + '), so after one product the result is not a vector yet.'
+    `${q} moves v∥ out of the pure quaternions: ${q} p has the real part −sin(θ/2) n·v = ${n.numText(step.product.w)} ` +
+    '(n·v = ' + n.numText(dot) + '), so after one product the result is not a vector yet.'
   );
 }
 
@@ -67,7 +67,7 @@ export function halfAngleContent(step: HalfStep, n: Numbers, split: SplitFacts):
         substituted: rows(...quatRows(`${Q}\\,(0, ${V}_\\parallel)`, step.parallel, n), ...quatRows(`${Q}\\,(0, ${V}_\\perp)`, step.perpendicular, n)),
         result: `${Q}\\,p = ${n.quat(step.product)}`,
         note:
-          `${q} turns v⊥ by θ/2 = ${n.num(step.turn).replace('-', '−')} rad about n. ${leftHalfReal(step, split.dot, n, q)}` +
+          `${q} turns v⊥ by θ/2 = ${n.numText(step.turn)} rad about n. ${leftHalfReal(step, split.dot, n, q)}` +
           (split.normalized ? ' (q p itself is ‖q‖ times this.)' : ''),
       };
     case 'right-half':

@@ -1,7 +1,7 @@
 // What every step list is made of, below both the rotation's steps (steps.ts) and the
 // half-angle steps (half-angle-steps.ts), which each import it: one rendered step, and the
 // aligned rows its TeX is written in.
-import type { Numbers } from './tex.js';
+import type { Numbers } from '../../core/format.js';
 
 /** One rendered step: what it shows, as TeX, and a short note in words. */
 export interface StepContent {

@@ -2,11 +2,11 @@
 // the formula with the numbers put in, and the result; and the one <li> builder of every
 // step list (the rotation element's derivation, the exercise's worked solutions).
 import { type HamiltonTerms, type RotationDerivation, type RotationStep, type RotationStepId, toDegrees } from '../../index.js';
-import { degreesText } from './angles.js';
 import { halfAngleContent } from './half-angle-steps.js';
 import { MATRIX_COLUMNS } from './matrix-columns.js';
 import { type StepContent, quatRows, rows } from './step-content.js';
-import { type Numbers, tex, unitUpToRounding } from './tex.js';
+import { type Numbers, degreesTex, significantText } from '../../core/format.js';
+import { tex, unitUpToRounding } from './tex.js';
 
 // The step lists' importers take StepContent from here, as before it moved.
 export type { StepContent } from './step-content.js';
@@ -37,14 +37,11 @@ export function productContent(t: HamiltonTerms, n: Numbers, left: string, right
   };
 }
 
-/** A number for a plain-text note, with a true minus sign. */
-const words = (x: number, n: Numbers) => n.num(x).replace('-', '−');
-
 /** What q p's real part is, −(vector part of q)·v, with the numbers: q p is not a pure quaternion. */
 function qpReal(qp: HamiltonTerms, d: RotationDerivation, n: Numbers): string {
-  const real = words(qp.product.w, n);
-  const factor = (x: number) => (x < 0 ? `(${words(x, n)})` : words(x, n));
-  const vec = (v: readonly number[]) => `(${v.map((c) => words(c, n)).join(', ')})`;
+  const real = n.numText(qp.product.w);
+  const factor = (x: number) => (x < 0 ? `(${n.numText(x)})` : n.numText(x));
+  const vec = (v: readonly number[]) => n.vecText(v);
   const axis = d.steps.find((s) => s.id === 'axis');
   const half = d.steps.find((s) => s.id === 'half-angle');
   const q = find(d, 'q');
@@ -75,7 +72,7 @@ export function stepContent(step: RotationStep, d: RotationDerivation, n: Number
         id: step.id,
         title: 'Half the angle',
         formula: `\\tfrac{\\theta}{2},\\quad \\cos\\tfrac{\\theta}{2},\\quad \\sin\\tfrac{\\theta}{2}`,
-        substituted: `\\tfrac{\\theta}{2} = \\tfrac{${degreesText(toDegrees(step.angle), '-')}^\\circ}{2} = ${n.num(step.half)}\\ \\text{rad}`,
+        substituted: `\\tfrac{\\theta}{2} = \\tfrac{${degreesTex(toDegrees(step.angle))}^\\circ}{2} = ${n.num(step.half)}\\ \\text{rad}`,
         result: `\\cos\\tfrac{\\theta}{2} = ${n.num(step.cos)},\\quad \\sin\\tfrac{\\theta}{2} = ${n.num(step.sin)}`,
         note:
           'q appears twice in q p q⁻¹: q and q⁻¹ each turn the part of v perpendicular to n by θ/2, θ in all. ' +
@@ -94,9 +91,9 @@ export function stepContent(step: RotationStep, d: RotationDerivation, n: Number
         note: step.unit
           ? 'A unit quaternion.'
           : scaled
-            ? `Not a unit quaternion, so not (cos θ/2, sin θ/2 · n) itself but ‖q‖ = ${words(step.norm, n)} times it. It is used as typed, ` +
+            ? `Not a unit quaternion, so not (cos θ/2, sin θ/2 · n) itself but ‖q‖ = ${n.numText(step.norm)} times it. It is used as typed, ` +
               'not normalized: q p q⁻¹ divides by ‖q‖², so it rotates as q/‖q‖ does, without scaling.'
-            : `Unit up to the rounding of the digits given (‖q‖ = ${Number(step.norm.toPrecision(8))}); q p q⁻¹ divides by ‖q‖², so the rotation is exact anyway.`,
+            : `Unit up to the rounding of the digits given (‖q‖ = ${significantText(step.norm, 8)}); q p q⁻¹ divides by ‖q‖², so the rotation is exact anyway.`,
       };
     }
     case 'p':
@@ -173,7 +170,7 @@ export function stepContent(step: RotationStep, d: RotationDerivation, n: Number
         note:
           Math.abs(step.scale - 1) < 1e-12
             ? 'For a unit q the two agree.'
-            : `It scales the vector by ‖q‖² = ${n.num(step.scale).replace('-', '−')}: only q p q⁻¹ is a pure rotation.`,
+            : `It scales the vector by ‖q‖² = ${n.numText(step.scale)}: only q p q⁻¹ is a pure rotation.`,
       };
   }
 }

@@ -1,4 +1,4 @@
-// TeX on screen: KaTeX rendering inside shadow roots, and numbers formatted as TeX for students.
+// TeX on screen: KaTeX rendering inside shadow roots (the TeX itself is written by core/format.ts).
 import katex from 'katex';
 // The stylesheet as text (`?raw`: its font URLs untouched); the fonts the derivations use,
 // as data URLs, so the elements need no asset set-up in any bundler and work offline.
@@ -12,8 +12,6 @@ import size1 from 'katex/dist/fonts/KaTeX_Size1-Regular.woff2?inline';
 import size2 from 'katex/dist/fonts/KaTeX_Size2-Regular.woff2?inline';
 import size3 from 'katex/dist/fonts/KaTeX_Size3-Regular.woff2?inline';
 import size4 from 'katex/dist/fonts/KaTeX_Size4-Regular.woff2?inline';
-import { numberTex, quaternionTex } from '../../core/exercise.js';
-import type { Wxyz } from '../../index.js';
 import { constructedSheet } from './sheet.js';
 
 const FONTS: Record<string, string> = {
@@ -89,59 +87,4 @@ export function tex(source: string, display = false): string {
  */
 export function unitUpToRounding(norm: number): boolean {
   return Math.abs(norm - 1) < 1e-3;
-}
-
-/** How quaternions are written: w + xi + yj + zk, or (s, v). */
-export type Notation = 'hamilton' | 'scalar-vector';
-
-/** Formats numbers at a fixed number of decimals, as TeX. */
-export class Numbers {
-  constructor(readonly precision: number, readonly notation: Notation) {}
-
-  /** A number with at most `precision` decimals, trailing zeros dropped; −0 shows as 0. */
-  num(x: number): string {
-    if (!Number.isFinite(x)) return String(x);
-    const s = x.toFixed(this.precision).replace(/(\.\d*?)0+$/, '$1').replace(/\.$/, '');
-    return s === '-0' ? '0' : s;
-  }
-
-  /** A number in scientific notation, for residues like 2.2·10⁻¹⁶. */
-  small(x: number): string {
-    if (x === 0) return '0';
-    const [m, e] = x.toExponential(1).split('e');
-    return `${m}\\times 10^{${Number(e)}}`;
-  }
-
-  /** (x, y, z). */
-  vec(v: readonly number[]): string {
-    return `(${v.map((c) => this.num(c)).join(',\\ ')})`;
-  }
-
-  /** A quaternion in the chosen notation. */
-  quat(q: Wxyz): string {
-    if (this.notation === 'scalar-vector') return `\\left(${this.num(q.w)},\\ ${this.vec([q.x, q.y, q.z])}\\right)`;
-    return quaternionTex([q.w, q.x, q.y, q.z], (x) => this.num(x));
-  }
-
-  /** A column vector. */
-  column(v: readonly number[]): string {
-    return `\\begin{pmatrix}${v.map((c) => this.num(c)).join('\\\\')}\\end{pmatrix}`;
-  }
-
-  /** A 4×4 matrix given column-major, shown row by row (as printed in texts). */
-  matrix(m: readonly number[]): string {
-    const rows = [0, 1, 2, 3].map((r) => [0, 1, 2, 3].map((c) => this.num(m[c * 4 + r])).join(' & '));
-    return `\\begin{pmatrix}${rows.join('\\\\')}\\end{pmatrix}`;
-  }
-}
-
-/** Numbers shown exactly where they are nice (√2/2, ½), as the exercises' worked solutions write them. */
-export class ExactNumbers extends Numbers {
-  constructor() {
-    super(6, 'hamilton');
-  }
-
-  override num(x: number): string {
-    return numberTex(x);
-  }
 }

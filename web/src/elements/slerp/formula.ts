@@ -2,8 +2,8 @@
 // one evaluation, all read from the core's trace. Only TeX built here from numbers and
 // fixed text is rendered (never attribute text).
 import { type SlerpTrace, toDegrees } from '../../index.js';
-import { degreesText } from '../shared/angles.js';
-import { type Numbers, tex } from '../shared/tex.js';
+import { type Numbers, degreesTex, degreesText, significantText } from '../../core/format.js';
+import { tex } from '../shared/tex.js';
 
 /** The panel's HTML for a trace. Rows carry `data-term` (q1, q2, dot, negated, omega, sin, weights, result, note). */
 export function formulaHtml(t: SlerpTrace, n: Numbers): string {
@@ -38,7 +38,7 @@ export function formulaHtml(t: SlerpTrace, n: Numbers): string {
   if (t.negated) row('negated', `q_2 \\to -q_2 = ${n.quat(t.toUsed)}`);
   row(
     'omega',
-    `\\omega = \\arccos(q_1\\cdot ${q2}) = ${num(t.omega)}\\ \\text{rad} = ${degreesText(toDegrees(t.omega), '-')}^\\circ`,
+    `\\omega = \\arccos(q_1\\cdot ${q2}) = ${num(t.omega)}\\ \\text{rad} = ${degreesTex(toDegrees(t.omega))}^\\circ`,
     `the body turns by 2ω = ${degreesText(toDegrees(2 * t.omega))}° in all.`,
   );
   row('sin', `\\sin\\omega = ${num(t.sinOmega)}`);
@@ -56,7 +56,7 @@ export function formulaHtml(t: SlerpTrace, n: Numbers): string {
     if (growth >= 10) {
       const digits = Math.round(Math.log10(growth));
       note(
-        `ω is close to π (q₂ ≈ −q₁ on the long way): sin ω is small, both weights are large (|w₁| + |w₂| = ${Number(growth.toPrecision(3))}) ` +
+        `ω is close to π (q₂ ≈ −q₁ on the long way): sin ω is small, both weights are large (|w₁| + |w₂| = ${significantText(growth, 3)}) ` +
           `and nearly cancel, so about ${digits} of the 16 digits ${digits === 1 ? 'is' : 'are'} lost.`,
       );
     }

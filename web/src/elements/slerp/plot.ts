@@ -3,7 +3,7 @@
 // not (a curve, but close to the line). Below: the difference nlerp − slerp in degrees on its
 // own scale, so that it shows even when it is a degree or two. The angles come in already
 // computed (the core's angleTo, in degrees); this only draws them.
-import { degreesText } from '../shared/angles.js';
+import { degreesText } from '../../core/format.js';
 
 const NS = 'http://www.w3.org/2000/svg';
 

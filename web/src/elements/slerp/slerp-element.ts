@@ -3,7 +3,7 @@ import { QuatError, Quaternion, type SlerpTrace, interpolateInto, nlerp, slerp, 
 import { AnimatedElement, parseU } from '../shared/animated-element.js';
 import { messageOf } from '../shared/quatlab-element.js';
 import { describeView, prefersReducedMotion } from '../shared/scene.js';
-import { Numbers } from '../shared/tex.js';
+import { Numbers, shortest, vectorText } from '../../core/format.js';
 import { formulaHtml, uText } from './formula.js';
 import { turnWords } from '../shared/angles.js';
 import { type SlerpProbes, SlerpLabels } from './labels.js';
@@ -586,7 +586,7 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
     // half turn, the same turn the short way (the core's toAxisAngle).
     const q = Quaternion.fromWXYZ(trace.result.w, trace.result.x, trace.result.y, trace.result.z);
     const q1 = Quaternion.fromWXYZ(trace.fromUnit.w, trace.fromUnit.x, trace.fromUnit.y, trace.fromUnit.z);
-    const vector = (v: readonly number[]) => `(${v.map((c) => String(Number(c.toFixed(3)) + 0).replace('-', '−')).join(', ')})`;
+    const vector = (v: readonly number[]) => vectorText(v, (c) => shortest(c, 3));
     const travelled = this.#pathAxis ? { angle: 2 * trace.omega * trace.u, axis: this.#pathAxis } : undefined;
     const turned = turnWords(q.mul(q1.conjugate()).toAxisAngle(), travelled, vector);
     describeView(this.canvas, `3D view: the body at slerp(q₁, q₂, u) for u = ${shownU}, turned ${turned} from q₁; ghosts at q₁ and q₂, and the path of its x axis tip. Arrow keys turn the view, Space plays.`);

@@ -1,7 +1,8 @@
 // What the slerp says about its ends in words: the sign of q₁·q₂ (which way is shorter) and
 // whether the ends were normalized first.
 import type { Quaternion, SlerpTrace } from '../../index.js';
-import { Numbers, unitUpToRounding } from '../shared/tex.js';
+import { Numbers, significantText } from '../../core/format.js';
+import { unitUpToRounding } from '../shared/tex.js';
 
 const SHOWN = new Numbers(4, 'hamilton');
 
@@ -10,14 +11,14 @@ export function dotSignWords(trace: SlerpTrace): string {
   // At q₁·q₂ = 0 (the core's rule, as the exercise's) neither way is shorter: "= 0", not "≥ 0".
   return trace.equalArcs
     ? `q₁·q₂ = 0: q₂ and −q₂ equally near${trace.negated ? ', −q₂ taken' : ''}`
-    : `q₁·q₂ = ${SHOWN.num(trace.dot).replace('-', '−')} ${trace.dot < 0 ? '< 0' : '≥ 0'}${trace.negated ? ': q₂ negated' : trace.dot < 0 ? ': the long way' : ''}`;
+    : `q₁·q₂ = ${SHOWN.numText(trace.dot)} ${trace.dot < 0 ? '< 0' : '≥ 0'}${trace.negated ? ': q₂ negated' : trace.dot < 0 ? ': the long way' : ''}`;
 }
 
 /** Which ends were not unit (as the core decided), with enough digits to see why; undefined when none was normalized. */
 export function normalizedWords(trace: SlerpTrace, from: Quaternion, to: Quaternion): string | undefined {
   if (!trace.normalized) return undefined;
   const offUnit = ([['from', from], ['to', to]] as const).filter(([, q]) => !q.isUnit());
-  const notUnit = offUnit.map(([name, q]) => `‖${name}‖ = ${Number(q.norm().toPrecision(10))}`);
+  const notUnit = offUnit.map(([name, q]) => `‖${name}‖ = ${significantText(q.norm(), 10)}`);
   const rounding = offUnit.every(([, q]) => unitUpToRounding(q.norm()));
   return rounding
     ? `Unit up to the rounding of the digits given (${notUnit.join(', ')}): normalized before interpolating.`
