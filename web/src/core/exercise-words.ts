@@ -2,14 +2,10 @@
 // remark, worded from what holds for the problem and the student's answer.
 import { ownFields } from './args.js';
 import { givenTex } from './exercise-format.js';
-import { decimalText, numberText, piText, quaternionText, roundedText, signText, signedText, vectorText } from './format.js';
+import { type AnswerWords, type ExerciseWords, TYPE_WORDS } from './exercise-type-words.js';
+import { decimalText, numberText, quaternionText, roundedText, signText, vectorText } from './format.js';
 import { type CoreExercise, type CorePart, type Diagnosis, type Exercise, type ExercisePart, type ExerciseType, EXERCISE_TYPES, type MistakeCode, type Reading, type RemarkCode, invalid, isType } from './exercise-types.js';
 
-/** What {@link explain} may know of an exercise: its type, and where known its givens and parts. */
-type ExerciseWords = Pick<Exercise, 'type'> & Partial<Pick<Exercise, 'given'>> & { parts?: readonly { id: string; rotation: boolean; solution: readonly number[] }[] };
-
-/** What {@link explain} may know of the answer: its part, its values as read, the mistake's form. */
-type AnswerWords = { part?: string; parsed?: readonly number[]; form?: string };
 
 /**
  * The words of a part's diagnoses: where several mistakes fit, the first message adds the
@@ -33,55 +29,12 @@ export interface PartExplanation {
 }
 
 /**
- * Mistakes that give the same answer in a type, said once: [first, second, the words for
- * both, or how to word them from the answer] (no words: the first one's already name the
- * second).
- */
-type SameAnswerWords = string | ((second: AnswerWords) => string) | undefined;
-const SAME_ANSWER: Partial<Record<ExerciseType, [MistakeCode, MistakeCode, SameAnswerWords][]>> = {
-  // q* p q = q⁻¹ p q for a unit q: the opposite-sense words name the passive reading.
-  'rotate-vector': [
-    ['opposite-sense', 'reversed-order', undefined],
-    // For v perpendicular to the axis, p q = q* p.
-    [
-      'cross-sign',
-      'opposite-sense',
-      'Here p q and q* p are the same quaternion (v is perpendicular to the axis), so this answer fits either slip: the factors in the other order (keep q on the left: q p), or q taken the other way round, q* for q (check the sign of its i, j, k parts).',
-    ],
-  ],
-  // q₂q₁ and one of the opposite-sense forms are the same rotation here: said from the
-  // form that matched (and, for both factors, why: q₂q₁ is a half turn).
-  compose: [['reversed-order', 'opposite-sense', composeOrderOrSense]],
-};
-
-/** The opposite-sense forms of compose: the quaternion, and the slip in words. */
-const COMPOSE_SENSE: Record<string, [string, string]> = {
-  inverse: ['(q₁q₂)*', 'the combined rotation turned the other way (its inverse, the conjugate of q₁q₂)'],
-  both: ['q₁*q₂*', 'both rotations taken with the opposite angle (each factor conjugated)'],
-  q1: ['q₁*q₂', 'q₁ built with the opposite angle (its conjugate), q₂ as asked'],
-  q2: ['q₁q₂*', 'q₂ built with the opposite angle (its conjugate), q₁ as asked'],
-};
-
-/**
- * compose, where q₂q₁ is also one of the opposite-sense forms: which one, and, where it
- * holds, why (q₂q₁ a half turn: its conjugate is its negative, the same rotation, so
- * q₁*q₂* = (q₂q₁)* = −q₂q₁).
- */
-function composeOrderOrSense(second: AnswerWords): string {
-  const [product, slip] = COMPOSE_SENSE[second.form ?? ''] ?? ['the inverse of the combined rotation', 'the combined rotation turned the other way'];
-  const w = second.parsed?.[0];
-  const halfTurn = second.form === 'both' && typeof w === 'number' && Math.abs(w) < 1e-3;
-  const why = halfTurn ? ': your q₂q₁ is a half turn (its real part is 0), and the conjugate of a half turn is its negative, the same rotation, so (q₂q₁)* = q₁*q₂* = −q₂q₁' : '';
-  return `Here q₂q₁ is the same rotation as ${product}${why}. So this answer fits either slip: the factors in the other order (q = q₁q₂ applies q₂ first, then q₁: the right factor acts first), or ${slip}. Write q₁q₂, with q₂ on the right, and check the sign of each angle (sin θ/2 has the sign of θ).`;
-}
-
-/**
  * The explanations of a part's diagnoses, in their order, each said once: two mistakes
  * that give the same answer here share one explanation (its `codes` name both).
  */
 export function explainPart(exercise: ExerciseWords, part: { part: string; diagnoses: readonly { code: MistakeCode; form?: string }[]; parsed?: readonly number[] }): PartExplanation[] {
   const codes = part.diagnoses.map((d) => d.code);
-  const pairs = SAME_ANSWER[exercise.type] ?? [];
+  const pairs = (isType(exercise.type) && TYPE_WORDS[exercise.type].sameAnswer) || [];
   const used = new Set<number>();
   const out: PartExplanation[] = [];
   codes.forEach((code, k) => {
@@ -152,7 +105,7 @@ function degreesWords(x: number): string {
 
 /** What a wrong rotation answer is, from the core's reading. */
 function readBackMessage(reading: Reading, part: string, type: ExerciseType): string {
-  const yours = part === 'matrix' ? 'Your matrix' : part === 'result' ? 'Your v′' : type === 'slerp' ? 'Your quaternion' : 'Your q';
+  const yours = part === 'matrix' ? 'Your matrix' : part === 'result' ? 'Your v′' : (TYPE_WORDS[type].quaternion ?? QUATERNION_PART).yours;
   switch (reading.kind) {
     case 'rotation': {
       const turn = reading.angle < 1e-6 ? 'no turn at all (the identity)' : `the rotation by ${degreesWords(reading.angle)} about ${axisWords(reading.axis)}`;
@@ -213,35 +166,6 @@ const MESSAGES: Record<MistakeCode, string> = {
   'rounded-too-far': 'Your answer is right but for the rounding: a number is rounded further than the answer allows. Keep three significant figures, or write the exact value (√2/2, 1/3).',
 };
 
-/** Words that depend on the exercise's type. */
-const TYPE_MESSAGES: Partial<Record<ExerciseType, Partial<Record<MistakeCode, string>>>> = {
-  'axis-angle-to-quaternion': {
-    'opposite-sense': 'Your quaternion turns the other way: it is the rotation by −θ, the conjugate q* = (cos θ/2, −sin θ/2 · n). Keep the sign of the angle: a negative angle makes sin θ/2 negative, and the vector part then points along −n.',
-  },
-  multiply: {
-    'reversed-order': 'Your answer is q₂q₁: quaternion products do not commute, and q₁q₂ ≠ q₂q₁. Keep q₁ on the left: s and v come from q₁, s′ and v′ from q₂ (the other order is the same as taking v′ × v instead of v × v′ in the vector part; nothing else changes).',
-  },
-  'to-matrix': {
-    'full-angle': 'Your matrix turns by 2θ, twice the turn of q: it is the matrix of q². The components of q already hold the half angle (s = cos θ/2): put them into the matrix as they are, or, from the angle, turn by θ = 2·arccos(s), not by twice that.',
-  },
-  compose: {
-    'reversed-order': `Your answer is q₂q₁, the other order. Here q = q₁q₂: q₂ is applied first, then q₁, r = q₁(q₂ v q₂⁻¹)q₁⁻¹ (the right factor acts first). q₂q₁ is what a left-to-right reading or the passive convention (turning the frame) gives.`,
-    'opposite-sense': 'Your quaternion turns the other way: it is the inverse of the combined rotation (its conjugate q*), or both rotations taken with the opposite angle. Check the sign of each angle: sin θ/2 has the sign of θ.',
-    'not-unit': 'Your quaternion is not a unit quaternion: its norm is not 1, but q₁ and q₂ are unit quaternions and so is their product. Check q₁, q₂ and each term of the product.',
-  },
-  'rotate-vector': {
-    'reversed-order': 'Your answer is q⁻¹ p q: the passive rotation (the frame turned by q, the vector held still), which turns v the other way, as the inverse rotation would. quatlab uses active rotations: v turns by q p q⁻¹, with q on the left.',
-    'opposite-sense': 'Your v′ is turned the other way: by −θ instead of θ (the same as q⁻¹ p q, the frame turned instead of the vector). Check the sign of sin θ/2 in q, and keep q on the left: q p q⁻¹.',
-    'cross-sign': "Your q p is p q: the factors are in the other order. Hamilton's product does not commute: keep q on the left (p q is the same as taking v′ × v instead of v × v′ in the vector part, the JPL left-handed product, where ij = −k).",
-    'conjugate-for-inverse': 'Your answer is q p q*: with ‖q‖ ≠ 1 that scales the vector by ‖q‖². Rotate with q p q⁻¹, where q⁻¹ = q*/‖q‖² (or normalize q first).',
-  },
-  slerp: {
-    'full-angle': 'Your answer doubles ω: ω = arccos(q₁·q₂) is already the angle on the sphere, half the turn between the two orientations. Use it as it is in sin((1−u)ω)/sin ω and sin(uω)/sin ω.',
-    'opposite-sense': 'Your quaternion turns the other way: it is the conjugate of the right value, the inverse rotation. The weights multiply q₁ and q₂ as they are: keep the signs of their vector parts.',
-    'not-unit': 'Your quaternion is not a unit quaternion: its norm is not 1, but slerp between unit quaternions stays on the unit sphere. Check the two weights and their sum.',
-  },
-};
-
 const isMistake = (c: unknown): c is MistakeCode => typeof c === 'string' && Object.prototype.hasOwnProperty.call(MESSAGES, c);
 
 /**
@@ -267,60 +191,20 @@ export function explain(
   if (typeof answer === 'object' && answer !== null) answer = ownFields(answer) as AnswerWords;
   const type: unknown = exercise.type;
   if (!isType(type)) throw invalid('exercise.type', `one of ${EXERCISE_TYPES.join(', ')}`, type);
-  if (code === 'opposite-sense' && type === 'axis-angle-to-quaternion') {
-    // With the exercise's own angle, when it is given: "+90° where −90° was asked".
-    const angle = Array.isArray(exercise.given) ? exercise.given.find((g) => g?.name === 'angle')?.values : undefined;
-    const degrees = Array.isArray(angle) ? angle[1] : undefined;
-    if (typeof degrees === 'number' && Number.isFinite(degrees) && degrees !== 0) {
-      const signed = (d: number) => `${signedText(d)}°`;
-      return `Your quaternion turns the other way: it is the rotation by ${signed(-degrees)} where ${signed(degrees)} was asked, the conjugate q* = (cos θ/2, −sin θ/2 · n). Keep the sign of θ when you halve it: here θ/2 = ${signed(degrees / 2)}, and sin θ/2 has that sign.`;
-    }
-  }
-  if (code === 'opposite-sense' && type === 'rotate-vector' && typeof answer === 'object' && answer !== null && answer.part === 'qp') {
-    const shown = Array.isArray(exercise.given) && exercise.given.some((g) => g?.name === 'q');
-    return shown
-      ? 'Your q p is q* p: the conjugate of q, the rotation the other way. Multiply by q as given, on the left: q p.'
-      : 'Your q p is q* p: q built for the other sense, by −θ instead of θ. Check the sign of sin θ/2 in q (it has the sign of θ), and keep q on the left.';
-  }
+  const words = TYPE_WORDS[type];
+  const special = words.special?.(code, exercise, answer);
+  if (special) return special;
   const parsed: unknown = typeof answer === 'object' && answer !== null ? answer.parsed : undefined;
   const part: unknown = typeof answer === 'object' && answer !== null ? answer.part : undefined;
   const form: unknown = typeof answer === 'object' && answer !== null ? answer.form : undefined;
-  const formWords = typeof form === 'string' ? FORM_MESSAGES[`${type} ${code} ${form}`] : undefined;
+  const formWords = typeof form === 'string' && words.forms && Object.hasOwn(words.forms, `${code} ${form}`) ? words.forms[`${code} ${form}`] : undefined;
   if (formWords) return formWords;
-  if (code === 'opposite-sense' && type === 'quaternion-to-axis-angle' && (part === 'axis' || part === 'angle')) return AXIS_ANGLE_SENSE[part];
   if (code === 'rounded-too-far') {
     const worst = roundedWords(exercise, part, parsed);
     if (worst) return `${worst} ${MESSAGES[code].replace(/^Your answer is right but for the rounding: a number is rounded further than the answer allows\. /, '')}`;
   }
-  const angle = Array.isArray(parsed) && parsed.length === 3 && parsed.every((x) => typeof x === 'number' && Number.isFinite(x)) ? (parsed as number[]) : undefined;
-  if (code === 'degrees-as-radians' && type === 'quaternion-to-axis-angle' && angle && angle[2] === 2) {
-    // A bare number, read as radians: the student's own number, from the core's reading.
-    const [radians, written] = angle;
-    const pi = piText(written / 180);
-    return `Your angle has no unit, so it is read as radians: ${decimalText(written)} means ${decimalText(written)} rad (${roundedText((radians * 180) / Math.PI, 2)}°). Write ${decimalText(written)}°${pi ? ` (or ${pi})` : ''}.`;
-  }
-  return TYPE_MESSAGES[type]?.[code] ?? MESSAGES[code];
+  return words.mistakes?.[code] ?? MESSAGES[code];
 }
-
-/** Words for one form of a mistake (`type code form`), where a mistake has several. */
-const FORM_MESSAGES: Record<string, string> = {
-  'compose opposite-sense inverse': 'Your quaternion is (q₁q₂)*: the inverse of the combined rotation, which turns the other way. Check the sign of each angle (sin θ/2 has the sign of θ) and keep both factors as they are: q = q₁q₂.',
-  'compose opposite-sense both': 'Your quaternion is q₁*q₂*: both rotations taken with the opposite angle (each factor conjugated). Check the sign of each angle: sin θ/2 has the sign of θ.',
-  'compose opposite-sense q1': 'Your quaternion is q₁*q₂: q₁ taken with the opposite angle (its conjugate), q₂ as asked. Check the sign of θ₁: sin θ₁/2 has the sign of θ₁.',
-  'compose opposite-sense q2': 'Your quaternion is q₁q₂*: q₂ taken with the opposite angle (its conjugate), q₁ as asked. Check the sign of θ₂: sin θ₂/2 has the sign of θ₂.',
-  'compose full-angle q1': 'Your quaternion is q₁′q₂ with q₁′ built from the full angle θ₁, where q₁ = (cos θ₁/2, sin θ₁/2 · n₁) takes half of it; q₂ is as asked. Halve θ₁ too.',
-  'compose full-angle q2': 'Your quaternion is q₁q₂′ with q₂′ built from the full angle θ₂, where q₂ = (cos θ₂/2, sin θ₂/2 · n₂) takes half of it; q₁ is as asked. Halve θ₂ too.',
-  'compose full-angle both': 'Your quaternion is built from the full angles θ₁ and θ₂ where each factor takes half: q₁ = (cos θ₁/2, sin θ₁/2 · n₁), and likewise q₂.',
-  'inverse sign-of-conjugate unconjugated': 'Your inverse is q/‖q‖²: q divided by its squared norm without conjugating it first. The inverse is q⁻¹ = q*/‖q‖²: negate the i, j, k parts, then divide.',
-  'inverse sign-of-conjugate all-negated': 'Your inverse is −q/‖q‖²: every sign of q flipped before dividing, the real part too. The inverse is q⁻¹ = q*/‖q‖², and q* = (s, −v) keeps the real part.',
-  'inverse sign-of-conjugate scalar-negated': 'Your inverse is (−s, v)/‖q‖²: the real part negated instead of the i, j, k parts. The inverse is q⁻¹ = q*/‖q‖² with q* = (s, −v).',
-};
-
-/** quaternion-to-axis-angle's opposite sense, blamed on the part that must change. */
-const AXIS_ANGLE_SENSE = {
-  axis: 'Your axis points the other way: it is −n. With the angle from 0° to 180° asked, θ about −n is another rotation (the inverse of θ about n). Take the axis from the quaternion with w ≥ 0 (q, or −q if w < 0: the same rotation): n is its vector part divided by its length.',
-  angle: 'Your angle has the wrong sign: −θ (or 360° − θ) about n turns the other way, the inverse rotation. The angle asked is from 0° to 180°: from the quaternion with w ≥ 0 (q, or −q if w < 0: the same rotation), θ = 2·atan2(‖v‖, w) about n = v/‖v‖.',
-};
 
 /**
  * The student's number that is rounded furthest, and the exact one: "Your 0.7 is √2/2 =
@@ -358,9 +242,13 @@ const PART_WORDS: Record<string, { label: string; name: string }> = {
   axis: { label: '\\hat n', name: 'the unit axis n' },
 };
 
+/** The part of an exercise with one quaternion answer, where its type names it no other way. */
+const QUATERNION_PART = { label: 'q', name: 'the quaternion q', yours: 'Your q' };
+
 function partWords(type: ExerciseType, id: string): { label: string; name: string } {
   if (Object.hasOwn(PART_WORDS, id)) return PART_WORDS[id];
-  return type === 'slerp' ? { label: '\\operatorname{slerp}', name: 'the interpolated quaternion' } : { label: 'q', name: 'the quaternion q' };
+  const { label, name } = TYPE_WORDS[type].quaternion ?? QUATERNION_PART;
+  return { label, name };
 }
 
 export function describePart(data: CoreExercise, id: string, order: string): Pick<ExercisePart, 'label' | 'name' | 'format'> {
@@ -389,39 +277,5 @@ export function describePart(data: CoreExercise, id: string, order: string): Pic
 }
 
 export function promptOf(data: CoreExercise): { text: string; tex: string } {
-  const has = (name: string) => data.given.some((g) => g.name === name);
-  let text: string;
-  switch (data.type) {
-    case 'axis-angle-to-quaternion':
-      text = 'Write the unit quaternion q of the rotation by θ about the axis a.';
-      break;
-    case 'multiply':
-      text = 'Compute the Hamilton product q₁q₂.';
-      break;
-    case 'inverse':
-      text = 'For q, find the conjugate q*, the norm ‖q‖ and the inverse q⁻¹.';
-      break;
-    case 'rotate-vector':
-      text =
-        (has('q') ? 'Rotate v by the quaternion q (not a unit quaternion): ' : 'Rotate v by θ about the axis a: ') +
-        (data.mode === 'steps' ? 'compute q p with p = (0, v), then v′ from q p q⁻¹ = (0, v′).' : 'find v′, where q p q⁻¹ = (0, v′) with p = (0, v).');
-      break;
-    case 'compose':
-      text = has('q1')
-        ? 'q₂ is applied first, then q₁. Write the single quaternion q = q₁q₂ of the combined rotation.'
-        : 'Rotate first by q₂ (θ₂ about a₂), then by q₁ (θ₁ about a₁): q₂ is applied first, then q₁. Write the single unit quaternion q = q₁q₂ of the combined rotation.';
-      break;
-    case 'to-matrix':
-      text = 'Write the 3×3 rotation matrix M of q (so that M v = q v q⁻¹), row by row.';
-      break;
-    case 'slerp':
-      text = 'Compute slerp(q₁, q₂, u), on the shortest path.';
-      break;
-    case 'quaternion-to-axis-angle':
-      text = 'Find the rotation angle θ (from 0° to 180°) and the unit axis n of q.';
-      break;
-  }
-  const tex = data.given.map(givenTex).join(',\\quad ');
-  return { text, tex };
+  return { text: TYPE_WORDS[data.type].prompt(data), tex: data.given.map(givenTex).join(',\\quad ') };
 }
-
