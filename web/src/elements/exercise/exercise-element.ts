@@ -21,7 +21,7 @@ import { Numbers } from '../../core/format.js';
 import { tex } from '../shared/tex.js';
 import { embeddingOrigin, framed, postToParent, readTargetOrigin } from './parent.js';
 import { MAX_ATTEMPTS, ProgressStore } from './progress.js';
-import { EXERCISE_WORDS, rotationDerivation, solutionSteps } from './solution.js';
+import { EXERCISE_WORDS, solutionSteps } from './solution.js';
 import { explanations } from './explanations.js';
 import { exerciseCss } from './styles.js';
 
@@ -495,8 +495,9 @@ export class QuatlabExercise extends QuatlabElement<{ 'quatlab-answer': Exercise
     const ex = this.#exercise;
     if (!ex) return;
     let items: HTMLLIElement[];
-    if (ex.type === 'rotate-vector') {
-      const d = rotationDerivation(ex);
+    const derivation = EXERCISE_WORDS[ex.type].derivation;
+    if (derivation) {
+      const d = derivation(ex);
       const unit = d.steps.some((s) => s.id === 'q' && s.unit);
       items = renderSteps(d, new Numbers(4, 'hamilton'), (id) => id !== 'matrix-check' && (id !== 'qpq-conjugate' || !unit), 'heading');
     } else {

@@ -1,9 +1,9 @@
 // What the element shows of each exercise type besides the core's prompt and part words:
-// its title, hints and worked solution (adding a type: crate/src/exercise and this file).
+// its title, hints and worked solution, one record per type (EXERCISE_WORDS).
 // Worked solutions, step by step, every value from the core (its traces, the parts'
 // solutions): nothing is computed here but TeX. Each step has the id that a diagnosis points
 // at (`data-step`), so the student's wrong step can be marked.
-import { type Exercise, Quaternion, type RotationDerivation, type RotationStep, deriveProduct, deriveRotation, toDegrees, traceSlerp } from '../../index.js';
+import { type Exercise, type ExerciseType, Quaternion, type RotationDerivation, type RotationStep, deriveProduct, deriveRotation, toDegrees, traceSlerp } from '../../index.js';
 import { ExactNumbers, decimalText, matrixTex, numberTex, numberText, quaternionTex, quaternionText, vectorTex, vectorText } from '../../core/format.js';
 import { MATRIX_COLUMNS } from '../shared/matrix-columns.js';
 import { productContent } from '../shared/steps.js';
@@ -21,6 +21,7 @@ export interface SolutionStep {
 type V = readonly number[];
 const q4 = (v: V) => Quaternion.fromWXYZ(v[0], v[1], v[2], v[3]);
 const arr = (q: { w: number; x: number; y: number; z: number }) => [q.w, q.x, q.y, q.z];
+const sol = (ex: Exercise, k: number) => ex.parts[k].solution;
 const given = (ex: Exercise, name: string) => ex.given.find((g) => g.name === name)?.values ?? [];
 const deg = (radians: number) => `${numberTex(Math.round(toDegrees(radians) * 1e6) / 1e6)}^\\circ`;
 
@@ -64,16 +65,67 @@ function composeFactors(ex: Exercise): [Quaternion, Quaternion] {
   return [rot('1'), rot('2')];
 }
 
-/** The steps of an exercise's worked solution (rotate-vector uses {@link rotationDerivation}). */
+/** The steps of an exercise's worked solution (rotate-vector shows {@link rotationDerivation}). */
 export function solutionSteps(ex: Exercise): SolutionStep[] {
-  const sol = (k: number) => ex.parts[k].solution;
-  switch (ex.type) {
-    case 'axis-angle-to-quaternion':
+  return EXERCISE_WORDS[ex.type].steps(ex);
+}
+
+/** The core's derivation of q p q⁻¹ for a rotate-vector exercise. */
+export function rotationDerivation(ex: Exercise): RotationDerivation {
+  const v = given(ex, 'v') as [number, number, number];
+  if (ex.given.some((g) => g.name === 'q')) return deriveRotation(q4(given(ex, 'q')), v);
+  return deriveRotation({ axis: given(ex, 'axis') as [number, number, number], angle: given(ex, 'angle')[0] }, v);
+}
+
+// Plain text for the hints (exact where nice).
+const num = (x: number) => numberText(x);
+const vec = (v: V) => vectorText(v);
+const quat = (q: V) => quaternionText(q);
+const degText = (radians: number) => `${num(Math.round(toDegrees(radians) * 1e6) / 1e6)}°`;
+
+/** What the element shows of an exercise type: the words of its record (see {@link EXERCISE_WORDS}). */
+export interface TypeSolution {
+  /** The heading of the exercise. */
+  title: string;
+  /** The hints, one idea each: where to start, the next idea, then most of the computation with this problem's numbers (none restates the prompt or a mistake's words). */
+  hints(ex: Exercise): string[];
+  /** The worked solution, step by step (none where the core's derivation is shown: {@link derivation}). */
+  steps(ex: Exercise): SolutionStep[];
+  /** The core's derivation of q p q⁻¹ shown as the worked solution, for rotate-vector. */
+  derivation?(ex: Exercise): RotationDerivation;
+  /** What a wrong answer no known mistake explains is not, where its part has no words of its own. */
+  unmatched?: string;
+}
+
+/**
+ * Each exercise type's title, hints and worked solution, one record per type (adding a type:
+ * its Rust file, its words in core/exercise-type-words.ts and its record here; tsc fails for
+ * a type without one). Every number is the core's (the exercise's given values, its traces
+ * and derivations, the parts' solutions): nothing is computed here but TeX and text.
+ */
+export const EXERCISE_WORDS: Record<ExerciseType, TypeSolution> = {
+  'axis-angle-to-quaternion': {
+    title: 'Axis and angle to a quaternion',
+    steps(ex) {
       return [
         ...axisSteps(given(ex, 'axis'), given(ex, 'angle')),
-        { id: 'q', title: 'The quaternion', tex: `q = \\left(\\cos\\tfrac{\\theta}{2},\\ \\sin\\tfrac{\\theta}{2}\\,\\hat n\\right) = ${quaternionTex(sol(0))}`, note: '−q is the same rotation, and also right.' },
+        { id: 'q', title: 'The quaternion', tex: `q = \\left(\\cos\\tfrac{\\theta}{2},\\ \\sin\\tfrac{\\theta}{2}\\,\\hat n\\right) = ${quaternionTex(sol(ex, 0))}`, note: '−q is the same rotation, and also right.' },
       ];
-    case 'multiply': {
+    },
+    hints(ex) {
+      const rotation = { axis: given(ex, 'axis') as [number, number, number], angle: given(ex, 'angle')[0] };
+      const { length, unit } = derivationStep(rotation, 'axis');
+      const { half, cos, sin } = derivationStep(rotation, 'half-angle');
+      return [
+        `Start with the axis: the quaternion needs a unit vector. Here ‖a‖ = ${num(length)}${length === 1 ? ', so a is one already' : `, so divide a by ${num(length)}`}.`,
+        `Next halve the angle, keeping its sign: θ/2 = ${degText(half)}.`,
+        `cos θ/2 = ${num(cos)} is the real part; multiply n = ${vec(unit)} by sin θ/2 = ${num(sin)} for the i, j, k parts.`,
+      ];
+    },
+  },
+  'multiply': {
+    title: 'Multiply two quaternions',
+    steps(ex) {
       const [a, b] = [q4(given(ex, 'q1')), q4(given(ex, 'q2'))];
       const t = deriveProduct(a, b);
       return [
@@ -84,19 +136,63 @@ export function solutionSteps(ex: Exercise): SolutionStep[] {
           tex: `\\mathbf v\\times\\mathbf v' + s\\mathbf v' + s'\\mathbf v = ${vectorTex(t.cross)} + ${vectorTex(t.leftScalarRightVector)} + ${vectorTex(t.rightScalarLeftVector)}`,
           note: 'v × v′, in this order: the cross product is why q₁q₂ ≠ q₂q₁.',
         },
-        { id: 'product', title: 'The product', tex: `q_1 q_2 = ${quaternionTex(sol(0))}` },
+        { id: 'product', title: 'The product', tex: `q_1 q_2 = ${quaternionTex(sol(ex, 0))}` },
       ];
-    }
-    case 'inverse': {
+    },
+    hints(ex) {
+      const [a, b] = [q4(given(ex, 'q1')), q4(given(ex, 'q2'))];
+      const t = deriveProduct(a, b);
+      return [
+        `Start by splitting each factor into its real part and its vector part: s = ${num(a.w)}, v = ${vec([a.x, a.y, a.z])} from q₁; s′ = ${num(b.w)}, v′ = ${vec([b.x, b.y, b.z])} from q₂.`,
+        `The real part needs s s′ = ${num(t.scalarProduct)} and the dot product v·v′ = ${num(t.dot)}: subtract the second from the first.`,
+        `The vector part adds three vectors: v × v′ = ${vec(t.cross)}, s v′ = ${vec(t.leftScalarRightVector)} and s′ v = ${vec(t.rightScalarLeftVector)}.`,
+      ];
+    },
+  },
+  'inverse': {
+    title: 'Conjugate, norm and inverse',
+    steps(ex) {
       const { squares, normSquared: n2 } = derivationStep(q4(given(ex, 'q')), 'norm-squared');
       return [
-        { id: 'conjugate', title: 'The conjugate', tex: `q^* = (s,\\ -\\mathbf v) = ${quaternionTex(sol(0))}` },
+        { id: 'conjugate', title: 'The conjugate', tex: `q^* = (s,\\ -\\mathbf v) = ${quaternionTex(sol(ex, 0))}` },
         { id: 'norm-squared', title: 'The squared norm', tex: `\\lVert q \\rVert^2 = q\\,q^* = ${squares.map((c) => numberTex(c)).join(' + ')} = ${numberTex(n2)}` },
-        { id: 'norm', title: 'The norm', tex: `\\lVert q \\rVert = \\sqrt{${numberTex(n2)}} = ${numberTex(sol(1)[0])}` },
-        { id: 'inverse', title: 'The inverse', tex: `q^{-1} = \\frac{q^*}{\\lVert q \\rVert^2} = \\frac{${quaternionTex(sol(0))}}{${numberTex(n2)}} = ${quaternionTex(sol(2))}`, note: 'Divide by ‖q‖², not ‖q‖: then q q⁻¹ = 1.' },
+        { id: 'norm', title: 'The norm', tex: `\\lVert q \\rVert = \\sqrt{${numberTex(n2)}} = ${numberTex(sol(ex, 1)[0])}` },
+        { id: 'inverse', title: 'The inverse', tex: `q^{-1} = \\frac{q^*}{\\lVert q \\rVert^2} = \\frac{${quaternionTex(sol(ex, 0))}}{${numberTex(n2)}} = ${quaternionTex(sol(ex, 2))}`, note: 'Divide by ‖q‖², not ‖q‖: then q q⁻¹ = 1.' },
       ];
-    }
-    case 'compose': {
+    },
+    hints(ex) {
+      const q = given(ex, 'q');
+      const { squares, normSquared } = derivationStep(q4(q), 'norm-squared');
+      return [
+        `Start with the conjugate: only the i, j, k parts of q change, each to its opposite; the real part ${num(q[0])} stays.`,
+        `For the norm, square all four components, the real part too: ${squares.map(num).join(' + ')} = ${num(normSquared)}, then take the square root.`,
+        `For the inverse, divide the conjugate by ${num(normSquared)} (the sum of the squares, before the root): then q q⁻¹ = 1.`,
+      ];
+    },
+  },
+  'rotate-vector': {
+    title: 'Rotate a vector',
+    steps: () => [],
+    derivation: rotationDerivation,
+    hints(ex) {
+      const d = rotationDerivation(ex);
+      const step = <I extends RotationStep['id']>(id: I) => d.steps.find((s) => s.id === id) as Extract<RotationStep, { id: I }> | undefined;
+      const q = step('q');
+      const qp = step('qp');
+      const inverse = step('inverse');
+      const shown = ex.given.some((g) => g.name === 'q');
+      return [
+        shown
+          ? `Start from q as given, and write v as p = (0, v): q is not a unit quaternion (‖q‖ = ${num(q?.norm ?? 1)}), so its inverse is not just q*.`
+          : 'Start by building q from the unit axis and half the angle, and write v as the quaternion p = (0, v).',
+        `${shown ? 'Multiply' : `Here q = ${q ? quat(arr(q.q)) : ''}. Multiply`} q p first, with q on the left.`,
+        `${qp ? `q p = ${quat(arr(qp.product))}. ` : ''}Multiply it on the right by q⁻¹${inverse ? ` = ${quat(arr(inverse.inverse))}` : ''}: the real part comes out 0, and the vector part is v′.`,
+      ];
+    },
+  },
+  'compose': {
+    title: 'Compose two rotations',
+    steps(ex) {
       // q = q₁q₂: q₂ is applied first, then q₁.
       const [q1, q2] = composeFactors(ex);
       return [
@@ -104,8 +200,26 @@ export function solutionSteps(ex: Exercise): SolutionStep[] {
         { id: 'q2', title: 'q₂, the rotation applied first', tex: `q_2 = ${quaternionTex(q2.toArray('wxyz'))}` },
         { ...productStep('product', 'Compose: q = q₁q₂', q1, q2, 'q_1', 'q_2'), note: 'q₁q₂ applies q₂ first, then q₁: q₁(q₂ p q₂⁻¹)q₁⁻¹. The right factor acts first.' },
       ];
-    }
-    case 'to-matrix': {
+    },
+    hints(ex) {
+      const [q1, q2] = composeFactors(ex);
+      const t = deriveProduct(q1, q2);
+      const shown = ex.given.some((g) => g.name === 'q1');
+      return [
+        shown
+          ? 'Start from q₁ and q₂ as given: the one question is which factor stands on the right, the one applied first.'
+          : 'Start by building q₁ and q₂ separately, each from its unit axis and half its angle.',
+        shown
+          ? `Multiply with q₂ on the right: s = ${num(q1.w)} and v from q₁, s′ = ${num(q2.w)} and v′ from q₂.`
+          : `Here q₁ = ${quat(arr(q1))} and q₂ = ${quat(arr(q2))}; q₂ is the right-hand factor.`,
+        `In this product v·v′ = ${num(t.dot)} and v × v′ = ${vec(t.cross)}; the real part is s s′ = ${num(t.scalarProduct)} minus that dot product.`,
+      ];
+    },
+    unmatched: 'Not q₁q₂, and not one of the usual slips: check q₁ and q₂ on their own first, then the product.',
+  },
+  'to-matrix': {
+    title: 'Quaternion to rotation matrix',
+    steps(ex) {
       const [s, x, y, z] = given(ex, 'q');
       return [
         { id: 'q', title: 'The components', tex: `s = ${numberTex(s)},\\ x = ${numberTex(x)},\\ y = ${numberTex(y)},\\ z = ${numberTex(z)}` },
@@ -114,12 +228,24 @@ export function solutionSteps(ex: Exercise): SolutionStep[] {
           title: 'The rotation matrix',
           tex:
             `M = \\begin{pmatrix} 1 - 2(y^2 + z^2) & 2xy - 2sz & 2xz + 2sy \\\\ 2xy + 2sz & 1 - 2(x^2 + z^2) & 2yz - 2sx \\\\ 2xz - 2sy & 2yz + 2sx & 1 - 2(x^2 + y^2) \\end{pmatrix}` +
-            `\\\\ = ${matrixTex(sol(0))}`,
+            `\\\\ = ${matrixTex(sol(ex, 0))}`,
           note: MATRIX_COLUMNS,
         },
       ];
-    }
-    case 'slerp': {
+    },
+    hints(ex) {
+      const [s, x, y, z] = given(ex, 'q');
+      const xyzw = ex.given.some((g) => g.kind === 'quaternion-xyzw');
+      return [
+        `Start by naming the components${xyzw ? ' (the list is x, y, z, w: s is its last number)' : ''}: s = ${num(s)}, x = ${num(x)}, y = ${num(y)}, z = ${num(z)}.`,
+        'The diagonal entries need only the squares of x, y and z; every other entry pairs a product of two of x, y, z with s times the third.',
+        'Mirror entries (row i, column j and row j, column i) share the product of two components and differ only in the sign of the s term: work out one of each pair, then flip that sign.',
+      ];
+    },
+  },
+  'slerp': {
+    title: 'Slerp between two rotations',
+    steps(ex) {
       const t = traceSlerp(q4(given(ex, 'q1')), q4(given(ex, 'q2')), given(ex, 'u')[0]);
       return [
         {
@@ -136,13 +262,25 @@ export function solutionSteps(ex: Exercise): SolutionStep[] {
           title: 'Weigh and add',
           tex:
             `${numberTex(t.weightFrom)}\\,\\bigl(${quaternionTex(arr(t.fromUnit))}\\bigr) + ${numberTex(t.weightTo)}\\,\\bigl(${quaternionTex(arr(t.toUsed))}\\bigr)` +
-            `\\\\ = ${quaternionTex(sol(0))}`,
+            `\\\\ = ${quaternionTex(sol(ex, 0))}`,
           note: `The first weight multiplies q₁, the second ${t.negated ? '−q₂ (the negated q₂)' : 'q₂'}; add them component by component.`,
         },
-        { id: 'result', title: 'The value', tex: `\\operatorname{slerp}(q_1, q_2, u) = ${quaternionTex(sol(0))}` },
+        { id: 'result', title: 'The value', tex: `\\operatorname{slerp}(q_1, q_2, u) = ${quaternionTex(sol(ex, 0))}` },
       ];
-    }
-    case 'quaternion-to-axis-angle': {
+    },
+    hints(ex) {
+      const t = traceSlerp(q4(given(ex, 'q1')), q4(given(ex, 'q2')), given(ex, 'u')[0]);
+      return [
+        'Start with the dot product q₁·q₂ of the four components: its sign tells you which way round is short.',
+        `Here q₁·q₂ = ${num(t.dot)}${t.negated ? ', negative: use −q₂ instead (the same rotation), which takes the short way' : ', not negative: use q₂ as it is'}; the angle on the sphere is ω = ${degText(t.omega)}.`,
+        `The weights come out as ${num(t.weightFrom)} for q₁ and ${num(t.weightTo)} for ${t.negated ? '−q₂' : 'q₂'}: multiply and add component by component.`,
+      ];
+    },
+    unmatched: 'Not slerp(q₁, q₂, u), and not one of the usual slips: check the dot product, ω, then the two weights.',
+  },
+  'quaternion-to-axis-angle': {
+    title: 'Quaternion to axis and angle',
+    steps(ex) {
       const q = q4(given(ex, 'q'));
       const n = q.norm();
       const normalized = q.normalize();
@@ -159,112 +297,11 @@ export function solutionSteps(ex: Exercise): SolutionStep[] {
           tex: `\\lVert q \\rVert = ${numberTex(n)}${shown}${flipped}`,
           ...(flip ? { note: 'w < 0: −q is the same rotation, and with w ≥ 0 the angle comes out between 0° and 180°.' } : {}),
         },
-        { id: 'angle', title: 'The angle', tex: `\\theta = 2\\operatorname{atan2}(\\lVert\\mathbf v\\rVert,\\ w) = 2\\operatorname{atan2}(${numberTex(v)},\\ ${numberTex(unit.w)}) = ${deg(sol(0)[0])}`, note: 'Twice the angle of w = cos(θ/2).' },
-        { id: 'axis', title: 'The axis', tex: `\\hat n = \\frac{\\mathbf v}{\\lVert\\mathbf v\\rVert} = ${vectorTex(sol(1))}`, note: 'θ about n and −θ (or 360° − θ) about −n are the same rotation.' },
+        { id: 'angle', title: 'The angle', tex: `\\theta = 2\\operatorname{atan2}(\\lVert\\mathbf v\\rVert,\\ w) = 2\\operatorname{atan2}(${numberTex(v)},\\ ${numberTex(unit.w)}) = ${deg(sol(ex, 0)[0])}`, note: 'Twice the angle of w = cos(θ/2).' },
+        { id: 'axis', title: 'The axis', tex: `\\hat n = \\frac{\\mathbf v}{\\lVert\\mathbf v\\rVert} = ${vectorTex(sol(ex, 1))}`, note: 'θ about n and −θ (or 360° − θ) about −n are the same rotation.' },
       ];
-    }
-    case 'rotate-vector':
-      return [];
-  }
-}
-
-/** The core's derivation of q p q⁻¹ for a rotate-vector exercise. */
-export function rotationDerivation(ex: Exercise): RotationDerivation {
-  const v = given(ex, 'v') as [number, number, number];
-  if (ex.given.some((g) => g.name === 'q')) return deriveRotation(q4(given(ex, 'q')), v);
-  return deriveRotation({ axis: given(ex, 'axis') as [number, number, number], angle: given(ex, 'angle')[0] }, v);
-}
-
-// ---------------------------------------------------------------------------------------
-// Hints and the words for a wrong part no mistake explains. Every number is the core's (the
-// exercise's given values, its traces and derivations): nothing is computed here.
-
-const num = (x: number) => numberText(x);
-const vec = (v: V) => vectorText(v);
-const quat = (q: V) => quaternionText(q);
-const degText = (radians: number) => `${num(Math.round(toDegrees(radians) * 1e6) / 1e6)}°`;
-
-/**
- * The hints of an exercise, one idea each: where to start, the next idea, then most of the
- * computation with this problem's numbers (none restates the prompt or a mistake's words).
- */
-function hints(ex: Exercise): string[] {
-  switch (ex.type) {
-    case 'axis-angle-to-quaternion': {
-      const rotation = { axis: given(ex, 'axis') as [number, number, number], angle: given(ex, 'angle')[0] };
-      const { length, unit } = derivationStep(rotation, 'axis');
-      const { half, cos, sin } = derivationStep(rotation, 'half-angle');
-      return [
-        `Start with the axis: the quaternion needs a unit vector. Here ‖a‖ = ${num(length)}${length === 1 ? ', so a is one already' : `, so divide a by ${num(length)}`}.`,
-        `Next halve the angle, keeping its sign: θ/2 = ${degText(half)}.`,
-        `cos θ/2 = ${num(cos)} is the real part; multiply n = ${vec(unit)} by sin θ/2 = ${num(sin)} for the i, j, k parts.`,
-      ];
-    }
-    case 'multiply': {
-      const [a, b] = [q4(given(ex, 'q1')), q4(given(ex, 'q2'))];
-      const t = deriveProduct(a, b);
-      return [
-        `Start by splitting each factor into its real part and its vector part: s = ${num(a.w)}, v = ${vec([a.x, a.y, a.z])} from q₁; s′ = ${num(b.w)}, v′ = ${vec([b.x, b.y, b.z])} from q₂.`,
-        `The real part needs s s′ = ${num(t.scalarProduct)} and the dot product v·v′ = ${num(t.dot)}: subtract the second from the first.`,
-        `The vector part adds three vectors: v × v′ = ${vec(t.cross)}, s v′ = ${vec(t.leftScalarRightVector)} and s′ v = ${vec(t.rightScalarLeftVector)}.`,
-      ];
-    }
-    case 'inverse': {
-      const q = given(ex, 'q');
-      const { squares, normSquared } = derivationStep(q4(q), 'norm-squared');
-      return [
-        `Start with the conjugate: only the i, j, k parts of q change, each to its opposite; the real part ${num(q[0])} stays.`,
-        `For the norm, square all four components, the real part too: ${squares.map(num).join(' + ')} = ${num(normSquared)}, then take the square root.`,
-        `For the inverse, divide the conjugate by ${num(normSquared)} (the sum of the squares, before the root): then q q⁻¹ = 1.`,
-      ];
-    }
-    case 'rotate-vector': {
-      const d = rotationDerivation(ex);
-      const step = <I extends RotationStep['id']>(id: I) => d.steps.find((s) => s.id === id) as Extract<RotationStep, { id: I }> | undefined;
-      const q = step('q');
-      const qp = step('qp');
-      const inverse = step('inverse');
-      const shown = ex.given.some((g) => g.name === 'q');
-      return [
-        shown
-          ? `Start from q as given, and write v as p = (0, v): q is not a unit quaternion (‖q‖ = ${num(q?.norm ?? 1)}), so its inverse is not just q*.`
-          : 'Start by building q from the unit axis and half the angle, and write v as the quaternion p = (0, v).',
-        `${shown ? 'Multiply' : `Here q = ${q ? quat(arr(q.q)) : ''}. Multiply`} q p first, with q on the left.`,
-        `${qp ? `q p = ${quat(arr(qp.product))}. ` : ''}Multiply it on the right by q⁻¹${inverse ? ` = ${quat(arr(inverse.inverse))}` : ''}: the real part comes out 0, and the vector part is v′.`,
-      ];
-    }
-    case 'compose': {
-      const [q1, q2] = composeFactors(ex);
-      const t = deriveProduct(q1, q2);
-      const shown = ex.given.some((g) => g.name === 'q1');
-      return [
-        shown
-          ? 'Start from q₁ and q₂ as given: the one question is which factor stands on the right, the one applied first.'
-          : 'Start by building q₁ and q₂ separately, each from its unit axis and half its angle.',
-        shown
-          ? `Multiply with q₂ on the right: s = ${num(q1.w)} and v from q₁, s′ = ${num(q2.w)} and v′ from q₂.`
-          : `Here q₁ = ${quat(arr(q1))} and q₂ = ${quat(arr(q2))}; q₂ is the right-hand factor.`,
-        `In this product v·v′ = ${num(t.dot)} and v × v′ = ${vec(t.cross)}; the real part is s s′ = ${num(t.scalarProduct)} minus that dot product.`,
-      ];
-    }
-    case 'to-matrix': {
-      const [s, x, y, z] = given(ex, 'q');
-      const xyzw = ex.given.some((g) => g.kind === 'quaternion-xyzw');
-      return [
-        `Start by naming the components${xyzw ? ' (the list is x, y, z, w: s is its last number)' : ''}: s = ${num(s)}, x = ${num(x)}, y = ${num(y)}, z = ${num(z)}.`,
-        'The diagonal entries need only the squares of x, y and z; every other entry pairs a product of two of x, y, z with s times the third.',
-        'Mirror entries (row i, column j and row j, column i) share the product of two components and differ only in the sign of the s term: work out one of each pair, then flip that sign.',
-      ];
-    }
-    case 'slerp': {
-      const t = traceSlerp(q4(given(ex, 'q1')), q4(given(ex, 'q2')), given(ex, 'u')[0]);
-      return [
-        'Start with the dot product q₁·q₂ of the four components: its sign tells you which way round is short.',
-        `Here q₁·q₂ = ${num(t.dot)}${t.negated ? ', negative: use −q₂ instead (the same rotation), which takes the short way' : ', not negative: use q₂ as it is'}; the angle on the sphere is ω = ${degText(t.omega)}.`,
-        `The weights come out as ${num(t.weightFrom)} for q₁ and ${num(t.weightTo)} for ${t.negated ? '−q₂' : 'q₂'}: multiply and add component by component.`,
-      ];
-    }
-    case 'quaternion-to-axis-angle': {
+    },
+    hints(ex) {
       const q = q4(given(ex, 'q'));
       const n = q.norm();
       const unit = q.normalize();
@@ -275,20 +312,8 @@ function hints(ex: Exercise): string[] {
         'The angle comes from the real part and the length of the vector part together: w = cos(θ/2) and ‖v‖ = sin(θ/2).',
         `For the unit quaternion ${quat(arr(positive))}: w = ${num(positive.w)} and ‖v‖ = ${num(v)}; the axis is v divided by ${num(v)}.`,
       ];
-    }
-  }
-}
-
-/** Each type's title, and its hints (see {@link hints}; its steps: {@link solutionSteps}). */
-export const EXERCISE_WORDS: Record<Exercise['type'], { title: string; hints: (ex: Exercise) => string[] }> = {
-  'axis-angle-to-quaternion': { title: 'Axis and angle to a quaternion', hints },
-  'multiply': { title: 'Multiply two quaternions', hints },
-  'inverse': { title: 'Conjugate, norm and inverse', hints },
-  'rotate-vector': { title: 'Rotate a vector', hints },
-  'compose': { title: 'Compose two rotations', hints },
-  'to-matrix': { title: 'Quaternion to rotation matrix', hints },
-  'slerp': { title: 'Slerp between two rotations', hints },
-  'quaternion-to-axis-angle': { title: 'Quaternion to axis and angle', hints },
+    },
+  },
 };
 
 /** What a wrong part that no known mistake explains is not, and where to look. */
@@ -313,12 +338,5 @@ export function unmatchedWords(ex: Exercise, part: string): string {
     case 'axis':
       return 'Not the axis of q: it is the vector part of q divided by its length.';
   }
-  switch (ex.type) {
-    case 'compose':
-      return 'Not q₁q₂, and not one of the usual slips: check q₁ and q₂ on their own first, then the product.';
-    case 'slerp':
-      return 'Not slerp(q₁, q₂, u), and not one of the usual slips: check the dot product, ω, then the two weights.';
-    default:
-      return 'Not the quaternion of this rotation, and not one of the usual slips: check the unit axis, half the angle, and which part is the cosine.';
-  }
+  return EXERCISE_WORDS[ex.type].unmatched ?? 'Not the quaternion of this rotation, and not one of the usual slips: check the unit axis, half the angle, and which part is the cosine.';
 }
