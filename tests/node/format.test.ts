@@ -10,6 +10,7 @@ import {
   columnTex,
   decimalText,
   degreesTex,
+  fixedText,
   degreesText,
   matrixTex,
   matrixText,
@@ -36,6 +37,7 @@ describe('numbers and signs', () => {
   it('writes plain text with U+2212 and TeX with an ASCII minus', () => {
     expect([numberText(-R), numberTex(-R)]).toEqual(['−√2/2', '-\\tfrac{\\sqrt{2}}{2}']);
     expect([numberText(-0.12345), numberTex(-0.12345), decimalText(-0.00001)]).toEqual(['−0.1235', '-0.1235', '0']);
+    expect([fixedText(-1.25, 4), fixedText(-0.00001, 4), fixedText(0.5, 4)]).toEqual(['−1.2500', '0.0000', '0.5000']);
     expect([roundedText(-12.5, 2), shortest(-1.23456), shortestText(-1.23456), shortest(-0.00001), shortest(2.5e-7, 3)]).toEqual(['−12.5', '-1.2346', '−1.2346', '0', '0']);
     expect([signedText(90), signedText(-45), signedText(0)]).toEqual(['+90', '−45', '+0']);
     expect([degreesText(-90), degreesTex(-90), degreesText(161.66), degreesText(0.25), degreesText(0.004)]).toEqual(['−90', '-90', '161.7', '0.25', '0.004']);
@@ -91,7 +93,7 @@ describe('web/src', () => {
         } else if (file.endsWith('.ts') && !file.endsWith(path.join('core', 'format.ts'))) {
           fs.readFileSync(file, 'utf8').split('\n').forEach((line, k) => {
             // A hyphen turned into a minus, or a minus chosen by a sign test.
-            if (/replace\(\s*(['"]-['"]|\/-\/g?)\s*,|\?\s*'−'\s*:/.test(line)) offenders.push(`${path.relative(root, file)}:${k + 1}`);
+            if (/replace\(\s*(['"]-['"]|\/-\/g?)\s*,\s*['"]−['"]|\?\s*'−'\s*:/.test(line)) offenders.push(`${path.relative(root, file)}:${k + 1}`);
           });
         }
       }

@@ -49,6 +49,12 @@ export function roundedText(x: number, digits: number): string {
   return minus(rounded(x, digits));
 }
 
+/** x to exactly `digits` decimals, as a table column shows them ("0.5000", "−1.2500"); what rounds to 0 has no sign. */
+export function fixedText(x: number, digits: number): string {
+  const s = x.toFixed(digits);
+  return minus(/^-0(\.0*)?$/.test(s) ? s.slice(1) : s);
+}
+
 /** 4 decimals, no trailing zeros (one argument: it is passed to map). */
 export function decimal(x: number): string {
   return rounded(x, 4);

@@ -3,6 +3,9 @@
 import { degreesText } from '../../core/format.js';
 import { toDegrees } from '../../index.js';
 
+// degreesText moved to core/format.ts; importers from before the move take it here.
+export { degreesText } from '../../core/format.js';
+
 /** A turn: the angle (radians) and the axis, as given or as the core's toAxisAngle gives it. */
 export interface Given {
   angle: number;

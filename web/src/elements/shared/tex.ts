@@ -81,6 +81,9 @@ export function tex(source: string, display = false): string {
   return withoutInlineStyles(katex.renderToString(source, { output: 'htmlAndMathml', displayMode: display, throwOnError: false, strict: false }));
 }
 
+// The numbers' writers moved to core/format.ts; importers from before the move take them here.
+export { ExactNumbers, type Notation, Numbers } from '../../core/format.js';
+
 /**
  * Whether a norm that is not 1 is 1 up to the rounding of typed digits (0.7071 for √2/2
  * gives 0.99999): such inputs are named gently, not as "not unit".
