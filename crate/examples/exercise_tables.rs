@@ -13,7 +13,9 @@ fn main() {
         "answerKinds": AnswerKind::ALL.map(AnswerKind::name),
         "mistakes": Mistake::ALL.map(Mistake::code),
         "remarks": RemarkCode::ALL.map(RemarkCode::code),
-        "parseReasons": Reason::ALL.map(Reason::name),
     });
+    // The parse errors' reasons, added after the exercise tables (the same JSON object).
+    let mut tables = tables;
+    tables["parseReasons"] = serde_json::json!(Reason::ALL.map(Reason::name));
     println!("{tables}");
 }

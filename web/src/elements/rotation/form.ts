@@ -44,6 +44,9 @@ function unreadable(box: string, raw: string, error: unknown): string {
   return message.includes(raw.trim()) ? `${box}: ${message}` : `${box}, "${raw}": ${message}`;
 }
 
+/** A number for a box: at most `decimals` decimals, no float noise (−0 is 0); core/format.ts's shortest. */
+export const shownNumber = shortest;
+
 
 /** The form's boxes of each value attribute. */
 const BOXES: Record<string, readonly string[]> = {

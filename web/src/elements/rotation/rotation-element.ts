@@ -11,16 +11,17 @@ import {
   type Vec3,
 } from '../../index.js';
 import { describe } from '../../core/args.js';
-import { type Notation, Numbers, degreesText, quaternionText, shortest, shortestText, vectorText } from '../../core/format.js';
-import { type Given, turnWords } from '../shared/angles.js';
+import { quaternionText, shortestText, vectorText } from '../../core/format.js';
+import { type Given, degreesText, turnWords } from '../shared/angles.js';
 import { messageOf } from '../shared/quatlab-element.js';
 import { ViewElement } from '../shared/view-element.js';
 import { Arrow, Axes, Path, describeView, prefersReducedMotion, readPalette } from '../shared/scene.js';
+import { type Notation, Numbers } from '../shared/tex.js';
 import { type ComposeStepId, type Composition, compose, composeAfter, composeBefore } from './compose.js';
 import { renderStep, renderSteps } from '../shared/steps.js';
 import { HALF_ANGLE_STEPS, drawHalfAngle, halfAngleObjects, linkHalfAngleMode } from './half-angle.js';
 import { Refusals } from '../shared/refusals.js';
-import { type RotationState, type V3, RotationForm } from './form.js';
+import { type RotationState, type V3, RotationForm, shownNumber } from './form.js';
 import { rotationCss } from './styles.js';
 
 
@@ -537,9 +538,9 @@ export class QuatlabRotation extends ViewElement<{ 'quatlab-change': RotationCha
    * in compose mode. From the state (as given, before normalizing) and the core's q.
    */
   #fillPrintSummary(d: RotationDerivation): void {
-    const vec = (v: readonly number[]) => vectorText(v, shortest);
+    const vec = (v: readonly number[]) => vectorText(v, shownNumber);
     const angle = (radians: number) => (this.#state.angle.unit === 'deg' ? `${degreesText(toDegrees(radians))}°` : `${shortestText(radians)} rad`);
-    const quat = (q: Quaternion) => quaternionText(q.toArray('wxyz'), shortest);
+    const quat = (q: Quaternion) => quaternionText(q.toArray('wxyz'), shownNumber);
     const sub = this.#state.compose ? '₁' : '';
     const first = this.#state.q ? `q${sub} = ${quat(this.#state.q)}` : `θ${sub} = ${angle(this.#state.angle.radians)} about the axis ${vec(this.#state.axis)}`;
     const text = this.#state.compose
@@ -585,7 +586,7 @@ export class QuatlabRotation extends ViewElement<{ 'quatlab-change': RotationCha
     const matrix = d.steps.find((s) => s.id === 'matrix-check');
     if (matrix?.id === 'matrix-check') objects.columns.set(matrix.matrix);
     // What the view shows, in words, for screen readers (the canvas is an image to them).
-    const n = (v: readonly number[]) => vectorText(v, (c) => shortest(c, 3));
+    const n = (v: readonly number[]) => vectorText(v, (c) => shownNumber(c, 3));
     const turns = legs.map((l) => turnWords(l, l.given, n)).join(', then ');
     describeView(this.#canvas, `3D view: v = ${n(d.vector)} turned ${turns} to r = ${n(d.result)}. Arrow keys turn the view.`);
     const scaled = d.steps.find((s) => s.id === 'qpq-conjugate');
