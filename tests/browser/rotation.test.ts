@@ -8,7 +8,7 @@ import '../../web/src/elements.js';
 // Counts WebGL contexts from the start: the shared renderer must make exactly one.
 import { webglContexts as contexts, frames, alertText, elementTests, mount } from './page.js';
 import type { QuatlabRotation } from '../../web/src/elements.js';
-import { Numbers } from '../../web/src/core/format.js';
+import { Numbers } from '../../web/src/elements/shared/tex.js';
 
 const STEP_IDS = ['axis', 'half-angle', 'q', 'p', 'conjugate', 'norm-squared', 'inverse', 'qp', 'qpq-inverse', 'result', 'matrix-check'];
 
