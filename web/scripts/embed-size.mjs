@@ -1,6 +1,7 @@
 // @ts-check
 // What the one-file embed is made of: min+gzip bytes of dist/quatlab-embed.js split into
-// ours / three.js / KaTeX / KaTeX fonts / wasm, read from its source map.
+// ours / three.js / KaTeX / KaTeX fonts / wasm, read from its source map (the .wasm files are
+// gzipped before they are base64-encoded: web/scripts/build-elements.mjs).
 //   node web/scripts/embed-size.mjs [bundle.js]
 // Each output byte belongs to the source of the mapping segment it falls in; inlined data
 // URLs (the .wasm, the fonts) are counted by their MIME type. A group's gzip size is that of
@@ -51,6 +52,7 @@ const group = (source) =>
   source === undefined ? 'unmapped'
   : source.includes('node_modules/three/') ? 'three.js'
   : source.includes('node_modules/katex/') ? 'KaTeX'
+  : source.includes('.wasm?gzip-base64') ? 'wasm (gzipped, base64)'
   : 'ours';
 
 /** @type {Record<string, string[]>} group → its pieces of the bundle */

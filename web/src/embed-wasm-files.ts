@@ -1,18 +1,34 @@
-// The embed's stand-in for core/wasm-files.ts: the .wasm files inlined into the one-file
-// bundle, handed to the loader as bytes. The glue instantiates bytes with no fetch, so a
-// page's Content-Security-Policy needs no connect-src for them (the data: URLs they are
-// inlined as would be fetched, which `default-src 'self'` refuses). Of the core, the scalar
-// build only, which every engine runs: SIMD only speeds up the bulk buffer API, which
-// course-page widgets do not use, and a second inlined build would cost ~40 KB gzipped.
+// The embed's stand-in for core/wasm-files.ts: the .wasm files inside the one-file bundle,
+// handed to the loader as bytes. The glue instantiates bytes with no fetch, so a page's
+// Content-Security-Policy needs no connect-src for them. Of the core, the scalar build only,
+// which every engine runs: SIMD only speeds up the bulk buffer API, which course-page
+// widgets do not use, and a second build would cost ~45 KB gzipped.
+//
+// Each .wasm is gzipped before it is base64-encoded (web/scripts/build-elements.mjs): the
+// page's own gzip cannot shrink base64 text of a .wasm to the .wasm's gzipped size (it
+// left 134 KB for 98), while base64 of gzipped bytes gzips back to about their size. The
+// browser's DecompressionStream inflates them (no decoder of our own).
+import scalarGzip from './generated/quatlab_bg.wasm?gzip-base64';
+import textGzip from './generated/quatlab_text_bg.wasm?gzip-base64';
 
-/** The bytes of an inlined asset (Vite's library build makes each a base64 data: URL). */
-function bytes(url: URL): Uint8Array {
-  if (url.protocol !== 'data:') throw new Error(`quatlab-embed.js: the .wasm was not inlined (${url.href.slice(0, 60)})`);
-  const binary = atob(url.href.slice(url.href.indexOf(',') + 1));
-  return Uint8Array.from(binary, (c) => c.charCodeAt(0));
+/** The bytes of base64 text (Uint8Array.fromBase64 where the engine has it). */
+function fromBase64(base64: string): Uint8Array {
+  const native = (Uint8Array as { fromBase64?: (text: string) => Uint8Array }).fromBase64;
+  if (native) return native(base64);
+  const binary = atob(base64);
+  const out = new Uint8Array(binary.length);
+  for (let i = 0; i < binary.length; i++) out[i] = binary.charCodeAt(i);
+  return out;
 }
 
-export const wasmFiles: { scalar: () => Uint8Array; simd?: () => Uint8Array; text: () => Uint8Array } = {
-  scalar: () => bytes(new URL('./generated/quatlab_bg.wasm', import.meta.url)),
-  text: () => bytes(new URL('./generated/quatlab_text_bg.wasm', import.meta.url)),
+/** The .wasm inside gzipped, base64-encoded text. */
+async function inflate(base64: string): Promise<Uint8Array> {
+  if (typeof DecompressionStream !== 'function') throw new Error('quatlab-embed.js needs a browser with DecompressionStream (2023 or later)');
+  const gzipped = new Blob([fromBase64(base64) as Uint8Array<ArrayBuffer>]).stream().pipeThrough(new DecompressionStream('gzip'));
+  return new Uint8Array(await new Response(gzipped).arrayBuffer());
+}
+
+export const wasmFiles: { scalar: () => Promise<Uint8Array>; simd?: () => Promise<Uint8Array>; text: () => Promise<Uint8Array> } = {
+  scalar: () => inflate(scalarGzip),
+  text: () => inflate(textGzip),
 };

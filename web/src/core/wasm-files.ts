@@ -4,9 +4,10 @@
 
 /**
  * The default .wasm files: the core's builds (`simd` is absent where only the scalar build
- * ships) and the text module, as URLs or (the embed's) bytes.
+ * ships) and the text module, as URLs or (the embed's) bytes, inflated when first asked for.
  */
-export const wasmFiles: { scalar: () => URL | Uint8Array; simd?: () => URL | Uint8Array; text: () => URL | Uint8Array } = {
+type WasmFile = () => URL | Uint8Array | Promise<Uint8Array>;
+export const wasmFiles: { scalar: WasmFile; simd?: WasmFile; text: WasmFile } = {
   scalar: () => new URL('../generated/quatlab_bg.wasm', import.meta.url),
   simd: () => new URL('../generated/quatlab_simd_bg.wasm', import.meta.url),
   text: () => new URL('../generated/quatlab_text_bg.wasm', import.meta.url),

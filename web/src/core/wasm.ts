@@ -330,13 +330,13 @@ function isOptions(input: unknown): input is InitOptions {
 
 async function loadCore(options: InitOptions): Promise<void> {
   const simd = (options.simd ?? simdSupported()) && (options.wasm !== undefined || wasmFiles.simd !== undefined);
-  const source = options.wasm ?? (await fromFile(simd && wasmFiles.simd ? wasmFiles.simd() : wasmFiles.scalar()));
+  const source = options.wasm ?? (await fromFile(await (simd && wasmFiles.simd ? wasmFiles.simd() : wasmFiles.scalar())));
   coreModule.set(await initCoreGlue({ module_or_path: source }));
   simdLoaded = options.wasm === undefined && simd;
 }
 
 async function loadText(options: InitOptions): Promise<void> {
-  const source = options.textWasm ?? (await fromFile(wasmFiles.text()));
+  const source = options.textWasm ?? (await fromFile(await wasmFiles.text()));
   textModule.set(await initTextGlue({ module_or_path: source }));
 }
 
