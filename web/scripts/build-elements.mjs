@@ -83,7 +83,9 @@ for (const [format, fileName] of embedBuilds) {
       minify: true,
       sourcemap: true,
       lib: { entry: 'web/src/embed.ts', formats: [format], name: 'quatlab', fileName: () => fileName },
-      rollupOptions: { output: classic ? { intro: classicIntro, charset: 'ascii' } : {} },
+      // minify/comments: Vite keeps the whitespace and the /* @__PURE__ */ marks of an ES
+      // library, for the app bundler that tree-shakes it; the embed goes to pages as it is.
+      rollupOptions: { output: classic ? { intro: classicIntro, charset: 'ascii' } : { minify: true, comments: false } },
     },
     // Library builds inline every asset: let the embed carry one .wasm, not both.
     resolve: { alias: [{ find: /^\.\/wasm-files\.js$/, replacement: path.join(root, 'web/src/embed-wasm-files.ts') }] },
