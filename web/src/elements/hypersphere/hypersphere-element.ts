@@ -424,6 +424,8 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
     s3.scene.onBeforeRender = () => this.#labels.layout();
     bodyStage.scene.add(scene.body.object);
     bodyStage.visible = s3.visible;
+    s3.prepare(); // the shaders compile while the rest is set up
+    bodyStage.prepare();
     this.#bodyStage = bodyStage;
     this.#scene = scene;
   }

@@ -472,6 +472,7 @@ export class QuatlabRotation extends ViewElement<{ 'quatlab-change': RotationCha
       ...halfAngleObjects(palette),
     };
     stage.scene.add(new Axes(palette).object, ...Object.values(objects).map((o) => o.object));
+    stage.prepare(); // the shaders compile while the steps are typeset
     this.#objects = objects;
   }
 

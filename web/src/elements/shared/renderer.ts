@@ -63,6 +63,16 @@ export function webglAvailable(): boolean {
   return shared() !== undefined;
 }
 
+/**
+ * Starts compiling the shaders of what `view` shows, to be called once its scene is built and
+ * before the rest of the set-up (the steps' KaTeX): WebGL compiles in the GPU process, which
+ * works on them meanwhile, and the first draw waits only for what is not done by then (three.js
+ * asks a program's status at its first use). Objects hidden now compile when first shown.
+ */
+export function prepareView(view: View): void {
+  shared()?.compile(view.scene, view.camera);
+}
+
 /** Asks for one redraw of `view` in the next animation frame (several asks make one draw). */
 export function requestRender(view: View): void {
   pending.add(view);

@@ -2,7 +2,7 @@
 // coordinate axes with labels, thick arrows and arcs, coloured from CSS custom properties.
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
-import { type View, addView, removeView, requestRender } from './renderer.js';
+import { type View, addView, prepareView, removeView, requestRender } from './renderer.js';
 
 /** The colours of a view, read from the host's CSS custom properties. */
 export interface Palette {
@@ -88,6 +88,11 @@ export class Stage implements View {
     light.position.set(3, 2, 5);
     this.scene.add(light);
     addView(this);
+  }
+
+  /** Starts compiling the scene's shaders now (renderer.ts, prepareView): once it is built. */
+  prepare(): void {
+    prepareView(this);
   }
 
   /** Redraws once, in the next frame, if visible (else when it becomes visible). */

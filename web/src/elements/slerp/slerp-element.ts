@@ -461,6 +461,7 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
     stage.camera.position.setLength(4.6); // closer than the default: the body is the subject
     // The labels are laid out on the screen just before each draw (the camera may have moved).
     stage.scene.onBeforeRender = () => this.#labels.layout();
+    stage.prepare(); // the shaders compile while the steps are typeset
     this.#scene = scene;
   }
 
