@@ -26,6 +26,9 @@ export abstract class ViewElement<Events extends Record<string, unknown> = Recor
   override connectedCallback(): void {
     this.frames.connect();
     super.connectedCallback();
+    // The shared WebGL context is made now, while the core's .wasm compiles (off the main
+    // thread), rather than after it, in the set-up.
+    webglAvailable();
   }
 
   override disconnectedCallback(): void {
