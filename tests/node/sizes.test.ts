@@ -1,0 +1,35 @@
+// Byte budgets of what a page downloads, min+gzip (gzip -9, as web/scripts/sizes.mjs and the
+// README's table measure), read from the built dist/. Bytes, not times: they do not vary
+// from run to run. Issue 22's targets are lower (embed ≤ 350 KB, each .wasm ≤ 40 KB): these
+// are the ceilings reached so far, so that a change that grows them is seen.
+import { readFileSync } from 'node:fs';
+import { gzipSync } from 'node:zlib';
+import { describe, expect, it } from 'vitest';
+
+const root = new URL('../../', import.meta.url);
+const KB = 1024;
+/** min+gzip bytes of a file under dist/. */
+const gzipped = (file: string) => gzipSync(readFileSync(new URL(`dist/${file}`, root)), { level: 9 }).length;
+
+describe('size budgets (min+gzip, bytes)', () => {
+  it.each([
+    ['quatlab-embed.js', 482 * KB],
+    ['quatlab-embed-classic.js', 482 * KB],
+  ])('%s is at most its budget', (file, budget) => {
+    expect(gzipped(file)).toBeLessThanOrEqual(budget);
+  });
+
+  it('the embed carries each .wasm gzipped (base64 of a raw .wasm gzips to ~1.37× its gzipped size)', () => {
+    for (const file of ['quatlab-embed.js', 'quatlab-embed-classic.js']) {
+      expect(readFileSync(new URL(`dist/${file}`, root), 'utf8'), file).not.toMatch(/data:application\/wasm;base64,/);
+    }
+  });
+
+  it.each([
+    ['generated/quatlab_bg.wasm', 50 * KB],
+    ['generated/quatlab_simd_bg.wasm', 50 * KB],
+    ['generated/quatlab_text_bg.wasm', 55 * KB],
+  ])('%s is at most its budget', (file, budget) => {
+    expect(gzipped(file)).toBeLessThanOrEqual(budget);
+  });
+});
