@@ -62,14 +62,18 @@ const add = (name, text) => ((parts[name] ??= []).push(text));
 const lines = code.split('\n');
 const mappingLines = map.mappings.split(';');
 const state = { column: 0, source: 0 };
+// A segment runs on to the next one, across lines: the lines of a multi-line template
+// literal (three.js's shader chunks, once minified) have no segments of their own.
+let current = 'unmapped';
 lines.forEach((line, i) => {
   state.column = 0;
   const segs = segments(mappingLines[i] ?? '', state);
-  if (segs.length === 0) return add('unmapped', line);
-  if (segs[0][0] > 0) add('unmapped', line.slice(0, segs[0][0]));
+  if (segs.length === 0) return add(current, `${line}\n`);
+  if (segs[0][0] > 0) add(current, line.slice(0, segs[0][0]));
   segs.forEach(([column, source], k) => {
     const end = k + 1 < segs.length ? segs[k + 1][0] : line.length;
-    add(group(source < 0 ? undefined : map.sources[source]), line.slice(column, end));
+    current = group(source < 0 ? undefined : map.sources[source]);
+    add(current, line.slice(column, end) + (k + 1 < segs.length ? '' : '\n'));
   });
 });
 
