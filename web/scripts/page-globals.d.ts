@@ -12,7 +12,7 @@ declare global {
     __frames: Map<number, number>;
     /** hypersphere-evidence.mjs: each frame's ms, by callback name. */
     __parts: Map<string, number[]>;
-    /** first-frame.mjs: performance.now() when the widget's canvas first had pixels. */
+    /** first-frame.mjs, first-frame-work.mjs: performance.now() when the widget's canvas first had pixels. */
     firstFrame?: number;
   }
 }
