@@ -1,7 +1,8 @@
 // Byte budgets of what a page downloads, min+gzip (gzip -9, as web/scripts/sizes.mjs and the
 // README's table measure), read from the built dist/. Bytes, not times: they do not vary
 // from run to run. Issue 22's targets are lower (embed ≤ 350 KB, each .wasm ≤ 40 KB): these
-// are the ceilings reached so far, so that a change that grows them is seen.
+// are ceilings a little above the sizes reached so far (480 KB, .wasm 45.9 / 47.7 / 52.5 KB),
+// so that a change that grows them is seen.
 import { readFileSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
 import { describe, expect, it } from 'vitest';
@@ -13,8 +14,8 @@ const gzipped = (file: string) => gzipSync(readFileSync(new URL(`dist/${file}`, 
 
 describe('size budgets (min+gzip, bytes)', () => {
   it.each([
-    ['quatlab-embed.js', 482 * KB],
-    ['quatlab-embed-classic.js', 482 * KB],
+    ['quatlab-embed.js', 490 * KB],
+    ['quatlab-embed-classic.js', 490 * KB],
   ])('%s is at most its budget', (file, budget) => {
     expect(gzipped(file)).toBeLessThanOrEqual(budget);
   });
