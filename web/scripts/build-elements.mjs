@@ -9,7 +9,8 @@
 //                          so the page works under a strict Content-Security-Policy);
 //   dist/quatlab-embed-classic.js  the same bundle as a classic script (global `quatlab`),
 //                          for a page opened from disk: browsers refuse module scripts
-//                          from file: URLs, not classic ones (the course kit's template).
+//                          from file: URLs, not classic ones (the course kit's template);
+//   dist/quatlab-scorm-bridge.js  the SCORM runtime bridge, a classic script (web/src/scorm/).
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -81,6 +82,18 @@ await build({
       external: (id) => id === embed,
       output: { paths: (id) => (id === embed ? './quatlab-embed.js' : id) },
     },
+  },
+});
+// The SCORM bridge (web/src/scorm-bridge.ts) as a classic script, for SCORM packages' pages.
+await build({
+  ...common,
+  build: {
+    outDir: 'dist',
+    emptyOutDir: false,
+    minify: true,
+    sourcemap: false,
+    lib: { entry: 'web/src/scorm-bridge.ts', formats: ['iife'], name: 'quatlabScormBridge', fileName: () => 'quatlab-scorm-bridge.js' },
+    rollupOptions: { output: { charset: 'ascii' } },
   },
 });
 // The iframe page has one source, the site's, which loads its script from source.

@@ -23,6 +23,7 @@ import { MAX_ATTEMPTS, ProgressStore } from './progress.js';
 import { EXERCISE_WORDS, rotationDerivation, solutionSteps } from './solution.js';
 import { explanations } from './explanations.js';
 import { exerciseCss } from './styles.js';
+import { answerStatement, type XapiStatement } from '../../scorm/xapi.js';
 
 /** Detail of the `quatlab-answer` event (also posted to the parent window inside an iframe). */
 export interface ExerciseAnswerDetail {
@@ -40,6 +41,8 @@ export interface ExerciseAnswerDetail {
   diagnosis?: Diagnosis;
   /** The remarks: `negated`, `equal-arcs`, `follow-through`, `outside-range`, `normalized`, `read-back` (see `CheckResult.remarks`). */
   remarks: Remark[];
+  /** The answer as an xAPI 1.0.3 statement (verb `answered`, an anonymous actor for the host to replace); see scorm/xapi.ts. */
+  statement: XapiStatement;
 }
 
 /** What {@link QuatlabExercise.submit} returns. */
@@ -104,7 +107,7 @@ const TEMPLATE = `
  * @method submit(answer) - checks a text (or one per part) as if typed and submitted; returns
  *   `{ correct, score, diagnoses, diagnosis?, remarks, parseError? }` (no diagnoses or remarks with a parse error).
  *
- * @event quatlab-answer - after each checked answer; detail `{ type, seed, level, mode, correct, score, attempts, diagnoses, diagnosis?, remarks }`.
+ * @event quatlab-answer - after each checked answer; detail `{ type, seed, level, mode, correct, score, attempts, diagnoses, diagnosis?, remarks, statement }` (statement: an xAPI statement).
  *   Inside an iframe the same detail is posted to the parent (to `target-origin`): `{ source: 'quatlab', type: 'quatlab-answer', detail }`.
  *
  * @csspart exercise - the whole widget.
@@ -156,6 +159,8 @@ export class QuatlabExercise extends QuatlabElement<{ 'quatlab-answer': Exercise
   #attempts = 0;
   #hintCount = 0;
   #last: CheckResult | undefined;
+  /** When the problem shown was drawn (performance.now()), for the statement's duration. */
+  #shownAt = 0;
   // The attributes the problem shown was made from: a reconnection with the same ones keeps it.
   #loadedFrom: string | undefined;
   /** Where answers are posted; undefined while `target-origin` is not valid or no origin is known (then they are not posted). */
@@ -321,6 +326,7 @@ export class QuatlabExercise extends QuatlabElement<{ 'quatlab-answer': Exercise
   }
 
   #render(solvedBefore = false): void {
+    this.#shownAt = performance.now();
     const ex = this.#exercise;
     if (!ex) return;
     const $ = (s: string) => this.$(s);
@@ -439,6 +445,7 @@ export class QuatlabExercise extends QuatlabElement<{ 'quatlab-answer': Exercise
       diagnoses: r.diagnoses,
       ...(r.diagnosis ? { diagnosis: r.diagnosis } : {}),
       remarks: r.remarks,
+      statement: answerStatement({ ...r, type: ex.type, seed: ex.seed, level: ex.level, response: inputs.map((i) => i.value), durationMs: performance.now() - this.#shownAt }, location.href),
     };
     this.emit('quatlab-answer', detail);
     if (this.#targetOrigin) postToParent(detail, this.#targetOrigin);
