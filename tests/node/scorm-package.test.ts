@@ -2,54 +2,15 @@
 // schemas of its version with xmllint (tests/fixtures/scorm-xsd/), the traps other tools fell
 // into, the page kept as written, and the command's reading of a page's local files.
 import { mkdtempSync, mkdirSync, rmSync, writeFileSync } from 'node:fs';
-import { readdirSync, readFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
-import { fileURLToPath } from 'node:url';
 import { strFromU8, unzipSync } from 'fflate';
 import { afterAll, describe, expect, it } from 'vitest';
-import { validateXML } from 'xmllint-wasm';
 import { BRIDGE_FILE, EMBED_FILE, MANIFEST_FILE, buildScormPackage, manifestIdentifier, scormManifest, withRuntime, type ScormVersion } from '../../web/src/scorm/package.js';
 import { localFiles } from '../../web/src/scorm/local-files.js';
 import { readScormArguments } from '../../web/src/scorm/command.js';
 import { QuatError } from '../../web/src/index.js';
-
-const XSD = fileURLToPath(new URL('../fixtures/scorm-xsd/', import.meta.url));
-
-// The namespaces of each version's manifest and the schema of each (one schema importing them all).
-const NAMESPACES: Record<ScormVersion, [string, string][]> = {
-  '1.2': [
-    ['http://www.imsproject.org/xsd/imscp_rootv1p1p2', 'imscp_rootv1p1p2.xsd'],
-    ['http://www.adlnet.org/xsd/adlcp_rootv1p2', 'adlcp_rootv1p2.xsd'],
-  ],
-  '2004': [
-    ['http://www.imsglobal.org/xsd/imscp_v1p1', 'imscp_v1p1.xsd'],
-    ['http://www.adlnet.org/xsd/adlcp_v1p3', 'adlcp_v1p3.xsd'],
-    ['http://www.adlnet.org/xsd/adlseq_v1p3', 'adlseq_v1p3.xsd'],
-    ['http://www.adlnet.org/xsd/adlnav_v1p3', 'adlnav_v1p3.xsd'],
-    ['http://www.imsglobal.org/xsd/imsss', 'imsss_v1p0.xsd'],
-  ],
-};
-
-/**
- * The errors xmllint finds in `xml` against `version`'s schemas. `strict`: the 2004 content
- * packaging schema takes attributes of other namespaces laxly (an undeclared adlcp:scormtype
- * passes); strict, it checks them against the adlcp schema, as 1.2's schema always does.
- */
-async function schemaErrors(xml: string, version: ScormVersion, strict = false): Promise<string[]> {
-  const dir = path.join(XSD, version);
-  const preload = readdirSync(dir).map((fileName) => {
-    let contents = readFileSync(path.join(dir, fileName), 'utf8');
-    // libxml2 refuses a schema that binds the xml namespace as its default (a rule of XML
-    // Namespaces); 1.2's ims_xml.xsd does, without using it unprefixed.
-    if (fileName === 'ims_xml.xsd') contents = contents.replace(' xmlns="http://www.w3.org/XML/1998/namespace"', '');
-    if (strict) contents = contents.replace(/(<xsd:anyAttribute namespace\s*=\s*"##other" processContents\s*=\s*)"lax"/g, '$1"strict"');
-    return { fileName, contents };
-  });
-  const all = `<?xml version="1.0"?><xs:schema xmlns:xs="http://www.w3.org/2001/XMLSchema">${NAMESPACES[version].map(([ns, file]) => `<xs:import namespace="${ns}" schemaLocation="${file}"/>`).join('')}</xs:schema>`;
-  const result = await validateXML({ xml: [{ fileName: MANIFEST_FILE, contents: xml }], schema: [{ fileName: 'all.xsd', contents: all }], preload });
-  return result.valid ? [] : result.errors.map((e) => e.rawMessage);
-}
+import { schemaErrors } from '../fixtures/scorm-xsd/validate.js';
 
 const PAGE = `<!doctype html>
 <html lang="en">
@@ -64,7 +25,8 @@ const PAGE = `<!doctype html>
 const RUNTIME = { [EMBED_FILE]: new TextEncoder().encode('/* bundle */'), [BRIDGE_FILE]: new TextEncoder().encode('/* bridge */') };
 const unpack = (zip: Uint8Array) => unzipSync(zip);
 
-describe('SCORM manifests against the ADL schemas', () => {
+// xmllint-wasm starts a worker and compiles its .wasm for each validation: ~1 s, more on a busy machine.
+describe('SCORM manifests against the ADL schemas', { timeout: 60_000 }, () => {
   for (const version of ['1.2', '2004'] as const) {
     it(`SCORM ${version}: the built package's imsmanifest.xml is valid (and strictly so)`, async () => {
       const files = { ...RUNTIME, 'img/a b.png': new Uint8Array([1, 2, 3]) };
@@ -82,7 +44,7 @@ describe('SCORM manifests against the ADL schemas', () => {
   }
 });
 
-describe('SCORM traps', () => {
+describe('SCORM traps', { timeout: 60_000 }, () => {
   it('1.2 spells the resource attribute adlcp:scormtype, 2004 adlcp:scormType: the other spelling fails the schema', async () => {
     const m12 = scormManifest({ version: '1.2', title: 't', mastery: 0.8, launch: 'index.html', files: ['index.html'] });
     const m2004 = scormManifest({ version: '2004', title: 't', mastery: 0.8, launch: 'index.html', files: ['index.html'] });
