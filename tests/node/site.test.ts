@@ -52,10 +52,9 @@ describe('site code samples', () => {
     expect(runModule(s.code.replace("from 'quatlab'", `from '${dist}'`))).toEqual(expected);
   });
 
-  it('the shell samples are the install command that the packaging tests run', () => {
-    for (const s of samples.filter((x) => x.lang === 'sh')) {
-      expect(`${s.page}: ${s.code.trim()}`).toBe('start.html: npm install quatlab');
-    }
+  it('the shell samples are the install command and the SCORM command that the packaging tests run', () => {
+    const commands = samples.filter((x) => x.lang === 'sh').map((s) => `${s.page}: ${s.code.trim()}`);
+    expect(commands.filter((c) => c !== 'start.html: npm install quatlab' && c !== 'lms.html: npx quatlab scorm quiz.html --out quiz.zip')).toEqual([]);
   });
 
   it('the script tags in the html samples load a file that the package ships', () => {

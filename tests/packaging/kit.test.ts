@@ -54,8 +54,8 @@ const widgetsReady = (page: Page) =>
     }), null, { timeout: 20_000 });
 
 describe('the course kit', () => {
-  it('holds the classic and module bundles, embed.html with its script, the template and the how-to', () => {
-    expect(files).toEqual(['HOW-TO.txt', 'course-page.html', 'embed-page.js', 'embed.html', 'quatlab-embed-classic.js', 'quatlab-embed.js'].map((f) => `${FOLDER}/${f}`).sort());
+  it('holds the classic and module bundles, embed.html with its script, the template, its SCORM package and the how-to', () => {
+    expect(files).toEqual(['HOW-TO.txt', 'course-page-scorm.zip', 'course-page.html', 'embed-page.js', 'embed.html', 'quatlab-embed-classic.js', 'quatlab-embed.js'].map((f) => `${FOLDER}/${f}`).sort());
     for (const f of ['quatlab-embed-classic.js', 'quatlab-embed.js', 'embed.html', 'embed-page.js']) {
       expect(readFileSync(path.join(kit, f)).equals(readFileSync(path.join(ROOT, 'dist', f))), `${f} is dist/${f}`).toBe(true);
     }

@@ -2,16 +2,20 @@
 // The course kit: one zip for a lecturer with no build tools, offered on the docs site's
 // Get started page (web/site/vite.config.mjs puts it in dist-site/). It holds the embed
 // bundle as a classic script (a page opened from disk may not load a module), the module
-// bundle with embed.html for iframes, a complete template page and a plain-text how-to.
+// bundle with embed.html for iframes, a complete template page, that page as a ready SCORM
+// 1.2 package for an LMS, and a plain-text how-to.
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { zipSync } from 'fflate';
+import { BRIDGE_FILE, EMBED_FILE, buildScormPackage } from '../../dist/scorm/package.js';
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 
 /** The kit's file name on the site. */
 export const KIT_NAME = 'quatlab-course-kit.zip';
+/** The template page as a SCORM package, inside the kit. */
+export const KIT_SCORM_NAME = 'course-page-scorm.zip';
 
 const PROGRESS_MARK = /^( *)<!-- quatlab:progress [^>]*-->\n/m;
 
@@ -34,9 +38,22 @@ export function courseKitFiles() {
     files[name] = fs.readFileSync(file);
   }
   files['course-page.html'] = new TextEncoder().encode(templatePage());
+  files[KIT_SCORM_NAME] = templateScormZip(files['quatlab-embed-classic.js']);
   // CRLF, so that Notepad on an older Windows shows the lines too.
   files['HOW-TO.txt'] = new TextEncoder().encode(fs.readFileSync(path.join(root, 'web/kit/HOW-TO.txt'), 'utf8').replace(/\r?\n/g, '\r\n'));
   return files;
+}
+
+/**
+ * The template page as a SCORM 1.2 package (the version every LMS imports), made as
+ * `quatlab scorm course-page.html` makes it: the page loads the classic bundle beside it,
+ * so only the bridge is added.
+ * @param {Uint8Array} bundle dist/quatlab-embed-classic.js
+ */
+export function templateScormZip(bundle) {
+  const bridge = path.join(root, 'dist', BRIDGE_FILE);
+  if (!fs.existsSync(bridge)) throw new Error(`the course kit needs dist/${BRIDGE_FILE}: build the elements first (npm run build)`);
+  return buildScormPackage({ page: templatePage(), files: { [EMBED_FILE]: bundle, [BRIDGE_FILE]: fs.readFileSync(bridge) }, version: '1.2', launch: 'course-page.html' });
 }
 
 /** The zip, in a folder `quatlab-course-kit/`, with a fixed date so that a rebuild gives the same bytes. */

@@ -25,6 +25,7 @@ export const NAV = [
   elementPage('slerp'),
   elementPage('exercise'),
   ['course.html', 'A course page'],
+  ['lms.html', 'Into an LMS (SCORM)'],
   ['conventions.html', 'Conventions & corrections to the notes'],
   ['reference.html', 'API reference'],
   ['api.html', 'The API, live'],
