@@ -6,7 +6,7 @@ import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { strFromU8, unzipSync } from 'fflate';
 import { afterAll, describe, expect, it } from 'vitest';
-import { BRIDGE_FILE, EMBED_FILE, MANIFEST_FILE, buildScormPackage, manifestIdentifier, scormManifest, withRuntime, type ScormVersion } from '../../web/src/scorm/package.js';
+import { BRIDGE_FILE, EMBED_FILE, MANIFEST_FILE, buildScormPackage, manifestIdentifier, pageMastery, scormManifest, withRuntime, type ScormVersion } from '../../web/src/scorm/package.js';
 import { localFiles } from '../../web/src/scorm/local-files.js';
 import { readScormArguments } from '../../web/src/scorm/command.js';
 import { QuatError } from '../../web/src/index.js';
@@ -93,6 +93,12 @@ describe('the package', () => {
     expect(withRuntime(own, '2004', 0.8)).toBe(own);
     const zip = unpack(buildScormPackage({ page: own, files: { 'js/quatlab-embed.js': new Uint8Array([1]), [BRIDGE_FILE]: new Uint8Array([2]) }, version: '2004' }));
     expect(strFromU8(zip['index.html'])).toBe(own);
+  });
+
+  it("takes a set's mastery attribute as the command's default mastery", () => {
+    expect(pageMastery('<quatlab-exercise-set types="multiply" mastery="0.9"></quatlab-exercise-set>')).toBe(0.9);
+    expect(pageMastery('<quatlab-exercise-set mastery="90"></quatlab-exercise-set>')).toBeUndefined();
+    expect(pageMastery(PAGE)).toBeUndefined();
   });
 
   it('gives the same bytes for the same inputs', () => {

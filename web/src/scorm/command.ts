@@ -7,7 +7,7 @@ import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { QuatError } from '../core/errors.js';
 import { localFiles } from './local-files.js';
-import { BRIDGE_FILE, DEFAULT_MASTERY, EMBED_FILE, buildScormPackage, manifestIdentifier, pageTitle, type ScormVersion } from './package.js';
+import { BRIDGE_FILE, DEFAULT_MASTERY, EMBED_FILE, buildScormPackage, manifestIdentifier, pageMastery, pageTitle, type ScormVersion } from './package.js';
 
 export const SCORM_USAGE = `Usage: quatlab scorm PAGE.html --out FILE.zip [--scorm 1.2|2004] [--title TITLE] [--mastery 0.8]
 
@@ -84,18 +84,11 @@ export function scormCommand(a: ScormArguments, distDir = path.dirname(path.dirn
     files[name] = fs.readFileSync(file);
   }
   const title = a.title ?? pageTitle(html) ?? 'quatlab exercises';
-  const mastery = a.mastery ?? setMastery(html) ?? DEFAULT_MASTERY;
+  const mastery = a.mastery ?? pageMastery(html) ?? DEFAULT_MASTERY;
   const zip = buildScormPackage({ page: html, files, version: a.version, title, mastery, launch: path.basename(a.page) });
   fs.mkdirSync(path.dirname(path.resolve(a.out)), { recursive: true });
   fs.writeFileSync(a.out, zip);
   return { out: a.out, identifier: manifestIdentifier(title), title, files: [path.basename(a.page), ...Object.keys(files).sort()], remote };
-}
-
-/** The mastery attribute of the page's <quatlab-exercise-set>, if valid. */
-function setMastery(html: string): number | undefined {
-  const m = /<quatlab-exercise-set\b[^>]*\smastery\s*=\s*["']?([0-9.]+)/i.exec(html);
-  const value = m ? Number(m[1]) : NaN;
-  return value >= 0 && value <= 1 ? value : undefined;
 }
 
 /** Runs `quatlab scorm …` as the command line does: the exit code. */

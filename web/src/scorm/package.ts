@@ -10,7 +10,8 @@
 //            not load its own;
 //   version  '1.2' or '2004' (SCORM 2004 4th Edition);
 //   title    the course title in the LMS (default: the page's <title>);
-//   mastery  the scaled score that passes, in [0, 1] (default 0.8);
+//   mastery  the scaled score that passes, in [0, 1] (default 0.8; the command gives a
+//            set's mastery attribute, pageMastery(page), when no --mastery is given);
 //   launch   the page's file name (default 'index.html').
 //
 // The zip has imsmanifest.xml at its root with one organization whose root item is a
@@ -180,6 +181,16 @@ export function pageTitle(html: string): string | undefined {
   const m = /<title[^>]*>([^]*?)<\/title>/i.exec(html);
   const text = m ? decodeEntities(m[1]).replace(/\s+/g, ' ').trim() : '';
   return text || undefined;
+}
+
+/**
+ * The mastery attribute of the page's <quatlab-exercise-set>, if valid: the command's
+ * default when no --mastery is given (a builder gives the same to match its zip).
+ */
+export function pageMastery(html: string): number | undefined {
+  const m = /<quatlab-exercise-set\b[^>]*\smastery\s*=\s*["']?([0-9.]+)/i.exec(html);
+  const value = m ? Number(m[1]) : NaN;
+  return value >= 0 && value <= 1 ? value : undefined;
 }
 
 // A script whose src names a quatlab bundle: the embed (module or classic) or the elements.
