@@ -61,6 +61,18 @@ describe('the tracker', () => {
     expect(back.records).toEqual(t.records.slice(0, back.records.length));
   });
 
+  it('gives the exercises whose interactions the LMS did not keep new indices after those it kept', () => {
+    const t = new Tracker(3);
+    t.answer(answer('multiply', 3, true), 0);
+    t.answer(answer('multiply', 4, true), 1);
+    const back = new Tracker(3);
+    back.resume(t.suspendData(4096));
+    back.keepInteractions(1);
+    expect(back.answer(answer('multiply', 5, true), 2).interaction, 'a new exercise').toBe(1);
+    expect(back.answer(answer('multiply', 4, true), 1).interaction, 'one the LMS lost').toBe(2);
+    expect(back.answer(answer('multiply', 3, true), 0).interaction, 'one it kept').toBe(0);
+  });
+
   it('ignores suspend_data it did not write', () => {
     for (const text of ['', 'viewed=1,2,3', '{"v":2,"r":[]}', '{"v":1,"r":[["p0","x",-1,1,1,1,1,0,""],5,null]}', 'null']) {
       const t = new Tracker(1);

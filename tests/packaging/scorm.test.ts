@@ -288,7 +288,8 @@ describe('SCORM 2004 under scorm-again', () => {
     expect([left.cmi.exit, left.cmi.completion_status]).toEqual(['suspend', 'incomplete']);
     await first.page.close();
 
-    const again = await openLms('2004', { suspend_data: left.cmi.suspend_data, entry: 'resume' });
+    // As an LMS keeps them: the suspend_data and the interactions written.
+    const again = await openLms('2004', { suspend_data: left.cmi.suspend_data, entry: 'resume', interactions: left.cmi.interactions });
     await answer(again, 0, true);
     let { cmi } = await cmiOf(again);
     expect(cmi.score).toMatchObject({ scaled: '0.6667', raw: '2' });

@@ -55,6 +55,7 @@ export function startScormBridge(win: Window, options: BridgeOptions): Bridge | 
   const started = Date.now();
   const tracker = new Tracker(0);
   tracker.resume(session.get(session.names.suspend));
+  tracker.keepInteractions(Number(session.get('cmi.interactions._count')) || 0);
   const mastery = lmsMastery(session) ?? options.mastery ?? DEFAULT_MASTERY;
 
   const plainExercises = () => [...doc.querySelectorAll<HTMLElement>(PLAIN_EXERCISES)];

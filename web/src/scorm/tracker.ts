@@ -15,7 +15,7 @@ export interface ExerciseRecord {
   best: number;
   attempts: number;
   diagnoses: string[];
-  /** Its `cmi.interactions.n` index. */
+  /** Its `cmi.interactions.n` index; −1 until it is next written (the LMS lost the one it had). */
   interaction: number;
 }
 
@@ -44,6 +44,8 @@ export class Tracker {
   set: SetScore | undefined;
   /** The seeds drawn by the page's exercises that have no seed attribute, in page order, for resume. */
   seeds: (number | null)[] = [];
+  /** The next free `cmi.interactions.n` index. */
+  nextInteraction = 0;
 
   /** `total`: how many plain exercises the page has. */
   constructor(public total: number) {}
@@ -58,9 +60,10 @@ export class Tracker {
     const key = slot === undefined ? id : `p${slot}`;
     let record = this.records.find((r) => r.key === key);
     if (!record) {
-      record = { key, id, type: a.type, seed: a.seed, level: a.level, correct: false, best: 0, attempts: 0, diagnoses: [], interaction: this.records.length };
+      record = { key, id, type: a.type, seed: a.seed, level: a.level, correct: false, best: 0, attempts: 0, diagnoses: [], interaction: -1 };
       this.records.push(record);
     }
+    if (record.interaction < 0) record.interaction = this.nextInteraction++;
     if (record.id !== id) Object.assign(record, { id, type: a.type, seed: a.seed, level: a.level, correct: false, attempts: 0 });
     record.correct ||= a.correct;
     record.best = Math.max(record.best, clamp01(a.score));
@@ -115,6 +118,17 @@ export class Tracker {
       this.set = { score: set[0], maxScore: set[1], scaled: set[2], complete: set[3] === 1 };
     }
     if (Array.isArray(seeds)) this.seeds = seeds.map((s) => (isCount(s) ? s : null));
+    this.nextInteraction = Math.max(0, ...this.records.map((r) => r.interaction + 1));
+  }
+
+  /**
+   * The LMS holds `kept` interactions (cmi.interactions._count): a record whose index it does
+   * not hold gets a new one, after those, when it is next answered (an index past the count
+   * would be refused).
+   */
+  keepInteractions(kept: number): void {
+    for (const r of this.records) if (r.interaction >= kept) r.interaction = -1;
+    this.nextInteraction = Math.max(kept, ...this.records.map((r) => r.interaction + 1));
   }
 }
 
