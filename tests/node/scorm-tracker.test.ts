@@ -93,6 +93,6 @@ describe('SCORM times', () => {
     expect(timespan12(3725.456)).toBe('0001:02:05.46');
     expect(timespan12(59.999)).toBe('0000:00:59.99');
     expect(interval2004(61.234)).toBe('PT61.23S');
-    expect(time2004(new Date('2026-12-19T23:10:05.123Z'))).toBe('2026-12-19T23:10:05Z');
+    expect(time2004(new Date('2026-12-19T23:10:05.123Z'))).toBe('2026-12-19T23:10:05.12Z');
   });
 });

@@ -123,7 +123,7 @@ function answer(lms: Lms, i: number, right: boolean): Promise<unknown> {
 /** What the LMS holds now: scorm-again's CMI as JSON, and every SetValue the bridge made. */
 const cmiOf = (lms: Lms) => lms.page.evaluate(() => {
   const w = window as unknown as { API?: { renderCMIToJSONObject(): unknown }; API_1484_11?: { renderCMIToJSONObject(): unknown }; lms: { sets: { k: string; v: string; r: string; e: string }[]; commits: number; finished: boolean } };
-  return { cmi: (w.API ?? w.API_1484_11)!.renderCMIToJSONObject() as Record<string, any>, ...w.lms };
+  return { cmi: ((w.API ?? w.API_1484_11)!.renderCMIToJSONObject() as { cmi: Record<string, any> }).cmi, ...w.lms };
 });
 
 const refusedSets = (sets: { k: string; v: string; r: string; e: string }[]) => sets.filter((s) => s.r !== 'true').map((s) => `${s.k}=${s.v} → ${s.e}`);
@@ -170,8 +170,8 @@ describe('SCORM 1.2 under scorm-again', () => {
     expect(commits).toBeGreaterThanOrEqual(3);
     const interactions = Object.values(cmi.interactions) as Record<string, string>[];
     expect(interactions.map((x) => [x.id, x.type, x.result])).toEqual([['multiply-3-L1', 'fill-in', 'correct'], ['multiply-4-L1', 'fill-in', 'correct'], [expect.stringMatching(/^multiply-\d+-L1$/), 'fill-in', 'correct']]);
-    expect(interactions[0].student_response).toMatch(/i .* j .* k$/);
-    expect(interactions[0].latency).toMatch(/^\d{4}:\d{2}:\d{2}\.\d{2}$/);
+    expect(interactions[0].student_response, 'the answer as typed').toMatch(/^-?\d+ \+ -?\d+i \+ -?\d+j \+ -?\d+k$/);
+    expect(interactions[0].latency, "a CMITimespan").toMatch(/^\d{2,4}:\d{2}:\d{2}(\.\d{1,2})?$/);
     expect(lms.errors).toEqual([]);
     await lms.page.close();
   });
@@ -330,6 +330,8 @@ describe('the package without an LMS', () => {
     const errors: string[] = [];
     page.on('pageerror', (e) => errors.push(e.message));
     page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+    // The author's page names no icon: the browser's own /favicon.ico request is not the page's.
+    await page.route('**/favicon.ico', (route) => route.fulfill({ status: 204 }));
     await page.goto(`${server.url}/pkg-1.2/quiz.html`);
     await page.waitForFunction(() => (document.querySelector('quatlab-exercise') as unknown as { exercise?: unknown }).exercise);
     const correct = await page.evaluate(() => {

@@ -164,7 +164,10 @@ export function interval2004(seconds: number): string {
   return `PT${Math.round(Math.max(0, seconds) * 100) / 100}S`;
 }
 
-/** A SCORM 2004 time (ISO 8601, to the second, in UTC). */
+/**
+ * A SCORM 2004 time in UTC: to the hundredth of a second, as the data model allows a zone
+ * only after a fraction (YYYY-MM-DDThh:mm:ss.sZ; scorm-again refuses ss followed by Z, 406).
+ */
 export function time2004(date: Date): string {
-  return `${date.toISOString().slice(0, 19)}Z`;
+  return `${date.toISOString().slice(0, 22)}Z`;
 }
