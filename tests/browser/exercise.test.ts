@@ -176,7 +176,13 @@ describe('<quatlab-exercise>', () => {
     const r = el.submit(`${-w} + ${-x}i + ${-y}j + ${-z}k`);
     const remarks = [{ code: 'negated', message: 'The same rotation: q and −q are the two quaternions of every rotation, so −q is right too.' }];
     expect(r, '−q is the same rotation, and the remark says so').toEqual({ correct: true, score: 1, diagnoses: [], remarks });
-    expect(seen).toEqual([{ type: 'compose', seed: 5, level: 1, mode: 'final', correct: true, score: 1, attempts: 1, diagnoses: [], remarks }]);
+    // With the answer as an xAPI statement (web/src/scorm/xapi.ts; validated in tests/node/xapi.test.ts).
+    const statement = expect.objectContaining({
+      verb: { id: 'http://adlnet.gov/expapi/verbs/answered', display: { en: 'answered' } },
+      object: expect.objectContaining({ id: `${location.origin}${location.pathname}#quatlab-exercise/compose/5` }),
+      result: expect.objectContaining({ success: true, response: `${-w} + ${-x}i + ${-y}j + ${-z}k`, duration: expect.stringMatching(/^PT\d+(\.\d+)?S$/) }),
+    });
+    expect(seen).toEqual([{ type: 'compose', seed: 5, level: 1, mode: 'final', correct: true, score: 1, attempts: 1, diagnoses: [], remarks, statement }]);
     expect(feedback(el)).toContain('q and −q are the two quaternions of every rotation');
     expect(await posted).toEqual({ source: 'quatlab', type: 'quatlab-answer', detail: seen[0] });
   });
