@@ -101,12 +101,14 @@ console.log(JSON.stringify({ r: Quaternion.fromWXYZ(0, 1, 0, 0).rotate([0, 1, 0]
       'exports.mjs': `import { existsSync, readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 const at = (spec) => fileURLToPath(import.meta.resolve(spec));
-const files = ['quatlab/embed.html', 'quatlab/embed', 'quatlab/elements', 'quatlab/wasm/quatlab_bg.wasm', 'quatlab/wasm/quatlab_simd_bg.wasm', 'quatlab/custom-elements.json'];
+const files = ['quatlab/embed.html', 'quatlab/embed', 'quatlab/elements', 'quatlab/scorm', 'quatlab/wasm/quatlab_bg.wasm', 'quatlab/wasm/quatlab_simd_bg.wasm', 'quatlab/custom-elements.json'];
 const tags = JSON.parse(readFileSync(at('quatlab/custom-elements.json'), 'utf8')).modules.map((m) => m.declarations[0].tagName);
 console.log(JSON.stringify({ missing: files.filter((f) => !existsSync(at(f))), tags }));`,
       'typed.ts': `import { Quaternion, type Vec3, QuatError } from 'quatlab';
 import type { QuatlabRotation } from 'quatlab/elements';
 import { embedUrl } from 'quatlab/embed';
+import { buildScormPackage } from 'quatlab/scorm';
+export const zip: Uint8Array = buildScormPackage({ page: '<quatlab-exercise></quatlab-exercise>', files: {}, version: '1.2' });
 export const v: Vec3 = Quaternion.identity().rotate([1, 2, 3]);
 export const code: string = new QuatError('PARSE', 'x').code;
 export type El = QuatlabRotation['derivation'];

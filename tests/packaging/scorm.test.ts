@@ -140,6 +140,17 @@ describe('`npx quatlab scorm` from the packed tarball', () => {
     expect(readFileSync(path.join(dir, 'node_modules/quatlab/dist/quatlab-embed-classic.js')).equals(Buffer.from(zips['1.2']['quatlab-embed-classic.js']))).toBe(true);
   });
 
+  it("makes the same zip as buildScormPackage from 'quatlab/scorm' (what a builder page calls) given the same files", () => {
+    writeFileSync(path.join(dir, 'same.mjs'), `import fs from 'node:fs';
+import { BRIDGE_FILE, EMBED_FILE, buildScormPackage } from 'quatlab/scorm';
+const dist = 'node_modules/quatlab/dist/';
+const files = { 'img/figure.svg': fs.readFileSync('course/img/figure.svg'), [EMBED_FILE]: fs.readFileSync(dist + EMBED_FILE), [BRIDGE_FILE]: fs.readFileSync(dist + BRIDGE_FILE) };
+fs.writeFileSync('api.zip', buildScormPackage({ page: fs.readFileSync('course/quiz.html', 'utf8'), files, version: '2004', mastery: 0.6, launch: 'quiz.html' }));
+`);
+    execFileSync(process.execPath, ['same.mjs'], { cwd: dir });
+    expect(readFileSync(path.join(dir, 'api.zip')).equals(readFileSync(path.join(dir, 'quiz-2004.zip')))).toBe(true);
+  });
+
   it("runs as the docs page's sample says, in the page's folder", () => {
     const sample = /<pre><code class="language-sh">(npx quatlab scorm [^<]*)<\/code><\/pre>/.exec(readFileSync(path.join(ROOT, 'web/site/lms.html'), 'utf8'))![1];
     execSync(sample, { cwd: path.join(dir, 'course'), stdio: 'pipe' });
