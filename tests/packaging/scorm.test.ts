@@ -6,7 +6,7 @@
 // traps peers fell into; the page without an LMS. The manifests are checked against the
 // ADL schemas (tests/fixtures/scorm-xsd/).
 import { execFileSync, execSync } from 'node:child_process';
-import { copyFileSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
+import { copyFileSync, cpSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import path from 'node:path';
 import { strFromU8, unzipSync } from 'fflate';
@@ -149,6 +149,27 @@ fs.writeFileSync('api.zip', buildScormPackage({ page: fs.readFileSync('course/qu
 `);
     execFileSync(process.execPath, ['same.mjs'], { cwd: dir });
     expect(readFileSync(path.join(dir, 'api.zip')).equals(readFileSync(path.join(dir, 'quiz-2004.zip')))).toBe(true);
+  });
+
+  it('makes the same zip in a browser: buildScormPackage of the installed package run in Chromium', async () => {
+    // As a builder page loads it: the package's dist/ and fflate's browser build, by an import map.
+    cpSync(path.join(dir, 'node_modules/quatlab/dist'), path.join(dir, 'site/quatlab'), { recursive: true });
+    copyFileSync(path.join(dir, 'node_modules/fflate/esm/browser.js'), path.join(dir, 'site/fflate.js'));
+    writeFileSync(path.join(dir, 'site/builder.html'), '<!doctype html><html lang="en"><head><meta charset="utf-8"><title>builder</title><link rel="icon" href="data:,"><script type="importmap">{ "imports": { "fflate": "/fflate.js" } }</script></head><body></body></html>');
+    writeFileSync(path.join(dir, 'site/quiz-source.html'), QUIZ);
+    writeFileSync(path.join(dir, 'site/figure.svg'), FIGURE);
+    const page = await browser.newPage();
+    await page.goto(`${server.url}/builder.html`);
+    // A string: vitest would rewrite a dynamic import() in a function.
+    const bytes = (await page.evaluate(`(async () => {
+      const { BRIDGE_FILE, EMBED_FILE, buildScormPackage } = await import('/quatlab/scorm/package.js');
+      const get = async (url) => new Uint8Array(await (await fetch(url)).arrayBuffer());
+      const files = { 'img/figure.svg': await get('/figure.svg'), [EMBED_FILE]: await get('/quatlab/' + EMBED_FILE), [BRIDGE_FILE]: await get('/quatlab/' + BRIDGE_FILE) };
+      const zip = buildScormPackage({ page: await (await fetch('/quiz-source.html')).text(), files, version: '2004', mastery: 0.6, launch: 'quiz.html' });
+      return Array.from(zip);
+    })()`)) as number[];
+    await page.close();
+    expect(Buffer.from(bytes).equals(readFileSync(path.join(dir, 'quiz-2004.zip')))).toBe(true);
   });
 
   it("runs as the docs page's sample says, in the page's folder", () => {
