@@ -3,7 +3,7 @@
 // score, suspend_data within 1.2's 4,096 characters, resume, and garbage ignored.
 import { describe, expect, it } from 'vitest';
 import { SUSPEND_LIMIT, Tracker, interactionId } from '../../web/src/scorm/tracker.js';
-import { interval2004, time2004, timespan12 } from '../../web/src/scorm/lms.js';
+import { findApi, interval2004, time2004, timespan12 } from '../../web/src/scorm/lms.js';
 
 const answer = (type: string, seed: number, correct: boolean, score = correct ? 1 : 0, diagnoses: string[] = []) =>
   ({ type, seed, level: 1, correct, score, attempts: 1, diagnoses: diagnoses.map((code) => ({ code })) });
@@ -84,6 +84,45 @@ describe('the tracker', () => {
   it('makes interaction ids that are SCORM 1.2 identifiers', () => {
     expect(interactionId('rotate-vector', 7, 2)).toBe('rotate-vector-7-L2');
     expect(interactionId('a b/c', 1, 1)).toBe('a_b_c-1-L1');
+  });
+});
+
+describe("finding the LMS's API as the run-time spec says", () => {
+  // Windows as plain objects: a top window is its own parent.
+  const win = (props: Record<string, unknown> = {}, parent?: object) => {
+    const w: Record<string, unknown> = { ...props, opener: null };
+    w.parent = parent ?? w;
+    w.top = parent ? (parent as { top: unknown }).top : w;
+    return w;
+  };
+  const as = (w: object) => w as unknown as Window;
+
+  it('up the parent chain, each version by its own name', () => {
+    const api12 = { LMSInitialize() {} };
+    const api2004 = { Initialize() {} };
+    const lms = win({ API: api12 });
+    const middle = win({ API_1484_11: api2004 }, lms);
+    const sco = win({}, middle);
+    expect(findApi(as(sco), '1.2')).toBe(api12);
+    expect(findApi(as(sco), '2004')).toBe(api2004);
+    expect(findApi(as(win()), '1.2')).toBeUndefined();
+  });
+
+  it("then up the opener's chain (an LMS that opens the SCO in a new window)", () => {
+    const api = { Initialize() {} };
+    const lmsTop = win({ API_1484_11: api });
+    const lmsFrame = win({}, lmsTop);
+    const popup = win();
+    popup.opener = lmsFrame;
+    const sco = win({}, popup);
+    expect(findApi(as(sco), '2004')).toBe(api);
+  });
+
+  it('stops at a frame of another origin (its properties throw) instead of failing', () => {
+    const foreign = win();
+    Object.defineProperty(foreign, 'API', { get() { throw new DOMException('Blocked a frame', 'SecurityError'); } });
+    const sco = win({}, foreign);
+    expect(findApi(as(sco), '1.2')).toBeUndefined();
   });
 });
 

@@ -67,7 +67,8 @@ export function startScormBridge(win: Window, options: BridgeOptions): Bridge | 
       const seed = tracker.seeds[i];
       if (!el.hasAttribute('seed') && typeof seed === 'number') el.setAttribute('seed', String(seed));
     });
-    if (session.get(v12 ? 'cmi.core.lesson_status' : 'cmi.completion_status') === (v12 ? 'not attempted' : 'unknown')) {
+    // Not started ('' from an LMS that leaves it unset): started now.
+    if (['not attempted', 'unknown', ''].includes(session.get(v12 ? 'cmi.core.lesson_status' : 'cmi.completion_status'))) {
       session.set(v12 ? 'cmi.core.lesson_status' : 'cmi.completion_status', 'incomplete');
       session.commit();
     }
@@ -76,6 +77,12 @@ export function startScormBridge(win: Window, options: BridgeOptions): Bridge | 
   else onReady();
 
   const report = () => {
+    // A page with a set is scored by the set: its exercises' answers alone would look complete after the first.
+    if (!tracker.set && doc.querySelector('quatlab-exercise-set')) {
+      session.set(session.names.suspend, tracker.suspendData(SUSPEND_LIMIT[session.version]));
+      session.commit();
+      return;
+    }
     const score = tracker.score();
     if (v12) {
       // 1.2: raw is 0–100 and there is no cmi.core.score.scaled (scorm-again refuses it, 401).
