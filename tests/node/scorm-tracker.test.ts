@@ -3,7 +3,7 @@
 // score, suspend_data within 1.2's 4,096 characters, resume, and garbage ignored.
 import { describe, expect, it } from 'vitest';
 import { SUSPEND_LIMIT, Tracker, interactionId } from '../../web/src/scorm/tracker.js';
-import { findApi, interval2004, time2004, timespan12 } from '../../web/src/scorm/lms.js';
+import { findApi, interval2004, learnerResponse2004, time2004, timespan12 } from '../../web/src/scorm/lms.js';
 
 const answer = (type: string, seed: number, correct: boolean, score = correct ? 1 : 0, diagnoses: string[] = []) =>
   ({ type, seed, level: 1, correct, score, attempts: 1, diagnoses: diagnoses.map((code) => ({ code })) });
@@ -133,5 +133,10 @@ describe('SCORM times', () => {
     expect(timespan12(59.999)).toBe('0000:00:59.99');
     expect(interval2004(61.234)).toBe('PT61.23S');
     expect(time2004(new Date('2026-12-19T23:10:05.123Z'))).toBe('2026-12-19T23:10:05.12Z');
+  });
+
+  it('2004 fill-in responses: each part within 250 characters, none read as a {…} delimiter', () => {
+    expect(learnerResponse2004('1 - i[,]2[,](1 - i)/4')).toBe('1 - i[,]2[,](1 - i)/4');
+    expect(learnerResponse2004(`{1, 2}[,]${'7'.repeat(300)}`)).toBe(` {1, 2}[,]${'7'.repeat(250)}`);
   });
 });

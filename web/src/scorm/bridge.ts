@@ -4,7 +4,7 @@
 // cmi.interactions.n per exercise and suspend_data, then commits; on leaving the page it
 // writes the session time and exit and terminates. Without an API it does nothing, and
 // the page works as a plain page.
-import { LmsSession, interval2004, time12, time2004, timespan12 } from './lms.js';
+import { LmsSession, interval2004, learnerResponse2004, time12, time2004, timespan12 } from './lms.js';
 import { DEFAULT_MASTERY, type ScormVersion } from './package.js';
 import { SUSPEND_LIMIT, Tracker, type ExerciseRecord } from './tracker.js';
 import { durationSeconds } from './xapi.js';
@@ -156,7 +156,7 @@ function writeInteraction(session: LmsSession, record: ExerciseRecord, detail: A
     const codes = detail.diagnoses.map((d) => d.code);
     session.set(`${n}.description`, `${detail.type}, seed ${detail.seed}, level ${detail.level}${codes.length ? `; diagnoses: ${codes.join(' ')}` : ''}`.slice(0, 250));
     session.set(`${n}.timestamp`, time2004(now));
-    session.set(`${n}.learner_response`, response.slice(0, 4000));
+    session.set(`${n}.learner_response`, learnerResponse2004(response));
     session.set(`${n}.result`, detail.correct ? 'correct' : 'incorrect');
     session.set(`${n}.latency`, interval2004(latency));
   }

@@ -171,3 +171,12 @@ export function interval2004(seconds: number): string {
 export function time2004(date: Date): string {
   return `${date.toISOString().slice(0, 22)}Z`;
 }
+
+/**
+ * A fill-in learner_response for SCORM 2004 from the parts joined by [,]: each part at most
+ * 250 characters, and none starting with `{` (read as a {lang=…} or {case_matters=…}
+ * delimiter): scorm-again refuses either (406).
+ */
+export function learnerResponse2004(response: string): string {
+  return response.split('[,]').map((part) => (part.startsWith('{') ? ` ${part}` : part).slice(0, 250)).join('[,]').slice(0, 4000);
+}
