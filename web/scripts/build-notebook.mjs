@@ -1,0 +1,30 @@
+#!/usr/bin/env node
+// @ts-check
+// The notebook widget's ES module, dist/quatlab-widget.js (web/src/notebook/widget.ts): one
+// file, as anywidget and MyST's {anywidget} load it (from a string or a URL, so it can import
+// nothing): the elements, three.js, KaTeX and the core with its .wasm inlined, as in
+// quatlab-embed.js, plus `export default { render }`. Then the Python package's generated
+// parts (web/scripts/python-widgets.mjs).
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { build } from 'vite';
+import { writePythonWidgets } from './python-widgets.mjs';
+
+const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
+
+await build({
+  root,
+  configFile: false,
+  logLevel: 'warn',
+  publicDir: false,
+  build: {
+    outDir: 'dist',
+    emptyOutDir: false,
+    minify: true,
+    sourcemap: false,
+    lib: { entry: 'web/src/notebook/widget.ts', formats: ['es'], fileName: () => 'quatlab-widget.js' },
+  },
+  // One .wasm inside, as in the embed (build-elements.mjs).
+  resolve: { alias: [{ find: /^\.\/wasm-files\.js$/, replacement: path.join(root, 'web/src/embed-wasm-files.ts') }] },
+});
+console.log(`    python/src/quatlab/_elements.py: ${writePythonWidgets().join(', ')}`);
