@@ -29,6 +29,19 @@ export default defineConfig({
           hookTimeout: 180_000,
         },
       },
+      {
+        // The Python package: the built wheel installed into a cached venv, JupyterLab started
+        // and driven in Chromium (playwright-core), the docs notebook executed (tests/notebook/).
+        extends: true,
+        test: {
+          name: 'notebook',
+          include: ['tests/notebook/**/*.test.ts'],
+          environment: 'node',
+          fileParallelism: false,
+          testTimeout: 180_000,
+          hookTimeout: 300_000,
+        },
+      },
       // The checks that matter most in Firefox ESR (puppeteer-core) and WebKitGTK (WebKitWebDriver),
       // from the built bundle (tests/other-browsers/); run.mjs runs them under xvfb-run when
       // there is no display.

@@ -3,8 +3,9 @@
 // The notebook widget's ES module, dist/quatlab-widget.js (web/src/notebook/widget.ts): one
 // file, as anywidget and MyST's {anywidget} load it (from a string or a URL, so it can import
 // nothing): the elements, three.js, KaTeX and the core with its .wasm inlined, as in
-// quatlab-embed.js, plus `export default { render }`. Then the Python package's generated
-// parts (web/scripts/python-widgets.mjs).
+// quatlab-embed.js, plus `export default { render }`; and dist/quatlab-widget-loader.js, the
+// small module the Python widgets send, which asks the kernel for that one once per page.
+// Then the Python package's generated parts (web/scripts/python-widgets.mjs).
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { build } from 'vite';
@@ -12,7 +13,7 @@ import { writePythonWidgets } from './python-widgets.mjs';
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 
-await build({
+for (const [entry, fileName] of [['widget.ts', 'quatlab-widget.js'], ['loader.ts', 'quatlab-widget-loader.js']]) await build({
   root,
   configFile: false,
   logLevel: 'warn',
@@ -22,7 +23,7 @@ await build({
     emptyOutDir: false,
     minify: true,
     sourcemap: false,
-    lib: { entry: 'web/src/notebook/widget.ts', formats: ['es'], fileName: () => 'quatlab-widget.js' },
+    lib: { entry: `web/src/notebook/${entry}`, formats: ['es'], fileName: () => fileName },
   },
   // One .wasm inside, as in the embed (build-elements.mjs).
   resolve: { alias: [{ find: /^\.\/wasm-files\.js$/, replacement: path.join(root, 'web/src/embed-wasm-files.ts') }] },

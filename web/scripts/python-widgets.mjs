@@ -171,7 +171,7 @@ export function writePythonWidgets() {
   const { source, classes } = pythonModule(manifest, version);
   fs.writeFileSync(path.join(PACKAGE, '_elements.py'), source);
   fs.mkdirSync(path.join(PACKAGE, 'static'), { recursive: true });
-  fs.copyFileSync(path.join(ROOT, 'dist/quatlab-widget.js'), path.join(PACKAGE, 'static/quatlab-widget.js'));
+  for (const file of ['quatlab-widget.js', 'quatlab-widget-loader.js']) fs.copyFileSync(path.join(ROOT, 'dist', file), path.join(PACKAGE, 'static', file));
   return classes;
 }
 

@@ -14,6 +14,7 @@ import { fileURLToPath } from 'node:url';
 import { chromiumPath } from './chromium.mjs';
 import { FIREFOX_HINT, firefoxPath } from './firefox.mjs';
 import { WEBKIT_HINT, webkitInstalled } from './webkit.mjs';
+import { buildWheel, systemPython } from './python-env.mjs';
 
 const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const GENERATED = 'web/src/generated';
@@ -385,6 +386,18 @@ function buildElements() {
   run(process.execPath, ['web/scripts/reference.mjs', 'dist/custom-elements.json']);
 }
 
+/** The notebook widget (dist/quatlab-widget.js), the Python classes from the manifest, the wheel. */
+function buildNotebook() {
+  step('notebook: vite build -> dist/quatlab-widget.js; python/src/quatlab/_elements.py from custom-elements.json');
+  run(process.execPath, ['web/scripts/build-notebook.mjs']);
+  if (!systemPython()) {
+    info('SKIPPED the Python wheel: no python3 (3.9+, with venv) found; set QUATLAB_PYTHON to one');
+    return;
+  }
+  step('notebook: pip wheel python/ -> dist/python/');
+  info(`wrote ${path.relative(ROOT, buildWheel(info))}`);
+}
+
 function reportSizes() {
   step('sizes (raw / gzip -9)');
   const files = [...VARIANTS.map((v) => `dist/generated/${v.out}`), ...GLUES.map((g) => `dist/generated/${g}.js`), 'dist/index.js', 'dist/elements.js', 'dist/quatlab-embed.js'];
@@ -405,6 +418,7 @@ function build({ site = true } = {}) {
   buildWasm();
   buildTs();
   buildElements();
+  buildNotebook();
   // `start` serves the site from source, so it need not build the static copy.
   if (site) buildSite();
   reportSizes();
@@ -429,8 +443,11 @@ function test(extra) {
   // cores shared with the browser tests would make both slow and flaky.
   step('test: vitest run --project packaging (npm pack -> Vite, webpack, Node, plain HTML, strict CSP)');
   const packOk = run(npmBin('vitest'), ['run', '--project', 'packaging', ...filter], { allowFail: true });
+  // After packaging too: JupyterLab and its kernel want the cores to themselves.
+  step('test: vitest run --project notebook (the wheel in a venv: JupyterLab in Chromium, the docs notebook run, MyST)');
+  const notebookOk = run(npmBin('vitest'), ['run', '--project', 'notebook', ...filter], { allowFail: true });
   const others = testOtherBrowsers(filter);
-  const failed = [!rustOk && 'cargo test', !typesOk && 'tsc', !scriptTypesOk && 'tsc (scripts)', !jsOk && 'vitest', !packOk && 'packaging tests', !others.ok && 'Firefox/WebKit tests'].filter(Boolean);
+  const failed = [!notebookOk && 'notebook tests', !rustOk && 'cargo test', !typesOk && 'tsc', !scriptTypesOk && 'tsc (scripts)', !jsOk && 'vitest', !packOk && 'packaging tests', !others.ok && 'Firefox/WebKit tests'].filter(Boolean);
   if (failed.length) stop(`${failed.join(', ')} failed (see above).`);
   step(`test: all passed${others.skipped.length ? `, but the ${others.skipped.join(' and ')} tests were SKIPPED (see above)` : ''}`);
 }

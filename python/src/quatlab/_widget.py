@@ -99,7 +99,8 @@ def LastEvent(event: str) -> Any:
 class QuatlabWidget(anywidget.AnyWidget):  # type: ignore[misc]
     """A quatlab element in a notebook. Subclasses name the element and its traits."""
 
-    _esm = _STATIC / "quatlab-widget.js"
+    # Small: anywidget evaluates it once per widget; it asks for the full module once per page.
+    _esm = _STATIC / "quatlab-widget-loader.js"
     _tag = traitlets.Unicode("").tag(sync=True)
     #: trait name -> the element's attribute (`storage_key` -> `storage-key`).
     _attributes = traitlets.Dict(value_trait=traitlets.Unicode()).tag(sync=True)
@@ -138,6 +139,9 @@ class QuatlabWidget(anywidget.AnyWidget):  # type: ignore[misc]
         self.send({"method": method, "args": list(args)})
 
     def _on_element_message(self, _widget: Any, content: Any, _buffers: Any) -> None:
+        if isinstance(content, dict) and content.get("request") == "module":
+            self.send({"module": _full_module()})
+            return
         if not isinstance(content, dict) or not isinstance(content.get("event"), str):
             return
         event, detail = content["event"], content.get("detail")
@@ -146,6 +150,17 @@ class QuatlabWidget(anywidget.AnyWidget):  # type: ignore[misc]
             self.set_trait(last, detail)
         for callback in list(self._callbacks.get(event, [])):
             callback(detail)
+
+
+_module: Optional[str] = None
+
+
+def _full_module() -> str:
+    """quatlab-widget.js, read once: what the loader asks for, once per page."""
+    global _module
+    if _module is None:
+        _module = (_STATIC / "quatlab-widget.js").read_text(encoding="utf-8")
+    return _module
 
 
 def _short(event: str) -> str:

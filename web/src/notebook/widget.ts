@@ -8,9 +8,9 @@
  *
  * The model (the Python widget's traits, or a MyST directive's JSON):
  * - `_tag`: the element, e.g. `"quatlab-rotation"`;
- * - `_attributes`: `{ key: attribute }`, the keys holding attributes (default: every key not
- *   starting with `_`, `storage_key` for `storage-key`, `from_` for `from`); each value is a
- *   string, or null (or false) for an absent attribute;
+ * - `_attributes`: `{ key: attribute }`, the keys holding attributes (default: the element's
+ *   attributes under their own names, or `storage_key` for `storage-key`, `from_` for `from`);
+ *   each value is a string, or null (or false) for an absent attribute;
  * - `_properties`: `{ key: property }`, the element's properties to report back, read from
  *   the element after each change: one named as an attribute into that attribute's key, as
  *   its text (`"w x y z"`), the others as JSON (a Quaternion as `[w, x, y, z]`);
@@ -32,10 +32,11 @@ export interface WidgetModel {
   send?(content: unknown): void;
 }
 
-/** Mounted widgets, for the tests (that a deleted cell left none behind). */
-const live = new Set<HTMLElement>();
+/** Mounted widgets, for the tests (that a deleted cell left none behind), of every copy of this module. */
 const STATE_KEY = Symbol.for('quatlab.notebook');
-(globalThis as Record<symbol, unknown>)[STATE_KEY] ??= { live: () => live.size };
+const mounted = new Set<HTMLElement>();
+const state = ((globalThis as Record<symbol, unknown>)[STATE_KEY] ??= { mounted, live: () => mounted.size }) as { mounted: Set<HTMLElement> };
+const live = state.mounted;
 
 /** A `{ key: name }` object as a map (anything else: empty). */
 const names = (value: unknown): Map<string, string> =>
@@ -56,7 +57,7 @@ function render({ model, el }: { model: WidgetModel; el: HTMLElement }): () => v
   }
   const element = document.createElement(tag);
   const declared = names(model.get('_attributes'));
-  const attributes = declared.size ? declared : new Map(Object.keys(readAll(model)).filter((k) => !k.startsWith('_')).map((k) => [k, attributeName(k)]));
+  const attributes = declared.size ? declared : keysOf(model, tag);
   const attributeKey = new Map([...attributes].map(([key, attribute]) => [attribute, key]));
   const properties = names(model.get('_properties'));
   const events = list(model.get('_events'));
@@ -95,7 +96,7 @@ function render({ model, el }: { model: WidgetModel; el: HTMLElement }): () => v
         model.set(key ?? propertyKey, value);
         changed = true;
       }
-      if (changed) model.save_changes();
+      if (changed) tryModel(() => model.save_changes());
     } finally {
       reporting = false;
     }
@@ -113,7 +114,7 @@ function render({ model, el }: { model: WidgetModel; el: HTMLElement }): () => v
 
   const onEvent = (event: Event) => {
     const detail = jsonValue((event as CustomEvent).detail);
-    model.send?.({ event: event.type, detail });
+    tryModel(() => model.send?.({ event: event.type, detail }));
     report();
   };
   for (const name of events) element.addEventListener(name, onEvent);
@@ -148,22 +149,40 @@ function render({ model, el }: { model: WidgetModel; el: HTMLElement }): () => v
 
   return () => {
     clearInterval(timer);
-    for (const [event, listener] of listeners) model.off(event, listener);
-    model.off('msg:custom', onMessage as () => void);
+    for (const [event, listener] of listeners) tryModel(() => model.off(event, listener));
+    tryModel(() => model.off('msg:custom', onMessage as () => void));
     for (const name of events) element.removeEventListener(name, onEvent);
     element.remove(); // disconnectedCallback disposes the scene and stops the frame loop
     live.delete(element);
   };
 }
 
-/** Every key of a model that offers `attributes` (Backbone), else none. */
-function readAll(model: WidgetModel): Record<string, unknown> {
-  const attributes = (model as unknown as { attributes?: unknown }).attributes;
-  return attributes && typeof attributes === 'object' ? (attributes as Record<string, unknown>) : {};
+/**
+ * Without `_attributes` (a MyST page's JSON): the element's observed attributes, each under
+ * the first of its names the model has (`storage-key`, `storage_key`; `from`, `from_`).
+ */
+function keysOf(model: WidgetModel, tag: string): Map<string, string> {
+  const observed = (customElements.get(tag) as unknown as { observedAttributes?: unknown } | undefined)?.observedAttributes;
+  const keys = new Map<string, string>();
+  for (const attribute of list(observed)) {
+    const snake = attribute.replace(/-/g, '_');
+    const key = [attribute, snake, `${snake}_`].find((k) => model.get(k) !== undefined);
+    if (key) keys.set(key, attribute);
+  }
+  return keys;
 }
 
-/** `storage_key` → `storage-key`, `from_` → `from` (the Python names web/scripts/python-widgets.mjs gives). */
-const attributeName = (key: string) => key.replace(/_$/, '').replace(/_/g, '-');
+/**
+ * Calls a model method that a front-end may not have: MyST's model throws from `off`,
+ * `save_changes` and `send` (it has no kernel to talk to).
+ */
+function tryModel(call: () => void): void {
+  try {
+    call();
+  } catch {
+    // nothing to sync with
+  }
+}
 
 export default { render };
 export { render };

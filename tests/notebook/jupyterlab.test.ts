@@ -1,0 +1,153 @@
+// quatlab's widgets in JupyterLab 4, as a user runs them: the built wheel pip-installed into
+// a venv, JupyterLab started, a notebook run cell by cell in Chromium (JupyterLab's own
+// commands, through window.jupyterapp), the widgets' shadow DOM read through the page.
+import fs from 'node:fs';
+import path from 'node:path';
+import type { Browser, Page } from 'playwright-core';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { ELEMENT_REGISTRY } from '../../web/src/elements/registry.js';
+import { type Lab, browser, newPage, notebook, pythonWithWheel, startLab, tmpDir } from './jupyter.js';
+
+const CELLS = [
+  // 0: every widget class (one per registered element), and the ones the test talks to.
+  `import json, quatlab
+every = [getattr(quatlab, name)() for name in quatlab._elements.__all__]
+r = quatlab.Rotation(axis=(0, 0, 1), angle="90deg", vector=(1, 0, 0))
+ex = quatlab.Exercise(type="multiply", seed=7, hide="new share")
+answers = []
+ex.on_answer(answers.append)
+display(*every, r, ex)`,
+  // 1: a trait set from Python
+  'r.angle = "45deg"',
+  // 2: what reached Python from the page
+  'print("STATE", json.dumps({"answers": answers, "last": ex.last_answer, "quaternion": r.quaternion}))',
+  // 3: what Python refuses itself
+  `try:
+    r.mode = "spin"
+except ValueError as e:
+    print("REFUSED", e)`,
+  // 4: thirty widgets
+  'many = [quatlab.Rotation(angle=f"{12 * i}deg") for i in range(30)]\ndisplay(*many)',
+];
+
+let lab: Lab;
+let chromium: Browser;
+let page: Page;
+let errors: string[];
+
+beforeAll(async () => {
+  const { bin } = pythonWithWheel();
+  const dir = tmpDir('lab');
+  fs.writeFileSync(path.join(dir, 'widgets.ipynb'), notebook(CELLS));
+  lab = await startLab(dir, bin);
+  chromium = await browser();
+  ({ page, errors } = await newPage(chromium));
+  await page.goto(lab.url('/lab/tree/widgets.ipynb'));
+  await page.waitForFunction(() => {
+    const panel = (window as any).jupyterapp?.shell.currentWidget;
+    return panel?.sessionContext?.session?.kernel?.status === 'idle' && panel.content.widgets.length === 5;
+  }, null, { timeout: 120_000 });
+});
+
+afterAll(async () => {
+  await chromium?.close();
+  await lab?.stop();
+  if (lab) fs.rmSync(lab.dir, { recursive: true, force: true });
+});
+
+/** Runs cell `i` of the open notebook and resolves when the kernel has run it. */
+async function runCell(i: number): Promise<void> {
+  await page.evaluate(async (index) => {
+    const app = (window as any).jupyterapp;
+    const panel = app.shell.currentWidget;
+    panel.content.activeCellIndex = index;
+    await app.commands.execute('notebook:run-cell');
+  }, i);
+  await page.waitForFunction(() => (window as any).jupyterapp.shell.currentWidget.sessionContext.session.kernel.status === 'idle');
+}
+
+async function deleteCell(i: number): Promise<void> {
+  await page.evaluate(async (index) => {
+    const app = (window as any).jupyterapp;
+    app.shell.currentWidget.content.activeCellIndex = index;
+    await app.commands.execute('notebook:delete-cell');
+  }, i);
+}
+
+const outputText = (i: number) => page.evaluate((index) => (window as any).jupyterapp.shell.currentWidget.content.widgets[index].node.querySelector('.jp-OutputArea')?.textContent ?? '', i);
+const live = () => page.evaluate(() => (globalThis as any)[Symbol.for('quatlab.notebook')]?.live() ?? 0);
+
+/** Non-transparent pixels of each quatlab element's 3D view in the page, by tag. */
+const drawn = () => page.evaluate(() => [...document.querySelectorAll<HTMLElement>('.jp-OutputArea *')].filter((e) => e.tagName.startsWith('QUATLAB-')).map((e) => {
+  const canvas = e.shadowRoot?.querySelector('canvas');
+  if (!canvas || !canvas.width) return { tag: e.tagName.toLowerCase(), pixels: -1 };
+  const data = canvas.getContext('2d')!.getImageData(0, 0, canvas.width, canvas.height).data;
+  let pixels = 0;
+  for (let k = 3; k < data.length; k += 4) if (data[k] > 0) pixels++;
+  return { tag: e.tagName.toLowerCase(), pixels };
+}));
+
+describe('quatlab widgets in JupyterLab 4', () => {
+  it('shows every element from Python, with its 3D view drawn', async () => {
+    await runCell(0);
+    await expect.poll(live, { timeout: 60_000 }).toBe(ELEMENT_REGISTRY.length + 2);
+    const withViews = async () => (await drawn()).filter((d) => d.pixels !== -1 && d.pixels < 500).length;
+    await expect.poll(withViews, { timeout: 60_000, message: 'every 3D view drawn' }).toBe(0);
+    const tags = (await drawn()).map((d) => d.tag);
+    for (const { tag } of ELEMENT_REGISTRY) expect(tags, `<${tag}> is shown`).toContain(tag);
+    await page.screenshot({ path: path.join(process.env.QUATLAB_SCREENSHOTS ?? lab.dir, 'jupyterlab.png') });
+  });
+
+  it('turns the view when Python sets a trait', async () => {
+    const rotation = page.locator('.jp-OutputArea quatlab-rotation').nth(1);
+    const angle = () => rotation.evaluate((e) => e.getAttribute('angle'));
+    expect(await angle()).toBe('90deg');
+    await runCell(1);
+    await expect.poll(angle).toBe('45deg');
+    // The element's own reading of it: q = (cos 22.5°, 0, 0, sin 22.5°).
+    await expect.poll(() => rotation.evaluate((e) => (e as any).quaternion?.w)).toBeCloseTo(Math.cos(Math.PI / 8), 6);
+  });
+
+  it('brings an answer typed into an exercise, and a change made in the view, to Python', async () => {
+    const exercise = page.locator('.jp-OutputArea quatlab-exercise').last();
+    await exercise.locator('input').first().fill('1 + 2i');
+    await exercise.locator('button[part="check"]').click();
+    const rotation = page.locator('.jp-OutputArea quatlab-rotation').nth(1);
+    await rotation.locator('input[name="angle-number"]').fill('60');
+    await page.waitForTimeout(500);
+    await runCell(2);
+    const text = await outputText(2);
+    const state = JSON.parse(text.slice(text.indexOf('STATE') + 6));
+    expect(state.answers, 'on_answer called once').toHaveLength(1);
+    expect(state.last).toEqual(state.answers[0]);
+    expect(state.last).toMatchObject({ type: 'multiply', seed: 7, correct: false });
+    expect(state.last.score).toBeTypeOf('number');
+    const [w, x, y, z] = state.quaternion.split(' ').map(Number);
+    expect([w, x, y, z].map((n: number) => Number(n.toFixed(6)))).toEqual([Number(Math.cos(Math.PI / 6).toFixed(6)), 0, 0, 0.5]);
+  });
+
+  it('refuses a mode the element does not have with a ValueError naming the trait', async () => {
+    await runCell(3);
+    expect(await outputText(3)).toContain("REFUSED Rotation.mode: 'spin' is not one of 'rotate', 'compose' or 'half-angle'");
+  });
+
+  it('keeps one WebGL context for 30 more widgets, and leaves none behind when cells are re-run and deleted', async () => {
+    await runCell(4);
+    await expect.poll(live, { timeout: 90_000 }).toBe(ELEMENT_REGISTRY.length + 2 + 30);
+    expect(await page.evaluate(() => (window as any).__webglContexts), 'one WebGL context').toBe(1);
+    await runCell(0); // re-run: its old widgets go
+    await expect.poll(live, { timeout: 60_000 }).toBe(ELEMENT_REGISTRY.length + 2 + 30);
+    await deleteCell(4);
+    await expect.poll(live, { timeout: 30_000 }).toBe(ELEMENT_REGISTRY.length + 2);
+    await deleteCell(0);
+    await expect.poll(live, { timeout: 30_000 }).toBe(0);
+    expect(await page.evaluate(() => [...document.querySelectorAll('*')].some((e) => e.tagName.startsWith('QUATLAB-'))), 'no element left').toBe(false);
+    expect(await page.evaluate(() => (window as any).__webglContexts), 'still one WebGL context').toBe(1);
+    // No frame loop left: once JupyterLab is idle, nobody asks for animation frames.
+    await page.waitForTimeout(1500);
+    const before = await page.evaluate(() => (window as any).__frames);
+    await page.waitForTimeout(1000);
+    expect(await page.evaluate(() => (window as any).__frames) - before, 'animation frames asked for in 1 s').toBe(0);
+    expect(errors.filter((e) => /quatlab/i.test(e)), 'no quatlab error in the console').toEqual([]);
+  });
+});
