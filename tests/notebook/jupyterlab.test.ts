@@ -77,24 +77,36 @@ async function deleteCell(i: number): Promise<void> {
 const outputText = (i: number) => page.evaluate((index) => (window as any).jupyterapp.shell.currentWidget.content.widgets[index].node.querySelector('.jp-OutputArea')?.textContent ?? '', i);
 const live = () => page.evaluate(() => (globalThis as any)[Symbol.for('quatlab.notebook')]?.live() ?? 0);
 
-/** Non-transparent pixels of each quatlab element's 3D view in the page, by tag. */
-const drawn = () => page.evaluate(() => [...document.querySelectorAll<HTMLElement>('.jp-OutputArea *')].filter((e) => e.tagName.startsWith('QUATLAB-')).map((e) => {
+/** The quatlab elements shown in outputs. */
+const shown = () => page.locator('.jp-OutputArea :is(' + ELEMENT_REGISTRY.map((e) => e.tag).join(', ') + ')');
+
+/** Non-transparent pixels of an element's 3D view (null: it has none); views draw only when on screen. */
+const pixels = (element: ReturnType<Page['locator']>) => element.evaluate((e) => {
   const canvas = e.shadowRoot?.querySelector('canvas');
-  if (!canvas || !canvas.width) return { tag: e.tagName.toLowerCase(), pixels: -1 };
+  if (!canvas) return null;
+  if (!canvas.width) return 0;
   const data = canvas.getContext('2d')!.getImageData(0, 0, canvas.width, canvas.height).data;
-  let pixels = 0;
-  for (let k = 3; k < data.length; k += 4) if (data[k] > 0) pixels++;
-  return { tag: e.tagName.toLowerCase(), pixels };
-}));
+  let n = 0;
+  for (let k = 3; k < data.length; k += 4) if (data[k] > 0) n++;
+  return n;
+});
 
 describe('quatlab widgets in JupyterLab 4', () => {
   it('shows every element from Python, with its 3D view drawn', async () => {
     await runCell(0);
     await expect.poll(live, { timeout: 60_000 }).toBe(ELEMENT_REGISTRY.length + 2);
-    const withViews = async () => (await drawn()).filter((d) => d.pixels !== -1 && d.pixels < 500).length;
-    await expect.poll(withViews, { timeout: 60_000, message: 'every 3D view drawn' }).toBe(0);
-    const tags = (await drawn()).map((d) => d.tag);
+    const tags = await shown().evaluateAll((all) => all.map((e) => e.tagName.toLowerCase()));
     for (const { tag } of ELEMENT_REGISTRY) expect(tags, `<${tag}> is shown`).toContain(tag);
+    let views = 0;
+    for (let i = 0; i < tags.length; i++) {
+      const element = shown().nth(i);
+      if ((await pixels(element)) === null) continue;
+      views++;
+      await element.scrollIntoViewIfNeeded();
+      await expect.poll(() => pixels(element), { timeout: 30_000, message: `the 3D view of ${tags[i]} drawn` }).toBeGreaterThan(500);
+    }
+    expect(views, 'the rotation, slerp and hypersphere views at least').toBeGreaterThanOrEqual(3);
+    await shown().first().scrollIntoViewIfNeeded();
     await page.screenshot({ path: path.join(process.env.QUATLAB_SCREENSHOTS ?? lab.dir, 'jupyterlab.png') });
   });
 
