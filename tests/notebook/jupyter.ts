@@ -55,6 +55,10 @@ export interface Lab {
 
 /** Starts JupyterLab on a free port serving `dir`; resolves once it answers. */
 export async function startLab(dir: string, bin: string): Promise<Lab> {
+  // No "get notified about Jupyter news?" toast over the outputs.
+  const labConfig = path.join(dir, 'config/labconfig');
+  fs.mkdirSync(labConfig, { recursive: true });
+  fs.writeFileSync(path.join(labConfig, 'page_config.json'), JSON.stringify({ disabledExtensions: { '@jupyterlab/apputils-extension:announcements': true } }));
   const port = await freePort();
   const token = crypto.randomBytes(12).toString('hex');
   const args = [

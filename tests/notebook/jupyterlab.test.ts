@@ -106,7 +106,8 @@ describe('quatlab widgets in JupyterLab 4', () => {
       await expect.poll(() => pixels(element), { timeout: 30_000, message: `the 3D view of ${tags[i]} drawn` }).toBeGreaterThan(500);
     }
     expect(views, 'the rotation, slerp and hypersphere views at least').toBeGreaterThanOrEqual(3);
-    await shown().first().scrollIntoViewIfNeeded();
+    await shown().first().evaluate((e) => e.scrollIntoView({ block: 'start' }));
+    await page.waitForTimeout(300);
     await page.screenshot({ path: path.join(process.env.QUATLAB_SCREENSHOTS ?? lab.dir, 'jupyterlab.png') });
   });
 
