@@ -20,7 +20,7 @@ display(*every, r, ex)`,
   // 1: a trait set from Python
   'r.angle = "45deg"',
   // 2: what reached Python from the page
-  'print("STATE", json.dumps({"answers": answers, "last": ex.last_answer, "quaternion": r.quaternion}))',
+  'print("STATE", json.dumps({"answers": answers, "last": ex.last_answer, "quaternion": r.quaternion, "current": quatlab.Slerp and every[1].current}))',
   // 3: what Python refuses itself
   `try:
     r.mode = "spin"
@@ -135,6 +135,7 @@ describe('quatlab widgets in JupyterLab 4', () => {
     expect(state.last).toEqual(state.answers[0]);
     expect(state.last).toMatchObject({ type: 'multiply', seed: 7, correct: false });
     expect(state.last.score).toBeTypeOf('number');
+    expect(state.current, "the slerp's current orientation, a property read back").toEqual([1, 0, 0, 0]);
     const [w, x, y, z] = state.quaternion.split(' ').map(Number);
     expect([w, x, y, z].map((n: number) => Number(n.toFixed(6)))).toEqual([Number(Math.cos(Math.PI / 6).toFixed(6)), 0, 0, 0.5]);
   });
