@@ -20,7 +20,7 @@ display(*every, r, ex)`,
   // 1: a trait set from Python
   'r.angle = "45deg"',
   // 2: what reached Python from the page
-  'print("STATE", json.dumps({"answers": answers, "last": ex.last_answer, "quaternion": r.quaternion, "current": quatlab.Slerp and every[1].current}))',
+  'print("STATE", json.dumps({"answers": answers, "last": ex.last_answer, "quaternion": r.quaternion, "current": next(w for w in every if isinstance(w, quatlab.Slerp)).current}))',
   // 3: what Python refuses itself
   `try:
     r.mode = "spin"
