@@ -31,3 +31,37 @@ it('runs the docs notebook: the derivations, three widgets, and the refusal by n
   expect(result.text).toContain('r = [0.0, 0.0, 1.0, 0.0]');
   expect(result.text).toContain("Hypersphere.mode: 'triple-cover' is not one of 'slerp', 'left', 'right' or 'double-cover'");
 }, 180_000);
+
+const CHECKS = `
+import math, quatlab
+w = quatlab.Rotation(axis=(0, 0, 1), angle=90, vector=[1.5, 0, 0], layout_="stacked")
+assert (w.axis, w.angle, w.vector, w.layout_) == ("0 0 1", "90", "1.5 0 0", "stacked"), (w.axis, w.angle, w.vector)
+w.hide = ["steps", "legend"]; assert w.hide == "steps legend"
+s = quatlab.Slerp(autoplay=True, loop=False); assert (s.autoplay, s.loop) == ("", None)
+refused = []
+for where, value in [("mode", "spin"), ("axis", {"x": 1}), ("vector", (1, float("nan"), 0)), ("angle", True), ("notation", 3)]:
+    try:
+        setattr(w, where, value)
+    except ValueError as e:
+        refused.append(str(e))
+print("\\n".join(refused))
+assert len(refused) == 5, refused
+assert all(r.startswith("Rotation.") for r in refused), refused
+try:
+    quatlab.Rotation(axsi=(0, 0, 1))
+except TypeError as e:
+    print(e)
+else:
+    raise AssertionError("an unknown argument was taken")
+assert quatlab.Exercise.on_answer.__doc__ and quatlab.Rotation.__doc__
+print("OK", quatlab.__version__, sorted(quatlab.__all__))
+`;
+
+it('checks in Python what Python can: types, words, unknown arguments, each refusal naming its trait', () => {
+  const { python } = pythonWithWheel();
+  const r = spawnSync(python, ['-c', CHECKS], { encoding: 'utf8' });
+  expect(r.status, r.stderr).toBe(0);
+  expect(r.stdout).toContain("Rotation.mode: 'spin' is not one of 'rotate', 'compose' or 'half-angle'");
+  expect(r.stdout).toContain("Rotation() has no attribute 'axsi'");
+  expect(r.stdout).toMatch(/OK 0\.1\.0 \[.*'Rotation'.*\]/);
+}, 120_000);

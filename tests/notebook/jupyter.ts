@@ -13,13 +13,17 @@ import { WHEEL_DIR, venv } from '../../web/scripts/python-env.mjs';
 
 export const ROOT = path.resolve(import.meta.dirname, '../..');
 
-/** The test venv with the built wheel freshly installed in it; its bin folder and python. */
+let installed: { bin: string; python: string } | undefined;
+
+/** The test venv with the built wheel freshly installed in it (once per test file); its bin folder and python. */
 export function pythonWithWheel(): { bin: string; python: string } {
+  if (installed) return installed;
   const wheels = fs.existsSync(WHEEL_DIR) ? fs.readdirSync(WHEEL_DIR).filter((f) => f.endsWith('.whl')) : [];
   if (wheels.length !== 1) throw new Error(`no quatlab wheel in ${WHEEL_DIR}: run \`node web/scripts/run.mjs build\` first`);
   const env = venv('tests/notebook/requirements.txt');
   const r = spawnSync(env.python, ['-m', 'pip', 'install', '--quiet', '--disable-pip-version-check', '--no-deps', '--force-reinstall', path.join(WHEEL_DIR, wheels[0])], { encoding: 'utf8' });
   if (r.status !== 0) throw new Error(`pip install of the wheel failed:\n${r.stderr}`);
+  installed = env;
   return env;
 }
 
@@ -102,9 +106,11 @@ export function notebook(cells: string[]): string {
   });
 }
 
-/** Counts WebGL contexts and animation-frame requests in every page (before any script runs). */
+/** Counts WebGL contexts, animation-frame requests and quatlab element definitions in every page (before any script runs). */
 const COUNTERS = `
-  window.__webglContexts = 0; window.__frames = 0;
+  window.__webglContexts = 0; window.__frames = 0; window.__quatlabDefines = 0;
+  const define = customElements.define.bind(customElements);
+  customElements.define = (name, ...rest) => { if (name.startsWith('quatlab-')) window.__quatlabDefines++; return define(name, ...rest); };
   const getContext = HTMLCanvasElement.prototype.getContext;
   HTMLCanvasElement.prototype.getContext = function (kind, ...rest) {
     const context = getContext.call(this, kind, ...rest);

@@ -157,6 +157,7 @@ describe('quatlab widgets in JupyterLab 4', () => {
     await expect.poll(live, { timeout: 30_000 }).toBe(0);
     expect(await page.evaluate(() => [...document.querySelectorAll('*')].some((e) => e.tagName.startsWith('QUATLAB-'))), 'no element left').toBe(false);
     expect(await page.evaluate(() => (window as any).__webglContexts), 'still one WebGL context').toBe(1);
+    expect(await page.evaluate(() => (window as any).__quatlabDefines), 'each element defined once for 36 widgets and a re-run').toBe(ELEMENT_REGISTRY.length);
     // No frame loop left: once JupyterLab is idle, nobody asks for animation frames.
     await page.waitForTimeout(1500);
     const before = await page.evaluate(() => (window as any).__frames);
