@@ -27,10 +27,12 @@ export function pythonWithWheel(): { bin: string; python: string } {
   return env;
 }
 
-/** Jupyter's folders in `dir`, so that nothing of the user's (settings, kernels) is read. */
+/** Jupyter's folders in `dir`, so that nothing of the user's (settings, kernels) is read: the venv's kernel and extensions. */
 export function jupyterEnv(dir: string, bin: string): NodeJS.ProcessEnv {
+  const { JUPYTER_PATH: _path, PYTHONPATH: _pythonPath, ...env } = process.env;
   return {
-    ...process.env,
+    ...env,
+    JUPYTER_DATA_DIR: path.join(dir, 'data'),
     PATH: `${bin}${path.delimiter}${process.env.PATH ?? ''}`,
     JUPYTER_CONFIG_DIR: path.join(dir, 'config'),
     JUPYTER_RUNTIME_DIR: path.join(dir, 'runtime'),
