@@ -9,7 +9,7 @@ import os from 'node:os';
 import path from 'node:path';
 import { type Browser, type Page, chromium } from 'playwright-core';
 import { CHROMIUM_ARGS, chromiumPath } from '../../web/scripts/chromium.mjs';
-import { WHEEL_DIR, venv } from '../../web/scripts/python-env.mjs';
+import { WHEEL_DIR, uv, venv } from '../../web/scripts/python-env.mjs';
 
 export const ROOT = path.resolve(import.meta.dirname, '../..');
 
@@ -21,8 +21,8 @@ export function pythonWithWheel(): { bin: string; python: string } {
   const wheels = fs.existsSync(WHEEL_DIR) ? fs.readdirSync(WHEEL_DIR).filter((f) => f.endsWith('.whl')) : [];
   if (wheels.length !== 1) throw new Error(`no quatlab wheel in ${WHEEL_DIR}: run \`node web/scripts/run.mjs build\` first`);
   const env = venv('tests/notebook/requirements.txt');
-  const r = spawnSync(env.python, ['-m', 'pip', 'install', '--quiet', '--disable-pip-version-check', '--no-deps', '--force-reinstall', path.join(WHEEL_DIR, wheels[0])], { encoding: 'utf8' });
-  if (r.status !== 0) throw new Error(`pip install of the wheel failed:\n${r.stderr}`);
+  const r = spawnSync(uv(), ['pip', 'install', '--quiet', '--python', env.python, '--no-deps', '--reinstall', path.join(WHEEL_DIR, wheels[0])], { encoding: 'utf8' });
+  if (r.status !== 0) throw new Error(`installing the wheel failed:\n${r.stderr}`);
   installed = env;
   return env;
 }

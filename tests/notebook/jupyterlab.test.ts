@@ -1,4 +1,4 @@
-// quatlab's widgets in JupyterLab 4, as a user runs them: the built wheel pip-installed into
+// quatlab's widgets in JupyterLab 4, as a user runs them: the built wheel installed into
 // a venv, JupyterLab started, a notebook run cell by cell in Chromium (JupyterLab's own
 // commands, through window.jupyterapp), the widgets' shadow DOM read through the page.
 import fs from 'node:fs';
@@ -21,11 +21,12 @@ display(*every, r, ex)`,
   'r.angle = "45deg"',
   // 2: what reached Python from the page
   'print("STATE", json.dumps({"answers": answers, "last": ex.last_answer, "quaternion": r.quaternion, "current": next(w for w in every if isinstance(w, quatlab.Slerp)).current}))',
-  // 3: what Python refuses itself
+  // 3: what Python refuses itself, and what it leaves to the element
   `try:
     r.mode = "spin"
 except ValueError as e:
-    print("REFUSED", e)`,
+    print("REFUSED", e)
+r.axis = "0 0 0"`,
   // 4: thirty widgets
   'many = [quatlab.Rotation(angle=f"{12 * i}deg") for i in range(30)]\ndisplay(*many)',
 ];
@@ -140,9 +141,11 @@ describe('quatlab widgets in JupyterLab 4', () => {
     expect([w, x, y, z].map((n: number) => Number(n.toFixed(6)))).toEqual([Number(Math.cos(Math.PI / 6).toFixed(6)), 0, 0, 0.5]);
   });
 
-  it('refuses a mode the element does not have with a ValueError naming the trait', async () => {
+  it('refuses a mode the element does not have with a ValueError naming the trait; a zero axis gets the element\'s alert', async () => {
     await runCell(3);
     expect(await outputText(3)).toContain("REFUSED Rotation.mode: 'spin' is not one of 'rotate', 'compose' or 'half-angle'");
+    const rotation = page.locator('.jp-OutputArea quatlab-rotation').nth(1);
+    await expect.poll(() => rotation.evaluate((e) => e.shadowRoot!.querySelector('[role="alert"]')!.textContent ?? '')).toMatch(/axis/i);
   });
 
   it('keeps one WebGL context for 30 more widgets, and leaves none behind when cells are re-run and deleted', async () => {

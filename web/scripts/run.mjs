@@ -394,7 +394,7 @@ function buildNotebook() {
     info('SKIPPED the Python wheel: no python3 (3.9+, with venv) found; set QUATLAB_PYTHON to one');
     return;
   }
-  step('notebook: pip wheel python/ -> dist/python/');
+  step('notebook: uv build --wheel python/ -> dist/python/');
   info(`wrote ${path.relative(ROOT, buildWheel(info))}`);
 }
 
