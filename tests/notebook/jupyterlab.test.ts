@@ -17,8 +17,8 @@ ex = quatlab.Exercise(type="multiply", seed=7, hide="new share")
 answers = []
 ex.on_answer(answers.append)
 display(*every, r, ex)`,
-  // 1: a trait set from Python
-  'r.angle = "45deg"',
+  // 1: a trait set from Python, and an element method called from Python
+  'r.angle = "45deg"\nex.submit("2 - i")',
   // 2: what reached Python from the page
   'print("STATE", json.dumps({"answers": answers, "last": ex.last_answer, "quaternion": r.quaternion, "current": next(w for w in every if isinstance(w, quatlab.Slerp)).current}))',
   // 3: what Python refuses itself, and what it leaves to the element
@@ -132,8 +132,9 @@ describe('quatlab widgets in JupyterLab 4', () => {
     await runCell(2);
     const text = await outputText(2);
     const state = JSON.parse(text.slice(text.indexOf('STATE') + 6));
-    expect(state.answers, 'on_answer called once').toHaveLength(1);
-    expect(state.last).toEqual(state.answers[0]);
+    expect(state.answers, 'on_answer called for ex.submit() and for the typed answer').toHaveLength(2);
+    expect(state.answers.map((a: { attempts: number }) => a.attempts)).toEqual([1, 2]);
+    expect(state.last).toEqual(state.answers[1]);
     expect(state.last).toMatchObject({ type: 'multiply', seed: 7, correct: false });
     expect(state.last.score).toBeTypeOf('number');
     expect(state.current, "the slerp's current orientation, a property read back").toEqual([1, 0, 0, 0]);

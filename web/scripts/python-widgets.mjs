@@ -124,6 +124,7 @@ export function pythonModule(manifest, version) {
     out.push(`    _attributes = traitlets.Dict(default_value=${py2(Object.fromEntries(names))}).tag(sync=True)`);
     out.push(`    _properties = traitlets.Dict(default_value=${py2(Object.fromEntries(propertyKeys))}).tag(sync=True)`);
     out.push(`    _events = traitlets.List(traitlets.Unicode(), ${py2(events.map((e) => e.name))}).tag(sync=True)`);
+    out.push(`    _methods = traitlets.List(traitlets.Unicode(), ${py2(methods.map((m) => m.name))}).tag(sync=True)`);
     for (const attribute of attributes) {
       const { kind, values } = attributeKind(attribute);
       const property = fieldOf.get(attribute.name);

@@ -108,6 +108,8 @@ class QuatlabWidget(anywidget.AnyWidget):  # type: ignore[misc]
     #: into that attribute's trait, as its text).
     _properties = traitlets.Dict(value_trait=traitlets.Unicode()).tag(sync=True)
     _events = traitlets.List(traitlets.Unicode()).tag(sync=True)
+    #: the element's methods Python may call (the view calls no other).
+    _methods = traitlets.List(traitlets.Unicode()).tag(sync=True)
 
     def __init__(self, **kwargs: Any) -> None:
         settable = [name for name, trait in self.traits().items() if isinstance(trait, Attribute)]

@@ -14,7 +14,8 @@
  * - `_properties`: `{ key: property }`, the element's properties to report back, read from
  *   the element after each change: one named as an attribute into that attribute's key, as
  *   its text (`"w x y z"`), the others as JSON (a Quaternion as `[w, x, y, z]`);
- * - `_events`: the element's events, sent to Python as `{ event, detail }` messages.
+ * - `_events`: the element's events, sent to Python as `{ event, detail }` messages;
+ * - `_methods`: the element's methods that Python may call (`{ method, args }` messages).
  *
  * @packageDocumentation
  */
@@ -61,6 +62,7 @@ function render({ model, el }: { model: WidgetModel; el: HTMLElement }): () => v
   const attributeKey = new Map([...attributes].map(([key, attribute]) => [attribute, key]));
   const properties = names(model.get('_properties'));
   const events = list(model.get('_events'));
+  const methods = list(model.get('_methods'));
 
   const apply = (key: string, attribute: string) => {
     const value = model.get(key);
@@ -121,7 +123,7 @@ function render({ model, el }: { model: WidgetModel; el: HTMLElement }): () => v
 
   const onMessage = (content: unknown) => {
     const { method, args } = (content ?? {}) as { method?: unknown; args?: unknown };
-    if (typeof method !== 'string' || !/^[a-z]\w*$/i.test(method)) return;
+    if (typeof method !== 'string' || !methods.includes(method)) return; // only the element's declared methods
     const fn = (element as unknown as Record<string, unknown>)[method];
     if (typeof fn !== 'function') return;
     try {
