@@ -13,33 +13,13 @@
 //   dist/quatlab-scorm-bridge.js  the SCORM runtime bridge, a classic script (web/src/scorm/).
 import fs from 'node:fs';
 import path from 'node:path';
-import zlib from 'node:zlib';
 import { fileURLToPath } from 'node:url';
 import { build } from 'vite';
+import { gzipBase64 } from './gzip-base64.mjs';
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const core = path.join(root, 'web/src/index.ts');
 const embed = path.join(root, 'web/src/embed.ts');
-
-// `import x from './a.wasm?gzip-base64'` (web/src/embed-wasm-files.ts): the file gzipped and
-// base64-encoded, as a string. gzip -9: the page inflates it once (DecompressionStream).
-const GZIP_BASE64 = '?gzip-base64';
-/** @type {import('vite').Plugin} */
-const gzipBase64 = {
-  name: 'quatlab-gzip-base64',
-  enforce: 'pre',
-  async resolveId(source, importer) {
-    if (!source.endsWith(GZIP_BASE64)) return null;
-    const resolved = await this.resolve(source.slice(0, -GZIP_BASE64.length), importer, { skipSelf: true });
-    return resolved && `${resolved.id}${GZIP_BASE64}`;
-  },
-  load(id) {
-    if (!id.endsWith(GZIP_BASE64)) return null;
-    const file = id.slice(0, -GZIP_BASE64.length);
-    this.addWatchFile(file);
-    return `export default ${JSON.stringify(zlib.gzipSync(fs.readFileSync(file), { level: 9 }).toString('base64'))};`;
-  },
-};
 
 /** @type {import('vite').InlineConfig} */
 const common = {

@@ -9,6 +9,7 @@
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { build } from 'vite';
+import { gzipBase64 } from './gzip-base64.mjs';
 import { writePythonWidgets } from './python-widgets.mjs';
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
@@ -25,7 +26,8 @@ for (const [entry, fileName] of [['widget.ts', 'quatlab-widget.js'], ['loader.ts
     sourcemap: false,
     lib: { entry: `web/src/notebook/${entry}`, formats: ['es'], fileName: () => fileName },
   },
-  // One .wasm inside, as in the embed (build-elements.mjs).
+  // The .wasm inside, gzipped, as in the embed (build-elements.mjs).
+  plugins: [gzipBase64],
   resolve: { alias: [{ find: /^\.\/wasm-files\.js$/, replacement: path.join(root, 'web/src/embed-wasm-files.ts') }] },
 });
 console.log(`    python/src/quatlab/_elements.py: ${writePythonWidgets().join(', ')}`);
