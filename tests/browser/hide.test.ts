@@ -4,7 +4,7 @@
 // embed page (embed.html?hide=…) and in what Copy link copies too.
 import { userEvent } from 'vitest/browser';
 import { describe, expect, it, vi } from 'vitest';
-import type { QuatlabExercise, QuatlabHypersphere, QuatlabRotation, QuatlabSlerp } from '../../web/src/elements.js';
+import type { QuatlabExercise, QuatlabExerciseSet, QuatlabHypersphere, QuatlabRotation, QuatlabSlerp } from '../../web/src/elements.js';
 import type { ElementTag } from '../../web/src/elements/registry.js';
 import { mountEmbed } from '../../web/src/elements/shared/share.js';
 import { canvasPixels } from './helpers.js';
@@ -19,6 +19,7 @@ const ELEMENTS: Record<ElementTag, { attributes: Record<string, string>; ready: 
   'quatlab-rotation': { attributes: { axis: '0 0 1', angle: '90deg', vector: '1 0 0' }, ready: (el) => (el as QuatlabRotation).derivation, tokens: ['inputs', 'steps', 'legend', 'share'] },
   'quatlab-slerp': { attributes: { from: '1 0 0 0', to: 'axis 0 0 1 angle 90deg', u: '0.5' }, ready: (el) => (el as QuatlabSlerp).trace, tokens: ['inputs', 'formula', 'legend', 'share'] },
   'quatlab-hypersphere': { attributes: { from: '1 0 0 0', to: 'axis 0 0 1 angle 90deg', u: '0.5' }, ready: (el) => (el as QuatlabHypersphere).points, tokens: ['inputs', 'readout', 'legend', 'share'] },
+  'quatlab-exercise-set': { attributes: { types: 'multiply inverse', seed: '3' }, ready: (el) => (el as QuatlabExerciseSet).result, tokens: ['progress', 'score', 'share'] },
 };
 
 /** What each token hides, as the element declares it. */
@@ -172,7 +173,7 @@ describe('hide: separators and fail-closed (issue 19)', () => {
   });
 
   it('every element: a token that names no part alerts, and hides what gives answers away (exercise: solution, hints; rotation: steps)', { timeout: 60_000 }, async () => {
-    const revealing: Record<string, string[]> = { 'quatlab-exercise': ['solution', 'hints'], 'quatlab-rotation': ['steps'], 'quatlab-slerp': [], 'quatlab-hypersphere': [] };
+    const revealing: Record<string, string[]> = { 'quatlab-exercise': ['solution', 'hints'], 'quatlab-rotation': ['steps'], 'quatlab-slerp': [], 'quatlab-hypersphere': [], 'quatlab-exercise-set': [] };
     for (const [tag, { attributes, ready, tokens }] of Object.entries(ELEMENTS)) {
       const el = await mount(tag, { ...attributes, hide: 'share\u200bnope' }, ready);
       expect(alertText(el), tag).toContain('"nope" is not a part of this element that can be hidden');

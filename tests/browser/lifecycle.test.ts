@@ -5,7 +5,7 @@
 import { beforeAll, describe, expect, it } from 'vitest';
 import { init } from '../../web/src/index.js';
 import '../../web/src/elements.js';
-import type { QuatlabExercise, QuatlabHypersphere, QuatlabRotation, QuatlabSlerp } from '../../web/src/elements.js';
+import type { QuatlabExercise, QuatlabExerciseSet, QuatlabHypersphere, QuatlabRotation, QuatlabSlerp } from '../../web/src/elements.js';
 import type { ElementTag } from '../../web/src/elements/registry.js';
 import { viewCount } from '../../web/src/elements/shared/renderer.js';
 import { webglContexts as contexts, frames, elementTests } from './page.js';
@@ -97,6 +97,15 @@ const CASES: Record<ElementTag, Case> = {
     change: async (el) => {
       el.setAttribute('seed', '4');
       return (el as QuatlabExercise).exercise?.seed;
+    },
+  },
+  'quatlab-exercise-set': {
+    attributes: { types: 'multiply inverse', seed: '3' },
+    view: false,
+    computed: (el) => (el as QuatlabExerciseSet).result?.exercises[0].seed,
+    change: async (el) => {
+      el.setAttribute('seed', '4');
+      return (el as QuatlabExerciseSet).result?.exercises[0].seed;
     },
   },
 };

@@ -61,6 +61,8 @@ function whatPrints(): Printed[] {
     'quatlab-rotation': '.steps > li, .legend',
     'quatlab-slerp': '.formula, .legend, .u-value',
     'quatlab-exercise': '.question, .given, .part input',
+    // The set prints every one of its exercises (each prints as above, in its own shadow root).
+    'quatlab-exercise-set': '.position, .exercises > quatlab-exercise',
     'quatlab-hypersphere': '.readout, .legend, .caption',
   };
   const rendered = (e: Element) => e.getClientRects().length > 0 && (e as HTMLElement).offsetWidth > 0;

@@ -24,6 +24,7 @@ export const NAV = [
   ['half-angle.html', 'Why the half angle'],
   elementPage('slerp'),
   elementPage('exercise'),
+  elementPage('exercise-set'),
   ['course.html', 'A course page'],
   ['conventions.html', 'Conventions & corrections to the notes'],
   ['reference.html', 'API reference'],

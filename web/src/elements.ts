@@ -1,6 +1,6 @@
 /**
  * Registers quatlab's custom elements: `<quatlab-rotation>`, `<quatlab-slerp>`,
- * `<quatlab-exercise>` and `<quatlab-hypersphere>` (the list: elements/registry.ts).
+ * `<quatlab-exercise>`, `<quatlab-exercise-set>` and `<quatlab-hypersphere>` (the list: elements/registry.ts).
  * Loading it twice is harmless.
  *
  * @packageDocumentation
@@ -8,13 +8,15 @@
 import { QuatlabRotation } from './elements/rotation/rotation-element.js';
 import { QuatlabSlerp } from './elements/slerp/slerp-element.js';
 import { QuatlabExercise } from './elements/exercise/exercise-element.js';
+import { QuatlabExerciseSet } from './elements/exercise-set/exercise-set-element.js';
 import { QuatlabHypersphere } from './elements/hypersphere/hypersphere-element.js';
 import { ELEMENT_REGISTRY, type ElementTag } from './elements/registry.js';
 
-export { QuatlabRotation, QuatlabSlerp, QuatlabExercise, QuatlabHypersphere };
+export { QuatlabRotation, QuatlabSlerp, QuatlabExercise, QuatlabExerciseSet, QuatlabHypersphere };
 export type { RotationChangeDetail } from './elements/rotation/rotation-element.js';
 export type { SlerpChangeDetail } from './elements/slerp/slerp-element.js';
 export type { ExerciseAnswerDetail, SubmitResult } from './elements/exercise/exercise-element.js';
+export type { ExerciseSetDetail, ExerciseSetExercise } from './elements/exercise-set/exercise-set-element.js';
 export type { HypersphereChangeDetail, HypersphereMode, HyperspherePoints } from './elements/hypersphere/hypersphere-element.js';
 // The embed links every element's Copy link / Copy embed code makes, for pages that build their own.
 export { embedUrl, embedCode, embedPageUrl, mountEmbed, type EmbedCodeOptions } from './elements/shared/share.js';
@@ -25,6 +27,7 @@ const ELEMENT_CLASSES = {
   'quatlab-rotation': QuatlabRotation,
   'quatlab-slerp': QuatlabSlerp,
   'quatlab-exercise': QuatlabExercise,
+  'quatlab-exercise-set': QuatlabExerciseSet,
   'quatlab-hypersphere': QuatlabHypersphere,
 } satisfies { [Tag in ElementTag]: new () => HTMLElementTagNameMap[Tag] };
 
@@ -38,6 +41,7 @@ declare global {
     'quatlab-rotation': QuatlabRotation;
     'quatlab-slerp': QuatlabSlerp;
     'quatlab-exercise': QuatlabExercise;
+    'quatlab-exercise-set': QuatlabExerciseSet;
     'quatlab-hypersphere': QuatlabHypersphere;
   }
 }

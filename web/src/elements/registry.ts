@@ -29,6 +29,7 @@ export const ELEMENT_REGISTRY = [
   { tag: 'quatlab-rotation', widget: 'rotation', page: 'rotation.html', navTitle: 'Rotation' },
   { tag: 'quatlab-slerp', widget: 'slerp', page: 'slerp.html', navTitle: 'Slerp' },
   { tag: 'quatlab-exercise', widget: 'exercise', page: 'exercises.html', navTitle: 'Exercises' },
+  { tag: 'quatlab-exercise-set', widget: 'exercise-set', page: 'exercise-set.html', navTitle: 'Exercise sets' },
   { tag: 'quatlab-hypersphere', widget: 'hypersphere', page: 'hypersphere.html', navTitle: 'S³, the hypersphere' },
 ] as const satisfies readonly ElementRecord[];
 

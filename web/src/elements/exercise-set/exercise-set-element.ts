@@ -1,0 +1,401 @@
+import { type Diagnosis, type ExerciseType, randomSeed } from '../../index.js';
+import type { ExerciseAnswerDetail, QuatlabExercise } from '../exercise/exercise-element.js';
+import { QuatlabElement } from '../shared/quatlab-element.js';
+import { SET_ATTRIBUTES, SET_ATTRIBUTE_NAMES, type SetAttribute, type SetOptions, readAttributes } from './attributes.js';
+import { type PlanItem, childPlan, generatedPlan, planSignature, retrySeed } from './plan.js';
+import { SetStore } from './store.js';
+import { type ItemResult, NO_RESULT, restoredDiagnosis, scoreText, summaryItems, titleOf } from './summary.js';
+import { exerciseSetCss } from './styles.js';
+
+/** One exercise in a set's events: its problem and its best checked answer. */
+export interface ExerciseSetExercise {
+  type: ExerciseType;
+  seed: number;
+  level: number;
+  correct: boolean;
+  /** The best score of its checked answers, 0 to 1 (0 when not answered). */
+  score: number;
+  /** Checked attempts at this problem. */
+  attempts: number;
+  /** The mistakes of that best answer, as in `quatlab-answer` (none when it is right or not answered). */
+  diagnoses: Diagnosis[];
+}
+
+/** Detail of `quatlab-set-progress` and `quatlab-set-complete`. */
+export interface ExerciseSetDetail {
+  /** The sum of the exercises' scores. */
+  score: number;
+  /** The number of exercises (each scores at most 1). */
+  maxScore: number;
+  /** score / maxScore, 0 to 1. */
+  scaled: number;
+  /** Whether scaled reaches `mastery`. */
+  passed: boolean;
+  exercises: ExerciseSetExercise[];
+}
+
+// The embed iframe's height: an exercise (see <quatlab-exercise>) with the set's header and buttons.
+const EMBED_HEIGHT = 760;
+/** The attributes of a child exercise that make its problem (and what it hides). */
+const CHILD_ATTRIBUTES = ['type', 'seed', 'level', 'mode', 'hide'];
+
+const TEMPLATE = `
+<section class="set" part="set" aria-label="Exercise set">
+  <header>
+    <h3 part="title">Exercise set</h3>
+    <p class="position" part="position"></p>
+    <p class="score" part="score"></p>
+  </header>
+  <div class="progress" part="progress">
+    <div class="bar" role="progressbar" aria-label="Exercises answered" aria-valuemin="0"><span></span></div>
+    <span class="answered"></span>
+  </div>
+  <p class="alert" role="alert" part="alert"></p>
+  <p class="announce sr-only" role="status" aria-live="polite"></p>
+  <div class="exercises" part="exercises"></div>
+  <nav class="nav" part="navigation" aria-label="Exercises">
+    <button type="button" class="previous" part="previous">Previous</button>
+    <button type="button" class="next" part="next">Next</button>
+    <button type="button" class="finish" part="finish">See results</button>
+  </nav>
+  <section class="summary" part="summary" hidden>
+    <h4 tabindex="-1">Results</h4>
+    <p class="verdict" part="verdict"></p>
+    <ol class="results" part="results"></ol>
+    <div class="summary-actions">
+      <button type="button" class="retry" part="retry">Retry the wrong ones</button>
+      <button type="button" class="review" part="review">Back to the exercises</button>
+    </div>
+  </section>
+</section>`;
+
+/**
+ * `<quatlab-exercise-set>`: a sequence of auto-checked exercises with a progress bar, the
+ * running score, a summary that says what went wrong, and a retry of the wrong ones.
+ *
+ * The exercises are its child `<quatlab-exercise>` elements (their `type`, `seed`, `level`, `mode`
+ * and `hide`; the children themselves are not shown), or, without children, generated from `types`,
+ * `count`, `seed`, `level` and `mode`. Each exercise counts its best checked answer.
+ *
+ * @attr types - the exercise types of a generated set, in order, separated by spaces or commas (a type may repeat); they repeat until count is reached. Default: every type. Not used when the set has <quatlab-exercise> children.
+ * @attr count - how many exercises a generated set has, 1 to 20. Default: one per type.
+ * @attr seed - a whole number 0–4294967295 from which every exercise's seed is derived (a child with its own seed keeps it): the same seed gives the same set everywhere. Without it one is drawn (and kept with storage-key).
+ * @attr level - difficulty 1, 2 or 3 of a generated set. Default 1.
+ * @attr mode - `final` (default) or `steps` (rotate-vector exercises ask for q p first, then the result).
+ * @attr mastery - the fraction of the full score that passes the set, 0 to 1. Default 0.8.
+ * @attr storage-key - when set, the set (its seeds, each result and the exercise shown) is kept in localStorage, in the item `quatlab:<storage-key>`, and resumed from there; an item quatlab did not write, or another element's, is left alone (and progress not saved). At most 8192 characters are kept.
+ * @attr hide - what students are not shown, a list of: `progress` (the bar), `score` (the running score), `share`
+ *   (no Copy link / Copy embed code). A child exercise's own `hide` applies to it (`hide="solution hints"` for a test).
+ *   An unknown token is named in the inline alert.
+ *
+ * @prop result - the set's score and each exercise's result (the events' detail), undefined until the core is loaded.
+ * @prop position - the exercise shown, from 0; the number of exercises while the results are shown.
+ * @method next() - shows the next exercise.
+ * @method previous() - shows the exercise before (from the results: the last one).
+ * @method finish() - shows the results.
+ * @method retry() - draws a new problem (a new seed) for each exercise answered wrong, and shows the first of them.
+ *
+ * @event quatlab-set-progress - after each checked answer and each retry; detail `{ score, maxScore, scaled, passed,
+ *   exercises: [{ type, seed, level, correct, score, attempts, diagnoses }] }`.
+ * @event quatlab-set-complete - when the results are shown, and after each answer once every exercise is answered; the same detail.
+ *
+ * @csspart set - the whole widget.
+ * @csspart title - "Exercise set".
+ * @csspart position - "Exercise 2 of 5" (or "Results").
+ * @csspart score - the running score.
+ * @csspart progress - the bar of the exercises answered, and their number.
+ * @csspart alert - the inline message about a bad attribute (`role="alert"`).
+ * @csspart exercises - the exercises (one `<quatlab-exercise>` each; one is shown at a time, every one on paper).
+ * @csspart navigation - the Previous, Next and See results buttons.
+ * @csspart previous - "Previous".
+ * @csspart next - "Next".
+ * @csspart finish - "See results".
+ * @csspart summary - the results: the verdict, each exercise's result and what went wrong, and the buttons.
+ * @csspart verdict - the score and whether it passes.
+ * @csspart results - the list of the exercises' results (each item's `data-codes` holds its mistakes' codes).
+ * @csspart retry - "Retry the wrong ones with new problems".
+ * @csspart review - "Back to the exercises".
+ * @csspart share - the "Copy link" / "Copy embed code" buttons: the link opens embed.html with this set (types,
+ *   count, seed, level, mode, mastery, storage-key; a set of children is linked as the generated set of their types).
+ * @cssproperty --quatlab-accent - the bar, See results and Retry. The other colours: as `<quatlab-exercise>`.
+ */
+export class QuatlabExerciseSet extends QuatlabElement<{ 'quatlab-set-progress': ExerciseSetDetail; 'quatlab-set-complete': ExerciseSetDetail }> {
+  static override readonly ownAttributes = SET_ATTRIBUTE_NAMES;
+  static override readonly hideable = { progress: '.progress', score: '.score', share: '.share' };
+
+  readonly #set = this.$('.set');
+  readonly #exercises = this.$('.exercises');
+  readonly #summary = this.$('.summary');
+  #items: PlanItem[] = [];
+  #results: ItemResult[] = [];
+  #elements: QuatlabExercise[] = [];
+  #current = 0;
+  #view: 'exercises' | 'summary' = 'exercises';
+  #options: SetOptions | undefined;
+  #setSeed = 0;
+  #drawnSeed: number | undefined;
+  #signature = '';
+  #childMode = false;
+  // What the set was made from: a reconnection with the same attributes and children keeps it.
+  #loadedFrom: string | undefined;
+  readonly #observer = new MutationObserver(() => this.ready && this.#sourceText() !== this.#loadedFrom && this.#load());
+
+  constructor() {
+    super(TEMPLATE, exerciseSetCss());
+    this.$('.previous').addEventListener('click', () => this.previous());
+    this.$('.next').addEventListener('click', () => this.next());
+    this.$('.finish').addEventListener('click', () => this.finish());
+    this.$('.retry').addEventListener('click', () => this.retry());
+    this.$('.review').addEventListener('click', () => this.#show(Math.max(0, this.#results.findIndex((r) => !r.correct)), true));
+    this.#exercises.addEventListener('quatlab-answer', (e) => this.#onAnswer(e as CustomEvent<ExerciseAnswerDetail>));
+    this.#set.append(this.shareControls(() => ({ tag: 'quatlab-exercise-set', attributes: this.#shareAttributes(), height: EMBED_HEIGHT, pinnedSeed: this.getAttribute('seed') })));
+  }
+
+  /** The set's score and each exercise's result (the events' detail); undefined until set up. */
+  get result(): ExerciseSetDetail | undefined {
+    if (!this.#options) return undefined;
+    const exercises = this.#items.map((item, k): ExerciseSetExercise => {
+      const r = this.#results[k] ?? NO_RESULT;
+      return { type: item.type, seed: item.seed, level: item.level, correct: r.correct, score: r.score, attempts: r.attempts, diagnoses: r.diagnoses };
+    });
+    const score = Math.round(exercises.reduce((sum, e) => sum + e.score, 0) * 1e9) / 1e9;
+    const maxScore = exercises.length;
+    const scaled = maxScore ? score / maxScore : 0;
+    return { score, maxScore, scaled, passed: maxScore > 0 && scaled >= this.#options.mastery - 1e-12, exercises };
+  }
+
+  /** The exercise shown, from 0 (the number of exercises while the results are shown). */
+  get position(): number {
+    return this.#view === 'summary' ? this.#items.length : this.#current;
+  }
+
+  next(): void {
+    if (this.#current < this.#items.length - 1) this.#show(this.#current + 1, true);
+  }
+
+  previous(): void {
+    if (this.#view === 'summary') this.#show(this.#items.length - 1, true);
+    else if (this.#current > 0) this.#show(this.#current - 1, true);
+  }
+
+  /** Shows the results (and fires `quatlab-set-complete`). */
+  finish(): void {
+    if (!this.#items.length) return;
+    this.#view = 'summary';
+    this.#render();
+    this.#save();
+    this.$('.summary h4').focus();
+    this.#emitComplete();
+  }
+
+  /** A new problem (a new seed) for each exercise answered wrong; shows the first of them. */
+  retry(): void {
+    const wrong = this.#results.flatMap((r, k) => (r.answered && !r.correct ? [k] : []));
+    if (!wrong.length) return;
+    for (const k of wrong) {
+      this.#items[k] = { ...this.#items[k], seed: retrySeed(this.#items[k].seed) };
+      this.#results[k] = NO_RESULT;
+      this.#elements[k].setAttribute('seed', String(this.#items[k].seed));
+    }
+    this.#show(wrong[0], true, `${wrong.length} new problem${wrong.length > 1 ? 's' : ''} for the exercises answered wrong.`);
+    this.#emitProgress();
+  }
+
+  protected setUp(): void {
+    this.#observer.observe(this, { childList: true, subtree: true, attributes: true, attributeFilter: CHILD_ATTRIBUTES });
+    if (this.#loadedFrom !== this.#sourceText()) this.#load(); // else the set shown stays
+  }
+
+  protected override tearDown(): void {
+    this.#observer.disconnect();
+  }
+
+  protected attributeChanged(name: SetAttribute, old: string | null, value: string | null): void {
+    if (old === value) return;
+    if (name === 'mastery') {
+      // Only the verdict depends on it: the exercises and the answers stay.
+      const { options, problems } = readAttributes(this, ['mastery']);
+      if (this.#options) this.#options.mastery = options.mastery;
+      this.setError('attr:mastery', problems[0]);
+      this.#loadedFrom = this.#sourceText();
+      this.#render();
+      return;
+    }
+    if (name === 'seed') this.#drawnSeed = undefined;
+    this.#load();
+  }
+
+  #children(): Element[] {
+    return [...this.children].filter((c) => c.localName === 'quatlab-exercise');
+  }
+
+  #sourceText(): string {
+    const attributes = SET_ATTRIBUTE_NAMES.map((name) => this.getAttribute(name));
+    const children = this.#children().map((c) => CHILD_ATTRIBUTES.map((name) => c.getAttribute(name)));
+    return JSON.stringify([attributes, children]);
+  }
+
+  /** Reads the attributes and the children, reports what is wrong, resumes what is kept, and shows the set. */
+  #load(): void {
+    this.#loadedFrom = this.#sourceText();
+    const { options, problems } = readAttributes(this);
+    this.#options = options;
+    const children = this.#children();
+    this.#childMode = children.length > 0;
+    if (this.#childMode) {
+      const unused = (['types', 'count', 'level', 'mode'] as const).filter((name) => this.hasAttribute(name));
+      if (unused.length) problems.push(`${unused.join(', ')}: not used, since the set is made of its ${children.length} <quatlab-exercise> children (their own attributes apply)`);
+    }
+    const plan = (seed: number) => (this.#childMode ? childPlan(children, seed) : { items: generatedPlan(options, seed), problems: [] });
+    // The signature does not depend on the derived seeds: read the plan once to find what is kept.
+    this.#signature = planSignature(plan(0).items, options.seed);
+    const store = this.#store();
+    const storeProblem = store?.problem();
+    if (storeProblem) problems.push(`storage-key="${this.getAttribute('storage-key')}": ${storeProblem}`);
+    const kept = store?.get(this.#signature);
+    this.#setSeed = options.seed ?? this.#drawnSeed ?? kept?.seed ?? randomSeed();
+    if (options.seed === undefined) this.#drawnSeed = this.#setSeed;
+    const made = plan(this.#setSeed);
+    problems.push(...made.problems);
+    this.#items = made.items;
+    const resumed = kept && kept.seed === this.#setSeed && kept.items.length === this.#items.length ? kept : undefined;
+    this.#results = this.#items.map((item, k) => {
+      const r = resumed?.items[k];
+      if (!r) return NO_RESULT;
+      this.#items[k] = { ...item, seed: r.seed };
+      return { answered: r.answered, correct: r.correct, score: r.score, attempts: r.attempts, diagnoses: r.diagnoses.map((d) => restoredDiagnosis(this.#items[k], d)) };
+    });
+    this.clearErrors('');
+    problems.forEach((message, k) => this.setError(`attr:${k}`, message));
+    this.#elements = this.#items.map((item) => this.#exerciseElement(item));
+    this.#exercises.replaceChildren(...this.#elements);
+    this.#view = resumed && resumed.current >= this.#items.length ? 'summary' : 'exercises';
+    this.#current = Math.min(resumed?.current ?? 0, Math.max(0, this.#items.length - 1));
+    this.#render();
+  }
+
+  /** The `<quatlab-exercise>` of an item: the set draws the seeds and shares itself, so no New problem and no share. */
+  #exerciseElement(item: PlanItem): QuatlabExercise {
+    const el = document.createElement('quatlab-exercise');
+    el.setAttribute('type', item.type);
+    el.setAttribute('seed', String(item.seed));
+    el.setAttribute('level', String(item.level));
+    if (item.mode !== 'final') el.setAttribute('mode', item.mode);
+    el.setAttribute('hide', `new share ${item.hide}`.trim());
+    return el;
+  }
+
+  #show(index: number, focus = false, announcement?: string): void {
+    this.#view = 'exercises';
+    this.#current = Math.min(Math.max(0, index), this.#items.length - 1);
+    this.#render();
+    this.#save();
+    const item = this.#items[this.#current];
+    if (item) this.$('.announce').textContent = `${announcement ? `${announcement} ` : ''}Exercise ${this.#current + 1} of ${this.#items.length}: ${titleOf(item.type)}.`;
+    // The new exercise's first answer field (its shadow root is open), else the Next button stays focused.
+    if (focus) this.#elements[this.#current]?.shadowRoot?.querySelector<HTMLInputElement>('input')?.focus();
+  }
+
+  /** Shows the position, the bar, the score, the exercise shown or the summary. */
+  #render(): void {
+    const count = this.#items.length;
+    const result = this.result;
+    const answered = this.#results.filter((r) => r.answered).length;
+    const summary = this.#view === 'summary';
+    this.#set.dataset.view = this.#view;
+    this.$('.position').textContent = count === 0 ? '' : summary ? `Results of ${count} exercise${count === 1 ? '' : 's'}` : `Exercise ${this.#current + 1} of ${count}`;
+    this.$('.score').textContent = result ? `Score ${scoreText(result.score)} of ${result.maxScore}` : '';
+    const bar = this.$('.bar');
+    bar.setAttribute('aria-valuemax', String(count));
+    bar.setAttribute('aria-valuenow', String(answered));
+    bar.setAttribute('aria-valuetext', `${answered} of ${count} answered`);
+    this.$('.bar > span').style.width = `${count ? (100 * answered) / count : 0}%`;
+    this.$('.answered').textContent = `${answered} of ${count} answered`;
+    this.#elements.forEach((el, k) => el.toggleAttribute('data-current', k === this.#current && !summary));
+    this.$<HTMLButtonElement>('.previous').disabled = this.#current === 0;
+    this.$<HTMLButtonElement>('.next').disabled = this.#current >= count - 1;
+    this.#summary.hidden = !summary;
+    if (!summary || !result) return;
+    const percent = Math.round(result.scaled * 1000) / 10;
+    const needed = Math.round((this.#options?.mastery ?? 0.8) * 1000) / 10;
+    const verdict = this.$('.verdict');
+    verdict.className = `verdict ${result.passed ? 'passed' : 'not-passed'}`;
+    const left = count - answered;
+    verdict.textContent = `Score ${scoreText(result.score)} of ${count} (${percent}%): ${result.passed ? 'passed' : `not passed yet (${needed}% passes)`}.${left ? ` ${left} exercise${left === 1 ? ' is' : 's are'} not answered.` : ''}`;
+    this.$('.results').replaceChildren(...summaryItems(this.#items, this.#results));
+    const wrong = this.#results.filter((r) => r.answered && !r.correct).length;
+    const retry = this.$<HTMLButtonElement>('.retry');
+    retry.hidden = wrong === 0;
+    retry.textContent = `Retry the wrong one${wrong === 1 ? '' : 's'} with new problems`;
+  }
+
+  #onAnswer(e: CustomEvent<ExerciseAnswerDetail>): void {
+    const k = this.#elements.indexOf(e.target as QuatlabExercise);
+    if (k < 0) return;
+    const d = e.detail;
+    const before = this.#results[k];
+    // Each exercise counts its best answer: a later wrong one does not take back a right one.
+    this.#results[k] = !before.answered || d.score >= before.score
+      ? { answered: true, correct: d.correct, score: d.score, attempts: d.attempts, diagnoses: d.correct ? [] : d.diagnoses }
+      : { ...before, attempts: d.attempts };
+    this.#render();
+    this.#save();
+    this.#emitProgress();
+    if (this.#results.every((r) => r.answered)) this.#emitComplete();
+  }
+
+  #emitProgress(): void {
+    const detail = this.result;
+    if (detail) this.emit('quatlab-set-progress', detail);
+  }
+
+  #emitComplete(): void {
+    const detail = this.result;
+    if (detail) this.emit('quatlab-set-complete', detail);
+  }
+
+  /** Where the set is kept: the storage-key's item (none without a key, or with one refused). */
+  #store(): SetStore | undefined {
+    const key = this.#options?.['storage-key'];
+    return key ? new SetStore(key) : undefined;
+  }
+
+  #save(): void {
+    this.#store()?.save({
+      plan: this.#signature,
+      seed: this.#setSeed,
+      current: this.position,
+      items: this.#results.map((r, k) => ({
+        seed: this.#items[k].seed,
+        answered: r.answered,
+        correct: r.correct,
+        score: r.score,
+        attempts: r.attempts,
+        diagnoses: r.diagnoses.slice(0, 6).map((d) => ({ code: d.code, step: d.step, ...(d.form ? { form: d.form } : {}) })),
+      })),
+    });
+  }
+
+  /**
+   * The set as attributes (for the embed link): the seed drawn included, so that the link
+   * shows the same set. A set of children is linked as the generated set of their types
+   * (the same problems where the children had no seeds of their own and one level).
+   */
+  #shareAttributes(): Record<string, string | null> {
+    const attr = (name: SetAttribute) => this.getAttribute(name);
+    if (!this.#options) return Object.fromEntries(SET_ATTRIBUTE_NAMES.map((name) => [name, attr(name)]));
+    const items = this.#items;
+    const uniform = <T>(values: T[]) => (values.every((v) => v === values[0]) ? values[0] : undefined);
+    const level = this.#childMode ? (uniform(items.map((i) => i.level)) ?? SET_ATTRIBUTES.level.default) : this.#options.level;
+    const mode = this.#childMode ? (uniform(items.map((i) => i.mode)) ?? 'final') : this.#options.mode;
+    return {
+      types: this.#childMode ? items.map((i) => i.type).join(' ') : attr('types'),
+      count: this.#childMode ? String(items.length) : attr('count'),
+      seed: String(this.#setSeed),
+      level: level === 1 ? null : String(level),
+      mode: mode === 'final' ? null : mode,
+      mastery: attr('mastery'),
+      'storage-key': attr('storage-key'),
+    };
+  }
+}
