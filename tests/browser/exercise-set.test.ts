@@ -8,6 +8,7 @@ import '../../web/src/elements.js';
 import type { ExerciseSetDetail, QuatlabExercise, QuatlabExerciseSet } from '../../web/src/elements.js';
 import { SET_ATTRIBUTES } from '../../web/src/elements/exercise-set/attributes.js';
 import { derivedSeed, retrySeed } from '../../web/src/elements/exercise-set/plan.js';
+import { unmatchedWords } from '../../web/src/elements/exercise/solution.js';
 import { mountEmbed } from '../../web/src/elements/shared/share.js';
 import { alertText, elementTests, frames } from './page.js';
 
@@ -184,6 +185,14 @@ describe('<quatlab-exercise-set>', () => {
     expect(text(el, '.verdict')).toBe('Score 0 of 2 (0%): not passed yet (80% passes). 1 exercise is not answered.');
     expect(seen.at(-1)!.type).toBe('quatlab-set-complete');
     expect(seen.at(-1)!.detail.exercises[0].diagnoses.map((d) => d.code)).toContain('reversed-order');
+    // A wrong part that no mistake explains: what it is not, in the exercise's own words (and on resume too).
+    const second = inner(el)[1];
+    const answers = rightAnswers(second.exercise!);
+    const unexplained = second.submit([answers[0], answers[1], '5 + 5i + 5j + 5k']);
+    expect(unexplained.diagnoses).toEqual([]);
+    el.finish();
+    const words = shadow(el).querySelectorAll('.results > li')[1].querySelector('.what-went-wrong')!.textContent;
+    expect(words).toBe(unmatchedWords(second.exercise!, 'inverse'));
   });
 
   it('retry: a new seed for each wrong exercise (the right ones keep theirs), their results cleared, the first of them shown', async () => {

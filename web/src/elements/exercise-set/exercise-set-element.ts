@@ -3,7 +3,7 @@ import type { ExerciseAnswerDetail, QuatlabExercise } from '../exercise/exercise
 import { QuatlabElement } from '../shared/quatlab-element.js';
 import { SET_ATTRIBUTES, SET_ATTRIBUTE_NAMES, type SetAttribute, type SetOptions, readAttributes } from './attributes.js';
 import { type PlanItem, childPlan, generatedPlan, planSignature, retrySeed } from './plan.js';
-import { SetStore } from './store.js';
+import { MAX_KEPT_DIAGNOSES, SetStore } from './store.js';
 import { type ItemResult, NO_RESULT, restoredDiagnosis, scoreText, summaryItems, titleOf } from './summary.js';
 import { exerciseSetCss } from './styles.js';
 
@@ -263,7 +263,7 @@ export class QuatlabExerciseSet extends QuatlabElement<{ 'quatlab-set-progress':
       const r = resumed?.items[k];
       if (!r) return NO_RESULT;
       this.#items[k] = { ...item, seed: r.seed };
-      return { answered: r.answered, correct: r.correct, score: r.score, attempts: r.attempts, diagnoses: r.diagnoses.map((d) => restoredDiagnosis(this.#items[k], d)) };
+      return { answered: r.answered, correct: r.correct, score: r.score, attempts: r.attempts, diagnoses: r.diagnoses.map((d) => restoredDiagnosis(this.#items[k], d)), unexplained: r.unexplained };
     });
     this.clearErrors('');
     problems.forEach((message, k) => this.setError(`attr:${k}`, message));
@@ -330,13 +330,16 @@ export class QuatlabExerciseSet extends QuatlabElement<{ 'quatlab-set-progress':
   }
 
   #onAnswer(e: CustomEvent<ExerciseAnswerDetail>): void {
-    const k = this.#elements.indexOf(e.target as QuatlabExercise);
+    const exercise = e.target as QuatlabExercise;
+    const k = this.#elements.indexOf(exercise);
     if (k < 0) return;
     const d = e.detail;
     const before = this.#results[k];
+    // No mistake explains it: the wrong parts, as the exercise marked them, for the summary's words.
+    const unexplained = d.correct || d.diagnoses.length ? [] : [...(exercise.shadowRoot?.querySelectorAll<HTMLElement>('.part.wrong') ?? [])].map((p) => p.dataset.part ?? '').filter(Boolean);
     // Each exercise counts its best answer: a later wrong one does not take back a right one.
     this.#results[k] = !before.answered || d.score >= before.score
-      ? { answered: true, correct: d.correct, score: d.score, attempts: d.attempts, diagnoses: d.correct ? [] : d.diagnoses }
+      ? { answered: true, correct: d.correct, score: d.score, attempts: d.attempts, diagnoses: d.correct ? [] : d.diagnoses, unexplained }
       : { ...before, attempts: d.attempts };
     this.#render();
     this.#save();
@@ -371,7 +374,8 @@ export class QuatlabExerciseSet extends QuatlabElement<{ 'quatlab-set-progress':
         correct: r.correct,
         score: r.score,
         attempts: r.attempts,
-        diagnoses: r.diagnoses.slice(0, 6).map((d) => ({ code: d.code, step: d.step, ...(d.form ? { form: d.form } : {}) })),
+        diagnoses: r.diagnoses.slice(0, MAX_KEPT_DIAGNOSES).map((d) => ({ code: d.code, step: d.step, ...(d.form ? { form: d.form } : {}) })),
+        unexplained: r.unexplained.slice(0, MAX_KEPT_DIAGNOSES),
       })),
     });
   }

@@ -31,6 +31,8 @@ export interface KeptResult {
   score: number;
   attempts: number;
   diagnoses: KeptDiagnosis[];
+  /** The wrong parts no mistake explains (their ids). */
+  unexplained: string[];
 }
 
 /** What is kept of a set. */
@@ -61,9 +63,10 @@ function isDiagnosis(d: unknown): d is KeptDiagnosis {
 
 function isResult(r: unknown): r is KeptResult {
   if (typeof r !== 'object' || r === null) return false;
-  const { seed, answered, correct, score, attempts, diagnoses } = r as Record<string, unknown>;
+  const { seed, answered, correct, score, attempts, diagnoses, unexplained } = r as Record<string, unknown>;
   return isCount(seed, 0xffffffff) && typeof answered === 'boolean' && typeof correct === 'boolean' && typeof score === 'number' && score >= 0 && score <= 1 &&
-    isCount(attempts, MAX_ATTEMPTS) && Array.isArray(diagnoses) && diagnoses.length <= MAX_KEPT_DIAGNOSES && diagnoses.every(isDiagnosis);
+    isCount(attempts, MAX_ATTEMPTS) && Array.isArray(diagnoses) && diagnoses.length <= MAX_KEPT_DIAGNOSES && diagnoses.every(isDiagnosis) &&
+    Array.isArray(unexplained) && unexplained.length <= MAX_KEPT_DIAGNOSES && unexplained.every(isWord);
 }
 
 /** The set kept under one storage-key. */

@@ -2,7 +2,7 @@
 // went wrong (the exercise's own explanations of its mistakes; the codes stay in the
 // events' details and in data-codes, never in the text).
 import { type Diagnosis, type ExerciseType, explain, generateExercise } from '../../index.js';
-import { EXERCISE_WORDS } from '../exercise/solution.js';
+import { EXERCISE_WORDS, unmatchedWords } from '../exercise/solution.js';
 import type { PlanItem } from './plan.js';
 import type { KeptDiagnosis } from './store.js';
 
@@ -15,9 +15,11 @@ export interface ItemResult {
   attempts: number;
   /** The mistakes of that best answer (none when it is right). */
   diagnoses: Diagnosis[];
+  /** The parts of that answer that are wrong when no mistake explains it (their ids). */
+  unexplained: string[];
 }
 
-export const NO_RESULT: ItemResult = { answered: false, correct: false, score: 0, attempts: 0, diagnoses: [] };
+export const NO_RESULT: ItemResult = { answered: false, correct: false, score: 0, attempts: 0, diagnoses: [], unexplained: [] };
 
 /** A score as a student reads it: whole, or with up to two decimals. */
 export const scoreText = (x: number) => String(Math.round(x * 100) / 100);
@@ -45,11 +47,23 @@ export function verdictWords(r: ItemResult): string {
   return `not right (${attempts})`;
 }
 
-/** What went wrong, once per explanation (two parts with the same mistake say it once). */
-export function wrongWords(r: ItemResult): string[] {
+/**
+ * What went wrong, once per explanation (two parts with the same mistake say it once); where
+ * no mistake explains the answer, what each wrong part is not, as the exercise says it.
+ */
+export function wrongWords(item: Pick<PlanItem, 'type' | 'seed' | 'level' | 'mode'>, r: ItemResult): string[] {
   if (!r.answered || r.correct) return [];
   const words = [...new Set(r.diagnoses.map((d) => d.message))];
-  return words.length ? words : ['No usual mistake explains this answer: go through the working again, or compare with the worked solution.'];
+  if (words.length) return words;
+  if (r.unexplained.length) {
+    try {
+      const ex = generateExercise(item.type, { seed: item.seed, level: item.level, mode: item.mode });
+      return r.unexplained.map((part) => unmatchedWords(ex, part));
+    } catch {
+      // a part the exercise does not have (storage edited): the general words below
+    }
+  }
+  return ['No usual mistake explains this answer: go through the working again.'];
 }
 
 /** The summary's list: one item per exercise, its title, its verdict and what went wrong. */
@@ -64,7 +78,7 @@ export function summaryItems(items: readonly PlanItem[], results: readonly ItemR
     title.textContent = titleOf(item.type);
     head.append(title, document.createTextNode(`: ${verdictWords(r)}.`));
     li.append(head);
-    const wrong = wrongWords(r);
+    const wrong = wrongWords(item, r);
     if (wrong.length) {
       const ul = document.createElement('ul');
       ul.className = 'what-went-wrong';
