@@ -41,6 +41,9 @@ ${EXERCISE_TYPES.map((t, i) => `<quatlab-exercise type="${t}" seed="${i + 3}" le
 <quatlab-slerp from="1 0 0 0" to="axis 0 0 1 angle 90deg" hide="inputs formula share"></quatlab-slerp>
 <quatlab-hypersphere from="1 0 0 0" to="axis 0 0 1 angle 90deg" hide="inputs readout legend share"></quatlab-hypersphere>
 <quatlab-exercise type="inverse" seed="2" hide="answers"></quatlab-exercise>
+<quatlab-exercise-set types="multiply inverse" seed="3"></quatlab-exercise-set>
+<quatlab-exercise-set class="results" types="multiply rotate-vector" seed="4"></quatlab-exercise-set>
+<quatlab-exercise-set types="nope" count="0" mastery="2"></quatlab-exercise-set>
 </main></body></html>
 `;
 
@@ -56,6 +59,12 @@ async function useElements(page: Page): Promise<void> {
       el.shadowRoot!.querySelector<HTMLButtonElement>('button.show')?.click();
     });
     for (const el of document.querySelectorAll('quatlab-rotation')) el.shadowRoot!.querySelector<HTMLButtonElement>('.step-title')?.click();
+    // A set's first exercise answered wrong, and one set showing its results.
+    for (const set of document.querySelectorAll('quatlab-exercise-set')) {
+      const first = set.shadowRoot!.querySelector<Exercise>('quatlab-exercise');
+      if (first?.exercise) first.submit(first.exercise.parts.map(() => '1'));
+    }
+    (document.querySelector('quatlab-exercise-set.results') as unknown as { finish(): void }).finish();
     document.querySelector('quatlab-slerp')!.shadowRoot!.querySelector<HTMLButtonElement>('button.play')!.click();
     await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
   });
