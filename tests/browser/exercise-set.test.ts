@@ -293,6 +293,11 @@ describe('<quatlab-exercise-set>', () => {
     el.setAttribute('mastery', '0');
     expect(alertText(el)).toBe('');
     expect(el.result!.exercises[0].correct, 'the answers kept').toBe(true);
+    // A refused mastery read at set-up goes from the alert once a good one replaces it.
+    const refused = await widget({ types: 'multiply', seed: '1', mastery: '2' });
+    expect(alertText(refused)).toContain('mastery="2"');
+    refused.setAttribute('mastery', '0.5');
+    expect(alertText(refused)).toBe('');
   });
 
   it('bad attributes: each named in the inline alert with what is expected, the default used', async () => {

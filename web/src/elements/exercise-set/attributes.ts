@@ -67,22 +67,23 @@ export type SetOptions = { -readonly [K in SetAttribute]: (typeof SET_ATTRIBUTES
 
 /**
  * Reads every attribute of `el` (or, with `names`, those only): a value too long or refused
- * by its reader is reported and its default used. Returns the values and the problems.
+ * by its reader is reported and its default used. Returns the values and each problem under
+ * its attribute's name.
  */
-export function readAttributes(el: Element, names: readonly SetAttribute[] = SET_ATTRIBUTE_NAMES): { options: SetOptions; problems: string[] } {
-  const problems: string[] = [];
+export function readAttributes(el: Element, names: readonly SetAttribute[] = SET_ATTRIBUTE_NAMES): { options: SetOptions; problems: Map<SetAttribute, string> } {
+  const problems = new Map<SetAttribute, string>();
   const options = {} as Record<string, unknown>;
   for (const name of names) {
     const { read, default: fallback } = SET_ATTRIBUTES[name] as AttributeSpec<unknown>;
     const text = el.getAttribute(name);
     options[name] = fallback;
     const long = tooLong(name, text);
-    if (long) problems.push(long);
+    if (long) problems.set(name, long);
     else if (text !== null) {
       try {
         options[name] = read(text);
       } catch (error) {
-        problems.push(`${name}="${text}": ${(error as Error).message}`);
+        problems.set(name, `${name}="${text}": ${(error as Error).message}`);
       }
     }
   }

@@ -216,7 +216,7 @@ export class QuatlabExerciseSet extends QuatlabElement<{ 'quatlab-set-progress':
       // Only the verdict depends on it: the exercises and the answers stay.
       const { options, problems } = readAttributes(this, ['mastery']);
       if (this.#options) this.#options.mastery = options.mastery;
-      this.setError('attr:mastery', problems[0]);
+      this.setError('attr:mastery', problems.get('mastery'));
       this.#loadedFrom = this.#sourceText();
       this.#render();
       return;
@@ -238,7 +238,9 @@ export class QuatlabExerciseSet extends QuatlabElement<{ 'quatlab-set-progress':
   /** Reads the attributes and the children, reports what is wrong, resumes what is kept, and shows the set. */
   #load(): void {
     this.#loadedFrom = this.#sourceText();
-    const { options, problems } = readAttributes(this);
+    const { options, problems: attributeProblems } = readAttributes(this);
+    // Keyed by attribute (a later change of mastery alone replaces its own), then the others in order.
+    const problems: string[] = [];
     this.#options = options;
     const children = this.#children();
     this.#childMode = children.length > 0;
@@ -266,7 +268,8 @@ export class QuatlabExerciseSet extends QuatlabElement<{ 'quatlab-set-progress':
       return { answered: r.answered, correct: r.correct, score: r.score, attempts: r.attempts, diagnoses: r.diagnoses.map((d) => restoredDiagnosis(this.#items[k], d)), unexplained: r.unexplained };
     });
     this.clearErrors('');
-    problems.forEach((message, k) => this.setError(`attr:${k}`, message));
+    for (const [name, message] of attributeProblems) this.setError(`attr:${name}`, message);
+    problems.forEach((message, k) => this.setError(`set:${k}`, message));
     this.#elements = this.#items.map((item) => this.#exerciseElement(item));
     this.#exercises.replaceChildren(...this.#elements);
     this.#view = resumed && resumed.current >= this.#items.length ? 'summary' : 'exercises';
