@@ -24,6 +24,7 @@ export const NAV = [
   ['half-angle.html', 'Why the half angle'],
   elementPage('slerp'),
   elementPage('exercise'),
+  elementPage('exercise-set'),
   ['course.html', 'A course page'],
   ['lms.html', 'Into an LMS (SCORM)'],
   ['conventions.html', 'Conventions & corrections to the notes'],
