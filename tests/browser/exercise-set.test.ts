@@ -184,6 +184,8 @@ describe('<quatlab-exercise-set>', () => {
     expect(summary.textContent).not.toContain('reversed-order');
     expect(text(el, '.verdict')).toBe('Score 0 of 2 (0%): not passed yet (80% passes). 1 exercise is not answered.');
     expect(seen.at(-1)!.type).toBe('quatlab-set-complete');
+    // The complete event carries the set as an xAPI statement (validated in tests/node/xapi.test.ts).
+    expect(seen.at(-1)!.detail).toMatchObject({ statement: { verb: { id: 'http://adlnet.gov/expapi/verbs/failed' }, result: { success: false, score: { scaled: 0, raw: 0, max: 2 } } } });
     expect(seen.at(-1)!.detail.exercises[0].diagnoses.map((d) => d.code)).toContain('reversed-order');
     // A wrong part that no mistake explains: what it is not, in the exercise's own words (and on resume too).
     const second = inner(el)[1];

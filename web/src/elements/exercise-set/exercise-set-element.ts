@@ -6,6 +6,7 @@ import { type PlanItem, childPlan, generatedPlan, planSignature, retrySeed } fro
 import { MAX_KEPT_DIAGNOSES, SetStore } from './store.js';
 import { type ItemResult, NO_RESULT, restoredDiagnosis, scoreText, summaryItems, titleOf } from './summary.js';
 import { exerciseSetCss } from './styles.js';
+import { setStatement, type XapiStatement } from '../../scorm/xapi.js';
 
 /** One exercise in a set's events: its problem and its best checked answer. */
 export interface ExerciseSetExercise {
@@ -32,6 +33,11 @@ export interface ExerciseSetDetail {
   /** Whether scaled reaches `mastery`. */
   passed: boolean;
   exercises: ExerciseSetExercise[];
+}
+
+/** Detail of `quatlab-set-complete`: the set's result, and it as an xAPI 1.0.3 statement (verb `passed` or `failed`; see scorm/xapi.ts). */
+export interface ExerciseSetCompleteDetail extends ExerciseSetDetail {
+  statement: XapiStatement;
 }
 
 // The embed iframe's height: an exercise (see <quatlab-exercise>) with the set's header and buttons.
@@ -119,7 +125,7 @@ const TEMPLATE = `
  *   count, seed, level, mode, mastery, storage-key; a set of children is linked as the generated set of their types).
  * @cssproperty --quatlab-accent - the bar, See results and Retry. The other colours: as `<quatlab-exercise>`.
  */
-export class QuatlabExerciseSet extends QuatlabElement<{ 'quatlab-set-progress': ExerciseSetDetail; 'quatlab-set-complete': ExerciseSetDetail }> {
+export class QuatlabExerciseSet extends QuatlabElement<{ 'quatlab-set-progress': ExerciseSetDetail; 'quatlab-set-complete': ExerciseSetCompleteDetail }> {
   static override readonly ownAttributes = SET_ATTRIBUTE_NAMES;
   static override readonly hideable = { progress: '.progress', score: '.score', share: '.share' };
 
@@ -130,6 +136,8 @@ export class QuatlabExerciseSet extends QuatlabElement<{ 'quatlab-set-progress':
   #results: ItemResult[] = [];
   #elements: QuatlabExercise[] = [];
   #current = 0;
+  /** When the set was shown (performance.now()), for the statement's duration. */
+  #startedAt = performance.now();
   #view: 'exercises' | 'summary' = 'exercises';
   #options: SetOptions | undefined;
   #setSeed = 0;
@@ -357,7 +365,7 @@ export class QuatlabExerciseSet extends QuatlabElement<{ 'quatlab-set-progress':
 
   #emitComplete(): void {
     const detail = this.result;
-    if (detail) this.emit('quatlab-set-complete', detail);
+    if (detail) this.emit('quatlab-set-complete', { ...detail, statement: setStatement(detail, location.href, performance.now() - this.#startedAt) });
   }
 
   /** Where the set is kept: the storage-key's item (none without a key, or with one refused). */
