@@ -68,9 +68,11 @@ describe('site code samples', () => {
 });
 
 describe('the README', () => {
-  // The README's html and sh blocks are the site's (which the tests render and run).
+  // The README's html and sh blocks are the site's (which the tests render and run), apart
+  // from the wheel's install, which tests/notebook runs (the wheel into a fresh venv).
   const readme = readFileSync(join(root, 'README.md'), 'utf8');
-  it.each([...readme.matchAll(/```(html|sh)\n([\s\S]*?)```/g)].filter((m) => !m[2].includes('npm start')).map((m) => [m[1], m[2]]))(
+  const runElsewhere = (code: string) => code.includes('npm start') || code.startsWith('pip install dist/python/quatlab-');
+  it.each([...readme.matchAll(/```(html|sh)\n([\s\S]*?)```/g)].filter((m) => !runElsewhere(m[2])).map((m) => [m[1], m[2]]))(
     'its %s block is a sample on the site',
     (lang, code) => {
       expect(samples.filter((s) => s.lang === lang).map((s) => s.code.trim()), `README ${lang} block`).toContain(code.trim());
