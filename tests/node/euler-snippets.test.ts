@@ -35,7 +35,7 @@ const CASES: Case[] = ORDERS.flatMap((order) => FRAMES.flatMap((frame) => angles
 beforeAll(() => init());
 
 /** q (x, y, z, w) equals the core's fromEuler up to sign, to 1e-6. */
-function expectSameQuaternion(c: Case, [x, y, z, w]: ArrayLike<number>, library: string): void {
+function expectSameQuaternion(c: Case, [x, y, z, w]: readonly number[], library: string): void {
   const r = Quaternion.fromEuler(c.angles, c.order, c.frame);
   const sign = r.w * w + r.x * x + r.y * y + r.z * z < 0 ? -1 : 1;
   const gap = Math.max(Math.abs(r.x - sign * x), Math.abs(r.y - sign * y), Math.abs(r.z - sign * z), Math.abs(r.w - sign * w));
@@ -52,9 +52,9 @@ describe('the JavaScript snippets, run in Node', () => {
       for (const c of CASES) {
         const file = join(dir, `${library}-${c.name}.mjs`);
         writeFileSync(file, `${eulerSnippets(c.order, c.frame, c.angles)[library]}export { q };\n`);
-        const { q } = (await import(pathToFileURL(file).href)) as { q: ArrayLike<number> & { x?: number } };
+        const { q } = (await import(pathToFileURL(file).href)) as { q: unknown };
         // three.js's Quaternion has x, y, z, w fields; gl-matrix's quat is [x, y, z, w].
-        const xyzw = library === 'three' ? [q.x!, (q as { y: number }).y, (q as { z: number }).z, (q as { w: number }).w] : Array.from(q);
+        const xyzw = library === 'three' ? (({ x, y, z, w }) => [x, y, z, w])(q as Record<'x' | 'y' | 'z' | 'w', number>) : Array.from(q as Float32Array);
         expectSameQuaternion(c, xyzw, library);
       }
     });
