@@ -4,7 +4,7 @@
 // embed page (embed.html?hide=…) and in what Copy link copies too.
 import { userEvent } from 'vitest/browser';
 import { describe, expect, it, vi } from 'vitest';
-import type { QuatlabExercise, QuatlabHypersphere, QuatlabRotation, QuatlabSlerp } from '../../web/src/elements.js';
+import type { QuatlabEuler, QuatlabExercise, QuatlabHypersphere, QuatlabRotation, QuatlabSlerp } from '../../web/src/elements.js';
 import type { ElementTag } from '../../web/src/elements/registry.js';
 import { mountEmbed } from '../../web/src/elements/shared/share.js';
 import { canvasPixels } from './helpers.js';
@@ -19,6 +19,7 @@ const ELEMENTS: Record<ElementTag, { attributes: Record<string, string>; ready: 
   'quatlab-rotation': { attributes: { axis: '0 0 1', angle: '90deg', vector: '1 0 0' }, ready: (el) => (el as QuatlabRotation).derivation, tokens: ['inputs', 'steps', 'legend', 'share'] },
   'quatlab-slerp': { attributes: { from: '1 0 0 0', to: 'axis 0 0 1 angle 90deg', u: '0.5' }, ready: (el) => (el as QuatlabSlerp).trace, tokens: ['inputs', 'formula', 'legend', 'share'] },
   'quatlab-hypersphere': { attributes: { from: '1 0 0 0', to: 'axis 0 0 1 angle 90deg', u: '0.5' }, ready: (el) => (el as QuatlabHypersphere).points, tokens: ['inputs', 'readout', 'legend', 'share'] },
+  'quatlab-euler': { attributes: { order: 'ZYX', angles: '10deg 20deg 30deg' }, ready: (el) => (el as QuatlabEuler).snippets, tokens: ['inputs', 'readouts', 'demonstration', 'snippets', 'share'] },
 };
 
 /** What each token hides, as the element declares it. */

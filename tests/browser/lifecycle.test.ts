@@ -5,7 +5,7 @@
 import { beforeAll, describe, expect, it } from 'vitest';
 import { init } from '../../web/src/index.js';
 import '../../web/src/elements.js';
-import type { QuatlabExercise, QuatlabHypersphere, QuatlabRotation, QuatlabSlerp } from '../../web/src/elements.js';
+import type { QuatlabEuler, QuatlabExercise, QuatlabHypersphere, QuatlabRotation, QuatlabSlerp } from '../../web/src/elements.js';
 import type { ElementTag } from '../../web/src/elements/registry.js';
 import { viewCount } from '../../web/src/elements/shared/renderer.js';
 import { webglContexts as contexts, frames, elementTests } from './page.js';
@@ -88,6 +88,15 @@ const CASES: Record<ElementTag, Case> = {
     change: async (el) => {
       el.setAttribute('angle', '180deg');
       return (el as QuatlabHypersphere).points?.current?.map((c) => Math.round(c * 1e9) / 1e9 + 0);
+    },
+  },
+  'quatlab-euler': {
+    attributes: { order: 'ZYX', frame: 'extrinsic', angles: '10deg 20deg 30deg' },
+    view: true,
+    computed: (el) => (el as QuatlabEuler).snippets?.glam,
+    change: async (el) => {
+      el.setAttribute('angles', '0 90deg 0');
+      return (el as QuatlabEuler).locked;
     },
   },
   'quatlab-exercise': {

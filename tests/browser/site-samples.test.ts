@@ -20,7 +20,7 @@ const samples: Sample[] = Object.entries(pages).flatMap(([file, html]) => {
 });
 
 // What each registered element exposes once the core has loaded and it has computed something.
-const READY: Record<ElementTag, string> = { 'quatlab-rotation': 'derivation', 'quatlab-slerp': 'trace', 'quatlab-exercise': 'exercise', 'quatlab-hypersphere': 'points' };
+const READY: Record<ElementTag, string> = { 'quatlab-rotation': 'derivation', 'quatlab-slerp': 'trace', 'quatlab-exercise': 'exercise', 'quatlab-hypersphere': 'points', 'quatlab-euler': 'snippets' };
 
 const errors = vi.spyOn(console, 'error');
 beforeAll(() => init());

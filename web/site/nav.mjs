@@ -23,6 +23,7 @@ export const NAV = [
   elementPage('rotation'),
   ['half-angle.html', 'Why the half angle'],
   elementPage('slerp'),
+  elementPage('euler'),
   elementPage('exercise'),
   ['course.html', 'A course page'],
   ['conventions.html', 'Conventions & corrections to the notes'],

@@ -1,6 +1,6 @@
 /**
  * Registers quatlab's custom elements: `<quatlab-rotation>`, `<quatlab-slerp>`,
- * `<quatlab-exercise>` and `<quatlab-hypersphere>` (the list: elements/registry.ts).
+ * `<quatlab-exercise>`, `<quatlab-hypersphere>` and `<quatlab-euler>` (the list: elements/registry.ts).
  * Loading it twice is harmless.
  *
  * @packageDocumentation
@@ -9,13 +9,15 @@ import { QuatlabRotation } from './elements/rotation/rotation-element.js';
 import { QuatlabSlerp } from './elements/slerp/slerp-element.js';
 import { QuatlabExercise } from './elements/exercise/exercise-element.js';
 import { QuatlabHypersphere } from './elements/hypersphere/hypersphere-element.js';
+import { QuatlabEuler } from './elements/euler/euler-element.js';
 import { ELEMENT_REGISTRY, type ElementTag } from './elements/registry.js';
 
-export { QuatlabRotation, QuatlabSlerp, QuatlabExercise, QuatlabHypersphere };
+export { QuatlabRotation, QuatlabSlerp, QuatlabExercise, QuatlabHypersphere, QuatlabEuler };
 export type { RotationChangeDetail } from './elements/rotation/rotation-element.js';
 export type { SlerpChangeDetail } from './elements/slerp/slerp-element.js';
 export type { ExerciseAnswerDetail, SubmitResult } from './elements/exercise/exercise-element.js';
 export type { HypersphereChangeDetail, HypersphereMode, HyperspherePoints } from './elements/hypersphere/hypersphere-element.js';
+export type { EulerChangeDetail, EulerSnippets } from './elements/euler/euler-element.js';
 // The embed links every element's Copy link / Copy embed code makes, for pages that build their own.
 export { embedUrl, embedCode, embedPageUrl, mountEmbed, type EmbedCodeOptions } from './elements/shared/share.js';
 
@@ -26,6 +28,7 @@ const ELEMENT_CLASSES = {
   'quatlab-slerp': QuatlabSlerp,
   'quatlab-exercise': QuatlabExercise,
   'quatlab-hypersphere': QuatlabHypersphere,
+  'quatlab-euler': QuatlabEuler,
 } satisfies { [Tag in ElementTag]: new () => HTMLElementTagNameMap[Tag] };
 
 for (const { tag } of ELEMENT_REGISTRY) {
@@ -39,5 +42,6 @@ declare global {
     'quatlab-slerp': QuatlabSlerp;
     'quatlab-exercise': QuatlabExercise;
     'quatlab-hypersphere': QuatlabHypersphere;
+    'quatlab-euler': QuatlabEuler;
   }
 }

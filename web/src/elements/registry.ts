@@ -30,6 +30,7 @@ export const ELEMENT_REGISTRY = [
   { tag: 'quatlab-slerp', widget: 'slerp', page: 'slerp.html', navTitle: 'Slerp' },
   { tag: 'quatlab-exercise', widget: 'exercise', page: 'exercises.html', navTitle: 'Exercises' },
   { tag: 'quatlab-hypersphere', widget: 'hypersphere', page: 'hypersphere.html', navTitle: 'S³, the hypersphere' },
+  { tag: 'quatlab-euler', widget: 'euler', page: 'euler.html', navTitle: 'Euler angles' },
 ] as const satisfies readonly ElementRecord[];
 
 /** The tag of a registered element. */
