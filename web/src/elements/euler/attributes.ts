@@ -36,7 +36,7 @@ function oneOf<T extends string>(what: string, names: readonly T[], value: strin
 /** Three angles with units, separated by spaces or commas (`30deg 45deg 60deg`; no unit: radians). */
 export function readAngles(value: string): [number, number, number] {
   const words = value.trim().split(/[\s,]+/).filter(Boolean);
-  if (words.length !== 3) throw new QuatError('PARSE', `three angles are needed, one per axis of the sequence, found ${words.length}`);
+  if (words.length !== 3) throw new QuatError('INVALID_ARGUMENT', `three angles are needed, one per axis of the sequence, found ${words.length}`);
   const [a, b, c] = words.map((w) => parseAngle(w).radians);
   return [a, b, c];
 }
