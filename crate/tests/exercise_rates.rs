@@ -98,6 +98,9 @@ fn measure(ex: &Exercise, t: &mut Tally, by_code: &mut BTreeMap<&'static str, (u
     if ex.kind == Kind::QuaternionToAxisAngle {
         return axis_angle(ex, t, by_code, failures);
     }
+    if ex.kind == Kind::QuaternionToEuler {
+        return euler_angles(ex, t, by_code, failures);
+    }
     for (k, part) in ex.parts.iter().enumerate() {
         // Right answers: every notation, full and to three significant figures.
         for value in right_values(ex, k) {
@@ -220,6 +223,87 @@ fn axis_angle(ex: &Exercise, t: &mut Tally, by_code: &mut BTreeMap<&'static str,
         e.1 += usize::from(named);
         if !named {
             failures.push(format!("{what}: ({angle}, {ax}) {} not named on part {part}: {v:?}", m.code()));
+        }
+    }
+}
+
+/// quaternion-to-euler: every triple that gives the rotation is right (the canonical one in
+/// degrees and radians, the other set, at lock any split of the sum or difference, with
+/// their remarks); the frame, order, x-y-z and unit mistakes are named. The wrong triples
+/// are computed here with quatlab::euler, not by the checker's code.
+fn euler_angles(ex: &Exercise, t: &mut Tally, by_code: &mut BTreeMap<&'static str, (usize, usize)>, failures: &mut Vec<String>) {
+    use quatlab::euler::{from_euler, to_euler, EulerOrder, Frame};
+    use std::f64::consts::PI;
+    let what = format!("{} level {} seed {}", ex.kind.name(), ex.level, ex.seed);
+    let order = EulerOrder::ALL[ex.given[0].values[0] as usize];
+    let frame = Frame::ALL[ex.given[0].values[1] as usize];
+    let w = &ex.given[1].values;
+    let q = glam::DQuat::from_xyzw(w[1], w[2], w[3], w[0]);
+    let same = |a: [f64; 3], o: EulerOrder, f: Frame| {
+        let r = from_euler(a, o, f).unwrap();
+        (r.dot(q).abs() - 1.0).abs() < 1e-9
+    };
+    let s: [f64; 3] = [0, 1, 2].map(|k| ex.parts[k].solution[0]);
+    let deg = |a: [f64; 3]| a.map(|x| format!("{}°", x * 180.0 / PI)).to_vec();
+    let rad = |a: [f64; 3]| a.map(|x| format!("{x} rad")).to_vec();
+    let proper = order.is_proper();
+    let locked = if proper { s[1].sin().abs() < 1e-9 } else { (s[1].abs() - PI / 2.0).abs() < 1e-9 };
+    // (texts, the remark it must carry, if any)
+    let mut rights: Vec<(Vec<String>, Option<RemarkCode>)> = vec![(deg(s), None), (rad(s), None)];
+    if !locked {
+        let other = [s[0] + PI, if proper { -s[1] } else { PI - s[1] }, s[2] + PI];
+        assert!(same(other, order, frame), "{what}: the other set {other:?} is the same rotation");
+        rights.push((deg(other), Some(RemarkCode::OtherAngles)));
+    } else {
+        let shift = 30f64.to_radians();
+        let split = [[s[0] + shift, s[1], s[2] + shift], [s[0] + shift, s[1], s[2] - shift]].into_iter().find(|a| same(*a, order, frame));
+        let split = split.unwrap_or_else(|| panic!("{what}: at lock a shift of the first and third angles keeps the rotation"));
+        rights.push((deg(split), Some(RemarkCode::GimbalLock)));
+    }
+    for (texts, remark) in rights {
+        let v = run(ex, &texts);
+        t.right += 1;
+        let ok = v.iter().all(|p| p.correct && p.diagnoses.is_empty() && remark.map_or(p.remarks.is_empty(), |r| p.remarks.iter().any(|m| m.code == r)));
+        t.right_accepted += usize::from(ok);
+        t.right_diagnosed += usize::from(v.iter().any(|p| !p.diagnoses.is_empty()));
+        if !ok {
+            failures.push(format!("{what}: right answer {texts:?} refused or without its remark {remark:?}: {v:?}"));
+        }
+    }
+    let reversed = EulerOrder::parse(&order.name().chars().rev().collect::<String>()).unwrap();
+    let other_frame = if frame == Frame::Intrinsic { Frame::Extrinsic } else { Frame::Intrinsic };
+    let mut wrongs: Vec<(Mistake, Vec<String>)> = vec![
+        (Mistake::IntrinsicForExtrinsic, deg(to_euler(q, order, other_frame).unwrap())),
+        (Mistake::ReversedAxisOrder, deg(to_euler(q, reversed, frame).unwrap())),
+        (Mistake::DegreesAsRadians, s.map(|x| format!("{}", x * 180.0 / PI)).to_vec()),
+    ];
+    if !proper && order != EulerOrder::XYZ {
+        let mut xyz = [0.0; 3];
+        for (k, c) in order.name().bytes().enumerate() {
+            xyz[(c - b'X') as usize] = s[k];
+        }
+        wrongs.push((Mistake::AngleOrder, deg(xyz)));
+    }
+    for (m, texts) in wrongs {
+        let read: Vec<f64> = texts.iter().map(|x| x.trim_end_matches('°').parse::<f64>().unwrap().to_radians()).collect();
+        if m != Mistake::DegreesAsRadians && same([read[0], read[1], read[2]], order, frame) {
+            continue; // the mistake gives the right rotation here
+        }
+        let v = run(ex, &texts);
+        t.wrong += 1;
+        if v.iter().all(|p| p.correct) {
+            t.wrong_accepted += 1;
+            failures.push(format!("{what}: wrong {texts:?} ({}) accepted", m.code()));
+            continue;
+        }
+        let named = v.iter().filter(|p| !p.correct).all(|p| p.diagnoses.iter().any(|d| d.code == m));
+        t.mistakes += 1;
+        t.mistakes_named += usize::from(named);
+        let e = by_code.entry(m.code()).or_default();
+        e.0 += 1;
+        e.1 += usize::from(named);
+        if !named {
+            failures.push(format!("{what}: {texts:?} {} not named: {v:?}", m.code()));
         }
     }
 }

@@ -1,7 +1,7 @@
 //! Checking: reading typed answers, comparing them with the solution, naming every mistake
 //! that reproduces a wrong one, and the remarks (−q, equal arcs, follow-through).
 
-use super::types::quaternion_to_axis_angle;
+use super::types::{quaternion_to_axis_angle, quaternion_to_euler};
 use super::diagnose::diagnose;
 use super::verdict::{matches, near, negated, order_of};
 use super::*;
@@ -26,6 +26,9 @@ pub fn check_parts(ex: &Exercise, answers: &[&str]) -> std::result::Result<Vec<P
     }
     if let Problem::ToAxisAngle(q) = ex.problem {
         return Ok(quaternion_to_axis_angle::check(ex, q, &read));
+    }
+    if let Problem::QuaternionToEuler(e) = ex.problem {
+        return Ok(quaternion_to_euler::check(ex, e, &read));
     }
     let mut out = Vec::with_capacity(ex.parts.len());
     for (k, (part, value)) in ex.parts.iter().zip(read).enumerate() {

@@ -2,7 +2,9 @@
 //! [`Rng`], and the wrong answers the classic mistakes give for each of its parts; each type
 //! does its own (`types/`), this dispatches.
 
-use super::types::{axis_angle_to_quaternion, compose, inverse, multiply, quaternion_to_axis_angle, rotate_vector, slerp, to_matrix};
+use super::types::{
+    axis_angle_to_quaternion, compose, euler_to_quaternion, inverse, multiply, quaternion_to_axis_angle, quaternion_to_euler, rotate_vector, slerp, to_matrix,
+};
 use super::*;
 
 /// Builds the exercise of a type, seed, level (1–3) and mode (`final`, or `steps` for
@@ -41,6 +43,8 @@ fn draw(kind: Kind, level: u8, rng: &mut Rng) -> Problem {
         Kind::ToMatrix => to_matrix::draw(level, rng),
         Kind::Slerp => slerp::draw(level, rng),
         Kind::QuaternionToAxisAngle => quaternion_to_axis_angle::draw(level, rng),
+        Kind::EulerToQuaternion => euler_to_quaternion::draw(level, rng),
+        Kind::QuaternionToEuler => quaternion_to_euler::draw(level, rng),
     }
 }
 
@@ -69,6 +73,8 @@ impl Exercise {
             Problem::ToMatrix(q, xyzw) => to_matrix::fill(self, q, xyzw),
             Problem::Slerp(a, b, u) => slerp::fill(self, a, b, u),
             Problem::ToAxisAngle(q) => quaternion_to_axis_angle::fill(self, q),
+            Problem::EulerToQuaternion(e) => euler_to_quaternion::fill(self, e),
+            Problem::QuaternionToEuler(e) => quaternion_to_euler::fill(self, e),
         }
     }
 
@@ -105,7 +111,8 @@ impl Exercise {
             Problem::Compose(r1, r2) => compose::mistakes(self, r1, r2, id, &mut add),
             Problem::ToMatrix(q, xyzw) => to_matrix::mistakes(self, q, xyzw, id, &mut add),
             Problem::Slerp(a, b, u) => slerp::mistakes(self, a, b, u, id, &mut add),
-            Problem::ToAxisAngle(_) => {}
+            Problem::EulerToQuaternion(e) => euler_to_quaternion::mistakes(e, &mut add),
+            Problem::ToAxisAngle(_) | Problem::QuaternionToEuler(_) => {}
         }
         out
     }

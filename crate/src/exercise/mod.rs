@@ -137,11 +137,13 @@ pub enum Kind {
     ToMatrix,
     Slerp,
     QuaternionToAxisAngle,
+    EulerToQuaternion,
+    QuaternionToEuler,
 }
 
 impl Kind {
     /// Every type, in the order of the docs.
-    pub const ALL: [Kind; 8] = [
+    pub const ALL: [Kind; 10] = [
         Kind::AxisAngleToQuaternion,
         Kind::Multiply,
         Kind::Inverse,
@@ -150,6 +152,8 @@ impl Kind {
         Kind::ToMatrix,
         Kind::Slerp,
         Kind::QuaternionToAxisAngle,
+        Kind::EulerToQuaternion,
+        Kind::QuaternionToEuler,
     ];
 
     /// The stable name: `axis-angle-to-quaternion`, `multiply`, …
@@ -175,7 +179,7 @@ fn named<T: Copy>(all: &[T], names: &[&str], name: &str) -> Option<T> {
 }
 
 /// The names of [`Kind::ALL`], in its order (one table: smaller wasm than a match).
-const KIND_NAMES: [&str; 8] = [
+const KIND_NAMES: [&str; 10] = [
     "axis-angle-to-quaternion",
     "multiply",
     "inverse",
@@ -184,6 +188,8 @@ const KIND_NAMES: [&str; 8] = [
     "to-matrix",
     "slerp",
     "quaternion-to-axis-angle",
+    "euler-to-quaternion",
+    "quaternion-to-euler",
 ];
 
 /// What a part's answer is, which decides how it is read.
@@ -293,11 +299,19 @@ pub enum Mistake {
     /// Right but for the rounding: every component is the exact one, or it written to 1–3
     /// decimals, rounded or cut (0.7 for √2/2), and at least one is beyond [`TOLERANCE`].
     RoundedTooFar,
+    /// Euler angles read in the other frame: intrinsic (about the turning axes) for
+    /// extrinsic (about the fixed ones), or the other way.
+    IntrinsicForExtrinsic,
+    /// The Euler sequence read backwards: ZYX for XYZ, with the angles where they were.
+    ReversedAxisOrder,
+    /// The Euler angles taken in x, y, z order (as three.js's `Euler(x, y, z, order)`)
+    /// instead of the order of the sequence.
+    AngleOrder,
 }
 
 impl Mistake {
     /// Every mistake, in the order of the docs.
-    pub const ALL: [Mistake; 30] = [
+    pub const ALL: [Mistake; 33] = [
         Mistake::FullAngle,
         Mistake::HalfAngle,
         Mistake::DegreesAsRadians,
@@ -328,6 +342,9 @@ impl Mistake {
         Mistake::NotUnit,
         Mistake::LengthChanged,
         Mistake::RoundedTooFar,
+        Mistake::IntrinsicForExtrinsic,
+        Mistake::ReversedAxisOrder,
+        Mistake::AngleOrder,
     ];
 
     /// The stable code: `full-angle`, `degrees-as-radians`, …
@@ -338,7 +355,7 @@ impl Mistake {
 }
 
 /// The codes of [`Mistake::ALL`], in its order.
-const MISTAKE_CODES: [&str; 30] = [
+const MISTAKE_CODES: [&str; 33] = [
     "full-angle",
     "half-angle",
     "degrees-as-radians",
@@ -369,6 +386,9 @@ const MISTAKE_CODES: [&str; 30] = [
     "not-unit",
     "length-changed",
     "rounded-too-far",
+    "intrinsic-for-extrinsic",
+    "reversed-axis-order",
+    "angle-order",
 ];
 
 macro_rules! serialize_as_name {
@@ -466,6 +486,8 @@ enum Problem {
     /// q₁, q₂, u
     Slerp(DQuat, DQuat, f64),
     ToAxisAngle(DQuat),
+    EulerToQuaternion(types::euler_to_quaternion::EulerSet),
+    QuaternionToEuler(types::euler_to_quaternion::EulerSet),
 }
 
 // ---------------------------------------------------------------------------------------

@@ -78,24 +78,32 @@ pub enum RemarkCode {
     /// A wrong rotation answer that no named mistake explains, read back: the rotation it
     /// is, or why it is none ([`Reading`]).
     ReadBack,
+    /// quaternion-to-euler at gimbal lock: only the sum (or difference) of the first and
+    /// third angles is determined, so any split of it is right.
+    GimbalLock,
+    /// quaternion-to-euler: the other set of angles of the same rotation (a + 180°,
+    /// 180° − b, c + 180° for a Tait–Bryan order): right, not the one in the usual ranges.
+    OtherAngles,
 }
 
 impl RemarkCode {
     /// Every remark, in declaration order (the order of its code table).
-    pub const ALL: [RemarkCode; 6] = [
+    pub const ALL: [RemarkCode; 8] = [
         RemarkCode::Negated,
         RemarkCode::EqualArcs,
         RemarkCode::FollowThrough,
         RemarkCode::OutsideRange,
         RemarkCode::Normalized,
         RemarkCode::ReadBack,
+        RemarkCode::GimbalLock,
+        RemarkCode::OtherAngles,
     ];
 
     /// The stable code: `negated`, `equal-arcs`, `follow-through`, `outside-range`,
-    /// `normalized`, `read-back`.
+    /// `normalized`, `read-back`, `gimbal-lock`, `other-angles`.
     #[must_use]
     pub fn code(self) -> &'static str {
-        ["negated", "equal-arcs", "follow-through", "outside-range", "normalized", "read-back"][self as usize]
+        ["negated", "equal-arcs", "follow-through", "outside-range", "normalized", "read-back", "gimbal-lock", "other-angles"][self as usize]
     }
 }
 

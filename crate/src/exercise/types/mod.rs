@@ -7,9 +7,11 @@ use super::*;
 
 pub(super) mod axis_angle_to_quaternion;
 pub(super) mod compose;
+pub(super) mod euler_to_quaternion;
 pub(super) mod inverse;
 pub(super) mod multiply;
 pub(super) mod quaternion_to_axis_angle;
+pub(super) mod quaternion_to_euler;
 pub(super) mod rotate_vector;
 pub(super) mod slerp;
 pub(super) mod to_matrix;
