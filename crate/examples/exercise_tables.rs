@@ -7,10 +7,10 @@ use quatlab::exercise::{AnswerKind, Kind, Mistake, RemarkCode};
 
 fn main() {
     let tables = serde_json::json!({
-        "types": Kind::ALL.map(Kind::name),
-        "answerKinds": AnswerKind::ALL.map(AnswerKind::name),
-        "mistakes": Mistake::ALL.map(Mistake::code),
-        "remarks": RemarkCode::ALL.map(RemarkCode::code),
+        "types": Kind::ALL.map(Kind::name).to_vec(),
+        "answerKinds": AnswerKind::ALL.map(AnswerKind::name).to_vec(),
+        "mistakes": Mistake::ALL.map(Mistake::code).to_vec(), // a Vec: serde serializes arrays of at most 32
+        "remarks": RemarkCode::ALL.map(RemarkCode::code).to_vec(),
     });
     println!("{tables}");
 }
