@@ -1,6 +1,7 @@
 // Numbers, quaternions, vectors and matrices as TeX and as plain text, for the exercises'
 // prompts, previews, hints, worked solutions and words: exact where the number is nice.
 import type { AnswerKind, GivenValue } from './exercise-types.js';
+import { anglesGivenTex, sequenceGivenTex } from './exercise-euler.js';
 
 // ---------------------------------------------------------------------------------------
 // Exact numbers: the problems use ½, √2/2, √3/2 and the like, shown as such.
@@ -166,6 +167,10 @@ export function givenTex(g: GivenValue): string {
     }
     case 'number':
       return `${symbol} = ${numberTex(g.values[0])}`;
+    case 'euler-sequence':
+      return sequenceGivenTex(g.values);
+    case 'euler-angles':
+      return anglesGivenTex(g.values);
   }
 }
 

@@ -56,7 +56,7 @@ export interface GivenValue {
    * `quaternion`: (w, x, y, z); `quaternion-xyzw`: the same values, shown as a list x, y, z, w;
    * `number`: one value.
    */
-  kind: 'axis' | 'angle' | 'vector' | 'quaternion' | 'quaternion-xyzw' | 'number';
+  kind: 'axis' | 'angle' | 'vector' | 'quaternion' | 'quaternion-xyzw' | 'number' | 'euler-sequence' | 'euler-angles';
   values: number[];
 }
 

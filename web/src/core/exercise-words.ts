@@ -1,6 +1,7 @@
 // The words of the exercises: prompts, part names, the explanation of each mistake and
 // remark, worded from what holds for the problem and the student's answer.
 import { ownFields } from './args.js';
+import { EULER_MESSAGES } from './exercise-euler.js';
 import { decimal, decimalText, givenTex, minus, numberText, piText, quaternionText, rounded, vectorText } from './exercise-format.js';
 import { type CoreExercise, type CorePart, type Diagnosis, type Exercise, type ExercisePart, type ExerciseType, EXERCISE_TYPES, type MistakeCode, type Reading, type RemarkCode, invalid, isType } from './exercise-types.js';
 
@@ -120,6 +121,9 @@ export function remarkMessage(r: { code: RemarkCode; parts?: string[]; reading?:
       const names = (r.parts ?? []).map((id) => partWords(data.type, id).name).join(' and ');
       return `Right for your own answer for ${names}, so half its credit: fix ${names} and this part follows.`;
     }
+    case 'gimbal-lock':
+    case 'other-angles':
+      return EULER_MESSAGES[r.code];
     case 'outside-range': {
       // The angle as written, and the one from 0° to 180° asked (the core's solution).
       const [radians, written, unit] = parsed;
@@ -209,6 +213,9 @@ const MESSAGES: Record<MistakeCode, string> = {
   'componentwise-reciprocal': 'Your inverse takes the reciprocal of each component; the inverse is q⁻¹ = q*/‖q‖² = (s, −v)/(s² + x² + y² + z²).',
   'not-unit': 'Your quaternion is not a unit quaternion: its norm is not 1, and a rotation quaternion always has norm 1 (cos²(θ/2) + sin²(θ/2) = 1 with a unit axis). Check each number you put in.',
   'length-changed': 'Your vector does not have the length of v: a rotation keeps lengths, so ‖v′‖ must equal ‖v‖. Check the two products, q p and then (q p) q⁻¹, term by term.',
+  'intrinsic-for-extrinsic': EULER_MESSAGES['intrinsic-for-extrinsic'],
+  'reversed-axis-order': EULER_MESSAGES['reversed-axis-order'],
+  'angle-order': EULER_MESSAGES['angle-order'],
   'rounded-too-far': 'Your answer is right but for the rounding: a number is rounded further than the answer allows. Keep three significant figures, or write the exact value (√2/2, 1/3).',
 };
 
@@ -233,6 +240,13 @@ const TYPE_MESSAGES: Partial<Record<ExerciseType, Partial<Record<MistakeCode, st
     'opposite-sense': 'Your v′ is turned the other way: by −θ instead of θ (the same as q⁻¹ p q, the frame turned instead of the vector). Check the sign of sin θ/2 in q, and keep q on the left: q p q⁻¹.',
     'cross-sign': "Your q p is p q: the factors are in the other order. Hamilton's product does not commute: keep q on the left (p q is the same as taking v′ × v instead of v × v′ in the vector part, the JPL left-handed product, where ij = −k).",
     'conjugate-for-inverse': 'Your answer is q p q*: with ‖q‖ ≠ 1 that scales the vector by ‖q‖². Rotate with q p q⁻¹, where q⁻¹ = q*/‖q‖² (or normalize q first).',
+  },
+  'euler-to-quaternion': {
+    'full-angle': 'Your quaternion is built from the full angles: each turn is (cos θ/2, sin θ/2 · axis), with half of its angle. Halve each of the three angles before taking cos and sin.',
+    'degrees-as-radians': 'Your answer put the degrees into sin and cos as if they were radians: convert each angle, θ° · π/180, first.',
+  },
+  'quaternion-to-euler': {
+    'degrees-as-radians': 'Your angles have no unit, so they are read as radians, but their numbers are the degrees: write the unit (30°), or give radians (π/6).',
   },
   slerp: {
     'full-angle': 'Your answer doubles ω: ω = arccos(q₁·q₂) is already the angle on the sphere, half the turn between the two orientations. Use it as it is in sin((1−u)ω)/sin ω and sin(uω)/sin ω.',
@@ -355,6 +369,9 @@ const PART_WORDS: Record<string, { label: string; name: string }> = {
   matrix: { label: 'M', name: 'the 3×3 rotation matrix M' },
   angle: { label: '\\theta', name: 'the angle θ' },
   axis: { label: '\\hat n', name: 'the unit axis n' },
+  angle1: { label: 'a', name: 'the first angle a' },
+  angle2: { label: 'b', name: 'the second angle b' },
+  angle3: { label: 'c', name: 'the third angle c' },
 };
 
 function partWords(type: ExerciseType, id: string): { label: string; name: string } {
@@ -418,6 +435,12 @@ export function promptOf(data: CoreExercise): { text: string; tex: string } {
       break;
     case 'quaternion-to-axis-angle':
       text = 'Find the rotation angle θ (from 0° to 180°) and the unit axis n of q.';
+      break;
+    case 'euler-to-quaternion':
+      text = 'Write the unit quaternion q of the Euler angles a, b, c in the sequence given (a about its first axis, b about its second, c about its third).';
+      break;
+    case 'quaternion-to-euler':
+      text = 'Find the Euler angles a, b, c of q in the sequence given, in its order (a about its first axis, b about its second, c about its third), with units.';
       break;
   }
   const tex = data.given.map(givenTex).join(',\\quad ');

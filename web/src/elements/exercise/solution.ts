@@ -8,6 +8,7 @@ import { decimalText, matrixTex, numberTex, numberText, quaternionTex, quaternio
 import { MATRIX_COLUMNS } from '../shared/matrix-columns.js';
 import { productContent } from '../shared/steps.js';
 import { ExactNumbers } from '../shared/tex.js';
+import { eulerHints, eulerSolutionSteps } from './euler-solution.js';
 
 const EXACT = new ExactNumbers();
 
@@ -166,6 +167,9 @@ export function solutionSteps(ex: Exercise): SolutionStep[] {
     }
     case 'rotate-vector':
       return [];
+    case 'euler-to-quaternion':
+    case 'quaternion-to-euler':
+      return eulerSolutionSteps(ex);
   }
 }
 
@@ -277,6 +281,9 @@ function hints(ex: Exercise): string[] {
         `For the unit quaternion ${quat(arr(positive))}: w = ${num(positive.w)} and ‖v‖ = ${num(v)}; the axis is v divided by ${num(v)}.`,
       ];
     }
+    case 'euler-to-quaternion':
+    case 'quaternion-to-euler':
+      return eulerHints(ex);
   }
 }
 
@@ -290,6 +297,8 @@ export const EXERCISE_WORDS: Record<Exercise['type'], { title: string; hints: (e
   'to-matrix': { title: 'Quaternion to rotation matrix', hints },
   'slerp': { title: 'Slerp between two rotations', hints },
   'quaternion-to-axis-angle': { title: 'Quaternion to axis and angle', hints },
+  'euler-to-quaternion': { title: 'Euler angles to a quaternion', hints },
+  'quaternion-to-euler': { title: 'Quaternion to Euler angles', hints },
 };
 
 /** What a wrong part that no known mistake explains is not, and where to look. */
@@ -313,6 +322,10 @@ export function unmatchedWords(ex: Exercise, part: string): string {
       return 'Not the angle of q: it comes from the unit quaternion, θ = 2·atan2(‖v‖, w), between 0° and 180°.';
     case 'axis':
       return 'Not the axis of q: it is the vector part of q divided by its length.';
+    case 'angle1':
+    case 'angle2':
+    case 'angle3':
+      return 'These angles do not give q, and not through one of the usual slips: write q as the product of the three turns of the sequence and compare its components.';
   }
   switch (ex.type) {
     case 'compose':
