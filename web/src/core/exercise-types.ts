@@ -28,7 +28,9 @@ export type MistakeCode = Generated.MistakeCode;
  * `outside-range` (quaternion-to-axis-angle: the same rotation, but an angle outside the
  * 0°–180° asked, as 300° about −n for 60° about n), `normalized` (rotate-vector's steps:
  * (q/‖q‖) p accepted for q p, the same rotation), `read-back` (a wrong rotation answer no
- * named mistake explains: what it is, see {@link Reading}).
+ * named mistake explains: what it is, see {@link Reading}), `gimbal-lock` (quaternion-to-euler
+ * at lock: any split of the sum or difference of the first and third angles is right),
+ * `other-angles` (quaternion-to-euler: the other set of angles of the same rotation).
  */
 export type RemarkCode = Generated.RemarkCode;
 

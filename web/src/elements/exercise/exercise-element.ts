@@ -38,7 +38,7 @@ export interface ExerciseAnswerDetail {
   diagnoses: Diagnosis[];
   /** `diagnoses[0]`. */
   diagnosis?: Diagnosis;
-  /** The remarks: `negated`, `equal-arcs`, `follow-through`, `outside-range`, `normalized`, `read-back` (see `CheckResult.remarks`). */
+  /** The remarks: `negated`, `equal-arcs`, `follow-through`, `outside-range`, `normalized`, `read-back`, `gimbal-lock`, `other-angles` (see `CheckResult.remarks`). */
   remarks: Remark[];
 }
 
@@ -82,7 +82,7 @@ const TEMPLATE = `
  * `<quatlab-exercise>`: a randomized, auto-checked exercise that names the mistake.
  *
  * @attr type - one of `axis-angle-to-quaternion`, `multiply`, `inverse`, `rotate-vector`, `compose`,
- *   `to-matrix`, `slerp`, `quaternion-to-axis-angle`. Default `rotate-vector`.
+ *   `to-matrix`, `slerp`, `quaternion-to-axis-angle`, `euler-to-quaternion`, `quaternion-to-euler`. Default `rotate-vector`.
  * @attr seed - a whole number 0–4294967295: the same seed gives the same problem everywhere. Without it a
  *   random one is drawn (and shown, so that a teacher can reproduce it).
  * @attr level - difficulty 1, 2 or 3. Default 1.
