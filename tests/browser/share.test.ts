@@ -130,9 +130,9 @@ describe('share.ts', () => {
       expect(mountEmbed(`?widget=${widget}`, main)?.localName, widget).toBe(tag);
     }
     // A quatlab-looking tag that no element has would make a link embed.html cannot show.
-    expect(thrown(() => embedUrl('quatlab-euler', {}, BASE)).code).toBe('INVALID_ARGUMENT');
-    mountEmbed('?widget=euler', main);
-    expect(main.querySelector('[role="alert"]')!.textContent).toBe(`Unknown widget "euler". Use widget=${ELEMENT_REGISTRY.map((e) => e.widget).join(', ')}.`);
+    expect(thrown(() => embedUrl('quatlab-dual-quaternion', {}, BASE)).code).toBe('INVALID_ARGUMENT');
+    mountEmbed('?widget=dual-quaternion', main);
+    expect(main.querySelector('[role="alert"]')!.textContent).toBe(`Unknown widget "dual-quaternion". Use widget=${ELEMENT_REGISTRY.map((e) => e.widget).join(', ')}.`);
   });
 
   it('mountEmbed reports an unknown widget as text', () => {
