@@ -132,7 +132,8 @@ describe('<quatlab-euler>: the view', () => {
     el.angles = [0, 0, 0];
     await frames(3);
     expect(colourCounts(canvas), 'the rings moved').not.toEqual(before);
-    expect(canvas.getAttribute('aria-label'), 'the view in words').toMatch(/outer ring turns 0° about x/);
+    // The description is set at most once a second (shared/scene.ts describeView): the last one lands.
+    await expect.poll(() => canvas.getAttribute('aria-label'), { timeout: 3000, message: 'the view in words' }).toMatch(/outer ring turns 0° about x/);
   });
 
   it('a drag on a ring turns that angle, and a drag beside the rings does not', async () => {
@@ -179,6 +180,7 @@ describe('<quatlab-euler>: bad input', () => {
     await expect.poll(() => alertText(el)).toMatch(/order="XYW".*one of XYZ/);
     expect(alertText(el)).toMatch(/angles="10deg 20deg": .*three angles/);
     expect(el.snippets, 'nothing derived from refused values').toBeUndefined();
+    for (const part of ['.side', '.demo', '.snippets', '.view']) expect(el.shadowRoot!.querySelector(part)!.getClientRects().length, `${part} is not shown`).toBe(0);
     el.setAttribute('order', 'ZYX');
     el.setAttribute('angles', '10deg 20deg 30deg');
     expect(alertText(el)).toBe('');

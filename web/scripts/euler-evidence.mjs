@@ -24,7 +24,7 @@ for (const v of variants) {
   tab.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
   tab.on('pageerror', (e) => errors.push(String(e)));
   await tab.goto(`${base}/euler.html`, { waitUntil: 'networkidle' });
-  const widgets = tab.locator('quatlab-euler');
+  const widgets = tab.locator('quatlab-euler, quatlab-exercise');
   const count = await widgets.count();
   for (let i = 0; i < count; i++) {
     const w = widgets.nth(i);

@@ -61,7 +61,7 @@ export function buildGimbal(host: Element): GimbalScene {
     return { pivot, mesh, axisLine, material, label, axis: 'X' } as Ring;
   }) as [Ring, Ring, Ring];
   const body = new Body({ body: bodyColor, x: p.x, y: p.y, z: p.z });
-  body.object.scale.setScalar(0.62);
+  body.object.scale.setScalar(0.8);
   rings[2].pivot.add(body.object);
   return { root, rings, body, layout: '' };
 }

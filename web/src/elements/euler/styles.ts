@@ -9,6 +9,8 @@ ${bodyColorsCss('lock-color')}
   .layout { grid-template-columns: minmax(0, 1fr) minmax(0, 1fr); }
   .controls, .alert, .refused, .lock-note, .snippets { grid-column: 1 / -1; }
 }
+/* A refused attribute shows nothing derived (the theme hides the view and the plot). */
+[data-refused] :is(.side, .demo, .snippets) { display: none !important; }
 .controls { display: flex; flex-wrap: wrap; gap: 0.4rem 0.9rem; align-items: center; }
 .controls label { display: inline-flex; gap: 0.3rem; align-items: center; color: var(--quatlab-muted); }
 .controls > .share { margin-left: auto; font-size: 0.85rem; }
