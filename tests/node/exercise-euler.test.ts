@@ -1,6 +1,7 @@
 // The Euler exercises through the TypeScript API: the prompt and the given sequence, the
 // words of the three Euler mistakes and of the two remarks, and the worked solution's steps
 // that the diagnoses point at. (The rates over 1,000 seeds are crate/tests/exercise_rates.rs.)
+import katex from 'katex';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { solutionSteps } from '../../web/src/elements/exercise/solution.js';
 import { type EulerOrder, Quaternion, checkAnswer, generateExercise, init } from '../../web/src/index.js';
@@ -61,5 +62,18 @@ describe('quaternion-to-euler', () => {
     expect(r.correct).toBe(false);
     for (const p of r.parts.filter((p) => !p.correct)) expect(p.diagnoses.map((d) => d.code)).toContain('angle-order');
     expect(r.parts.find((p) => !p.correct)!.diagnoses[0].message).toMatch(/x, y, z order, as three\.js's Euler\(x, y, z, order\)/);
+  });
+});
+
+describe('the TeX of both types', () => {
+  it('every prompt and worked solution of 40 seeds × 3 levels renders in KaTeX', () => {
+    for (const type of ['euler-to-quaternion', 'quaternion-to-euler'] as const) {
+      for (let seed = 0; seed < 40; seed++) {
+        for (const level of [1, 2, 3]) {
+          const ex = generateExercise(type, { seed, level });
+          for (const tex of [ex.prompt.tex, ...solutionSteps(ex).map((s) => s.tex)]) expect(() => katex.renderToString(tex, { throwOnError: true }), tex).not.toThrow();
+        }
+      }
+    }
   });
 });
