@@ -171,6 +171,30 @@ describe('<quatlab-euler>: the view', () => {
   });
 });
 
+describe('<quatlab-euler>: the keyboard', () => {
+  it('on the focused view, 2 picks the middle ring and → turns its angle by 1° (Shift: 10°); after Esc the arrows orbit', async () => {
+    const el = await mountEuler({ order: 'ZYX', frame: 'extrinsic', angles: '10deg 20deg 30deg' });
+    const canvas = el.shadowRoot!.querySelector('canvas')!;
+    canvas.focus();
+    const key = (k: string, shiftKey = false) => canvas.dispatchEvent(new KeyboardEvent('keydown', { key: k, shiftKey, bubbles: true, composed: true, cancelable: true }));
+    const changes: number[][] = [];
+    el.addEventListener('quatlab-change', (e) => changes.push((e as CustomEvent).detail.angles));
+    key('2');
+    key('ArrowRight');
+    key('ArrowRight', true);
+    expect(el.angles.map((a) => Math.round((a / deg) * 1e9) / 1e9)).toEqual([10, 31, 30]);
+    // Extrinsic: the outer ring is the last angle's (the rings are the intrinsic reading, ZYX backwards).
+    key('1');
+    key('ArrowLeft');
+    expect(el.angles.map((a) => Math.round((a / deg) * 1e9) / 1e9)).toEqual([10, 31, 29]);
+    expect(changes).toHaveLength(3);
+    key('Escape');
+    const before = el.angles;
+    expect(key('ArrowRight'), 'the stage takes the arrow (it orbits)').toBe(false);
+    expect(el.angles).toEqual(before);
+  });
+});
+
 describe('<quatlab-euler>: bad input', () => {
   it('an unknown order and two angles are reported inline; nothing is shown from them', async () => {
     const el = document.createElement('quatlab-euler');

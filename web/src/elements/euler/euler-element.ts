@@ -54,7 +54,7 @@ const TEMPLATE = `
   <figure class="view" part="view">
     <canvas tabindex="0" part="canvas" role="img"></canvas>
     <p class="no-webgl" hidden>The 3D view needs WebGL, which this browser does not offer. The readouts give the same values.</p>
-    <figcaption class="hint">Drag a ring to turn its angle (drag elsewhere to orbit), or use its slider: focus it and use the arrow keys.</figcaption>
+    <figcaption class="hint">Drag a ring to turn its angle (drag elsewhere to orbit), or use its slider. On the focused view, 1, 2, 3 pick the outer, middle, inner ring, ← → turn it (Shift: 10°), Esc lets go (then the arrows orbit). <span class="ring-status" role="status"></span></figcaption>
   </figure>
   <div class="side">
     <div class="angles" part="inputs">${[0, 1, 2].map((k) => `
@@ -141,6 +141,8 @@ export class QuatlabEuler extends ViewElement<{ 'quatlab-change': EulerChangeDet
   /** The turn through the lock being played: its ends and how far along. */
   #turn: { from: Quaternion; to: Quaternion; u: number } | undefined;
   #drag: { ring: number; x: number } | undefined;
+  /** The ring the arrow keys turn (picked with 1, 2, 3 or a press on it), if any. */
+  #ring: number | undefined;
   readonly #refusals: Refusals;
   readonly #canvas: HTMLCanvasElement;
   readonly #sliders: HTMLInputElement[];
@@ -308,6 +310,8 @@ export class QuatlabEuler extends ViewElement<{ 'quatlab-change': EulerChangeDet
       this.#drag = undefined;
     };
     this.#canvas.addEventListener('pointerup', end);
+    // Capture on the shadow root: before the stage's own arrow keys (which orbit the camera).
+    this.root.addEventListener('keydown', (e) => this.#key(e as KeyboardEvent), { capture: true });
     this.#canvas.addEventListener('pointercancel', end);
   }
 
@@ -340,6 +344,7 @@ export class QuatlabEuler extends ViewElement<{ 'quatlab-change': EulerChangeDet
     if (ring === undefined) return;
     stage.controls.enabled = false; // this press turns the ring; the camera stays
     this.#drag = { ring, x: event.clientX };
+    this.#pick(ring);
     this.#canvas.setPointerCapture?.(event.pointerId);
   }
 
@@ -348,11 +353,34 @@ export class QuatlabEuler extends ViewElement<{ 'quatlab-change': EulerChangeDet
     if (!drag) return;
     const delta = ((event.clientX - drag.x) * DRAG_DEGREES_PER_PIXEL * Math.PI) / 180;
     drag.x = event.clientX;
+    this.#turnRing(drag.ring, delta);
+  }
+
+  /** Turns ring `ring` (0 outer … 2 inner) by `delta` radians. */
+  #turnRing(ring: number, delta: number): void {
     // The rings are the intrinsic reading: an extrinsic sequence's first angle is the inner ring's.
-    const k = this.#frame === 'intrinsic' ? drag.ring : 2 - drag.ring;
+    const k = this.#frame === 'intrinsic' ? ring : 2 - ring;
     const angles = [...this.#angles] as V3;
     angles[k] += delta;
     this.#user(() => this.#setAngles(angles), 'angles');
+  }
+
+  #pick(ring: number | undefined): void {
+    this.#ring = ring;
+    const names = ['outer', 'middle', 'inner'];
+    this.$('.ring-status').textContent = ring === undefined ? '' : `The ${names[ring]} ring is picked: ← → turn it.`;
+  }
+
+  /** 1, 2, 3 pick a ring, ← → turn it, Esc lets go (the stage's arrow keys orbit again). */
+  #key(event: KeyboardEvent): void {
+    if (event.target !== this.#canvas) return;
+    if (event.key === '1' || event.key === '2' || event.key === '3') return this.#pick(Number(event.key) - 1);
+    if (event.key === 'Escape') return this.#pick(undefined);
+    if (this.#ring === undefined || (event.key !== 'ArrowLeft' && event.key !== 'ArrowRight')) return;
+    event.preventDefault();
+    event.stopPropagation(); // the camera stays
+    const step = ((event.shiftKey ? 10 : 1) * Math.PI) / 180;
+    this.#turnRing(this.#ring, event.key === 'ArrowRight' ? step : -step);
   }
 
   async #copy(lib: keyof EulerSnippets, button: HTMLElement): Promise<void> {
