@@ -1,6 +1,7 @@
 // The exercises' own writing, on the writers of format.ts: the given values as TeX (with
 // their symbols) and the values of an answer as the preview shows them.
 import type { AnswerKind, GivenValue } from './exercise-types.js';
+import { anglesGivenTex, sequenceGivenTex } from './exercise-euler.js';
 import { decimal, decimalText, matrixText, numberTex, piTex, quaternionTex, quaternionText, roundedText, vectorTex, vectorText } from './format.js';
 
 /** An angle as TeX: degrees, or a fraction of π when the exercise shows radians. */
@@ -41,6 +42,10 @@ export function givenTex(g: GivenValue): string {
     }
     case 'number':
       return `${symbol} = ${numberTex(g.values[0])}`;
+    case 'euler-sequence':
+      return sequenceGivenTex(g.values);
+    case 'euler-angles':
+      return anglesGivenTex(g.values);
   }
 }
 

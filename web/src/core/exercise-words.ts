@@ -1,6 +1,7 @@
 // The words of the exercises: prompts, part names, the explanation of each mistake and
 // remark, worded from what holds for the problem and the student's answer.
 import { ownFields } from './args.js';
+import { EULER_MESSAGES } from './exercise-euler.js';
 import { givenTex } from './exercise-format.js';
 import { type AnswerWords, type ExerciseWords, TYPE_WORDS } from './exercise-type-words.js';
 import { decimalText, numberText, quaternionText, roundedText, signText, vectorText } from './format.js';
@@ -74,6 +75,9 @@ export function remarkMessage(r: { code: RemarkCode; parts?: string[]; reading?:
       const names = (r.parts ?? []).map((id) => partWords(data.type, id).name).join(' and ');
       return `Right for your own answer for ${names}, so half its credit: fix ${names} and this part follows.`;
     }
+    case 'gimbal-lock':
+    case 'other-angles':
+      return EULER_MESSAGES[r.code];
     case 'outside-range': {
       // The angle as written, and the one from 0° to 180° asked (the core's solution).
       const [radians, written, unit] = parsed;
@@ -163,6 +167,9 @@ const MESSAGES: Record<MistakeCode, string> = {
   'componentwise-reciprocal': 'Your inverse takes the reciprocal of each component; the inverse is q⁻¹ = q*/‖q‖² = (s, −v)/(s² + x² + y² + z²).',
   'not-unit': 'Your quaternion is not a unit quaternion: its norm is not 1, and a rotation quaternion always has norm 1 (cos²(θ/2) + sin²(θ/2) = 1 with a unit axis). Check each number you put in.',
   'length-changed': 'Your vector does not have the length of v: a rotation keeps lengths, so ‖v′‖ must equal ‖v‖. Check the two products, q p and then (q p) q⁻¹, term by term.',
+  'intrinsic-for-extrinsic': EULER_MESSAGES['intrinsic-for-extrinsic'],
+  'reversed-axis-order': EULER_MESSAGES['reversed-axis-order'],
+  'angle-order': EULER_MESSAGES['angle-order'],
   'rounded-too-far': 'Your answer is right but for the rounding: a number is rounded further than the answer allows. Keep three significant figures, or write the exact value (√2/2, 1/3).',
 };
 
@@ -240,6 +247,9 @@ const PART_WORDS: Record<string, { label: string; name: string }> = {
   matrix: { label: 'M', name: 'the 3×3 rotation matrix M' },
   angle: { label: '\\theta', name: 'the angle θ' },
   axis: { label: '\\hat n', name: 'the unit axis n' },
+  angle1: { label: 'a', name: 'the first angle a' },
+  angle2: { label: 'b', name: 'the second angle b' },
+  angle3: { label: 'c', name: 'the third angle c' },
 };
 
 /** The part of an exercise with one quaternion answer, where its type names it no other way. */

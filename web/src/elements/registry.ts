@@ -31,6 +31,7 @@ export const ELEMENT_REGISTRY = [
   { tag: 'quatlab-exercise', widget: 'exercise', page: 'exercises.html', navTitle: 'Exercises' },
   { tag: 'quatlab-exercise-set', widget: 'exercise-set', page: 'exercise-set.html', navTitle: 'Exercise sets' },
   { tag: 'quatlab-hypersphere', widget: 'hypersphere', page: 'hypersphere.html', navTitle: 'S³, the hypersphere' },
+  { tag: 'quatlab-euler', widget: 'euler', page: 'euler.html', navTitle: 'Euler angles' },
 ] as const satisfies readonly ElementRecord[];
 
 /** The tag of a registered element. */

@@ -7,6 +7,7 @@ import { type Exercise, type ExerciseType, Quaternion, type RotationDerivation, 
 import { ExactNumbers, decimalText, matrixTex, numberTex, numberText, quaternionTex, quaternionText, vectorTex, vectorText } from '../../core/format.js';
 import { MATRIX_COLUMNS } from '../shared/matrix-columns.js';
 import { productContent } from '../shared/steps.js';
+import { eulerHints, eulerSolutionSteps } from './euler-solution.js';
 
 const EXACT = new ExactNumbers();
 
@@ -314,6 +315,8 @@ export const EXERCISE_WORDS: Record<ExerciseType, TypeSolution> = {
       ];
     },
   },
+  'euler-to-quaternion': { title: 'Euler angles to a quaternion', steps: eulerSolutionSteps, hints: eulerHints },
+  'quaternion-to-euler': { title: 'Quaternion to Euler angles', steps: eulerSolutionSteps, hints: eulerHints },
 };
 
 /** What a wrong part that no known mistake explains is not, and where to look. */
@@ -337,6 +340,10 @@ export function unmatchedWords(ex: Exercise, part: string): string {
       return 'Not the angle of q: it comes from the unit quaternion, θ = 2·atan2(‖v‖, w), between 0° and 180°.';
     case 'axis':
       return 'Not the axis of q: it is the vector part of q divided by its length.';
+    case 'angle1':
+    case 'angle2':
+    case 'angle3':
+      return 'These angles do not give q, and not through one of the usual slips: write q as the product of the three turns of the sequence and compare its components.';
   }
   return EXERCISE_WORDS[ex.type].unmatched ?? 'Not the quaternion of this rotation, and not one of the usual slips: check the unit axis, half the angle, and which part is the cosine.';
 }
