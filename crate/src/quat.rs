@@ -148,7 +148,7 @@ pub fn norm(q: DQuat) -> f64 {
 /// ‖q‖² when it is far from overflow and underflow, so that √, division and products by
 /// it are accurate; `None` for q = 0, NaN, ±∞, huge or tiny q (which take the careful path).
 #[inline]
-fn plain_norm_squared(q: DQuat) -> Option<f64> {
+pub(crate) fn plain_norm_squared(q: DQuat) -> Option<f64> {
     let n2 = q.length_squared();
     (n2 > 1e-280 && n2 < 1e280).then_some(n2)
 }
@@ -180,14 +180,20 @@ fn rescale(n: f64) -> f64 {
     }
 }
 
+/// [`normalize`] on its common path (q neither tiny, huge nor non-finite), `None` otherwise.
+#[inline]
+pub(crate) fn normalize_plain(q: DQuat) -> Option<DQuat> {
+    let n = plain_norm_squared(q)?.sqrt();
+    Some(DQuat::from_xyzw(q.x / n, q.y / n, q.z / n, q.w / n))
+}
+
 /// The unit quaternion q / ‖q‖.
 ///
 /// # Errors
 /// [`ErrorCode::ZeroQuaternion`] for q = 0; [`ErrorCode::NotFinite`] for NaN or ±∞.
 pub fn normalize(q: DQuat) -> Result<DQuat> {
-    if let Some(n2) = plain_norm_squared(q) {
-        let n = n2.sqrt();
-        return Ok(DQuat::from_xyzw(q.x / n, q.y / n, q.z / n, q.w / n));
+    if let Some(unit) = normalize_plain(q) {
+        return Ok(unit);
     }
     let q = non_zero("normalize", q)?;
     let q = q * rescale(norm(q));
@@ -279,6 +285,18 @@ pub fn to_axis_angle(q: DQuat) -> Result<(DVec3, f64)> {
     Ok((unit_axis(v)?, 2.0 * s.atan2(q.w)))
 }
 
+/// [`rotate`] on its common path: q neither tiny nor huge and a finite result; `None` for
+/// everything else (which [`rotate`] handles or rejects). Inlined into the single-call export.
+#[inline]
+#[must_use]
+pub fn rotate_plain(q: DQuat, v: DVec3) -> Option<DVec3> {
+    let n2 = plain_norm_squared(q)?;
+    // The expansion of [`rotate`], divided by ‖q‖² once: no square root, no normalization.
+    let (s, u) = (q.w, DVec3::new(q.x, q.y, q.z));
+    let r = (v * (s * s - u.dot(u)) + u * (2.0 * u.dot(v)) + u.cross(v) * (2.0 * s)) / n2;
+    r.is_finite().then_some(r)
+}
+
 /// Rotates `v` by q p q⁻¹ with p = (0, v), for any non-zero q (the result does not depend
 /// on ‖q‖: q p q⁻¹ never scales).
 ///
@@ -287,13 +305,8 @@ pub fn to_axis_angle(q: DQuat) -> Result<(DVec3, f64)> {
 /// # Errors
 /// [`ErrorCode::ZeroQuaternion`] for q = 0; [`ErrorCode::NotFinite`] for NaN, ±∞ or overflow.
 pub fn rotate(q: DQuat, v: DVec3) -> Result<DVec3> {
-    if let Some(n2) = plain_norm_squared(q) {
-        // The expansion above, divided by ‖q‖² once: no square root, no normalization.
-        let (s, u) = (q.w, DVec3::new(q.x, q.y, q.z));
-        let r = (v * (s * s - u.dot(u)) + u * (2.0 * u.dot(v)) + u.cross(v) * (2.0 * s)) / n2;
-        if r.is_finite() {
-            return Ok(r);
-        }
+    if let Some(r) = rotate_plain(q, v) {
+        return Ok(r);
     }
     let q = normalize(q)?;
     let v = finite_vec("vector", v)?;

@@ -12,7 +12,7 @@
 //!   evaluated as a turn of q₁ towards q₂'s part perpendicular to it, on their great circle.
 
 use crate::error::{Error, ErrorCode, Num, Result};
-use crate::quat::{finite_scalar, is_unit, normalize, UNIT_TOLERANCE};
+use crate::quat::{finite_scalar, is_unit, normalize, normalize_plain, UNIT_TOLERANCE};
 use glam::DQuat;
 use serde::Serialize;
 
@@ -211,6 +211,31 @@ pub fn trace_slerp(from: DQuat, to: DQuat, u: f64, shortest: bool) -> Result<Sle
     })
 }
 
+/// [`slerp`] on its common path, with the same operations (so the same bits): u strictly
+/// inside (0, 1), inputs neither tiny, huge nor non-finite, and ω away from 0 and π by at
+/// least [`NEAR_PARALLEL_OMEGA`], where [`arc`] takes the formula (its antipodal test cannot
+/// hold there: ‖q₂ − (q₁·q₂)q₁‖ ≈ sin ω ≥ ~1e-6). `None` for the rest, which [`slerp`]
+/// handles or rejects. Inlined into the single-call export: no `Result` crosses memory.
+#[inline]
+#[must_use]
+pub fn slerp_plain(from: DQuat, to: DQuat, u: f64, shortest: bool) -> Option<DQuat> {
+    if !(u > 0.0 && u < 1.0) {
+        return None;
+    }
+    let (a, b) = (normalize_plain(from)?, normalize_plain(to)?);
+    let b = if shortest && a.dot(b) < 0.0 { -b } else { b };
+    let (chord, sum) = ((a - b).length(), (a + b).length());
+    let omega = 2.0 * chord.atan2(sum);
+    if !(omega >= NEAR_PARALLEL_OMEGA && std::f64::consts::PI - omega >= NEAR_PARALLEL_OMEGA) {
+        return None;
+    }
+    let sin_omega = 0.5 * chord * sum;
+    let (sin_u, cos_u) = (u * omega).sin_cos();
+    let wb = sin_u / sin_omega;
+    let wa = cos_u - a.dot(b) * wb;
+    Some(a * wa + b * wb)
+}
+
 /// Spherical linear interpolation of two rotations at u ∈ [0, 1] (closed interval):
 /// constant angular speed along the great circle from q₁ to q₂. Inputs need not be unit
 /// (they are normalized); `shortest` negates q₂ when q₁·q₂ < 0. Exact at the ends.
@@ -218,6 +243,9 @@ pub fn trace_slerp(from: DQuat, to: DQuat, u: f64, shortest: bool) -> Result<Sle
 /// # Errors
 /// As [`trace_slerp`].
 pub fn slerp(from: DQuat, to: DQuat, u: f64, shortest: bool) -> Result<DQuat> {
+    if let Some(r) = slerp_plain(from, to, u, shortest) {
+        return Ok(r);
+    }
     let u = check_u(u)?;
     let (a, b) = (normalize(from)?, normalize(to)?);
     // Exact ends: an input that is already unit comes back as given, component for
@@ -376,6 +404,23 @@ mod tests {
     }
 
     proptest! {
+        #[test]
+        fn the_inlined_path_gives_the_careful_paths_bits(
+            a in prop::array::uniform4(-3.0f64..3.0),
+            b in prop::array::uniform4(-3.0f64..3.0),
+            u in 0.0f64..=1.0,
+            shortest in any::<bool>(),
+        ) {
+            // Inputs of any length, unit or not: where slerp_plain answers, it answers what
+            // the traced computation does, bit for bit (the export takes it instead).
+            let (a, b) = (DQuat::from_array(a), DQuat::from_array(b));
+            if let Some(fast) = slerp_plain(a, b, u, shortest) {
+                let careful = trace_slerp(a, b, u, shortest).unwrap();
+                prop_assert_eq!(careful.method, SlerpMethod::Slerp);
+                prop_assert_eq!(Wxyz::from(fast), careful.result);
+            }
+        }
+
         #[test]
         fn slerp_is_unit_and_matches_glam(a in unit(), b in unit(), u in 0.0f64..=1.0) {
             let r = slerp(a, b, u, true).unwrap();

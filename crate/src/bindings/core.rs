@@ -50,6 +50,22 @@ fn quat_status(r: Result<DQuat>) -> u32 {
     }
 }
 
+/// The rest of a single-call export after its inlined common path: the careful function
+/// (the inputs' checks, the fallbacks, the error), kept out of line so that the hot export
+/// stays a leaf with no `Result` in memory.
+#[cold]
+#[inline(never)]
+fn cold_quat(careful: impl FnOnce() -> Result<DQuat>) -> u32 {
+    quat_status(careful())
+}
+
+/// [`cold_quat`] for a vector result.
+#[cold]
+#[inline(never)]
+fn cold_vec(careful: impl FnOnce() -> Result<DVec3>) -> u32 {
+    vec_status(careful())
+}
+
 fn q(w: f64, x: f64, y: f64, z: f64) -> DQuat {
     DQuat::from_xyzw(x, y, z, w)
 }
@@ -78,7 +94,14 @@ pub fn q_sub(aw: f64, ax: f64, ay: f64, az: f64, bw: f64, bx: f64, by: f64, bz: 
 #[wasm_bindgen]
 #[allow(clippy::too_many_arguments)]
 pub fn q_mul(aw: f64, ax: f64, ay: f64, az: f64, bw: f64, bx: f64, by: f64, bz: f64) -> u32 {
-    quat_status(quat::mul(q(aw, ax, ay, az), q(bw, bx, by, bz)))
+    let (a, b) = (q(aw, ax, ay, az), q(bw, bx, by, bz));
+    // quat::mul's own fast path, inlined: a finite product needs no input checks.
+    let r = a * b;
+    if r.is_finite() {
+        write4([r.w, r.x, r.y, r.z]);
+        return 0;
+    }
+    cold_quat(|| quat::mul(a, b))
 }
 
 #[wasm_bindgen]
@@ -136,13 +159,12 @@ pub fn q_to_axis_angle(w: f64, x: f64, y: f64, z: f64) -> u32 {
 /// Writes the rotated vector (x, y, z).
 #[wasm_bindgen]
 pub fn q_rotate(w: f64, x: f64, y: f64, z: f64, vx: f64, vy: f64, vz: f64) -> u32 {
-    match quat::rotate(q(w, x, y, z), DVec3::new(vx, vy, vz)) {
-        Ok(r) => {
-            write4([r.x, r.y, r.z, 0.0]);
-            0
-        }
-        Err(e) => fail(e),
+    let (q, v) = (q(w, x, y, z), DVec3::new(vx, vy, vz));
+    if let Some(r) = quat::rotate_plain(q, v) {
+        write4([r.x, r.y, r.z, 0.0]);
+        return 0;
     }
+    cold_vec(|| quat::rotate(q, v))
 }
 
 /// Writes 16 values, column-major.
@@ -193,7 +215,12 @@ pub fn q_angle_between(aw: f64, ax: f64, ay: f64, az: f64, bw: f64, bx: f64, by:
 #[wasm_bindgen]
 #[allow(clippy::too_many_arguments)]
 pub fn q_slerp(aw: f64, ax: f64, ay: f64, az: f64, bw: f64, bx: f64, by: f64, bz: f64, u: f64, shortest: bool) -> u32 {
-    quat_status(slerp::slerp(q(aw, ax, ay, az), q(bw, bx, by, bz), u, shortest))
+    let (a, b) = (q(aw, ax, ay, az), q(bw, bx, by, bz));
+    if let Some(r) = slerp::slerp_plain(a, b, u, shortest) {
+        write4([r.w, r.x, r.y, r.z]);
+        return 0;
+    }
+    cold_quat(|| slerp::slerp(a, b, u, shortest))
 }
 
 #[wasm_bindgen]

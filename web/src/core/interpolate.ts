@@ -74,6 +74,8 @@ export interface SlerpTrace {
  * @throws QuatError `OUT_OF_RANGE` for u outside [0, 1]; `ZERO_QUATERNION`; `NOT_FINITE`.
  */
 export function slerp(from: Quaternion, to: Quaternion, u: number, options?: InterpolationOptions): Quaternion {
+  // The common call, with no objects made for the arguments; anything else is checked below.
+  if (options === undefined && typeof u === 'number' && Quaternion.made(from) && Quaternion.made(to)) return Quaternion.interpolate(false, from, to, u);
   const [a, b, shortest] = args(from, to, u, options);
   return resultQuaternion(core().q_slerp(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z, u, shortest ? 1 : 0));
 }
@@ -86,6 +88,7 @@ export function slerp(from: Quaternion, to: Quaternion, u: number, options?: Int
  *   q₂ = −q₁ on the long way at u = ½); `NOT_FINITE`.
  */
 export function nlerp(from: Quaternion, to: Quaternion, u: number, options?: InterpolationOptions): Quaternion {
+  if (options === undefined && typeof u === 'number' && Quaternion.made(from) && Quaternion.made(to)) return Quaternion.interpolate(true, from, to, u);
   const [a, b, shortest] = args(from, to, u, options);
   return resultQuaternion(core().q_nlerp(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z, u, shortest ? 1 : 0));
 }

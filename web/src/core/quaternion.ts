@@ -2,7 +2,7 @@ import { q_from_euler as rawFromEuler, q_to_euler as rawToEuler } from '../gener
 import { type Wxyz, describe, num, quat, setPrivateComponents, tolerance as checkTolerance, type Vector3Like, vector3 } from './args.js';
 import { type AngleUnit, type ComponentOrder, DEFAULT_TOLERANCE, type EulerFrame, type EulerOptions, type EulerOrder, eulerNames as names, eulerOptions, freshSeed, toRadians } from './conventions.js';
 import { QuatError } from './errors.js';
-import { check, core, coreCall, results } from './wasm.js';
+import { check, core, coreCall, coreCrashed, hot, hotCore, results } from './wasm.js';
 
 const q_from_euler = coreCall(rawFromEuler);
 const q_to_euler = coreCall(rawToEuler);
@@ -133,6 +133,23 @@ export class Quaternion {
     return quat(name, value);
   }
 
+  /**
+   * @internal slerp (or nlerp) of two Quaternions on the short way, u a number: the hot path
+   * of {@link slerp} and {@link nlerp} (the private fields straight to the raw export).
+   */
+  static interpolate(nlerp: boolean, from: Quaternion, to: Quaternion, u: number): Quaternion {
+    const c = hot ?? hotCore();
+    let status: number;
+    try {
+      status = nlerp
+        ? c.q_nlerp(from.#w, from.#x, from.#y, from.#z, to.#w, to.#x, to.#y, to.#z, u, 1)
+        : c.q_slerp(from.#w, from.#x, from.#y, from.#z, to.#w, to.#x, to.#y, to.#z, u, 1);
+    } catch (error) {
+      throw coreCrashed(error, nlerp ? 'q_nlerp' : 'q_slerp');
+    }
+    return resultQuaternion(status);
+  }
+
   /** The quaternion argument `other`: a Quaternion, or { w, x, y, z } numbers made one. */
   static #of(other: unknown): Quaternion {
     return Quaternion.made(other) ? other : Quaternion.#coerce(other);
@@ -253,7 +270,15 @@ export class Quaternion {
   mul(other: Quaternion): Quaternion {
     Quaternion.#check(this, 'mul()');
     const o = Quaternion.#of(other);
-    return resultQuaternion(core().q_mul(this.#w, this.#x, this.#y, this.#z, o.#w, o.#x, o.#y, o.#z));
+    // The raw export, guarded here (see `hot`): the hot path of the single calls.
+    const c = hot ?? hotCore();
+    let status: number;
+    try {
+      status = c.q_mul(this.#w, this.#x, this.#y, this.#z, o.#w, o.#x, o.#y, o.#z);
+    } catch (error) {
+      throw coreCrashed(error, 'q_mul');
+    }
+    return resultQuaternion(status);
   }
 
   /**
@@ -340,7 +365,14 @@ export class Quaternion {
   rotate(v: Vector3Like): [number, number, number] {
     Quaternion.#check(this, 'rotate()');
     const u = vector3('vector', v);
-    check(core().q_rotate(this.#w, this.#x, this.#y, this.#z, u[0], u[1], u[2]));
+    const c = hot ?? hotCore();
+    let status: number;
+    try {
+      status = c.q_rotate(this.#w, this.#x, this.#y, this.#z, u[0], u[1], u[2]);
+    } catch (error) {
+      throw coreCrashed(error, 'q_rotate');
+    }
+    check(status);
     const r = results();
     return [r[0], r[1], r[2]];
   }

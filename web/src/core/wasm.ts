@@ -77,8 +77,7 @@ export function isStackOverflow(error: unknown): boolean {
  * back if starting the new one fails).
  */
 class Module<E extends RawModule> {
-  /** The exports behind the guard; undefined before loading, and while a crash is unsettled. */
-  exports: E | undefined;
+  #exports: E | undefined;
   loading: Promise<void> | undefined;
   /** How many times the instance was replaced after a crash. */
   generation = 0;
@@ -96,7 +95,19 @@ class Module<E extends RawModule> {
     readonly notLoaded: string,
     readonly errorMessage: () => string,
     readonly reinit: () => E,
+    /** Told the raw exports whenever they become usable, and undefined whenever they stop being. */
+    readonly onSettled?: (raw: E | undefined) => void,
   ) {}
+
+  /** The exports behind the guard; undefined before loading, and while a crash is unsettled. */
+  get exports(): E | undefined {
+    return this.#exports;
+  }
+
+  set exports(value: E | undefined) {
+    this.#exports = value;
+    this.onSettled?.(value === undefined ? undefined : this.#raw);
+  }
 
   /** Takes a loaded (or fresh) instance: everything is computed first, then swapped in. */
   set(exports: E): void {
@@ -223,7 +234,29 @@ function guardAll<E extends RawModule>(raw: E, module: Module<E>): E {
   return guarded as E;
 }
 
-const coreModule = new Module<InitOutput>('core', 'quatlab is not initialized: call and await init() first', coreErrorMessage, reinitCore);
+/**
+ * The core's raw exports while they are usable (loaded, no crash unsettled), else undefined:
+ * for the single operations' hot path, which calls them with no wrapper in between (a
+ * wrapper of the guard cost ~10 ns of a ~30 ns mul). A caller must do what the guard does:
+ * take {@link hotCore} when this is undefined, and hand what a call throws to
+ * {@link coreCrashed}.
+ */
+export let hot: InitOutput | undefined;
+
+const coreModule = new Module<InitOutput>('core', 'quatlab is not initialized: call and await init() first', coreErrorMessage, reinitCore, (raw) => {
+  hot = raw;
+});
+
+/** The core's raw exports when {@link hot} is undefined: settles an unsettled crash first, or throws `NOT_INITIALIZED` / `CORE_RESET` as every call does. */
+export function hotCore(): InitOutput {
+  coreModule.get();
+  return hot!;
+}
+
+/** What to throw for an error thrown by a raw core call `name` (see {@link Module.crashed}: a trap restarts the core). */
+export function coreCrashed(error: unknown, name: string): unknown {
+  return coreModule.crashed(error, name);
+}
 
 /** The text module: the parsers and the exercises. */
 export const textModule = new Module<TextOutput>(
