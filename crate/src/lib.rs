@@ -27,6 +27,7 @@ pub mod quat;
 pub mod slerp;
 pub mod stereo;
 pub mod trace;
+pub mod trig;
 pub mod trs;
 
 pub use error::{Error, ErrorCode, Result};

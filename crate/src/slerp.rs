@@ -163,13 +163,13 @@ fn arc(a: DQuat, b: DQuat, u: f64, shortest: bool) -> Result<Arc> {
         // to a perpendicular of length ~π − ω).
         let length = perpendicular.length();
         let unit_perpendicular = normalize(perpendicular - a * a.dot(perpendicular))?;
-        let (sin_u, cos_u) = (u * omega).sin_cos();
+        let (sin_u, cos_u) = crate::trig::sin_cos(u * omega);
         let wb = sin_u / length;
         let wa = cos_u - a.dot(b) * wb;
         (SlerpMethod::Slerp, wa, wb, a * cos_u + unit_perpendicular * sin_u)
     } else {
         // sin((1−u)ω) = sin ω cos uω − cos ω sin uω: one sin and one cos instead of three sines.
-        let (sin_u, cos_u) = (u * omega).sin_cos();
+        let (sin_u, cos_u) = crate::trig::sin_cos(u * omega);
         let wb = sin_u / sin_omega;
         let wa = cos_u - a.dot(b) * wb;
         (SlerpMethod::Slerp, wa, wb, a * wa + b * wb)
@@ -216,7 +216,7 @@ pub fn trace_slerp(from: DQuat, to: DQuat, u: f64, shortest: bool) -> Result<Sle
 /// least [`NEAR_PARALLEL_OMEGA`], where [`arc`] takes the formula (its antipodal test cannot
 /// hold there: ‖q₂ − (q₁·q₂)q₁‖ ≈ sin ω ≥ ~1e-6). `None` for the rest, which [`slerp`]
 /// handles or rejects. Inlined into the single-call export: no `Result` crosses memory.
-#[inline]
+#[inline(always)]
 #[must_use]
 pub fn slerp_plain(from: DQuat, to: DQuat, u: f64, shortest: bool) -> Option<DQuat> {
     if !(u > 0.0 && u < 1.0) {
@@ -230,7 +230,7 @@ pub fn slerp_plain(from: DQuat, to: DQuat, u: f64, shortest: bool) -> Option<DQu
         return None;
     }
     let sin_omega = 0.5 * chord * sum;
-    let (sin_u, cos_u) = (u * omega).sin_cos();
+    let (sin_u, cos_u) = crate::trig::sin_cos(u * omega);
     let wb = sin_u / sin_omega;
     let wa = cos_u - a.dot(b) * wb;
     Some(a * wa + b * wb)

@@ -12,7 +12,9 @@ const { Quaternion, QuaternionBuffer, Vector3Buffer, Matrix4Buffer, multiplyBuff
 const simd = !process.argv.includes('--scalar');
 await quatlab.init({ simd });
 
-const ROUNDS = 9;
+// Each library's best of ROUNDS runs; `--rounds N` for more on a busy machine.
+const roundsAt = process.argv.indexOf('--rounds');
+const ROUNDS = roundsAt > 0 ? Math.max(1, Number.parseInt(process.argv[roundsAt + 1], 10) || 9) : 9;
 let sink = 0; // results feed this so no engine can skip the work
 
 /**
@@ -21,12 +23,27 @@ let sink = 0; // results feed this so no engine can skip the work
  * @returns {number}
  */
 function time(f) {
-  f();
-  let best = Infinity;
+  return timeEach({ f }).f;
+}
+
+/**
+ * Best ms of `ROUNDS` runs of each function, after one warm-up run each, the runs taken in
+ * turn (one of each per round): on a machine shared with other work, a busy spell then
+ * slows every library alike instead of the one that happened to be running.
+ * @param {Record<string, () => unknown>} fs
+ * @returns {Record<string, number>}
+ */
+function timeEach(fs) {
+  const entries = Object.entries(fs);
+  for (const [, f] of entries) f();
+  /** @type {Record<string, number>} */
+  const best = Object.fromEntries(entries.map(([name]) => [name, Infinity]));
   for (let r = 0; r < ROUNDS; r++) {
-    const t0 = performance.now();
-    f();
-    best = Math.min(best, performance.now() - t0);
+    for (const [name, f] of entries) {
+      const t0 = performance.now();
+      f();
+      best[name] = Math.min(best[name], performance.now() - t0);
+    }
   }
   return best;
 }
@@ -175,17 +192,28 @@ const bulk = {
   },
 };
 
+// The floor of a bulk row: the bytes it must move (read + write, f32), at the speed this
+// machine copies memory (one 16 MB Float32Array copy, read + write), measured right before
+// the row (it varies from run to run: 13.6 to 29 GB/s seen here). A kernel at its floor is
+// memory-bound.
+/** @type {Record<string, number>} MB moved per 1M elements */
+const MOVED = { 'multiply 1M': 48, 'rotate 1M': 40, 'compose 1M': 104, 'normalize 1M': 32, 'slerp 1M': 48 };
+const copyBytes = 2 * A.byteLength;
+
 /** @type {Record<string, string>[]} */
 const rows = [];
 /**
- * Times every library on every operation of `group` and adds a row per operation.
+ * Times every library on every operation of `group` and adds a row per operation (a bulk
+ * row with its floor and quatlab's ratio to it).
  * @param {Record<string, Record<string, () => unknown>>} group operation → library → run
  * @param {boolean} perOp report ns per call (of N) rather than ms per run
  * @param {string} unit
  */
 function run(group, perOp, unit) {
   for (const [name, impls] of Object.entries(group)) {
-    const ms = Object.fromEntries(Object.entries(impls).map(([lib, f]) => [lib, time(f)]));
+    // The floor's copy is timed in turn with the libraries, as one of them.
+    const { floorCopy, ...ms } = timeEach(perOp ? impls : { ...impls, floorCopy: () => O.set(A) });
+    const floorMs = perOp ? undefined : (floorCopy * MOVED[name] * M) / copyBytes;
     /** @param {string} lib */
     const fmt = (lib) => (perOp ? `${((ms[lib] * 1e6) / N).toFixed(1)} ns` : `${ms[lib].toFixed(2)} ms`);
     rows.push({
@@ -196,6 +224,8 @@ function run(group, perOp, unit) {
       'gl-matrix': fmt('gl-matrix'),
       'quatlab/three': (ms.quatlab / ms.three).toFixed(2),
       'quatlab/gl-matrix': (ms.quatlab / ms['gl-matrix']).toFixed(2),
+      floor: floorMs === undefined ? '' : `${floorMs.toFixed(2)} ms`,
+      'quatlab/floor': floorMs === undefined ? '' : (ms.quatlab / floorMs).toFixed(2),
     });
   }
 }
@@ -205,24 +235,12 @@ console.log(`quatlab bench: Node ${process.version}, ${simd ? 'SIMD' : 'scalar'}
 run(bulk, false, 'per 1M');
 run(single, true, 'per call');
 console.table(rows);
-console.log('Ratios < 1 mean quatlab is faster. Bulk targets: multiply and rotate ≤ 0.25 of three.js, slerp ≤ 0.5; single calls ≤ 2.5 of gl-matrix.');
-// The floor for the bulk rows: the bytes they must move, at the speed this machine copies
-// memory (one 16 MB Float32Array copy, read + write). A kernel at its floor is memory-bound.
-{
-  const copy = time(() => O.set(A));
-  const perByte = copy / (2 * A.byteLength);
-  /** @param {number} bytes */
-  const floor = (bytes) => `${(perByte * bytes).toFixed(2)} ms`;
-  console.log(`Memory floor on this machine (${((2 * A.byteLength) / copy / 1e6).toFixed(1)} GB/s copy): ` +
-    `multiply 1M moves 48 MB (≥ ${floor(48 * M)}), rotate 1M 40 MB (≥ ${floor(40 * M)}), slerp 1M 48 MB (≥ ${floor(48 * M)}), ` +
-    `compose 1M 104 MB (≥ ${floor(104 * M)}), normalize 1M 32 MB (≥ ${floor(32 * M)}).`);
-  // Each bulk row's quatlab time over its floor (the target is ≤ 1.2).
-  const moved = { 'multiply 1M': 48, 'rotate 1M': 40, 'slerp 1M': 48, 'compose 1M': 104, 'normalize 1M': 32 };
-  console.log('quatlab / floor: ' + Object.entries(moved).map(([op, mb]) => {
-    const row = rows.find((r) => r.operation === op);
-    return row ? `${op} ${(Number.parseFloat(row.quatlab) / (perByte * mb * M)).toFixed(2)}` : '';
-  }).join(', ') + '.');
-}
+console.log(
+  'Ratios < 1 mean quatlab is faster. Targets: single calls ≤ 1.5 of three.js; bulk ≤ 1.2 of the floor ' +
+    '(one typed-array copy of the same bytes: ' + Object.entries(MOVED).map(([op, mb]) => `${op.replace(' 1M', '')} ${mb} MB`).join(', ') +
+    ' per 1M), compose ≤ 0.25 of three.js.',
+);
+if (process.argv.includes('--json')) console.log(`bench-json ${JSON.stringify(rows)}`);
 
 // ---- exercises: generateExercise + checkAnswer of a wrong answer (so that every mistake is
 // recomputed and compared), per call, over the three levels ----
