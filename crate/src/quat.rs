@@ -183,7 +183,16 @@ fn rescale(n: f64) -> f64 {
 /// [`normalize`] on its common path (q neither tiny, huge nor non-finite), `None` otherwise.
 #[inline]
 pub(crate) fn normalize_plain(q: DQuat) -> Option<DQuat> {
-    let n = plain_norm_squared(q)?.sqrt();
+    let n2 = plain_norm_squared(q)?;
+    // A unit q (‖q‖ rounding to 1, as most inputs of slerp) is its own result: q / 1 = q
+    // bit for bit, without the square root or the four divisions on the critical path.
+    if n2 == 1.0 {
+        return Some(q);
+    }
+    let n = n2.sqrt();
+    if n == 1.0 {
+        return Some(q);
+    }
     Some(DQuat::from_xyzw(q.x / n, q.y / n, q.z / n, q.w / n))
 }
 

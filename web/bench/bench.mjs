@@ -192,13 +192,12 @@ const bulk = {
   },
 };
 
-// The floor of a bulk row: the bytes it must move (read + write, f32), at the speed this
-// machine copies memory (one 16 MB Float32Array copy, read + write), measured right before
-// the row (it varies from run to run: 13.6 to 29 GB/s seen here). A kernel at its floor is
-// memory-bound.
-/** @type {Record<string, number>} MB moved per 1M elements */
+// The floor of a bulk row: one Float32Array copy of the same bytes (it reads half of them
+// and writes the other half, as the kernel reads its inputs and writes its output), timed in
+// turn with the libraries. It varies from run to run (13.6 to 29 GB/s seen here), so each
+// row has its own. A kernel at its floor is memory-bound.
+/** @type {Record<string, number>} MB moved (read + written) per 1M elements */
 const MOVED = { 'multiply 1M': 48, 'rotate 1M': 40, 'compose 1M': 104, 'normalize 1M': 32, 'slerp 1M': 48 };
-const copyBytes = 2 * A.byteLength;
 
 /** @type {Record<string, string>[]} */
 const rows = [];
@@ -211,9 +210,10 @@ const rows = [];
  */
 function run(group, perOp, unit) {
   for (const [name, impls] of Object.entries(group)) {
-    // The floor's copy is timed in turn with the libraries, as one of them.
-    const { floorCopy, ...ms } = timeEach(perOp ? impls : { ...impls, floorCopy: () => O.set(A) });
-    const floorMs = perOp ? undefined : (floorCopy * MOVED[name] * M) / copyBytes;
+    const half = perOp ? 0 : (MOVED[name] * M) / 8; // floats: half of the bytes, 4 bytes each
+    const [from, to] = [new Float32Array(half).fill(1), new Float32Array(half)];
+    const { floorCopy, ...ms } = timeEach(perOp ? impls : { ...impls, floorCopy: () => to.set(from) });
+    const floorMs = perOp ? undefined : floorCopy;
     /** @param {string} lib */
     const fmt = (lib) => (perOp ? `${((ms[lib] * 1e6) / N).toFixed(1)} ns` : `${ms[lib].toFixed(2)} ms`);
     rows.push({

@@ -236,8 +236,9 @@ function guardAll<E extends RawModule>(raw: E, module: Module<E>): E {
 
 /**
  * The core's raw exports while they are usable (loaded, no crash unsettled), else undefined:
- * for the single operations' hot path, which calls them with no wrapper in between (a
- * wrapper of the guard cost ~10 ns of a ~30 ns mul). A caller must do what the guard does:
+ * for the single operations' hot path, which calls them with nothing in between (not the
+ * guard's wrapper, looked up among ~70 properties of a dictionary-mode object on every
+ * call). A caller must do what the guard does:
  * take {@link hotCore} when this is undefined, and hand what a call throws to
  * {@link coreCrashed}.
  */
