@@ -5,8 +5,12 @@
 //! `sin`/`cos` (the libm that Rust's std uses on wasm32) with the reduction done once: the
 //! same kernels, the same Cody–Waite split of π/2, so within an ulp of `f64::sin_cos`.
 
+// musl's constants as it prints them (more digits than an f64 holds, the same f64s).
+#![allow(clippy::excessive_precision)]
+
+use std::f64::consts::FRAC_2_PI as INV_PIO2;
+
 // π/2 in three 33-bit parts (musl's __rem_pio2): x − n·PIO2_1 is exact for small n.
-const INV_PIO2: f64 = 6.366_197_723_675_813_824_33e-1;
 const PIO2_1: f64 = 1.570_796_326_734_125_614_17e0;
 const PIO2_1T: f64 = 6.077_100_506_506_192_249_32e-11;
 const PIO2_2: f64 = 6.077_100_506_303_965_976_60e-11;
