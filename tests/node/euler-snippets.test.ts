@@ -1,5 +1,5 @@
 // The copy-as-code snippets of <quatlab-euler> (elements/euler/snippets.ts), run: three.js and
-// gl-matrix here in Node, SciPy in python3 (a venv from the registry, kept in target/), glam in
+// gl-matrix here in Node, SciPy in python3 (a venv from the registry, made once by web/scripts/python-env.mjs), glam in
 // a Rust test (crate/tests/euler_snippets.rs runs the snippets of the fixture this test checks
 // is what the generator writes now). Each must give the core's fromEuler, up to sign, to 1e-6,
 // for all 12 orders × 2 frames and a spread of angles (near gimbal lock and past ±π too).
@@ -71,7 +71,7 @@ describe('the glam snippets', () => {
 
 describe('the SciPy snippets, run in python3', () => {
   it('all 12 orders × 2 frames', { timeout: 600_000 }, () => {
-    const venv = pythonVenv('snippets', 'tests/python/requirements-euler.txt');
+    const venv = pythonVenv('tests/python/requirements-euler.txt');
     if ('missing' in venv) throw new Error(`SciPy could not be installed, so its snippets are untested: ${venv.missing}`);
     const program = [
       'import json',
