@@ -2,9 +2,12 @@
 // The generated reference, read from the TSDoc in the sources (nothing here is written by hand):
 //   elementsManifest()  a custom-elements manifest (schema 1.0.0) of every element of the
 //                       registry (web/src/elements/registry.ts, in its order; the classes
-//                       from web/src/elements.ts), from the class doc's @attr @prop
-//                       @method @event @csspart @cssproperty tags; shipped as
-//                       dist/custom-elements.json (package.json "customElements");
+//                       from web/src/elements.ts): the attributes and reflected properties
+//                       from the class's declarations (`static attributes`, see
+//                       web/src/elements/shared/declared-attributes.ts), the other
+//                       properties and methods from the class's public members and their
+//                       TSDoc, and the @event @csspart @cssproperty tags of the class doc;
+//                       shipped as dist/custom-elements.json (package.json "customElements");
 //   apiReference()      every export of web/src/index.ts: kind, signature, doc, @param,
 //                       @returns, @throws, @example, and the members of classes/interfaces;
 //   render*Html()       HTML for the docs site (web/site/vite.config.mjs puts it into pages).
@@ -129,11 +132,6 @@ function namedEntries(text) {
 
 /** @type {Record<string, EntryKind>} TSDoc tag → where its entries go */
 const TAG_KINDS = {
-  attr: 'attributes',
-  attribute: 'attributes',
-  prop: 'members',
-  property: 'members',
-  method: 'members',
   event: 'events',
   fires: 'events',
   csspart: 'cssParts',
@@ -142,15 +140,125 @@ const TAG_KINDS = {
   slot: 'slots',
 };
 
+/** The tags the declarations replace: an element that still writes one is refused (the docs would say it twice). */
+const DECLARED_TAGS = ['attr', 'attribute', 'prop', 'property', 'method'];
+
+/** The public members of every element that are the custom elements' lifecycle, not the element's API. */
+const LIFECYCLE = new Set(['connectedCallback', 'disconnectedCallback', 'attributeChangedCallback', 'adoptedCallback']);
+
+/**
+ * The text of a string expression: a literal, or literals joined with `+`.
+ * @param {ts.Expression} node
+ * @param {string} where what the text is, for the error
+ * @returns {string}
+ */
+function literalText(node, where) {
+  if (ts.isStringLiteral(node) || ts.isNoSubstitutionTemplateLiteral(node)) return node.text;
+  if (ts.isParenthesizedExpression(node)) return literalText(node.expression, where);
+  if (ts.isBinaryExpression(node) && node.operatorToken.kind === ts.SyntaxKind.PlusToken) return literalText(node.left, where) + literalText(node.right, where);
+  throw new Error(`${where}: not a string literal (the reference reads it from the source)`);
+}
+
+/**
+ * The object literal an expression stands for: itself, or the one a `const` is initialized with.
+ * @param {ts.Expression} node
+ * @param {ts.TypeChecker} checker
+ * @returns {ts.ObjectLiteralExpression | undefined}
+ */
+function objectLiteral(node, checker) {
+  if (ts.isObjectLiteralExpression(node)) return node;
+  if (ts.isSatisfiesExpression(node) || ts.isAsExpression(node) || ts.isParenthesizedExpression(node)) return objectLiteral(node.expression, checker);
+  if (!ts.isIdentifier(node)) return undefined;
+  let symbol = checker.getSymbolAtLocation(node);
+  if (symbol && symbol.flags & ts.SymbolFlags.Alias) symbol = checker.getAliasedSymbol(symbol);
+  const decl = symbol?.declarations?.find(ts.isVariableDeclaration);
+  return decl?.initializer ? objectLiteral(decl.initializer, checker) : undefined;
+}
+
+/**
+ * An element's declared attributes (its `static attributes`: `name: attribute(reader, { doc, property, propertyDoc, … })`
+ * or `hide: hideAttribute(doc)`), and the properties reflecting them.
+ * @param {ts.ClassDeclaration} cls
+ * @param {ts.TypeChecker} checker
+ * @param {string} tagName
+ * @returns {{ attributes: Entry[], reflected: ElementMember[] }}
+ */
+function declaredAttributes(cls, checker, tagName) {
+  const member = cls.members.find((m) => ts.isPropertyDeclaration(m) && m.name.getText() === 'attributes' && m.modifiers?.some((x) => x.kind === ts.SyntaxKind.StaticKeyword));
+  const declarations = member && ts.isPropertyDeclaration(member) && member.initializer ? objectLiteral(member.initializer, checker) : undefined;
+  if (!declarations) throw new Error(`${tagName}: its class declares no \`static attributes\` object (web/src/elements/shared/declared-attributes.ts)`);
+  /** @type {Entry[]} */
+  const attributes = [];
+  /** @type {ElementMember[]} */
+  const reflected = [];
+  for (const p of declarations.properties) {
+    if (!ts.isPropertyAssignment(p) || !(ts.isIdentifier(p.name) || ts.isStringLiteral(p.name))) throw new Error(`${tagName}: each declared attribute is \`name: attribute(…)\``);
+    const name = p.name.text;
+    const call = p.initializer;
+    if (!ts.isCallExpression(call)) throw new Error(`${tagName} ${name}: not declared with attribute(…) or hideAttribute(…)`);
+    const callee = call.expression.getText();
+    if (callee === 'hideAttribute') {
+      attributes.push({ name, description: literalText(call.arguments[0], `${tagName} ${name} doc`) });
+      continue;
+    }
+    const options = call.arguments[1] && ts.isObjectLiteralExpression(call.arguments[1]) ? call.arguments[1] : undefined;
+    if (callee !== 'attribute' || !options) throw new Error(`${tagName} ${name}: not declared with attribute(reader, { … })`);
+    /** @param {string} key */
+    const option = (key) => options.properties.find((o) => ts.isPropertyAssignment(o) && o.name.getText() === key);
+    /** @param {string} key */
+    const text = (key) => {
+      const o = option(key);
+      return o && ts.isPropertyAssignment(o) ? literalText(o.initializer, `${tagName} ${name} ${key}`) : undefined;
+    };
+    attributes.push({ name, description: text('doc') ?? '' });
+    const kind = text('property');
+    if (kind) {
+      const description = text('propertyDoc') ?? (kind === 'text' ? `reflects the \`${name}\` attribute, as written (a string; null while absent).` : `the \`${name}\` attribute's value (the last that could be read; the default while absent); setting it sets the attribute.`);
+      reflected.push({ kind: 'field', name, description });
+    }
+  }
+  return { attributes, reflected };
+}
+
+/**
+ * The element's own public properties and methods (its class's and its bases', not
+ * HTMLElement's, not the lifecycle callbacks, not `@internal`), each with its TSDoc.
+ * @param {ts.ClassDeclaration} cls
+ * @param {ts.TypeChecker} checker
+ * @returns {ElementMember[]}
+ */
+function publicMembers(cls, checker) {
+  const symbol = /** @type {ts.Symbol} */ (checker.getSymbolAtLocation(/** @type {ts.Identifier} */ (cls.name)));
+  /** @type {ElementMember[]} */
+  const members = [];
+  for (const m of checker.getPropertiesOfType(checker.getDeclaredTypeOfSymbol(symbol))) {
+    const decl = m.declarations?.[0];
+    // Only what a class of web/src declares (the probes' and the reflected properties' types are merged interfaces).
+    if (!decl || !ts.isClassDeclaration(decl.parent) || decl.getSourceFile().isDeclarationFile) continue;
+    if (LIFECYCLE.has(m.name) || isHidden(m, checker)) continue;
+    const description = ts.displayPartsToString(m.getDocumentationComment(checker)).replace(/\s*\n\s*/g, ' ').trim();
+    if (ts.isMethodDeclaration(decl)) {
+      members.push({ kind: 'method', name: m.name, signature: `${m.name}(${decl.parameters.map((p) => p.name.getText()).join(', ')})`, description });
+    } else {
+      members.push({ kind: 'field', name: m.name, description });
+    }
+  }
+  return members;
+}
+
 /**
  * @param {ts.ClassDeclaration} cls
+ * @param {ts.TypeChecker} checker
  * @param {string} name the class's name
  * @param {string} tagName
  * @param {string} modulePath
  * @returns {ManifestModule}
  */
-function describeElement(cls, name, tagName, modulePath) {
+function describeElement(cls, checker, name, tagName, modulePath) {
   const { description, tags } = splitTags(jsDocText(cls));
+  const written = tags.find((t) => DECLARED_TAGS.includes(t.tag));
+  if (written) throw new Error(`${tagName}: @${written.tag} in the class doc; attributes and properties are declared (static attributes) and documented where they are`);
+  const { attributes, reflected } = declaredAttributes(cls, checker, tagName);
   /** @type {ElementDeclaration} */
   const decl = {
     kind: 'class',
@@ -158,8 +266,8 @@ function describeElement(cls, name, tagName, modulePath) {
     tagName,
     customElement: true,
     description,
-    attributes: [],
-    members: [],
+    attributes,
+    members: [...reflected, ...publicMembers(cls, checker)],
     events: [],
     cssParts: [],
     cssProperties: [],
@@ -170,14 +278,7 @@ function describeElement(cls, name, tagName, modulePath) {
     const kind = TAG_KINDS[tag];
     if (!kind) continue;
     const { entries, note } = namedEntries(text);
-    for (const e of entries) {
-      if (kind === 'members') {
-        const isMethod = tag === 'method' || e.name.endsWith(')');
-        decl.members.push({ kind: isMethod ? 'method' : 'field', name: e.name.replace(/\(.*\)$/, ''), ...(isMethod ? { signature: e.name } : {}), description: e.description });
-      } else {
-        decl[kind].push(e);
-      }
-    }
+    for (const e of entries) decl[kind].push(e);
     if (note) decl.notes[kind] = [decl.notes[kind], note].filter(Boolean).join('; ');
   }
   return { kind: 'javascript-module', path: modulePath, declarations: [decl], exports: [{ kind: 'custom-element-definition', name: tagName, declaration: { name: decl.name, module: modulePath } }] };
@@ -226,7 +327,7 @@ export function elementsManifest() {
     if (symbol && symbol.flags & ts.SymbolFlags.Alias) symbol = checker.getAliasedSymbol(symbol);
     const cls = symbol?.declarations?.find(ts.isClassDeclaration);
     if (!cls?.name) throw new Error(`${tag}: ${id.text} is not a named class declaration`);
-    return describeElement(cls, cls.name.text, tag, path.relative(ROOT, cls.getSourceFile().fileName).replace(/\\/g, '/'));
+    return describeElement(cls, checker, cls.name.text, tag, path.relative(ROOT, cls.getSourceFile().fileName).replace(/\\/g, '/'));
   });
   return { schemaVersion: '1.0.0', readme: '', modules };
 }

@@ -1,7 +1,6 @@
 import {
   type CheckResult,
   type Diagnosis,
-  EXERCISE_TYPES,
   type Exercise,
   MAX_ANSWER_LENGTH,
   type ExerciseMode,
@@ -15,6 +14,8 @@ import {
 } from '../../index.js';
 import { renderSteps, stepItem } from '../shared/steps.js';
 import { tooLong } from '../shared/attributes.js';
+import { EXERCISE_ATTRIBUTES, type ExerciseAttribute } from './attributes.js';
+import type { Reflected } from '../shared/declared-attributes.js';
 import { QuatlabElement, messageOf } from '../shared/quatlab-element.js';
 import { studentMessage } from '../shared/student-messages.js';
 import { Numbers, tex } from '../shared/tex.js';
@@ -44,9 +45,6 @@ export interface ExerciseAnswerDetail {
 
 /** What {@link QuatlabExercise.submit} returns. */
 export type SubmitResult = Pick<CheckResult, 'correct' | 'score' | 'diagnosis' | 'parseError'> & Partial<Pick<CheckResult, 'diagnoses' | 'remarks'>>;
-
-const ATTRIBUTES = ['type', 'seed', 'level', 'mode', 'storage-key', 'target-origin'] as const;
-type Attribute = (typeof ATTRIBUTES)[number];
 
 // The embed iframe's height: the problem (380–460 px tall at 400 px wide, measured) with room
 // for feedback and hints; the worked solution scrolls inside.
@@ -80,29 +78,6 @@ const TEMPLATE = `
 
 /**
  * `<quatlab-exercise>`: a randomized, auto-checked exercise that names the mistake.
- *
- * @attr type - one of `axis-angle-to-quaternion`, `multiply`, `inverse`, `rotate-vector`, `compose`,
- *   `to-matrix`, `slerp`, `quaternion-to-axis-angle`. Default `rotate-vector`.
- * @attr seed - a whole number 0–4294967295: the same seed gives the same problem everywhere. Without it a
- *   random one is drawn (and shown, so that a teacher can reproduce it).
- * @attr level - difficulty 1, 2 or 3. Default 1.
- * @attr mode - `final` (default) or, for rotate-vector, `steps` (q p first, then the result).
- * @attr storage-key - when set, progress (attempts, solved, the seed drawn) is kept in localStorage, in the item
- *   `quatlab:<storage-key>`; an item there that quatlab did not write is left alone (and progress not saved). Per key at most
- *   64 problems and 8192 characters are kept, and at most 9999 attempts counted per problem.
- * @attr target-origin - inside an iframe, the origin the answers are posted to: the course page's, e.g.
- *   `https://lms.example`, so that no other page framing the exercise receives them, or `*` (any parent, only when
- *   written). Default: the embedding page's origin (`location.ancestorOrigins`, else the referrer's); when neither is
- *   known nothing is posted and an inline note says so.
- * @attr hide - what students are not shown, a list of: `solution` (no Show solution button, and the worked solution
- *   is never shown, not even after a right answer), `hints` (no Hint button, no hints), `new` (no New problem button),
- *   `share` (no Copy link / Copy embed code). E.g. `hide="solution hints"` for a test. Tokens are separated by spaces, commas or
- *   any invisible separator, in any case; an unknown one is named in the inline alert (the others still apply) and, until it is
- *   corrected, the solution and the hints are hidden too. Removing the attribute shows everything again.
- *
- * @prop exercise - the problem as data (see `generateExercise`), undefined until the core is loaded.
- * @method submit(answer) - checks a text (or one per part) as if typed and submitted; returns
- *   `{ correct, score, diagnoses, diagnosis?, remarks, parseError? }` (no diagnoses or remarks with a parse error).
  *
  * @event quatlab-answer - after each checked answer; detail `{ type, seed, level, mode, correct, score, attempts, diagnoses, diagnosis?, remarks }`.
  *   Inside an iframe the same detail is posted to the parent (to `target-origin`): `{ source: 'quatlab', type: 'quatlab-answer', detail }`.
@@ -140,8 +115,8 @@ const TEMPLATE = `
  * @cssproperty --quatlab-font - the font family.
  * @cssproperty --quatlab-radius - the corner radius of the widget.
  */
-export class QuatlabExercise extends QuatlabElement<{ 'quatlab-answer': ExerciseAnswerDetail }> {
-  static override readonly ownAttributes = ATTRIBUTES;
+export class QuatlabExercise extends QuatlabElement<{ 'quatlab-answer': ExerciseAnswerDetail }, typeof EXERCISE_ATTRIBUTES> {
+  static override readonly attributes = EXERCISE_ATTRIBUTES;
   static override readonly hideable = { solution: '.show, .solution', hints: '.hint, .hints', new: '.new', share: '.share' };
 
   // Field initializers run after super(), which has put the template in the shadow root.
@@ -172,58 +147,46 @@ export class QuatlabExercise extends QuatlabElement<{ 'quatlab-answer': Exercise
     this.$('.show').addEventListener('click', () => this.#toggleSolution());
     this.$('.new').addEventListener('click', () => this.#newProblem());
     // Outside the form: Enter in the fallback text field must not check the answer.
-    this.$('.exercise').append(this.shareControls(() => ({ tag: 'quatlab-exercise', attributes: this.#shareAttributes(), height: EMBED_HEIGHT, pinnedSeed: this.getAttribute('seed') })));
+    this.$('.exercise').append(this.shareControls(() => ({ attributes: this.#shareAttributes(), height: EMBED_HEIGHT, pinnedSeed: this.getAttribute('seed') })));
   }
 
   /**
    * The problem shown, as attributes (for the embed link): the seed drawn or made by New
    * problem included, so that the link shows the same problem; the answer is left out.
    */
-  #shareAttributes(): Record<string, string | null> {
+  #shareAttributes(): Partial<Record<ExerciseAttribute, string | null>> {
     const ex = this.#exercise;
-    const attr = (name: Attribute) => this.getAttribute(name);
-    if (!ex) return Object.fromEntries(ATTRIBUTES.map((name) => [name, attr(name)]));
-    return {
-      type: ex.type,
-      seed: String(ex.seed),
-      level: String(ex.level),
-      mode: ex.mode === 'final' ? null : ex.mode,
-      'storage-key': attr('storage-key'),
-      'target-origin': attr('target-origin'),
-    };
+    if (!ex) return {};
+    return { type: ex.type, seed: String(ex.seed), level: String(ex.level), mode: ex.mode === 'final' ? null : ex.mode };
   }
 
   protected setUp(): void {
     if (this.#loadedFrom !== this.#attributeText()) this.#load(); // else the problem shown stays
   }
 
-  protected attributeChanged(name: Attribute, old: string | null, value: string | null): void {
+  protected attributeChanged(name: ExerciseAttribute, old: string | null, value: string | null): void {
     if (old === value) return;
     if (name === 'seed') this.#drawnSeed = undefined;
     this.#load();
   }
 
   #attributeText(): string {
-    return JSON.stringify(ATTRIBUTES.map((name) => this.getAttribute(name)));
+    return JSON.stringify(Object.keys(EXERCISE_ATTRIBUTES).map((name) => this.getAttribute(name)));
   }
 
-  /** The problem as data (undefined until the core is loaded, or when `type` is not valid). */
+  /** The problem as data (see `generateExercise`); undefined until the core is loaded. */
   get exercise(): Exercise | undefined {
     return this.#exercise;
   }
 
-  get type(): string {
-    return this.getAttribute('type') ?? 'rotate-vector';
-  }
-  set type(v: string) {
-    this.setAttribute('type', v);
-  }
+  /** The seed of the problem shown (drawn when the page gave none); setting it sets the `seed` attribute. */
   get seed(): number | undefined {
     return this.#exercise?.seed;
   }
   set seed(v: number) {
     this.setAttribute('seed', String(v));
   }
+  /** The level of the problem shown; setting it sets the `level` attribute. */
   get level(): number {
     return this.#exercise?.level ?? 1;
   }
@@ -233,8 +196,8 @@ export class QuatlabExercise extends QuatlabElement<{ 'quatlab-answer': Exercise
 
   /**
    * Checks an answer as if typed into the inputs and submitted: a text, or one text per
-   * part. Returns the verdict (with `parseError`, and no attempt counted, when an answer
-   * cannot be read).
+   * part. Returns `{ correct, score, diagnoses, diagnosis?, remarks, parseError? }` (with
+   * `parseError`, no diagnoses or remarks, and no attempt counted, when an answer cannot be read).
    */
   submit(answer: string | readonly string[]): SubmitResult {
     const texts = typeof answer === 'string' ? [answer] : [...answer];
@@ -252,17 +215,16 @@ export class QuatlabExercise extends QuatlabElement<{ 'quatlab-answer': Exercise
     return [...this.#parts.querySelectorAll('input')];
   }
 
-  /** Reads the attributes, reports bad ones, and shows the problem. */
+  /** Makes the problem from the attributes read (what the core refuses of them is reported), and shows it. */
   #load(): void {
     this.#loadedFrom = this.#attributeText();
-    const errors = ATTRIBUTES.flatMap((name) => tooLong(name, this.getAttribute(name)) ?? []);
-    // A value too long is not read: as if absent.
-    const attr = (name: Attribute) => (tooLong(name, this.getAttribute(name)) ? null : this.getAttribute(name));
+    const errors: string[] = [];
+    const written = (name: ExerciseAttribute) => this.getAttribute(name);
     try {
       // Without target-origin: the embedding page's origin, never any parent ('*').
-      const written = readTargetOrigin(attr('target-origin'));
-      this.#targetOrigin = written ?? (framed() ? embeddingOrigin() : undefined);
-      if (written === undefined && framed() && this.#targetOrigin === undefined) {
+      const given = readTargetOrigin(this.attr('target-origin'));
+      this.#targetOrigin = given ?? (framed() ? embeddingOrigin() : undefined);
+      if (given === undefined && framed() && this.#targetOrigin === undefined) {
         errors.push('Answers are not posted to the embedding page: its origin cannot be known here (no ancestor origin, no referrer). Give it with target-origin (or target-origin="*" for any page).');
       }
     } catch (error) {
@@ -270,46 +232,35 @@ export class QuatlabExercise extends QuatlabElement<{ 'quatlab-answer': Exercise
       errors.push((error as Error).message);
     }
     const storageProblem = this.#storage()?.problem();
-    if (storageProblem) errors.push(`storage-key="${attr('storage-key')}": ${storageProblem}`);
-    let type = (attr('type') ?? 'rotate-vector').trim() as ExerciseType;
-    if (!EXERCISE_TYPES.includes(type)) {
-      errors.push(`type="${attr('type')}": expected one of ${EXERCISE_TYPES.join(', ')}`);
-      type = 'rotate-vector';
-    }
+    if (storageProblem) errors.push(`storage-key="${written('storage-key')}": ${storageProblem}`);
+    const type = this.attr('type');
     // The core checks level and mode (the modes a type has): a value it refuses is reported,
     // and the default used. The progress item, and so the seed, depend on them.
-    const refused = (name: Attribute, options: ExerciseOptions) => {
+    const refused = (name: ExerciseAttribute, options: ExerciseOptions) => {
       try {
         generateExercise(type, { ...options, seed: 0 });
         return false;
       } catch (error) {
-        errors.push(`${name}="${attr(name)}": ${messageOf(error)}`);
+        errors.push(`${name}="${written(name)}": ${messageOf(error)}`);
         return true;
       }
     };
-    const levelText = attr('level');
-    let level = levelText === null ? 1 : Number(levelText.trim() || NaN);
-    if (levelText !== null && refused('level', { level })) level = 1;
-    const modeText = attr('mode');
-    let mode = (modeText || 'final') as ExerciseMode;
+    let level = this.attr('level');
+    if (level !== 1 && refused('level', { level })) level = 1;
+    let mode = this.attr('mode') as ExerciseMode;
     if (mode !== 'final' && refused('mode', { level, mode })) mode = 'final';
-    let seed: number | undefined;
-    const seedText = attr('seed');
-    if (seedText !== null) {
-      const n = Number(seedText.trim());
-      if (seedText.trim() !== '' && Number.isInteger(n) && n >= 0 && n <= 0xffffffff) seed = n;
-      else errors.push(`seed="${seedText}": expected a whole number from 0 to 4294967295`);
-    }
+    let seed = this.attr('seed');
     const stored = this.#progress(type, level, mode);
     if (seed === undefined) {
       // No (valid) seed: keep the one drawn before, or the stored one, else draw one.
       seed = this.#drawnSeed ?? stored?.seed ?? randomSeed();
       this.#drawnSeed = seed;
     }
-    this.clearErrors('');
-    errors.forEach((message, k) => this.setError(`attr:${k}`, message));
+    this.clearErrors('load:');
+    errors.forEach((message, k) => this.setError(`load:${k}`, message));
     try {
       this.#exercise = generateExercise(type, { seed, level, mode });
+      this.setError('compute', undefined);
     } catch (error) {
       this.setError('compute', messageOf(error));
       this.#exercise = undefined;
@@ -559,3 +510,6 @@ export class QuatlabExercise extends QuatlabElement<{ 'quatlab-answer': Exercise
     this.#storage()?.update(`${ex.type}:${ex.level}:${ex.mode}`, () => ({ seed: ex.seed, attempts: 0, correct: false, score: 0 }));
   }
 }
+
+// The reflected `type` (its value), defined by the base from the declarations; this merges its type into the class.
+export interface QuatlabExercise extends Reflected<typeof EXERCISE_ATTRIBUTES> {}

@@ -1,19 +1,19 @@
 import * as THREE from 'three';
 import { QuatError, Quaternion, interpolateInto, parseAngle, parseVector, stereographic, toDegrees } from '../../index.js';
 import { stereographicInto } from '../../core/stereographic.js';
-import { AnimatedElement, parseU } from '../shared/animated-element.js';
+import { AnimatedElement } from '../shared/animated-element.js';
+import { FOUR_PI, HYPERSPHERE_ATTRIBUTES, type HypersphereAttribute } from './attributes.js';
+import type { Reflected } from '../shared/declared-attributes.js';
 import { messageOf } from '../shared/quatlab-element.js';
 import { Stage } from '../shared/scene.js';
 import { type HypersphereProbes, HypersphereLabels } from './labels.js';
 import { defineProbes, testHook } from '../shared/test-hook.js';
-import { parseOrientation } from '../shared/orientation.js';
 import { type Side, projectMoved } from './curves.js';
 import { bodyWords, readoutWords, viewWords } from './words.js';
 import type { HypersphereMode, HyperspherePoints } from './modes.js';
 import { setDoubleCoverCircle, setSlerpCircle } from './circles.js';
 import { type HypersphereScene, buildScene, sceneColors } from './scene.js';
 import { hypersphereCss } from './styles.js';
-import { Refusals } from '../shared/refusals.js';
 
 type V3 = [number, number, number];
 
@@ -28,9 +28,6 @@ export interface HypersphereChangeDetail {
   points: HyperspherePoints;
 }
 
-const ATTRIBUTES = ['mode', 'from', 'to', 'u', 'by', 'axis', 'angle'] as const;
-type Attribute = (typeof ATTRIBUTES)[number];
-const MODES: readonly HypersphereMode[] = ['slerp', 'left', 'right', 'double-cover'];
 /** The value attributes each mode shows (a refused one hides the view: shared/refusals.ts); the mode decides which. */
 const NEEDED: Record<HypersphereMode, readonly string[]> = {
   slerp: ['mode', 'from', 'to', 'u'],
@@ -39,8 +36,6 @@ const NEEDED: Record<HypersphereMode, readonly string[]> = {
   'double-cover': ['mode', 'axis', 'angle'],
 };
 
-const DEFAULTS = { from: '1 0 0 0', to: 'axis 0 0 1 angle 90deg', by: 'axis 0 0 1 angle 90deg' };
-const FOUR_PI = 4 * Math.PI;
 const DURATION_MS = { slerp: 4000, left: 4000, right: 4000, 'double-cover': 8000 };
 const INFINITY_TOLERANCE = 1e-12;
 const EDGE = 3; // about how far from the origin the S³ view reaches at its default zoom
@@ -119,30 +114,6 @@ const TEMPLATE = `
  * `"w + xi + yj + zk"`, `"axis 0 0 1 angle 90deg"` or `"euler 90deg 0 45deg"`; a non-unit
  * quaternion is normalized first (a note says so).
  *
- * @attr mode - `"slerp"` (default), `"left"`, `"right"` or `"double-cover"`.
- * @attr from - slerp mode: the start q₁. Default `1 0 0 0`.
- * @attr to - slerp mode: the end q₂. Default `axis 0 0 1 angle 90deg`.
- * @attr u - slerp, left and right modes: how far along, a number in [0, 1]. Default 0.
- * @attr by - left and right modes: the unit quaternion m multiplies by (animated from 1 to it). Default `axis 0 0 1 angle 90deg`.
- * @attr axis - double-cover mode: the rotation axis, three numbers. Default `0 0 1`.
- * @attr angle - double-cover mode: θ with a unit (`"400deg"`; no unit: radians), 0 to 720°. Default 0.
- * @attr hide - what is not shown, a list of: `inputs` (the u or θ slider: a fixed demonstration that still plays),
- *   `readout` (the current values in words: θ, q, the projected point), `legend` (the colour key), `share`
- *   (Copy link / Copy embed code). Tokens are separated by spaces, in any case, singular or plural alike (`input` is `inputs`); an unknown one is named in the inline alert (the others still apply). Removing the attribute shows everything again.
- *
- * @prop mode - reflects the `mode` attribute.
- * @prop u - how far along, in [0, 1] (in double-cover mode θ / 720°); setting it moves the view, no event.
- * @prop angle - double-cover mode: θ in radians, 0 to 4π; setting it moves the view, no event.
- * @prop quaternion - the current q (read-only): slerp(from, to, u), m(u) = slerp(1, by, u), or (cos θ/2, sin θ/2 · n).
- * @prop points - `{ from, to, current, fromAntipode, toAntipode }` projected `[x, y, z]` (null at infinity, where
- *   the point is −1 up to 1e-12), read-only; undefined until the core has loaded. In left and right modes `from`
- *   is 1 and `to` is `by`, both moved; in double-cover mode both are 1 (the start and the end of the 720° turn).
- * @prop playing - whether the animation is on (it pauses while off-screen or in a hidden tab).
- * @prop animating - whether frames are being drawn right now (read-only).
- *
- * @method play() - starts the animation (from the start if at the end).
- * @method pause() - stops it where it is.
- *
  * @event quatlab-change - on user changes only (the slider); detail `{ mode, quaternion, points }`.
  *
  * @csspart layout - the grid of the whole widget.
@@ -166,8 +137,8 @@ const TEMPLATE = `
  * @cssproperty --quatlab-arc-color - the great circle of slerp.
  * @cssproperty --quatlab-axis-color - the sphere and the great circles through 1.
  */
-export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': HypersphereChangeDetail }> {
-  static override readonly ownAttributes = ATTRIBUTES;
+export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': HypersphereChangeDetail }, typeof HYPERSPHERE_ATTRIBUTES> {
+  static override readonly attributes = HYPERSPHERE_ATTRIBUTES;
   static override readonly hideable = { inputs: '.t-label, .controls > input[type="range"]', readout: '.readout', legend: '.legend', share: '.share' };
 
   readonly #readout: HTMLElement;
@@ -180,8 +151,7 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
 
   // The last good state; bad input never replaces it.
   #mode: HypersphereMode = 'slerp';
-  #from = Quaternion.identity();
-  #to = Quaternion.identity();
+  readonly #slerpEnds = { from: Quaternion.identity(), to: Quaternion.identity() };
   #by = Quaternion.identity();
   /** ‖by‖ as written, when it was not unit. */
   #byNorm: number | undefined;
@@ -192,7 +162,6 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
   readonly #point = new Float64Array(3);
   /** The current q as computed (w, x, y, z), before it is known to differ from the last. */
   readonly #computed = new Float64Array(4);
-  readonly #refusals: Refusals;
   /** Whether the view is laid out for a phone (undefined: not yet measured). */
   #phone: boolean | undefined;
   #resize: ResizeObserver | undefined;
@@ -202,13 +171,11 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
     this.#readout = this.$('.readout');
     this.#note = this.$('.note');
     this.#bodyCanvas = this.$('canvas.body-view');
-    this.#refusals = new Refusals(this.$('.layout'), this.$('.refused'));
     this.#labels = new HypersphereLabels(this.canvas, () => this.#scene, () => this.stage?.camera);
-    this.$('.controls').append(this.shareControls(() => ({ tag: 'quatlab-hypersphere', attributes: this.#shareAttributes(), height: 1000 })));
+    this.$('.controls').append(this.shareControls(() => ({ attributes: this.#shareAttributes(), height: 1000 })));
   }
 
   protected setUp(): void {
-    for (const name of ATTRIBUTES) this.#readAttribute(name, this.getAttribute(name));
     this.#setupStages();
     this.#phone = undefined;
     this.#resize = new ResizeObserver(() => this.#fitToWidth());
@@ -225,8 +192,7 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
     this.#scene = undefined;
   }
 
-  protected attributeChanged(name: Attribute, _old: string | null, value: string | null): void {
-    this.#readAttribute(name, value);
+  protected attributeChanged(name: HypersphereAttribute): void {
     if (name === 'u' || name === 'angle') this.#show();
     else this.#rebuild();
   }
@@ -240,15 +206,7 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
 
   // ---- public API ----
 
-  get mode(): HypersphereMode {
-    return this.#mode;
-  }
-
-  set mode(mode: HypersphereMode) {
-    this.setAttribute('mode', mode);
-  }
-
-  /** How far along, in [0, 1]; in double-cover mode θ / 720°. */
+  /** How far along, in [0, 1] (in double-cover mode θ / 720°); setting it moves the view, no event. */
   get u(): number {
     return this.#mode === 'double-cover' ? this.#angle / FOUR_PI : this.#u;
   }
@@ -262,7 +220,7 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
     this.#show();
   }
 
-  /** θ of double-cover mode, radians in [0, 4π]. */
+  /** Double-cover mode: θ in radians, 0 to 4π; setting it moves the view, no event. */
   get angle(): number {
     return this.#angle;
   }
@@ -275,7 +233,7 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
     this.#show();
   }
 
-  /** The current quaternion. */
+  /** The current q (read-only): slerp(from, to, u), m(u) = slerp(1, by, u), or (cos θ/2, sin θ/2 · n). */
   get quaternion(): Quaternion {
     return this.#current;
   }
@@ -285,9 +243,14 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
     return this.#labels.probes;
   }
 
-  /** The projected points (null at infinity); undefined until the core has loaded. */
+  /**
+   * `{ from, to, current, fromAntipode, toAntipode }` projected `[x, y, z]` (null at infinity, where
+   * the point is −1 up to 1e-12), read-only; undefined until the core has loaded. In left and right
+   * modes `from` is 1 and `to` is `by`, both moved; in double-cover mode both are 1 (the start and
+   * the end of the 720° turn).
+   */
   get points(): HyperspherePoints | undefined {
-    if (!this.ready || !this.#refusals.shown) return undefined;
+    if (!this.ready || !this.refusals.shown) return undefined;
     const [from, to] = this.#ends();
     const at = (q: Quaternion): V3 | null => {
       if (q.equals(MINUS_ONE, INFINITY_TOLERANCE)) return null;
@@ -296,6 +259,7 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
     return { from: at(from), to: at(to), current: at(this.#current), fromAntipode: at(from.scale(-1)), toAntipode: at(to.scale(-1)) };
   }
 
+  /** Starts the animation (from the start if at the end). */
   override play(): void {
     if (this.u >= 1) this.#setT(0);
     super.play();
@@ -312,7 +276,7 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
   #ends(): [Quaternion, Quaternion] {
     switch (this.#mode) {
       case 'slerp':
-        return [this.#from.normalize(), this.#to.normalize()];
+        return [this.#slerpEnds.from.normalize(), this.#slerpEnds.to.normalize()];
       case 'left':
       case 'right':
         return [this.#current, this.#mode === 'left' ? this.#current.mul(this.#by) : this.#by.mul(this.#current)];
@@ -326,60 +290,25 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
     else this.#u = t;
   }
 
-  #readAttribute(name: Attribute, value: string | null): void {
-    if (this.refusedAsTooLong(name, value)) return this.#refusals.refuse(name);
-    try {
-      switch (name) {
-        case 'mode':
-          if (value !== null && !MODES.includes(value as HypersphereMode)) {
-            throw new QuatError('INVALID_ARGUMENT', `expected ${MODES.map((m) => `"${m}"`).join(', ')}`);
-          }
-          this.#mode = (value ?? 'slerp') as HypersphereMode;
-          break;
-        case 'from':
-          this.#from = parseOrientation(value ?? DEFAULTS.from);
-          break;
-        case 'to':
-          this.#to = parseOrientation(value ?? DEFAULTS.to);
-          break;
-        case 'by': {
-          const by = parseOrientation(value ?? DEFAULTS.by);
-          this.#byNorm = by.isUnit() ? undefined : by.norm();
-          this.#by = by.normalize();
-          break;
-        }
-        case 'u':
-          this.#u = parseU(value);
-          break;
-        case 'axis': {
-          const axis = value === null ? ([0, 0, 1] as V3) : parseVector(value);
-          Quaternion.fromAxisAngle(axis, 0); // the core rejects a zero axis
-          this.#axis = axis;
-          break;
-        }
-        case 'angle': {
-          const radians = value === null ? 0 : parseAngle(value).radians;
-          if (!(radians >= 0 && radians <= FOUR_PI + 1e-12)) throw new QuatError('OUT_OF_RANGE', 'θ must be from 0 to 720°');
-          this.#angle = Math.min(radians, FOUR_PI);
-          break;
-        }
-      }
-      this.#refusals.accept(name);
-    } catch (error) {
-      this.attributeError(name, value, error);
-      this.#refusals.refuse(name);
+  /** An attribute read: its value goes into the state (which the slider moves too). */
+  protected override attributeAccepted(name: HypersphereAttribute): void {
+    super.attributeAccepted(name);
+    if (name === 'mode') this.#mode = this.attr('mode');
+    else if (name === 'from' || name === 'to') this.#slerpEnds[name] = this.attr(name);
+    else if (name === 'u') this.#u = this.attr('u');
+    else if (name === 'axis') this.#axis = this.attr('axis');
+    else if (name === 'angle') this.#angle = this.attr('angle');
+    else if (name === 'by') {
+      const by = this.attr('by');
+      this.#byNorm = by.isUnit() ? undefined : by.norm();
+      this.#by = by.normalize();
     }
   }
 
-  #shareAttributes(): Record<string, string | null> {
-    const attr = (name: Attribute) => this.getAttribute(name);
+  /** What the slider moves, as the attributes it is shared as (the others as written). */
+  #shareAttributes(): Partial<Record<HypersphereAttribute, string | null>> {
     const dc = this.#mode === 'double-cover';
     return {
-      mode: attr('mode'),
-      from: attr('from'),
-      to: attr('to'),
-      by: attr('by'),
-      axis: attr('axis'),
       u: dc ? null : String(this.#u),
       angle: dc ? `${Number(toDegrees(this.#angle).toFixed(6))}deg` : null,
     };
@@ -389,7 +318,7 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
 
   protected slid(): void {
     const v = this.slider.valueAsNumber;
-    this.#refusals.replace(this.#mode === 'double-cover' ? 'angle' : 'u');
+    this.refusals.replace(this.#mode === 'double-cover' ? 'angle' : 'u');
     this.#setT(this.#mode === 'double-cover' ? v / 720 : v);
     this.#show();
     this.#describe();
@@ -454,11 +383,11 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
   /** Recomputes what does not depend on u: the great circle of slerp, the notes, the legend. */
   #rebuild(): void {
     if (!this.ready) return;
-    this.#refusals.apply(NEEDED[this.#mode]);
+    this.refusals.apply(NEEDED[this.#mode]);
     const mode = this.#mode;
     const notes: string[] = [];
     if (mode === 'slerp') {
-      const off = ([['from', this.#from], ['to', this.#to]] as const).filter(([, q]) => !q.isUnit());
+      const off = ([['from', this.#slerpEnds.from], ['to', this.#slerpEnds.to]] as const).filter(([, q]) => !q.isUnit());
       if (off.length) notes.push(`Not unit: ${off.map(([n, q]) => `‖${n}‖ = ${Number(q.norm().toPrecision(8))}`).join(', ')}; normalized first (the rotation is the same).`);
     }
     if ((mode === 'left' || mode === 'right') && this.#byNorm !== undefined) {
@@ -481,7 +410,7 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
     const scene = this.#scene;
     if (scene) {
       scene.short.object.visible = scene.long.object.visible = mode === 'slerp' || dc;
-      if (mode === 'slerp') setSlerpCircle(scene, this.#from, this.#to);
+      if (mode === 'slerp') setSlerpCircle(scene, this.#slerpEnds.from, this.#slerpEnds.to);
       if (dc) setDoubleCoverCircle(scene, this.#axis);
       for (const mark of scene.marks.slice(0, 2).concat(scene.marks.slice(3))) mark.visible = mode === 'slerp';
     }
@@ -492,11 +421,11 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
   /** Shows the current parameter: q, the moved sphere and circles, the marks, the body, the readout. */
   #show(): void {
     if (!this.ready) return;
-    this.#refusals.apply(NEEDED[this.#mode]);
+    this.refusals.apply(NEEDED[this.#mode]);
     const mode = this.#mode;
     const r = this.#computed;
     try {
-      if (mode === 'slerp') interpolateInto(r, 'slerp', this.#from, this.#to, this.#u);
+      if (mode === 'slerp') interpolateInto(r, 'slerp', this.#slerpEnds.from, this.#slerpEnds.to, this.#u);
       else if (mode === 'double-cover') r.set(Quaternion.fromAxisAngle(this.#axis, this.#angle).toArray('wxyz'));
       else interpolateInto(r, 'slerp', IDENTITY, this.#by, this.#u);
       this.setError('compute', undefined);
@@ -522,7 +451,7 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
       this.#placeCurrent(scene.marks[2], q);
       scene.currentLabels.m.visible = !(scene.currentLabels.q.visible = mode !== 'left' && mode !== 'right');
       if (mode === 'slerp') {
-        const [a, b] = [this.#from.normalize(), this.#to.normalize()];
+        const [a, b] = [this.#slerpEnds.from.normalize(), this.#slerpEnds.to.normalize()];
         this.#place(scene.marks[0], IDENTITY, 'none', [a.w, a.x, a.y, a.z]);
         this.#place(scene.marks[1], IDENTITY, 'none', [b.w, b.x, b.y, b.z]);
         this.#place(scene.marks[3], IDENTITY, 'none', [-a.w, -a.x, -a.y, -a.z]);
@@ -578,7 +507,8 @@ export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': Hype
 // The probes, as the tests read them (el.labelBoxes), through the one test hook: not public API.
 // The interface below merges their types into the class (an empty body: only what it extends).
 defineProbes<HypersphereProbes>(QuatlabHypersphere, ['labelBoxes', 'labelLeaders', 'curveSegments']);
-export interface QuatlabHypersphere extends HypersphereProbes {}
+// The reflected `mode` (its value), defined by the base from the declarations, likewise.
+export interface QuatlabHypersphere extends HypersphereProbes, Reflected<typeof HYPERSPHERE_ATTRIBUTES> {}
 
 const IDENTITY = Quaternion.identity();
 const BASIS = [[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]];

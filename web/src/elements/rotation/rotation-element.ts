@@ -1,10 +1,6 @@
 import {
-  QuatError,
   Quaternion,
   deriveRotation,
-  parseAngle,
-  parseQuaternion,
-  parseVector,
   toDegrees,
   type RotationDerivation,
   type RotationStepId,
@@ -16,11 +12,12 @@ import { type Given, degreesText, turnWords } from '../shared/angles.js';
 import { messageOf } from '../shared/quatlab-element.js';
 import { ViewElement } from '../shared/view-element.js';
 import { Arrow, Axes, Path, describeView, prefersReducedMotion, readPalette } from '../shared/scene.js';
-import { type Notation, Numbers } from '../shared/tex.js';
+import { Numbers } from '../shared/tex.js';
 import { type ComposeStepId, type Composition, compose, composeAfter, composeBefore } from './compose.js';
 import { renderStep, renderSteps } from '../shared/steps.js';
 import { HALF_ANGLE_STEPS, drawHalfAngle, halfAngleObjects, linkHalfAngleMode } from './half-angle.js';
-import { Refusals } from '../shared/refusals.js';
+import { ROTATION_ATTRIBUTES, type RotationAttribute } from './attributes.js';
+import type { Reflected } from '../shared/declared-attributes.js';
 import { type RotationState, type V3, RotationForm, shownNumber } from './form.js';
 import { rotationCss } from './styles.js';
 
@@ -31,9 +28,6 @@ export interface RotationChangeDetail {
   vector: V3;
   result: V3;
 }
-
-const ATTRIBUTES = ['axis', 'angle', 'vector', 'quaternion', 'mode', 'axis2', 'angle2', 'notation', 'precision', 'compare', 'layout'] as const;
-type Attribute = (typeof ATTRIBUTES)[number];
 
 const ANIMATION_MS = 700;
 const ARC_SAMPLES = 48;
@@ -146,32 +140,6 @@ const TEMPLATE = `
 /**
  * `<quatlab-rotation>`: how a vector is rotated by r = q p q⁻¹, step by step, with a 3D view.
  *
- * @attr axis - rotation axis, three numbers (`"0 0 1"`; any non-zero length). Default `0 0 1`.
- * @attr angle - rotation angle with a unit: `"90deg"`, `"90°"`, `"1.57rad"`, `"π/2"` (no unit: radians). Default `90deg`.
- * @attr vector - the vector v, three numbers. Default `1 0 0`.
- * @attr quaternion - the rotation as `"w x y z"` (or `"w + xi + yj + zk"`); takes precedence over axis and angle.
- * @attr notation - `"hamilton"` (w + xi + yj + zk, default) or `"scalar-vector"` ((s, v)).
- * @attr precision - decimals shown, 0–10. Default 4.
- * @attr compare - `"conjugate"` also shows q p q*, which scales by ‖q‖² unless q is unit.
- * @attr mode - `"rotate"` (default), `"compose"`: the rotation (q₁) follows a second one, q₂, and v is
- *   rotated by q = q₁ q₂, showing that q₁ q₂ applies q₂ first; or `"half-angle"`: v = v∥ + v⊥ through q p
- *   and (q p) q⁻¹ separately (steps `split`, `left-half`, `right-half`, `result`), showing why q holds θ/2.
- * @attr axis2 - in compose mode, the axis of q₂, three numbers. Default `1 0 0`.
- * @attr angle2 - in compose mode, the angle of q₂, with a unit as for `angle`. Default `90deg`.
- * @attr layout - `"auto"` (default: side by side when wide), `"stacked"` or `"wide"`.
- * @attr hide - what is not shown, a list of: `inputs` (the axis, angle, vector and compare controls: a fixed
- *   demonstration, set by the attributes, that students cannot change; the 3D view still turns), `steps` (the
- *   step-by-step derivation), `legend` (the colour key of the 3D view), `share` (Copy link / Copy embed code).
- *   Tokens are separated by spaces, in any case; an unknown one is named in the inline alert (the others still apply). Removing the attribute shows everything again.
- *
- * @prop derivation - the core's trace of the last computation (read-only; undefined until the core has loaded).
- * @prop quaternion - the rotation as a `Quaternion`; setting it sets the `quaternion` attribute.
- * @prop axis - reflects the `axis` attribute (a string).
- * @prop angle - reflects the `angle` attribute (a string).
- * @prop vector - reflects the `vector` attribute (a string).
- * @prop notation - reflects the `notation` attribute: `"hamilton"` or `"scalar-vector"`.
- * @prop precision - reflects the `precision` attribute, as a number.
- *
  * @event quatlab-change - on user changes only; detail `{ quaternion, vector, result }`.
  *
  * @csspart layout - the grid of the whole widget.
@@ -208,14 +176,13 @@ const TEMPLATE = `
  * @cssproperty --quatlab-radius - corner radius of the widget.
  * @cssproperty --quatlab-font - font family.
  */
-export class QuatlabRotation extends ViewElement<{ 'quatlab-change': RotationChangeDetail }> {
-  static override readonly ownAttributes = ATTRIBUTES;
+export class QuatlabRotation extends ViewElement<{ 'quatlab-change': RotationChangeDetail }, typeof ROTATION_ATTRIBUTES> {
+  static override readonly attributes = ROTATION_ATTRIBUTES;
   static override readonly hideable = { inputs: '.inputs > :not(.share)', steps: '.derivation', legend: '.legend', share: '.share' };
 
   readonly #inputs: RotationForm;
   readonly #steps: HTMLOListElement;
   readonly #canvas: HTMLCanvasElement;
-  readonly #refusals: Refusals;
   #objects: ({ v: Arrow; r: Arrow; scaled: Arrow; mid: Arrow; axis: Path; axis2: Path; arc: Path } & ReturnType<typeof halfAngleObjects>) | undefined;
 
   // The last good state; bad input never replaces it (the form reads into it too).
@@ -243,9 +210,8 @@ export class QuatlabRotation extends ViewElement<{ 'quatlab-change': RotationCha
     const form = this.$<HTMLFormElement>('form');
     this.#steps = this.$('.steps');
     this.#canvas = this.$('canvas');
-    this.#refusals = new Refusals(this.$('.layout'), this.$('.refused'));
     this.#inputs = new RotationForm(form, this.#state, {
-      refusals: this.#refusals,
+      refusals: this.refusals,
       derivation: () => this.#derivation,
       update: (options) => this.#update(options),
       unitChanged: () => this.#derivation && this.#fillPrintSummary(this.#derivation),
@@ -258,31 +224,42 @@ export class QuatlabRotation extends ViewElement<{ 'quatlab-change': RotationCha
     form.addEventListener('submit', (e) => e.preventDefault());
     this.#steps.addEventListener('click', this.#onStepClick);
     this.$('[data-mode-back]').addEventListener('click', this.#backToAllSteps);
-    form.append(this.shareControls(() => ({ tag: 'quatlab-rotation', attributes: this.#shareAttributes() })));
+    form.append(this.shareControls(() => ({ attributes: this.#shareAttributes() })));
   }
 
-  /** The current state, user edits included, as attributes (for the embed link). */
-  #shareAttributes(): Record<string, string | null> {
+  /** The current state, user edits included, as the attributes it is shared as (the others as written). */
+  #shareAttributes(): Partial<Record<RotationAttribute, string | null>> {
     const n = (x: number) => String(Number(x.toPrecision(12)));
     const list = (v: readonly number[]) => v.map(n).join(' ');
-    const { radians, unit } = this.#state.angle;
-    const attr = (name: string) => this.getAttribute(name);
+    const { q, angle: { radians, unit }, compose, halfAngle } = this.#state;
     return {
-      ...(this.#state.q
-        ? { quaternion: list(this.#state.q.toArray('wxyz')) }
-        : { axis: list(this.#state.axis), angle: unit === 'deg' ? `${n(toDegrees(radians))}deg` : `${n(radians)}rad` }),
+      axis: q ? null : list(this.#state.axis),
+      angle: q ? null : unit === 'deg' ? `${n(toDegrees(radians))}deg` : `${n(radians)}rad`,
+      quaternion: q ? list(q.toArray('wxyz')) : null,
       vector: list(this.#state.vector),
-      ...(this.#state.halfAngle ? { mode: 'half-angle' } : {}),
-      ...(this.#state.compose ? { mode: 'compose', axis2: list(this.#state.axis2), angle2: `${n(toDegrees(this.#state.angle2))}deg` } : {}),
-      notation: attr('notation'),
-      precision: attr('precision'),
+      mode: halfAngle ? 'half-angle' : compose ? 'compose' : null,
+      axis2: compose ? list(this.#state.axis2) : null,
+      angle2: compose ? `${n(toDegrees(this.#state.angle2))}deg` : null,
       compare: this.#inputs.compare() ? 'conjugate' : null,
-      layout: attr('layout'),
     };
   }
 
+  /** An attribute read: its value goes into the state (which the form edits too). */
+  protected override attributeAccepted(name: RotationAttribute): void {
+    super.attributeAccepted(name);
+    const state = this.#state;
+    if (name === 'axis' || name === 'axis2' || name === 'vector') state[name] = this.attr(name);
+    else if (name === 'angle') state.angle = { radians: this.attr('angle').radians, unit: this.attr('angle').unit };
+    else if (name === 'angle2') state.angle2 = this.attr('angle2').radians;
+    else if (name === 'quaternion') state.q = this.attr('quaternion');
+    else if (name === 'mode') {
+      state.compose = this.attr('mode') === 'compose';
+      state.halfAngle = this.attr('mode') === 'half-angle';
+      if (!state.halfAngle) this.#modeBefore = undefined;
+    }
+  }
+
   protected setUp(): void {
-    for (const name of ATTRIBUTES) this.#readAttribute(name, this.getAttribute(name));
     this.#setupStage();
     this.#update({ animate: false });
   }
@@ -292,20 +269,19 @@ export class QuatlabRotation extends ViewElement<{ 'quatlab-change': RotationCha
     this.#objects = undefined;
   }
 
-  protected attributeChanged(name: Attribute, _old: string | null, value: string | null): void {
-    this.#readAttribute(name, value);
+  protected attributeChanged(name: RotationAttribute): void {
     this.#update({ animate: name !== 'layout' }); // shows the alert, and the layout
   }
 
   /**
-   * The core's derivation of the current r = q p q⁻¹ (undefined until the core is loaded, and
-   * while a value attribute it needs is refused with no good value before it).
+   * The core's trace of the last computation, r = q p q⁻¹ (read-only; undefined until the core
+   * is loaded, and while a value attribute it needs is refused with no good value before it).
    */
   get derivation(): RotationDerivation | undefined {
-    return this.#refusals.shown ? this.#derivation : undefined;
+    return this.refusals.shown ? this.#derivation : undefined;
   }
 
-  /** The rotation as a quaternion (undefined when `derivation` is). */
+  /** The rotation as a `Quaternion` (undefined when `derivation` is); setting it sets the `quaternion` attribute. */
   get quaternion(): Quaternion | undefined {
     const d = this.derivation;
     if (!d) return undefined;
@@ -323,96 +299,6 @@ export class QuatlabRotation extends ViewElement<{ 'quatlab-change': RotationCha
       text = describe(q);
     }
     this.setAttribute('quaternion', text);
-  }
-
-  // Attributes reflected as string properties.
-  get axis(): string | null { return this.getAttribute('axis'); }
-  set axis(v: string) { this.setAttribute('axis', v); }
-  get angle(): string | null { return this.getAttribute('angle'); }
-  set angle(v: string) { this.setAttribute('angle', v); }
-  get vector(): string | null { return this.getAttribute('vector'); }
-  set vector(v: string) { this.setAttribute('vector', v); }
-  get notation(): Notation { return this.getAttribute('notation') === 'scalar-vector' ? 'scalar-vector' : 'hamilton'; }
-  set notation(v: Notation) { this.setAttribute('notation', v); }
-  get precision(): number { return this.#precision(); }
-  set precision(v: number) { this.setAttribute('precision', String(v)); }
-
-  #precision(): number {
-    const p = Number(this.getAttribute('precision') ?? 4);
-    return Number.isInteger(p) && p >= 0 && p <= 10 ? p : 4;
-  }
-
-  /** Parses one attribute into the state; a bad value is reported and changes nothing. */
-  #readAttribute(name: Attribute, value: string | null): void {
-    const key = `attr:${name}`;
-    if (this.refusedAsTooLong(name, value)) return this.#refusals.refuse(name);
-    try {
-      switch (name) {
-        case 'axis': {
-          const axis: V3 = value === null ? [0, 0, 1] : parseVector(value);
-          Quaternion.fromAxisAngle(axis, 0); // the core rejects a zero axis
-          this.#state.axis = axis;
-          break;
-        }
-        case 'angle': {
-          const { radians, unit, unitWritten } = value === null ? { radians: Math.PI / 2, unit: 'deg' as const, unitWritten: true } : parseAngle(value);
-          toDegrees(radians); // shown in degrees too: NOT_FINITE past ~3e306 rad
-          this.#state.angle = { radians, unit };
-          // angle="90" is 90 radians: applied, but said, as it is most likely meant as degrees.
-          if (value !== null && !unitWritten && Math.abs(radians) > 2 * Math.PI) {
-            this.setError(key, `angle="${value}": read as ${value.trim()} rad, since a number without a unit is in radians; write ${value.trim()}deg for degrees`);
-          }
-          break;
-        }
-        case 'vector':
-          this.#state.vector = value === null ? [1, 0, 0] : (parseVector(value) as V3);
-          break;
-        case 'quaternion': {
-          const q = value === null ? undefined : parseQuaternion(value);
-          q?.normalize(); // the core rejects the zero quaternion
-          this.#state.q = q;
-          break;
-        }
-        case 'mode':
-          if (value !== null && !['rotate', 'compose', 'half-angle'].includes(value)) {
-            throw new QuatError('INVALID_ARGUMENT', 'expected "rotate", "compose" or "half-angle"');
-          }
-          this.#state.compose = value === 'compose';
-          this.#state.halfAngle = value === 'half-angle';
-          if (!this.#state.halfAngle) this.#modeBefore = undefined;
-          break;
-        case 'axis2': {
-          const axis: V3 = value === null ? [1, 0, 0] : parseVector(value);
-          Quaternion.fromAxisAngle(axis, 0);
-          this.#state.axis2 = axis;
-          break;
-        }
-        case 'angle2': {
-          const radians = value === null ? Math.PI / 2 : parseAngle(value).radians;
-          toDegrees(radians);
-          this.#state.angle2 = radians;
-          break;
-        }
-        case 'notation':
-          if (value !== null && value !== 'hamilton' && value !== 'scalar-vector') {
-            throw new QuatError('INVALID_ARGUMENT', 'expected "hamilton" or "scalar-vector"');
-          }
-          break;
-        case 'precision':
-          if (value !== null && !/^\s*(10|\d)\s*$/.test(value)) throw new QuatError('OUT_OF_RANGE', 'expected a whole number of decimals from 0 to 10');
-          break;
-        case 'compare':
-          if (value !== null && value !== 'conjugate' && value !== '') throw new QuatError('INVALID_ARGUMENT', 'expected "conjugate"');
-          break;
-        case 'layout':
-          if (value !== null && !['auto', 'stacked', 'wide'].includes(value)) throw new QuatError('INVALID_ARGUMENT', 'expected "auto", "stacked" or "wide"');
-          break;
-      }
-      this.#refusals.accept(name);
-    } catch (error) {
-      this.attributeError(name, value, error);
-      this.#refusals.refuse(name);
-    }
   }
 
   /** The "Back to all steps" button: the mode the "Why half?" link left, and focus where the link was. */
@@ -480,7 +366,7 @@ export class QuatlabRotation extends ViewElement<{ 'quatlab-change': RotationCha
     if (!this.ready) return;
     // The attributes the state is computed from now: a refused one (with no good value before) hides the rest.
     const needed = ['vector', 'quaternion', ...(this.#state.q ? [] : ['axis', 'angle']), ...(this.#state.compose ? ['axis2', 'angle2'] : [])];
-    const shown = this.#refusals.apply(needed, 'Type the value in its boxes to see the derivation.');
+    const shown = this.refusals.apply(needed, 'Type the value in its boxes to see the derivation.');
     let derivation: RotationDerivation;
     let composition: Composition | undefined;
     try {
@@ -503,7 +389,7 @@ export class QuatlabRotation extends ViewElement<{ 'quatlab-change': RotationCha
     if (!keepForm) this.#inputs.fill();
     this.#inputs.fillAngleOther();
     const compare = this.#inputs.compare();
-    const numbers = new Numbers(this.#precision(), this.notation);
+    const numbers = new Numbers(this.attr('precision'), this.attr('notation'));
     const steps = this.#state.halfAngle
       ? renderSteps(derivation, numbers, (id) => HALF_ANGLE_STEPS.includes(id))
       : renderSteps(derivation, numbers, (id) => id !== 'qpq-conjugate' || compare);
@@ -521,7 +407,7 @@ export class QuatlabRotation extends ViewElement<{ 'quatlab-change': RotationCha
     legend('parallel').hidden = legend('perpendicular').hidden = legend('secondHalf').hidden = !this.#state.halfAngle;
     legend('r').querySelector('.math')!.textContent = composition ? 'r = q p q⁻¹, q = q₁ q₂' : 'r = q p q⁻¹';
     legend('axis').lastElementChild!.textContent = composition ? 'n₁' : 'n';
-    this.$('.layout').setAttribute('data-layout', this.getAttribute('layout') ?? 'auto');
+    this.$('.layout').setAttribute('data-layout', this.attr('layout'));
     this.$('.mode-back').hidden = !(this.#state.halfAngle && this.#modeBefore !== undefined);
     this.#fillPrintSummary(derivation);
     this.#showSelection();
@@ -629,3 +515,7 @@ export class QuatlabRotation extends ViewElement<{ 'quatlab-change': RotationCha
     this.stage?.render();
   }
 }
+
+// The reflected properties (axis, angle, vector: as written; notation, precision: their
+// values), defined by the base from the declarations; this merges their types into the class.
+export interface QuatlabRotation extends Reflected<typeof ROTATION_ATTRIBUTES> {}

@@ -1,21 +1,14 @@
 // What the elements that play an animation (slerp, hypersphere) share: the Play/Pause
 // button and Space on a 3D view, the slider of how far along it is, the `playing` and
-// `animating` properties, and reading the `u` attribute.
-import { QuatError, parseNumber } from '../../index.js';
+// `animating` properties.
+import type { Declarations } from './declared-attributes.js';
 import { ViewElement } from './view-element.js';
-
-/** The `u` attribute: how far along, in [0, 1]; 0 when absent. */
-export function parseU(value: string | null): number {
-  const u = value === null ? 0 : parseNumber(value);
-  if (!(u >= 0 && u <= 1)) throw new QuatError('OUT_OF_RANGE', 'u must be in the closed interval [0, 1]');
-  return u;
-}
 
 /**
  * An element with a 3D view and an animation started by the template's `.play` button and
  * positioned by its one range input.
  */
-export abstract class AnimatedElement<Events extends Record<string, unknown> = Record<string, never>> extends ViewElement<Events> {
+export abstract class AnimatedElement<Events extends Record<string, unknown> = Record<string, never>, A extends Declarations = Declarations> extends ViewElement<Events, A> {
   readonly #play: HTMLButtonElement;
   /** The main 3D view (the template's first canvas: the base's stage draws on it). */
   protected readonly canvas: HTMLCanvasElement;

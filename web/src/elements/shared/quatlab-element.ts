@@ -5,9 +5,11 @@
 // element keeps only what it shows.
 import { QuatError, init } from '../../index.js';
 import { tooLong } from './attributes.js';
+import { type Declarations, HIDE_ATTRIBUTE, type ValueOf, defineReflected } from './declared-attributes.js';
+import { readHide } from './hide.js';
 import { studentComputeMessage, studentMessage } from './student-messages.js';
 import { adoptMathStyles } from './tex.js';
-import { type ShareState, shareControls, shareSheet } from './share.js';
+import { shareControls, shareSheet } from './share.js';
 import { themeSheet } from './theme.js';
 
 /**
@@ -21,61 +23,29 @@ export function messageOf(error: unknown, text?: string): string {
   return error instanceof Error ? error.message : String(error);
 }
 
-/** The attribute every element has: a list of its parts not to show (see {@link QuatlabElement.hideable}). */
-export const HIDE_ATTRIBUTE = 'hide';
-
 /** The marker the base sets on what `hide` hides: the theme gives it `display: none !important`. */
 const HIDDEN_MARK = 'data-quatlab-hidden';
 
-/**
- * What separates the words of `hide`: commas, and any Unicode space or invisible format
- * character (a zero-width space or word joiner pasted with the text is a separator, not
- * part of a word).
- */
-const HIDE_SEPARATORS = /[\s,\p{Z}\p{Cf}]+/u;
-
-/** The words of a `hide` value: split at separators, lower-cased, each once. */
-export function hideTokens(value: string | null): string[] {
-  return [...new Set((value ?? '').toLowerCase().split(HIDE_SEPARATORS).filter(Boolean))];
-}
+/** The classes whose reflected properties are defined (once, when the browser first reads `observedAttributes`). */
+const REFLECTED = new WeakSet<object>();
 
 /**
- * The parts that give answers away. While `hide` holds a word that names no part (a typo, a
- * look-alike letter), these are hidden as well: a lecturer who wrote `hide` wanted something
- * out of the students' sight, most likely these (fail closed).
- */
-export const REVEALING_PARTS: readonly string[] = ['solution', 'hints', 'steps'];
-
-/** A word with what makes it unreadable shown: `"sоlution" (о is U+043E)`. */
-function showWord(word: string): string {
-  const odd = [...new Set([...word].filter((c) => !/[a-z0-9-]/.test(c)))];
-  const codes = odd.map((c) => `${c} is U+${c.codePointAt(0)!.toString(16).toUpperCase().padStart(4, '0')}`);
-  return `"${word}"${codes.length ? ` (${codes.join(', ')})` : ''}`;
-}
-
-/**
- * The part of `valid` that the word `word` names: the part itself, or its singular or plural
- * (`solutions` for `solution`, `hint` for `hints`: the parts mix both, and a lecturer should
- * not have to remember which). Undefined for a word naming no part.
- */
-export function hidePart(word: string, valid: readonly string[]): string | undefined {
-  return valid.find((part) => word === part || word === `${part}s` || `${word}s` === part);
-}
-
-/** `a`, `a and b`, `a, b and c`. */
-const inWords = (words: readonly string[]) => (words.length < 2 ? words.join('') : `${words.slice(0, -1).join(', ')} and ${words.at(-1)}`);
-
-/**
- * The base class. `Events` maps each `quatlab-*` event the element fires to its detail.
+ * The base class. `Events` maps each `quatlab-*` event the element fires to its detail, `A`
+ * is the element's {@link QuatlabElement.attributes} (declared-attributes.ts).
  *
  * Lifecycle, one rule for every element: on each connection the core is loaded, then
  * {@link setUp} runs, once, if the element is still connected then (an element appended,
  * removed and appended again in one tick is connected twice before the core's promise
  * resolves: only the set-up of the connection still current runs, or two scenes are built
  * and the first never disposed). {@link ready} is true from that set-up to the disconnect;
- * attribute changes before it are read by the set-up, after it by {@link attributeChanged}.
+ * every declared attribute is read just before it, and a change after it is read, then
+ * handed to {@link attributeChanged}.
+ *
+ * Reading an attribute, one rule too: a value over the length cap is not read; a bad one is
+ * reported in the alert under `attr:name`, and the last good value (the default, before any)
+ * stays; {@link attributeRefused} or {@link attributeAccepted} says which happened.
  */
-export abstract class QuatlabElement<Events extends Record<string, unknown> = Record<string, never>> extends HTMLElement {
+export abstract class QuatlabElement<Events extends Record<string, unknown> = Record<string, never>, A extends Declarations = Declarations> extends HTMLElement {
   protected readonly root: ShadowRoot;
   readonly #alert: HTMLElement;
   readonly #errors = new Map<string, string>();
@@ -85,6 +55,8 @@ export abstract class QuatlabElement<Events extends Record<string, unknown> = Re
   #hidden = new Set<string>();
   #connection = 0;
   #ready = false;
+  /** The last good value of each declared attribute read so far. */
+  readonly #values = new Map<string, unknown>();
 
   /**
    * @param template - the shadow DOM's HTML: it holds one `[role="alert"]`.
@@ -115,6 +87,7 @@ export abstract class QuatlabElement<Events extends Record<string, unknown> = Re
       () => {
         if (id !== this.#connection) return; // a later connection sets up instead
         this.#ready = true;
+        for (const name of Object.keys(this.#declarations())) if (name !== HIDE_ATTRIBUTE) this.#read(name);
         this.setUp();
       },
       (error: unknown) => id === this.#connection && this.setError('init', `The quatlab core failed to load: ${String(error)}`),
@@ -129,8 +102,68 @@ export abstract class QuatlabElement<Events extends Record<string, unknown> = Re
 
   attributeChangedCallback(name: string, old: string | null, value: string | null): void {
     if (name === HIDE_ATTRIBUTE) this.#applyHide(value);
-    else if (this.#ready) this.attributeChanged(name, old, value);
+    else if (this.#ready) {
+      this.#read(name);
+      this.attributeChanged(name, old, value);
+    }
   }
+
+  // ---- the declared attributes ----
+
+  /**
+   * Each attribute of the element, declared once (declared-attributes.ts): the base derives
+   * from it what the browser observes, the reading and its alerts, the reflected
+   * properties, what Copy link keeps, and the reference docs. The base adds `hide`.
+   */
+  static readonly attributes: Declarations = {};
+
+  /** What the browser reports changes of: the declared attributes and `hide`, which every element has. */
+  static get observedAttributes(): readonly string[] {
+    if (!REFLECTED.has(this)) {
+      REFLECTED.add(this);
+      defineReflected(this, this.attributes, (el, name) => (el as QuatlabElement).#value(name));
+    }
+    const names = Object.keys(this.attributes);
+    return names.includes(HIDE_ATTRIBUTE) ? names : [...names, HIDE_ATTRIBUTE];
+  }
+
+  #declarations(): Declarations {
+    return (this.constructor as typeof QuatlabElement).attributes;
+  }
+
+  #value(name: string): unknown {
+    return this.#values.has(name) ? this.#values.get(name) : this.#declarations()[name]?.default;
+  }
+
+  /** The last good value of a declared attribute (its default while absent, or before any good one). */
+  protected attr<K extends keyof A & string>(name: K): ValueOf<A[K]> {
+    return this.#value(name) as ValueOf<A[K]>;
+  }
+
+  /** Reads a declared attribute: its value, or what is wrong with it under `attr:name`. */
+  #read(name: string): void {
+    const declaration = this.#declarations()[name];
+    if (!declaration) return;
+    const text = this.getAttribute(name);
+    const long = tooLong(name, text);
+    this.setError(`attr:${name}`, long);
+    if (long !== undefined) return this.attributeRefused(name);
+    try {
+      const value = text !== null ? declaration.read(text) : declaration.absentText !== undefined ? declaration.read(declaration.absentText) : declaration.default;
+      this.#values.set(name, value);
+      if (text !== null) this.setError(`attr:${name}`, declaration.warn?.(value, text));
+    } catch (error) {
+      this.attributeError(name, text, error);
+      return this.attributeRefused(name);
+    }
+    this.attributeAccepted(name);
+  }
+
+  /** A declared attribute's value (or its absence) was read: {@link attr} gives it now. */
+  protected attributeAccepted(_name: string): void {}
+
+  /** A declared attribute's value was refused (the alert says why): {@link attr} keeps the last good one. */
+  protected attributeRefused(_name: string): void {}
 
   // ---- hide: the parts a lecturer does not want shown ----
 
@@ -139,14 +172,6 @@ export abstract class QuatlabElement<Events extends Record<string, unknown> = Re
    * what it hides. An element declares its own (`static readonly hideable = { … }`).
    */
   static readonly hideable: Readonly<Record<string, string>> = {};
-
-  /** The element's own attributes (`static readonly ownAttributes = [ … ]`); the base adds `hide`. */
-  static readonly ownAttributes: readonly string[] = [];
-
-  /** What the browser reports changes of: the element's own attributes and `hide`, which every element has. */
-  static get observedAttributes(): readonly string[] {
-    return [...this.ownAttributes, HIDE_ATTRIBUTE];
-  }
 
   /** Whether `hide` hides the part `token` now. */
   protected hides(token: string): boolean {
@@ -162,25 +187,12 @@ export abstract class QuatlabElement<Events extends Record<string, unknown> = Re
    */
   #applyHide(value: string | null): void {
     const hideable = (this.constructor as typeof QuatlabElement).hideable;
-    const valid = Object.keys(hideable);
-    const long = tooLong(HIDE_ATTRIBUTE, value);
-    const tokens = long ? [] : hideTokens(value);
-    const unknown = tokens.filter((t) => hidePart(t, valid) === undefined);
-    this.#hidden = new Set(tokens.flatMap((t) => hidePart(t, valid) ?? []));
-    // Fail closed: a word not understood (or a value too long to read) hides what gives answers away.
-    const unsure = long !== undefined || unknown.length > 0;
-    const closed = unsure ? valid.filter((part) => REVEALING_PARTS.includes(part) && !this.#hidden.has(part)) : [];
-    for (const part of closed) this.#hidden.add(part);
+    const { hidden, problem } = readHide(HIDE_ATTRIBUTE, value, Object.keys(hideable));
+    this.#hidden = hidden;
     for (const [token, selectors] of Object.entries(hideable)) {
-      for (const el of this.root.querySelectorAll(selectors)) el.toggleAttribute(HIDDEN_MARK, this.#hidden.has(token));
+      for (const el of this.root.querySelectorAll(selectors)) el.toggleAttribute(HIDDEN_MARK, hidden.has(token));
     }
-    const quoted = (words: string[]) => inWords(words.map(showWord));
-    const meanwhile = closed.length ? `; until that is corrected, ${inWords(closed.map((p) => `the ${p}`))} ${closed.length > 1 ? 'are' : 'is'} hidden too` : '';
-    this.#hideProblem = long !== undefined
-      ? `${long}${meanwhile}`
-      : unknown.length
-        ? `${HIDE_ATTRIBUTE}="${value}": ${quoted(unknown)} ${unknown.length > 1 ? 'are not parts' : 'is not a part'} of this element that can be hidden; it can hide ${inWords(valid)}${meanwhile}`
-        : undefined;
+    this.#hideProblem = problem;
     this.#showErrors();
     this.hideChanged();
   }
@@ -189,14 +201,22 @@ export abstract class QuatlabElement<Events extends Record<string, unknown> = Re
   protected hideChanged(): void {}
 
   /**
-   * The "Copy link" / "Copy embed code" controls for `state`, which also carry the `hide`
-   * attribute (as written, unless too long to be read) into what they copy.
+   * The "Copy link" / "Copy embed code" controls. What they copy: every declared attribute
+   * kept in links (`share`, default true) as written (unless too long to be read), `hide`
+   * included, with what `state` gives instead (an element's current values, user edits
+   * included; null leaves one out).
    */
-  protected shareControls(state: ShareState): HTMLElement {
+  protected shareControls(state: () => { attributes?: Partial<Record<keyof A & string, string | null>>; height?: number; pinnedSeed?: string | null }): HTMLElement {
     return shareControls(() => {
-      const s = state();
-      const hide = this.getAttribute(HIDE_ATTRIBUTE);
-      return { ...s, attributes: { ...s.attributes, [HIDE_ATTRIBUTE]: tooLong(HIDE_ATTRIBUTE, hide) ? null : hide } };
+      const { attributes: current, ...rest } = state();
+      const written = (name: string) => {
+        const text = this.getAttribute(name);
+        return tooLong(name, text) ? null : text;
+      };
+      const attributes: Record<string, string | null> = {};
+      for (const [name, d] of Object.entries(this.#declarations())) if (d.share !== false && name !== HIDE_ATTRIBUTE) attributes[name] = written(name);
+      Object.assign(attributes, current, { [HIDE_ATTRIBUTE]: written(HIDE_ATTRIBUTE) });
+      return { tag: this.localName, attributes, ...rest };
     });
   }
 
@@ -206,8 +226,8 @@ export abstract class QuatlabElement<Events extends Record<string, unknown> = Re
   /** Lets go of what {@link setUp} made (beyond a view's stage, which ViewElement disposes). */
   protected tearDown(): void {}
 
-  /** An observed attribute changed while {@link ready}. */
-  protected abstract attributeChanged(name: string, old: string | null, value: string | null): void;
+  /** A declared attribute changed while {@link ready} (and has been read: {@link attr}). */
+  protected abstract attributeChanged(name: keyof A & string, old: string | null, value: string | null): void;
 
   // ---- the inline alert: every problem at once, each under its own key ----
 
@@ -226,16 +246,6 @@ export abstract class QuatlabElement<Events extends Record<string, unknown> = Re
   /** Reports a bad attribute value as `name="value": message` (under the key `attr:name`). */
   protected attributeError(name: string, value: string | null, error: unknown): void {
     this.setError(`attr:${name}`, `${name}="${value ?? ''}": ${messageOf(error, value ?? '')}`);
-  }
-
-  /**
-   * Whether an attribute value is too long to be read; if so it is reported under
-   * `attr:name`, else that problem is cleared (so a value that reads replaces it).
-   */
-  protected refusedAsTooLong(name: string, value: string | null): boolean {
-    const long = tooLong(name, value);
-    this.setError(`attr:${name}`, long);
-    return long !== undefined;
   }
 
   /** Clears every problem whose key starts with `prefix`. */

@@ -3,24 +3,37 @@
 // visible tab (the off-screen stop). Elements with no view (the exercise) build on
 // QuatlabElement alone and watch no viewport.
 import { FrameLoop } from './frame-loop.js';
+import type { Declarations } from './declared-attributes.js';
 import { QuatlabElement } from './quatlab-element.js';
+import { Refusals } from './refusals.js';
 import { webglAvailable } from './renderer.js';
 import { Stage } from './scene.js';
 
 /**
- * An element with a 3D view. Its template holds a `canvas` and a `.no-webgl` note besides the
- * base's `[role="alert"]`; {@link makeStage} (in the element's set-up) builds the stage, the
- * disconnect disposes it.
+ * An element with a 3D view. Its template holds a `canvas`, a `.no-webgl` note, a `.layout`
+ * root and a `.refused` note besides the base's `[role="alert"]`; {@link makeStage} (in the
+ * element's set-up) builds the stage, the disconnect disposes it.
  */
-export abstract class ViewElement<Events extends Record<string, unknown> = Record<string, never>> extends QuatlabElement<Events> {
+export abstract class ViewElement<Events extends Record<string, unknown> = Record<string, never>, A extends Declarations = Declarations> extends QuatlabElement<Events, A> {
   /** The 3D view, while connected (none without WebGL). */
   protected stage: Stage | undefined;
   /** Animation frames, drawn only while wanted, on screen and in a visible tab; calls {@link tick}. */
   protected readonly frames: FrameLoop;
+  /** The attributes refused with no good value before them: what is derived from them is not shown (refusals.ts). */
+  protected readonly refusals: Refusals;
 
   constructor(template: string, sheet: CSSStyleSheet) {
     super(template, sheet);
     this.frames = new FrameLoop(this, (ms) => this.tick(ms), (onScreen) => this.onScreenChange(onScreen));
+    this.refusals = new Refusals(this.$('.layout'), this.$('.refused'));
+  }
+
+  protected override attributeAccepted(name: string): void {
+    this.refusals.accept(name);
+  }
+
+  protected override attributeRefused(name: string): void {
+    this.refusals.refuse(name);
   }
 
   override connectedCallback(): void {

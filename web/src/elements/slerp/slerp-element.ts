@@ -1,6 +1,7 @@
 import * as THREE from 'three';
 import { QuatError, Quaternion, type SlerpTrace, interpolateInto, nlerp, slerp, toDegrees, traceSlerp } from '../../index.js';
-import { AnimatedElement, parseU } from '../shared/animated-element.js';
+import { AnimatedElement } from '../shared/animated-element.js';
+import { SLERP_ATTRIBUTES, type SlerpAttribute } from './attributes.js';
 import { messageOf } from '../shared/quatlab-element.js';
 import { describeView, prefersReducedMotion } from '../shared/scene.js';
 import { Numbers } from '../shared/tex.js';
@@ -8,9 +9,7 @@ import { formulaHtml, uText } from './formula.js';
 import { turnWords } from '../shared/angles.js';
 import { type SlerpProbes, SlerpLabels } from './labels.js';
 import { defineProbes, testHook } from '../shared/test-hook.js';
-import { parseOrientation } from '../shared/orientation.js';
 import { AnglePlot, type Samples, differenceWords, differences, extremes } from './plot.js';
-import { Refusals } from '../shared/refusals.js';
 import { type Drag, EndDrag } from './drag.js';
 import { type SlerpScene, buildSlerpScene, drawPath, slerpColors } from './scene.js';
 import { dotSignWords, normalizedWords } from './words.js';
@@ -30,12 +29,6 @@ export interface SlerpChangeDetail {
 /** The value attributes what is shown is computed from (a refused one hides it: shared/refusals.ts). */
 const NEEDED = ['from', 'to', 'u'] as const;
 
-const ATTRIBUTES = ['from', 'to', 'u', 'autoplay', 'duration', 'path', 'compare', 'loop'] as const;
-type Attribute = (typeof ATTRIBUTES)[number];
-
-const DEFAULT_FROM = '1 0 0 0';
-const DEFAULT_TO = 'axis 0 0 1 angle 90deg';
-const DEFAULT_DURATION_MS = 4000;
 const PLOT_SAMPLES = 81;
 const FORMULA_MS = 100; // the KaTeX panel is redrawn at most this often while playing
 // The embed iframe's height: the widget stacked at 400–700 px wide (measured), with and
@@ -110,29 +103,6 @@ const TEMPLATE = `
  * - Euler angles: `"euler 90deg 0 45deg"`, optionally followed by the order (`XYZ` default,
  *   … `ZYZ`) and `intrinsic` (default, as three.js) or `extrinsic`; no spaces inside an angle.
  *
- * @attr from - the start orientation q₁. Default `1 0 0 0`.
- * @attr to - the end orientation q₂. Default `axis 0 0 1 angle 90deg`.
- * @attr u - the interpolation parameter, a number in [0, 1]. Default 0.
- * @attr autoplay - (boolean) play on load, unless the user prefers reduced motion.
- * @attr loop - (boolean) play back and forth until paused.
- * @attr duration - time for u to go from 0 to 1 at 1× speed: `"4s"` (default), `"2500ms"`, or seconds.
- * @attr path - `"shortest"` (default: q₂ is negated when q₁·q₂ < 0) or `"long"` (q₂ as given: when q₁·q₂ < 0 the body turns the long way round).
- * @attr compare - `"nlerp"` (or present and empty) also shows nlerp and the angle-against-u plot.
- * @attr hide - what is not shown, a list of: `inputs` (the u slider and the options row: loop, speed, shortest
- *   path, compare, what dragging turns; a fixed demonstration that still plays, and whose view still turns),
- *   `formula` (the formula with its values), `legend` (the colour key), `share` (Copy link / Copy embed code).
- *   Tokens are separated by spaces, in any case, singular or plural alike (`input` is `inputs`); an unknown one is named in the inline alert (the others still apply). Removing the attribute shows everything again.
- *
- * @prop u - the interpolation parameter (setting it moves the body; no event).
- * @prop current - the orientation shown (read-only), as a `Quaternion`.
- * @prop playing - whether the animation is on (it is paused while off-screen or in a hidden tab).
- * @prop animating - whether frames are being drawn right now (read-only).
- * @prop trace - the core's `traceSlerp` of the current state (read-only).
- * @prop from, to - the end orientations as given (`Quaternion`); setting one sets its attribute.
- *
- * @method play() - starts the animation (from u = 0 if at the end and not looping).
- * @method pause() - stops it where it is.
- *
  * @event quatlab-change - on user changes only (slider, path and compare toggles, dragging an
  *   end orientation); not for programmatic changes or animation frames. Detail
  *   `{ u, current, from, to, path, compare }`.
@@ -172,8 +142,8 @@ const TEMPLATE = `
  * @cssproperty --quatlab-font - the font family.
  * @cssproperty --quatlab-radius - the corner radius of the widget.
  */
-export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChangeDetail }> {
-  static override readonly ownAttributes = ATTRIBUTES;
+export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChangeDetail }, typeof SLERP_ATTRIBUTES> {
+  static override readonly attributes = SLERP_ATTRIBUTES;
   static override readonly hideable = { inputs: '.options > :not(.share), .u-label, .controls > input[type="range"]', formula: '.formula', legend: '.legend', share: '.share' };
 
   readonly #form: HTMLFormElement;
@@ -185,17 +155,15 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
   #scene: SlerpScene | undefined;
 
   // The last good state; bad input never replaces it.
-  #from = Quaternion.identity();
-  #to = Quaternion.identity();
+  readonly #ends = { from: Quaternion.identity(), to: Quaternion.identity() };
   #u = 0;
   // The interpolation options, one object for the life of the element: a frame allocates nothing.
   readonly #path = { shortest: true };
   #compare = false;
-  #durationMs = DEFAULT_DURATION_MS;
+  #durationMs = SLERP_ATTRIBUTES.duration.default;
   #direction = 1;
   #speed = 1;
   #trace: SlerpTrace | undefined;
-  readonly #refusals: Refusals;
   readonly #drag: EndDrag;
   #formulaAt = 0;
   #formulaStale = false;
@@ -212,29 +180,27 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
     this.#form = this.$('form');
     this.#note = this.$('p.note');
     this.#formula = this.$('.formula');
-    this.#refusals = new Refusals(this.$('.layout'), this.$('.refused'));
     this.#plotFigure = this.$('.plot');
     this.#plotFigure.prepend(this.#plot.svg);
     this.#form.addEventListener('change', this.#onOption);
     this.#form.addEventListener('submit', (e) => e.preventDefault());
     this.#labels = new SlerpLabels(this.canvas, () => this.#scene, () => this.stage?.camera);
     this.#drag = new EndDrag(this.canvas, this.root, () => this.stage?.camera, (end, axis, angle) => this.#turnEnd(end, axis, angle));
-    this.#form.append(this.shareControls(() => ({ tag: 'quatlab-slerp', attributes: this.#shareAttributes(), height: EMBED_HEIGHT[this.#compare ? 'compare' : 'plain'] })));
+    this.#form.append(this.shareControls(() => ({ attributes: this.#shareAttributes(), height: EMBED_HEIGHT[this.#compare ? 'compare' : 'plain'] })));
   }
 
-  /** The current state, user changes included, as attributes (for the embed link). */
-  #shareAttributes(): Record<string, string | null> {
-    const attr = (name: Attribute) => this.getAttribute(name);
+  /** The current state, user changes included, as the attributes it is shared as (the others as written). */
+  #shareAttributes(): Partial<Record<SlerpAttribute, string | null>> {
     // Before the core has loaded nothing has been read or changed: the attributes are the state.
-    if (!this.ready) return Object.fromEntries(ATTRIBUTES.map((name) => [name, attr(name)]));
+    if (!this.ready) return {};
     // String(x) is the shortest text that reads back as the same double: the copy shows the same q(u).
     const end = (name: 'from' | 'to', q: Quaternion) => {
       const text = this.#endText[name];
       return text !== undefined ? text : `${q.w} ${q.x} ${q.y} ${q.z}`;
     };
     return {
-      from: end('from', this.#from),
-      to: end('to', this.#to),
+      from: end('from', this.#ends.from),
+      to: end('to', this.#ends.to),
       u: String(this.#u),
       path: this.#path.shortest ? null : 'long',
       compare: this.#compare ? 'nlerp' : null,
@@ -244,8 +210,23 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
     };
   }
 
+  /** An attribute read: its value goes into the state (which the user's changes edit too). */
+  protected override attributeAccepted(name: SlerpAttribute): void {
+    super.attributeAccepted(name);
+    const text = this.getAttribute(name);
+    if (name === 'from' || name === 'to') {
+      this.#ends[name] = this.attr(name);
+      this.#endText[name] = text;
+    } else if (name === 'u') this.#u = this.attr('u');
+    else if (name === 'duration') {
+      this.#durationMs = this.attr('duration');
+      this.#durationText = text;
+    } else if (name === 'path') this.#field('shortest').checked = this.#path.shortest = this.attr('path') === 'shortest';
+    else if (name === 'compare') this.#field('compare').checked = this.#compare = this.attr('compare');
+    else if (name === 'loop') this.#field('loop').checked = this.attr('loop');
+  }
+
   protected setUp(): void {
-    for (const name of ATTRIBUTES) this.#readAttribute(name, this.getAttribute(name));
     this.#setupStage();
     this.#rebuild();
     if (this.hasAttribute('autoplay')) {
@@ -258,8 +239,7 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
     this.#scene = undefined;
   }
 
-  protected attributeChanged(name: Attribute, _old: string | null, value: string | null): void {
-    this.#readAttribute(name, value);
+  protected attributeChanged(name: SlerpAttribute): void {
     if (name === 'autoplay') return;
     if (name === 'u') this.#show(true);
     else this.#rebuild();
@@ -267,7 +247,7 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
 
   // ---- public API ----
 
-  /** The interpolation parameter in [0, 1]. */
+  /** The interpolation parameter in [0, 1] (setting it moves the body; no event). */
   get u(): number {
     return this.#u;
   }
@@ -280,7 +260,7 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
     this.#show(true);
   }
 
-  /** The orientation shown: slerp(from, to, u), read from the drawn body when there is one. */
+  /** The orientation shown, slerp(from, to, u), as a `Quaternion` (read-only; read from the drawn body when there is one). */
   get current(): Quaternion {
     const q = this.#scene?.body.object.quaternion;
     if (q) return Quaternion.fromWXYZ(q.w, q.x, q.y, q.z);
@@ -293,27 +273,30 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
    * while `from`, `to` or `u` is refused with no good value from the page before it).
    */
   get trace(): SlerpTrace | undefined {
-    if (!this.#refusals.shown) return undefined;
+    if (!this.refusals.shown) return undefined;
     if (this.#formulaStale) this.#renderFormula();
     return this.#trace;
   }
 
+  /** The start orientation q₁ as given (a `Quaternion`, not normalized); setting it (a `Quaternion` or text) sets the `from` attribute. */
   get from(): Quaternion {
-    return this.#from;
+    return this.#ends.from;
   }
 
   set from(q: Quaternion | string) {
     this.setAttribute('from', typeof q === 'string' ? q : `${q.w} ${q.x} ${q.y} ${q.z}`);
   }
 
+  /** The end orientation q₂ as given (a `Quaternion`, not normalized); setting it (a `Quaternion` or text) sets the `to` attribute. */
   get to(): Quaternion {
-    return this.#to;
+    return this.#ends.to;
   }
 
   set to(q: Quaternion | string) {
     this.setAttribute('to', typeof q === 'string' ? q : `${q.w} ${q.x} ${q.y} ${q.z}`);
   }
 
+  /** The path taken, `"shortest"` or `"long"` (the shortest-path box included); setting it sets the `path` attribute. */
   get path(): 'shortest' | 'long' {
     return this.#path.shortest ? 'shortest' : 'long';
   }
@@ -345,48 +328,6 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
 
   // ---- attributes ----
 
-  #readAttribute(name: Attribute, value: string | null): void {
-    if (this.refusedAsTooLong(name, value)) return this.#refusals.refuse(name);
-    try {
-      switch (name) {
-        case 'from':
-          this.#from = parseOrientation(value ?? DEFAULT_FROM);
-          this.#endText.from = value;
-          break;
-        case 'to':
-          this.#to = parseOrientation(value ?? DEFAULT_TO);
-          this.#endText.to = value;
-          break;
-        case 'u':
-          this.#u = parseU(value);
-          break;
-        case 'duration':
-          this.#durationMs = value === null ? DEFAULT_DURATION_MS : parseDuration(value);
-          this.#durationText = value;
-          break;
-        case 'path':
-          if (value !== null && value !== 'shortest' && value !== 'long') throw new QuatError('INVALID_ARGUMENT', 'expected "shortest" or "long"');
-          this.#path.shortest = value !== 'long';
-          this.#field('shortest').checked = this.#path.shortest;
-          break;
-        case 'compare':
-          if (value !== null && value !== 'nlerp' && value !== '') throw new QuatError('INVALID_ARGUMENT', 'expected "nlerp"');
-          this.#compare = value !== null;
-          this.#field('compare').checked = this.#compare;
-          break;
-        case 'loop':
-          this.#field('loop').checked = value !== null;
-          break;
-        case 'autoplay':
-          break;
-      }
-      this.#refusals.accept(name);
-    } catch (error) {
-      this.attributeError(name, value, error);
-      this.#refusals.refuse(name);
-    }
-  }
-
   #field(name: string): HTMLInputElement {
     return this.#form.elements.namedItem(name) as HTMLInputElement;
   }
@@ -407,7 +348,7 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
 
   protected slid(): void {
     this.#u = this.slider.valueAsNumber;
-    this.#refusals.replace('u');
+    this.refusals.replace('u');
     this.#show(true);
     this.#changed();
   }
@@ -439,16 +380,16 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
   /** Turns the dragged end orientation by `angle` about the world `axis` (through the core). */
   #turnEnd(end: 'from' | 'to', axis: THREE.Vector3, angle: number): void {
     const turn = Quaternion.fromAxisAngle([axis.x, axis.y, axis.z], angle);
-    if (end === 'from') this.#from = turn.mul(this.#from.normalize());
-    else this.#to = turn.mul(this.#to.normalize());
+    if (end === 'from') this.#ends.from = turn.mul(this.#ends.from.normalize());
+    else this.#ends.to = turn.mul(this.#ends.to.normalize());
     this.#endText[end] = undefined;
-    this.#refusals.replace(end);
+    this.refusals.replace(end);
     this.#rebuild();
     this.#changed();
   }
 
   #changed(): void {
-    this.emit('quatlab-change', { u: this.#u, current: this.current, from: this.#from, to: this.#to, path: this.path, compare: this.#compare });
+    this.emit('quatlab-change', { u: this.#u, current: this.current, from: this.#ends.from, to: this.#ends.to, path: this.path, compare: this.#compare });
   }
 
   // ---- drawing ----
@@ -467,9 +408,9 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
   /** Recomputes what depends on the ends, the path and compare (not on u), then shows u. */
   #rebuild(): void {
     if (!this.ready) return;
-    this.#refusals.apply(NEEDED);
-    const from = this.#from;
-    const to = this.#to;
+    this.refusals.apply(NEEDED);
+    const from = this.#ends.from;
+    const to = this.#ends.to;
     const options = this.#path;
     let trace: SlerpTrace;
     try {
@@ -533,11 +474,11 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
   /** Shows u: the body, the nlerp body, the slider, the plot marker; the formula now or soon. */
   #show(formulaNow: boolean): void {
     if (!this.ready) return;
-    this.#refusals.apply(NEEDED);
+    this.refusals.apply(NEEDED);
     const u = this.#u;
     const c = this.#current;
     try {
-      interpolateInto(c, 'slerp', this.#from, this.#to, u, this.#path);
+      interpolateInto(c, 'slerp', this.#ends.from, this.#ends.to, u, this.#path);
     } catch {
       // c keeps the last orientation shown; the formula, rendered from the trace, says why
     }
@@ -547,7 +488,7 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
       const nb = scene.nlerpBody.object;
       const n = this.#nlerpCurrent;
       try {
-        nb.visible = this.#compare && interpolateInto(n, 'nlerp', this.#from, this.#to, u, this.#path) === n;
+        nb.visible = this.#compare && interpolateInto(n, 'nlerp', this.#ends.from, this.#ends.to, u, this.#path) === n;
       } catch {
         nb.visible = false; // the line passes through 0 (q₂ = −q₁ the long way, at u = ½)
       }
@@ -574,7 +515,7 @@ export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChang
     this.#formulaAt = performance.now();
     let trace: SlerpTrace;
     try {
-      trace = this.#trace = traceSlerp(this.#from, this.#to, u, this.#path);
+      trace = this.#trace = traceSlerp(this.#ends.from, this.#ends.to, u, this.#path);
     } catch (error) {
       this.setError('compute', messageOf(error));
       return;
@@ -647,14 +588,5 @@ function travelled(path: readonly (Quaternion | null)[], q1: Quaternion): Sample
   return out;
 }
 
-/** Reads a duration: `"4s"`, `"2500ms"` or a number of seconds; 0.1 s to 10 min. Linear time. */
-export function parseDuration(text: string): number {
-  const t = text.trim();
-  const unit = t.endsWith('ms') ? 'ms' : t.endsWith('s') ? 's' : '';
-  const number = t.slice(0, t.length - unit.length).trimEnd();
-  // No nested or adjacent repeats over the same digits (as [0-9]*\.?[0-9]+ had): linear.
-  if (!/^(?:\d*\.)?\d+$/.test(number)) throw new QuatError('PARSE', 'expected a time such as "4s" or "2500ms"');
-  const ms = Number(number) * (unit === 'ms' ? 1 : 1000);
-  if (!(ms >= 100 && ms <= 600_000)) throw new QuatError('OUT_OF_RANGE', 'the duration must be from 0.1 s to 10 min');
-  return ms;
-}
+/** Reads a duration (the `duration` attribute's reader, kept here under its old name). */
+export { duration as parseDuration } from '../shared/attribute-readers.js';
