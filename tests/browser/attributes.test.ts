@@ -12,6 +12,8 @@ import { mountEmbed } from '../../web/src/elements/shared/share.js';
 import { parseOrientation } from '../../web/src/elements/shared/orientation.js';
 import { parseDuration } from '../../web/src/elements/slerp/slerp-element.js';
 import { thrown } from '../node/thrown.js';
+import { ELEMENT_TAGS, type ElementTag } from '../../web/src/elements/registry.js';
+import type { Declarations } from '../../web/src/elements/shared/declared-attributes.js';
 import { elementTests } from './page.js';
 
 elementTests();
@@ -54,15 +56,16 @@ describe("the elements' own parsers are linear", () => {
 
 // Per element: a good state, what it computed, and whether a bad value keeps the last good
 // state (rotation, slerp) or, as any bad value there, shows the default problem (exercise).
-const ELEMENTS = {
+const ELEMENTS: Record<ElementTag, { attributes: Record<string, string>; ready: (el: Element) => unknown; keeps: boolean }> = {
   'quatlab-rotation': { attributes: { axis: '0 0 1', angle: '90deg', vector: '1 0 0' }, ready: (el: Element) => (el as QuatlabRotation).derivation, keeps: true },
   'quatlab-slerp': { attributes: { from: '1 0 0 0', to: 'axis 0 0 1 angle 90deg', u: '0.5' }, ready: (el: Element) => (el as QuatlabSlerp).trace, keeps: true },
   'quatlab-exercise': { attributes: { type: 'multiply', seed: '3' }, ready: (el: Element) => (el as QuatlabExercise).exercise, keeps: false },
   'quatlab-hypersphere': { attributes: { from: '1 0 0 0', to: 'axis 0 0 1 angle 90deg', u: '0.5' }, ready: (el: Element) => (el as QuatlabHypersphere).points, keeps: true },
-} as const;
+};
 
 describe('a length limit on every attribute', () => {
-  for (const [tag, { attributes, ready, keeps }] of Object.entries(ELEMENTS)) {
+  for (const tag of ELEMENT_TAGS) {
+    const { attributes, ready, keeps } = ELEMENTS[tag];
     it(`<${tag}>: each attribute 1e6 characters long gets an inline alert, and the element keeps its state`, { timeout: 60_000 }, async () => {
       const el = document.createElement(tag);
       for (const [k, v] of Object.entries(attributes)) el.setAttribute(k, v);
@@ -118,3 +121,45 @@ describe('embed.html: a length limit on every parameter', () => {
     expect(main.querySelector(':scope > [role="alert"]')).toBeNull();
   });
 });
+
+describe('the declared attributes', () => {
+  const declarations = (tag: string) => (customElements.get(tag) as unknown as { attributes: Declarations }).attributes;
+  for (const tag of ELEMENT_TAGS) {
+    it(`<${tag}>: observes what it declares, reflects the properties it declares, and says so in the alert`, async () => {
+      const declared = declarations(tag);
+      const observed = (customElements.get(tag) as unknown as { observedAttributes: readonly string[] }).observedAttributes;
+      expect([...observed].sort(), 'observed: the declared attributes and hide').toEqual([...new Set([...Object.keys(declared), 'hide'])].sort());
+      const { attributes, ready } = ELEMENTS[tag];
+      const el = document.createElement(tag) as unknown as HTMLElement & Record<string, unknown>;
+      for (const [k, v] of Object.entries(attributes)) el.setAttribute(k, v);
+      document.body.append(el);
+      await expect.poll(() => ready(el), { timeout: 5000 }).toBeDefined();
+      for (const [name, d] of Object.entries(declared)) {
+        if (!d.property) continue;
+        const was = el.getAttribute(name);
+        const text = was ?? String(d.default);
+        el[name] = text;
+        expect(el.getAttribute(name), `${name}: setting the property sets the attribute`).toBe(text);
+        if (d.property === 'text') expect(el[name], `${name}: the property is the attribute as written`).toBe(text);
+        else expect(el[name], `${name}: the property is the value read`).toEqual(d.read(text));
+        if (was === null) el.removeAttribute(name);
+      }
+      // A declared attribute that cannot be read is named in the alert, and goes with the value.
+      const name = Object.keys(declared).find((n) => n !== 'hide' && thrownBy(declared[n].read, 'x y z w v'))!;
+      el.setAttribute(name, 'x y z w v');
+      expect(alertOf(el)).toContain(`${name}="x y z w v": `);
+      el.removeAttribute(name);
+      expect(alertOf(el)).toBe('');
+    });
+  }
+});
+
+/** Whether `read` refuses `text`. */
+function thrownBy(read: (text: string) => unknown, text: string): boolean {
+  try {
+    read(text);
+    return false;
+  } catch {
+    return true;
+  }
+}

@@ -3,22 +3,25 @@
 // it is bad) as text only. One test, run over every element and every attribute.
 import { describe, expect, it } from 'vitest';
 import type { QuatlabExercise, QuatlabHypersphere, QuatlabRotation, QuatlabSlerp } from '../../web/src/elements.js';
+import { ELEMENT_TAGS, type ElementTag } from '../../web/src/elements/registry.js';
 import { alertText, elementTests, frames, mount, readyOrRefused } from './page.js';
 
 elementTests();
 
 const MARKUP = '<img src=x onerror="window.hacked=1">';
 
-// Each element, the attributes of a good state, and what shows it has set up.
-const ELEMENTS: [string, Record<string, string>, (el: HTMLElement) => unknown][] = [
-  ['quatlab-rotation', { axis: '0 0 1', angle: '90deg', vector: '1 0 0' }, (el) => (el as QuatlabRotation).derivation],
-  ['quatlab-slerp', { from: '1 0 0 0', to: 'axis 0 0 1 angle 90deg' }, (el) => (el as QuatlabSlerp).trace],
-  ['quatlab-exercise', { type: 'multiply', seed: '3' }, (el) => (el as QuatlabExercise).exercise],
-  ['quatlab-hypersphere', { mode: 'left', by: 'axis 0 0 1 angle 90deg' }, (el) => (el as QuatlabHypersphere).points],
-];
+// Each element (tsc fails on a registered tag without one): the attributes of a good state,
+// what shows it has set up, and an attribute it parses.
+const ELEMENTS: Record<ElementTag, { attributes: Record<string, string>; ready: (el: HTMLElement) => unknown; parsed: string }> = {
+  'quatlab-rotation': { attributes: { axis: '0 0 1', angle: '90deg', vector: '1 0 0' }, ready: (el) => (el as QuatlabRotation).derivation, parsed: 'axis' },
+  'quatlab-slerp': { attributes: { from: '1 0 0 0', to: 'axis 0 0 1 angle 90deg' }, ready: (el) => (el as QuatlabSlerp).trace, parsed: 'from' },
+  'quatlab-exercise': { attributes: { type: 'multiply', seed: '3' }, ready: (el) => (el as QuatlabExercise).exercise, parsed: 'type' },
+  'quatlab-hypersphere': { attributes: { mode: 'left', by: 'axis 0 0 1 angle 90deg' }, ready: (el) => (el as QuatlabHypersphere).points, parsed: 'by' },
+};
 
 describe('never inserts attribute text as HTML', () => {
-  for (const [tag, attributes, ready] of ELEMENTS) {
+  for (const tag of ELEMENT_TAGS) {
+    const { attributes, ready } = ELEMENTS[tag];
     const observed = () => (customElements.get(tag) as unknown as { observedAttributes: readonly string[] }).observedAttributes;
 
     it(`<${tag}>: each observed attribute, given markup when mounted and when changed, stays text`, { timeout: 60_000 }, async () => {
@@ -44,7 +47,8 @@ describe('never inserts attribute text as HTML', () => {
   }
 
   it('the value is quoted in the alert of a parsed attribute of each element', async () => {
-    for (const [tag, attributes, ready, name] of [...ELEMENTS.map((e, i) => [...e, ['axis', 'from', 'type', 'by'][i]] as const)]) {
+    for (const tag of ELEMENT_TAGS) {
+      const { attributes, ready, parsed: name } = ELEMENTS[tag];
       const el = await mount(tag, { ...attributes, [name]: MARKUP }, readyOrRefused(ready));
       expect(alertText(el), `<${tag} ${name}>`).toContain(`${name}="${MARKUP}"`);
     }

@@ -1,7 +1,8 @@
 // @ts-check
 // The site's navigation: one list, put at the top of every page by vite.config.mjs. An
 // element's page and its name come from the element registry (web/src/elements/registry.ts);
-// here is only where it goes in the list.
+// here is only where it goes in the list, and a registered element placed nowhere here goes
+// after the last element page placed (so a new element needs no edit of this file).
 import { ELEMENT_REGISTRY } from '../src/elements/registry.js';
 
 /**
@@ -16,7 +17,7 @@ function elementPage(widget) {
 }
 
 /** @type {[string, string][]} */
-export const NAV = [
+const PLACED = [
   ['index.html', 'Home'],
   ['start.html', 'Get started'],
   elementPage('hypersphere'),
@@ -31,10 +32,13 @@ export const NAV = [
   ['accessibility.html', 'Accessibility'],
 ];
 
-// A registered element without a place above would have no link: stop the build instead.
-for (const { page, tag } of ELEMENT_REGISTRY) {
-  if (!NAV.some(([href]) => href === page)) throw new Error(`web/site/nav.mjs: ${tag}'s page ${page} is not in the navigation`);
-}
+const elementPages = new Set(ELEMENT_REGISTRY.map((e) => e.page));
+const lastElement = PLACED.findLastIndex(([href]) => elementPages.has(href));
+/** @type {[string, string][]} the registered elements placed nowhere above, in registry order */
+const unplaced = ELEMENT_REGISTRY.filter((e) => !PLACED.some(([href]) => href === e.page)).map((e) => [e.page, e.navTitle]);
+
+/** @type {[string, string][]} The navigation, in order. */
+export const NAV = [...PLACED.slice(0, lastElement + 1), ...unplaced, ...PLACED.slice(lastElement + 1)];
 
 /** @param {string} s */
 const escapeHtml = (s) => s.replace(/&/g, '&amp;').replace(/</g, '&lt;');
