@@ -177,7 +177,7 @@ function objectLiteral(node, checker) {
 
 /**
  * An element's declared attributes (its `static attributes`: `name: attribute(reader, { doc, property, propertyDoc, … })`
- * or `hide: hideAttribute(doc)`), and the properties reflecting them.
+ * or `hide: hideAttribute(parts, doc)`), and the properties reflecting them.
  * @param {ts.ClassDeclaration} cls
  * @param {ts.TypeChecker} checker
  * @param {string} tagName
@@ -191,6 +191,8 @@ function declaredAttributes(cls, checker, tagName) {
   const attributes = [];
   /** @type {ElementMember[]} */
   const reflected = [];
+  /** @type {Entry | undefined} `hide`, which every element has, goes last */
+  let hide;
   for (const p of declarations.properties) {
     if (!ts.isPropertyAssignment(p) || !(ts.isIdentifier(p.name) || ts.isStringLiteral(p.name))) throw new Error(`${tagName}: each declared attribute is \`name: attribute(…)\``);
     const name = p.name.text;
@@ -198,7 +200,7 @@ function declaredAttributes(cls, checker, tagName) {
     if (!ts.isCallExpression(call)) throw new Error(`${tagName} ${name}: not declared with attribute(…) or hideAttribute(…)`);
     const callee = call.expression.getText();
     if (callee === 'hideAttribute') {
-      attributes.push({ name, description: literalText(call.arguments[0], `${tagName} ${name} doc`) });
+      hide = { name, description: `${literalText(call.arguments[1], `${tagName} ${name} doc`)} ${hideDocTail(checker, call)}` };
       continue;
     }
     const options = call.arguments[1] && ts.isObjectLiteralExpression(call.arguments[1]) ? call.arguments[1] : undefined;
@@ -217,7 +219,26 @@ function declaredAttributes(cls, checker, tagName) {
       reflected.push({ kind: 'field', name, description });
     }
   }
-  return { attributes, reflected };
+  return { attributes: hide ? [...attributes, hide] : attributes, reflected };
+}
+
+/**
+ * The words after every `hide` doc: `HIDE_DOC_TAIL` of the module that declares `hideAttribute`.
+ * @param {ts.TypeChecker} checker
+ * @param {ts.CallExpression} call a call of hideAttribute
+ */
+function hideDocTail(checker, call) {
+  let symbol = checker.getSymbolAtLocation(call.expression);
+  if (symbol && symbol.flags & ts.SymbolFlags.Alias) symbol = checker.getAliasedSymbol(symbol);
+  const file = symbol?.declarations?.[0]?.getSourceFile();
+  /** @type {ts.Expression | undefined} */
+  let tail;
+  file?.forEachChild((node) => {
+    if (!ts.isVariableStatement(node)) return;
+    for (const d of node.declarationList.declarations) if (d.name.getText() === 'HIDE_DOC_TAIL') tail = d.initializer;
+  });
+  if (!tail) throw new Error('web/src/elements/shared/declared-attributes.ts has no HIDE_DOC_TAIL');
+  return literalText(tail, 'HIDE_DOC_TAIL');
 }
 
 /**
@@ -247,6 +268,21 @@ function publicMembers(cls, checker) {
 }
 
 /**
+ * The classes `cls` extends, nearest first (those declared in the sources).
+ * @param {ts.ClassDeclaration} cls
+ * @param {ts.TypeChecker} checker
+ * @returns {ts.ClassDeclaration[]}
+ */
+function baseClasses(cls, checker) {
+  const heritage = cls.heritageClauses?.find((h) => h.token === ts.SyntaxKind.ExtendsKeyword)?.types[0];
+  if (!heritage) return [];
+  let symbol = checker.getSymbolAtLocation(heritage.expression);
+  if (symbol && symbol.flags & ts.SymbolFlags.Alias) symbol = checker.getAliasedSymbol(symbol);
+  const base = symbol?.declarations?.find(ts.isClassDeclaration);
+  return base && !base.getSourceFile().isDeclarationFile ? [base, ...baseClasses(base, checker)] : [];
+}
+
+/**
  * @param {ts.ClassDeclaration} cls
  * @param {ts.TypeChecker} checker
  * @param {string} name the class's name
@@ -255,7 +291,12 @@ function publicMembers(cls, checker) {
  * @returns {ManifestModule}
  */
 function describeElement(cls, checker, name, tagName, modulePath) {
-  const { description, tags } = splitTags(jsDocText(cls));
+  const { description, tags: own } = splitTags(jsDocText(cls));
+  // What a base class gives every element that extends it (the parts and CSS properties of
+  // QuatlabElement's doc), after the element's own; an element's entry of the same name wins.
+  const named = (/** @type {{ tag: string, text: string }} */ t) => `${t.tag} ${t.text.split(/\s[-–]\s/)[0]}`;
+  const inherited = baseClasses(cls, checker).flatMap((base) => splitTags(jsDocText(base)).tags).filter((t) => TAG_KINDS[t.tag]);
+  const tags = [...own, ...inherited.filter((t) => !own.some((o) => named(o) === named(t)))];
   const written = tags.find((t) => DECLARED_TAGS.includes(t.tag));
   if (written) throw new Error(`${tagName}: @${written.tag} in the class doc; attributes and properties are declared (static attributes) and documented where they are`);
   const { attributes, reflected } = declaredAttributes(cls, checker, tagName);

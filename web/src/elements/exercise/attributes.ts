@@ -20,6 +20,7 @@ function seed(written: string): number | undefined {
 }
 
 export const EXERCISE_ATTRIBUTES = {
+  hide: hideAttribute({ solution: '.show, .solution', hints: '.hint, .hints', new: '.new', share: '.share' }, 'what students are not shown, a list of: `solution` (no Show solution button, and the worked solution is never shown, not even after a right answer), `hints` (no Hint button, no hints), `new` (no New problem button), `share` (no Copy link / Copy embed code). E.g. `hide="solution hints"` for a test.'),
   type: attribute(exerciseType, {
     default: 'rotate-vector',
     property: 'value',
@@ -44,11 +45,6 @@ export const EXERCISE_ATTRIBUTES = {
       'inside an iframe, the origin the answers are posted to: the course page\'s, e.g. `https://lms.example`, so that no other page framing the exercise receives them, or `*` (any parent, only when written). ' +
       'Default: the embedding page\'s origin (`location.ancestorOrigins`, else the referrer\'s); when neither is known nothing is posted and an inline note says so.',
   }),
-  hide: hideAttribute(
-    'what students are not shown, a list of: `solution` (no Show solution button, and the worked solution is never shown, not even after a right answer), `hints` (no Hint button, no hints), `new` (no New problem button), ' +
-      '`share` (no Copy link / Copy embed code). E.g. `hide="solution hints"` for a test. Tokens are separated by spaces, commas or any invisible separator, in any case; an unknown one is named in the inline alert (the others still apply) and, until it is ' +
-      'corrected, the solution and the hints are hidden too. Removing the attribute shows everything again.',
-  ),
 };
 
 export type ExerciseAttribute = keyof typeof EXERCISE_ATTRIBUTES;

@@ -24,6 +24,7 @@ import { MAX_ATTEMPTS, ProgressStore } from './progress.js';
 import { EXERCISE_WORDS, rotationDerivation, solutionSteps } from './solution.js';
 import { explanations } from './explanations.js';
 import { exerciseCss } from './styles.js';
+import { TEMPLATE } from './template.js';
 
 /** Detail of the `quatlab-answer` event (also posted to the parent window inside an iframe). */
 export interface ExerciseAnswerDetail {
@@ -50,32 +51,6 @@ export type SubmitResult = Pick<CheckResult, 'correct' | 'score' | 'diagnosis' |
 // for feedback and hints; the worked solution scrolls inside.
 const EMBED_HEIGHT = 640;
 
-const TEMPLATE = `
-<div class="exercise" part="exercise">
-  <header>
-    <h3 part="title"></h3>
-    <span class="meta" part="meta"></span>
-  </header>
-  <p class="alert" role="alert" part="alert"></p>
-  <p class="question" part="question"></p>
-  <div class="given" part="given"></div>
-  <form novalidate part="form">
-    <div class="parts"></div>
-    <div class="actions">
-      <button type="submit" class="primary" part="check">Check</button>
-      <button type="button" class="hint" part="hint-button">Hint</button>
-      <button type="button" class="show" part="solution-button" aria-expanded="false">Show solution</button>
-      <button type="button" class="new" part="new-button">New problem</button>
-    </div>
-  </form>
-  <p class="feedback" role="status" aria-live="polite" part="feedback"></p>
-  <ol class="hints" aria-label="hints" part="hints"></ol>
-  <section class="solution" part="solution" hidden>
-    <h4>Worked solution</h4>
-    <ol class="steps" part="steps"></ol>
-  </section>
-</div>`;
-
 /**
  * `<quatlab-exercise>`: a randomized, auto-checked exercise that names the mistake.
  *
@@ -85,7 +60,6 @@ const TEMPLATE = `
  * @csspart exercise - the whole widget.
  * @csspart title - the exercise's title (its type in words).
  * @csspart meta - level, seed and the attempts so far.
- * @csspart alert - the inline message about a bad attribute (`role="alert"`).
  * @csspart question - the task in words.
  * @csspart given - the given values, as formulas.
  * @csspart form - the answer fields and the buttons.
@@ -103,21 +77,9 @@ const TEMPLATE = `
  * @csspart step - one step (each also carries `data-step` with the core's step id; a wrong one the class `wrong`).
  * @csspart share - the "Copy link" / "Copy embed code" buttons at the foot: the link opens embed.html with this
  *   problem (type, seed, level, mode, and storage-key and target-origin if set), never the answer typed in.
- * @cssproperty --quatlab-bg - background.
- * @cssproperty --quatlab-fg - text colour.
- * @cssproperty --quatlab-muted - secondary text (the level line, the answer formats).
- * @cssproperty --quatlab-border - borders of the widget, the answer fields and the steps.
- * @cssproperty --quatlab-panel - background of the given values and the worked solution.
- * @cssproperty --quatlab-accent - accent colour (the Check button, a right answer).
- * @cssproperty --quatlab-focus - keyboard focus ring.
- * @cssproperty --quatlab-error - a wrong answer, an unreadable one, and the alert's text.
- * @cssproperty --quatlab-error-bg - background of the alert.
- * @cssproperty --quatlab-font - the font family.
- * @cssproperty --quatlab-radius - the corner radius of the widget.
  */
 export class QuatlabExercise extends QuatlabElement<{ 'quatlab-answer': ExerciseAnswerDetail }, typeof EXERCISE_ATTRIBUTES> {
   static override readonly attributes = EXERCISE_ATTRIBUTES;
-  static override readonly hideable = { solution: '.show, .solution', hints: '.hint, .hints', new: '.new', share: '.share' };
 
   // Field initializers run after super(), which has put the template in the shadow root.
   readonly #form = this.$<HTMLFormElement>('form');

@@ -15,6 +15,7 @@ function turnAngle(text: string): number {
 }
 
 export const HYPERSPHERE_ATTRIBUTES = {
+  hide: hideAttribute({ inputs: '.t-label, .controls > input[type="range"]', readout: '.readout', legend: '.legend', share: '.share' }, 'what is not shown, a list of: `inputs` (the u or θ slider: a fixed demonstration that still plays), `readout` (the current values in words: θ, q, the projected point), `legend` (the colour key), `share` (Copy link / Copy embed code).'),
   mode: attribute(oneOf('slerp', 'left', 'right', 'double-cover'), {
     default: 'slerp',
     property: 'value',
@@ -30,11 +31,6 @@ export const HYPERSPHERE_ATTRIBUTES = {
   }),
   axis: attribute(axis, { default: [0, 0, 1] as V3, doc: 'double-cover mode: the rotation axis, three numbers. Default `0 0 1`.' }),
   angle: attribute(turnAngle, { default: 0, doc: 'double-cover mode: θ with a unit (`"400deg"`; no unit: radians), 0 to 720°. Default 0.' }),
-  hide: hideAttribute(
-    'what is not shown, a list of: `inputs` (the u or θ slider: a fixed demonstration that still plays), ' +
-      '`readout` (the current values in words: θ, q, the projected point), `legend` (the colour key), `share` (Copy link / Copy embed code). ' +
-      'Tokens are separated by spaces, in any case, singular or plural alike (`input` is `inputs`); an unknown one is named in the inline alert (the others still apply). Removing the attribute shows everything again.',
-  ),
 };
 
 export type HypersphereAttribute = keyof typeof HYPERSPHERE_ATTRIBUTES;

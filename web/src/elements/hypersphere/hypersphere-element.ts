@@ -14,6 +14,7 @@ import type { HypersphereMode, HyperspherePoints } from './modes.js';
 import { setDoubleCoverCircle, setSlerpCircle } from './circles.js';
 import { type HypersphereScene, buildScene, sceneColors } from './scene.js';
 import { hypersphereCss } from './styles.js';
+import { TEMPLATE } from './template.js';
 
 type V3 = [number, number, number];
 
@@ -71,40 +72,6 @@ const CAPTIONS: Record<HypersphereMode, string> = {
     'reached by two quaternions.',
 };
 
-const TEMPLATE = `
-<div class="layout" part="layout">
-  <div class="controls" part="controls">
-    <button type="button" class="play" part="play-button" aria-pressed="false">▶ Play</button>
-    <label class="t-label" for="t">u</label>
-    <input type="range" id="t" name="t" min="0" max="1" step="0.01" value="0" part="slider" />
-    <output class="t-value" for="t">0.00</output>
-  </div>
-  <p class="readout" part="readout"></p>
-  <p class="alert" role="alert" part="alert"></p>
-  <p class="refused" hidden></p>
-  <p class="note" part="note"></p>
-  <figure class="view" part="view">
-    <div class="canvases">
-      <canvas class="s3" tabindex="0" part="canvas" role="img"></canvas>
-      <canvas class="body-view" tabindex="0" part="body-canvas" role="img"></canvas>
-    </div>
-    <p class="no-webgl" hidden>The 3D view needs WebGL, which this browser does not offer. The readout above gives the same values.</p>
-    <figcaption>
-      <ul class="legend" part="legend">
-        <li><span class="swatch sphere"></span>unit sphere (pure quaternions)</li>
-        <li><span class="swatch x"></span><span class="swatch y"></span><span class="swatch z"></span>great circles 1–i, 1–j, 1–k</li>
-        <li data-key="ends"><span class="swatch ends"></span><span class="math">q₁, q₂</span></li>
-        <li data-key="current"><span class="swatch current"></span><span><span class="math">q</span> (at the edge of the view when farther out)</span></li>
-        <li data-key="antipode"><span class="swatch antipode"></span><span class="math">−q₁, −q₂</span>: the same rotations</li>
-        <li data-key="short"><span class="swatch short"></span>the arc slerp takes</li>
-        <li data-key="long"><span class="swatch long"></span>the rest of the great circle</li>
-      </ul>
-      <p class="caption" part="caption"></p>
-      <p class="hint">Drag, or focus a view and use the arrow keys, to turn it; Space plays and pauses.</p>
-    </figcaption>
-  </figure>
-</div>`;
-
 /**
  * `<quatlab-hypersphere>`: where unit quaternions live. The 3-sphere S³ in ℝ⁴, drawn by
  * stereographic projection from −1 (the core's `stereographic`), with slerp on it, left and
@@ -121,14 +88,12 @@ const TEMPLATE = `
  * @csspart play-button - the Play / Pause button.
  * @csspart slider - the u (or θ) slider.
  * @csspart readout - the current values in words (θ, q, projected point).
- * @csspart alert - the inline message about a bad attribute (`role="alert"`).
  * @csspart note - notes (an input normalized, reduced motion).
  * @csspart view - the figure with the two views and the legend.
  * @csspart canvas - the view of projected S³.
  * @csspart body-canvas - the view of the body in the orientation q (slerp and double-cover modes).
  * @csspart legend - the colour key.
  * @csspart caption - what the mode shows, in words.
- * @csspart share - the "Copy link" / "Copy embed code" buttons.
  *
  * @cssproperty --quatlab-body-color - the body.
  * @cssproperty --quatlab-antipode-color - the antipodes −q₁, −q₂.
@@ -139,7 +104,6 @@ const TEMPLATE = `
  */
 export class QuatlabHypersphere extends AnimatedElement<{ 'quatlab-change': HypersphereChangeDetail }, typeof HYPERSPHERE_ATTRIBUTES> {
   static override readonly attributes = HYPERSPHERE_ATTRIBUTES;
-  static override readonly hideable = { inputs: '.t-label, .controls > input[type="range"]', readout: '.readout', legend: '.legend', share: '.share' };
 
   readonly #readout: HTMLElement;
   readonly #note: HTMLElement;

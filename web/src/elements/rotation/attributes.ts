@@ -13,6 +13,7 @@ function unitless(read: AngleRead, text: string): string | undefined {
 }
 
 export const ROTATION_ATTRIBUTES = {
+  hide: hideAttribute({ inputs: '.inputs > :not(.share)', steps: '.derivation', legend: '.legend', share: '.share' }, 'what is not shown, a list of: `inputs` (the axis, angle, vector and compare controls: a fixed demonstration, set by the attributes, that students cannot change; the 3D view still turns), `steps` (the step-by-step derivation), `legend` (the colour key of the 3D view), `share` (Copy link / Copy embed code).'),
   axis: attribute(axis, { default: [0, 0, 1] as V3, property: 'text', doc: 'rotation axis, three numbers (`"0 0 1"`; any non-zero length). Default `0 0 1`.' }),
   angle: attribute(angle, {
     default: QUARTER_TURN,
@@ -39,11 +40,6 @@ export const ROTATION_ATTRIBUTES = {
   axis2: attribute(axis, { default: [1, 0, 0] as V3, doc: 'in compose mode, the axis of q₂, three numbers. Default `1 0 0`.' }),
   angle2: attribute(angle, { default: QUARTER_TURN, doc: 'in compose mode, the angle of q₂, with a unit as for `angle`. Default `90deg`.' }),
   layout: attribute(oneOf('auto', 'stacked', 'wide'), { default: 'auto', doc: '`"auto"` (default: side by side when wide), `"stacked"` or `"wide"`.' }),
-  hide: hideAttribute(
-    'what is not shown, a list of: `inputs` (the axis, angle, vector and compare controls: a fixed demonstration, set by the attributes, that students cannot change; the 3D view still turns), ' +
-      '`steps` (the step-by-step derivation), `legend` (the colour key of the 3D view), `share` (Copy link / Copy embed code). ' +
-      'Tokens are separated by spaces, in any case; an unknown one is named in the inline alert (the others still apply). Removing the attribute shows everything again.',
-  ),
 };
 
 export type RotationAttribute = keyof typeof ROTATION_ATTRIBUTES;

@@ -10,7 +10,7 @@
 //   static override readonly attributes = {
 //     axis: attribute(readAxis, { default: [0, 0, 1], property: 'text', doc: 'rotation axis, three numbers. Default `0 0 1`.' }),
 //     precision: attribute(wholeNumber(0, 10, 'decimals'), { default: 4, property: 'value', doc: 'decimals shown, 0–10. Default 4.' }),
-//     hide: hideAttribute('what is not shown, a list of: …'),
+//     hide: hideAttribute({ inputs: '.inputs', share: '.share' }, 'what is not shown, a list of: `inputs` (…), `share` (…).'),
 //   };
 import { hideTokens } from './hide.js';
 
@@ -59,9 +59,21 @@ export function attribute<T, const P extends PropertyKind | undefined = undefine
   return { read, ...options };
 }
 
-/** The `hide` attribute every element has: its doc names the parts (the base applies it: quatlab-element.ts). */
-export function hideAttribute(doc: string): AttributeDeclaration<string[]> {
-  return { read: hideTokens, default: [], doc };
+/** The declaration of `hide`: also what it can hide. */
+export interface HideDeclaration extends AttributeDeclaration<string[]> {
+  /** Each word `hide` takes (lower case) and the selectors, in the shadow DOM, of what it hides. */
+  readonly parts: Readonly<Record<string, string>>;
+}
+
+/** What the reference says after each element's `hide` doc: how every element reads it (hide.ts). */
+export const HIDE_DOC_TAIL =
+  'Words are separated by spaces, commas or any invisible separator, in any case, singular or plural alike (`input` is `inputs`); ' +
+  'an unknown one is named in the inline alert (the others still apply) and, until it is corrected, the parts that give answers away ' +
+  '(the solution, the hints, the steps) are hidden too. Removing the attribute shows everything again.';
+
+/** The `hide` attribute every element has: the parts it hides, and its doc naming them (the base applies it: quatlab-element.ts; the reference adds {@link HIDE_DOC_TAIL}). */
+export function hideAttribute(parts: Readonly<Record<string, string>>, doc: string): HideDeclaration {
+  return { read: hideTokens, default: [], doc, parts };
 }
 
 /** The name of the attribute every element has (a list of its parts not to show). */

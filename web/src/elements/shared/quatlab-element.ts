@@ -5,7 +5,7 @@
 // element keeps only what it shows.
 import { QuatError, init } from '../../index.js';
 import { tooLong } from './attributes.js';
-import { type Declarations, HIDE_ATTRIBUTE, type ValueOf, defineReflected } from './declared-attributes.js';
+import { type Declarations, HIDE_ATTRIBUTE, type HideDeclaration, type ValueOf, defineReflected } from './declared-attributes.js';
 import { readHide } from './hide.js';
 import { studentComputeMessage, studentMessage } from './student-messages.js';
 import { adoptMathStyles } from './tex.js';
@@ -30,7 +30,24 @@ const HIDDEN_MARK = 'data-quatlab-hidden';
 const REFLECTED = new WeakSet<object>();
 
 /**
- * The base class. `Events` maps each `quatlab-*` event the element fires to its detail, `A`
+ * The base class. What it gives every element is in the reference of each (web/scripts/reference.mjs
+ * adds these tags to every element's own):
+ *
+ * @csspart alert - the inline message about a bad attribute or input (`role="alert"`).
+ * @csspart share - the "Copy link" / "Copy embed code" buttons: the link opens embed.html with the current state.
+ * @cssproperty --quatlab-bg - the background.
+ * @cssproperty --quatlab-fg - the text colour.
+ * @cssproperty --quatlab-muted - secondary text (labels, hints, the slider's value, the answer formats).
+ * @cssproperty --quatlab-border - the borders of the widget and of its fieldsets, boxes and steps.
+ * @cssproperty --quatlab-panel - the background of the panels: the 3D view, the plot, the given values, the selected step, the worked solution.
+ * @cssproperty --quatlab-accent - the accent colour (buttons, the slider, the selected step, a right answer).
+ * @cssproperty --quatlab-focus - the keyboard focus ring.
+ * @cssproperty --quatlab-error - the alert's text, and a wrong or unreadable answer.
+ * @cssproperty --quatlab-error-bg - the alert's background.
+ * @cssproperty --quatlab-font - the font family.
+ * @cssproperty --quatlab-radius - the corner radius of the widget.
+ *
+ * `Events` maps each `quatlab-*` event the element fires to its detail, `A`
  * is the element's {@link QuatlabElement.attributes} (declared-attributes.ts).
  *
  * Lifecycle, one rule for every element: on each connection the core is loaded, then
@@ -169,9 +186,11 @@ export abstract class QuatlabElement<Events extends Record<string, unknown> = Re
 
   /**
    * What `hide` can hide: each token (lower case) and the selectors, in the shadow DOM, of
-   * what it hides. An element declares its own (`static readonly hideable = { … }`).
+   * what it hides, as the element's `hide: hideAttribute(parts, doc)` declares them.
    */
-  static readonly hideable: Readonly<Record<string, string>> = {};
+  static get hideable(): Readonly<Record<string, string>> {
+    return (this.attributes[HIDE_ATTRIBUTE] as HideDeclaration | undefined)?.parts ?? {};
+  }
 
   /** Whether `hide` hides the part `token` now. */
   protected hides(token: string): boolean {

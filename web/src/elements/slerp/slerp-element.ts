@@ -14,6 +14,7 @@ import { type Drag, EndDrag } from './drag.js';
 import { type SlerpScene, buildSlerpScene, drawPath, slerpColors } from './scene.js';
 import { dotSignWords, normalizedWords } from './words.js';
 import { slerpCss } from './styles.js';
+import { TEMPLATE } from './template.js';
 
 /** Detail of the `quatlab-change` event. */
 export interface SlerpChangeDetail {
@@ -34,63 +35,6 @@ const FORMULA_MS = 100; // the KaTeX panel is redrawn at most this often while p
 // The embed iframe's height: the widget stacked at 400–700 px wide (measured), with and
 // without compare mode's plot (with its difference panel and words: up to 1570 px at 700 px wide).
 const EMBED_HEIGHT = { plain: 1050, compare: 1600 };
-
-const TEMPLATE = `
-<div class="layout" part="layout">
-  <div class="controls" part="controls">
-    <button type="button" class="play" part="play-button" aria-pressed="false">▶ Play</button>
-    <label class="u-label" for="u">u</label>
-    <input type="range" id="u" name="u" min="0" max="1" step="0.01" value="0" part="slider"
-      aria-label="u, the fraction of the way from q₁ to q₂" />
-    <output class="u-value" for="u" aria-live="off">0.00</output>
-  </div>
-  <form class="options" part="options" novalidate>
-    <label><input type="checkbox" name="loop" /> loop</label>
-    <label>speed
-      <select name="speed" aria-label="speed">
-        <option value="0.25">¼×</option>
-        <option value="0.5">½×</option>
-        <option value="1" selected>1×</option>
-        <option value="2">2×</option>
-      </select>
-    </label>
-    <label><input type="checkbox" name="shortest" checked /> shortest path</label>
-    <span class="dot-sign" part="dot-sign"></span>
-    <label><input type="checkbox" name="compare" /> compare with nlerp</label>
-    <fieldset class="drag">
-      <legend>drag turns</legend>
-      <label><input type="radio" name="drag" value="view" checked /> the view</label>
-      <label><input type="radio" name="drag" value="from" /> q₁</label>
-      <label><input type="radio" name="drag" value="to" /> q₂</label>
-    </fieldset>
-  </form>
-  <p class="alert" role="alert" part="alert"></p>
-  <p class="refused" hidden></p>
-  <p class="note" part="note"></p>
-  <figure class="view" part="view">
-    <canvas tabindex="0" part="canvas" role="img"
-      aria-label="3D view: the body at slerp(q₁, q₂, u), ghosts at q₁ and q₂, and the path of its x axis tip"></canvas>
-    <p class="no-webgl" hidden>The 3D view needs WebGL, which this browser does not offer. The formula is complete without it.</p>
-    <figcaption>
-      <ul class="legend" part="legend">
-        <li data-key="body"><span class="swatch body"></span>body at <span class="math">q(u)</span></li>
-        <li data-key="ghosts"><span class="swatch ghost"></span>ghosts at <span class="math">q₁, q₂</span></li>
-        <li data-key="slerp"><span class="swatch slerp"></span>path of the x tip, dots every 0.1 of u</li>
-        <li data-key="nlerp" hidden><span class="swatch nlerp"></span>nlerp (outline and dots)</li>
-        <li data-key="axis"><span class="swatch axis"></span>axis <span class="math">n</span></li>
-      </ul>
-      <p class="hint">The quaternion moves on a great circle of the unit sphere in 4D; the body turns about one fixed axis n,
-        so a body point moves on a circle about n. Drag or use the arrow keys on the view (Space plays).</p>
-    </figcaption>
-  </figure>
-  <figure class="plot" part="plot" hidden>
-    <figcaption>Above: the angle turned from q₁ against u. Slerp (solid) is a straight line, constant angular speed;
-      nlerp (dashed) is not, though the two are often close. Below: nlerp − slerp, on its own scale, so that even a small difference shows.</figcaption>
-    <p class="plot-difference" part="plot-difference"></p>
-    <p class="plot-note"></p>
-  </figure>
-  <section class="formula" part="formula" aria-label="the slerp formula with the current values"></section>
-</div>`;
 
 /**
  * `<quatlab-slerp>`: spherical linear interpolation between two orientations, animated in a
@@ -113,7 +57,6 @@ const TEMPLATE = `
  * @csspart slider - the range input for u.
  * @csspart options - the form with loop, speed, shortest path, compare and what dragging turns.
  * @csspart dot-sign - q₁·q₂ and its sign, next to the shortest-path box it decides about.
- * @csspart alert - the inline message about a bad attribute (`role="alert"`).
  * @csspart note - what was done to the inputs (normalized, autoplay off for reduced motion).
  * @csspart view - the figure holding the 3D view and its legend.
  * @csspart canvas - the 3D view.
@@ -130,21 +73,9 @@ const TEMPLATE = `
  * @cssproperty --quatlab-x-color - the body's x axis.
  * @cssproperty --quatlab-y-color - the body's y axis.
  * @cssproperty --quatlab-z-color - the body's z axis.
- * @cssproperty --quatlab-bg - background.
- * @cssproperty --quatlab-fg - text colour.
- * @cssproperty --quatlab-muted - secondary text (labels, the slider's value).
- * @cssproperty --quatlab-border - borders of the widget and the options.
- * @cssproperty --quatlab-panel - background of the 3D view and the plot.
- * @cssproperty --quatlab-accent - accent colour (buttons, slider).
- * @cssproperty --quatlab-focus - keyboard focus ring.
- * @cssproperty --quatlab-error - text colour of the alert.
- * @cssproperty --quatlab-error-bg - background of the alert.
- * @cssproperty --quatlab-font - the font family.
- * @cssproperty --quatlab-radius - the corner radius of the widget.
  */
 export class QuatlabSlerp extends AnimatedElement<{ 'quatlab-change': SlerpChangeDetail }, typeof SLERP_ATTRIBUTES> {
   static override readonly attributes = SLERP_ATTRIBUTES;
-  static override readonly hideable = { inputs: '.options > :not(.share), .u-label, .controls > input[type="range"]', formula: '.formula', legend: '.legend', share: '.share' };
 
   readonly #form: HTMLFormElement;
   readonly #note: HTMLElement;
