@@ -268,8 +268,7 @@ export class Quaternion {
 
   /** The conjugate q* = (s, −v). */
   conjugate(): Quaternion {
-    Quaternion.#check(this, 'conjugate()');
-    return resultQuaternion(core().q_conjugate(this.#w, this.#x, this.#y, this.#z));
+    return this.#unary('conjugate');
   }
 
   /**
@@ -294,13 +293,18 @@ export class Quaternion {
     return n;
   }
 
+  /** The core's `q_<op>` of this quaternion (checked first: called on something else, it says so). */
+  #unary(op: 'conjugate' | 'normalize' | 'inverse' | 'exp' | 'log'): Quaternion {
+    Quaternion.#check(this, `${op}()`);
+    return resultQuaternion(core()[`q_${op}`](this.#w, this.#x, this.#y, this.#z));
+  }
+
   /**
    * The unit quaternion q/‖q‖.
    * @throws QuatError `ZERO_QUATERNION` for q = 0.
    */
   normalize(): Quaternion {
-    Quaternion.#check(this, 'normalize()');
-    return resultQuaternion(core().q_normalize(this.#w, this.#x, this.#y, this.#z));
+    return this.#unary('normalize');
   }
 
   /**
@@ -308,8 +312,7 @@ export class Quaternion {
    * @throws QuatError `ZERO_QUATERNION` for q = 0.
    */
   inverse(): Quaternion {
-    Quaternion.#check(this, 'inverse()');
-    return resultQuaternion(core().q_inverse(this.#w, this.#x, this.#y, this.#z));
+    return this.#unary('inverse');
   }
 
   /**
@@ -581,8 +584,7 @@ export class Quaternion {
    * @throws QuatError `NOT_FINITE` when eˢ overflows (s beyond ~709).
    */
   exp(): Quaternion {
-    Quaternion.#check(this, 'exp()');
-    return resultQuaternion(core().q_exp(this.#w, this.#x, this.#y, this.#z));
+    return this.#unary('exp');
   }
 
   /**
@@ -591,8 +593,7 @@ export class Quaternion {
    * @throws QuatError `ZERO_QUATERNION` for q = 0.
    */
   log(): Quaternion {
-    Quaternion.#check(this, 'log()');
-    return resultQuaternion(core().q_log(this.#w, this.#x, this.#y, this.#z));
+    return this.#unary('log');
   }
 
   /**

@@ -2,32 +2,31 @@
 // on the element or any ancestor), light and dark following prefers-color-scheme.
 import { constructedSheet } from './sheet.js';
 
+/** The widget's own colours (print sets them anew): light, dark (prefers-color-scheme) and print. */
+const CHROME = {
+  light: { bg: '#ffffff', fg: '#1b1d24', muted: '#5b6070', border: '#d9dce5', panel: '#f5f6fa', accent: '#3657d6', error: '#b3261e', 'error-bg': '#fdecea', focus: '#3657d6' },
+  dark: { bg: '#1a1c23', fg: '#e8eaf0', muted: '#a3a9b8', border: '#363a48', panel: '#22252e', accent: '#8ea6ff', error: '#ffb4ab', 'error-bg': '#3b1d1b', focus: '#8ea6ff' },
+  print: { bg: '#ffffff', fg: '#000000', muted: '#3d414c', border: '#b9bdc9', panel: '#ffffff', accent: '#1f3fb8', error: '#9c1f18', 'error-bg': '#ffffff', focus: '#1f3fb8' },
+};
+
+/**
+ * The 3D views' colours, light and dark. The rotation's sweep of v and the half-angle mode's
+ * second half turn: each its own colour, far in lightness from the mid-tone hues around them
+ * (r's orange, v⊥'s teal, v's purple), so that they stay apart under red–green and
+ * blue–yellow colour blindness too (tests/node/theme-colours.test.ts).
+ */
+const SCENE = {
+  light: { 'x-color': '#d1453b', 'y-color': '#2e9e4f', 'z-color': '#3a6fd8', 'v-color': '#7b4fd6', 'r-color': '#c26100', 'axis-color': '#5b6070', 'arc-color': '#c26100', 'scaled-color': '#c2185b', 'mid-color': '#0f8a80', 'sweep-color': '#5c3d00', 'second-half-color': '#182a78' },
+  dark: { 'x-color': '#ff7b72', 'y-color': '#56d37a', 'z-color': '#79a6ff', 'v-color': '#b69cff', 'r-color': '#ffa94d', 'axis-color': '#a3a9b8', 'arc-color': '#ffa94d', 'scaled-color': '#f48fb1', 'mid-color': '#4fd1c5', 'sweep-color': '#ffe94d', 'second-half-color': '#3366ff' },
+};
+
+/** The custom properties of a palette, one a line. */
+const declare = (colours: Readonly<Record<string, string>>, indent: string) => Object.entries(colours).map(([name, value]) => `${indent}--quatlab-${name}: ${value};`).join('\n');
+
 export const themeCss = `
 :host {
-  --quatlab-bg: #ffffff;
-  --quatlab-fg: #1b1d24;
-  --quatlab-muted: #5b6070;
-  --quatlab-border: #d9dce5;
-  --quatlab-panel: #f5f6fa;
-  --quatlab-accent: #3657d6;
-  --quatlab-error: #b3261e;
-  --quatlab-error-bg: #fdecea;
-  --quatlab-focus: #3657d6;
-  --quatlab-x-color: #d1453b;
-  --quatlab-y-color: #2e9e4f;
-  --quatlab-z-color: #3a6fd8;
-  --quatlab-v-color: #7b4fd6;
-  --quatlab-r-color: #c26100;
-  --quatlab-axis-color: #5b6070;
-  --quatlab-arc-color: #c26100;
-  --quatlab-scaled-color: #c2185b;
-  --quatlab-mid-color: #0f8a80;
-  /* The rotation's sweep of v and the half-angle mode's second half turn: each its own colour,
-     far in lightness from the mid-tone hues around them (r's orange, v⊥'s teal, v's purple),
-     so that they stay apart under red–green and blue–yellow colour blindness too
-     (tests/node/theme-colours.test.ts). */
-  --quatlab-sweep-color: #5c3d00;
-  --quatlab-second-half-color: #182a78;
+${declare(CHROME.light, '  ')}
+${declare(SCENE.light, '  ')}
   --quatlab-radius: 10px;
   --quatlab-font: system-ui, -apple-system, 'Segoe UI', sans-serif;
   display: block;
@@ -40,26 +39,8 @@ export const themeCss = `
 }
 @media (prefers-color-scheme: dark) {
   :host {
-    --quatlab-bg: #1a1c23;
-    --quatlab-fg: #e8eaf0;
-    --quatlab-muted: #a3a9b8;
-    --quatlab-border: #363a48;
-    --quatlab-panel: #22252e;
-    --quatlab-accent: #8ea6ff;
-    --quatlab-error: #ffb4ab;
-    --quatlab-error-bg: #3b1d1b;
-    --quatlab-focus: #8ea6ff;
-    --quatlab-x-color: #ff7b72;
-    --quatlab-y-color: #56d37a;
-    --quatlab-z-color: #79a6ff;
-    --quatlab-v-color: #b69cff;
-    --quatlab-r-color: #ffa94d;
-    --quatlab-axis-color: #a3a9b8;
-    --quatlab-arc-color: #ffa94d;
-    --quatlab-scaled-color: #f48fb1;
-    --quatlab-mid-color: #4fd1c5;
-    --quatlab-sweep-color: #ffe94d;
-    --quatlab-second-half-color: #3366ff;
+${declare(CHROME.dark, '    ')}
+${declare(SCENE.dark, '    ')}
   }
 }
 :host([hidden]) { display: none; }
@@ -122,15 +103,7 @@ button {
  */
 @media print {
   :host {
-    --quatlab-bg: #ffffff;
-    --quatlab-fg: #000000;
-    --quatlab-muted: #3d414c;
-    --quatlab-border: #b9bdc9;
-    --quatlab-panel: #ffffff;
-    --quatlab-accent: #1f3fb8;
-    --quatlab-error: #9c1f18;
-    --quatlab-error-bg: #ffffff;
-    --quatlab-focus: #1f3fb8;
+${declare(CHROME.print, '    ')}
     color: var(--quatlab-fg);
     background: var(--quatlab-bg);
     font-size: 12pt;
