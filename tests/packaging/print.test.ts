@@ -7,7 +7,7 @@ import { writeFileSync } from 'node:fs';
 import path from 'node:path';
 import type { Browser, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { ELEMENT_TAGS } from '../../web/src/elements/registry.js';
+import { ELEMENT_TAGS, type ElementTag } from '../../web/src/elements/registry.js';
 import { ROOT, launch, serve, widgetsReady, type Server } from './helpers.js';
 
 const SITE = path.join(ROOT, 'dist-site');
@@ -54,17 +54,19 @@ interface Printed {
   background: string;
 }
 
-/** Runs in the page: what each quatlab element prints. */
-function whatPrints(): Printed[] {
+/** What each element keeps on paper (tsc fails on a registered element without its entry). */
+const KEPT: Record<ElementTag, string> = {
+  'quatlab-rotation': '.steps > li, .legend',
+  'quatlab-slerp': '.formula, .legend, .u-value',
+  'quatlab-exercise': '.question, .given, .part input',
+  'quatlab-hypersphere': '.readout, .legend, .caption',
+};
+
+/** Runs in the page: what each quatlab element prints (`kept`: {@link KEPT}, handed in, as the page cannot import it). */
+function whatPrints(kept: Record<string, string>): Printed[] {
   const CONTROLS = 'button:not(.step-title), input[type="range"], input[type="checkbox"], input[type="radio"], select, .share, p.hint';
-  const KEPT: Record<string, string> = {
-    'quatlab-rotation': '.steps > li, .legend',
-    'quatlab-slerp': '.formula, .legend, .u-value',
-    'quatlab-exercise': '.question, .given, .part input',
-    'quatlab-hypersphere': '.readout, .legend, .caption',
-  };
   const rendered = (e: Element) => e.getClientRects().length > 0 && (e as HTMLElement).offsetWidth > 0;
-  return [...document.querySelectorAll<HTMLElement>(Object.keys(KEPT).join(','))].map((el) => {
+  return [...document.querySelectorAll<HTMLElement>(Object.keys(kept).join(','))].map((el) => {
     const root = el.shadowRoot!;
     const canvases = [...root.querySelectorAll('canvas')].filter((c) => !c.hidden && !c.closest('[data-body="off"]')).map((c) => {
       const data = c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data;
@@ -76,7 +78,7 @@ function whatPrints(): Printed[] {
     return {
       tag: el.localName,
       controls: [...root.querySelectorAll(CONTROLS)].filter(rendered).map((c) => `${c.localName}.${c.className} "${c.textContent?.trim().slice(0, 20)}"`),
-      kept: [...root.querySelectorAll(KEPT[el.localName])].filter(rendered).length,
+      kept: [...root.querySelectorAll(kept[el.localName])].filter(rendered).length,
       overflowing: [...root.querySelectorAll<HTMLElement>('.steps > li, .steps > li > div, .formula, .formula .row, .formula .general, .katex-display, .given, .readout, .legend')]
         .filter((b) => rendered(b) && b.scrollWidth > b.clientWidth + 1)
         .map((b) => `${b.localName}.${b.className}${b.dataset.step ? `[${b.dataset.step}]` : ''}: ${b.scrollWidth} > ${b.clientWidth}`),
@@ -92,7 +94,7 @@ describe('printing', () => {
     it(`the course page (${colorScheme}) prints no controls, and keeps the steps, the formula, the problems and a still of each 3D view, dark on white`, async () => {
       const page = await printed('course.html', colorScheme);
       try {
-        const elements = await page.evaluate(whatPrints);
+        const elements = await page.evaluate(whatPrints, KEPT);
         expect(new Set(elements.map((e) => e.tag)), 'one of each kind').toEqual(new Set(ELEMENT_TAGS));
         for (const [i, e] of elements.entries()) {
           const what = `${e.tag} #${i}`;
@@ -109,7 +111,7 @@ describe('printing', () => {
         expect(elements.filter((e) => e.canvases.length).length, 'the 3D views were found').toBeGreaterThanOrEqual(3);
         // The screen keeps every control: the same check without print media finds them.
         await page.emulateMedia({ media: 'screen' });
-        const onScreen = await page.evaluate(whatPrints);
+        const onScreen = await page.evaluate(whatPrints, KEPT);
         expect(onScreen.every((e) => e.controls.length > 0), 'on screen, each element has its controls').toBe(true);
         await page.emulateMedia({ media: 'print' });
         const site = await page.evaluate(() => ({
