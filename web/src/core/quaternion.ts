@@ -268,7 +268,7 @@ export class Quaternion {
 
   /** The conjugate q* = (s, −v). */
   conjugate(): Quaternion {
-    return this.#unary('conjugate');
+    return Quaternion.#unary(this, 'conjugate');
   }
 
   /**
@@ -293,10 +293,10 @@ export class Quaternion {
     return n;
   }
 
-  /** The core's `q_<op>` of this quaternion (checked first: called on something else, it says so). */
-  #unary(op: 'conjugate' | 'normalize' | 'inverse' | 'exp' | 'log'): Quaternion {
-    Quaternion.#check(this, `${op}()`);
-    return resultQuaternion(core()[`q_${op}`](this.#w, this.#x, this.#y, this.#z));
+  /** The core's `q_<op>` of `q` (checked first: a method called on something else says so). */
+  static #unary(q: Quaternion, op: 'conjugate' | 'normalize' | 'inverse' | 'exp' | 'log'): Quaternion {
+    Quaternion.#check(q, `${op}()`);
+    return resultQuaternion(core()[`q_${op}`](q.#w, q.#x, q.#y, q.#z));
   }
 
   /**
@@ -304,7 +304,7 @@ export class Quaternion {
    * @throws QuatError `ZERO_QUATERNION` for q = 0.
    */
   normalize(): Quaternion {
-    return this.#unary('normalize');
+    return Quaternion.#unary(this, 'normalize');
   }
 
   /**
@@ -312,7 +312,7 @@ export class Quaternion {
    * @throws QuatError `ZERO_QUATERNION` for q = 0.
    */
   inverse(): Quaternion {
-    return this.#unary('inverse');
+    return Quaternion.#unary(this, 'inverse');
   }
 
   /**
@@ -584,7 +584,7 @@ export class Quaternion {
    * @throws QuatError `NOT_FINITE` when eˢ overflows (s beyond ~709).
    */
   exp(): Quaternion {
-    return this.#unary('exp');
+    return Quaternion.#unary(this, 'exp');
   }
 
   /**
@@ -593,7 +593,7 @@ export class Quaternion {
    * @throws QuatError `ZERO_QUATERNION` for q = 0.
    */
   log(): Quaternion {
-    return this.#unary('log');
+    return Quaternion.#unary(this, 'log');
   }
 
   /**
