@@ -66,38 +66,23 @@ export class Quaternion {
   }
 
   /** The real (scalar) part s. */
-  get w(): number {
-    try {
-      return this.#w;
-    } catch {
-      throw foreign('w', this);
-    }
-  }
+  get w(): number { return Quaternion.#component(this, 'w'); }
 
   /** The i component. */
-  get x(): number {
-    try {
-      return this.#x;
-    } catch {
-      throw foreign('x', this);
-    }
-  }
+  get x(): number { return Quaternion.#component(this, 'x'); }
 
   /** The j component. */
-  get y(): number {
-    try {
-      return this.#y;
-    } catch {
-      throw foreign('y', this);
-    }
-  }
+  get y(): number { return Quaternion.#component(this, 'y'); }
 
   /** The k component. */
-  get z(): number {
+  get z(): number { return Quaternion.#component(this, 'z'); }
+
+  /** A component of `q` (a getter called on something not made by Quaternion says so). */
+  static #component(q: Quaternion, name: 'w' | 'x' | 'y' | 'z'): number {
     try {
-      return this.#z;
+      return name === 'w' ? q.#w : name === 'x' ? q.#x : name === 'y' ? q.#y : q.#z;
     } catch {
-      throw foreign('z', this);
+      throw foreign(name, q);
     }
   }
 
@@ -230,9 +215,7 @@ export class Quaternion {
    * @throws QuatError `NOT_FINITE` on overflow.
    */
   add(other: Quaternion): Quaternion {
-    Quaternion.#check(this, 'add()');
-    const o = Quaternion.#of(other);
-    return resultQuaternion(core().q_add(this.#w, this.#x, this.#y, this.#z, o.#w, o.#x, o.#y, o.#z));
+    return Quaternion.#binary(this, 'add', other);
   }
 
   /**
@@ -240,9 +223,7 @@ export class Quaternion {
    * @throws QuatError `NOT_FINITE` on overflow.
    */
   sub(other: Quaternion): Quaternion {
-    Quaternion.#check(this, 'sub()');
-    const o = Quaternion.#of(other);
-    return resultQuaternion(core().q_sub(this.#w, this.#x, this.#y, this.#z, o.#w, o.#x, o.#y, o.#z));
+    return Quaternion.#binary(this, 'sub', other);
   }
 
   /**
@@ -251,9 +232,7 @@ export class Quaternion {
    * @throws QuatError `NOT_FINITE` on overflow.
    */
   mul(other: Quaternion): Quaternion {
-    Quaternion.#check(this, 'mul()');
-    const o = Quaternion.#of(other);
-    return resultQuaternion(core().q_mul(this.#w, this.#x, this.#y, this.#z, o.#w, o.#x, o.#y, o.#z));
+    return Quaternion.#binary(this, 'mul', other);
   }
 
   /**
@@ -293,6 +272,13 @@ export class Quaternion {
     return n;
   }
 
+  /** The core's `q_<op>` of `q` and `other` (both checked first, as in #unary). */
+  static #binary(q: Quaternion, op: 'add' | 'sub' | 'mul', other: Quaternion): Quaternion {
+    Quaternion.#check(q, `${op}()`);
+    const o = Quaternion.#of(other);
+    return resultQuaternion(core()[`q_${op}`](q.#w, q.#x, q.#y, q.#z, o.#w, o.#x, o.#y, o.#z));
+  }
+
   /** The core's `q_<op>` of `q` (checked first: a method called on something else says so). */
   static #unary(q: Quaternion, op: 'conjugate' | 'normalize' | 'inverse' | 'exp' | 'log'): Quaternion {
     Quaternion.#check(q, `${op}()`);
@@ -313,6 +299,23 @@ export class Quaternion {
    */
   inverse(): Quaternion {
     return Quaternion.#unary(this, 'inverse');
+  }
+
+  /**
+   * The exponential exp(s, v) = eˢ (cos ‖v‖, sin ‖v‖ · v/‖v‖), for any quaternion.
+   * @throws QuatError `NOT_FINITE` when eˢ overflows (s beyond ~709).
+   */
+  exp(): Quaternion {
+    return Quaternion.#unary(this, 'exp');
+  }
+
+  /**
+   * The principal logarithm (ln ‖q‖, φ · v/‖v‖) with φ = atan2(‖v‖, s) in [0, π]; exp(log q) = q.
+   * A negative real number has no single axis: (ln |s|, π, 0, 0) is returned.
+   * @throws QuatError `ZERO_QUATERNION` for q = 0.
+   */
+  log(): Quaternion {
+    return Quaternion.#unary(this, 'log');
   }
 
   /**
@@ -577,23 +580,6 @@ export class Quaternion {
     const o = Quaternion.#of(target);
     num('maxAngle', maxAngle);
     return resultQuaternion(core().q_rotate_towards(this.#w, this.#x, this.#y, this.#z, o.#w, o.#x, o.#y, o.#z, maxAngle));
-  }
-
-  /**
-   * The exponential exp(s, v) = eˢ (cos ‖v‖, sin ‖v‖ · v/‖v‖), for any quaternion.
-   * @throws QuatError `NOT_FINITE` when eˢ overflows (s beyond ~709).
-   */
-  exp(): Quaternion {
-    return Quaternion.#unary(this, 'exp');
-  }
-
-  /**
-   * The principal logarithm (ln ‖q‖, φ · v/‖v‖) with φ = atan2(‖v‖, s) in [0, π]; exp(log q) = q.
-   * A negative real number has no single axis: (ln |s|, π, 0, 0) is returned.
-   * @throws QuatError `ZERO_QUATERNION` for q = 0.
-   */
-  log(): Quaternion {
-    return Quaternion.#unary(this, 'log');
   }
 
   /**
