@@ -69,122 +69,134 @@ export class RotationForm {
   /** Reads the form after a user edit; bad fields are reported and change nothing. */
   readonly onInput = (event: Event) => {
     const target = event.target as HTMLInputElement;
-    const f = this.form.elements;
-    const field = (name: string) => f.namedItem(name) as HTMLInputElement;
-    // Each box read as students write numbers (the core's parseNumber: 0,5, √2/2, π/4); what
-    // cannot be read is said in their words, and the last good value stays.
-    const numbers = (names: string[], what: string): V3 | number[] | undefined => {
-      this.host.setError(`form:${what}`, undefined);
-      const values: number[] = [];
-      for (const name of names) {
-        const raw = field(name).value;
-        const where = names.length > 1 ? `${what} ${name.split('-')[1]}` : what;
-        if (!raw.trim()) {
-          this.host.setError(`form:${what}`, `${where}: empty, or not a number: type a number`);
-          return undefined;
-        }
-        try {
-          values.push(parseNumber(raw));
-        } catch (error) {
-          this.host.setError(`form:${what}`, unreadable(where, raw, error));
-          return undefined;
-        }
+    if (target.name === 'kind') return this.#kindChosen(target.value);
+    if (target.name === 'angle-unit') return this.#unitChosen(target.value as AngleUnit);
+    // keepForm: the box holds the state; refilling the form from the attribute undid the click.
+    if (target.name === 'compare') return this.host.update({ animate: false, user: true, keepForm: true });
+    this.#readBox(target.name);
+    this.host.update({ animate: target.name !== 'angle-slider', user: true, keepForm: true });
+  };
+
+  #field(name: string): HTMLInputElement {
+    return this.form.elements.namedItem(name) as HTMLInputElement;
+  }
+
+  /**
+   * The numbers of the boxes `names`, each read as students write numbers (the core's
+   * parseNumber: 0,5, √2/2, π/4); what cannot be read is said in their words under
+   * `form:what`, and undefined returned (the last good value stays).
+   */
+  #numbers(names: readonly string[], what: string): number[] | undefined {
+    this.host.setError(`form:${what}`, undefined);
+    const values: number[] = [];
+    for (const name of names) {
+      const raw = this.#field(name).value;
+      const where = names.length > 1 ? `${what} ${name.split('-')[1]}` : what;
+      if (!raw.trim()) {
+        this.host.setError(`form:${what}`, `${where}: empty, or not a number: type a number`);
+        return undefined;
       }
-      return values;
-    };
-    // An angle box: a number in the unit chosen, or with its own (π/2, 90°, 1.2 rad), read by the core's parseAngle.
-    const angle = (name: string, what: string): number | undefined => {
-      const raw = field(name).value;
-      this.host.setError(`form:${what}`, undefined);
-      if (!raw.trim()) return void this.host.setError(`form:${what}`, `${what}: empty, or not a number: type a number`);
       try {
-        return parseAngle(raw, this.state.angle.unit).radians;
+        values.push(parseNumber(raw));
       } catch (error) {
-        return void this.host.setError(`form:${what}`, unreadable(what, raw, error));
+        this.host.setError(`form:${what}`, unreadable(where, raw, error));
+        return undefined;
       }
-    };
-    const attempt = (what: string, apply: () => void) => {
-      try {
-        apply();
-        this.host.refusals.replace(what); // the user's value stands where the page's was refused
-      } catch (error) {
-        this.host.setError(`form:${what}`, `${what}: ${messageOf(error)}`);
-      }
-    };
-    if (target.name === 'kind') {
-      const d = this.host.derivation();
-      if (target.value === 'quaternion' && d) this.state.q = Quaternion.fromWXYZ(d.q.w, d.q.x, d.q.y, d.q.z);
-      // Axis and angle chosen instead: a refused quaternion attribute no longer decides.
-      if (target.value === 'axis-angle') this.host.refusals.replace('quaternion');
-      if (target.value === 'axis-angle' && this.state.q) {
-        const { axis, angle } = this.state.q.toAxisAngle();
-        this.state.axis = axis;
-        this.state.angle = { radians: angle, unit: this.state.angle.unit };
-        this.state.q = undefined;
-      }
-      this.host.update({ animate: false, user: true });
-      return;
-    } else if (target.name === 'angle-unit') {
-      // The same angle (the state is in radians, unchanged), shown in the other unit.
-      this.state.angle = { ...this.state.angle, unit: target.value as AngleUnit };
-      this.host.clearErrors('form:angle');
-      this.fillAngle();
-      this.fillAngleOther();
-      this.host.unitChanged();
-      return;
-    } else if (target.name.startsWith('axis-')) {
-      const axis = numbers(['axis-x', 'axis-y', 'axis-z'], 'axis');
-      if (axis) attempt('axis', () => {
-        Quaternion.fromAxisAngle(axis as V3, 0);
-        this.state.axis = axis as V3;
+    }
+    return values;
+  }
+
+  /** An angle box: a number in the unit chosen, or with its own (π/2, 90°, 1.2 rad), read by the core's parseAngle. */
+  #angleBox(name: string, what: string): number | undefined {
+    const raw = this.#field(name).value;
+    this.host.setError(`form:${what}`, undefined);
+    if (!raw.trim()) return void this.host.setError(`form:${what}`, `${what}: empty, or not a number: type a number`);
+    try {
+      return parseAngle(raw, this.state.angle.unit).radians;
+    } catch (error) {
+      return void this.host.setError(`form:${what}`, unreadable(what, raw, error));
+    }
+  }
+
+  /** Puts a value read into the state (`apply` may refuse it, as the core does a zero axis); the user's value stands where the page's was refused. */
+  #attempt(what: string, apply: () => void): void {
+    try {
+      apply();
+      this.host.refusals.replace(what);
+    } catch (error) {
+      this.host.setError(`form:${what}`, `${what}: ${messageOf(error)}`);
+    }
+  }
+
+  /** The rotation given as axis and angle, or as a quaternion: the same rotation, in the other boxes. */
+  #kindChosen(kind: string): void {
+    const d = this.host.derivation();
+    if (kind === 'quaternion' && d) this.state.q = Quaternion.fromWXYZ(d.q.w, d.q.x, d.q.y, d.q.z);
+    // Axis and angle chosen instead: a refused quaternion attribute no longer decides.
+    if (kind === 'axis-angle') this.host.refusals.replace('quaternion');
+    if (kind === 'axis-angle' && this.state.q) {
+      const { axis, angle } = this.state.q.toAxisAngle();
+      this.state.axis = axis;
+      this.state.angle = { radians: angle, unit: this.state.angle.unit };
+      this.state.q = undefined;
+    }
+    this.host.update({ animate: false, user: true });
+  }
+
+  /** The same angle (the state is in radians, unchanged), shown in the other unit. */
+  #unitChosen(unit: AngleUnit): void {
+    this.state.angle = { ...this.state.angle, unit };
+    this.host.clearErrors('form:angle');
+    this.fillAngle();
+    this.fillAngleOther();
+    this.host.unitChanged();
+  }
+
+  /** Reads the value box `name` (or the boxes it is one of) into the state. */
+  #readBox(name: string): void {
+    const group = Object.entries(BOXES).find(([, names]) => names.includes(name))?.[0];
+    if (group === 'axis' || group === 'axis2') {
+      const axis = this.#numbers(BOXES[group], group) as V3 | undefined;
+      if (axis) this.#attempt(group, () => {
+        Quaternion.fromAxisAngle(axis, 0);
+        this.state[group] = axis;
       });
-    } else if (target.name.startsWith('axis2-')) {
-      const axis = numbers(['axis2-x', 'axis2-y', 'axis2-z'], 'axis2');
-      if (axis) attempt('axis2', () => {
-        Quaternion.fromAxisAngle(axis as V3, 0);
-        this.state.axis2 = axis as V3;
-      });
-    } else if (target.name === 'angle2-number') {
-      const radians = angle('angle2-number', 'angle2');
-      if (radians !== undefined) attempt('angle2', () => {
+    } else if (name === 'angle2-number') {
+      const radians = this.#angleBox(name, 'angle2');
+      if (radians !== undefined) this.#attempt('angle2', () => {
         toDegrees(radians); // shown in degrees too
         this.state.angle2 = radians;
       });
-    } else if (target.name === 'angle-slider') {
+    } else if (name === 'angle-slider') {
       // The slider's value is on its grid (whole degrees, or hundredths of a radian): the box shows it as such.
-      const value = Number(field('angle-slider').value);
-      field('angle-number').value = shownNumber(value);
-      attempt('angle', () => {
+      const value = Number(this.#field('angle-slider').value);
+      this.#field('angle-number').value = shownNumber(value);
+      this.#attempt('angle', () => {
         this.host.setError('form:angle', undefined);
         this.state.angle = { radians: toRadians(value, this.state.angle.unit), unit: this.state.angle.unit };
       });
-    } else if (target.name === 'angle-number') {
-      const radians = angle('angle-number', 'angle');
-      if (radians !== undefined) attempt('angle', () => {
+    } else if (name === 'angle-number') {
+      const radians = this.#angleBox(name, 'angle');
+      if (radians !== undefined) this.#attempt('angle', () => {
         const degrees = toDegrees(radians);
         this.state.angle = { radians, unit: this.state.angle.unit };
-        field('angle-slider').value = String(this.state.angle.unit === 'deg' ? degrees : radians);
+        this.#field('angle-slider').value = String(this.state.angle.unit === 'deg' ? degrees : radians);
       });
-    } else if (target.name.startsWith('q-')) {
-      const c = numbers(['q-w', 'q-x', 'q-y', 'q-z'], 'quaternion');
-      if (c) attempt('quaternion', () => {
+    } else if (group === 'quaternion') {
+      const c = this.#numbers(BOXES.quaternion, 'quaternion');
+      if (c) this.#attempt('quaternion', () => {
         const q = Quaternion.fromWXYZ(c[0], c[1], c[2], c[3]);
         q.normalize();
         this.state.q = q;
       });
-    } else if (target.name.startsWith('v-')) {
-      const v = numbers(['v-x', 'v-y', 'v-z'], 'vector');
+    } else if (group === 'vector') {
+      const v = this.#numbers(BOXES.vector, 'vector') as V3 | undefined;
       if (v) {
-        this.state.vector = v as V3;
+        this.state.vector = v;
         this.host.refusals.replace('vector');
       }
-    } else if (target.name === 'compare') {
-      // keepForm: the box holds the state; refilling the form from the attribute undid the click.
-      this.host.update({ animate: false, user: true, keepForm: true });
-      return;
     }
-    this.host.update({ animate: target.name !== 'angle-slider', user: true, keepForm: true });
-  };
+  }
 
   /** ArrowUp / ArrowDown in a number box: one step up or down (as the slider steps, in the angle boxes). */
   readonly onKeyDown = (event: KeyboardEvent) => {
