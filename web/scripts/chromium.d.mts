@@ -2,3 +2,7 @@
 export const CHROMIUM_ARGS: string[];
 /** The Chromium binary; throws, saying how to get one, when there is none. */
 export function chromiumPath(): string;
+/** The looks the screenshot scripts take each page in: light, dark and a 320 px phone width. */
+export const SCREENSHOT_VARIANTS: { name: string; colorScheme: 'light' | 'dark'; viewport: { width: number; height: number } }[];
+/** Where the screenshot scripts write (test-results/screenshots/, not committed), made if missing. */
+export function screenshotsFolder(): URL;

@@ -24,3 +24,20 @@ export function chromiumPath() {
       '(Debian/Ubuntu: `apt-get install -y chromium`) or set CHROMIUM_PATH to a Chromium/Chrome binary.',
   );
 }
+
+/**
+ * The looks the screenshot scripts take each page in: light, dark and a 320 px phone width.
+ * @type {{ name: string, colorScheme: 'light' | 'dark', viewport: { width: number, height: number } }[]}
+ */
+export const SCREENSHOT_VARIANTS = [
+  { name: 'light', colorScheme: 'light', viewport: { width: 1100, height: 900 } },
+  { name: 'dark', colorScheme: 'dark', viewport: { width: 1100, height: 900 } },
+  { name: 'narrow', colorScheme: 'light', viewport: { width: 320, height: 900 } },
+];
+
+/** Where the screenshot scripts write (test-results/screenshots/, not committed), made if missing. */
+export function screenshotsFolder() {
+  const out = new URL('../../test-results/screenshots/', import.meta.url);
+  fs.mkdirSync(out, { recursive: true });
+  return out;
+}

@@ -4,21 +4,14 @@
 // milliseconds per animation frame of each hypersphere mode.
 //   node web/scripts/hypersphere-evidence.mjs [base URL]      (with `npx vite web/site` running)
 // Writes test-results/screenshots/<page>-<n>-<variant>.png (not committed) and prints the timing.
-import { mkdirSync } from 'node:fs';
 import { chromium } from 'playwright-core';
-import { CHROMIUM_ARGS, chromiumPath } from './chromium.mjs';
+import { CHROMIUM_ARGS, SCREENSHOT_VARIANTS as variants, chromiumPath, screenshotsFolder } from './chromium.mjs';
 
 const [base = 'http://localhost:5173'] = process.argv.slice(2);
-const out = new URL('../../test-results/screenshots/', import.meta.url);
-mkdirSync(out, { recursive: true });
+const out = screenshotsFolder();
 
 const browser = await chromium.launch({ executablePath: chromiumPath(), args: CHROMIUM_ARGS });
 
-const variants = [
-  { name: 'light', colorScheme: /** @type {const} */ ('light'), viewport: { width: 1100, height: 900 } },
-  { name: 'dark', colorScheme: /** @type {const} */ ('dark'), viewport: { width: 1100, height: 900 } },
-  { name: 'narrow', colorScheme: /** @type {const} */ ('light'), viewport: { width: 320, height: 900 } },
-];
 for (const [page, selector] of [['hypersphere', 'quatlab-hypersphere'], ['half-angle', 'quatlab-rotation']]) {
   for (const v of variants) {
     const tab = await browser.newPage({ colorScheme: v.colorScheme, viewport: v.viewport, reducedMotion: 'reduce' });

@@ -130,7 +130,7 @@ function namedEntries(text) {
   return { entries, note: notes.join(', ') };
 }
 
-/** @type {Record<string, EntryKind>} TSDoc tag → where its entries go */
+/** @type {Record<string, Exclude<EntryKind, 'attributes' | 'members'>>} TSDoc tag → where its entries go (attributes and members are declared: see DECLARED_TAGS) */
 const TAG_KINDS = {
   event: 'events',
   fires: 'events',

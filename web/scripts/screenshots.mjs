@@ -2,22 +2,14 @@
 // Screenshots of pages for a person to look at: light, dark and a 320 px phone width.
 //   node web/scripts/screenshots.mjs [base URL] [page paths…]
 // Writes test-results/screenshots/<page>-<variant>.png (not committed).
-import { mkdirSync } from 'node:fs';
 import { chromium } from 'playwright-core';
-import { CHROMIUM_ARGS, chromiumPath } from './chromium.mjs';
+import { CHROMIUM_ARGS, SCREENSHOT_VARIANTS as variants, chromiumPath, screenshotsFolder } from './chromium.mjs';
 
 const [base = 'http://localhost:5173', ...paths] = process.argv.slice(2);
 const pages = paths.length ? paths : ['/'];
-const out = new URL('../../test-results/screenshots/', import.meta.url);
-mkdirSync(out, { recursive: true });
+const out = screenshotsFolder();
 
 const browser = await chromium.launch({ executablePath: chromiumPath(), args: CHROMIUM_ARGS });
-/** @type {{ name: string, colorScheme: 'light' | 'dark', viewport: { width: number, height: number } }[]} */
-const variants = [
-  { name: 'light', colorScheme: 'light', viewport: { width: 1100, height: 900 } },
-  { name: 'dark', colorScheme: 'dark', viewport: { width: 1100, height: 900 } },
-  { name: 'narrow', colorScheme: 'light', viewport: { width: 320, height: 900 } },
-];
 for (const path of pages) {
   for (const v of variants) {
     const page = await browser.newPage({ colorScheme: v.colorScheme, viewport: v.viewport });

@@ -3,22 +3,14 @@
 // slerp page (light, dark, 320 px) and main-thread milliseconds per animation frame.
 //   node web/scripts/slerp-evidence.mjs [base URL]      (with `npx vite web/site` running)
 // Writes test-results/screenshots/slerp-<n>-<variant>.png (not committed) and prints the timing.
-import { mkdirSync } from 'node:fs';
 import { chromium } from 'playwright-core';
-import { CHROMIUM_ARGS, chromiumPath } from './chromium.mjs';
+import { CHROMIUM_ARGS, SCREENSHOT_VARIANTS as variants, chromiumPath, screenshotsFolder } from './chromium.mjs';
 
 const [base = 'http://localhost:5173'] = process.argv.slice(2);
-const out = new URL('../../test-results/screenshots/', import.meta.url);
-mkdirSync(out, { recursive: true });
+const out = screenshotsFolder();
 
 const browser = await chromium.launch({ executablePath: chromiumPath(), args: CHROMIUM_ARGS });
 
-/** @type {{ name: string, colorScheme: 'light' | 'dark', viewport: { width: number, height: number } }[]} */
-const variants = [
-  { name: 'light', colorScheme: 'light', viewport: { width: 1100, height: 900 } },
-  { name: 'dark', colorScheme: 'dark', viewport: { width: 1100, height: 900 } },
-  { name: 'narrow', colorScheme: 'light', viewport: { width: 320, height: 900 } },
-];
 for (const v of variants) {
   const page = await browser.newPage({ colorScheme: v.colorScheme, viewport: v.viewport, reducedMotion: 'reduce' });
   /** @type {string[]} */

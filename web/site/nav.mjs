@@ -32,8 +32,9 @@ const PLACED = [
   ['accessibility.html', 'Accessibility'],
 ];
 
+/** @type {Set<string>} */
 const elementPages = new Set(ELEMENT_REGISTRY.map((e) => e.page));
-const lastElement = PLACED.findLastIndex(([href]) => elementPages.has(href));
+const lastElement = PLACED.map(([href]) => elementPages.has(href)).lastIndexOf(true);
 /** @type {[string, string][]} the registered elements placed nowhere above, in registry order */
 const unplaced = ELEMENT_REGISTRY.filter((e) => !PLACED.some(([href]) => href === e.page)).map((e) => [e.page, e.navTitle]);
 
