@@ -628,17 +628,33 @@ export function renderElementHtml(tag, manifest = elementsManifest()) {
 }
 
 /**
- * Replaces the markers in a page: `<!-- reference:api -->` and
- * `<!-- reference:element quatlab-… -->`.
+ * A section with a heading and what is under it.
+ * @param {string} id the heading's id
+ * @param {string} heading the heading's HTML
+ * @param {string} body
+ */
+const section = (id, heading, body) => `<section aria-labelledby="${id}">\n<h2 id="${id}">${heading}</h2>\n${body}\n</section>`;
+
+/**
+ * Replaces the markers in a page: `<!-- reference:api -->`; `<!-- reference:element quatlab-… -->`,
+ * an element page's "Reference" section; and `<!-- reference:elements -->`, a section for each
+ * registered element, in the registry's order (the API reference page).
  * @param {string} html
  * @returns {string}
  */
 export function fillReferences(html) {
+  /** @type {Manifest | undefined} */
   let manifest;
   let api;
+  const elements = () => (manifest ??= elementsManifest());
   return html
     .replace(/<!--\s*reference:api\s*-->/g, () => (api ??= renderApiHtml()))
-    .replace(/<!--\s*reference:element\s+([a-z-]+)\s*-->/g, (_, tag) => renderElementHtml(tag, (manifest ??= elementsManifest())));
+    .replace(/<!--\s*reference:element\s+([a-z-]+)\s*-->/g, (_, tag) => section('reference', 'Reference', renderElementHtml(tag, elements())))
+    .replace(/<!--\s*reference:elements\s*-->/g, () =>
+      elements()
+        .modules.map((m) => m.declarations[0].tagName)
+        .map((tag) => section(`el-${tag.replace(/^quatlab-/, '')}`, `<code>&lt;${escapeHtml(tag)}&gt;</code>`, renderElementHtml(tag, elements())))
+        .join('\n'));
 }
 
 if (process.argv[1] && path.resolve(process.argv[1]) === fileURLToPath(import.meta.url)) {

@@ -1,7 +1,7 @@
 // @ts-check
 // The docs site: `npm start` serves it (vite web/site), `npm run build` builds every page
 // into dist-site/ as static files. Each page gets the shared head lines and the site navigation, and the markers
-// <!-- reference:api --> and <!-- reference:element quatlab-… --> are replaced by the
+// <!-- reference:api -->, <!-- reference:element quatlab-… --> and <!-- reference:elements --> are replaced by the
 // reference generated from the TSDoc (web/scripts/reference.mjs).
 import fs from 'node:fs';
 import path from 'node:path';
