@@ -8,6 +8,7 @@ import type { QuatlabExercise, QuatlabRotation, QuatlabSlerp } from '../../web/s
 import { ELEMENT_REGISTRY } from '../../web/src/elements/registry.js';
 import { embedCode, embedUrl, mountEmbed } from '../../web/src/elements/shared/share.js';
 import { thrown } from '../node/thrown.js';
+import { mount } from './page.js';
 
 const errors = vi.spyOn(console, 'error');
 beforeAll(() => init());
@@ -252,12 +253,7 @@ describe('share.ts', () => {
 
   it("<quatlab-slerp>'s link leaves out defaults, keeps autoplay, and shows the ends as given", async () => {
     await withEmbedPage(async () => {
-      const el = document.createElement('quatlab-slerp');
-      el.setAttribute('to', 'axis 0 1 0 angle 2');
-      el.setAttribute('autoplay', '');
-      el.setAttribute('u', '0.25');
-      document.body.append(el);
-      await expect.poll(() => el.trace, { timeout: 5000 }).toBeDefined();
+      const el = await mount<QuatlabSlerp>('quatlab-slerp', { to: 'axis 0 1 0 angle 2', autoplay: '', u: '0.25' }, (e) => e.trace);
       el.pause();
       el.u = 0.25;
       const params = [...new URL(await copied(el, 'Copy link')).searchParams];
@@ -267,12 +263,7 @@ describe('share.ts', () => {
 
   it("<quatlab-exercise>'s Copy link carries the problem (the drawn seed, New problem's too), not the answer; the link shows the same problem", async () => {
     await withEmbedPage(async () => {
-      const el = document.createElement('quatlab-exercise') as QuatlabExercise;
-      el.setAttribute('type', 'multiply');
-      el.setAttribute('level', '2');
-      el.setAttribute('storage-key', 'share-test');
-      document.body.append(el);
-      await expect.poll(() => el.exercise, { timeout: 5000 }).toBeDefined();
+      const el = await mount<QuatlabExercise>('quatlab-exercise', { type: 'multiply', level: '2', 'storage-key': 'share-test' }, (e) => e.exercise);
       const $ = <T extends Element>(s: string) => el.shadowRoot!.querySelector(s) as T;
       const answer = '7 + 8i + 9j + 10k';
       const check = async (expectedSeed: number) => {
@@ -356,12 +347,7 @@ describe('share.ts', () => {
 
   it("<quatlab-exercise>'s link keeps mode=steps and the seed given", async () => {
     await withEmbedPage(async () => {
-      const el = document.createElement('quatlab-exercise') as QuatlabExercise;
-      el.setAttribute('type', 'rotate-vector');
-      el.setAttribute('mode', 'steps');
-      el.setAttribute('seed', '7');
-      document.body.append(el);
-      await expect.poll(() => el.exercise, { timeout: 5000 }).toBeDefined();
+      const el = await mount<QuatlabExercise>('quatlab-exercise', { type: 'rotate-vector', mode: 'steps', seed: '7' }, (e) => e.exercise);
       const link = await copied(el, 'Copy link');
       expect([...new URL(link).searchParams]).toEqual([['widget', 'exercise'], ['type', 'rotate-vector'], ['seed', '7'], ['level', '1'], ['mode', 'steps']]);
       const copy = mountLink(link) as QuatlabExercise;

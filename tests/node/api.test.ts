@@ -3,22 +3,7 @@
 import fc from 'fast-check';
 import * as THREE from 'three';
 import { beforeAll, describe, expect, it } from 'vitest';
-import {
-  ERROR_CODES,
-  QuatError,
-  Quaternion,
-  buildInfo,
-  deriveProduct,
-  deriveRotation,
-  init,
-  interpolateInto,
-  nlerp,
-  slerp,
-  toDegrees,
-  traceSlerp,
-  type EulerOrder,
-  type QuatErrorCode,
-} from '../../web/src/index.js';
+import { ERROR_CODES, QuatError, Quaternion, buildInfo, deriveProduct, deriveRotation, init, interpolateInto, nlerp, slerp, toDegrees, traceSlerp, type EulerOrder, type QuatErrorCode } from '../../web/src/index.js';
 
 beforeAll(() => init());
 

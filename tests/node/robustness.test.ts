@@ -1,23 +1,7 @@
 // The reproducers of an adversarial review (issue 11): what a script can pass to the core
 // breaks neither the call nor the core for the rest of the page.
 import { beforeAll, describe, expect, it } from 'vitest';
-import {
-  Quaternion,
-  QuatError,
-  QuaternionBuffer,
-  Vector3Buffer,
-  deriveProduct,
-  deriveRotation,
-  init,
-  multiplyBuffers,
-  nlerp,
-  parseNumber,
-  parseQuaternion,
-  rotateBuffer,
-  slerp,
-  slerpBuffers,
-  traceSlerp,
-} from '../../web/src/index.js';
+import { Quaternion, QuatError, QuaternionBuffer, Vector3Buffer, deriveProduct, deriveRotation, init, multiplyBuffers, nlerp, parseNumber, parseQuaternion, rotateBuffer, slerp, slerpBuffers, traceSlerp } from '../../web/src/index.js';
 import { core } from '../../web/src/core/wasm.js';
 import { thrown } from './thrown.js';
 
