@@ -69,20 +69,17 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     let mut r = x - n * PIO2_1;
     let mut w = n * PIO2_1T;
     let mut y0 = r - w;
-    if exponent(x) - exponent(y0) > 16 {
-        // x near a multiple of π/2: more of π/2's digits (a second and third part).
-        let t = r;
-        w = n * PIO2_2;
-        r = t - w;
-        w = n * PIO2_2T - ((t - r) - w);
-        y0 = r - w;
-        if exponent(x) - exponent(y0) > 49 {
-            let t = r;
-            w = n * PIO2_3;
-            r = t - w;
-            w = n * PIO2_3T - ((t - r) - w);
-            y0 = r - w;
+    // x near a multiple of π/2: more of π/2's digits (a second part, then a third), each while
+    // the reduction cancelled more than `bits` bits.
+    for (part, tail, bits) in [(PIO2_2, PIO2_2T, 16), (PIO2_3, PIO2_3T, 49)] {
+        if exponent(x) - exponent(y0) <= bits {
+            break;
         }
+        let t = r;
+        w = n * part;
+        r = t - w;
+        w = n * tail - ((t - r) - w);
+        y0 = r - w;
     }
     let y1 = (r - y0) - w;
     let (s, c) = (kernel_sin(y0, y1), kernel_cos(y0, y1));
@@ -111,6 +108,21 @@ mod tests {
             let (es, ec) = x.sin_cos();
             assert!(ulps(s, es) <= 1 || (s - es).abs() < 1e-300, "sin {x}: {s} vs {es}");
             assert!(ulps(c, ec) <= 1, "cos {x}: {c} vs {ec}");
+        }
+    }
+
+    #[test]
+    fn near_multiples_of_half_pi() {
+        // Where the reduction cancels most bits and needs π/2's second and third parts.
+        use std::f64::consts::FRAC_PI_2;
+        for k in 1..=8 {
+            let m = k as f64 * FRAC_PI_2;
+            for x in [m, f64::from_bits(m.to_bits() + 1), f64::from_bits(m.to_bits() - 1), f64::from_bits(m.to_bits() + 40)] {
+                let (s, c) = sin_cos(x);
+                let (es, ec) = x.sin_cos();
+                assert!(ulps(s, es) <= 1, "sin {x}: {s} vs {es}");
+                assert!(ulps(c, ec) <= 1, "cos {x}: {c} vs {ec}");
+            }
         }
     }
 

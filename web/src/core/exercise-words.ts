@@ -247,9 +247,8 @@ const PART_WORDS: Record<string, { label: string; name: string }> = {
   matrix: { label: 'M', name: 'the 3×3 rotation matrix M' },
   angle: { label: '\\theta', name: 'the angle θ' },
   axis: { label: '\\hat n', name: 'the unit axis n' },
-  angle1: { label: 'a', name: 'the first angle a' },
-  angle2: { label: 'b', name: 'the second angle b' },
-  angle3: { label: 'c', name: 'the third angle c' },
+  // The Euler angles a, b, c, in the order of the sequence.
+  ...Object.fromEntries(['first', 'second', 'third'].map((nth, k) => [`angle${k + 1}`, { label: 'abc'[k], name: `the ${nth} angle ${'abc'[k]}` }])),
 };
 
 /** The part of an exercise with one quaternion answer, where its type names it no other way. */

@@ -88,6 +88,26 @@ export function scormManifest({ version, title, mastery, launch, files }: Manife
   const fileList = files.map((f) => `      <file href="${escapeXml(encodePath(f))}"/>`).join('\n');
   const href = escapeXml(encodePath(launch));
   const id = manifestIdentifier(title);
+  // One organization whose root item is not launchable (what Moodle wants), one SCO under it.
+  const organization = (itemExtra: string, rootExtra = '') => `  <organizations default="ORG-1">
+    <organization identifier="ORG-1">
+      <title>${t}</title>
+      <item identifier="ITEM-ROOT">
+        <title>${t}</title>
+        <item identifier="ITEM-1" identifierref="RES-1" isvisible="true">
+          <title>${t}</title>
+${itemExtra}
+        </item>
+${rootExtra}      </item>
+    </organization>
+  </organizations>
+  <resources>
+    <resource identifier="RES-1" type="webcontent" adlcp:${version === '1.2' ? 'scormtype' : 'scormType'}="sco" href="${href}">
+${fileList}
+    </resource>
+  </resources>
+</manifest>
+`;
   if (version === '1.2') {
     return `<?xml version="1.0" encoding="UTF-8"?>
 <manifest identifier="${id}" version="1"
@@ -99,25 +119,7 @@ export function scormManifest({ version, title, mastery, launch, files }: Manife
     <schema>ADL SCORM</schema>
     <schemaversion>1.2</schemaversion>
   </metadata>
-  <organizations default="ORG-1">
-    <organization identifier="ORG-1">
-      <title>${t}</title>
-      <item identifier="ITEM-ROOT">
-        <title>${t}</title>
-        <item identifier="ITEM-1" identifierref="RES-1" isvisible="true">
-          <title>${t}</title>
-          <adlcp:masteryscore>${round(mastery * 100, 2)}</adlcp:masteryscore>
-        </item>
-      </item>
-    </organization>
-  </organizations>
-  <resources>
-    <resource identifier="RES-1" type="webcontent" adlcp:scormtype="sco" href="${href}">
-${fileList}
-    </resource>
-  </resources>
-</manifest>
-`;
+${organization(`          <adlcp:masteryscore>${round(mastery * 100, 2)}</adlcp:masteryscore>`)}`;
   }
   return `<?xml version="1.0" encoding="UTF-8"?>
 <manifest identifier="${id}" version="1"
@@ -132,34 +134,16 @@ ${fileList}
     <schema>ADL SCORM</schema>
     <schemaversion>2004 4th Edition</schemaversion>
   </metadata>
-  <organizations default="ORG-1">
-    <organization identifier="ORG-1">
-      <title>${t}</title>
-      <item identifier="ITEM-ROOT">
-        <title>${t}</title>
-        <item identifier="ITEM-1" identifierref="RES-1" isvisible="true">
-          <title>${t}</title>
-          <imsss:sequencing>
+${organization(`          <imsss:sequencing>
             <imsss:objectives>
               <imsss:primaryObjective objectiveID="mastery" satisfiedByMeasure="true">
                 <imsss:minNormalizedMeasure>${round(mastery, 4)}</imsss:minNormalizedMeasure>
               </imsss:primaryObjective>
             </imsss:objectives>
-          </imsss:sequencing>
-        </item>
-        <imsss:sequencing>
+          </imsss:sequencing>`, `        <imsss:sequencing>
           <imsss:controlMode choice="true" flow="true"/>
         </imsss:sequencing>
-      </item>
-    </organization>
-  </organizations>
-  <resources>
-    <resource identifier="RES-1" type="webcontent" adlcp:scormType="sco" href="${href}">
-${fileList}
-    </resource>
-  </resources>
-</manifest>
-`;
+`)}`;
 }
 
 /**
