@@ -72,6 +72,17 @@ struct Tally {
     mistakes_named: usize,
 }
 
+impl Tally {
+    /// Counts a wrong answer made by the mistake `code`, and whether the check named it (in all and by code).
+    fn mistake(&mut self, by_code: &mut BTreeMap<&'static str, (usize, usize)>, code: &'static str, named: bool) {
+        self.mistakes += 1;
+        self.mistakes_named += usize::from(named);
+        let e = by_code.entry(code).or_default();
+        e.0 += 1;
+        e.1 += usize::from(named);
+    }
+}
+
 /// Whether `value` is (within a hair) one of the right answers of part `k`: a mistake that
 /// coincides with one is right there, and is not counted.
 fn is_right(ex: &Exercise, k: usize, value: &[f64]) -> bool {
@@ -154,11 +165,7 @@ fn measure(ex: &Exercise, t: &mut Tally, by_code: &mut BTreeMap<&'static str, (u
             }
             if let Some(m) = mistake {
                 let named = v.diagnoses.iter().any(|d| d.code == m);
-                t.mistakes += 1;
-                t.mistakes_named += usize::from(named);
-                let e = by_code.entry(m.code()).or_default();
-                e.0 += 1;
-                e.1 += usize::from(named);
+                t.mistake(by_code, m.code(), named);
                 if !named {
                     failures.push(format!("{what}: {} ({}) not named: {:?}", answers[k], m.code(), v.diagnoses));
                 }
@@ -216,11 +223,7 @@ fn axis_angle(ex: &Exercise, t: &mut Tally, by_code: &mut BTreeMap<&'static str,
         }
         // Named on the part that must change, and that part is the one marked wrong.
         let named = !v[part].correct && v[part].diagnoses.iter().any(|d| d.code == m) && v[1 - part].correct;
-        t.mistakes += 1;
-        t.mistakes_named += usize::from(named);
-        let e = by_code.entry(m.code()).or_default();
-        e.0 += 1;
-        e.1 += usize::from(named);
+        t.mistake(by_code, m.code(), named);
         if !named {
             failures.push(format!("{what}: ({angle}, {ax}) {} not named on part {part}: {v:?}", m.code()));
         }
@@ -297,11 +300,7 @@ fn euler_angles(ex: &Exercise, t: &mut Tally, by_code: &mut BTreeMap<&'static st
             continue;
         }
         let named = v.iter().filter(|p| !p.correct).all(|p| p.diagnoses.iter().any(|d| d.code == m));
-        t.mistakes += 1;
-        t.mistakes_named += usize::from(named);
-        let e = by_code.entry(m.code()).or_default();
-        e.0 += 1;
-        e.1 += usize::from(named);
+        t.mistake(by_code, m.code(), named);
         if !named {
             failures.push(format!("{what}: {texts:?} {} not named: {v:?}", m.code()));
         }

@@ -128,6 +128,16 @@ const cmiOf = (lms: Lms) => lms.page.evaluate(() => {
 
 const refusedSets = (sets: { k: string; v: string; r: string; e: string }[]) => sets.filter((s) => s.r !== 'true').map((s) => `${s.k}=${s.v} → ${s.e}`);
 
+/** Opens the LMS of `version`, answers the exercises right or wrong in turn, and reads what it holds (every write accepted). */
+async function attempt(version: Version, rights: boolean[]) {
+  const lms = await openLms(version);
+  const statements: unknown[] = [];
+  for (const [i, right] of rights.entries()) statements.push(await answer(lms, i, right));
+  const held = await cmiOf(lms);
+  expect(refusedSets(held.sets)).toEqual([]);
+  return { lms, statements, ...held };
+}
+
 describe('`npx quatlab scorm` from the packed tarball', () => {
   it('packages the page, its figure, the bundle and the bridge, with a manifest valid against the ADL schemas', async () => {
     expect(commandOutput).toMatch(/quiz-1\.2\.zip: SCORM 1\.2 package "Quaternion products"/);
@@ -193,10 +203,7 @@ fs.writeFileSync('api.zip', buildScormPackage({ page: fs.readFileSync('course/qu
 
 describe('SCORM 1.2 under scorm-again', () => {
   it('full marks: raw 100 of 0–100, passed, one interaction per exercise, a commit after each answer, no value refused', async () => {
-    const lms = await openLms('1.2');
-    for (const i of [0, 1, 2]) await answer(lms, i, true);
-    const { cmi, sets, commits } = await cmiOf(lms);
-    expect(refusedSets(sets)).toEqual([]);
+    const { lms, cmi, commits } = await attempt('1.2', [true, true, true]);
     expect(cmi.core.score).toMatchObject({ raw: '100', min: '0', max: '100' });
     expect(cmi.core.lesson_status).toBe('passed');
     expect(commits).toBeGreaterThanOrEqual(3);
@@ -209,12 +216,7 @@ describe('SCORM 1.2 under scorm-again', () => {
   });
 
   it('a failed attempt: one right of three is 33.33 and failed; the wrong interactions say wrong', async () => {
-    const lms = await openLms('1.2');
-    await answer(lms, 0, true);
-    await answer(lms, 1, false);
-    await answer(lms, 2, false);
-    const { cmi, sets } = await cmiOf(lms);
-    expect(refusedSets(sets)).toEqual([]);
+    const { lms, cmi } = await attempt('1.2', [true, false, false]);
     expect(cmi.core.score.raw).toBe('33.33');
     expect(cmi.core.lesson_status).toBe('failed');
     expect((Object.values(cmi.interactions) as Record<string, string>[]).map((x) => x.result)).toEqual(['correct', 'wrong', 'wrong']);
@@ -262,11 +264,7 @@ describe('SCORM 1.2 under scorm-again', () => {
 
 describe('SCORM 2004 under scorm-again', () => {
   it('full marks: scaled 1 and raw 3 of 3, completed and passed, interactions with their descriptions, no value refused', async () => {
-    const lms = await openLms('2004');
-    const statements = [];
-    for (const i of [0, 1, 2]) statements.push(await answer(lms, i, true));
-    const { cmi, sets, commits } = await cmiOf(lms);
-    expect(refusedSets(sets)).toEqual([]);
+    const { lms, cmi, commits, statements } = await attempt('2004', [true, true, true]);
     expect(cmi.score).toMatchObject({ scaled: '1', raw: '3', min: '0', max: '3' });
     expect([cmi.completion_status, cmi.success_status]).toEqual(['completed', 'passed']);
     expect(commits).toBeGreaterThanOrEqual(3);
@@ -282,12 +280,7 @@ describe('SCORM 2004 under scorm-again', () => {
   });
 
   it('a failed attempt: scaled 0.3333 and failed, the diagnosis codes in the wrong interactions\' descriptions', async () => {
-    const lms = await openLms('2004');
-    await answer(lms, 0, true);
-    await answer(lms, 1, false);
-    await answer(lms, 2, false);
-    const { cmi, sets } = await cmiOf(lms);
-    expect(refusedSets(sets)).toEqual([]);
+    const { lms, cmi } = await attempt('2004', [true, false, false]);
     expect(cmi.score).toMatchObject({ scaled: '0.3333', raw: '1', max: '3' });
     expect([cmi.completion_status, cmi.success_status]).toEqual(['completed', 'failed']);
     const interactions = Object.values(cmi.interactions) as Record<string, string>[];

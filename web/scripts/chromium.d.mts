@@ -6,3 +6,5 @@ export function chromiumPath(): string;
 export const SCREENSHOT_VARIANTS: { name: string; colorScheme: 'light' | 'dark'; viewport: { width: number; height: number } }[];
 /** Where the screenshot scripts write (test-results/screenshots/, not committed), made if missing. */
 export function screenshotsFolder(): URL;
+/** Screenshots each widget `selector` finds on `url` in each variant, as `<prefix>-<n>-<variant>.png`; prints counts, page width and console errors. */
+export function screenshotWidgets(browser: import('playwright-core').Browser, options: { url: string; selector: string; prefix: string; settleMs?: number }): Promise<void>;

@@ -41,3 +41,34 @@ export function screenshotsFolder() {
   fs.mkdirSync(out, { recursive: true });
   return out;
 }
+
+/**
+ * Screenshots each widget `selector` finds on `url`, in each of the {@link SCREENSHOT_VARIANTS}
+ * (reduced motion), as `<prefix>-<n>-<variant>.png` in the {@link screenshotsFolder}; prints per
+ * variant the widget count, the page's width (wider than the viewport: something does not fit)
+ * and its console errors.
+ * @param {import('playwright-core').Browser} browser
+ * @param {{ url: string, selector: string, prefix: string, settleMs?: number }} options
+ */
+export async function screenshotWidgets(browser, { url, selector, prefix, settleMs = 400 }) {
+  const out = screenshotsFolder();
+  for (const v of SCREENSHOT_VARIANTS) {
+    const page = await browser.newPage({ colorScheme: v.colorScheme, viewport: v.viewport, reducedMotion: 'reduce' });
+    /** @type {string[]} */
+    const errors = [];
+    page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
+    page.on('pageerror', (e) => errors.push(String(e)));
+    await page.goto(url, { waitUntil: 'networkidle' });
+    const widgets = page.locator(selector);
+    const count = await widgets.count();
+    for (let i = 0; i < count; i++) {
+      const w = widgets.nth(i);
+      await w.scrollIntoViewIfNeeded();
+      await page.waitForTimeout(settleMs);
+      await w.screenshot({ path: new URL(`${prefix}-${i + 1}-${v.name}.png`, out).pathname });
+    }
+    const width = await page.evaluate(() => document.documentElement.scrollWidth);
+    console.log(`${prefix} ${v.name}: ${count} widgets, page ${width} px wide${errors.length ? `; console errors: ${errors.join(' | ')}` : ''}`);
+    await page.close();
+  }
+}

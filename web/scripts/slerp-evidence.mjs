@@ -4,31 +4,11 @@
 //   node web/scripts/slerp-evidence.mjs [base URL]      (with `npx vite web/site` running)
 // Writes test-results/screenshots/slerp-<n>-<variant>.png (not committed) and prints the timing.
 import { chromium } from 'playwright-core';
-import { CHROMIUM_ARGS, SCREENSHOT_VARIANTS as variants, chromiumPath, screenshotsFolder } from './chromium.mjs';
+import { CHROMIUM_ARGS, chromiumPath, screenshotWidgets } from './chromium.mjs';
 
 const [base = 'http://localhost:5173'] = process.argv.slice(2);
-const out = screenshotsFolder();
-
 const browser = await chromium.launch({ executablePath: chromiumPath(), args: CHROMIUM_ARGS });
-
-for (const v of variants) {
-  const page = await browser.newPage({ colorScheme: v.colorScheme, viewport: v.viewport, reducedMotion: 'reduce' });
-  /** @type {string[]} */
-  const errors = [];
-  page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
-  page.on('pageerror', (e) => errors.push(String(e)));
-  await page.goto(`${base}/slerp.html`, { waitUntil: 'networkidle' });
-  const widgets = page.locator('quatlab-slerp');
-  const count = await widgets.count();
-  for (let i = 0; i < count; i++) {
-    const w = widgets.nth(i);
-    await w.scrollIntoViewIfNeeded();
-    await page.waitForTimeout(400);
-    await w.screenshot({ path: new URL(`slerp-${i + 1}-${v.name}.png`, out).pathname });
-  }
-  console.log(`${v.name}: ${count} widgets${errors.length ? `; console errors: ${errors.join(' | ')}` : ''}`);
-  await page.close();
-}
+await screenshotWidgets(browser, { url: `${base}/slerp.html`, selector: 'quatlab-slerp', prefix: 'slerp' });
 
 // Frame time: the sum of requestAnimationFrame callback time in each frame (the element's
 // tick and the shared renderer's draw and copy), over ~120 frames of one playing widget.

@@ -104,14 +104,27 @@ pub fn q_mul(aw: f64, ax: f64, ay: f64, az: f64, bw: f64, bx: f64, by: f64, bz: 
     cold_quat(|| quat::mul(a, b))
 }
 
-#[wasm_bindgen]
-pub fn q_scale(w: f64, x: f64, y: f64, z: f64, k: f64) -> u32 {
-    quat_status(quat::scale(q(w, x, y, z), k))
+/// The operations of one quaternion that give one (the result in the scratch area, a status).
+macro_rules! unary_quaternion_exports {
+    ($($name:ident => $op:expr;)*) => {$(
+        #[wasm_bindgen]
+        pub fn $name(w: f64, x: f64, y: f64, z: f64) -> u32 {
+            quat_status(($op)(q(w, x, y, z)))
+        }
+    )*};
+}
+
+unary_quaternion_exports! {
+    q_conjugate => |p| Ok(quat::conjugate(p));
+    q_normalize => quat::normalize;
+    q_inverse => quat::inverse;
+    q_exp => ops::exp;
+    q_log => ops::log;
 }
 
 #[wasm_bindgen]
-pub fn q_conjugate(w: f64, x: f64, y: f64, z: f64) -> u32 {
-    quat_status(Ok(quat::conjugate(q(w, x, y, z))))
+pub fn q_scale(w: f64, x: f64, y: f64, z: f64, k: f64) -> u32 {
+    quat_status(quat::scale(q(w, x, y, z), k))
 }
 
 #[wasm_bindgen]
@@ -133,16 +146,6 @@ pub fn q_dot(aw: f64, ax: f64, ay: f64, az: f64, bw: f64, bx: f64, by: f64, bz: 
 #[wasm_bindgen]
 pub fn q_is_unit(w: f64, x: f64, y: f64, z: f64, tolerance: f64) -> bool {
     quat::is_unit(q(w, x, y, z), tolerance)
-}
-
-#[wasm_bindgen]
-pub fn q_normalize(w: f64, x: f64, y: f64, z: f64) -> u32 {
-    quat_status(quat::normalize(q(w, x, y, z)))
-}
-
-#[wasm_bindgen]
-pub fn q_inverse(w: f64, x: f64, y: f64, z: f64) -> u32 {
-    quat_status(quat::inverse(q(w, x, y, z)))
 }
 
 #[wasm_bindgen]
@@ -400,16 +403,6 @@ pub fn q_look_rotation(fx: f64, fy: f64, fz: f64, ux: f64, uy: f64, uz: f64) -> 
 #[wasm_bindgen]
 pub fn q_random(seed: u32) -> u32 {
     quat_status(Ok(ops::random(u64::from(seed))))
-}
-
-#[wasm_bindgen]
-pub fn q_exp(w: f64, x: f64, y: f64, z: f64) -> u32 {
-    quat_status(ops::exp(q(w, x, y, z)))
-}
-
-#[wasm_bindgen]
-pub fn q_log(w: f64, x: f64, y: f64, z: f64) -> u32 {
-    quat_status(ops::log(q(w, x, y, z)))
 }
 
 #[wasm_bindgen]
