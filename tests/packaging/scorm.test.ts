@@ -128,6 +128,23 @@ const cmiOf = (lms: Lms) => lms.page.evaluate(() => {
 
 const refusedSets = (sets: { k: string; v: string; r: string; e: string }[]) => sets.filter((s) => s.r !== 'true').map((s) => `${s.k}=${s.v} → ${s.e}`);
 
+/** What the LMS answers to a SetValue of the bridge's own kind: its result and error code. */
+function lmsSetValue(lms: Lms, version: Version, key: string, value: string): Promise<[string, string]> {
+  return lms.page.evaluate(([version, key, value]) => {
+    const w = window as unknown as { API: { LMSSetValue(k: string, v: string): string; LMSGetLastError(): string }; API_1484_11: { SetValue(k: string, v: string): string; GetLastError(): string } };
+    return version === '1.2'
+      ? [w.API.LMSSetValue(key, value), String(w.API.LMSGetLastError())]
+      : [w.API_1484_11.SetValue(key, value), String(w.API_1484_11.GetLastError())];
+  }, [version, key, value] as const);
+}
+
+/** Leaves the course page (its frame navigated away) and reads what the LMS holds once the bridge has finished. */
+async function leave(lms: Lms) {
+  await lms.page.evaluate(() => { document.querySelector('iframe')!.src = 'about:blank'; });
+  await lms.page.waitForFunction(() => (window as unknown as { lms: { finished: boolean } }).lms.finished);
+  return cmiOf(lms);
+}
+
 /** Opens the LMS of `version`, answers the exercises right or wrong in turn, and reads what it holds (every write accepted). */
 async function attempt(version: Version, rights: boolean[]) {
   const lms = await openLms(version);
@@ -230,11 +247,7 @@ describe('SCORM 1.2 under scorm-again', () => {
     expect(sets.map((s) => s.k)).not.toContain('cmi.core.score.scaled');
     expect(sets.filter((s) => s.k === 'cmi.core.score.raw').every((s) => Number(s.v) >= 0 && Number(s.v) <= 100)).toBe(true);
     // What the H5P adaptor does, refused here: the check above would catch a bridge that did it.
-    const refused = await lms.page.evaluate(() => {
-      const api = (window as unknown as { API: { LMSSetValue(k: string, v: string): string; LMSGetLastError(): string } }).API;
-      return [api.LMSSetValue('cmi.core.score.scaled', '0.5'), String(api.LMSGetLastError())];
-    });
-    expect(refused).toEqual(['false', '401']);
+    expect(await lmsSetValue(lms, '1.2', 'cmi.core.score.scaled', '0.5')).toEqual(['false', '401']);
     await lms.page.close();
   });
 
@@ -243,9 +256,7 @@ describe('SCORM 1.2 under scorm-again', () => {
     await answer(first, 0, true);
     await answer(first, 2, false);
     const drawn = await first.course.evaluate(() => (document.querySelectorAll('quatlab-exercise')[2] as unknown as { exercise: { seed: number } }).exercise.seed);
-    await first.page.evaluate(() => { document.querySelector('iframe')!.src = 'about:blank'; });
-    await first.page.waitForFunction(() => (window as unknown as { lms: { finished: boolean } }).lms.finished);
-    const left = await cmiOf(first);
+    const left = await leave(first);
     expect(left.cmi.core.exit).toBe('suspend');
     expect(left.cmi.core.lesson_status).toBe('incomplete');
     expect(left.cmi.suspend_data.length).toBeLessThanOrEqual(4096);
@@ -296,20 +307,14 @@ describe('SCORM 2004 under scorm-again', () => {
     expect(scaled.length).toBeGreaterThan(0);
     expect(scaled.every((s) => Number(s.v) >= -1 && Number(s.v) <= 1)).toBe(true);
     expect(sets.map((s) => s.k), 'raw as well (the Open edX player once read only raw)').toContain('cmi.score.raw');
-    const refused = await lms.page.evaluate(() => {
-      const api = (window as unknown as { API_1484_11: { SetValue(k: string, v: string): string; GetLastError(): string } }).API_1484_11;
-      return [api.SetValue('cmi.score.scaled', '1.5'), String(api.GetLastError())];
-    });
-    expect(refused).toEqual(['false', '407']);
+    expect(await lmsSetValue(lms, '2004', 'cmi.score.scaled', '1.5')).toEqual(['false', '407']);
     await lms.page.close();
   });
 
   it('resumes from suspend_data, and a set\'s events score the page by the set', async () => {
     const first = await openLms('2004');
     await answer(first, 1, true);
-    await first.page.evaluate(() => { document.querySelector('iframe')!.src = 'about:blank'; });
-    await first.page.waitForFunction(() => (window as unknown as { lms: { finished: boolean } }).lms.finished);
-    const left = await cmiOf(first);
+    const left = await leave(first);
     expect([left.cmi.exit, left.cmi.completion_status]).toEqual(['suspend', 'incomplete']);
     await first.page.close();
 
