@@ -7,6 +7,7 @@ import { type Exercise, Quaternion } from '../../web/src/index.js';
 import '../../web/src/elements.js';
 import type { ExerciseSetDetail, QuatlabExercise, QuatlabExerciseSet } from '../../web/src/elements.js';
 import { SET_ATTRIBUTES } from '../../web/src/elements/exercise-set/attributes.js';
+import { HIDE_DOC_TAIL } from '../../web/src/elements/shared/declared-attributes.js';
 import { derivedSeed, retrySeed } from '../../web/src/elements/exercise-set/plan.js';
 import { unmatchedWords } from '../../web/src/elements/exercise/solution.js';
 import { mountEmbed } from '../../web/src/elements/shared/share.js';
@@ -352,8 +353,8 @@ describe('<quatlab-exercise-set>', () => {
   it('the reference documents each attribute as the attribute table does', async () => {
     const manifest = (await (await fetch('/dist/custom-elements.json')).json()) as { modules: { declarations: { tagName: string; attributes: { name: string; description: string }[] }[] }[] };
     const decl = manifest.modules.flatMap((m) => m.declarations).find((d) => d.tagName === 'quatlab-exercise-set')!;
-    for (const { name, doc } of Object.values(SET_ATTRIBUTES)) {
-      expect(decl.attributes.find((a) => a.name === name)?.description.replace(/\s+/g, ' '), name).toBe(doc);
+    for (const [name, { doc }] of Object.entries(SET_ATTRIBUTES)) {
+      expect(decl.attributes.find((a) => a.name === name)?.description.replace(/\s+/g, ' '), name).toBe(name === 'hide' ? `${doc} ${HIDE_DOC_TAIL}` : doc);
     }
   });
 });

@@ -1,7 +1,8 @@
 import { type Diagnosis, type ExerciseType, randomSeed } from '../../index.js';
 import type { ExerciseAnswerDetail, QuatlabExercise } from '../exercise/exercise-element.js';
 import { QuatlabElement } from '../shared/quatlab-element.js';
-import { SET_ATTRIBUTES, SET_ATTRIBUTE_NAMES, type SetAttribute, type SetOptions, readAttributes } from './attributes.js';
+import { SET_ATTRIBUTES, SOURCE_ATTRIBUTES, type SetAttribute } from './attributes.js';
+import type { Reflected } from '../shared/declared-attributes.js';
 import { type PlanItem, childPlan, generatedPlan, planSignature, retrySeed } from './plan.js';
 import { MAX_KEPT_DIAGNOSES, SetStore } from './store.js';
 import { type ItemResult, NO_RESULT, restoredDiagnosis, scoreText, summaryItems, titleOf } from './summary.js';
@@ -83,24 +84,6 @@ const TEMPLATE = `
  * and `hide`; the children themselves are not shown), or, without children, generated from `types`,
  * `count`, `seed`, `level` and `mode`. Each exercise counts its best checked answer.
  *
- * @attr types - the exercise types of a generated set, in order, separated by spaces or commas (a type may repeat); they repeat until count is reached. Default: every type. Not used when the set has <quatlab-exercise> children.
- * @attr count - how many exercises a generated set has, 1 to 20. Default: one per type.
- * @attr seed - a whole number 0–4294967295 from which every exercise's seed is derived (a child with its own seed keeps it): the same seed gives the same set everywhere. Without it one is drawn (and kept with storage-key).
- * @attr level - difficulty 1, 2 or 3 of a generated set. Default 1.
- * @attr mode - `final` (default) or `steps` (rotate-vector exercises ask for q p first, then the result).
- * @attr mastery - the fraction of the full score that passes the set, 0 to 1. Default 0.8.
- * @attr storage-key - when set, the set (its seeds, each result and the exercise shown) is kept in localStorage, in the item `quatlab:<storage-key>`, and resumed from there; an item quatlab did not write, or another element's, is left alone (and progress not saved). At most 8192 characters are kept.
- * @attr hide - what students are not shown, a list of: `progress` (the bar), `score` (the running score), `share`
- *   (no Copy link / Copy embed code). A child exercise's own `hide` applies to it (`hide="solution hints"` for a test).
- *   An unknown token is named in the inline alert.
- *
- * @prop result - the set's score and each exercise's result (the events' detail), undefined until the core is loaded.
- * @prop position - the exercise shown, from 0; the number of exercises while the results are shown.
- * @method next() - shows the next exercise.
- * @method previous() - shows the exercise before (from the results: the last one).
- * @method finish() - shows the results.
- * @method retry() - draws a new problem (a new seed) for each exercise answered wrong, and shows the first of them.
- *
  * @event quatlab-set-progress - after each checked answer and each retry; detail `{ score, maxScore, scaled, passed,
  *   exercises: [{ type, seed, level, correct, score, attempts, diagnoses }] }`.
  * @event quatlab-set-complete - when the results are shown, and after each answer once every exercise is answered; the same detail.
@@ -110,7 +93,6 @@ const TEMPLATE = `
  * @csspart position - "Exercise 2 of 5" (or "Results").
  * @csspart score - the running score.
  * @csspart progress - the bar of the exercises answered, and their number.
- * @csspart alert - the inline message about a bad attribute (`role="alert"`).
  * @csspart exercises - the exercises (one `<quatlab-exercise>` each; one is shown at a time, every one on paper).
  * @csspart navigation - the Previous, Next and See results buttons.
  * @csspart previous - "Previous".
@@ -125,9 +107,8 @@ const TEMPLATE = `
  *   count, seed, level, mode, mastery, storage-key; a set of children is linked as the generated set of their types).
  * @cssproperty --quatlab-accent - the bar, See results and Retry. The other colours: as `<quatlab-exercise>`.
  */
-export class QuatlabExerciseSet extends QuatlabElement<{ 'quatlab-set-progress': ExerciseSetDetail; 'quatlab-set-complete': ExerciseSetCompleteDetail }> {
-  static override readonly ownAttributes = SET_ATTRIBUTE_NAMES;
-  static override readonly hideable = { progress: '.progress', score: '.score', share: '.share' };
+export class QuatlabExerciseSet extends QuatlabElement<{ 'quatlab-set-progress': ExerciseSetDetail; 'quatlab-set-complete': ExerciseSetCompleteDetail }, typeof SET_ATTRIBUTES> {
+  static override readonly attributes = SET_ATTRIBUTES;
 
   readonly #set = this.$('.set');
   readonly #exercises = this.$('.exercises');
@@ -139,7 +120,6 @@ export class QuatlabExerciseSet extends QuatlabElement<{ 'quatlab-set-progress':
   /** When the set was shown (performance.now()), for the statement's duration. */
   #startedAt = performance.now();
   #view: 'exercises' | 'summary' = 'exercises';
-  #options: SetOptions | undefined;
   #setSeed = 0;
   #drawnSeed: number | undefined;
   #signature = '';
@@ -156,12 +136,12 @@ export class QuatlabExerciseSet extends QuatlabElement<{ 'quatlab-set-progress':
     this.$('.retry').addEventListener('click', () => this.retry());
     this.$('.review').addEventListener('click', () => this.#show(Math.max(0, this.#results.findIndex((r) => !r.correct)), true));
     this.#exercises.addEventListener('quatlab-answer', (e) => this.#onAnswer(e as CustomEvent<ExerciseAnswerDetail>));
-    this.#set.append(this.shareControls(() => ({ tag: 'quatlab-exercise-set', attributes: this.#shareAttributes(), height: EMBED_HEIGHT, pinnedSeed: this.getAttribute('seed') })));
+    this.#set.append(this.shareControls(() => ({ attributes: this.#shareAttributes(), height: EMBED_HEIGHT, pinnedSeed: this.getAttribute('seed') })));
   }
 
   /** The set's score and each exercise's result (the events' detail); undefined until set up. */
   get result(): ExerciseSetDetail | undefined {
-    if (!this.#options) return undefined;
+    if (this.#loadedFrom === undefined) return undefined;
     const exercises = this.#items.map((item, k): ExerciseSetExercise => {
       const r = this.#results[k] ?? NO_RESULT;
       return { type: item.type, seed: item.seed, level: item.level, correct: r.correct, score: r.score, attempts: r.attempts, diagnoses: r.diagnoses };
@@ -169,7 +149,7 @@ export class QuatlabExerciseSet extends QuatlabElement<{ 'quatlab-set-progress':
     const score = Math.round(exercises.reduce((sum, e) => sum + e.score, 0) * 1e9) / 1e9;
     const maxScore = exercises.length;
     const scaled = maxScore ? score / maxScore : 0;
-    return { score, maxScore, scaled, passed: maxScore > 0 && scaled >= this.#options.mastery - 1e-12, exercises };
+    return { score, maxScore, scaled, passed: maxScore > 0 && scaled >= this.attr('mastery') - 1e-12, exercises };
   }
 
   /** The exercise shown, from 0 (the number of exercises while the results are shown). */
@@ -177,10 +157,12 @@ export class QuatlabExerciseSet extends QuatlabElement<{ 'quatlab-set-progress':
     return this.#view === 'summary' ? this.#items.length : this.#current;
   }
 
+  /** Shows the next exercise. */
   next(): void {
     if (this.#current < this.#items.length - 1) this.#show(this.#current + 1, true);
   }
 
+  /** Shows the exercise before (from the results: the last one). */
   previous(): void {
     if (this.#view === 'summary') this.#show(this.#items.length - 1, true);
     else if (this.#current > 0) this.#show(this.#current - 1, true);
@@ -222,9 +204,6 @@ export class QuatlabExerciseSet extends QuatlabElement<{ 'quatlab-set-progress':
     if (old === value) return;
     if (name === 'mastery') {
       // Only the verdict depends on it: the exercises and the answers stay.
-      const { options, problems } = readAttributes(this, ['mastery']);
-      if (this.#options) this.#options.mastery = options.mastery;
-      this.setError('attr:mastery', problems.get('mastery'));
       this.#loadedFrom = this.#sourceText();
       this.#render();
       return;
@@ -238,7 +217,7 @@ export class QuatlabExerciseSet extends QuatlabElement<{ 'quatlab-set-progress':
   }
 
   #sourceText(): string {
-    const attributes = SET_ATTRIBUTE_NAMES.map((name) => this.getAttribute(name));
+    const attributes = SOURCE_ATTRIBUTES.map((name) => this.getAttribute(name));
     const children = this.#children().map((c) => CHILD_ATTRIBUTES.map((name) => c.getAttribute(name)));
     return JSON.stringify([attributes, children]);
   }
@@ -246,10 +225,10 @@ export class QuatlabExerciseSet extends QuatlabElement<{ 'quatlab-set-progress':
   /** Reads the attributes and the children, reports what is wrong, resumes what is kept, and shows the set. */
   #load(): void {
     this.#loadedFrom = this.#sourceText();
-    const { options, problems: attributeProblems } = readAttributes(this);
-    // Keyed by attribute (a later change of mastery alone replaces its own), then the others in order.
+    // The attributes' own problems are the base's (under attr:name); these are the set's, in order.
     const problems: string[] = [];
-    this.#options = options;
+    const options = { types: this.attr('types'), count: this.attr('count'), level: this.attr('level'), mode: this.attr('mode') };
+    const seedAttribute = this.attr('seed');
     const children = this.#children();
     this.#childMode = children.length > 0;
     if (this.#childMode) {
@@ -258,13 +237,13 @@ export class QuatlabExerciseSet extends QuatlabElement<{ 'quatlab-set-progress':
     }
     const plan = (seed: number) => (this.#childMode ? childPlan(children, seed) : { items: generatedPlan(options, seed), problems: [] });
     // The signature does not depend on the derived seeds: read the plan once to find what is kept.
-    this.#signature = planSignature(plan(0).items, options.seed);
+    this.#signature = planSignature(plan(0).items, seedAttribute);
     const store = this.#store();
     const storeProblem = store?.problem();
     if (storeProblem) problems.push(`storage-key="${this.getAttribute('storage-key')}": ${storeProblem}`);
     const kept = store?.get(this.#signature);
-    this.#setSeed = options.seed ?? this.#drawnSeed ?? kept?.seed ?? randomSeed();
-    if (options.seed === undefined) this.#drawnSeed = this.#setSeed;
+    this.#setSeed = seedAttribute ?? this.#drawnSeed ?? kept?.seed ?? randomSeed();
+    if (seedAttribute === undefined) this.#drawnSeed = this.#setSeed;
     const made = plan(this.#setSeed);
     problems.push(...made.problems);
     this.#items = made.items;
@@ -275,8 +254,7 @@ export class QuatlabExerciseSet extends QuatlabElement<{ 'quatlab-set-progress':
       this.#items[k] = { ...item, seed: r.seed };
       return { answered: r.answered, correct: r.correct, score: r.score, attempts: r.attempts, diagnoses: r.diagnoses.map((d) => restoredDiagnosis(this.#items[k], d)), unexplained: r.unexplained };
     });
-    this.clearErrors('');
-    for (const [name, message] of attributeProblems) this.setError(`attr:${name}`, message);
+    this.clearErrors('set:');
     problems.forEach((message, k) => this.setError(`set:${k}`, message));
     this.#elements = this.#items.map((item) => this.#exerciseElement(item));
     this.#exercises.replaceChildren(...this.#elements);
@@ -328,7 +306,7 @@ export class QuatlabExerciseSet extends QuatlabElement<{ 'quatlab-set-progress':
     this.#summary.hidden = !summary;
     if (!summary || !result) return;
     const percent = Math.round(result.scaled * 1000) / 10;
-    const needed = Math.round((this.#options?.mastery ?? 0.8) * 1000) / 10;
+    const needed = Math.round(this.attr('mastery') * 1000) / 10;
     const verdict = this.$('.verdict');
     verdict.className = `verdict ${result.passed ? 'passed' : 'not-passed'}`;
     const left = count - answered;
@@ -370,7 +348,7 @@ export class QuatlabExerciseSet extends QuatlabElement<{ 'quatlab-set-progress':
 
   /** Where the set is kept: the storage-key's item (none without a key, or with one refused). */
   #store(): SetStore | undefined {
-    const key = this.#options?.['storage-key'];
+    const key = this.attr('storage-key');
     return key ? new SetStore(key) : undefined;
   }
 
@@ -396,21 +374,21 @@ export class QuatlabExerciseSet extends QuatlabElement<{ 'quatlab-set-progress':
    * shows the same set. A set of children is linked as the generated set of their types
    * (the same problems where the children had no seeds of their own and one level).
    */
-  #shareAttributes(): Record<string, string | null> {
+  #shareAttributes(): Partial<Record<SetAttribute, string | null>> {
     const attr = (name: SetAttribute) => this.getAttribute(name);
-    if (!this.#options) return Object.fromEntries(SET_ATTRIBUTE_NAMES.map((name) => [name, attr(name)]));
+    if (this.#loadedFrom === undefined) return {}; // as written (the base's)
     const items = this.#items;
     const uniform = <T>(values: T[]) => (values.every((v) => v === values[0]) ? values[0] : undefined);
-    const level = this.#childMode ? (uniform(items.map((i) => i.level)) ?? SET_ATTRIBUTES.level.default) : this.#options.level;
-    const mode = this.#childMode ? (uniform(items.map((i) => i.mode)) ?? 'final') : this.#options.mode;
+    const level = this.#childMode ? (uniform(items.map((i) => i.level)) ?? SET_ATTRIBUTES.level.default) : this.attr('level');
+    const mode = this.#childMode ? (uniform(items.map((i) => i.mode)) ?? 'final') : this.attr('mode');
     return {
       types: this.#childMode ? items.map((i) => i.type).join(' ') : attr('types'),
       count: this.#childMode ? String(items.length) : attr('count'),
       seed: String(this.#setSeed),
       level: level === 1 ? null : String(level),
       mode: mode === 'final' ? null : mode,
-      mastery: attr('mastery'),
-      'storage-key': attr('storage-key'),
     };
   }
 }
+
+export interface QuatlabExerciseSet extends Reflected<typeof SET_ATTRIBUTES> {}
