@@ -7,7 +7,6 @@ import { beforeAll, describe, expect, it } from 'vitest';
 import { Quaternion, init } from '../../web/src/index.js';
 import '../../web/src/elements.js';
 import type { QuatlabExercise, QuatlabHypersphere, QuatlabRotation, QuatlabSlerp } from '../../web/src/elements.js';
-import type { QuatlabExerciseSet } from '../../web/src/elements.js';
 import { MAX_ATTRIBUTE_LENGTH } from '../../web/src/elements/shared/attributes.js';
 import { mountEmbed } from '../../web/src/elements/shared/share.js';
 import { parseOrientation } from '../../web/src/elements/shared/orientation.js';
@@ -16,6 +15,7 @@ import { thrown } from '../node/thrown.js';
 import { ELEMENT_TAGS, type ElementTag } from '../../web/src/elements/registry.js';
 import type { Declarations } from '../../web/src/elements/shared/declared-attributes.js';
 import { elementTests } from './page.js';
+import type { QuatlabExerciseSet } from '../../web/src/elements.js';
 
 elementTests();
 beforeAll(() => init());
@@ -58,11 +58,11 @@ describe("the elements' own parsers are linear", () => {
 // Per element: a good state, what it computed, and whether a bad value keeps the last good
 // state (rotation, slerp) or, as any bad value there, shows the default problem (exercise).
 const ELEMENTS: Record<ElementTag, { attributes: Record<string, string>; ready: (el: Element) => unknown; keeps: boolean }> = {
+  'quatlab-exercise-set': { attributes: { types: 'multiply inverse', seed: '3' }, ready: (el: Element) => (el as QuatlabExerciseSet).result, keeps: true },
   'quatlab-rotation': { attributes: { axis: '0 0 1', angle: '90deg', vector: '1 0 0' }, ready: (el: Element) => (el as QuatlabRotation).derivation, keeps: true },
   'quatlab-slerp': { attributes: { from: '1 0 0 0', to: 'axis 0 0 1 angle 90deg', u: '0.5' }, ready: (el: Element) => (el as QuatlabSlerp).trace, keeps: true },
   'quatlab-exercise': { attributes: { type: 'multiply', seed: '3' }, ready: (el: Element) => (el as QuatlabExercise).exercise, keeps: false },
   'quatlab-hypersphere': { attributes: { from: '1 0 0 0', to: 'axis 0 0 1 angle 90deg', u: '0.5' }, ready: (el: Element) => (el as QuatlabHypersphere).points, keeps: true },
-  'quatlab-exercise-set': { attributes: { types: 'multiply inverse', seed: '3' }, ready: (el: Element) => (el as QuatlabExerciseSet).result, keeps: true },
 };
 
 describe('a length limit on every attribute', () => {

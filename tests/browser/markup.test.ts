@@ -3,9 +3,9 @@
 // it is bad) as text only. One test, run over every element and every attribute.
 import { describe, expect, it } from 'vitest';
 import type { QuatlabExercise, QuatlabHypersphere, QuatlabRotation, QuatlabSlerp } from '../../web/src/elements.js';
-import type { QuatlabExerciseSet } from '../../web/src/elements.js';
 import { ELEMENT_TAGS, type ElementTag } from '../../web/src/elements/registry.js';
 import { alertText, elementTests, frames, mount, readyOrRefused } from './page.js';
+import type { QuatlabExerciseSet } from '../../web/src/elements.js';
 
 elementTests();
 
@@ -14,11 +14,11 @@ const MARKUP = '<img src=x onerror="window.hacked=1">';
 // Each element (tsc fails on a registered tag without one): the attributes of a good state,
 // what shows it has set up, and an attribute it parses.
 const ELEMENTS: Record<ElementTag, { attributes: Record<string, string>; ready: (el: HTMLElement) => unknown; parsed: string }> = {
+  'quatlab-exercise-set': { attributes: { types: 'multiply inverse', seed: '3' }, ready: (el) => (el as QuatlabExerciseSet).result, parsed: 'types' },
   'quatlab-rotation': { attributes: { axis: '0 0 1', angle: '90deg', vector: '1 0 0' }, ready: (el) => (el as QuatlabRotation).derivation, parsed: 'axis' },
   'quatlab-slerp': { attributes: { from: '1 0 0 0', to: 'axis 0 0 1 angle 90deg' }, ready: (el) => (el as QuatlabSlerp).trace, parsed: 'from' },
   'quatlab-exercise': { attributes: { type: 'multiply', seed: '3' }, ready: (el) => (el as QuatlabExercise).exercise, parsed: 'type' },
   'quatlab-hypersphere': { attributes: { mode: 'left', by: 'axis 0 0 1 angle 90deg' }, ready: (el) => (el as QuatlabHypersphere).points, parsed: 'by' },
-  'quatlab-exercise-set': { attributes: { types: 'multiply inverse', seed: '3' }, ready: (el) => (el as QuatlabExerciseSet).result, parsed: 'types' },
 };
 
 describe('never inserts attribute text as HTML', () => {
