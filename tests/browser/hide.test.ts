@@ -174,12 +174,12 @@ describe('hide: separators and fail-closed (issue 19)', () => {
   });
 
   it('every element: a token that names no part alerts, and hides what gives answers away (exercise: solution, hints; rotation: steps)', { timeout: 60_000 }, async () => {
-    const revealing: Record<string, string[]> = { 'quatlab-exercise': ['solution', 'hints'], 'quatlab-rotation': ['steps'], 'quatlab-slerp': [], 'quatlab-hypersphere': [], 'quatlab-exercise-set': [] };
+    const revealing: Record<ElementTag, string[]> = { 'quatlab-exercise': ['solution', 'hints'], 'quatlab-rotation': ['steps'], 'quatlab-slerp': [], 'quatlab-hypersphere': [], 'quatlab-exercise-set': [], 'quatlab-euler': [] };
     for (const [tag, { attributes, ready, tokens }] of Object.entries(ELEMENTS)) {
       const el = await mount(tag, { ...attributes, hide: 'share\u200bnope' }, ready);
       expect(alertText(el), tag).toContain('"nope" is not a part of this element that can be hidden');
-      for (const token of ['share', ...revealing[tag]]) expect(partsOf(el, token).filter(rendered), `${tag}: ${token} hidden`).toEqual([]);
-      for (const token of tokens.filter((t) => t !== 'share' && !revealing[tag].includes(t))) {
+      for (const token of ['share', ...revealing[tag as ElementTag]]) expect(partsOf(el, token).filter(rendered), `${tag}: ${token} hidden`).toEqual([]);
+      for (const token of tokens.filter((t) => t !== 'share' && !revealing[tag as ElementTag].includes(t))) {
         expect(partsOf(el, token).some(rendered), `${tag}: ${token} still shown`).toBe(true);
       }
       expect(ready(el), `${tag}: still works`).toBeDefined();
