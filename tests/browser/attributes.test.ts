@@ -6,7 +6,7 @@
 import { beforeAll, describe, expect, it } from 'vitest';
 import { Quaternion, init } from '../../web/src/index.js';
 import '../../web/src/elements.js';
-import type { QuatlabExercise, QuatlabHypersphere, QuatlabRotation, QuatlabSlerp } from '../../web/src/elements.js';
+import type { QuatlabEuler, QuatlabExercise, QuatlabHypersphere, QuatlabRotation, QuatlabSlerp } from '../../web/src/elements.js';
 import { MAX_ATTRIBUTE_LENGTH } from '../../web/src/elements/shared/attributes.js';
 import { mountEmbed } from '../../web/src/elements/shared/share.js';
 import { parseOrientation } from '../../web/src/elements/shared/orientation.js';
@@ -61,6 +61,7 @@ const ELEMENTS: Record<ElementTag, { attributes: Record<string, string>; ready: 
   'quatlab-slerp': { attributes: { from: '1 0 0 0', to: 'axis 0 0 1 angle 90deg', u: '0.5' }, ready: (el: Element) => (el as QuatlabSlerp).trace, keeps: true },
   'quatlab-exercise': { attributes: { type: 'multiply', seed: '3' }, ready: (el: Element) => (el as QuatlabExercise).exercise, keeps: false },
   'quatlab-hypersphere': { attributes: { from: '1 0 0 0', to: 'axis 0 0 1 angle 90deg', u: '0.5' }, ready: (el: Element) => (el as QuatlabHypersphere).points, keeps: true },
+  'quatlab-euler': { attributes: { order: 'ZYX', frame: 'extrinsic', angles: '10deg 20deg 30deg' }, ready: (el: Element) => (el as QuatlabEuler).snippets, keeps: true },
 };
 
 describe('a length limit on every attribute', () => {

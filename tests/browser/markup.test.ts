@@ -2,7 +2,7 @@
 // value that would run script if it were parsed as HTML, is read (and reported inline where
 // it is bad) as text only. One test, run over every element and every attribute.
 import { describe, expect, it } from 'vitest';
-import type { QuatlabExercise, QuatlabHypersphere, QuatlabRotation, QuatlabSlerp } from '../../web/src/elements.js';
+import type { QuatlabEuler, QuatlabExercise, QuatlabHypersphere, QuatlabRotation, QuatlabSlerp } from '../../web/src/elements.js';
 import { ELEMENT_TAGS, type ElementTag } from '../../web/src/elements/registry.js';
 import { alertText, elementTests, frames, mount, readyOrRefused } from './page.js';
 
@@ -17,6 +17,7 @@ const ELEMENTS: Record<ElementTag, { attributes: Record<string, string>; ready: 
   'quatlab-slerp': { attributes: { from: '1 0 0 0', to: 'axis 0 0 1 angle 90deg' }, ready: (el) => (el as QuatlabSlerp).trace, parsed: 'from' },
   'quatlab-exercise': { attributes: { type: 'multiply', seed: '3' }, ready: (el) => (el as QuatlabExercise).exercise, parsed: 'type' },
   'quatlab-hypersphere': { attributes: { mode: 'left', by: 'axis 0 0 1 angle 90deg' }, ready: (el) => (el as QuatlabHypersphere).points, parsed: 'by' },
+  'quatlab-euler': { attributes: { order: 'ZYX', angles: '10deg 20deg 30deg' }, ready: (el) => (el as QuatlabEuler).snippets, parsed: 'angles' },
 };
 
 describe('never inserts attribute text as HTML', () => {

@@ -3,10 +3,9 @@ import { type EulerFrame, type EulerOrder, QuatError, Quaternion, slerp, toDegre
 import { fixedText } from '../../core/format.js';
 import { ViewElement } from '../shared/view-element.js';
 import { messageOf } from '../shared/quatlab-element.js';
-import { Refusals } from '../shared/refusals.js';
 import { describeView, prefersReducedMotion } from '../shared/scene.js';
 import { defineProbes, testHook } from '../shared/test-hook.js';
-import { EULER_ATTRIBUTE_NAMES, EULER_FRAMES, EULER_ORDERS, type EulerAttributeName, readEulerAttribute } from './attributes.js';
+import { EULER_ATTRIBUTES, EULER_FRAMES, EULER_ORDERS, type EulerAttribute } from './attributes.js';
 import { type JumpSamples, LOCK_WINDOW, jumpDemonstration, lockDistance, nearestLock } from './lock.js';
 import { drawJumpPlot, jumpWords } from './plot.js';
 import {
@@ -40,6 +39,8 @@ const SNIPPET_NAMES = { three: 'three.js', glMatrix: 'gl-matrix', glam: 'glam (R
 /** Degrees per pixel of a drag along a ring. */
 const DRAG_DEGREES_PER_PIXEL = 0.5;
 const TURN_MS = 3000;
+/** The attributes the view, the readouts and the snippets are computed from (a refused one hides them: shared/refusals.ts). */
+const SHOWN_FROM: readonly EulerAttribute[] = ['order', 'frame', 'angles', 'quaternion'];
 
 const option = (value: string, text = value) => `<option value="${value}">${text}</option>`;
 const TEMPLATE = `
@@ -94,24 +95,10 @@ const TEMPLATE = `
  * Changing the order or the frame keeps the rotation and reads its angles back in the new
  * sequence (the angles change, the body does not).
  *
- * @attr order - the axis sequence: XYZ, XZY, YXZ, YZX, ZXY, ZYX (Tait–Bryan) or XYX, XZX, YXY, YZY, ZXZ, ZYZ (proper Euler). Default XYZ.
- * @attr frame - `intrinsic` (about the turning body's axes, as three.js reads its orders; default) or `extrinsic` (about the fixed world axes).
- * @attr angles - three angles in the order of the sequence, with units (`30deg 45deg 60deg`; no unit: radians). Default `30deg 45deg 60deg`.
- * @attr quaternion - the orientation instead of the angles (`w x y z`, `w + xi + yj + zk`, `axis 0 0 1 angle 90deg`); the angles are read back from it. Wins over `angles`.
- * @attr hide - what is not shown, a list of: `inputs` (the angle sliders), `readouts`, `demonstration` (the jump plot), `snippets`, `share` (Copy link / Copy embed code). Tokens are separated by spaces, in any case, singular or plural alike; an unknown one is named in the inline alert.
- *
- * @prop order - reflects the `order` attribute.
- * @prop frame - reflects the `frame` attribute.
- * @prop angles - the three angles, radians, in the order of the sequence; setting them turns the rings (no event).
- * @prop quaternion - the orientation (unit); setting it reads the angles back (no event).
- * @prop locked - whether the middle angle is within 1° of gimbal lock (±90° Tait–Bryan, 0° or 180° proper Euler), read-only.
- * @prop snippets - `{ three, glMatrix, glam, scipy }`: code that builds this rotation in each library, ending with the quaternion in `q`, read-only; undefined until the core has loaded (or while a refused attribute shows nothing).
- *
  * @event quatlab-change - on user changes only (a ring, a slider, the order, the frame, the demonstration); detail `{ order, frame, angles, quaternion, locked }`.
  *
  * @csspart layout - the grid of the whole widget.
  * @csspart controls - the order, frame and unit choices and the share buttons.
- * @csspart alert - the inline message about a bad attribute (`role="alert"`).
  * @csspart lock-note - the note shown at gimbal lock.
  * @csspart view - the figure with the 3D view.
  * @csspart canvas - the 3D view of the rings and the body.
@@ -120,16 +107,14 @@ const TEMPLATE = `
  * @csspart demonstration - the jump demonstration and its plot.
  * @csspart plot - the plot of the angles and of q along the turn through the lock.
  * @csspart snippets - the code to copy.
- * @csspart share - the "Copy link" / "Copy embed code" buttons.
  *
  * @cssproperty --quatlab-body-color - the body.
  * @cssproperty --quatlab-lock-color - the lock note's bar and the lock line of the plot.
  * @cssproperty --quatlab-x-color - the x axis, its ring and its curves (likewise --quatlab-y-color, --quatlab-z-color).
  * @cssproperty --quatlab-axis-color - the rings before they are coloured.
  */
-export class QuatlabEuler extends ViewElement<{ 'quatlab-change': EulerChangeDetail }> {
-  static override readonly ownAttributes = EULER_ATTRIBUTE_NAMES;
-  static override readonly hideable = { inputs: '.angles', readouts: '.readouts', demonstration: '.demo', snippets: '.snippets', share: '.share' };
+export class QuatlabEuler extends ViewElement<{ 'quatlab-change': EulerChangeDetail }, typeof EULER_ATTRIBUTES> {
+  static override readonly attributes = EULER_ATTRIBUTES;
 
   #order: EulerOrder = 'XYZ';
   #frame: EulerFrame = 'intrinsic';
@@ -144,55 +129,48 @@ export class QuatlabEuler extends ViewElement<{ 'quatlab-change': EulerChangeDet
   #drag: { ring: number; x: number } | undefined;
   /** The ring the arrow keys turn (picked with 1, 2, 3 or a press on it), if any. */
   #ring: number | undefined;
-  readonly #refusals: Refusals;
   readonly #canvas: HTMLCanvasElement;
   readonly #sliders: HTMLInputElement[];
 
   constructor() {
     super(TEMPLATE, eulerCss());
     this.#canvas = this.$<HTMLCanvasElement>('canvas');
-    this.#refusals = new Refusals(this.$('.layout'), this.$('.refused'));
     this.#sliders = [...this.root.querySelectorAll<HTMLInputElement>('input[data-angle]')];
-    this.$('.controls').append(this.shareControls(() => ({ tag: 'quatlab-euler', attributes: this.#shareAttributes(), height: 1200 })));
+    this.$('.controls').append(this.shareControls(() => ({ attributes: this.#shareAttributes(), height: 1200 })));
     this.#listen();
   }
 
-  // ---- attributes: one read for every attribute of the table (attributes.ts) ----
+  // ---- attributes (declared in attributes.ts; the base reads them) ----
 
   protected setUp(): void {
-    for (const name of EULER_ATTRIBUTE_NAMES) this.#read(name, this.getAttribute(name), true);
-    if (!this.hasAttribute('quaternion')) this.#q = Quaternion.fromEuler(this.#angles, this.#order, this.#frame);
     this.#makeGimbal();
     this.#show();
   }
 
-  protected attributeChanged(name: EulerAttributeName, _old: string | null, value: string | null): void {
-    this.#read(name, value, false);
+  protected attributeChanged(): void {
     this.#show();
   }
 
-  /** Reads one attribute into the state; bad input keeps the last good state and says why. */
-  #read(name: EulerAttributeName, value: string | null, settingUp: boolean): void {
-    if (this.refusedAsTooLong(name, value)) return this.#refusals.refuse(name);
-    try {
-      const read = readEulerAttribute(name, value);
-      if (read && 'order' in read) this.#setSequence(read.order, this.#frame, !settingUp);
-      else if (read && 'frame' in read) this.#setSequence(this.#order, read.frame, !settingUp);
-      else if (read && 'angles' in read) this.#setAngles(read.angles);
-      else if (read && 'quaternion' in read) this.#setQuaternion(read.quaternion);
-      this.#refusals.accept(name);
-    } catch (error) {
-      this.attributeError(name, value, error);
-      this.#refusals.refuse(name);
+  /** An attribute read: its value goes into the state (which the user edits too). */
+  protected override attributeAccepted(name: EulerAttribute): void {
+    super.attributeAccepted(name);
+    if (name === 'order') this.#setSequence(this.attr('order'), this.#frame);
+    else if (name === 'frame') this.#setSequence(this.#order, this.attr('frame'));
+    else if (name === 'angles') this.#setAngles(this.attr('angles'));
+    else if (name === 'quaternion') {
+      const q = this.attr('quaternion'); // absent: the angles decide
+      if (q) this.#setQuaternion(q);
     }
   }
 
-  #shareAttributes(): Record<string, string | null> {
+  /** The current state (user edits included), as the attributes it is shared as. */
+  #shareAttributes(): Partial<Record<EulerAttribute, string | null>> {
     return { order: this.#order, frame: this.#frame, angles: this.#angles.map((a) => `${Number(toDegrees(a).toFixed(6))}deg`).join(' '), quaternion: null };
   }
 
   // ---- public API ----
 
+  /** The axis sequence now (the user's choice included); setting it sets the `order` attribute (the rotation stays, its angles are read back). */
   get order(): EulerOrder {
     return this.#order;
   }
@@ -201,6 +179,7 @@ export class QuatlabEuler extends ViewElement<{ 'quatlab-change': EulerChangeDet
     this.setAttribute('order', order);
   }
 
+  /** `intrinsic` or `extrinsic` now (the user's choice included); setting it sets the `frame` attribute (the rotation stays). */
   get frame(): EulerFrame {
     return this.#frame;
   }
@@ -209,7 +188,7 @@ export class QuatlabEuler extends ViewElement<{ 'quatlab-change': EulerChangeDet
     this.setAttribute('frame', frame);
   }
 
-  /** Radians, in the order of the sequence (a copy). */
+  /** The three angles, radians, in the order of the sequence (a copy); setting them turns the rings (no event). */
   get angles(): [number, number, number] {
     return [...this.#angles];
   }
@@ -222,6 +201,7 @@ export class QuatlabEuler extends ViewElement<{ 'quatlab-change': EulerChangeDet
     this.#show();
   }
 
+  /** The orientation (unit); setting it reads the angles back in the order and frame (no event). */
   get quaternion(): Quaternion {
     return this.#q;
   }
@@ -232,14 +212,14 @@ export class QuatlabEuler extends ViewElement<{ 'quatlab-change': EulerChangeDet
     this.#show();
   }
 
-  /** Whether the middle angle is within 1° of its singular value. */
+  /** Whether the middle angle is within 1° of gimbal lock (±90° Tait–Bryan, 0° or 180° proper Euler), read-only. */
   get locked(): boolean {
     return lockDistance(this.#q, this.#order, this.#frame) <= LOCK_WINDOW;
   }
 
-  /** The code to copy; undefined until the core has loaded, or while a refused attribute shows nothing. */
+  /** `{ three, glMatrix, glam, scipy }`: code that builds this rotation in each library, ending with the quaternion in `q`, read-only; undefined until the core has loaded, or while a refused attribute shows nothing. */
   get snippets(): EulerSnippets | undefined {
-    if (!this.ready || !this.#refusals.shown) return undefined;
+    if (!this.ready || !this.refusals.shown) return undefined;
     return eulerSnippets(this.#order, this.#frame, this.#angles);
   }
 
@@ -261,11 +241,12 @@ export class QuatlabEuler extends ViewElement<{ 'quatlab-change': EulerChangeDet
     this.#q = q;
   }
 
-  /** A new order or frame: the same rotation, its angles read back in the new sequence (at set-up the angles come after). */
-  #setSequence(order: EulerOrder, frame: EulerFrame, keepRotation: boolean): void {
+  /** A new order or frame: the same rotation, its angles read back in the new sequence (at set-up the angles are read after it). */
+  #setSequence(order: EulerOrder, frame: EulerFrame): void {
+    if (order === this.#order && frame === this.#frame) return; // the same sequence: the angles as they are
     this.#order = order;
     this.#frame = frame;
-    if (keepRotation) this.#angles = this.#q.toEuler(order, frame);
+    this.#angles = this.#q.toEuler(order, frame);
   }
 
   #changed(): void {
@@ -320,7 +301,7 @@ export class QuatlabEuler extends ViewElement<{ 'quatlab-change': EulerChangeDet
   #user(change: () => void, attribute: string): void {
     try {
       change();
-      this.#refusals.replace(attribute);
+      this.refusals.replace(attribute);
       this.setError('compute', undefined);
     } catch (error) {
       this.setError('compute', messageOf(error));
@@ -329,7 +310,7 @@ export class QuatlabEuler extends ViewElement<{ 'quatlab-change': EulerChangeDet
   }
 
   #userSequence(order: EulerOrder, frame: EulerFrame): void {
-    this.#setSequence(order, frame, true);
+    this.#setSequence(order, frame);
     this.#changed();
   }
 
@@ -445,7 +426,7 @@ export class QuatlabEuler extends ViewElement<{ 'quatlab-change': EulerChangeDet
   /** Shows the state: the rings, the sliders, the readouts, the lock note, the plot, the snippets. */
   #show(): void {
     if (!this.ready) return;
-    if (!this.#refusals.apply(EULER_ATTRIBUTE_NAMES)) return;
+    if (!this.refusals.apply(SHOWN_FROM)) return;
     const [order, frame, angles, q, locked, unit] = [this.#order, this.#frame, this.#angles, this.#q, this.locked, this.#unit];
     this.$<HTMLSelectElement>('select.order').value = order;
     this.$<HTMLSelectElement>('select.frame').value = frame;
