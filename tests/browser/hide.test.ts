@@ -174,7 +174,7 @@ describe('hide: separators and fail-closed (issue 19)', () => {
   });
 
   it('every element: a token that names no part alerts, and hides what gives answers away (exercise: solution, hints; rotation: steps)', { timeout: 60_000 }, async () => {
-    const revealing: Record<string, string[]> = { 'quatlab-exercise': ['solution', 'hints'], 'quatlab-rotation': ['steps'], 'quatlab-slerp': [], 'quatlab-hypersphere': [], 'quatlab-exercise-set': [] };
+    const revealing: Record<string, string[]> = { 'quatlab-exercise': ['solution', 'hints'], 'quatlab-rotation': ['steps'], 'quatlab-slerp': [], 'quatlab-hypersphere': [], 'quatlab-exercise-set': [], 'quatlab-euler': [] };
     for (const [tag, { attributes, ready, tokens }] of Object.entries(ELEMENTS)) {
       const el = await mount(tag, { ...attributes, hide: 'share\u200bnope' }, ready);
       expect(alertText(el), tag).toContain('"nope" is not a part of this element that can be hidden');
