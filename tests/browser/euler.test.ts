@@ -211,6 +211,19 @@ describe('<quatlab-euler>: bad input', () => {
     expect(el.snippets?.scipy).toContain("from_euler('ZYX', [0.17453292519943295, 0.3490658503988659, 0.5235987755982988])");
   });
 
+  it('an angle too large to be shown in degrees is refused inline (attribute) or thrown (property), and the last good angles stay', async () => {
+    const el = await mountEuler({ order: 'XYZ', angles: '10deg 20deg 30deg' });
+    const before = el.angles;
+    el.setAttribute('angles', '1e306 0 0');
+    expect(alertText(el)).toMatch(/^angles="1e306 0 0": /);
+    expect(el.angles, 'the last good angles').toEqual(before);
+    expect(() => (el.angles = [1e306, 0, 0])).toThrow(expect.objectContaining({ code: 'NOT_FINITE' }));
+    expect(el.angles, 'unchanged by the refused property').toEqual(before);
+    el.setAttribute('angles', '1deg 2deg 3deg');
+    expect(alertText(el)).toBe('');
+    expect(el.snippets?.glam).toBeDefined();
+  });
+
   it('the angles property refuses what is not three finite numbers', async () => {
     const el = await mountEuler({});
     expect(() => (el.angles = [1, 2] as unknown as number[])).toThrow(/three finite numbers/);

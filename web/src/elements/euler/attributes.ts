@@ -1,8 +1,8 @@
 // The attributes of <quatlab-euler>, each declared once (shared/declared-attributes.ts).
 // The order and the frame read in any case; the angles and the quaternion go into a state
 // the user edits too (euler-element.ts: attributeAccepted).
-import { type EulerFrame, type EulerOrder, QuatError, type Quaternion, parseAngle } from '../../index.js';
-import { orientation } from '../shared/attribute-readers.js';
+import { type EulerFrame, type EulerOrder, QuatError, type Quaternion } from '../../index.js';
+import { angle, orientation } from '../shared/attribute-readers.js';
 import { attribute, hideAttribute } from '../shared/declared-attributes.js';
 
 type V3 = [number, number, number];
@@ -19,11 +19,11 @@ function anyCaseOf<T extends string>(what: string, names: readonly T[]): (text: 
   };
 }
 
-/** Three angles with units, separated by spaces or commas (`30deg 45deg 60deg`; no unit: radians). */
+/** Three angles with units, separated by spaces or commas (`30deg 45deg 60deg`; no unit: radians), each small enough to be shown in degrees. */
 export function readAngles(text: string): V3 {
   const words = text.trim().split(/[\s,]+/).filter(Boolean);
   if (words.length !== 3) throw new QuatError('INVALID_ARGUMENT', `three angles are needed, one per axis of the sequence, found ${words.length}`);
-  const [a, b, c] = words.map((w) => parseAngle(w).radians);
+  const [a, b, c] = words.map((w) => angle(w).radians);
   return [a, b, c];
 }
 

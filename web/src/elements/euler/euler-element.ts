@@ -197,6 +197,7 @@ export class QuatlabEuler extends ViewElement<{ 'quatlab-change': EulerChangeDet
     if (!Array.isArray(angles) || angles.length !== 3 || !angles.every((a) => typeof a === 'number' && Number.isFinite(a))) {
       throw new QuatError('INVALID_ARGUMENT', 'angles must be an array of three finite numbers (radians, in the order of the sequence)');
     }
+    for (const a of angles) toDegrees(a); // NOT_FINITE past ~3e306 rad, before anything changes: the sliders show degrees
     this.#setAngles([angles[0], angles[1], angles[2]]);
     this.#show();
   }
