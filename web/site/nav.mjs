@@ -27,6 +27,7 @@ export const NAV = [
   elementPage('exercise'),
   elementPage('exercise-set'),
   ['course.html', 'A course page'],
+  ['builder.html', 'Build a widget'],
   ['lms.html', 'Into an LMS (SCORM)'],
   ['conventions.html', 'Conventions & corrections to the notes'],
   ['reference.html', 'API reference'],

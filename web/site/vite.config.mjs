@@ -9,6 +9,7 @@ import { fileURLToPath } from 'node:url';
 import { defineConfig } from 'vite';
 import { KIT_NAME, courseKitZip } from '../scripts/course-kit.mjs';
 import { fillReferences } from '../scripts/reference.mjs';
+import { builderFiles } from './builder-files.mjs';
 import { navHtml } from './nav.mjs';
 
 const site = path.dirname(fileURLToPath(import.meta.url));
@@ -88,7 +89,7 @@ export default defineConfig({
   // Relative asset URLs: the built site works from any folder (a GitHub Pages project site).
   base: './',
   publicDir: false,
-  plugins: [sitePages(), courseKit()],
+  plugins: [sitePages(), courseKit(), builderFiles()],
   server: { fs: { allow: [root] } },
   build: {
     outDir: path.join(root, 'dist-site'),
