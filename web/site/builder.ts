@@ -108,7 +108,8 @@ function formAttributes(): Attributes {
       if (tokens.length) out[field.name] = tokens.join(' ');
       continue;
     }
-    const control = document.getElementById(controlId(field.name)) as HTMLInputElement | HTMLSelectElement;
+    const control = document.getElementById(controlId(field.name)) as HTMLInputElement | HTMLSelectElement | null;
+    if (!control) continue;
     if (control instanceof HTMLInputElement && control.type === 'checkbox') {
       if (control.checked) out[field.name] = '';
     } else if (control.value !== '') out[field.name] = control.value;
@@ -124,7 +125,7 @@ function showProblems(): void {
   for (const field of fields) {
     const controls = field.kind === 'tokens'
       ? [...form.querySelectorAll<HTMLInputElement>(`fieldset[data-attribute="${field.name}"] input`)]
-      : [document.getElementById(controlId(field.name))!];
+      : [document.getElementById(controlId(field.name))].filter((c) => c !== null);
     for (const control of controls) {
       const describedBy = [`doc-${field.name}`, ...(named.has(field.name) ? ['problems'] : [])].join(' ');
       control.setAttribute('aria-describedby', describedBy);
@@ -162,8 +163,10 @@ function choose(widget: string, values: URLSearchParams = new URLSearchParams())
   const declaration = declarations.get(record.tag);
   const about = $<HTMLParagraphElement>('element-about');
   describe(about, (declaration?.description ?? '').split('\n\n')[0].replace(/\s+/g, ' '));
-  fields = (declaration?.attributes ?? []).map(fieldOf);
-  form.replaceChildren(...fields.map((f) => fieldBox(f, values.get(f.name))));
+  // The old controls go first: a control removed while edited fires a change, read with the old fields.
+  const next = (declaration?.attributes ?? []).map(fieldOf);
+  form.replaceChildren(...next.map((f) => fieldBox(f, values.get(f.name))));
+  fields = next;
   alertWatch?.disconnect();
   preview = document.createElement(record.tag);
   preview.textContent = 'This widget needs JavaScript.';
