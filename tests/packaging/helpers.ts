@@ -179,7 +179,7 @@ export async function axeViolations(page: Page): Promise<string[]> {
 export async function widgetsReady(page: Page): Promise<void> {
   await page.waitForFunction((selector) =>
     [...document.querySelectorAll(selector)].every((e) => {
-      const el = e as unknown as { derivation?: unknown; trace?: unknown; exercise?: unknown; points?: unknown; result?: unknown };
-      return el.derivation ?? el.trace ?? el.exercise ?? el.points ?? el.result ?? e.shadowRoot?.querySelector('[role="alert"]')?.textContent;
+      const el = e as unknown as { derivation?: unknown; trace?: unknown; exercise?: unknown; points?: unknown; result?: unknown; snippets?: unknown };
+      return el.derivation ?? el.trace ?? el.exercise ?? el.points ?? el.result ?? el.snippets ?? e.shadowRoot?.querySelector('[role="alert"]')?.textContent;
     }), ELEMENT_TAGS.join(', '), { timeout: 20_000 });
 }
