@@ -375,3 +375,76 @@ describe('the package without an LMS', () => {
     await page.close();
   });
 });
+
+// The docs site's "Build a widget" page (dist-site/builder.html) makes its zip in Chromium
+// with buildScormPackage: the command's zip of the same page, and it runs as that one does.
+describe("the builder page's SCORM package", () => {
+  const title = 'Products & powers';
+  const built: Record<Version, { zip: Buffer; page: string }> = {} as never;
+  let site: Server;
+  beforeAll(async () => {
+    site = await serve(path.join(ROOT, 'dist-site'));
+    const page = await browser.newPage();
+    // An exercise without a seed: each student draws one, and the resume must bring it back.
+    await page.goto(`${site.url}/builder.html?widget=exercise&type=multiply`);
+    await page.waitForSelector('#preview > quatlab-exercise');
+    await page.fill('#scorm-title', title);
+    for (const version of ['1.2', '2004'] as const) {
+      await page.check(`input[name="scorm-version"][value="${version}"]`);
+      // 1.2 with the mastery given, 2004 with the field empty (the default, as the command's).
+      await page.fill('#scorm-mastery', version === '1.2' ? '0.6' : '');
+      const [download] = await Promise.all([page.waitForEvent('download'), page.click('#scorm-download')]);
+      built[version] = { zip: readFileSync((await download.path())!), page: await page.inputValue('#scorm-page') };
+      for (const [name, bytes] of Object.entries(unzipSync(built[version].zip))) {
+        mkdirSync(path.dirname(path.join(dir, 'site', `builder-${version}`, name)), { recursive: true });
+        writeFileSync(path.join(dir, 'site', `builder-${version}`, name), bytes);
+      }
+      writeFileSync(path.join(dir, 'site', `lms-builder-${version}.html`), lmsPage(version, `/builder-${version}/index.html`));
+    }
+    await page.close();
+  });
+  afterAll(() => site?.close());
+
+  it('is the zip `npx quatlab scorm` makes of the page it shows, for 1.2 and 2004, with a valid manifest', async () => {
+    for (const version of ['1.2', '2004'] as const) {
+      mkdirSync(path.join(dir, `from-builder-${version}`), { recursive: true });
+      writeFileSync(path.join(dir, `from-builder-${version}/index.html`), built[version].page);
+      const mastery = version === '1.2' ? ['--mastery', '0.6'] : [];
+      execFileSync(path.join(dir, 'node_modules/.bin/quatlab'), ['scorm', `from-builder-${version}/index.html`, '--out', `from-builder-${version}.zip`, '--scorm', version, '--title', title, ...mastery], { cwd: dir });
+      expect(built[version].zip.equals(readFileSync(path.join(dir, `from-builder-${version}.zip`))), `SCORM ${version}: the same bytes`).toBe(true);
+      expect(await schemaErrors(strFromU8(unzipSync(built[version].zip)['imsmanifest.xml']), version, true), version).toEqual([]);
+    }
+  });
+
+  for (const version of ['1.2', '2004'] as const) {
+    it(`SCORM ${version} under scorm-again: a failed attempt, then resumed from suspend_data (the same problem) to full marks`, async () => {
+      const lmsFile = `lms-builder-${version}.html`;
+      const first = await openLms(version, undefined, lmsFile, '/index.html');
+      const drawn = await first.course.evaluate(() => (document.querySelector('quatlab-exercise') as unknown as { exercise: { seed: number } }).exercise.seed);
+      await answer(first, 0, false);
+      const failed = await cmiOf(first);
+      expect(refusedSets(failed.sets)).toEqual([]);
+      if (version === '1.2') expect([failed.cmi.core.score.raw, failed.cmi.core.lesson_status]).toEqual(['0', 'failed']);
+      else expect([failed.cmi.score.scaled, failed.cmi.completion_status, failed.cmi.success_status]).toEqual(['0', 'completed', 'failed']);
+      expect(first.errors).toEqual([]);
+      await first.page.close();
+
+      const earlier = version === '1.2' ? { suspend_data: failed.cmi.suspend_data, core: { entry: 'resume' } } : { suspend_data: failed.cmi.suspend_data, entry: 'resume', interactions: failed.cmi.interactions };
+      const again = await openLms(version, earlier, lmsFile, '/index.html');
+      await again.course.waitForFunction((seed) => (document.querySelector('quatlab-exercise') as unknown as { exercise: { seed: number } }).exercise.seed === seed, drawn);
+      await answer(again, 0, true);
+      const { cmi, sets } = await cmiOf(again);
+      expect(refusedSets(sets)).toEqual([]);
+      if (version === '1.2') {
+        expect(cmi.core.score).toMatchObject({ raw: '100', min: '0', max: '100' });
+        expect(cmi.core.lesson_status).toBe('passed');
+      } else {
+        expect(cmi.score).toMatchObject({ scaled: '1', raw: '1', max: '1' });
+        expect([cmi.completion_status, cmi.success_status]).toEqual(['completed', 'passed']);
+        expect(Object.keys(cmi.interactions).length, 'the first session\'s interaction kept its index').toBe(1);
+      }
+      expect(again.errors).toEqual([]);
+      await again.page.close();
+    });
+  }
+});
