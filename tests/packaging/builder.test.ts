@@ -8,7 +8,7 @@ import path from 'node:path';
 import type { Browser, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { ELEMENT_REGISTRY } from '../../web/src/elements/registry.js';
-import { ROOT, cleanUp, launch, page as html, serve, temp, widgetsReady, type Server } from './helpers.js';
+import { ROOT, axeViolations, cleanUp, launch, page as html, serve, temp, widgetsReady, type Server } from './helpers.js';
 
 const manifest = JSON.parse(readFileSync(path.join(ROOT, 'dist/custom-elements.json'), 'utf8')) as { modules: { declarations: { tagName: string; attributes: { name: string }[] }[] }[] };
 const attributesOf = (tag: string) => manifest.modules.flatMap((m) => m.declarations).find((d) => d.tagName === tag)!.attributes.map((a) => a.name);
@@ -30,8 +30,8 @@ afterAll(async () => {
 });
 
 /** The builder page at `query`, its form and preview shown; errors it logs are collected. */
-async function openBuilder(query = ''): Promise<{ page: Page; errors: string[] }> {
-  const page = await browser.newPage();
+async function openBuilder(query = '', colorScheme: 'light' | 'dark' = 'light'): Promise<{ page: Page; errors: string[] }> {
+  const page = await browser.newPage({ colorScheme });
   const errors: string[] = [];
   page.on('pageerror', (e) => errors.push(e.message));
   page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
@@ -67,7 +67,8 @@ describe('the builder page', () => {
   });
 
   it("shows a bad value's alert from the element beside the form and marks that field, until the value is good", async () => {
-    const { page, errors } = await openBuilder('?widget=rotation');
+    // Dark: the site check runs axe on the page as loaded in both schemes; here with problems shown.
+    const { page, errors } = await openBuilder('?widget=rotation', 'dark');
     await page.fill('#attr-axis', '0 0 0');
     await page.waitForFunction(() => document.getElementById('problems')!.textContent!.includes('axis="0 0 0"'));
     const alert = await page.evaluate(() => document.querySelector('#preview > quatlab-rotation')!.shadowRoot!.querySelector('[role="alert"]')!.textContent!);
@@ -83,7 +84,20 @@ describe('the builder page', () => {
     await page.fill('#attr-level', '9');
     await page.waitForFunction(() => /count="25".*level="9"|level="9".*count="25"/.test(document.getElementById('problems')!.textContent!));
     expect((await invalid(page)).sort()).toEqual(['attr-count', 'attr-level']);
+    expect(await axeViolations(page), 'axe, with the problems shown and the fields marked').toEqual([]);
     expect(errors, 'switching the widget with a field being edited').toEqual([]);
+    await page.close();
+  });
+
+  it('works by keyboard alone: the arrows choose the widget, Tab reaches its fields, typing sets the attribute', async () => {
+    const { page } = await openBuilder('?widget=rotation');
+    await page.focus('#element');
+    await page.keyboard.press('ArrowDown');
+    await page.waitForFunction(() => document.querySelector('#preview > *')?.localName === 'quatlab-slerp');
+    await page.keyboard.press('Tab');
+    expect(await page.evaluate(() => document.activeElement!.id)).toBe('attr-from');
+    await page.keyboard.type('0 1 0 0');
+    expect(await page.evaluate(() => document.querySelector('#preview > quatlab-slerp')!.getAttribute('from'))).toBe('0 1 0 0');
     await page.close();
   });
 
