@@ -59,6 +59,8 @@ describe('the builder page', () => {
     }
     // Enums are selects, hide is a set of checkboxes, booleans are boxes.
     await page.selectOption('#element', 'slerp');
+    expect(await page.isDisabled('#scorm-download'), 'a slerp reports no score: no SCORM package').toBe(true);
+    expect(await page.textContent('#scorm-note')).toMatch(/reports no score/);
     expect(await page.$$eval('#attr-path option', (os) => os.map((o) => (o as HTMLOptionElement).value))).toEqual(['', 'shortest', 'long']);
     expect(await page.getAttribute('#attr-autoplay', 'type')).toBe('checkbox');
     expect(await page.$$eval('fieldset[data-attribute="hide"] input', (bs) => bs.map((b) => (b as HTMLInputElement).value))).toEqual(['inputs', 'formula', 'legend', 'share']);
@@ -86,6 +88,21 @@ describe('the builder page', () => {
     expect((await invalid(page)).sort()).toEqual(['attr-count', 'attr-level']);
     expect(await axeViolations(page), 'axe, with the problems shown and the fields marked').toEqual([]);
     expect(errors, 'switching the widget with a field being edited').toEqual([]);
+    await page.close();
+  });
+
+  it("refuses a mastery outside 0 to 1 for the SCORM package, saying so and marking the field; an exercise's package is offered", async () => {
+    const { page } = await openBuilder('?widget=exercise&type=multiply');
+    expect(await page.isDisabled('#scorm-download')).toBe(false);
+    await page.fill('#scorm-mastery', '1.5');
+    await page.click('#scorm-download');
+    expect(await page.textContent('#scorm-status')).toMatch(/^Mastery 1\.5: give a share of the marks from 0 to 1/);
+    expect(await page.getAttribute('#scorm-mastery', 'aria-invalid')).toBe('true');
+    await page.fill('#scorm-mastery', '0.5');
+    const [download] = await Promise.all([page.waitForEvent('download'), page.click('#scorm-download')]);
+    expect(download.suggestedFilename()).toBe('quaternion-exercises-scorm-1.2.zip');
+    expect(await page.getAttribute('#scorm-mastery', 'aria-invalid')).toBeNull();
+    expect(await page.textContent('#scorm-status')).toMatch(/^Downloaded quaternion-exercises-scorm-1\.2\.zip \(\d+ KB\): SCORM 1\.2, "Quaternion exercises", mastery 0\.5\.$/);
     await page.close();
   });
 
@@ -118,6 +135,11 @@ describe('the builder page', () => {
     const link = await page.inputValue('#permalink');
     expect(await attributesIn(embed, 'iframe')).toMatchObject({ src: link, title: 'quatlab rotation widget' });
     expect(new URL(link).pathname).toBe('/embed.html');
+    // Copy link puts the link on the clipboard.
+    await page.context().grantPermissions(['clipboard-read', 'clipboard-write'], { origin: site.url });
+    await page.click('button[data-copy="permalink"]');
+    await page.waitForFunction(() => document.getElementById('copy-status')!.textContent === 'Link copied.');
+    expect(await page.evaluate(() => navigator.clipboard.readText())).toBe(link);
 
     // The snippet on a page of its own, with the script it names beside it.
     writeFileSync(path.join(dir, 'snippet.html'), html(snippet));
