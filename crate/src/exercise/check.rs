@@ -22,21 +22,60 @@ pub fn check(ex: &Exercise, answers: &[&str]) -> Result<Vec<PartCheck>> {
 pub fn check_parts(ex: &Exercise, answers: &[&str]) -> std::result::Result<Vec<PartCheck>, (usize, Error)> {
     let mut read = Vec::with_capacity(ex.parts.len());
     for (k, part) in ex.parts.iter().enumerate() {
-        read.push(read_answer(part.answer, order_of(part), answers.get(k).copied().unwrap_or("")).map_err(|e| (k, e))?);
+        read.push(read_part(part, answers.get(k).copied().unwrap_or("")).map_err(|e| (k, e))?);
     }
-    if let Problem::ToAxisAngle(q) = ex.problem {
-        return Ok(quaternion_to_axis_angle::check(ex, q, &read));
-    }
-    let mut out = Vec::with_capacity(ex.parts.len());
-    for (k, (part, value)) in ex.parts.iter().zip(read).enumerate() {
-        let value = if part.answer == AnswerKind::Matrix { upper3(&value) } else { value };
-        out.push(verdict(ex, k, part, value, answers.get(k).copied().unwrap_or("")));
-    }
-    follow_through(ex, &mut out);
-    Ok(out)
+    Ok(check_read(ex, read))
 }
 
-fn verdict(ex: &Exercise, k: usize, part: &Part, value: Vec<f64>, text: &str) -> PartCheck {
+/// An answer as the checker needs it: its values as read, and for a quaternion part the
+/// values of the same text read in the other component order (`None` when it does not read
+/// so), which tells a list of four written in the wrong order.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ReadAnswer {
+    pub value: Vec<f64>,
+    pub other_order: Option<Vec<f64>>,
+}
+
+/// Reads the answer to a part as [`check_parts`] does.
+///
+/// # Errors
+/// [`ErrorCode::Parse`] (with the position) when the text cannot be read.
+pub fn read_part(part: &Part, text: &str) -> Result<ReadAnswer> {
+    let order = order_of(part);
+    let value = read_answer(part.answer, order, text)?;
+    let other_order = (part.answer == AnswerKind::Quaternion).then(|| read(text, Form::Quaternion(other_order(order))).ok()).flatten();
+    Ok(ReadAnswer { value, other_order })
+}
+
+/// The other order of a list of four.
+fn other_order(order: ComponentOrder) -> ComponentOrder {
+    if order == ComponentOrder::Wxyz {
+        ComponentOrder::Xyzw
+    } else {
+        ComponentOrder::Wxyz
+    }
+}
+
+/// Checks answers already read ([`read_part`], one per part; missing ones are empty): no
+/// text is read here, so that the checker can run where the parser is not.
+#[must_use]
+pub fn check_read(ex: &Exercise, read: Vec<ReadAnswer>) -> Vec<PartCheck> {
+    let mut read = read;
+    read.resize(ex.parts.len(), ReadAnswer { value: Vec::new(), other_order: None });
+    if let Problem::ToAxisAngle(q) = ex.problem {
+        let values: Vec<Vec<f64>> = read.into_iter().map(|r| r.value).collect();
+        return quaternion_to_axis_angle::check(ex, q, &values);
+    }
+    let mut out = Vec::with_capacity(ex.parts.len());
+    for (k, (part, answer)) in ex.parts.iter().zip(read).enumerate() {
+        let value = if part.answer == AnswerKind::Matrix { upper3(&answer.value) } else { answer.value };
+        out.push(verdict(ex, k, part, value, answer.other_order.as_deref()));
+    }
+    follow_through(ex, &mut out);
+    out
+}
+
+fn verdict(ex: &Exercise, k: usize, part: &Part, value: Vec<f64>, other_order: Option<&[f64]>) -> PartCheck {
     let right = near(&value, &part.solution);
     let minus = !right && part.rotation && near(&value, &negated(&part.solution));
     let other = if right || minus { None } else { ex.alternatives(k).into_iter().find(|(s, _)| matches(&value, s, part.rotation)) };
@@ -51,7 +90,7 @@ fn verdict(ex: &Exercise, k: usize, part: &Part, value: Vec<f64>, text: &str) ->
         c.remarks.push(Remark::new(RemarkCode::EqualArcs));
     }
     if !c.correct {
-        c.diagnoses = diagnose(ex, k, part, &c.parsed, text);
+        c.diagnoses = diagnose(ex, k, part, &c.parsed, other_order);
         // No named mistake (or only the size fallback of a quaternion): say what it is.
         if c.diagnoses.iter().all(|d| d.code == Mistake::NotUnit) {
             if let Some(reading) = ex.read_back(part, &c.parsed) {

@@ -1,12 +1,12 @@
 //! Diagnosis: which classic mistakes reproduce a wrong answer, then the fallbacks (an
 //! answer right but for its rounding, a rotation of the wrong size).
 
-use super::verdict::{matches, near, negated, order_of};
+use super::verdict::{matches, near, negated};
 use super::*;
 
 /// Every mistake that reproduces `value`, once each, in the order of [`Exercise::mistakes`];
 /// then, when none does, `rounded-too-far` or the size fallbacks.
-pub(super) fn diagnose(ex: &Exercise, k: usize, part: &Part, value: &[f64], text: &str) -> Vec<Diagnosis> {
+pub(super) fn diagnose(ex: &Exercise, k: usize, part: &Part, value: &[f64], other_order: Option<&[f64]>) -> Vec<Diagnosis> {
     let mut out: Vec<Diagnosis> = Vec::new();
     for c in ex.mistakes(k) {
         if matches(value, &c.value, part.rotation) && !out.iter().any(|d| d.code == c.mistake) {
@@ -15,8 +15,7 @@ pub(super) fn diagnose(ex: &Exercise, k: usize, part: &Part, value: &[f64], text
     }
     if part.answer == AnswerKind::Quaternion {
         // A list of four read in the other order: the text reads differently then.
-        let other = if order_of(part) == ComponentOrder::Wxyz { ComponentOrder::Xyzw } else { ComponentOrder::Wxyz };
-        if let Ok(v) = read(text, Form::Quaternion(other)) {
+        if let Some(v) = other_order {
             if v != value && matches(&v, &part.solution, part.rotation) {
                 let step = match ex.kind {
                     Kind::Multiply => "product",

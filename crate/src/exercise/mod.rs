@@ -53,7 +53,7 @@ mod readback;
 mod types;
 mod verdict;
 
-pub use check::{check, check_parts};
+pub use check::{check, check_parts, check_read, read_part, ReadAnswer};
 pub use verdict::{read_answer, Diagnosis, PartCheck, Remark, RemarkCode};
 pub use readback::Reading;
 pub use generate::generate;
