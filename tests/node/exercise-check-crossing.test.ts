@@ -1,16 +1,18 @@
-// checkAnswer hands the answers to the core once: the core reads and checks them in one
-// call, and an unreadable answer comes back as the index of its part (no reading of each
-// answer beforehand). The verdicts and parse errors stay what they were.
+// checkAnswer reads each answer once in the text module (a quaternion part twice: also in
+// the other component order, which tells a list of four written the wrong way round) and
+// checks the values in one call to the exercise module, which has no parser (issue 22: the
+// parser is not in two modules). An unreadable answer stops there: no later part is read
+// and nothing is checked. The verdicts and parse errors stay what they were.
 import { beforeAll, describe, expect, it, vi } from 'vitest';
 
 const calls = vi.hoisted(() => ({ read: 0, check: 0 }));
 vi.mock('../../web/src/generated/quatlab_text.js', async (original) => {
   const glue = await original<typeof import('../../web/src/generated/quatlab_text.js')>();
-  return {
-    ...glue,
-    exercise_read: (...args: Parameters<typeof glue.exercise_read>) => (calls.read++, glue.exercise_read(...args)),
-    exercise_check: (...args: Parameters<typeof glue.exercise_check>) => (calls.check++, glue.exercise_check(...args)),
-  };
+  return { ...glue, exercise_read: (...args: Parameters<typeof glue.exercise_read>) => (calls.read++, glue.exercise_read(...args)) };
+});
+vi.mock('../../web/src/generated/quatlab_exercise.js', async (original) => {
+  const glue = await original<typeof import('../../web/src/generated/quatlab_exercise.js')>();
+  return { ...glue, exercise_check_read: (...args: Parameters<typeof glue.exercise_check_read>) => (calls.check++, glue.exercise_check_read(...args)) };
 });
 
 const { checkAnswer, generateExercise, init, previewAnswer } = await import('../../web/src/index.js');
@@ -28,15 +30,16 @@ function inverseOfOnePlusI() {
   throw new Error('no seed gives q = 1 + i');
 }
 
-describe('checkAnswer crosses to the core once', () => {
-  it('for a verdict and for an unreadable answer, with no reading beforehand', () => {
+describe('checkAnswer reads each answer, then checks once', () => {
+  it('for a verdict and for an unreadable answer, which stops the reading', () => {
     const ex = inverseOfOnePlusI();
     calls.read = calls.check = 0;
     expect(checkAnswer(ex, ['1 - i', '√2', '1/2 - 1/2 i']).correct).toBe(true);
-    expect(calls).toEqual({ read: 0, check: 1 });
+    // q* and q⁻¹ are quaternions (read in both orders), ‖q‖ a number.
+    expect(calls).toEqual({ read: 5, check: 1 });
     calls.read = calls.check = 0;
     const r = checkAnswer(ex, ['1 - i', '√2 +', '(1 - i)/']);
-    expect(calls).toEqual({ read: 0, check: 1 });
+    expect(calls).toEqual({ read: 3, check: 0 });
     const alone = previewAnswer(ex, '√2 +', 1);
     expect(alone.ok).toBe(false);
     if (alone.ok) return;

@@ -8,10 +8,10 @@ it('loads the core alone, and the text module on a later init()', async () => {
   await init({ text: false });
   expect(buildInfo()).toMatchObject({ initialized: true, text: false });
   expect(Quaternion.fromAxisAngle([0, 0, 1], 180, 'deg').rotate([1, 0, 0])[0]).toBeCloseTo(-1, 15);
-  for (const use of [() => parseVector('1 2 3'), () => generateExercise('multiply', { seed: 1 })]) {
+  for (const [use, module] of [[() => parseVector('1 2 3'), 'text'], [() => generateExercise('multiply', { seed: 1 }), 'exercise']] as const) {
     const error = thrown(use);
     expect(error.code).toBe('NOT_INITIALIZED');
-    expect(error.message).toMatch(/text module .* not loaded/);
+    expect(error.message).toMatch(new RegExp(`${module} module .* not loaded`));
   }
   await init();
   expect(buildInfo().text).toBe(true);

@@ -74,7 +74,7 @@ describe('a polluted Object.prototype', () => {
     pollute('textWasm', new Uint8Array([0, 97, 115, 109, 1, 0, 0, 0, 9, 9]));
     pollute('wasm', new Uint8Array([1, 2, 3]));
     await init();
-    expect(buildInfo()).toEqual({ initialized: true, simd: true, text: true });
+    expect(buildInfo()).toEqual({ initialized: true, simd: true, text: true, exercises: true });
   });
 
   it('changes no result of any function, for each option name and each value', () => {

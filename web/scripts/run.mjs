@@ -21,17 +21,20 @@ const WASM_TARGET = 'wasm32-unknown-unknown';
 const SITE = 'web/site';
 const isWindows = process.platform === 'win32';
 
-// The wasm builds. Two modules (crate/src/bindings/mod.rs): the core (math, traces, bulk
-// buffers), in a scalar and a SIMD build sharing one JS glue (checked identical below), and
-// the text module (reading typed text, exercises), scalar only: it has no loops SIMD helps.
-// Separate target dirs for the RUSTFLAGS, so that switching them does not make cargo
-// rebuild everything; the text build differs only in features, so it shares the scalar dir.
+// The wasm builds. Three modules (crate/src/bindings/mod.rs): the core (math, traces, bulk
+// buffers), in a scalar and a SIMD build sharing one JS glue (checked identical below); the
+// text module (reading typed text, exercise answers included) and the exercise module
+// (generating exercises, checking answers the text module read), scalar only: they have no
+// loops SIMD helps. Separate target dirs for the RUSTFLAGS, so that switching them does not
+// make cargo rebuild everything; the text and exercise builds differ only in features, so
+// they share the scalar dir.
 /** @typedef {{ name: string, glue: string, targetDir: string, rustflags: string, features: string[], out: string }} Variant */
 /** @type {Variant[]} */
 const VARIANTS = [
   { name: 'scalar', glue: 'quatlab', targetDir: 'target/wasm-scalar', rustflags: '', features: [], out: 'quatlab_bg.wasm' },
   { name: 'simd', glue: 'quatlab', targetDir: 'target/wasm-simd', rustflags: '-C target-feature=+simd128', features: [], out: 'quatlab_simd_bg.wasm' },
   { name: 'text', glue: 'quatlab_text', targetDir: 'target/wasm-scalar', rustflags: '', features: ['--no-default-features', '--features', 'text-exports'], out: 'quatlab_text_bg.wasm' },
+  { name: 'exercise', glue: 'quatlab_exercise', targetDir: 'target/wasm-scalar', rustflags: '', features: ['--no-default-features', '--features', 'exercise-exports'], out: 'quatlab_exercise_bg.wasm' },
 ];
 const GLUES = [...new Set(VARIANTS.map((v) => v.glue))];
 
@@ -346,14 +349,17 @@ function buildWasm() {
     // and if starting it fails (a stack overflow half-way), the old one is put back, so the
     // glue never holds an undefined or half-started instance (plain assignments in the
     // catch: no call there that a full stack could cut short).
+    // The memory views the glue caches (which ones depends on the exports' types) are reset
+    // when the old instance is put back.
+    const caches = [...glue.matchAll(/^let (cached\w+Memory0) = null;$/gm)].map((m) => m[1]);
     const reinit = '\n// Added by run.mjs: a fresh instance of the same module, after a trap (all or nothing).\n' +
       'export function __quatlab_reinit() {\n' +
       '  const instance = new WebAssembly.Instance(wasmModule, __wbg_get_imports());\n' +
       '  const oldInstance = wasmInstance, oldWasm = wasm;\n' +
       '  try { return __wbg_finalize_init(instance, wasmModule); }\n' +
-      '  catch (error) { wasmInstance = oldInstance; wasm = oldWasm; cachedDataViewMemory0 = null; cachedUint8ArrayMemory0 = null; throw error; }\n' +
+      `  catch (error) { wasmInstance = oldInstance; wasm = oldWasm; ${caches.map((c) => `${c} = null; `).join('')}throw error; }\n` +
       '}\n';
-    for (const needed of ['function __wbg_get_imports()', 'function __wbg_finalize_init(instance, module)', 'let cachedDataViewMemory0 = null;', 'let cachedUint8ArrayMemory0 = null;']) {
+    for (const needed of ['function __wbg_get_imports()', 'function __wbg_finalize_init(instance, module)', 'let cachedUint8ArrayMemory0 = null;']) {
       if (!glue.includes(needed)) stop(`the wasm-bindgen glue no longer contains ${needed}; update run.mjs`);
     }
     if (!/^let wasmModule, wasmInstance, wasm;$/m.test(glue)) stop('the wasm-bindgen glue no longer declares `let wasmModule, wasmInstance, wasm;`; update run.mjs');

@@ -1,7 +1,7 @@
 // @ts-check
 // What the bytes of each .wasm are (issue 22: each module ≤ 40 KB gzipped):
 //   node web/scripts/wasm-bytes.mjs [--top N]
-// Builds the scalar core and the text module as run.mjs does (cargo, wasm-bindgen, wasm-opt
+// Builds the scalar core, the text module and the exercise module as run.mjs does (cargo, wasm-bindgen, wasm-opt
 // -O3), but keeps the function names (wasm-bindgen --keep-debug, wasm-opt -g), then sorts
 // every function body into a part by its name and prints, per part, its raw bytes and what
 // it costs gzipped: gzip -9 of the whole code and data minus gzip -9 of it without that part
@@ -23,6 +23,7 @@ const WASM_OPT_FEATURES = ['--enable-bulk-memory', '--enable-bulk-memory-opt', '
 const MODULES = [
   { name: 'core (scalar)', features: [] },
   { name: 'text', features: ['--no-default-features', '--features', 'text-exports'] },
+  { name: 'exercise', features: ['--no-default-features', '--features', 'exercise-exports'] },
 ];
 /** First match wins: [part, pattern over the demangled name]. */
 const PARTS = /** @type {[string, RegExp][]} */ ([

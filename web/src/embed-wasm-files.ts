@@ -10,6 +10,7 @@
 // browser's DecompressionStream inflates them (no decoder of our own).
 import scalarGzip from './generated/quatlab_bg.wasm?gzip-base64';
 import textGzip from './generated/quatlab_text_bg.wasm?gzip-base64';
+import exerciseGzip from './generated/quatlab_exercise_bg.wasm?gzip-base64';
 
 /** The bytes of base64 text (Uint8Array.fromBase64 where the engine has it). */
 function fromBase64(base64: string): Uint8Array {
@@ -28,7 +29,8 @@ async function inflate(base64: string): Promise<Uint8Array> {
   return new Uint8Array(await new Response(gzipped).arrayBuffer());
 }
 
-export const wasmFiles: { scalar: () => Promise<Uint8Array>; simd?: () => Promise<Uint8Array>; text: () => Promise<Uint8Array> } = {
+export const wasmFiles: { scalar: () => Promise<Uint8Array>; simd?: () => Promise<Uint8Array>; text: () => Promise<Uint8Array>; exercise: () => Promise<Uint8Array> } = {
   scalar: () => inflate(scalarGzip),
   text: () => inflate(textGzip),
+  exercise: () => inflate(exerciseGzip),
 };

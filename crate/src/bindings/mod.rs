@@ -1,9 +1,10 @@
 //! The wasm-bindgen exports: the only module that knows about JavaScript.
 //!
-//! Two wasm modules are built from this crate, so that the core a JS developer loads stays
-//! small: the feature `core-exports` (the default) exports the math, the traces and the
-//! bulk buffers ([`core`]); `text-exports` exports reading typed text and the exercises
-//! ([`text`]). This module holds what both export: the scratch area and the last error.
+//! Three wasm modules are built from this crate, so that each page loads only what it uses:
+//! the feature `core-exports` (the default) exports the math, the traces and the bulk
+//! buffers ([`core`]); `text-exports` exports reading typed text, exercise answers included
+//! ([`text`]); `exercise-exports` generates exercises and checks answers read by the text
+//! module ([`exercise`]). This module holds what all export: the scratch area and the last error.
 //!
 //! Speed comes from the boundary (a call that returns a `Vec<f64>` costs ~120 ns, one that
 //! returns scalars and writes a scratch area ~6 ns, measured): single operations take scalars, write their
@@ -17,10 +18,12 @@
 
 #[cfg(feature = "core-exports")]
 pub mod core;
+#[cfg(feature = "exercise-exports")]
+pub mod exercise;
 #[cfg(feature = "text-exports")]
 pub mod text;
 
-use crate::error::{Error, ErrorCode, Result};
+use crate::error::{Error, ErrorCode};
 use std::cell::RefCell;
 use wasm_bindgen::prelude::*;
 
@@ -31,6 +34,7 @@ thread_local! {
     static LAST_ERROR: RefCell<Option<Error>> = const { RefCell::new(None) };
 }
 
+#[cfg(any(feature = "core-exports", feature = "text-exports"))]
 pub(crate) fn write(values: &[f64]) {
     // SAFETY: wasm is single-threaded here and no reference to SCRATCH outlives this call.
     let scratch = unsafe { &mut *std::ptr::addr_of_mut!(SCRATCH) };
@@ -43,8 +47,10 @@ pub(crate) fn fail(e: Error) -> u32 {
     code
 }
 
+// Traces and exercises cross as plain JS objects: the core and the exercise module.
 /// A trace as a plain JS object (`undefined` after recording the error).
-pub(crate) fn object<T: serde::Serialize>(r: Result<T>) -> JsValue {
+#[cfg(any(feature = "core-exports", feature = "exercise-exports"))]
+pub(crate) fn object<T: serde::Serialize>(r: crate::Result<T>) -> JsValue {
     match r {
         Ok(v) => serde_wasm_bindgen::to_value(&v).unwrap_or_else(|e| {
             fail(Error::new(ErrorCode::InvalidArgument, e.to_string()));
@@ -60,10 +66,12 @@ pub(crate) fn object<T: serde::Serialize>(r: Result<T>) -> JsValue {
 /// How much free memory a trace must find before it starts: far more than any trace needs,
 /// so that its own allocations do not fail. A failed allocation would abort the module,
 /// leaving a trap and a heap mid-update behind; this fails softly instead.
+#[cfg(any(feature = "core-exports", feature = "exercise-exports"))]
 const TRACE_HEADROOM: usize = 256 * 1024;
 
 /// [`object`] of `f()`, or `OUT_OF_RANGE` when wasm memory is nearly full.
-pub(crate) fn traced<T: serde::Serialize>(f: impl FnOnce() -> Result<T>) -> JsValue {
+#[cfg(any(feature = "core-exports", feature = "exercise-exports"))]
+pub(crate) fn traced<T: serde::Serialize>(f: impl FnOnce() -> crate::Result<T>) -> JsValue {
     if !crate::buffers::room_for(TRACE_HEADROOM) {
         let message = "wasm memory is full (free some quaternion or vector buffers): no room for the derivation";
         return object::<()>(Err(Error::new(ErrorCode::OutOfRange, message)));

@@ -1,8 +1,8 @@
-//! The text module's exports: reading what people type (crate::parse) and the exercises
-//! (crate::exercise). Each reader writes its values into the scratch area and returns a
+//! The text module's exports: reading what people type (crate::parse), exercise answers
+//! included (the exercise module checks what is read here). Each reader writes its values into the scratch area and returns a
 //! status; on ErrorCode::Parse, `last_error_position` says where in the text.
 
-use super::{fail, traced, write};
+use super::{fail, write};
 use crate::error::{Error, ErrorCode, Result};
 use wasm_bindgen::prelude::*;
 
@@ -103,43 +103,8 @@ pub fn parse_matrix(text: &str, size: u32) -> u32 {
 }
 
 // ---------------------------------------------------------------------------------------
-// Exercises (crate::exercise). A problem is a pure function of (type, seed, level, mode),
-// so checking regenerates it from those four instead of reading the exercise data back.
-
-/// The exercise as a plain JS object (`undefined` on error: unknown type or mode, level
-/// outside 1–3).
-#[wasm_bindgen]
-pub fn exercise_generate(kind: &str, seed: u32, level: u32, mode: &str) -> JsValue {
-    traced(|| crate::exercise::generate(kind, seed, level, mode))
-}
-
-/// Checks the answers, one per part, separated by U+001E (record separator); returns the
-/// verdicts per part; for an answer that cannot be read, the index of its part (a number;
-/// the parse error is the last error), so that an answer crosses once per check;
-/// `undefined` on other errors.
-#[wasm_bindgen]
-pub fn exercise_check(kind: &str, seed: u32, level: u32, mode: &str, answers: &str) -> JsValue {
-    // Split by hand at the ASCII separator: str::split would add a char searcher to the wasm.
-    let mut parts = Vec::new();
-    let mut start = 0;
-    for (i, b) in answers.bytes().enumerate() {
-        if b == 0x1e {
-            parts.push(answers.get(start..i).unwrap_or(""));
-            start = i + 1;
-        }
-    }
-    parts.push(answers.get(start..).unwrap_or(""));
-    let answers = parts;
-    let mut unreadable = None;
-    let verdicts = traced(|| {
-        let ex = crate::exercise::generate(kind, seed, level, mode)?;
-        crate::exercise::check_parts(&ex, &answers).map_err(|(k, e)| {
-            unreadable = Some(k);
-            e
-        })
-    });
-    unreadable.map_or(verdicts, |k| JsValue::from(k as u32))
-}
+// Reading exercise answers: the exercise module (bindings/exercise.rs) generates and checks,
+// on values read here.
 
 /// Reads one answer as the checker reads it (`answer`: quaternion, vector, axis, number,
 /// angle, matrix; `xyzw`: the order of a list of four); writes its values (see

@@ -16,7 +16,7 @@ pub(super) fn diagnose(ex: &Exercise, k: usize, part: &Part, value: &[f64], othe
     if part.answer == AnswerKind::Quaternion {
         // A list of four read in the other order: the text reads differently then.
         if let Some(v) = other_order {
-            if v != value && matches(&v, &part.solution, part.rotation) {
+            if v != value && matches(v, &part.solution, part.rotation) {
                 let step = match ex.kind {
                     Kind::Multiply => "product",
                     Kind::RotateVector => "qp",

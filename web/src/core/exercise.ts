@@ -1,6 +1,8 @@
-// Exercises: generation, checking and diagnosis run in the core (crate/src/exercise/);
-// this layer is the API. The words are in exercise-words.ts, the formatting in format.ts
+// Exercises: generation, checking and diagnosis run in the core (crate/src/exercise/), in
+// the exercise module; the answers are read by the text module, which has the parser, and
+// cross as numbers. This layer is the API. The words are in exercise-words.ts, the formatting in format.ts
 // (the given values and previews in exercise-format.ts), the data types in exercise-types.ts.
+import * as exerciseGlue from '../generated/quatlab_exercise.js';
 import * as glue from '../generated/quatlab_text.js';
 import { checkAnswerLengths, exerciseFields } from './answer-limits.js';
 import { showValues } from './exercise-format.js';
@@ -8,7 +10,7 @@ import { type AnswerPreview, type CheckResult, type CoreExercise, type CorePart,
 import { described, describePart, promptOf, remarkMessage } from './exercise-words.js';
 import { type ParseDetail, QuatError } from './errors.js';
 import { describe, options as optionsOf } from './args.js';
-import { textModule } from './wasm.js';
+import { exerciseModule, textModule } from './wasm.js';
 
 export { EXERCISE_TYPES } from './exercise-types.js';
 export { MAX_ANSWER_LENGTH } from './answer-limits.js';
@@ -17,8 +19,8 @@ export { givenTex } from './exercise-format.js';
 export { decimalText, matrixTex, numberTex, numberText, quaternionTex, quaternionText, vectorTex, vectorText } from './format.js';
 export { explain, explainPart, type PartExplanation } from './exercise-words.js';
 
-const exercise_check = textModule.guard(glue.exercise_check);
-const exercise_generate = textModule.guard(glue.exercise_generate);
+const exercise_check_read = exerciseModule.guard(exerciseGlue.exercise_check_read);
+const exercise_generate = exerciseModule.guard(exerciseGlue.exercise_generate);
 const exercise_read = textModule.guard(glue.exercise_read);
 
 /** A random seed (0 – 4294967295), from `crypto.getRandomValues` where available. */
@@ -42,7 +44,7 @@ export function randomSeed(): number {
  *   that is not a number; `OUT_OF_RANGE` for a level other than 1, 2, 3.
  */
 export function generateExercise(type: ExerciseType, options: ExerciseOptions = {}): Exercise {
-  textModule.get();
+  exerciseModule.get();
   if (!isType(type)) throw invalid('exercise type', `one of ${EXERCISE_TYPES.join(', ')}`, type);
   if (typeof options !== 'object' || options === null) throw invalid('options', 'an object { seed?, level?, mode? }', options);
   const { seed = randomSeed(), level = 1, mode = 'final' } = optionsOf('options', options);
@@ -51,7 +53,7 @@ export function generateExercise(type: ExerciseType, options: ExerciseOptions = 
   if (!Number.isInteger(level) || level < 1 || level > 3) throw new QuatError('OUT_OF_RANGE', `level must be 1, 2 or 3, got ${describe(level, true)}`);
   if (typeof mode !== 'string') throw invalid('mode', '"final" or "steps"', mode);
   const data = exercise_generate(type, seed, level, mode) as CoreExercise | undefined;
-  if (data === undefined) throw textModule.error();
+  if (data === undefined) throw exerciseModule.error();
   const parts = data.parts.map((p) => ({ ...p, ...describePart(data, p.id, p.order) }));
   return { ...data, parts, prompt: promptOf(data) };
 }
@@ -65,7 +67,7 @@ const regenerated = new Map<string, CoreExercise>();
  * read), so a forged or JSON-revived exercise checks as the real one or is refused.
  */
 function problemOf(exercise: unknown): CoreExercise {
-  textModule.get();
+  exerciseModule.get();
   if (typeof exercise !== 'object' || exercise === null) throw invalid('exercise', 'an exercise from generateExercise()', exercise);
   const { type, seed, level, mode } = exerciseFields(exercise);
   if (!isType(type)) throw invalid('exercise.type', `one of ${EXERCISE_TYPES.join(', ')}`, type);
@@ -78,7 +80,7 @@ function problemOf(exercise: unknown): CoreExercise {
   let data = regenerated.get(key);
   if (!data) {
     data = exercise_generate(type, seed, level, mode) as CoreExercise | undefined;
-    if (data === undefined) throw textModule.error();
+    if (data === undefined) throw exerciseModule.error();
     if (regenerated.size >= 16) regenerated.clear();
     regenerated.set(key, data);
   }
@@ -152,22 +154,28 @@ export function checkAnswer(exercise: Exercise, answer: string | readonly string
     throw new QuatError('INVALID_ARGUMENT', `the exercise has ${data.parts.length} part(s), got ${texts.length} answers`);
   }
   const strings = texts as readonly string[];
-  /** No verdict: the answer to part `k` cannot be read (`e`, or the core's last error). */
-  const unreadable = (k: number, e: { message: string; position?: number } & Partial<ParseDetail> = textModule.error()): CheckResult =>
+  /** No verdict: the answer to part `k` cannot be read (`e`: why). */
+  const unreadable = (k: number, e: { message: string; position?: number } & Partial<ParseDetail>): CheckResult =>
     ({ correct: false, score: 0, diagnoses: [], remarks: [], parts: [], parseError: { part: k, message: e.message, position: e.position, reason: e.reason, expected: e.expected, got: e.got } });
-  // The answers cross joined by U+001E; one that holds U+001E itself (which no answer can
-  // contain and be read) is found by reading the parts one by one.
-  if (strings.some((t) => t.includes('\u001e'))) {
-    for (let k = 0; k < data.parts.length; k++) {
-      const read = preview(data, strings[k] ?? '', k);
-      if (!read.ok) return unreadable(k, read);
-    }
+  // The text module reads each answer (and a quaternion's list of four in the other order,
+  // which tells one written in the wrong order); the exercise module checks the values.
+  const values: number[] = [];
+  const lengths: number[] = [];
+  const readInto = (answer: string, xyzw: boolean, text: string): number => {
+    if (exercise_read(answer, xyzw, text) !== 0) return -1;
+    const n = textModule.get().parsed_list_len();
+    values.push(...textModule.results().subarray(0, n));
+    return n;
+  };
+  for (let k = 0; k < data.parts.length; k++) {
+    const p = data.parts[k];
+    const text = strings[k] ?? '';
+    const n = readInto(p.answer, p.order === 'xyzw', text);
+    if (n < 0) return unreadable(k, textModule.error());
+    lengths.push(n, p.answer === 'quaternion' ? readInto('quaternion', p.order !== 'xyzw', text) : -1);
   }
-  // The core reads the answers and checks them in one call: an unreadable answer comes back
-  // as the index of its part.
-  const raw = exercise_check(data.type, data.seed, data.level, data.mode, strings.join('\u001e')) as CorePart[] | number | undefined;
-  if (typeof raw === 'number') return unreadable(raw);
-  if (raw === undefined) throw textModule.error();
+  const raw = exercise_check_read(data.type, data.seed, data.level, data.mode, Float64Array.from(values), Int32Array.from(lengths)) as CorePart[] | undefined;
+  if (raw === undefined) throw exerciseModule.error();
   const parts: PartResult[] = raw.map((r) => {
     const diagnoses = described(r, data);
     const remarks = r.remarks.map((m) => ({ ...m, message: remarkMessage(m, data, r.parsed, r.part, r.remarks.map((x) => x.code)) }));

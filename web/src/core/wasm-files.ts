@@ -4,11 +4,12 @@
 
 /**
  * The default .wasm files: the core's builds (`simd` is absent where only the scalar build
- * ships) and the text module, as URLs or (the embed's) bytes, inflated when first asked for.
+ * ships), the text module and the exercise module, as URLs or (the embed's) bytes, inflated when first asked for.
  */
 type WasmFile = () => URL | Uint8Array | Promise<Uint8Array>;
-export const wasmFiles: { scalar: WasmFile; simd?: WasmFile; text: WasmFile } = {
+export const wasmFiles: { scalar: WasmFile; simd?: WasmFile; text: WasmFile; exercise: WasmFile } = {
   scalar: () => new URL('../generated/quatlab_bg.wasm', import.meta.url),
   simd: () => new URL('../generated/quatlab_simd_bg.wasm', import.meta.url),
   text: () => new URL('../generated/quatlab_text_bg.wasm', import.meta.url),
+  exercise: () => new URL('../generated/quatlab_exercise_bg.wasm', import.meta.url),
 };

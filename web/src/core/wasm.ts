@@ -1,13 +1,19 @@
-// Loading the two wasm modules and calling them: the one place that touches the
+// Loading the three wasm modules and calling them: the one place that touches the
 // wasm-bindgen glue's loaders. The core (math, traces, bulk buffers) is what a JS developer
-// needs; the text module (reading typed text, exercises) is what the elements add. Two
-// files, so that the core stays small (crate/src/bindings/mod.rs).
+// needs; the text module (reading typed text) is what the elements add; the exercise module
+// (generating exercises, checking answers the text module read) only the exercises use.
+// Three files, so that each stays small (crate/src/bindings/mod.rs).
 import initCoreGlue, { type InitOutput, __quatlab_reinit as reinitCore, last_error_message as coreErrorMessage } from '../generated/quatlab.js';
 import initTextGlue, {
   type InitOutput as TextOutput,
   __quatlab_reinit as reinitText,
   last_error_message as textErrorMessage,
 } from '../generated/quatlab_text.js';
+import initExerciseGlue, {
+  type InitOutput as ExerciseOutput,
+  __quatlab_reinit as reinitExercise,
+  last_error_message as exerciseErrorMessage,
+} from '../generated/quatlab_exercise.js';
 import { options as optionsOf } from './args.js';
 import { ERROR_CODES, PARSE_REASONS, type ParseDetail, QuatError } from './errors.js';
 import { wasmFiles } from './wasm-files.js';
@@ -22,12 +28,20 @@ export interface InitOptions {
   /** Use the core's SIMD build; by default it is used where the engine validates SIMD (the embed bundle carries the scalar build only). */
   simd?: boolean;
   /**
-   * Load the text module too: the parsers (`parseNumber` … `parseMatrix`) and the exercises
-   * (`generateExercise`, `checkAnswer` …) run in it. Default true; `false` loads the core only.
+   * Load the text module too: the parsers (`parseNumber` … `parseMatrix`) and the reading
+   * of exercise answers run in it. Default true; `false` loads the core only.
    */
   text?: boolean;
   /** The text module's .wasm to load instead of the one next to this module. */
   textWasm?: WasmSource;
+  /**
+   * Load the exercise module too (with the text module, which reads the answers): the
+   * exercises (`generateExercise`, `checkAnswer` …) run in it. Default true where the text
+   * module loads; `false` leaves it out (the elements load it only for exercises).
+   */
+  exercises?: boolean;
+  /** The exercise module's .wasm to load instead of the one next to this module. */
+  exerciseWasm?: WasmSource;
 }
 
 /** What every quatlab module exports for its scratch area and errors. */
@@ -228,9 +242,17 @@ const coreModule = new Module<InitOutput>('core', 'quatlab is not initialized: c
 /** The text module: the parsers and the exercises. */
 export const textModule = new Module<TextOutput>(
   'text module',
-  "quatlab's text module (the parsers and the exercises) is not loaded: call and await init() first (it loads unless init({ text: false }))",
+  "quatlab's text module (the parsers) is not loaded: call and await init() first (it loads unless init({ text: false }))",
   textErrorMessage,
   reinitText,
+);
+
+/** The exercise module: generating exercises and checking answers. */
+export const exerciseModule = new Module<ExerciseOutput>(
+  'exercise module',
+  "quatlab's exercise module is not loaded: call and await init() first (it loads unless init({ exercises: false }) or init({ text: false }))",
+  exerciseErrorMessage,
+  reinitExercise,
 );
 
 /** A function of the core's wasm-bindgen glue behind the crash guard (see {@link Module}). */
@@ -275,13 +297,13 @@ async function fromFile(url: URL | Uint8Array): Promise<WasmSource> {
 }
 
 /**
- * Loads quatlab's wasm: the core and, unless `{ text: false }`, the text module (the two
- * load in parallel). Call it once before anything else; further calls share the loads
+ * Loads quatlab's wasm: the core and, unless `{ text: false }`, the text module and, unless
+ * `{ exercises: false }`, the exercise module (they load in parallel). Call it once before anything else; further calls share the loads
  * already made (so elements and apps that both call it share one instance), and a later
- * call without `{ text: false }` adds the text module. A failed load can be retried.
+ * call without `{ text: false }` (or `{ exercises: false }`) adds the module left out. A failed load can be retried.
  *
  * In a browser it fetches the .wasm files next to this module (the core's SIMD build where
- * supported); in Node it reads the files. Pass `wasm` / `textWasm` to load from elsewhere.
+ * supported); in Node it reads the files. Pass `wasm` / `textWasm` / `exerciseWasm` to load from elsewhere.
  *
  * @param input - the core's {@link WasmSource}, or {@link InitOptions}.
  * @returns a promise that resolves once the modules asked for are ready.
@@ -297,14 +319,15 @@ export function init(input?: WasmSource | InitOptions): Promise<void> {
   }
   const core = load(coreModule, () => loadCore(options));
   const text = options.text === false ? undefined : load(textModule, () => loadText(options));
+  const exercises = options.text === false || options.exercises === false ? undefined : load(exerciseModule, () => loadExercises(options));
   // The same loads give the same promise, so that init() === init().
-  if (joined?.core !== core || joined.text !== text) {
-    joined = { core, text, promise: Promise.all([core, text]).then(() => undefined) };
+  if (joined?.core !== core || joined.text !== text || joined.exercises !== exercises) {
+    joined = { core, text, exercises, promise: Promise.all([core, text, exercises]).then(() => undefined) };
   }
   return joined.promise;
 }
 
-let joined: { core: Promise<void>; text: Promise<void> | undefined; promise: Promise<void> } | undefined;
+let joined: { core: Promise<void>; text: Promise<void> | undefined; exercises: Promise<void> | undefined; promise: Promise<void> } | undefined;
 
 /** A module's load, made once (and again after a failure). */
 function load<E extends RawModule>(module: Module<E>, start: () => Promise<void>): Promise<void> {
@@ -340,9 +363,14 @@ async function loadText(options: InitOptions): Promise<void> {
   textModule.set(await initTextGlue({ module_or_path: source }));
 }
 
-/** What {@link init} loaded: the core (and whether its SIMD build runs), and the text module. */
-export function buildInfo(): { initialized: boolean; simd: boolean; text: boolean } {
-  return { initialized: coreModule.exports !== undefined, simd: simdLoaded, text: textModule.exports !== undefined };
+async function loadExercises(options: InitOptions): Promise<void> {
+  const source = options.exerciseWasm ?? (await fromFile(await wasmFiles.exercise()));
+  exerciseModule.set(await initExerciseGlue({ module_or_path: source }));
+}
+
+/** What {@link init} loaded: the core (and whether its SIMD build runs), the text module and the exercise module. */
+export function buildInfo(): { initialized: boolean; simd: boolean; text: boolean; exercises: boolean } {
+  return { initialized: coreModule.exports !== undefined, simd: simdLoaded, text: textModule.exports !== undefined, exercises: exerciseModule.exports !== undefined };
 }
 
 /** The core's raw wasm exports; throws `NOT_INITIALIZED` before {@link init} resolved. */
