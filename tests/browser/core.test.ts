@@ -17,12 +17,13 @@ import {
 beforeAll(() => init());
 
 describe('quatlab in Chromium', () => {
-  it('loaded the SIMD build and the text module by fetching them (module-relative URLs)', () => {
+  it('loaded the SIMD build, the text and the exercise module by fetching them (module-relative URLs)', () => {
     expect(simdSupported()).toBe(true);
     expect(buildInfo()).toEqual({ initialized: true, simd: true, text: true, exercises: true });
     const wasm = performance.getEntriesByType('resource').map((e) => e.name).filter((n) => n.endsWith('.wasm'));
     expect(wasm.some((n) => n.endsWith('/quatlab_simd_bg.wasm')), `fetched: ${wasm.join(', ')}`).toBe(true);
     expect(wasm.some((n) => n.endsWith('/quatlab_text_bg.wasm')), `fetched: ${wasm.join(', ')}`).toBe(true);
+    expect(wasm.some((n) => n.endsWith('/quatlab_exercise_bg.wasm')), `fetched: ${wasm.join(', ')}`).toBe(true);
     expect(wasm.some((n) => n.endsWith('/quatlab_bg.wasm')), 'not the scalar build as well').toBe(false);
   });
 

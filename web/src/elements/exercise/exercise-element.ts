@@ -144,6 +144,10 @@ export class QuatlabExercise extends QuatlabElement<{ 'quatlab-answer': Exercise
   static override readonly ownAttributes = ATTRIBUTES;
   static override readonly hideable = { solution: '.show, .solution', hints: '.hint, .hints', new: '.new', share: '.share' };
 
+  protected override get usesExercises(): boolean {
+    return true;
+  }
+
   // Field initializers run after super(), which has put the template in the shadow root.
   readonly #form = this.$<HTMLFormElement>('form');
   readonly #parts = this.$('.parts');

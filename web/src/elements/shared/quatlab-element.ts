@@ -109,9 +109,14 @@ export abstract class QuatlabElement<Events extends Record<string, unknown> = Re
     return this.#ready;
   }
 
+  /** Whether the element needs the exercise module (loaded only for the elements that do). */
+  protected get usesExercises(): boolean {
+    return false;
+  }
+
   connectedCallback(): void {
     const id = ++this.#connection;
-    init().then(
+    init({ exercises: this.usesExercises }).then(
       () => {
         if (id !== this.#connection) return; // a later connection sets up instead
         this.#ready = true;
