@@ -78,7 +78,7 @@ describe('the npm package', () => {
     const files = packedFiles(tarball);
     for (const f of ['package.json', 'LICENSE', 'README.md', 'dist/index.js', 'dist/index.d.ts', 'dist/elements.js', 'dist/elements.d.ts',
       'dist/quatlab-embed.js', 'dist/embed.html', 'dist/embed-page.js', 'dist/generated/quatlab_bg.wasm', 'dist/generated/quatlab_simd_bg.wasm',
-      'dist/generated/quatlab_text_bg.wasm', 'dist/generated/quatlab_text.js',
+      'dist/generated/quatlab_text_bg.wasm', 'dist/generated/quatlab_text.js', 'dist/generated/quatlab_exercise_bg.wasm', 'dist/generated/quatlab_exercise.js',
       'dist/custom-elements.json']) {
       expect(files, `the tarball has ${f}`).toContain(f);
     }
