@@ -2,7 +2,7 @@
 // The README's size table: min+gzip (gzip -9) of what a user downloads, built from dist/.
 //   node web/scripts/sizes.mjs        (after `npm run build`)
 // core:     dist/index.js bundled and minified by Vite as an app would, + the core .wasm (a
-//           browser loads the SIMD build where supported, else the scalar one) + the text .wasm;
+//           browser loads the SIMD build where supported, else the scalar one) + the text .wasm + the exercise .wasm;
 // elements: dist/elements.js minified with three.js, KaTeX and the core left out (it
 //           inlines KaTeX's CSS and the fonts the derivations use, shown separately);
 // embed:    dist/quatlab-embed.js as shipped (see web/scripts/embed-size.mjs for its split);
@@ -55,8 +55,9 @@ const dist = (f) => path.join(root, 'dist', f);
 const core = await bundle('core', `export * from ${JSON.stringify(dist('index.js'))};`);
 const simd = fs.readFileSync(dist('generated/quatlab_simd_bg.wasm'));
 const scalar = fs.readFileSync(dist('generated/quatlab_bg.wasm'));
-// The text module (parsers, exercises) is a second .wasm that init() loads beside the core.
+// The text module (parsers) and the exercise module are .wasm files that init() loads beside the core.
 const text = fs.existsSync(dist('generated/quatlab_text_bg.wasm')) ? fs.readFileSync(dist('generated/quatlab_text_bg.wasm')) : undefined;
+const exercise = fs.existsSync(dist('generated/quatlab_exercise_bg.wasm')) ? fs.readFileSync(dist('generated/quatlab_exercise_bg.wasm')) : undefined;
 const elements = await bundle('elements', `import ${JSON.stringify(dist('elements.js'))};`, ['three', 'katex', './index.js']);
 const inlined = elements.inlined;
 const katexCss = fs.readFileSync(path.join(root, 'node_modules/katex/dist/katex.min.css'), 'utf8').replace(/url\([^)]*\)/g, '');
@@ -69,8 +70,9 @@ const glAll = fs.readFileSync(path.join(root, 'node_modules/gl-matrix/gl-matrix-
 const rows = [
   ['core entry: JS (bundled, minified)', gz(core.js)],
   ['core entry: .wasm (SIMD build; scalar build)', gz(simd), gz(scalar)],
-  ...(/** @type {Row[]} */ (text ? [['core entry: text .wasm (parsers, exercises)', gz(text)]] : [])),
-  ['core entry total (JS + SIMD .wasm' + (text ? ' + text .wasm)' : ')'), gz(core.js) + gz(simd) + (text ? gz(text) : 0)],
+  ...(/** @type {Row[]} */ (text ? [['core entry: text .wasm (parsers)', gz(text)]] : [])),
+  ...(/** @type {Row[]} */ (exercise ? [['core entry: exercise .wasm (generation, checking)', gz(exercise)]] : [])),
+  ['core entry total (JS + SIMD .wasm' + (text ? ' + text .wasm' : '') + (exercise ? ' + exercise .wasm)' : ')'), gz(core.js) + gz(simd) + (text ? gz(text) : 0) + (exercise ? gz(exercise) : 0)],
   ['elements.js without three.js, KaTeX, core', gz(elements.js) + gz(inlined)],
   ['… of which ours (JS, styles)', gz(elements.js)],
   ['… of which KaTeX fonts inlined (base64)', gz(inlined)],
