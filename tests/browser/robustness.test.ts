@@ -3,7 +3,7 @@
 // are an alert, never "Infinity" in a derivation.
 import { afterEach, beforeAll, describe, expect, it } from 'vitest';
 import { Quaternion, QuatError, init, traceSlerp } from '../../web/src/index.js';
-import { core, textModule } from '../../web/src/core/wasm.js';
+import { core, exerciseModule, textModule } from '../../web/src/core/wasm.js';
 import '../../web/src/elements.js';
 import { frames, mount } from './page.js';
 import type { QuatlabExercise, QuatlabRotation, QuatlabSlerp } from '../../web/src/elements.js';
@@ -27,7 +27,7 @@ describe('a trap in the core', () => {
     const slerp = await mount<QuatlabSlerp>('quatlab-slerp', { from: '1 0 0 0', to: 'axis 0 0 1 angle 90deg', u: '0.5' }, (el) => el.trace);
     const exercise = await mount<QuatlabExercise>('quatlab-exercise', { type: 'multiply', seed: '4' }, (el) => el.exercise);
 
-    for (const module of [core(), textModule.get()] as unknown as { __wbindgen_malloc(size: number, align: number): number }[]) {
+    for (const module of [core(), textModule.get(), exerciseModule.get()] as unknown as { __wbindgen_malloc(size: number, align: number): number }[]) {
       const error = trap(module);
       expect(error).toBeInstanceOf(QuatError);
       expect(error.code).toBe('CORE_RESET');
@@ -47,6 +47,9 @@ describe('a trap in the core', () => {
     const right = exercise.submit(data.parts.map(() => 'nonsense'));
     expect(right.correct).toBe(false);
     expect(right.parseError, 'the text module reads answers again').toBeDefined();
+    // A multiply exercise's parts are quaternions: a list of four in each part's order.
+    const solved = exercise.submit(data.parts.map((p) => `[${(p.order === 'xyzw' ? [...p.solution.slice(1), p.solution[0]] : p.solution).join(', ')}]`));
+    expect(solved.correct, 'the exercise module checks again').toBe(true);
   });
 });
 
