@@ -1,10 +1,10 @@
 // Byte budgets of what a page downloads, min+gzip (gzip -9, as web/scripts/sizes.mjs and the
 // README's table measure), read from the built dist/. Bytes, not times: they do not vary
-// from run to run. Issue 22's targets: embed ≤ 350 KB, each .wasm ≤ 40 KB. The text and
-// exercise modules meet theirs (25.7 / 38.7 KB, the text module was 52.5 with the exercises
-// in it); the core (45.9 / 47.7) and the embed (491.7: three modules inlined, each with its
-// own allocator, libm and formatting, ~12 KB more than two) are held a little above today's
-// sizes, so that a change that grows them is seen.
+// from run to run. Issue 22's targets: embed ≤ 350 KB, each .wasm ≤ 40 KB. Each .wasm meets
+// its target (core 38.6 / SIMD 36.3, text 39.0, exercise 38.7 KB; were 47.7 / 45.9 and 52.5,
+// before the exercises became a module of their own and the traces moved to the text
+// module); the embed (495.5: three modules inlined, each with its own allocator, libm and
+// formatting) is held a little above today's size, so that a change that grows it is seen.
 import { readFileSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
 import { describe, expect, it } from 'vitest';
@@ -16,8 +16,8 @@ const gzipped = (file: string) => gzipSync(readFileSync(new URL(`dist/${file}`, 
 
 describe('size budgets (min+gzip, bytes)', () => {
   it.each([
-    ['quatlab-embed.js', 494 * KB],
-    ['quatlab-embed-classic.js', 494 * KB],
+    ['quatlab-embed.js', 497 * KB],
+    ['quatlab-embed-classic.js', 497 * KB],
   ])('%s is at most its budget', (file, budget) => {
     expect(gzipped(file)).toBeLessThanOrEqual(budget);
   });
@@ -29,9 +29,9 @@ describe('size budgets (min+gzip, bytes)', () => {
   });
 
   it.each([
-    ['generated/quatlab_bg.wasm', 50 * KB],
-    ['generated/quatlab_simd_bg.wasm', 50 * KB],
-    ['generated/quatlab_text_bg.wasm', 28 * KB],
+    ['generated/quatlab_bg.wasm', 40 * KB],
+    ['generated/quatlab_simd_bg.wasm', 40 * KB],
+    ['generated/quatlab_text_bg.wasm', 40 * KB],
     ['generated/quatlab_exercise_bg.wasm', 40 * KB],
   ])('%s is at most its budget', (file, budget) => {
     expect(gzipped(file)).toBeLessThanOrEqual(budget);

@@ -70,7 +70,7 @@ const glAll = fs.readFileSync(path.join(root, 'node_modules/gl-matrix/gl-matrix-
 const rows = [
   ['core entry: JS (bundled, minified)', gz(core.js)],
   ['core entry: .wasm (SIMD build; scalar build)', gz(simd), gz(scalar)],
-  ...(/** @type {Row[]} */ (text ? [['core entry: text .wasm (parsers)', gz(text)]] : [])),
+  ...(/** @type {Row[]} */ (text ? [['core entry: text .wasm (parsers, derivations)', gz(text)]] : [])),
   ...(/** @type {Row[]} */ (exercise ? [['core entry: exercise .wasm (generation, checking)', gz(exercise)]] : [])),
   ['core entry total (JS + SIMD .wasm' + (text ? ' + text .wasm' : '') + (exercise ? ' + exercise .wasm)' : ')'), gz(core.js) + gz(simd) + (text ? gz(text) : 0) + (exercise ? gz(exercise) : 0)],
   ['elements.js without three.js, KaTeX, core', gz(elements.js) + gz(inlined)],

@@ -1,9 +1,9 @@
 //! The wasm-bindgen exports: the only module that knows about JavaScript.
 //!
 //! Three wasm modules are built from this crate, so that each page loads only what it uses:
-//! the feature `core-exports` (the default) exports the math, the traces and the bulk
-//! buffers ([`core`]); `text-exports` exports reading typed text, exercise answers included
-//! ([`text`]); `exercise-exports` generates exercises and checks answers read by the text
+//! the feature `core-exports` (the default) exports the math and the bulk buffers
+//! ([`core`]); `text-exports` exports reading typed text, exercise answers included
+//! ([`text`]), and the derivations the elements show ([`traces`]); `exercise-exports` generates exercises and checks answers read by the text
 //! module ([`exercise`]). This module holds what all export: the scratch area and the last error.
 //!
 //! Speed comes from the boundary (a call that returns a `Vec<f64>` costs ~120 ns, one that
@@ -22,6 +22,8 @@ pub mod core;
 pub mod exercise;
 #[cfg(feature = "text-exports")]
 pub mod text;
+#[cfg(feature = "text-exports")]
+pub mod traces;
 
 use crate::error::{Error, ErrorCode};
 use std::cell::RefCell;
@@ -47,9 +49,9 @@ pub(crate) fn fail(e: Error) -> u32 {
     code
 }
 
-// Traces and exercises cross as plain JS objects: the core and the exercise module.
+// Traces and exercises cross as plain JS objects: the text and the exercise module.
 /// A trace as a plain JS object (`undefined` after recording the error).
-#[cfg(any(feature = "core-exports", feature = "exercise-exports"))]
+#[cfg(any(feature = "text-exports", feature = "exercise-exports"))]
 pub(crate) fn object<T: serde::Serialize>(r: crate::Result<T>) -> JsValue {
     match r {
         Ok(v) => serde_wasm_bindgen::to_value(&v).unwrap_or_else(|e| {
@@ -66,11 +68,11 @@ pub(crate) fn object<T: serde::Serialize>(r: crate::Result<T>) -> JsValue {
 /// How much free memory a trace must find before it starts: far more than any trace needs,
 /// so that its own allocations do not fail. A failed allocation would abort the module,
 /// leaving a trap and a heap mid-update behind; this fails softly instead.
-#[cfg(any(feature = "core-exports", feature = "exercise-exports"))]
+#[cfg(any(feature = "text-exports", feature = "exercise-exports"))]
 const TRACE_HEADROOM: usize = 256 * 1024;
 
 /// [`object`] of `f()`, or `OUT_OF_RANGE` when wasm memory is nearly full.
-#[cfg(any(feature = "core-exports", feature = "exercise-exports"))]
+#[cfg(any(feature = "text-exports", feature = "exercise-exports"))]
 pub(crate) fn traced<T: serde::Serialize>(f: impl FnOnce() -> crate::Result<T>) -> JsValue {
     if !crate::buffers::room_for(TRACE_HEADROOM) {
         let message = "wasm memory is full (free some quaternion or vector buffers): no room for the derivation";

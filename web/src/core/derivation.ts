@@ -1,13 +1,14 @@
-import * as glue from '../generated/quatlab.js';
+import * as glue from '../generated/quatlab_text.js';
 import { describe, finite, flag, options as optionsOf, own } from './args.js';
 import { QuatError } from './errors.js';
 import type { Wxyz } from './interpolate.js';
 import { type AngleUnit, Quaternion, type Vec3, toRadians, vec3 } from './quaternion.js';
-import { core, coreCall, lastError } from './wasm.js';
+import { textModule } from './wasm.js';
 
-const derive_product = coreCall(glue.derive_product);
-const derive_rotation_axis_angle = coreCall(glue.derive_rotation_axis_angle);
-const derive_rotation_quaternion = coreCall(glue.derive_rotation_quaternion);
+// The derivations are the text module's (crate/src/bindings/traces.rs): the core stays small.
+const derive_product = textModule.guard(glue.derive_product);
+const derive_rotation_axis_angle = textModule.guard(glue.derive_rotation_axis_angle);
+const derive_rotation_quaternion = textModule.guard(glue.derive_rotation_quaternion);
 
 type V3 = [number, number, number];
 
@@ -122,7 +123,7 @@ export interface AxisAngleInput {
 export function deriveRotation(rotation: Quaternion | AxisAngleInput, v: Vec3, options?: DeriveOptions): RotationDerivation {
   vec3('vector', v);
   const halfAngle = flag('options.halfAngle', optionsOf('options', options).halfAngle, false);
-  core();
+  textModule.get();
   let derivation: unknown;
   if (Quaternion.made(rotation)) {
     const q = Quaternion.components('rotation', rotation);
@@ -137,7 +138,7 @@ export function deriveRotation(rotation: Quaternion | AxisAngleInput, v: Vec3, o
     vec3('axis', axis);
     derivation = derive_rotation_axis_angle(axis[0], axis[1], axis[2], toRadians(angle, unit), v[0], v[1], v[2], halfAngle);
   }
-  if (derivation === undefined) throw lastError();
+  if (derivation === undefined) throw textModule.error();
   return finite('the derivation of q p q⁻¹', derivation as RotationDerivation);
 }
 
@@ -150,8 +151,8 @@ export function deriveRotation(rotation: Quaternion | AxisAngleInput, v: Vec3, o
  */
 export function deriveProduct(a: Quaternion, b: Quaternion): HamiltonTerms {
   const [p, q] = [Quaternion.components('a', a), Quaternion.components('b', b)];
-  core();
+  textModule.get();
   const terms: unknown = derive_product(p.w, p.x, p.y, p.z, q.w, q.x, q.y, q.z);
-  if (terms === undefined) throw lastError();
+  if (terms === undefined) throw textModule.error();
   return finite('the product', terms as HamiltonTerms);
 }

@@ -1,10 +1,11 @@
-import { trace_slerp as rawTraceSlerp } from '../generated/quatlab.js';
+import { trace_slerp as rawTraceSlerp } from '../generated/quatlab_text.js';
 import { type Wxyz as Components, describe, finite, flag, num, options as optionsOf } from './args.js';
 import { Quaternion, resultQuaternion } from './quaternion.js';
 import { QuatError } from './errors.js';
-import { check, core, coreCall, lastError, results } from './wasm.js';
+import { check, core, coreCall, lastError, results, textModule } from './wasm.js';
 
-const trace_slerp = coreCall(rawTraceSlerp);
+// The trace is the text module's (crate/src/bindings/traces.rs): the core stays small.
+const trace_slerp = textModule.guard(rawTraceSlerp);
 
 /** The checked arguments of slerp, nlerp and traceSlerp: the components (read once, a Quaternion's own) and `shortest`. */
 function args(from: Quaternion, to: Quaternion, u: number, options: InterpolationOptions | undefined): [Components, Components, boolean] {
@@ -119,8 +120,8 @@ export function interpolateInto(
  */
 export function traceSlerp(from: Quaternion, to: Quaternion, u: number, options?: InterpolationOptions): SlerpTrace {
   const [a, b, shortest] = args(from, to, u, options);
-  core();
+  textModule.get();
   const trace: unknown = trace_slerp(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z, u, shortest);
-  if (trace === undefined) throw lastError();
+  if (trace === undefined) throw textModule.error();
   return finite('the slerp trace', trace as SlerpTrace);
 }

@@ -1,6 +1,6 @@
 // Loading the three wasm modules and calling them: the one place that touches the
-// wasm-bindgen glue's loaders. The core (math, traces, bulk buffers) is what a JS developer
-// needs; the text module (reading typed text) is what the elements add; the exercise module
+// wasm-bindgen glue's loaders. The core (math, bulk buffers) is what a JS developer needs;
+// the text module (reading typed text, the derivations' traces) is what the elements add; the exercise module
 // (generating exercises, checking answers the text module read) only the exercises use.
 // Three files, so that each stays small (crate/src/bindings/mod.rs).
 import initCoreGlue, { type InitOutput, __quatlab_reinit as reinitCore, last_error_message as coreErrorMessage } from '../generated/quatlab.js';
@@ -28,8 +28,9 @@ export interface InitOptions {
   /** Use the core's SIMD build; by default it is used where the engine validates SIMD (the embed bundle carries the scalar build only). */
   simd?: boolean;
   /**
-   * Load the text module too: the parsers (`parseNumber` … `parseMatrix`) and the reading
-   * of exercise answers run in it. Default true; `false` loads the core only.
+   * Load the text module too: the parsers (`parseNumber` … `parseMatrix`), the reading of
+   * exercise answers and the derivations (`deriveRotation`, `deriveProduct`, `traceSlerp`)
+   * run in it. Default true; `false` loads the core only.
    */
   text?: boolean;
   /** The text module's .wasm to load instead of the one next to this module. */
@@ -239,10 +240,10 @@ function guardAll<E extends RawModule>(raw: E, module: Module<E>): E {
 
 const coreModule = new Module<InitOutput>('core', 'quatlab is not initialized: call and await init() first', coreErrorMessage, reinitCore);
 
-/** The text module: the parsers and the exercises. */
+/** The text module: the parsers, the reading of exercise answers, the derivations. */
 export const textModule = new Module<TextOutput>(
   'text module',
-  "quatlab's text module (the parsers) is not loaded: call and await init() first (it loads unless init({ text: false }))",
+  "quatlab's text module (the parsers and the derivations) is not loaded: call and await init() first (it loads unless init({ text: false }))",
   textErrorMessage,
   reinitText,
 );
