@@ -110,6 +110,11 @@ const TEMPLATE = `
 export class QuatlabExerciseSet extends QuatlabElement<{ 'quatlab-set-progress': ExerciseSetDetail; 'quatlab-set-complete': ExerciseSetCompleteDetail }, typeof SET_ATTRIBUTES> {
   static override readonly attributes = SET_ATTRIBUTES;
 
+  /** The set draws its problems and words them (generateExercise, explain): the exercise module. */
+  protected override get usesExercises(): boolean {
+    return true;
+  }
+
   readonly #set = this.$('.set');
   readonly #exercises = this.$('.exercises');
   readonly #summary = this.$('.summary');

@@ -84,6 +84,10 @@ const EMBED_HEIGHT = 640;
 export class QuatlabExercise extends QuatlabElement<{ 'quatlab-answer': ExerciseAnswerDetail }, typeof EXERCISE_ATTRIBUTES> {
   static override readonly attributes = EXERCISE_ATTRIBUTES;
 
+  protected override get usesExercises(): boolean {
+    return true;
+  }
+
   // Field initializers run after super(), which has put the template in the shadow root.
   readonly #form = this.$<HTMLFormElement>('form');
   readonly #parts = this.$('.parts');
