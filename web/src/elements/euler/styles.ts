@@ -50,6 +50,14 @@ ${bodyColorsCss('lock-color')}
 .plot .c-x { stroke: var(--quatlab-x-color); }
 .plot .c-y { stroke: var(--quatlab-y-color); }
 .plot .c-z { stroke: var(--quatlab-z-color); }
+@media print {
+  /* On paper: the rings beside the angles and the readouts; the code to copy and the
+     demonstration (which is played) stay on screen. */
+  .layout { grid-template-columns: minmax(0, 1fr) minmax(0, 1fr); }
+  .controls, .alert, .refused, .lock-note { grid-column: 1 / -1; }
+  .view canvas { max-width: 8cm; }
+  .snippets, .demo { display: none; }
+}
 .snippets { min-width: 0; display: grid; gap: 0.4rem; }
 .snippets .snippet { min-width: 0; }
 .snippets .head { display: flex; gap: 0.5rem; align-items: center; }
