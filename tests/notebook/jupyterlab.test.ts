@@ -78,8 +78,14 @@ async function deleteCell(i: number): Promise<void> {
 const outputText = (i: number) => page.evaluate((index) => (window as any).jupyterapp.shell.currentWidget.content.widgets[index].node.querySelector('.jp-OutputArea')?.textContent ?? '', i);
 const live = () => page.evaluate(() => (globalThis as any)[Symbol.for('quatlab.notebook')]?.live() ?? 0);
 
-/** The quatlab elements shown in outputs. */
-const shown = () => page.locator('.jp-OutputArea :is(' + ELEMENT_REGISTRY.map((e) => e.tag).join(', ') + ')');
+/**
+ * The quatlab elements of `tags` shown in outputs, in the light DOM only (XPath does not enter
+ * shadow roots, where a CSS locator would also find the exercises inside an exercise set).
+ */
+const inOutputs = (...tags: string[]) =>
+  page.locator(`xpath=//*[contains(concat(' ', normalize-space(@class), ' '), ' jp-OutputArea ')]//*[${tags.map((t) => `self::${t}`).join(' or ')}]`);
+/** Every quatlab element shown in outputs. */
+const shown = () => inOutputs(...ELEMENT_REGISTRY.map((e) => e.tag));
 
 /** Non-transparent pixels of an element's 3D view (null: it has none); views draw only when on screen. */
 const pixels = (element: ReturnType<Page['locator']>) => element.evaluate((e) => {
@@ -113,7 +119,7 @@ describe('quatlab widgets in JupyterLab 4', () => {
   });
 
   it('turns the view when Python sets a trait', async () => {
-    const rotation = page.locator('.jp-OutputArea quatlab-rotation').nth(1);
+    const rotation = inOutputs('quatlab-rotation').nth(1);
     const angle = () => rotation.evaluate((e) => e.getAttribute('angle'));
     expect(await angle()).toBe('90deg');
     await runCell(1);
@@ -123,10 +129,10 @@ describe('quatlab widgets in JupyterLab 4', () => {
   });
 
   it('brings an answer typed into an exercise, and a change made in the view, to Python', async () => {
-    const exercise = page.locator('.jp-OutputArea quatlab-exercise').last();
+    const exercise = inOutputs('quatlab-exercise').last();
     await exercise.locator('input').first().fill('1 + 2i');
     await exercise.locator('button[part="check"]').click();
-    const rotation = page.locator('.jp-OutputArea quatlab-rotation').nth(1);
+    const rotation = inOutputs('quatlab-rotation').nth(1);
     await rotation.locator('input[name="angle-number"]').fill('60');
     await page.waitForTimeout(500);
     await runCell(2);
@@ -145,7 +151,7 @@ describe('quatlab widgets in JupyterLab 4', () => {
   it('refuses a mode the element does not have with a ValueError naming the trait; a zero axis gets the element\'s alert', async () => {
     await runCell(3);
     expect(await outputText(3)).toContain("REFUSED Rotation.mode: 'spin' is not one of 'rotate', 'compose' or 'half-angle'");
-    const rotation = page.locator('.jp-OutputArea quatlab-rotation').nth(1);
+    const rotation = inOutputs('quatlab-rotation').nth(1);
     await expect.poll(() => rotation.evaluate((e) => e.shadowRoot!.querySelector('[role="alert"]')!.textContent ?? '')).toMatch(/axis/i);
   });
 
