@@ -59,6 +59,9 @@ export default defineConfig({
         // Vite's dev server serves the repo, so web/src code can load its .wasm with
         // new URL('./generated/quatlab_bg.wasm', import.meta.url) (served as application/wasm).
         extends: true,
+        // Pre-bundled up front: a dependency found only when a test file imports it (fflate,
+        // through the SCORM bridge) made Vite re-optimize mid-run, and that file failed to load.
+        optimizeDeps: { include: ['three', 'three/examples/jsm/controls/OrbitControls.js', 'katex', 'fflate', 'gl-matrix', 'fast-check'] },
         test: {
           name: 'chromium',
           include: ['tests/browser/**/*.test.ts'],
