@@ -73,33 +73,20 @@ for (const [format, fileName] of embedBuilds) {
   });
 }
 
-await build({
-  ...common,
-  build: {
-    outDir: 'dist',
-    emptyOutDir: false,
-    minify: true,
-    sourcemap: false,
-    lib: { entry: 'web/src/embed-page.ts', formats: ['es'], fileName: () => 'embed-page.js' },
-    rollupOptions: {
-      // The page loads the one-file bundle beside it rather than a second copy of everything.
-      external: (id) => id === embed,
-      output: { paths: (id) => (id === embed ? './quatlab-embed.js' : id) },
-    },
-  },
+/**
+ * A small minified script of its own into dist/ (no source map).
+ * @param {import('vite').LibraryOptions} lib
+ * @param {import('vite').BuildOptions['rollupOptions']} rollupOptions
+ */
+const smallScript = (lib, rollupOptions) => build({ ...common, build: { outDir: 'dist', emptyOutDir: false, minify: true, sourcemap: false, lib, rollupOptions } });
+
+// The page loads the one-file bundle beside it rather than a second copy of everything.
+await smallScript({ entry: 'web/src/embed-page.ts', formats: ['es'], fileName: () => 'embed-page.js' }, {
+  external: (id) => id === embed,
+  output: { paths: (id) => (id === embed ? './quatlab-embed.js' : id) },
 });
 // The SCORM bridge (web/src/scorm-bridge.ts) as a classic script, for SCORM packages' pages.
-await build({
-  ...common,
-  build: {
-    outDir: 'dist',
-    emptyOutDir: false,
-    minify: true,
-    sourcemap: false,
-    lib: { entry: 'web/src/scorm-bridge.ts', formats: ['iife'], name: 'quatlabScormBridge', fileName: () => 'quatlab-scorm-bridge.js' },
-    rollupOptions: { output: { charset: 'ascii' } },
-  },
-});
+await smallScript({ entry: 'web/src/scorm-bridge.ts', formats: ['iife'], name: 'quatlabScormBridge', fileName: () => 'quatlab-scorm-bridge.js' }, { output: { charset: 'ascii' } });
 // The iframe page has one source, the site's, which loads its script from source.
 const page = fs.readFileSync(path.join(root, 'web/site/embed.html'), 'utf8');
 fs.writeFileSync(path.join(root, 'dist/embed.html'), page.replace('./embed-page.ts', './embed-page.js'));
