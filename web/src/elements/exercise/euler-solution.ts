@@ -5,7 +5,7 @@ import { type Exercise, Quaternion, toDegrees } from '../../index.js';
 import { eulerSequence, sequenceTex } from '../../core/exercise-euler.js';
 import { quaternionTex, quaternionText } from '../../core/exercise.js';
 import { decimal, shortest } from '../../core/format.js';
-import type { SolutionStep } from './solution.js';
+import type { SolutionStep } from './solution-step.js';
 
 const given = (ex: Exercise, name: string) => ex.given.find((g) => g.name === name)?.values ?? [];
 const AXIS: Record<string, [number, number, number]> = { X: [1, 0, 0], Y: [0, 1, 0], Z: [0, 0, 1] };

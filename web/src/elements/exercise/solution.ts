@@ -8,16 +8,12 @@ import { ExactNumbers, decimalText, matrixTex, numberTex, numberText, quaternion
 import { MATRIX_COLUMNS } from '../shared/matrix-columns.js';
 import { productContent } from '../shared/steps.js';
 import { eulerHints, eulerSolutionSteps } from './euler-solution.js';
+import type { SolutionStep } from './solution-step.js';
 
 const EXACT = new ExactNumbers();
 
 /** One step of a worked solution, as TeX. */
-export interface SolutionStep {
-  id: string;
-  title: string;
-  tex: string;
-  note?: string;
-}
+export type { SolutionStep } from './solution-step.js';
 
 type V = readonly number[];
 const q4 = (v: V) => Quaternion.fromWXYZ(v[0], v[1], v[2], v[3]);
