@@ -17,19 +17,20 @@ function expectPlain(text: string, what: string) {
   expect(text, what).not.toMatch(/normalize|ZERO_|NOT_|needs a non-zero quaternion|got 0/);
 }
 
+/** Sets `name="value"`: the alert says each of `says`, in plain words; then removes it again. */
+function saysPlainly(el: HTMLElement, name: string, value: string, ...says: string[]) {
+  el.setAttribute(name, value);
+  for (const words of says) expect(alertText(el), `${name}="${value}"`).toContain(words);
+  expectPlain(alertText(el), `${name}="${value}"`);
+  el.removeAttribute(name);
+}
+
 describe('zero inputs are said in plain words', () => {
   it('rotation: q = 0 and the axis (0, 0, 0), as attributes and typed', async () => {
     const el = await rotation();
-    el.setAttribute('quaternion', '0 0 0 0');
-    expect(alertText(el)).toContain('quaternion="0 0 0 0"');
-    expect(alertText(el)).toContain('a rotation quaternion cannot be zero');
-    expectPlain(alertText(el), 'zero q');
-    el.removeAttribute('quaternion');
+    saysPlainly(el, 'quaternion', '0 0 0 0', 'quaternion="0 0 0 0"', 'a rotation quaternion cannot be zero');
     expect(alertText(el)).toBe('');
-    el.setAttribute('axis', '0 0 0');
-    expect(alertText(el)).toContain('The axis (0, 0, 0) has no direction: give an axis with at least one non-zero component');
-    expectPlain(alertText(el), 'zero axis');
-    el.removeAttribute('axis');
+    saysPlainly(el, 'axis', '0 0 0', 'The axis (0, 0, 0) has no direction: give an axis with at least one non-zero component');
     // Typed into the form.
     for (const c of ['x', 'y', 'z']) {
       const field = $<HTMLInputElement>(el, `input[name="axis-${c}"]`);
@@ -42,14 +43,8 @@ describe('zero inputs are said in plain words', () => {
 
   it('slerp: q₁ = 0 and a zero axis', async () => {
     const el = await slerpWidget();
-    el.setAttribute('from', '0 0 0 0');
-    expect(alertText(el)).toContain('from="0 0 0 0"');
-    expect(alertText(el)).toContain('a rotation quaternion cannot be zero');
-    expectPlain(alertText(el), 'zero q₁');
-    el.removeAttribute('from');
-    el.setAttribute('to', 'axis 0 0 0 angle 90deg');
-    expect(alertText(el)).toContain('has no direction');
-    expectPlain(alertText(el), 'zero axis');
+    saysPlainly(el, 'from', '0 0 0 0', 'from="0 0 0 0"', 'a rotation quaternion cannot be zero');
+    saysPlainly(el, 'to', 'axis 0 0 0 angle 90deg', 'has no direction');
   });
 });
 
