@@ -2,7 +2,7 @@
 // it was viewed, a view kept after free() never shows another buffer's data, and a freed
 // handle never becomes valid again, through the API or the raw export.
 import { beforeAll, describe, expect, it } from 'vitest';
-import { QuatError, QuaternionBuffer, Vector3Buffer, init, multiplyBuffers } from '../../web/src/index.js';
+import { QuaternionBuffer, init, multiplyBuffers } from '../../web/src/index.js';
 import { core } from '../../web/src/core/wasm.js';
 
 beforeAll(() => init());
@@ -27,21 +27,17 @@ describe('free() returns the memory of a viewed buffer at once', () => {
     gone.free();
     const next = new QuaternionBuffer(4);
     next.array().fill(9);
-    expect(kept.length).toBe(0);
+    expect(kept.length, 'the kept view is detached').toBe(0);
     expect(kept[0]).toBeUndefined();
+    kept[0] = 5; // a write to a detached view goes nowhere
+    expect(kept[0]).toBeUndefined();
+    expect(next.array()[0], 'a write through the old view did not reach the new buffer').toBe(9);
     expect(Array.from(live.array()), 'the live buffer kept its data').toEqual(Array(16).fill(3));
     live.free();
     next.free();
   });
 
-  it('a buffer dropped without free() and without views goes back when collected (the finalizer stays)', () => {
-    // Nothing to wait for here: the finalizer is a fallback; this checks it does not throw
-    // for a freed buffer (unregistered) nor for one of a restarted core.
-    const b = new Vector3Buffer(3);
-    b.free();
-    b.free();
-    expect(() => b.array()).toThrow(QuatError);
-  });
+  // free() twice, and a freed buffer of either kind refusing use: buffers.test.ts.
 });
 
 describe('handles', () => {

@@ -104,10 +104,11 @@ describe('bulk operations', () => {
   });
 
   it('free() is idempotent, Symbol.dispose frees, and a freed buffer refuses use', () => {
-    const a = new QuaternionBuffer(2);
-    a.free();
-    a.free();
-    expect(() => a.array()).toThrowError(/was freed/);
+    for (const a of [new QuaternionBuffer(2), new Vector3Buffer(3)]) {
+      a.free();
+      a.free();
+      expect(() => a.array()).toThrowError(/was freed/);
+    }
     const b = new QuaternionBuffer(2);
     b[Symbol.dispose]();
     expect(() => multiplyBuffers(b, b, b)).toThrowError(QuatError);

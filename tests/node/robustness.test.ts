@@ -53,20 +53,7 @@ describe('buffer sizes', () => {
 });
 
 describe('views and freed memory', () => {
-  it('a view kept after free() is detached: it reads as empty, and another buffer never shows through it', () => {
-    const old = new QuaternionBuffer(8);
-    const view = old.array();
-    view.fill(1);
-    old.free();
-    const next = new QuaternionBuffer(8);
-    next.array().fill(7);
-    expect(view.length, 'the kept view is detached').toBe(0);
-    view[0] = 5; // a write to a detached view goes nowhere
-    expect(view[0]).toBeUndefined();
-    expect(next.array()[0], 'a write through the old view did not reach the new buffer').toBe(7);
-    next.free();
-  });
-
+  // A view kept after free() reads as empty and never shows another buffer: buffer-memory.test.ts.
   it('a buffer never viewed is returned at free(): the same memory is used again', () => {
     const before = core().buffer_address(0); // 0: the address of no buffer
     expect(before).toBe(0);
