@@ -10,7 +10,7 @@ import { createRequire } from 'node:module';
 import { fileURLToPath } from 'node:url';
 import { chromium, type Browser, type Page } from 'playwright-core';
 import { CHROMIUM_ARGS, chromiumPath } from '../../web/scripts/chromium.mjs';
-import { ELEMENT_TAGS } from '../../web/src/elements/registry.js';
+import type { ElementTag } from '../../web/src/elements/registry.js';
 
 export const ROOT = fileURLToPath(new URL('../../', import.meta.url));
 
@@ -175,11 +175,19 @@ export async function axeViolations(page: Page): Promise<string[]> {
   return page.evaluate(AXE_RUN) as Promise<string[]>;
 }
 
+/** The property each element fills once it has computed (tsc fails on a registered element without one). */
+const READY: Record<ElementTag, string> = {
+  'quatlab-rotation': 'derivation',
+  'quatlab-slerp': 'trace',
+  'quatlab-exercise': 'exercise',
+  'quatlab-exercise-set': 'result',
+  'quatlab-hypersphere': 'points',
+  'quatlab-euler': 'snippets',
+};
+
 /** Waits until every quatlab element on the page has computed (or shows its alert). */
 export async function widgetsReady(page: Page): Promise<void> {
-  await page.waitForFunction((selector) =>
-    [...document.querySelectorAll(selector)].every((e) => {
-      const el = e as unknown as { derivation?: unknown; trace?: unknown; exercise?: unknown; points?: unknown; result?: unknown; snippets?: unknown };
-      return el.derivation ?? el.trace ?? el.exercise ?? el.points ?? el.result ?? el.snippets ?? e.shadowRoot?.querySelector('[role="alert"]')?.textContent;
-    }), ELEMENT_TAGS.join(', '), { timeout: 20_000 });
+  await page.waitForFunction((ready) =>
+    [...document.querySelectorAll(Object.keys(ready).join(', '))].every((e) =>
+      (e as unknown as Record<string, unknown>)[ready[e.localName as ElementTag]] ?? e.shadowRoot?.querySelector('[role="alert"]')?.textContent), READY, { timeout: 20_000 });
 }
