@@ -3,6 +3,11 @@ import { defineConfig } from 'vitest/config';
 import { CHROMIUM_ARGS, chromiumPath } from './web/scripts/chromium.mjs';
 
 
+// Limits for a machine that may be loaded (CI shares two cores with nothing promised): a hang
+// guard, not a timing check. The defaults (5 s a test, 1 s a poll; 15 s in the browser) failed
+// tests there that take 5 s here.
+const LIMITS = { testTimeout: 60_000, hookTimeout: 120_000, expect: { poll: { timeout: 20_000 } } };
+
 export default defineConfig({
   test: {
     projects: [
@@ -12,6 +17,7 @@ export default defineConfig({
           name: 'node',
           include: ['tests/node/**/*.test.ts'],
           environment: 'node',
+          ...LIMITS,
         },
       },
       {
@@ -65,6 +71,7 @@ export default defineConfig({
         test: {
           name: 'chromium',
           include: ['tests/browser/**/*.test.ts'],
+          ...LIMITS,
           browser: {
             enabled: true,
             headless: true,

@@ -29,7 +29,7 @@ describe("the elements' own parsers are linear", () => {
     for (const bad of ['', 's', '1..5s', '4 m', '-1s', '1e3ms']) expect(thrown(() => parseDuration(bad)).code, `"${bad}"`).toBe('PARSE');
   });
 
-  it('parseDuration refuses 1e6 digits and 1e6 spaces, a bounded amount of work', { timeout: 30_000 }, () => {
+  it('parseDuration refuses 1e6 digits and 1e6 spaces, a bounded amount of work', () => {
     expect(thrown(() => parseDuration('1'.repeat(MILLION) + 'x')).code).toBe('PARSE');
     expect(thrown(() => parseDuration('1' + ' '.repeat(MILLION) + '2s')).code).toBe('PARSE');
     expect(thrown(() => parseDuration('.'.repeat(MILLION))).code).toBe('PARSE');
@@ -43,7 +43,7 @@ describe("the elements' own parsers are linear", () => {
     expect(thrown(() => parseOrientation('axis 0 0 1 angle')).code).toBe('PARSE');
   });
 
-  it('parseOrientation refuses 1e6-character texts built to make lazy groups backtrack', { timeout: 30_000 }, () => {
+  it('parseOrientation refuses 1e6-character texts built to make lazy groups backtrack', () => {
     for (const text of [
       `axis${' '.repeat(MILLION)}x`,
       `axis 1 angle 2${' '.repeat(MILLION)}x`,
@@ -69,11 +69,11 @@ const ELEMENTS: Record<ElementTag, { attributes: Record<string, string>; ready: 
 describe('a length limit on every attribute', () => {
   for (const tag of ELEMENT_TAGS) {
     const { attributes, ready, keeps } = ELEMENTS[tag];
-    it(`<${tag}>: each attribute 1e6 characters long gets an inline alert, and the element keeps its state`, { timeout: 60_000 }, async () => {
+    it(`<${tag}>: each attribute 1e6 characters long gets an inline alert, and the element keeps its state`, async () => {
       const el = document.createElement(tag);
       for (const [k, v] of Object.entries(attributes)) el.setAttribute(k, v);
       document.body.append(el);
-      await expect.poll(() => ready(el), { timeout: 5000 }).toBeDefined();
+      await expect.poll(() => ready(el)).toBeDefined();
       const observed = (customElements.get(tag) as unknown as { observedAttributes: readonly string[] }).observedAttributes;
       for (const name of observed) {
         const before = JSON.stringify(ready(el));
@@ -97,14 +97,14 @@ describe('a length limit on every attribute', () => {
     const el = document.createElement('quatlab-rotation');
     el.setAttribute('vector', `0 1 ${'0'.repeat(MAX_ATTRIBUTE_LENGTH - 4)}`);
     document.body.append(el);
-    await expect.poll(() => el.derivation, { timeout: 5000 }).toBeDefined();
+    await expect.poll(() => el.derivation).toBeDefined();
     expect(alertOf(el)).toBe('');
     expect(el.derivation!.vector).toEqual([0, 1, 0]);
   });
 });
 
 describe('embed.html: a length limit on every parameter', () => {
-  it('a 1e6-digit duration in the link is not passed on, and an alert says so; the widget works', { timeout: 60_000 }, async () => {
+  it('a 1e6-digit duration in the link is not passed on, and an alert says so; the widget works', async () => {
     const main = document.createElement('main');
     document.body.append(main);
     const el = mountEmbed(`?widget=slerp&u=0.25&duration=${'9'.repeat(MILLION)}`, main) as QuatlabSlerp;
@@ -113,7 +113,7 @@ describe('embed.html: a length limit on every parameter', () => {
     const alert = main.querySelector(':scope > [role="alert"]');
     expect(alert?.textContent, 'the page says which parameter was too long').toContain(`duration="9999`);
     expect(alert?.textContent).toContain(`too long (${MILLION} characters; at most ${MAX_ATTRIBUTE_LENGTH})`);
-    await expect.poll(() => el.trace, { timeout: 5000 }).toBeDefined();
+    await expect.poll(() => el.trace).toBeDefined();
     expect(el.u).toBe(0.25);
   });
 
@@ -136,7 +136,7 @@ describe('the declared attributes', () => {
       const el = document.createElement(tag) as unknown as HTMLElement & Record<string, unknown>;
       for (const [k, v] of Object.entries(attributes)) el.setAttribute(k, v);
       document.body.append(el);
-      await expect.poll(() => ready(el), { timeout: 5000 }).toBeDefined();
+      await expect.poll(() => ready(el)).toBeDefined();
       for (const [name, d] of Object.entries(declared)) {
         if (!d.property) continue;
         const was = el.getAttribute(name);

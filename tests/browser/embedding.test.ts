@@ -20,7 +20,7 @@ async function embedded(query: string): Promise<QuatlabExercise> {
   const main = document.createElement('main');
   document.body.append(main);
   const el = mountEmbed(`?widget=exercise&type=multiply&seed=3&${query}`, main) as QuatlabExercise;
-  await expect.poll(() => el.exercise, { timeout: 5000 }).toBeDefined();
+  await expect.poll(() => el.exercise).toBeDefined();
   return el;
 }
 
@@ -127,7 +127,7 @@ describe('target-origin', () => {
     expect(alertText(el)).toBe('');
   });
 
-  it('in embed.html in an iframe, answers reach the parent at the target origin only, from that frame', { timeout: 30_000 }, async () => {
+  it('in embed.html in an iframe, answers reach the parent at the target origin only, from that frame', async () => {
     const received: MessageEvent[] = [];
     const listen = (e: MessageEvent) => received.push(e);
     window.addEventListener('message', listen);
@@ -139,7 +139,7 @@ describe('target-origin', () => {
       // second is here the first would have been too.
       inner.setAttribute('target-origin', location.origin);
       inner.submit(right(inner));
-      await expect.poll(() => received.length, { timeout: 10_000 }).toBeGreaterThan(0);
+      await expect.poll(() => received.length).toBeGreaterThan(0);
       expect(received, 'only the message for this origin').toHaveLength(1);
       const [event] = received;
       // What the README tells a parent to check.
@@ -162,7 +162,7 @@ describe('target-origin left out (issue 19)', () => {
     const spy = vi.spyOn(window, 'postMessage');
     try {
       inner.submit(right(inner));
-      await expect.poll(() => received.length, { timeout: 10_000 }).toBeGreaterThan(0);
+      await expect.poll(() => received.length).toBeGreaterThan(0);
       return { targets: spy.mock.calls.map((c) => c[1]), received };
     } finally {
       spy.mockRestore();
@@ -170,13 +170,13 @@ describe('target-origin left out (issue 19)', () => {
     }
   }
 
-  it("posts to the embedding page's origin, not to any parent", { timeout: 30_000 }, async () => {
+  it("posts to the embedding page's origin, not to any parent", async () => {
     const { targets, received } = await postedTo('type=multiply&seed=3');
     expect(targets).toEqual([location.origin]);
     expect(received[0].data).toMatchObject({ source: 'quatlab', type: 'quatlab-answer', detail: { correct: true } });
   });
 
-  it('posts to "*" only when target-origin="*" is written', { timeout: 30_000 }, async () => {
+  it('posts to "*" only when target-origin="*" is written', async () => {
     const { targets } = await postedTo('type=multiply&seed=3&target-origin=*');
     expect(targets).toEqual(['*']);
   });
@@ -195,7 +195,7 @@ describe('target-origin left out (issue 19)', () => {
 describe("the README's sample for a parent page", () => {
   const sample = /### What an embedded widget guarantees[\s\S]*?```js\n([\s\S]*?)```/.exec(readme)?.[1];
 
-  it('records the answers of its own iframe, and not those of another frame', { timeout: 30_000 }, async () => {
+  it('records the answers of its own iframe, and not those of another frame', async () => {
     expect(sample, 'the README has the sample').toBeTruthy();
     const { exercise: other } = await embedFrame('type=multiply&seed=4');
     const { exercise: quiz } = await embedFrame(`type=multiply&seed=3&target-origin=${encodeURIComponent(location.origin)}`, 'quiz');
@@ -206,7 +206,7 @@ describe("the README's sample for a parent page", () => {
     other.submit(right(other));
     quiz.submit(right(quiz));
     // Messages are delivered in the order posted: once the quiz's is in, the others were seen.
-    await expect.poll(() => recorded.length, { timeout: 10_000 }).toBeGreaterThan(0);
+    await expect.poll(() => recorded.length).toBeGreaterThan(0);
     expect(recorded, "the quiz's answer only").toEqual([expect.objectContaining({ type: 'multiply', seed: 3, correct: true, attempts: 1 })]);
   });
 });

@@ -133,7 +133,7 @@ describe('<quatlab-euler>: the view', () => {
     await frames(3);
     expect(colourCounts(canvas), 'the rings moved').not.toEqual(before);
     // The description is set at most once a second (shared/scene.ts describeView): the last one lands.
-    await expect.poll(() => canvas.getAttribute('aria-label'), { timeout: 3000, message: 'the view in words' }).toMatch(/outer ring turns 0° about x/);
+    await expect.poll(() => canvas.getAttribute('aria-label'), { message: 'the view in words' }).toMatch(/outer ring turns 0° about x/);
   });
 
   it('a drag on a ring turns that angle, and a drag beside the rings does not', async () => {

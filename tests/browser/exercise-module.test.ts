@@ -12,7 +12,7 @@ const fetchedWasm = () => performance.getEntriesByType('resource').map((e) => e.
 it('a rotation element does not load the exercise module, an exercise element does', async () => {
   const rotation = document.createElement('quatlab-rotation');
   document.body.append(rotation);
-  await expect.poll(() => buildInfo().text, { timeout: 5000 }).toBe(true);
+  await expect.poll(() => buildInfo().text).toBe(true);
   expect(buildInfo()).toMatchObject({ initialized: true, text: true, exercises: false });
   expect(fetchedWasm().some((n) => n.endsWith('/quatlab_exercise_bg.wasm')), `fetched: ${fetchedWasm().join(', ')}`).toBe(false);
   const exercise = await mount<QuatlabExercise>('quatlab-exercise', { type: 'multiply', seed: '3' }, (el) => el.exercise);

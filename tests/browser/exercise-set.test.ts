@@ -26,7 +26,7 @@ async function widget(attributes: Record<string, string>, children = ''): Promis
   for (const [k, v] of Object.entries(attributes)) el.setAttribute(k, v);
   el.innerHTML = children;
   document.body.append(el);
-  await expect.poll(() => el.result !== undefined && inner(el).length > 0 && inner(el).every((e) => e.exercise), { timeout: 5000 }).toBe(true);
+  await expect.poll(() => el.result !== undefined && inner(el).length > 0 && inner(el).every((e) => e.exercise)).toBe(true);
   await frames();
   return el;
 }
@@ -343,7 +343,7 @@ describe('<quatlab-exercise-set>', () => {
       const main = document.createElement('main');
       document.body.append(main);
       const shown = mountEmbed(url.search, main) as QuatlabExerciseSet;
-      await expect.poll(() => shown.result, { timeout: 5000 }).toBeDefined();
+      await expect.poll(() => shown.result).toBeDefined();
       expect(shown.result!.exercises).toEqual(el.result!.exercises);
     } finally {
       meta.remove();

@@ -16,7 +16,7 @@ async function widget(attributes: Record<string, string>): Promise<QuatlabExerci
   const el = document.createElement('quatlab-exercise');
   for (const [k, v] of Object.entries(attributes)) el.setAttribute(k, v);
   document.body.append(el);
-  await expect.poll(() => el.exercise ?? shadow(el).querySelector('[role="alert"]')?.textContent, { timeout: 5000 }).toBeTruthy();
+  await expect.poll(() => el.exercise ?? shadow(el).querySelector('[role="alert"]')?.textContent).toBeTruthy();
   return el;
 }
 

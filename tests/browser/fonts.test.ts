@@ -28,7 +28,7 @@ it('every KaTeX font the elements use is one they ship', async () => {
     '<quatlab-slerp from="1 0 0 0" to="-0.5 0.5 0.5 0.5" compare="nlerp" u="0.3"></quatlab-slerp>',
     ...EXERCISE_TYPES.flatMap((type) => [1, 3].map((level) => `<quatlab-exercise type="${type}" seed="3" level="${level}"></quatlab-exercise>`)),
   ].join('');
-  await expect.poll(() => [...document.querySelectorAll('quatlab-exercise')].every((e) => (e as unknown as { exercise?: unknown }).exercise), { timeout: 10000 }).toBe(true);
+  await expect.poll(() => [...document.querySelectorAll('quatlab-exercise')].every((e) => (e as unknown as { exercise?: unknown }).exercise)).toBe(true);
   for (const el of document.querySelectorAll('quatlab-exercise')) {
     el.shadowRoot!.querySelector<HTMLButtonElement>('button[part="solution-button"]')!.click();
   }

@@ -59,7 +59,7 @@ async function tabWalk(el: HTMLElement): Promise<Element[]> {
 
 describe('hide: every token of every element', () => {
   for (const [tag, { attributes, ready, tokens }] of Object.entries(ELEMENTS)) {
-    it(`<${tag}> hides ${tokens.join(', ')}: not rendered, not reached by Tab; the other parts stay`, { timeout: 60_000 }, async () => {
+    it(`<${tag}> hides ${tokens.join(', ')}: not rendered, not reached by Tab; the other parts stay`, async () => {
       expect(Object.keys(hideable(tag)).sort(), 'the tokens the element declares').toEqual([...tokens].sort());
       // Without hide, each token's part is shown, and its controls are reached by Tab.
       const plain = await mount(tag, attributes, ready);
@@ -153,7 +153,7 @@ const joined = (tokens: string[], separator: string) => tokens.join(separator);
 const SEPARATORS = [',', ', ', ' ,', '\u00a0', '\u3000', '\u2003', '\u200b', '\u2060', '\ufeff', '\u00ad', ',\u200b'];
 
 describe('hide: separators and fail-closed (issue 19)', () => {
-  it('commas and every Unicode space or invisible separator separate tokens, for every element', { timeout: 60_000 }, async () => {
+  it('commas and every Unicode space or invisible separator separate tokens, for every element', async () => {
     for (const [tag, { attributes, ready, tokens }] of Object.entries(ELEMENTS)) {
       const el = await mount(tag, attributes, ready);
       for (const separator of SEPARATORS) {
@@ -173,7 +173,7 @@ describe('hide: separators and fail-closed (issue 19)', () => {
     for (const token of ['solution', 'hints']) expect(partsOf(el, token).filter(rendered), token).toEqual([]);
   });
 
-  it('every element: a token that names no part alerts, and hides what gives answers away (exercise: solution, hints; rotation: steps)', { timeout: 60_000 }, async () => {
+  it('every element: a token that names no part alerts, and hides what gives answers away (exercise: solution, hints; rotation: steps)', async () => {
     const revealing: Record<ElementTag, string[]> = { 'quatlab-exercise': ['solution', 'hints'], 'quatlab-rotation': ['steps'], 'quatlab-slerp': [], 'quatlab-hypersphere': [], 'quatlab-exercise-set': [], 'quatlab-euler': [] };
     for (const [tag, { attributes, ready, tokens }] of Object.entries(ELEMENTS)) {
       const el = await mount(tag, { ...attributes, hide: 'share\u200bnope' }, ready);
@@ -187,12 +187,12 @@ describe('hide: separators and fail-closed (issue 19)', () => {
     }
   });
 
-  it('embed.html links: commas, a zero-width space and a misspelt token hide the solution and hints; a typo in a rotation link hides its steps', { timeout: 60_000 }, async () => {
+  it('embed.html links: commas, a zero-width space and a misspelt token hide the solution and hints; a typo in a rotation link hides its steps', async () => {
     for (const hide of ['solution,hints', 'solution%E2%80%8Bhints', 'solutoin', 's%D0%BElution']) {
       const main = document.createElement('main');
       document.body.append(main);
       const el = mountEmbed(`?widget=exercise&type=multiply&seed=3&hide=${hide}`, main) as QuatlabExercise;
-      await expect.poll(() => el.exercise, { timeout: 5000 }).toBeDefined();
+      await expect.poll(() => el.exercise).toBeDefined();
       await frames();
       expect(partsOf(el, 'solution').filter(rendered), `hide=${hide}: solution`).toEqual([]);
       expect(partsOf(el, 'hints').filter(rendered), `hide=${hide}: hints`).toEqual([]);
@@ -201,7 +201,7 @@ describe('hide: separators and fail-closed (issue 19)', () => {
     const main = document.createElement('main');
     document.body.append(main);
     const rotation = mountEmbed('?widget=rotation&axis=0+0+1&angle=90deg&hide=stpes', main) as QuatlabRotation;
-    await expect.poll(() => rotation.derivation, { timeout: 5000 }).toBeDefined();
+    await expect.poll(() => rotation.derivation).toBeDefined();
     await frames();
     expect(partsOf(rotation, 'steps').filter(rendered)).toEqual([]);
     expect(alertText(rotation)).toContain('"stpes" is not a part');
@@ -301,7 +301,7 @@ describe('hide: the rest still works', () => {
     const play = el.shadowRoot!.querySelector<HTMLButtonElement>('.play')!;
     expect(rendered(play), 'Play stays').toBe(true);
     play.click();
-    await expect.poll(() => el.u, { timeout: 5000 }).toBeGreaterThan(0.2);
+    await expect.poll(() => el.u).toBeGreaterThan(0.2);
     el.pause();
   });
 });
@@ -312,7 +312,7 @@ describe('hide in links', () => {
     document.body.append(main);
     const el = mountEmbed('?widget=exercise&type=multiply&seed=3&hide=solution+hints', main) as QuatlabExercise;
     expect(el.getAttribute('hide')).toBe('solution hints');
-    await expect.poll(() => el.exercise, { timeout: 5000 }).toBeDefined();
+    await expect.poll(() => el.exercise).toBeDefined();
     await frames();
     expect(partsOf(el, 'solution').filter(rendered)).toEqual([]);
     expect(partsOf(el, 'hints').filter(rendered)).toEqual([]);

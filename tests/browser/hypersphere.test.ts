@@ -36,7 +36,7 @@ async function widget(attributes: Record<string, string> = {}, before?: HTMLElem
   for (const [k, v] of Object.entries(attributes)) el.setAttribute(k, v);
   if (before) document.body.append(before);
   document.body.append(el);
-  await expect.poll(() => el.points, { timeout: 5000 }).toBeDefined();
+  await expect.poll(() => el.points).toBeDefined();
   await frames(3);
   return el;
 }
@@ -169,7 +169,7 @@ describe('<quatlab-hypersphere>', () => {
     el.addEventListener('quatlab-change', (e) => events.push((e as CustomEvent<HypersphereChangeDetail>).detail));
     el.play();
     expect(el.playing).toBe(true);
-    await expect.poll(() => el.u, { timeout: 5000 }).toBe(1);
+    await expect.poll(() => el.u).toBe(1);
     expect(el.playing, 'stops at the end').toBe(false);
     expect(events, 'no event for the animation').toEqual([]);
     $<HTMLCanvasElement>(el, 'canvas.s3').focus();
@@ -195,7 +195,7 @@ describe('<quatlab-hypersphere>', () => {
     expect(el.animating, 'but no frames off-screen').toBe(false);
     expect(el.u).toBe(0);
     el.scrollIntoView();
-    await expect.poll(() => el.animating, { timeout: 3000 }).toBe(true);
+    await expect.poll(() => el.animating).toBe(true);
     el.pause();
   });
 
@@ -203,7 +203,7 @@ describe('<quatlab-hypersphere>', () => {
     const el = document.createElement('quatlab-hypersphere');
     for (const [k, v] of Object.entries({ mode: 'spin', from: 'axis 0 0 0 angle 1', u: '2' })) el.setAttribute(k, v);
     document.body.append(el);
-    await expect.poll(() => alertText(el), { timeout: 5000 }).not.toBe('');
+    await expect.poll(() => alertText(el)).not.toBe('');
     expect(el.points, 'a refused mode, ends and u: nothing shown').toBeUndefined();
     const text = alertText(el);
     expect(text).toContain('mode="spin"');
@@ -270,7 +270,7 @@ describe('<quatlab-hypersphere>', () => {
       document.body.append(document.createElement(tag));
     }
     const el = document.querySelector('quatlab-hypersphere')!;
-    await expect.poll(() => el.points, { timeout: 5000 }).toBeDefined();
+    await expect.poll(() => el.points).toBeDefined();
     await frames(3);
     expect(contexts.length - before, 'no new context beyond the shared one').toBeLessThanOrEqual(1);
     expect(contexts.length, 'one in all').toBe(1);
@@ -283,7 +283,7 @@ describe('<quatlab-hypersphere> in embed.html', () => {
     document.body.append(container);
     const el = mountEmbed('?widget=hypersphere&mode=double-cover&axis=1+0+0&angle=540deg', container) as QuatlabHypersphere;
     expect(el?.localName).toBe('quatlab-hypersphere');
-    await expect.poll(() => el.points, { timeout: 5000 }).toBeDefined();
+    await expect.poll(() => el.points).toBeDefined();
     expectNear(el.points!.current, [-1, 0, 0], 'θ = 540° about x projects to −n');
     expect(readout(el)).toContain('θ = 540°');
   });

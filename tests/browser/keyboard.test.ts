@@ -30,7 +30,7 @@ async function mount(tag: string, attributes: Record<string, string>, started: (
   const el = document.createElement(tag);
   for (const [k, v] of Object.entries(attributes)) el.setAttribute(k, v);
   document.body.append(before, el, after);
-  await expect.poll(() => started(el), { timeout: 5000 }).toBeDefined();
+  await expect.poll(() => started(el)).toBeDefined();
   await frames();
   return el;
 }

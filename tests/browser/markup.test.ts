@@ -27,7 +27,7 @@ describe('never inserts attribute text as HTML', () => {
     const { attributes, ready } = ELEMENTS[tag];
     const observed = () => (customElements.get(tag) as unknown as { observedAttributes: readonly string[] }).observedAttributes;
 
-    it(`<${tag}>: each observed attribute, given markup when mounted and when changed, stays text`, { timeout: 60_000 }, async () => {
+    it(`<${tag}>: each observed attribute, given markup when mounted and when changed, stays text`, async () => {
       expect(observed().length, 'the element observes attributes').toBeGreaterThan(0);
       for (const name of observed()) {
         // On mount (read by the set-up) …

@@ -38,7 +38,7 @@ export async function mount<E extends HTMLElement>(tag: string, attributes: Reco
   const el = document.createElement(tag) as E;
   for (const [k, v] of Object.entries(attributes)) el.setAttribute(k, v);
   document.body.append(el);
-  await expect.poll(() => ready(el), { timeout: 5000 }).toBeDefined();
+  await expect.poll(() => ready(el)).toBeDefined();
   await frames();
   return el;
 }

@@ -53,8 +53,8 @@ describe('the progress snippet', () => {
     ].join('\n'));
     expect(progress(), 'solved before: the first and the third').toBe('2 of 4');
     const [, multiply, slerp, compose] = [...document.querySelectorAll<QuatlabExercise>('quatlab-exercise')];
-    await expect.poll(() => slerp.exercise?.seed, { timeout: 5000, message: 'the exercise shows the seed kept' }).toBe(123);
-    await expect.poll(() => compose.exercise, { timeout: 5000 }).toBeDefined();
+    await expect.poll(() => slerp.exercise?.seed, { message: 'the exercise shows the seed kept' }).toBe(123);
+    await expect.poll(() => compose.exercise).toBeDefined();
     compose.submit('1 + 2i + 3j + 4k'); // wrong
     expect(progress()).toBe('2 of 4');
     const [w, x, y, z] = compose.exercise!.parts[0].solution;

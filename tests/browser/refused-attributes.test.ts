@@ -18,7 +18,7 @@ async function mount<E extends HTMLElement>(tag: string, attributes: Record<stri
   const el = document.createElement(tag) as E;
   for (const [k, v] of Object.entries(attributes)) el.setAttribute(k, v);
   document.body.append(el);
-  await expect.poll(() => alertText(el) !== '' || computed(el) !== undefined, { timeout: 5000 }).toBe(true);
+  await expect.poll(() => alertText(el) !== '' || computed(el) !== undefined).toBe(true);
   await frames();
   return el;
 }

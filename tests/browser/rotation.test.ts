@@ -285,7 +285,7 @@ describe('<quatlab-rotation>', () => {
       document.body.append(el);
       return el;
     });
-    await expect.poll(() => els.every((e) => e.derivation), { timeout: 10000 }).toBe(true);
+    await expect.poll(() => els.every((e) => e.derivation)).toBe(true);
     for (const el of els.slice(0, 2)) el.scrollIntoView();
     await frames(3);
     expect(contexts, 'WebGL contexts created').toEqual(['webgl2']);

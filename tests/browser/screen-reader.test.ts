@@ -25,7 +25,7 @@ const started = (el: Started) => el.derivation ?? el.trace ?? el.exercise ?? (el
 async function mount(html: string): Promise<Started[]> {
   document.body.insertAdjacentHTML('beforeend', html);
   const els = [...document.querySelectorAll<Started>('quatlab-rotation, quatlab-slerp, quatlab-exercise')];
-  for (const el of els) await expect.poll(() => started(el), { timeout: 5000 }).toBeDefined();
+  for (const el of els) await expect.poll(() => started(el)).toBeDefined();
   await frames();
   return els;
 }

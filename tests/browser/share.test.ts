@@ -18,7 +18,7 @@ afterEach(() => {
 });
 
 async function ready(el: QuatlabRotation): Promise<QuatlabRotation> {
-  await expect.poll(() => el.derivation, { timeout: 5000 }).toBeDefined();
+  await expect.poll(() => el.derivation).toBeDefined();
   return el;
 }
 
@@ -204,7 +204,7 @@ describe('share.ts', () => {
       el.setAttribute('duration', '2.5s');
       el.setAttribute('compare', 'nlerp');
       document.body.append(el);
-      await expect.poll(() => el.trace, { timeout: 5000 }).toBeDefined();
+      await expect.poll(() => el.trace).toBeDefined();
       // User changes that no attribute records: u, the path, loop, and q₂ turned from the keyboard.
       const $ = <T extends Element>(s: string) => el.shadowRoot!.querySelector(s) as T;
       const slider = $<HTMLInputElement>('input[name="u"]');
@@ -234,7 +234,7 @@ describe('share.ts', () => {
       });
       const copy = mountLink(link) as QuatlabSlerp;
       expect(copy.localName).toBe('quatlab-slerp');
-      await expect.poll(() => copy.trace, { timeout: 5000 }).toBeDefined();
+      await expect.poll(() => copy.trace).toBeDefined();
       expect(copy.shadowRoot!.querySelector('[role="alert"]')!.textContent, 'the link’s values all read').toBe('');
       expect(copy.u).toBe(el.u);
       expect(copy.path).toBe('long');
@@ -278,7 +278,7 @@ describe('share.ts', () => {
         ]);
         expect(decodeURIComponent(link), 'the answer typed is not in the link').not.toContain('7 + 8i');
         const copy = mountLink(link) as QuatlabExercise;
-        await expect.poll(() => copy.exercise, { timeout: 5000 }).toBeDefined();
+        await expect.poll(() => copy.exercise).toBeDefined();
         expect(copy.exercise, 'the same problem').toEqual(el.exercise);
         expect(copy.shadowRoot!.querySelector('.question')!.textContent).toBe($('.question').textContent);
         expect(copy.shadowRoot!.querySelector<HTMLInputElement>('.parts input')!.value, 'the copy starts with no answer').toBe('');
@@ -310,7 +310,7 @@ describe('share.ts', () => {
       el.setAttribute('type', 'compose');
       el.setAttribute('seed', '11');
       document.body.append(el);
-      await expect.poll(() => el.exercise, { timeout: 5000 }).toBeDefined();
+      await expect.poll(() => el.exercise).toBeDefined();
       el.shadowRoot!.querySelector<HTMLButtonElement>('button.new')!.click();
       const shown = el.exercise!.seed;
       expect(shown).not.toBe(11);
@@ -351,7 +351,7 @@ describe('share.ts', () => {
       const link = await copied(el, 'Copy link');
       expect([...new URL(link).searchParams]).toEqual([['widget', 'exercise'], ['type', 'rotate-vector'], ['seed', '7'], ['level', '1'], ['mode', 'steps']]);
       const copy = mountLink(link) as QuatlabExercise;
-      await expect.poll(() => copy.exercise, { timeout: 5000 }).toBeDefined();
+      await expect.poll(() => copy.exercise).toBeDefined();
       expect(copy.exercise!.mode).toBe('steps');
       expect(copy.exercise).toEqual(el.exercise);
       expect(copy.shadowRoot!.querySelectorAll('.parts input'), 'two parts: q p, then the result').toHaveLength(2);

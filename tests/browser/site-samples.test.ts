@@ -52,7 +52,7 @@ describe('site HTML samples', () => {
       const ready = READY[el.localName as ElementTag];
       // A sample about a bad attribute may show nothing derived (a refused value with no good one before it).
       const computed = (e: HTMLElement) => (e as unknown as Record<string, unknown>)[ready];
-      await expect.poll(() => (s.expectAlert ? readyOrRefused(computed)(el) : computed(el)), { timeout: 10_000, message: `${el.localName}.${ready}` }).toBeDefined();
+      await expect.poll(() => (s.expectAlert ? readyOrRefused(computed)(el) : computed(el)), { message: `${el.localName}.${ready}` }).toBeDefined();
       const alert = [...el.shadowRoot!.querySelectorAll('[role="alert"]')].map((a) => a.textContent ?? '').join('').trim();
       if (s.expectAlert) expect(alert, 'the bad attribute is reported').not.toBe('');
       else expect(alert, 'no inline error').toBe('');
@@ -73,7 +73,7 @@ describe('the generated element reference', () => {
     for (const tag of ELEMENT_TAGS) {
       const el = document.createElement(tag);
       document.body.append(el);
-      await expect.poll(() => (el as unknown as Record<string, unknown>)[READY[tag]], { timeout: 10_000 }).toBeDefined();
+      await expect.poll(() => (el as unknown as Record<string, unknown>)[READY[tag]]).toBeDefined();
       const parts = new Set([...el.shadowRoot!.querySelectorAll('[part]')].flatMap((p) => p.getAttribute('part')!.split(/\s+/)));
       expect(parts.size, `${tag} has parts`).toBeGreaterThan(3);
       const documented = decls.find((d) => d.tagName === tag)!.cssParts.map((p) => p.name);

@@ -243,7 +243,7 @@ describe('<quatlab-slerp> controls', () => {
     await userEvent.keyboard('{Enter}');
     expect(el.playing).toBe(true);
     expect(play.getAttribute('aria-pressed')).toBe('true');
-    await expect.poll(() => el.u, { timeout: 5000 }).toBeGreaterThan(0);
+    await expect.poll(() => el.u).toBeGreaterThan(0);
     $<HTMLCanvasElement>(el, 'canvas').focus();
     await userEvent.keyboard(' ');
     expect(el.playing).toBe(false);
@@ -259,7 +259,7 @@ describe('<quatlab-slerp> controls', () => {
   it('plays to the end and stops; with loop it turns back', async () => {
     const el = await widget({ duration: '0.3s' });
     el.play();
-    await expect.poll(() => el.playing, { timeout: 5000 }).toBe(false);
+    await expect.poll(() => el.playing).toBe(false);
     expect(el.u).toBe(1);
     expect(el.current.equals(slerp(el.from, el.to, 1), 1e-15)).toBe(true);
     el.play();
@@ -279,7 +279,7 @@ describe('<quatlab-slerp> controls', () => {
         await frames(1);
         seen.push(el.u);
         return turnedUp();
-      }, { timeout: 5000, interval: 10 })
+      }, { interval: 10 })
       .toBe(true);
     expect(seen.slice(0, 3).every((u, i) => i === 0 || u <= seen[i - 1]), 'went down first').toBe(true);
     expect(el.playing, 'still playing after bouncing').toBe(true);
@@ -289,27 +289,27 @@ describe('<quatlab-slerp> controls', () => {
   it('the animation stops while hidden, off-screen or in a hidden tab, and resumes', async () => {
     const el = await widget({ duration: '30s', loop: '' });
     el.play();
-    await expect.poll(() => el.animating, { timeout: 5000 }).toBe(true);
+    await expect.poll(() => el.animating).toBe(true);
     // Hidden element.
     el.hidden = true;
-    await expect.poll(() => el.animating, { timeout: 5000 }).toBe(false);
+    await expect.poll(() => el.animating).toBe(false);
     let u = el.u;
     await frames(5);
     expect(el.u, 'no frames while hidden').toBe(u);
     expect(el.playing, 'still wanted').toBe(true);
     el.hidden = false;
-    await expect.poll(() => el.u, { timeout: 5000 }).toBeGreaterThan(u);
+    await expect.poll(() => el.u).toBeGreaterThan(u);
     // Off-screen: pushed below the viewport.
     const spacer = document.createElement('div');
     spacer.style.height = '5000px';
     el.before(spacer);
     window.scrollTo(0, 0);
-    await expect.poll(() => el.animating, { timeout: 5000 }).toBe(false);
+    await expect.poll(() => el.animating).toBe(false);
     u = el.u;
     await frames(5);
     expect(el.u, 'no frames off-screen').toBe(u);
     el.scrollIntoView();
-    await expect.poll(() => el.animating, { timeout: 5000 }).toBe(true);
+    await expect.poll(() => el.animating).toBe(true);
     // Hidden tab.
     Object.defineProperty(document, 'hidden', { configurable: true, get: () => true });
     document.dispatchEvent(new Event('visibilitychange'));
@@ -352,7 +352,7 @@ describe('<quatlab-slerp> controls', () => {
     await frames(3);
     expectSlerp(el, el.from, el.to, 0.25, true);
     el.play();
-    await expect.poll(() => el.u, { timeout: 5000 }).toBeGreaterThan(0.25);
+    await expect.poll(() => el.u).toBeGreaterThan(0.25);
     el.pause();
     expect(el.animating).toBe(false);
   });
@@ -475,7 +475,7 @@ describe('<quatlab-slerp> errors and the page', () => {
       document.body.append(el);
       return el;
     });
-    await expect.poll(() => els.every((e) => ('trace' in e ? e.trace : e.derivation)), { timeout: 10000 }).toBeTruthy();
+    await expect.poll(() => els.every((e) => ('trace' in e ? e.trace : e.derivation))).toBeTruthy();
     els[1].scrollIntoView();
     await frames(4);
     expect(contexts, 'WebGL contexts created').toEqual(['webgl2']);

@@ -15,7 +15,7 @@ async function widget(type: string, seed: string, level?: string): Promise<Quatl
   el.setAttribute('seed', seed);
   if (level) el.setAttribute('level', level);
   document.body.append(el);
-  await expect.poll(() => el.exercise, { timeout: 5000 }).toBeTruthy();
+  await expect.poll(() => el.exercise).toBeTruthy();
   return el;
 }
 

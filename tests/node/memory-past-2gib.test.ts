@@ -8,7 +8,7 @@ import { core } from '../../web/src/core/wasm.js';
 
 beforeAll(() => init());
 
-it('a buffer above 2 GiB can be viewed, written, multiplied and freed', { timeout: 60_000 }, () => {
+it('a buffer above 2 GiB can be viewed, written, multiplied and freed', () => {
   const fillers = [new QuaternionBuffer(2 ** 30 / 16), new QuaternionBuffer(2 ** 30 / 16)]; // 2 × 1 GiB of f32 x, y, z, w
   const high = new QuaternionBuffer(1 << 16); // 1 MiB: no room for it below the fillers
   try {

@@ -420,7 +420,7 @@ describe('round trips and random text', () => {
     }
   }
 
-  it('random strings never throw anything but a QuatError PARSE', { timeout: 30_000 }, () => {
+  it('random strings never throw anything but a QuatError PARSE', () => {
     fc.assert(fc.property(fc.string({ unit: 'binary', maxLength: 40 }), readsCleanly), { numRuns: 500 });
     const grammar = fc.constantFrom(...'0123456789.eE+-−*/×·÷()[],; \n√πpisqrtdegradijk°cosntahÂ'.split(''));
     fc.assert(fc.property(fc.string({ unit: grammar, maxLength: 40 }), readsCleanly), { numRuns: 1000 });

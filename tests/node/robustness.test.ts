@@ -89,7 +89,7 @@ describe('a trap restarts the core', () => {
     expect(parseNumber('√2/2')).toBeCloseTo(Math.SQRT1_2, 15);
   });
 
-  it('with wasm memory full, traces fail softly (OUT_OF_RANGE) and work again once memory is freed', { timeout: 60_000 }, () => {
+  it('with wasm memory full, traces fail softly (OUT_OF_RANGE) and work again once memory is freed', () => {
     const held: QuaternionBuffer[] = [];
     // Fill memory: the largest buffer that fits, again and again, down to 16 bytes.
     for (let count = 2 ** 27; count >= 1; ) {

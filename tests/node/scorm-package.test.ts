@@ -26,7 +26,7 @@ const RUNTIME = { [EMBED_FILE]: new TextEncoder().encode('/* bundle */'), [BRIDG
 const unpack = (zip: Uint8Array) => unzipSync(zip);
 
 // xmllint-wasm starts a worker and compiles its .wasm for each validation: ~1 s, more on a busy machine.
-describe('SCORM manifests against the ADL schemas', { timeout: 60_000 }, () => {
+describe('SCORM manifests against the ADL schemas', () => {
   for (const version of ['1.2', '2004'] as const) {
     it(`SCORM ${version}: the built package's imsmanifest.xml is valid (and strictly so)`, async () => {
       const files = { ...RUNTIME, 'img/a b.png': new Uint8Array([1, 2, 3]) };
@@ -44,7 +44,7 @@ describe('SCORM manifests against the ADL schemas', { timeout: 60_000 }, () => {
   }
 });
 
-describe('SCORM traps', { timeout: 60_000 }, () => {
+describe('SCORM traps', () => {
   it('1.2 spells the resource attribute adlcp:scormtype, 2004 adlcp:scormType: the other spelling fails the schema', async () => {
     const m12 = scormManifest({ version: '1.2', title: 't', mastery: 0.8, launch: 'index.html', files: ['index.html'] });
     const m2004 = scormManifest({ version: '2004', title: 't', mastery: 0.8, launch: 'index.html', files: ['index.html'] });

@@ -234,7 +234,7 @@ describe('site structure', () => {
 
   // Building the manifest compiles the elements with TypeScript: seconds on a busy machine.
   // Builds a TypeScript program of every element: seconds on a busy machine.
-  it('every reference marker names a registered element', { timeout: 60_000 }, () => {
+  it('every reference marker names a registered element', () => {
     const tags = siteManifest().modules.map((m: { declarations: { tagName: string }[] }) => m.declarations[0].tagName);
     for (const page of pages) {
       for (const m of readFileSync(join(siteDir, page), 'utf8').matchAll(/<!--\s*reference:element\s+([a-z-]+)\s*-->/g)) {
@@ -244,7 +244,7 @@ describe('site structure', () => {
   });
 
   // The words of a TSDoc list that are not names ("and the shared theme's properties") become a note.
-  it.each(['quatlab-rotation', 'quatlab-slerp', 'quatlab-exercise'])('the %s reference notes read as a sentence (no "also and")', { timeout: 30_000 }, (tag) => {
+  it.each(['quatlab-rotation', 'quatlab-slerp', 'quatlab-exercise'])('the %s reference notes read as a sentence (no "also and")', (tag) => {
     const notes = [...renderElementHtml(tag, siteManifest()).matchAll(/<p class="reference-note">([^<]*)<\/p>/g)].map((m) => m[1]);
     for (const note of notes) expect(note, `${tag}: ${note}`).toMatch(/^[A-Z][\w ]+: also (?!and |or )/);
     // Each property by name (the shared theme's too), none left to a note.

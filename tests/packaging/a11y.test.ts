@@ -122,63 +122,79 @@ afterAll(async () => {
   cleanUp();
 });
 
-for (const colorScheme of ['light', 'dark'] as const) {
-  describe(`axe-core, WCAG 2.1 AA, ${colorScheme}`, () => {
-    it('finds no violation on any page of the docs site', async () => {
-      expect(PAGES.length, 'the site has its pages').toBeGreaterThan(8);
-      const context = await browser.newContext({ colorScheme, viewport: { width: 1100, height: 900 } });
-      try {
-        // A few pages at a time: most of a page's time is waiting (the network going idle,
-        // SwiftShader frames), which the others fill.
-        const check = async (name: string) => {
-          const page = await context.newPage();
-          try {
-            await page.goto(`${server.url}/${name}`, { waitUntil: 'networkidle' });
-            await widgetsReady(page);
-            return (await axeViolations(page)).map((v) => `${name}: ${v}`);
-          } finally {
-            await page.close();
-          }
-        };
-        const found = (await inTurns(PAGES, PAGES_AT_ONCE, check)).flat();
-        expect(found, 'axe violations on the site').toEqual([]);
-      } finally {
-        await context.close();
-      }
-    });
+/**
+ * axe's violations in light and then in dark, on the page as it is: the colour scheme is
+ * switched on the loaded page (the widgets' and the site's colours are CSS, chosen by
+ * prefers-color-scheme), so each page is loaded once for both.
+ */
+async function inBothSchemes(page: Page, what: string): Promise<string[]> {
+  const found: string[] = [];
+  for (const colorScheme of ['light', 'dark'] as const) {
+    await page.emulateMedia({ colorScheme });
+    expect(await page.evaluate(() => matchMedia('(prefers-color-scheme: dark)').matches), `${what}: the page is ${colorScheme}`).toBe(colorScheme === 'dark');
+    found.push(...(await axeViolations(page)).map((v) => `${what} (${colorScheme}): ${v}`));
+  }
+  return found;
+}
 
-    it('finds no violation in any element state (every mode, errors shown, answers checked, solutions shown, playing)', async () => {
-      const context = await browser.newContext({ colorScheme, viewport: { width: 1100, height: 900 } });
-      try {
+describe('axe-core, WCAG 2.1 AA, light and dark', () => {
+  it('finds no violation on any page of the docs site', async () => {
+    expect(PAGES.length, 'the site has its pages').toBeGreaterThan(8);
+    const context = await browser.newContext({ viewport: { width: 1100, height: 900 } });
+    try {
+      // A few pages at a time: most of a page's time is waiting (the network going idle,
+      // SwiftShader frames), which the others fill.
+      const check = async (name: string) => {
         const page = await context.newPage();
-        await page.goto(`${states.url}/states.html`);
-        await widgetsReady(page);
-        const alerts = await page.evaluate((selector) =>
-          [...document.querySelectorAll(selector)].filter((e) => e.shadowRoot!.querySelector('[role="alert"]')!.textContent).length, ELEMENT_TAGS.join(', '));
-        expect(alerts, 'the elements given bad attributes show their errors').toBeGreaterThanOrEqual(4);
-        expect(await axeViolations(page), 'as loaded').toEqual([]);
-        await useElements(page);
-        const verdicts = await page.evaluate(() =>
-          [...document.querySelectorAll('quatlab-exercise')].map((e) => !!e.shadowRoot!.querySelector('.feedback')!.textContent));
-        expect(verdicts, 'every exercise shows a verdict').toEqual(verdicts.map(() => true));
-        expect(await axeViolations(page), 'after use').toEqual([]);
-        await page.emulateMedia({ media: 'print' });
-        expect(await axeViolations(page), 'as printed').toEqual([]);
-        await page.emulateMedia({ media: 'screen' });
+        try {
+          await page.goto(`${server.url}/${name}`, { waitUntil: 'networkidle' });
+          await widgetsReady(page);
+          return await inBothSchemes(page, name);
+        } finally {
+          await page.close();
+        }
+      };
+      const found = (await inTurns(PAGES, PAGES_AT_ONCE, check)).flat();
+      expect(found, 'axe violations on the site').toEqual([]);
+    } finally {
+      await context.close();
+    }
+  });
+
+  it('finds no violation in any element state (every mode, errors shown, answers checked, solutions shown, playing)', async () => {
+    const context = await browser.newContext({ viewport: { width: 1100, height: 900 } });
+    try {
+      const page = await context.newPage();
+      await page.goto(`${states.url}/states.html`);
+      await widgetsReady(page);
+      const alerts = await page.evaluate((selector) =>
+        [...document.querySelectorAll(selector)].filter((e) => e.shadowRoot!.querySelector('[role="alert"]')!.textContent).length, ELEMENT_TAGS.join(', '));
+      expect(alerts, 'the elements given bad attributes show their errors').toBeGreaterThanOrEqual(4);
+      expect(await inBothSchemes(page, 'as loaded')).toEqual([]);
+      await useElements(page);
+      const verdicts = await page.evaluate(() =>
+        [...document.querySelectorAll('quatlab-exercise')].map((e) => !!e.shadowRoot!.querySelector('.feedback')!.textContent));
+      expect(verdicts, 'every exercise shows a verdict').toEqual(verdicts.map(() => true));
+      expect(await inBothSchemes(page, 'after use')).toEqual([]);
+      await page.emulateMedia({ media: 'print' });
+      expect(await inBothSchemes(page, 'as printed')).toEqual([]);
+      await page.emulateMedia({ media: 'screen' });
+      for (const colorScheme of ['light', 'dark'] as const) {
+        await page.emulateMedia({ colorScheme });
         const colors = await page.evaluate((wanted) => Object.entries(wanted).flatMap(([tag, names]) => {
           const style = getComputedStyle(document.querySelector(tag)!);
           const panel = style.getPropertyValue('--quatlab-panel').trim();
           return names.map((n) => [`${tag} --quatlab-${n}-color`, style.getPropertyValue(`--quatlab-${n}-color`).trim(), panel]);
         }), VIEW_COLORS);
         const low = colors.map(([what, c, bg]) => `${what} ${c} on ${bg}: ${contrast(c, bg).toFixed(2)}:1`).filter((_, i) => contrast(colors[i][1], colors[i][2]) < 3);
-        expect(colors.length, 'the colours were read').toBe(16);
-        expect(low, 'arrows and paths below 3:1 against the view background').toEqual([]);
-      } finally {
-        await context.close();
+        expect(colors.length, `the colours were read (${colorScheme})`).toBe(16);
+        expect(low, `arrows and paths below 3:1 against the view background (${colorScheme})`).toEqual([]);
       }
-    });
+    } finally {
+      await context.close();
+    }
   });
-}
+});
 
 describe('what a screen reader hears, from the accessibility tree', () => {
   // The accessibility page quotes these: <pre data-aria="…"><code class="language-yaml">…</code></pre>

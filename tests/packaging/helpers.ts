@@ -189,5 +189,5 @@ const READY: Record<ElementTag, string> = {
 export async function widgetsReady(page: Page): Promise<void> {
   await page.waitForFunction((ready) =>
     [...document.querySelectorAll(Object.keys(ready).join(', '))].every((e) =>
-      (e as unknown as Record<string, unknown>)[ready[e.localName as ElementTag]] ?? e.shadowRoot?.querySelector('[role="alert"]')?.textContent), READY, { timeout: 20_000 });
+      (e as unknown as Record<string, unknown>)[ready[e.localName as ElementTag]] ?? e.shadowRoot?.querySelector('[role="alert"]')?.textContent), READY, { timeout: 60_000 });
 }

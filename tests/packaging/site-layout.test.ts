@@ -23,27 +23,33 @@ afterAll(async () => {
 describe('the docs site', () => {
   it('has its pages', () => expect(PAGES).toEqual(expect.arrayContaining(['index.html', 'rotation.html', 'slerp.html', 'exercises.html', 'course.html'])));
 
-  for (const [width, colorScheme] of [[320, 'light'], [1100, 'dark']] as const) {
-    it(`fits ${width} px (${colorScheme}) on every page, with no console errors and nothing fetched from elsewhere`, async () => {
-      const context = await browser.newContext({ viewport: { width, height: 800 }, colorScheme });
-      try {
-        for (const name of PAGES) {
-          const page = await context.newPage();
-          const problems: string[] = [];
-          page.on('console', (m) => m.type() === 'error' && problems.push(`console: ${m.text()}`));
-          page.on('response', (r) => r.status() >= 400 && problems.push(`${r.status()}: ${r.url()}`));
-          page.on('pageerror', (e) => problems.push(`uncaught: ${e.message}`));
-          page.on('request', (r) => !r.url().startsWith(server.url) && !/^(data|blob):/.test(r.url()) && problems.push(`request: ${r.url()}`));
-          await page.goto(`${server.url}/dist-site/${name}`, { waitUntil: 'networkidle' });
-          await widgetsReady(page);
+  // Each page is loaded once, wide and dark, then narrowed to a phone and made light: the
+  // narrowing also checks that the widgets follow a resize.
+  it('fits 1100 px (dark) and then 320 px (light) on every page, with no console errors and nothing fetched from elsewhere', async () => {
+    const context = await browser.newContext({ viewport: { width: 1100, height: 800 }, colorScheme: 'dark' });
+    try {
+      for (const name of PAGES) {
+        const page = await context.newPage();
+        const problems: string[] = [];
+        page.on('console', (m) => m.type() === 'error' && problems.push(`console: ${m.text()}`));
+        page.on('response', (r) => r.status() >= 400 && problems.push(`${r.status()}: ${r.url()}`));
+        page.on('pageerror', (e) => problems.push(`uncaught: ${e.message}`));
+        page.on('request', (r) => !r.url().startsWith(server.url) && !/^(data|blob):/.test(r.url()) && problems.push(`request: ${r.url()}`));
+        await page.goto(`${server.url}/dist-site/${name}`, { waitUntil: 'networkidle' });
+        await widgetsReady(page);
+        for (const [width, colorScheme] of [[1100, 'dark'], [320, 'light']] as const) {
+          await page.setViewportSize({ width, height: 800 });
+          await page.emulateMedia({ colorScheme });
+          // Two frames: the resize observers run, then layout settles.
+          await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
           const overflow = await page.evaluate(() => document.documentElement.scrollWidth - innerWidth);
-          expect(overflow, `${name}: sideways overflow at ${width} px`).toBeLessThanOrEqual(0);
-          expect(problems, name).toEqual([]);
-          await page.close();
+          expect(overflow, `${name}: sideways overflow at ${width} px (${colorScheme})`).toBeLessThanOrEqual(0);
         }
-      } finally {
-        await context.close();
+        expect(problems, name).toEqual([]);
+        await page.close();
       }
-    });
-  }
+    } finally {
+      await context.close();
+    }
+  });
 });

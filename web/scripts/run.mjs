@@ -81,8 +81,15 @@ const stop = (msg) => { throw new Stop(msg); };
 const abs = (p) => path.resolve(ROOT, p);
 /** @param {string} p relative to ROOT */
 const exists = (p) => fs.existsSync(abs(p));
-/** @param {string} msg */
-const step = (msg) => console.log(`\n==> ${msg}`);
+const began = Date.now();
+/**
+ * A step's heading, with the minutes and seconds since the command began (the log says where the time went).
+ * @param {string} msg
+ */
+const step = (msg) => {
+  const t = Math.round((Date.now() - began) / 1000);
+  console.log(`\n==> [${Math.floor(t / 60)}:${String(t % 60).padStart(2, '0')}] ${msg}`);
+};
 /** @param {string} msg */
 const info = (msg) => console.log(`    ${msg}`);
 
@@ -435,41 +442,91 @@ function build({ site = true } = {}) {
 function test(extra) {
   needChromium(); // before the build, to fail early; vitest.config.ts checks again for direct `npx vitest`
   build();
+  /** @type {{ name: string, ok: boolean, seconds: number, failures: string[] }[]} */
+  const suites = [];
+  /**
+   * Runs one suite, timed; a vitest suite also writes its results as JSON, from which the
+   * failed tests are named again in the summary at the end.
+   * @param {string} name
+   * @param {() => boolean} go
+   * @param {string} [results] the JSON file a vitest suite writes
+   */
+  const suite = (name, go, results) => {
+    const t0 = Date.now();
+    if (results) fs.rmSync(abs(results), { force: true });
+    const ok = go();
+    suites.push({ name, ok, seconds: Math.round((Date.now() - t0) / 1000), failures: ok || !results ? [] : failedTests(results) });
+  };
+  // Extra arguments (e.g. a file filter) go to every vitest run; a filter may match no file in one.
+  const filter = extra.length ? ['--passWithNoTests', ...extra] : [];
+  /**
+   * A vitest run of these projects (under `wrap`, e.g. xvfb-run, if given), and the file of its results.
+   * @param {string[]} projects
+   * @param {string[]} [wrap]
+   * @returns {[() => boolean, string]}
+   */
+  const vitest = (projects, wrap = []) => {
+    const results = `tmp/test-results/${projects.join('-')}.json`;
+    const args = [npmBin('vitest'), 'run', ...projects.flatMap((p) => ['--project', p]), '--reporter=default', '--reporter=json', `--outputFile.json=${results}`, ...filter];
+    const [cmd, ...rest] = [...wrap, ...args];
+    return [() => run(cmd, rest, { allowFail: true }), results];
+  };
   // Run every suite even if one fails, so one run shows every failure.
   step('test: cargo test --workspace (native)');
-  const rustOk = run('cargo', ['test', '--workspace'], { allowFail: true });
+  suite('cargo test', () => run('cargo', ['test', '--workspace'], { allowFail: true }));
   step('test: tsc --noEmit (type-checks the API, the elements, the site and the tests)');
-  const typesOk = run(npmBin('tsc'), ['--noEmit', '-p', 'tsconfig.json'], { allowFail: true });
+  suite('tsc', () => run(npmBin('tsc'), ['--noEmit', '-p', 'tsconfig.json'], { allowFail: true }));
   step('test: tsc -p tsconfig.scripts.json (type-checks the Node build and dev scripts, web/**/*.mjs)');
-  const scriptTypesOk = run(npmBin('tsc'), ['-p', 'tsconfig.scripts.json'], { allowFail: true });
-  // Extra arguments (e.g. a file filter) go to both runs; a filter may match no file in one.
-  const filter = extra.length ? ['--passWithNoTests', ...extra] : [];
+  suite('tsc (scripts)', () => run(npmBin('tsc'), ['-p', 'tsconfig.scripts.json'], { allowFail: true }));
   step('test: vitest run (projects: node, chromium)');
-  const jsOk = run(npmBin('vitest'), ['run', '--project', 'node', '--project', 'chromium', ...filter], { allowFail: true });
+  suite('vitest node + chromium', ...vitest(['node', 'chromium']));
   // After the others, not beside them: it builds apps and runs its own Chromium, and two
   // cores shared with the browser tests would make both slow and flaky.
   step('test: vitest run --project packaging (npm pack -> Vite, webpack, Node, plain HTML, strict CSP)');
-  const packOk = run(npmBin('vitest'), ['run', '--project', 'packaging', ...filter], { allowFail: true });
+  suite('packaging tests', ...vitest(['packaging']));
   // After packaging too: JupyterLab and its kernel want the cores to themselves.
   step('test: vitest run --project notebook (the wheel in a venv: JupyterLab in Chromium, the docs notebook run, MyST)');
-  const notebookOk = run(npmBin('vitest'), ['run', '--project', 'notebook', ...filter], { allowFail: true });
-  const others = testOtherBrowsers(filter);
-  const failed = [!notebookOk && 'notebook tests', !rustOk && 'cargo test', !typesOk && 'tsc', !scriptTypesOk && 'tsc (scripts)', !jsOk && 'vitest', !packOk && 'packaging tests', !others.ok && 'Firefox/WebKit tests'].filter(Boolean);
-  if (failed.length) stop(`${failed.join(', ')} failed (see above).`);
-  step(`test: all passed${others.skipped.length ? `, but the ${others.skipped.join(' and ')} tests were SKIPPED (see above)` : ''}`);
+  suite('notebook tests', ...vitest(['notebook']));
+  const skipped = testOtherBrowsers(suite, vitest);
+  step('test: summary');
+  for (const s of suites) {
+    info(`${s.ok ? 'passed' : 'FAILED'}  ${s.name.padEnd(24)} ${String(s.seconds).padStart(4)} s`);
+    for (const f of s.failures) info(`        ${f}`);
+  }
+  const failed = suites.filter((s) => !s.ok).map((s) => s.name);
+  if (failed.length) stop(`${failed.join(', ')} failed (the failed tests are listed just above; their output further up).`);
+  step(`test: all passed${skipped.length ? `, but the ${skipped.join(' and ')} tests were SKIPPED (see above)` : ''}`);
+}
+
+/**
+ * The failed tests in a vitest JSON report, each with the first lines of its error (or the
+ * file, when it failed to load).
+ * @param {string} file
+ * @returns {string[]}
+ */
+function failedTests(file) {
+  if (!exists(file)) return ['(no results written: vitest stopped before reporting)'];
+  /** @type {{ testResults: { name: string, status: string, message?: string, assertionResults: { fullName: string, status: string, failureMessages: string[] }[] }[] }} */
+  const report = JSON.parse(fs.readFileSync(abs(file), 'utf8'));
+  const short = (/** @type {string} */ m) => m.split('\n').slice(0, 3).map((l) => l.trim()).filter(Boolean).join(' | ').slice(0, 400);
+  return report.testResults.flatMap((f) => {
+    const where = path.relative(ROOT, f.name);
+    const tests = f.assertionResults.filter((t) => t.status === 'failed').map((t) => `${where} > ${t.fullName}: ${short(t.failureMessages[0] ?? '')}`);
+    return tests.length || f.status !== 'failed' ? tests : [`${where}: ${short(f.message ?? 'failed')}`];
+  });
 }
 
 /**
  * The firefox and webkit projects (tests/other-browsers/), headful under xvfb-run when there
  * is no display. A browser that is missing is skipped loudly, unless QUATLAB_REQUIRE_BROWSERS
- * is set (CI sets it): then it fails the run. Returns whether the runs passed, and what was skipped.
- * @param {string[]} filter arguments for vitest
- * @returns {{ ok: boolean, skipped: string[] }}
+ * is set (CI sets it): then it fails the run. Returns what was skipped.
+ * @param {(name: string, go: () => boolean, results?: string) => void} suite runs and records one suite
+ * @param {(projects: string[], wrap?: string[]) => [() => boolean, string]} vitest a vitest run, and its results file
+ * @returns {string[]}
  */
-function testOtherBrowsers(filter) {
+function testOtherBrowsers(suite, vitest) {
   const noDisplay = process.platform === 'linux' && !process.env.DISPLAY;
   const xvfb = noDisplay && capture('sh', ['-c', 'command -v xvfb-run']);
-  let ok = true;
   /** @type {string[]} */
   const skipped = [];
   for (const [project, name, installed, hint] of /** @type {const} */ ([['firefox', 'Firefox ESR', !!firefoxPath(), FIREFOX_HINT], ['webkit', 'WebKitGTK', webkitInstalled(), WEBKIT_HINT]])) {
@@ -481,12 +538,9 @@ function testOtherBrowsers(filter) {
       continue;
     }
     step(`test: vitest run --project ${project} (${name}: derivation, 3D view pixels, exercise check, hide and a student's words, embed page, strict CSP)`);
-    const vitest = [npmBin('vitest'), 'run', '--project', project, ...filter];
-    ok = (xvfb
-      ? run('xvfb-run', ['-a', '-s', '-screen 0 1280x1024x24', ...vitest], { allowFail: true })
-      : run(vitest[0], vitest.slice(1), { allowFail: true })) && ok;
+    suite(`${name} tests`, ...vitest([project], xvfb ? ['xvfb-run', '-a', '-s', '-screen 0 1280x1024x24'] : []));
   }
-  return { ok, skipped };
+  return skipped;
 }
 
 /** @param {string[]} extra arguments for vite */
