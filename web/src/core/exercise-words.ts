@@ -3,7 +3,8 @@
 import { ownFields } from './args.js';
 import { EULER_MESSAGES } from './exercise-euler.js';
 import { givenTex } from './exercise-format.js';
-import { type AnswerWords, type ExerciseWords, TYPE_WORDS } from './exercise-type-words.js';
+import { TYPE_WORDS } from './exercise-type-words.js';
+import type { AnswerWords, ExerciseWords } from '../exercise-types/words.js';
 import { decimalText, numberText, quaternionText, roundedText, signText, vectorText } from './format.js';
 import { type CoreExercise, type CorePart, type Diagnosis, type Exercise, type ExercisePart, type ExerciseType, EXERCISE_TYPES, type MistakeCode, type Reading, type RemarkCode, invalid, isType } from './exercise-types.js';
 

@@ -1,16 +1,15 @@
-// The worked solutions and hints of the Euler exercises (euler-to-quaternion,
-// quaternion-to-euler). Every value is the core's (fromAxisAngle, fromEuler, the parts'
+// The two Euler exercise types, euler-to-quaternion and quaternion-to-euler: what the
+// element shows of them, their titles, hints and worked solutions (what the core says of
+// them: ./words.ts). Every value is the core's (fromAxisAngle, fromEuler, the parts'
 // solutions); only TeX and words here. Step ids are the ones the core's diagnoses point at.
 import { type Exercise, Quaternion, toDegrees } from '../../index.js';
 import { eulerSequence, sequenceTex } from '../../core/exercise-euler.js';
 import { quaternionTex, quaternionText } from '../../core/exercise.js';
 import { decimal, shortest } from '../../core/format.js';
-import type { SolutionStep } from './solution-step.js';
+import { type SolutionStep, type TypeSolution, arr, given } from '../solution.js';
 
-const given = (ex: Exercise, name: string) => ex.given.find((g) => g.name === name)?.values ?? [];
 const AXIS: Record<string, [number, number, number]> = { X: [1, 0, 0], Y: [0, 1, 0], Z: [0, 0, 1] };
 const degTex = (radians: number) => `${shortest(toDegrees(radians), 6)}^\\circ`;
-const arr = (q: Quaternion) => [q.w, q.x, q.y, q.z];
 
 /** The factors of the product in the order they multiply, with their letters and angles (radians). */
 function factors(ex: Exercise, angles: readonly number[]): { letter: string; angle: number }[] {
@@ -20,7 +19,7 @@ function factors(ex: Exercise, angles: readonly number[]): { letter: string; ang
   return frame === 'intrinsic' ? turns : turns.reverse();
 }
 
-export function eulerSolutionSteps(ex: Exercise): SolutionStep[] {
+function eulerSolutionSteps(ex: Exercise): SolutionStep[] {
   const { order, frame } = eulerSequence(given(ex, 'sequence'));
   const names = ['a', 'b', 'c'];
   if (ex.type === 'euler-to-quaternion') {
@@ -48,7 +47,7 @@ export function eulerSolutionSteps(ex: Exercise): SolutionStep[] {
   ];
 }
 
-export function eulerHints(ex: Exercise): string[] {
+function eulerHints(ex: Exercise): string[] {
   const { order, frame } = eulerSequence(given(ex, 'sequence'));
   const reading = frame === 'intrinsic' ? `about the turning axes: q = q_${order[0].toLowerCase()}(a) q_${order[1].toLowerCase()}(b) q_${order[2].toLowerCase()}(c)` : `about the fixed axes: q = q_${order[2].toLowerCase()}(c) q_${order[1].toLowerCase()}(b) q_${order[0].toLowerCase()}(a), the first turn on the right`;
   if (ex.type === 'euler-to-quaternion') {
@@ -65,3 +64,6 @@ export function eulerHints(ex: Exercise): string[] {
     `${order[0] === order[2] ? 'For a proper Euler order b is from 0° to 180°' : 'For a Tait–Bryan order b is from −90° to 90°'}; at ±90° (0° or 180° for a proper order) only a ± c is determined.`,
   ];
 }
+
+export const eulerToQuaternionSolution: TypeSolution = { title: 'Euler angles to a quaternion', steps: eulerSolutionSteps, hints: eulerHints };
+export const quaternionToEulerSolution: TypeSolution = { title: 'Quaternion to Euler angles', steps: eulerSolutionSteps, hints: eulerHints };
