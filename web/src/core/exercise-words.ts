@@ -110,7 +110,8 @@ function degreesWords(x: number): string {
 
 /** What a wrong rotation answer is, from the core's reading. */
 function readBackMessage(reading: Reading, part: string, type: ExerciseType): string {
-  const yours = part === 'matrix' ? 'Your matrix' : part === 'result' ? 'Your v′' : (TYPE_WORDS[type].quaternion ?? QUATERNION_PART).yours;
+  const { parts, quaternion } = TYPE_WORDS[type];
+  const yours = (parts && Object.hasOwn(parts, part) ? parts[part].yours : undefined) ?? (quaternion ?? QUATERNION_PART).yours;
   switch (reading.kind) {
     case 'rotation': {
       const turn = reading.angle < 1e-6 ? 'no turn at all (the identity)' : `the rotation by ${degreesWords(reading.angle)} about ${axisWords(reading.axis)}`;
@@ -237,27 +238,13 @@ function roundedWords(exercise: ExerciseWords, part: unknown, parsed: unknown): 
   return `Your answer is right but for the rounding: your ${decimalText(values[k])} is ${shown} rounded too far.`;
 }
 
-// Each part's label (TeX) and name (words), by part id; a part named for its type otherwise.
-const PART_WORDS: Record<string, { label: string; name: string }> = {
-  product: { label: 'q_1 q_2', name: 'the product q₁q₂' },
-  conjugate: { label: 'q^*', name: 'the conjugate q*' },
-  norm: { label: '\\lVert q \\rVert', name: 'the norm ‖q‖' },
-  inverse: { label: 'q^{-1}', name: 'the inverse q⁻¹' },
-  qp: { label: 'q\\,p', name: 'the product q p' },
-  result: { label: "\\mathbf v'", name: 'the rotated vector v′' },
-  matrix: { label: 'M', name: 'the 3×3 rotation matrix M' },
-  angle: { label: '\\theta', name: 'the angle θ' },
-  axis: { label: '\\hat n', name: 'the unit axis n' },
-  // The Euler angles a, b, c, in the order of the sequence.
-  ...Object.fromEntries(['first', 'second', 'third'].map((nth, k) => [`angle${k + 1}`, { label: 'abc'[k], name: `the ${nth} angle ${'abc'[k]}` }])),
-};
-
 /** The part of an exercise with one quaternion answer, where its type names it no other way. */
 const QUATERNION_PART = { label: 'q', name: 'the quaternion q', yours: 'Your q' };
 
+/** A part's label (TeX) and name (words): its type's words for that part, else for its one quaternion answer. */
 function partWords(type: ExerciseType, id: string): { label: string; name: string } {
-  if (Object.hasOwn(PART_WORDS, id)) return PART_WORDS[id];
-  const { label, name } = TYPE_WORDS[type].quaternion ?? QUATERNION_PART;
+  const { parts, quaternion } = TYPE_WORDS[type];
+  const { label, name } = (parts && Object.hasOwn(parts, id) ? parts[id] : undefined) ?? quaternion ?? QUATERNION_PART;
   return { label, name };
 }
 

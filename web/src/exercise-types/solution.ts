@@ -41,6 +41,8 @@ export interface TypeSolution {
   steps(ex: Exercise): SolutionStep[];
   /** The core's derivation of q p q⁻¹ shown as the worked solution, for rotate-vector. */
   derivation?(ex: Exercise): RotationDerivation;
+  /** What a wrong answer no known mistake explains is not, and where to look, by part id. */
+  unmatchedParts?: Record<string, string>;
   /** What a wrong answer no known mistake explains is not, where its part has no words of its own. */
   unmatched?: string;
 }

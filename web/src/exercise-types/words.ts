@@ -20,6 +20,12 @@ type SameAnswerWords = string | ((second: AnswerWords) => string) | undefined;
 export interface TypeWords {
   /** The prompt, from the problem (its givens and mode). */
   prompt(data: CoreExercise): string;
+  /**
+   * Each of its parts' label (TeX) and name (words), by part id, and "Your …" where a wrong
+   * answer's reading names it other than its quaternion does; a part not here is its one
+   * quaternion answer ({@link quaternion}).
+   */
+  parts?: Record<string, { label: string; name: string; yours?: string }>;
   /** The label, name and "Your …" of its quaternion answer, where the part has no words of its own (default q). */
   quaternion?: { label: string; name: string; yours: string };
   /** Its words for a mistake where they differ from the general ones. */

@@ -45,29 +45,6 @@ export function solutionSteps(ex: Exercise): SolutionStep[] {
 
 /** What a wrong part that no known mistake explains is not, and where to look. */
 export function unmatchedWords(ex: Exercise, part: string): string {
-  switch (part) {
-    case 'product':
-      return 'Not q₁q₂, and not one of the usual slips: recompute the real part and each of the i, j, k parts, term by term.';
-    case 'conjugate':
-      return 'Not q* of the given q: the conjugate keeps the real part and changes the sign of each of the i, j, k parts.';
-    case 'norm':
-      return 'Not ‖q‖ of the given q: square all four components, add them, and take the square root.';
-    case 'inverse':
-      return 'Not q*/‖q‖² of the given q: check the conjugate, and the squared norm you divide it by.';
-    case 'qp':
-      return 'Not q p for the given q and p = (0, v): recompute the product term by term, with q on the left.';
-    case 'result':
-      return 'Not the rotated vector: check both products, q p and then (q p) q⁻¹.';
-    case 'matrix':
-      return 'Not the matrix of q: recheck the entries one by one, the diagonal first.';
-    case 'angle':
-      return 'Not the angle of q: it comes from the unit quaternion, θ = 2·atan2(‖v‖, w), between 0° and 180°.';
-    case 'axis':
-      return 'Not the axis of q: it is the vector part of q divided by its length.';
-    case 'angle1':
-    case 'angle2':
-    case 'angle3':
-      return 'These angles do not give q, and not through one of the usual slips: write q as the product of the three turns of the sequence and compare its components.';
-  }
-  return EXERCISE_WORDS[ex.type].unmatched ?? 'Not the quaternion of this rotation, and not one of the usual slips: check the unit axis, half the angle, and which part is the cosine.';
+  const { unmatchedParts, unmatched } = EXERCISE_WORDS[ex.type];
+  return (unmatchedParts && Object.hasOwn(unmatchedParts, part) ? unmatchedParts[part] : undefined) ?? unmatched ?? 'Not the quaternion of this rotation, and not one of the usual slips: check the unit axis, half the angle, and which part is the cosine.';
 }

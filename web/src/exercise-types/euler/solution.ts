@@ -66,4 +66,12 @@ function eulerHints(ex: Exercise): string[] {
 }
 
 export const eulerToQuaternionSolution: TypeSolution = { title: 'Euler angles to a quaternion', steps: eulerSolutionSteps, hints: eulerHints };
-export const quaternionToEulerSolution: TypeSolution = { title: 'Quaternion to Euler angles', steps: eulerSolutionSteps, hints: eulerHints };
+// A wrong angle that no mistake explains: what the three are not.
+const EULER_ANGLES_UNMATCHED = 'These angles do not give q, and not through one of the usual slips: write q as the product of the three turns of the sequence and compare its components.';
+
+export const quaternionToEulerSolution: TypeSolution = {
+  title: 'Quaternion to Euler angles',
+  steps: eulerSolutionSteps,
+  hints: eulerHints,
+  unmatchedParts: { angle1: EULER_ANGLES_UNMATCHED, angle2: EULER_ANGLES_UNMATCHED, angle3: EULER_ANGLES_UNMATCHED },
+};

@@ -12,6 +12,10 @@ export const eulerToQuaternionWords: TypeWords = {
 
 export const quaternionToEulerWords: TypeWords = {
   prompt: () => 'Find the Euler angles a, b, c of q in the sequence given, in its order (a about its first axis, b about its second, c about its third), with units.',
+  parts: {
+    // The Euler angles a, b, c, in the order of the sequence.
+    ...Object.fromEntries(['first', 'second', 'third'].map((nth, k) => [`angle${k + 1}`, { label: 'abc'[k], name: `the ${nth} angle ${'abc'[k]}` }])),
+  },
   mistakes: {
     'degrees-as-radians': 'Your angles have no unit, so they are read as radians, but their numbers are the degrees: write the unit (30°), or give radians (π/6).',
   },

@@ -5,6 +5,11 @@ import { type TypeSolution, derivationStep, given, num, q4, sol } from '../solut
 
 export const inverseSolution: TypeSolution = {
   title: 'Conjugate, norm and inverse',
+  unmatchedParts: {
+    conjugate: 'Not q* of the given q: the conjugate keeps the real part and changes the sign of each of the i, j, k parts.',
+    norm: 'Not ‖q‖ of the given q: square all four components, add them, and take the square root.',
+    inverse: 'Not q*/‖q‖² of the given q: check the conjugate, and the squared norm you divide it by.',
+  },
   steps(ex) {
     const { squares, normSquared: n2 } = derivationStep(q4(given(ex, 'q')), 'norm-squared');
     return [

@@ -6,6 +6,9 @@ import { type TypeSolution, given, num, q4, sol, vec } from '../solution.js';
 
 export const multiplySolution: TypeSolution = {
   title: 'Multiply two quaternions',
+  unmatchedParts: {
+    product: 'Not q₁q₂, and not one of the usual slips: recompute the real part and each of the i, j, k parts, term by term.',
+  },
   steps(ex) {
     const [a, b] = [q4(given(ex, 'q1')), q4(given(ex, 'q2'))];
     const t = deriveProduct(a, b);

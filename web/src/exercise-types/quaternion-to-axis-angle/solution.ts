@@ -6,6 +6,10 @@ import { type TypeSolution, arr, deg, given, num, q4, quat, sol } from '../solut
 
 export const quaternionToAxisAngleSolution: TypeSolution = {
   title: 'Quaternion to axis and angle',
+  unmatchedParts: {
+    angle: 'Not the angle of q: it comes from the unit quaternion, θ = 2·atan2(‖v‖, w), between 0° and 180°.',
+    axis: 'Not the axis of q: it is the vector part of q divided by its length.',
+  },
   steps(ex) {
     const q = q4(given(ex, 'q'));
     const n = q.norm();

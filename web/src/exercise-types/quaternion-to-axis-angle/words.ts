@@ -10,6 +10,10 @@ const AXIS_ANGLE_SENSE = {
 
 export const quaternionToAxisAngleWords: TypeWords = {
   prompt: () => 'Find the rotation angle θ (from 0° to 180°) and the unit axis n of q.',
+  parts: {
+    angle: { label: '\\theta', name: 'the angle θ' },
+    axis: { label: '\\hat n', name: 'the unit axis n' },
+  },
   special(code, _exercise, answer) {
     const part: unknown = typeof answer === 'object' && answer !== null ? answer.part : undefined;
     if (code === 'opposite-sense' && (part === 'axis' || part === 'angle')) return AXIS_ANGLE_SENSE[part];

@@ -12,6 +12,10 @@ export function rotationDerivation(ex: Exercise): RotationDerivation {
 
 export const rotateVectorSolution: TypeSolution = {
   title: 'Rotate a vector',
+  unmatchedParts: {
+    qp: 'Not q p for the given q and p = (0, v): recompute the product term by term, with q on the left.',
+    result: 'Not the rotated vector: check both products, q p and then (q p) q⁻¹.',
+  },
   steps: () => [],
   derivation: rotationDerivation,
   hints(ex) {

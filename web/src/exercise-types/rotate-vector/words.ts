@@ -5,6 +5,10 @@ export const rotateVectorWords: TypeWords = {
   prompt: (data) =>
     (hasGiven(data, 'q') ? 'Rotate v by the quaternion q (not a unit quaternion): ' : 'Rotate v by θ about the axis a: ') +
     (data.mode === 'steps' ? 'compute q p with p = (0, v), then v′ from q p q⁻¹ = (0, v′).' : 'find v′, where q p q⁻¹ = (0, v′) with p = (0, v).'),
+  parts: {
+    qp: { label: 'q\\,p', name: 'the product q p' },
+    result: { label: "\\mathbf v'", name: 'the rotated vector v′', yours: 'Your v′' },
+  },
   mistakes: {
     'reversed-order': 'Your answer is q⁻¹ p q: the passive rotation (the frame turned by q, the vector held still), which turns v the other way, as the inverse rotation would. quatlab uses active rotations: v turns by q p q⁻¹, with q on the left.',
     'opposite-sense': 'Your v′ is turned the other way: by −θ instead of θ (the same as q⁻¹ p q, the frame turned instead of the vector). Check the sign of sin θ/2 in q, and keep q on the left: q p q⁻¹.',

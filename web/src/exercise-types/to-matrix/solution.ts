@@ -6,6 +6,9 @@ import { type TypeSolution, given, num, sol } from '../solution.js';
 
 export const toMatrixSolution: TypeSolution = {
   title: 'Quaternion to rotation matrix',
+  unmatchedParts: {
+    matrix: 'Not the matrix of q: recheck the entries one by one, the diagonal first.',
+  },
   steps(ex) {
     const [s, x, y, z] = given(ex, 'q');
     return [
