@@ -1,7 +1,8 @@
 // Exercises: generation, checking and diagnosis run in the core (crate/src/exercise/), in
 // the exercise module; the answers are read by the text module, which has the parser, and
-// cross as numbers. This layer is the API. The words are in exercise-words.ts, the formatting in format.ts
-// (the given values and previews in exercise-format.ts), the data types in exercise-types.ts.
+// cross as numbers. This layer is the API. The words are in exercise-words.ts (each type's own
+// in web/src/exercise-types/<type>/words.ts), the formatting in format.ts (the given values
+// and previews in exercise-format.ts), the data types in exercise-types.ts.
 import * as exerciseGlue from '../generated/quatlab_exercise.js';
 import * as glue from '../generated/quatlab_text.js';
 import { checkAnswerLengths, exerciseFields } from './answer-limits.js';
