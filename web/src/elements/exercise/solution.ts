@@ -16,7 +16,7 @@ import { slerpSolution } from '../../exercise-types/slerp/solution.js';
 import { quaternionToAxisAngleSolution } from '../../exercise-types/quaternion-to-axis-angle/solution.js';
 import { eulerToQuaternionSolution, quaternionToEulerSolution } from '../../exercise-types/euler/solution.js';
 
-/** One step of a worked solution, as TeX. */
+/** A worked solution's step (TeX), and the record of what the element shows of a type. */
 export type { SolutionStep, TypeSolution } from '../../exercise-types/solution.js';
 export { rotationDerivation } from '../../exercise-types/rotate-vector/solution.js';
 
