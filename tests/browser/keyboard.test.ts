@@ -152,4 +152,24 @@ describe('the keyboard walk', () => {
     await expect.poll(() => feedback.textContent, { message: 'the verdict' }).toMatch(/^Right/);
     expect(feedback.getAttribute('role'), 'the verdict is a status (a polite live region)').toBe('status');
   });
+
+  it('a formula wider than its box is a tab stop in every browser (tabindex 0), and is none once it fits', async () => {
+    const [tag, attributes, started] = ELEMENTS[1]; // compose, with the widest formulas
+    const box = document.createElement('div');
+    box.style.width = '240px';
+    document.body.append(box);
+    const el = document.createElement(tag);
+    for (const [k, v] of Object.entries(attributes)) el.setAttribute(k, v);
+    box.append(el);
+    await expect.poll(() => started(el)).toBeDefined();
+    const stops = () => [...el.shadowRoot!.querySelectorAll<HTMLElement>('[data-scroll-stop]')];
+    await expect.poll(() => stops().length, { message: 'overflowing formulas at 240 px' }).toBeGreaterThan(0);
+    for (const region of stops()) {
+      expect(region.tabIndex, 'a tab stop').toBe(0);
+      expect(region.scrollWidth, 'it overflows').toBeGreaterThan(region.clientWidth);
+    }
+    const narrowed = stops();
+    box.style.width = '4000px';
+    await expect.poll(() => narrowed.filter((r) => r.hasAttribute('tabindex')).length, { message: 'no tab stop once they fit' }).toBe(0);
+  });
 });

@@ -1,6 +1,7 @@
 // axe-core (WCAG 2.1 A and AA rules) over every page of the built docs site and over each
 // element in each of its states, in light and dark: no violation is allowed, so a new one
-// fails the run. The element states are set by attributes (every mode, compare, bad input
+// fails the run. The same walk over the site checks what readers see of each page: no
+// sideways scrolling at 320 px and 1100 px, no console errors, nothing fetched from elsewhere. The element states are set by attributes (every mode, compare, bad input
 // shown inline) and by use (answers checked, solutions shown, steps picked, playing).
 import { copyFileSync, readFileSync, readdirSync, writeFileSync } from 'node:fs';
 import path from 'node:path';
@@ -113,7 +114,7 @@ beforeAll(async () => {
   copyFileSync(path.join(ROOT, 'dist/quatlab-embed.js'), path.join(dir, 'quatlab-embed.js'));
   writeFileSync(path.join(dir, 'states.html'), STATES_HTML);
   writeFileSync(path.join(dir, "hear.html"), html(`${WIDGET}<quatlab-exercise type="rotate-vector" seed="7"></quatlab-exercise>`, '<script type="module" src="./quatlab-embed.js"></script>'));
-  [browser, server, states] = await Promise.all([launch(), serve(SITE), serve(dir)]);
+  [browser, server, states] = await Promise.all([launch(), serve(path.dirname(SITE)), serve(dir)]);
 });
 afterAll(async () => {
   await browser?.close();
@@ -129,33 +130,55 @@ afterAll(async () => {
  */
 async function inBothSchemes(page: Page, what: string): Promise<string[]> {
   const found: string[] = [];
-  for (const colorScheme of ['light', 'dark'] as const) {
-    await page.emulateMedia({ colorScheme });
-    expect(await page.evaluate(() => matchMedia('(prefers-color-scheme: dark)').matches), `${what}: the page is ${colorScheme}`).toBe(colorScheme === 'dark');
-    found.push(...(await axeViolations(page)).map((v) => `${what} (${colorScheme}): ${v}`));
-  }
+  for (const colorScheme of ['light', 'dark'] as const) found.push(...(await inScheme(page, colorScheme)).map((v) => `${what}: ${v}`));
   return found;
 }
 
+/** axe's violations with the page in this colour scheme (switched on the loaded page). */
+async function inScheme(page: Page, colorScheme: 'light' | 'dark'): Promise<string[]> {
+  await page.emulateMedia({ colorScheme });
+  expect(await page.evaluate(() => matchMedia('(prefers-color-scheme: dark)').matches), `the page is ${colorScheme}`).toBe(colorScheme === 'dark');
+  return (await axeViolations(page)).map((v) => `(${colorScheme}) ${v}`);
+}
+
 describe('axe-core, WCAG 2.1 AA, light and dark', () => {
-  it('finds no violation on any page of the docs site', async () => {
+  // The site served from a sub-folder, as a project site is. Each page is loaded once, wide
+  // and dark, then narrowed to a phone and made light (which also checks that the widgets
+  // follow a resize): at each, no sideways scrolling and no axe violation; and no console
+  // error and nothing fetched from elsewhere.
+  it('finds no violation on any page of the docs site, which fits 1100 px (dark) and 320 px (light), with no console errors and nothing fetched from elsewhere', async () => {
     expect(PAGES.length, 'the site has its pages').toBeGreaterThan(8);
-    const context = await browser.newContext({ viewport: { width: 1100, height: 900 } });
+    expect(PAGES).toEqual(expect.arrayContaining(['index.html', 'rotation.html', 'slerp.html', 'exercises.html', 'course.html']));
+    const context = await browser.newContext({ viewport: { width: 1100, height: 800 } });
     try {
       // A few pages at a time: most of a page's time is waiting (the network going idle,
       // SwiftShader frames), which the others fill.
       const check = async (name: string) => {
         const page = await context.newPage();
+        const problems: string[] = [];
+        page.on('console', (m) => m.type() === 'error' && problems.push(`console: ${m.text()}`));
+        page.on('response', (r) => r.status() >= 400 && problems.push(`${r.status()}: ${r.url()}`));
+        page.on('pageerror', (e) => problems.push(`uncaught: ${e.message}`));
+        page.on('request', (r) => !r.url().startsWith(server.url) && !/^(data|blob):/.test(r.url()) && problems.push(`request: ${r.url()}`));
         try {
-          await page.goto(`${server.url}/${name}`, { waitUntil: 'networkidle' });
+          await page.emulateMedia({ colorScheme: 'dark' });
+          await page.goto(`${server.url}/dist-site/${name}`, { waitUntil: 'networkidle' });
           await widgetsReady(page);
-          return await inBothSchemes(page, name);
+          for (const [width, colorScheme] of [[1100, 'dark'], [320, 'light']] as const) {
+            await page.setViewportSize({ width, height: 800 });
+            // Two frames: the resize observers run, then layout settles.
+            await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+            const overflow = await page.evaluate(() => document.documentElement.scrollWidth - innerWidth);
+            if (overflow > 0 && !name.startsWith('embed.html')) problems.push(`sideways overflow of ${overflow} px at ${width} px (${colorScheme})`);
+            problems.push(...(await inScheme(page, colorScheme)));
+          }
+          return problems.map((p) => `${name}: ${p}`);
         } finally {
           await page.close();
         }
       };
       const found = (await inTurns(PAGES, PAGES_AT_ONCE, check)).flat();
-      expect(found, 'axe violations on the site').toEqual([]);
+      expect(found, 'axe violations, overflow, errors and outside requests on the site').toEqual([]);
     } finally {
       await context.close();
     }

@@ -10,6 +10,7 @@ import { readHide } from './hide.js';
 import { studentComputeMessage, studentMessage } from './student-messages.js';
 import { adoptMathStyles } from './tex.js';
 import { shareControls, shareSheet } from './share.js';
+import { watchScrollRegions } from './scroll-regions.js';
 import { themeSheet } from './theme.js';
 
 /**
@@ -72,6 +73,8 @@ export abstract class QuatlabElement<Events extends Record<string, unknown> = Re
   #hidden = new Set<string>();
   #connection = 0;
   #ready = false;
+  /** Stops keeping the overflowing formulas reachable by keyboard (while connected). */
+  #stopScrollRegions: (() => void) | undefined;
   /** The last good value of each declared attribute read so far. */
   readonly #values = new Map<string, unknown>();
 
@@ -105,6 +108,8 @@ export abstract class QuatlabElement<Events extends Record<string, unknown> = Re
 
   connectedCallback(): void {
     const id = ++this.#connection;
+    this.#stopScrollRegions?.();
+    this.#stopScrollRegions = watchScrollRegions(this, this.root);
     init({ exercises: this.usesExercises }).then(
       () => {
         if (id !== this.#connection) return; // a later connection sets up instead
@@ -119,6 +124,8 @@ export abstract class QuatlabElement<Events extends Record<string, unknown> = Re
   disconnectedCallback(): void {
     this.#connection++; // a set-up still waiting for the core will not run
     this.#ready = false;
+    this.#stopScrollRegions?.();
+    this.#stopScrollRegions = undefined;
     this.tearDown();
   }
 
