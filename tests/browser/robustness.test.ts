@@ -112,7 +112,7 @@ describe('issue 19: stored progress', () => {
     expect(meta(el)).toContain('1 attempt');
   });
 
-  it('an item of 2 MB or 50,000 entries is not read (it is not one quatlab wrote): each check stays fast, and it says so', async () => {
+  it('an item of 2 MB or 50,000 entries is not read (it is not one quatlab wrote): no check parses it, and it says so', async () => {
     const many = Object.fromEntries(Array.from({ length: 50_000 }, (_, i) => [`multiply:1:final${i}`, entry(1)]));
     const items: [string, string][] = [
       ['big', JSON.stringify({ quatlab: 'progress', entries: { 'multiply:1:final': entry(1) }, padding: 'x'.repeat(2_000_000) })],
@@ -121,9 +121,18 @@ describe('issue 19: stored progress', () => {
     for (const [key, value] of items) {
       localStorage.setItem(`quatlab:${key}`, value);
       const el = await mount<QuatlabExercise>('quatlab-exercise', { type: 'multiply', seed: '4', 'storage-key': key }, (e) => e.exercise);
-      const started = performance.now();
-      for (let i = 0; i < 5; i++) el.submit('0');
-      expect((performance.now() - started) / 5, `${key}: ms per check`).toBeLessThan(40);
+      // What each check parses (a JSON.parse of the item is the slow part this guards against).
+      const parsed: number[] = [];
+      const parse = JSON.parse;
+      JSON.parse = (text: string, ...rest: []) => (parsed.push(String(text).length), parse(text, ...rest));
+      const results: boolean[] = [];
+      try {
+        for (let i = 0; i < 5; i++) results.push(el.submit('0').correct);
+      } finally {
+        JSON.parse = parse;
+      }
+      expect(results, `${key}: the checks ran`).toEqual([false, false, false, false, false]);
+      expect(parsed.filter((n) => n > 100_000), `${key}: never parsed past the cap by a check`).toEqual([]);
       expect(alertOf(el), key).toContain('more than quatlab keeps');
       expect(localStorage.getItem(`quatlab:${key}`), `${key}: left alone`).toBe(value);
       el.remove();

@@ -2,6 +2,7 @@
 // anything is joined or read: OUT_OF_RANGE, never a raw RangeError from the string join.
 import { beforeAll, describe, expect, it } from 'vitest';
 import { EXERCISE_TYPES, MAX_ANSWER_LENGTH, QuatError, checkAnswer, generateExercise, init, previewAnswer } from '../../web/src/index.js';
+import { textModule } from '../../web/src/core/wasm.js';
 
 beforeAll(() => init());
 
@@ -30,12 +31,14 @@ describe('answer lengths', () => {
     const exercise = manyParts();
     const huge = '1'.repeat(2.7e8);
     const answers = exercise.parts.map(() => huge);
-    const started = performance.now();
+    const memory = () => textModule.get().memory.buffer.byteLength;
+    const before = memory();
     const error = thrown(() => checkAnswer(exercise, answers));
     expect(error).toBeInstanceOf(QuatError);
     expect((error as QuatError).code).toBe('OUT_OF_RANGE');
     expect((error as QuatError).message).toMatch(/at most 2000/);
-    expect(performance.now() - started, 'refused before reading').toBeLessThan(1000);
+    // Refused before reading: 2.7e8 characters copied into the text module would grow it.
+    expect(memory(), 'nothing reached the text module').toBe(before);
   });
 
   it('one answer over the limit is refused by checkAnswer and previewAnswer; one at the limit is read', () => {
