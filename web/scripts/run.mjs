@@ -380,6 +380,12 @@ function buildWasm() {
   info(`wrote ${outputs.join(', ')}`);
 }
 
+/** KaTeX's fonts subset to the characters quatlab's TeX uses, for tex.ts to inline (skipped when up to date). */
+function buildFonts() {
+  step('fonts: KaTeX fonts subset to web/scripts/katex-glyphs.mjs -> web/src/generated-fonts/');
+  run(process.execPath, ['web/scripts/katex-fonts.mjs']);
+}
+
 /** tsc: web/src/**.ts -> dist/ (JS + .d.ts), then copy the generated glue and .wasm. */
 function buildTs() {
   step('ts: tsc -p tsconfig.build.json -> dist/');
@@ -430,6 +436,7 @@ function buildSite() {
 function build({ site = true } = {}) {
   setup();
   buildWasm();
+  buildFonts();
   buildTs();
   buildElements();
   buildNotebook();
