@@ -4,9 +4,9 @@
 // SIMD 37.5) and text (39.3) modules meet it (were 47.7 / 45.9 and 52.5, before the exercises
 // became a module of their own and the traces moved to the text module); the exercise module
 // does not (44.1 KB since the two Euler exercise types, 38.7 before) and the embed does not
-// (523.8: three modules inlined, each with its own allocator, libm and formatting, and two
-// more elements): both are held a little above today's size, so that a change that grows
-// them is seen.
+// (506.5 KB: three modules inlined, each with its own allocator, libm and formatting, and two
+// more elements; 523.9 before KaTeX's fonts were subset to quatlab's characters): both are
+// held a little above today's size, so that a change that grows them is seen.
 import { readFileSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
 import { describe, expect, it } from 'vitest';
@@ -18,8 +18,8 @@ const gzipped = (file: string) => gzipSync(readFileSync(new URL(`dist/${file}`, 
 
 describe('size budgets (min+gzip, bytes)', () => {
   it.each([
-    ['quatlab-embed.js', 528 * KB],
-    ['quatlab-embed-classic.js', 528 * KB],
+    ['quatlab-embed.js', 517 * KB],
+    ['quatlab-embed-classic.js', 517 * KB],
   ])('%s is at most its budget', (file, budget) => {
     expect(gzipped(file)).toBeLessThanOrEqual(budget);
   });
