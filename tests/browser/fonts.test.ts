@@ -1,6 +1,6 @@
 // The elements ship only some of KaTeX's fonts (inlined, web/src/elements/shared/tex.ts):
 // every font family the rendered math asks for must be one of them, or it would fall back
-// to a system font. Renders each element in the modes with the most math.
+// to a system font, and each must load. Renders each element in the modes with the most math.
 import { afterEach, beforeAll, expect, it } from 'vitest';
 import { EXERCISE_TYPES, init } from '../../web/src/index.js';
 import '../../web/src/elements.js';
@@ -37,4 +37,10 @@ it('every KaTeX font the elements use is one they ship', async () => {
   const used = katexFamilies();
   expect(used.size, 'math was rendered').toBeGreaterThan(2);
   for (const family of used) expect(shipped, `${family} is shipped`).toContain(family);
+  // And each face used loads: the fonts are subset at build time (web/scripts/katex-fonts.mjs),
+  // and a font the browser cannot read would leave its text in a fallback font.
+  await document.fonts.ready;
+  const faces = [...document.fonts].filter((f) => used.has(f.family.replace(/["']/g, '')));
+  expect(faces.filter((f) => f.status !== 'loaded').map((f) => `${f.family} ${f.weight} ${f.style}: ${f.status}`)).toEqual([]);
+  expect(faces.length, 'a face of each family used').toBeGreaterThanOrEqual(used.size);
 });
