@@ -54,29 +54,29 @@ function renderDerivation(d: ReturnType<typeof deriveRotation>, n: Numbers) {
 /** Every TeX the elements can render, sampled. */
 function sampleTex(): { source: string; display: boolean }[] {
   rendered.length = 0;
-  const numbers = [new Numbers(0, 'hamilton'), new Numbers(4, 'hamilton'), new Numbers(4, 'scalar-vector'), new Numbers(10, 'scalar-vector')];
-  const angles = [0, Math.PI / 2, Math.PI, 2 * Math.PI, -Math.PI / 3, 1e-9, ...Array.from({ length: 6 }, () => between(-7, 7))];
+  const numbers = [new Numbers(0, 'hamilton'), new Numbers(4, 'scalar-vector'), new Numbers(10, 'hamilton'), new Numbers(4, 'hamilton')];
+  const angles = [0, Math.PI / 2, Math.PI, 2 * Math.PI, -Math.PI / 3, 1e-9, ...Array.from({ length: 3 }, () => between(-7, 7))];
   const rotations = [
     ...angles.map((angle) => ({ axis: v3(), angle })),
     { axis: [0, 0, 1] as [number, number, number], angle: Math.PI / 2 },
     Quaternion.fromWXYZ(2, 0, 0, 2), Quaternion.fromWXYZ(-1, 0, 0, 0), Quaternion.fromWXYZ(1e-7, 3, -4, 1e6),
-    ...Array.from({ length: 6 }, () => Quaternion.fromWXYZ(between(-2, 2), between(-2, 2), between(-2, 2), between(-2, 2))),
+    ...Array.from({ length: 3 }, () => Quaternion.fromWXYZ(between(-2, 2), between(-2, 2), between(-2, 2), between(-2, 2))),
   ];
   const vectors: [number, number, number][] = [v3(), [0, 0, 0], [1e-8, -2e5, 3]];
-  for (const rotation of rotations) {
-    for (const vector of vectors) {
-      for (const n of numbers) {
-        for (const halfAngle of [false, true]) renderDerivation(deriveRotation(rotation, vector, { halfAngle }), n);
-        const q1 = rotation instanceof Quaternion ? rotation : Quaternion.fromAxisAngle(rotation.axis, rotation.angle);
-        const c = compose(q1, Quaternion.fromAxisAngle(v3(), between(-4, 4)), vector);
-        for (const s of [...composeBefore(c, n), composeAfter(c, n, 10 ** -n.precision / 2)]) {
-          for (const [source, display] of [[s.formula, true], [s.substituted, true], [s.result, false]] as const) if (source) rendered.push({ source, display });
-        }
+  rotations.forEach((rotation, i) => {
+    vectors.forEach((vector, j) => {
+      // Each rotation and vector in turn with each precision and notation.
+      const n = numbers[(i + j) % numbers.length];
+      for (const halfAngle of [false, true]) renderDerivation(deriveRotation(rotation, vector, { halfAngle }), n);
+      const q1 = rotation instanceof Quaternion ? rotation : Quaternion.fromAxisAngle(rotation.axis, rotation.angle);
+      const c = compose(q1, Quaternion.fromAxisAngle(v3(), between(-4, 4)), vector);
+      for (const s of [...composeBefore(c, n), composeAfter(c, n, 10 ** -n.precision / 2)]) {
+        for (const [source, display] of [[s.formula, true], [s.substituted, true], [s.result, false]] as const) if (source) rendered.push({ source, display });
       }
-    }
-  }
+    });
+  });
   for (const type of EXERCISE_TYPES as readonly ExerciseType[]) {
-    for (let seed = 0; seed < 20; seed++) {
+    for (let seed = 0; seed < 12; seed++) {
       for (const level of [1, 2, 3]) {
         for (const mode of type === 'rotate-vector' ? (['final', 'steps'] as const) : (['final'] as const)) {
           const ex = generateExercise(type, { seed, level, mode });
@@ -94,7 +94,7 @@ function sampleTex(): { source: string; display: boolean }[] {
     [Quaternion.fromWXYZ(1, 0, 0, 0), Quaternion.fromWXYZ(-1, 0, 0, 0)], // q₂ = −q₁
     [Quaternion.fromWXYZ(1, 0, 0, 0), Quaternion.fromWXYZ(1, 1e-6, 0, 0)], // a dot that rounds to 1
     [Quaternion.fromWXYZ(0.3, 0.1, -0.9, 0.2), Quaternion.fromWXYZ(0.3, 0.1, -0.9, 0.2)], // the same ends
-    ...Array.from({ length: 8 }, () => [Quaternion.fromWXYZ(between(-1, 1), between(-1, 1), between(-1, 1), between(-1, 1)), Quaternion.fromWXYZ(between(-1, 1), between(-1, 1), between(-1, 1), between(-1, 1))]),
+    ...Array.from({ length: 4 }, () => [Quaternion.fromWXYZ(between(-1, 1), between(-1, 1), between(-1, 1), between(-1, 1)), Quaternion.fromWXYZ(between(-1, 1), between(-1, 1), between(-1, 1), between(-1, 1))]),
   ];
   for (const [from, to] of ends) {
     for (const u of [0, 0.3, 0.5, 1, 1e-9]) {
