@@ -52,6 +52,11 @@ for (const [, selectors, body] of css.matchAll(/([^{}]+)\{([^{}]*)\}/g)) {
 }
 RULES.sort((a, b) => a.specificity - b.specificity || a.order - b.order);
 
+/** The font file (KaTeX's name, e.g. Math-Italic) of a family, weight and style, by katex.css's @font-face rules. */
+export function fontFile(family: string, weight = '400', style = 'normal'): string | undefined {
+  return FACES.find((f) => f.font.family === family && f.font.weight === weightOf(weight) && f.font.style === style)?.file;
+}
+
 interface Element { tag: string; classes: readonly string[] }
 const matchesCompound = (e: Element, c: Compound) => (!c.tag || c.tag === e.tag) && c.classes.every((k) => e.classes.includes(k));
 
@@ -91,8 +96,7 @@ export function charactersByFont(source: string, displayMode: boolean): Map<stri
     const font = { ...inherited };
     for (const rule of RULES) if (matches(rule.selector, here)) Object.assign(font, rule.font);
     if (node.text) {
-      const face = FACES.find((f) => f.font.family === font.family && f.font.weight === (font.weight ?? '400') && f.font.style === (font.style ?? 'normal'));
-      const file = face?.file ?? `${font.family} ${font.weight} ${font.style}`;
+      const file = fontFile(font.family ?? '', font.weight, font.style) ?? `${font.family} ${font.weight} ${font.style}`;
       const chars = out.get(file) ?? new Set<string>();
       for (const ch of node.text) chars.add(ch);
       out.set(file, chars);

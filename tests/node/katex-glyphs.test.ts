@@ -7,7 +7,7 @@
 // font's character map (harfbuzz, katex-fonts.mjs).
 import { readFileSync, readdirSync } from 'node:fs';
 import { beforeAll, describe, expect, it, vi } from 'vitest';
-import { charactersByFont } from './katex-font-of.js';
+import { charactersByFont, fontFile } from './katex-font-of.js';
 import { KATEX_FONTS } from '../../web/scripts/katex-glyphs.mjs';
 import { fontCharacters, originalFont, subsetFont, subsetKatexFonts } from '../../web/scripts/katex-fonts.mjs';
 import { EXERCISE_TYPES, type ExerciseType, Quaternion, deriveRotation, generateExercise, init, traceSlerp } from '../../web/src/index.js';
@@ -147,6 +147,30 @@ describe('the subset KaTeX fonts', () => {
       }
     }
     expect(missing, 'add them to web/scripts/katex-glyphs.mjs').toEqual([]);
+  });
+});
+
+describe('the KaTeX fonts outside KaTeX', () => {
+  // Some elements style their own labels with a KaTeX font (the rotation legend's "r = q p q⁻¹",
+  // the u, t and angle labels): that text is not KaTeX's and not in the sample, so such a font
+  // must keep every character KaTeX's font has.
+  it('a font the elements\' own styles name keeps every character of KaTeX\'s font', async () => {
+    const styled = new Set<string>();
+    for (const f of readdirSync(new URL('../../web/src/elements', import.meta.url), { recursive: true, encoding: 'utf8' }).filter((f) => f.endsWith('.ts'))) {
+      const text = readFileSync(new URL(`../../web/src/elements/${f}`, import.meta.url), 'utf8');
+      for (const [, body] of text.matchAll(/\{([^{}]*font-family:\s*['"]?KaTeX_[^{}]*)\}/g)) {
+        const family = /font-family:\s*['"]?(KaTeX_\w+)/.exec(body)![1];
+        const file = fontFile(family, /font-weight:\s*(bold|700)/.exec(body)?.[1], /font-style:\s*italic/.test(body) ? 'italic' : 'normal');
+        expect(file, `${f}: ${family}`).toBeDefined();
+        styled.add(file!);
+      }
+    }
+    expect([...styled]).toEqual(['Math-Italic']);
+    for (const font of styled) {
+      const subset = await fontCharacters(readFileSync(subsetFont(font)));
+      const dropped = [...(await fontCharacters(readFileSync(originalFont(font))))].filter((c) => !subset.has(c));
+      expect(dropped.map((c) => hex(String.fromCodePoint(c))), font).toEqual([]);
+    }
   });
 });
 

@@ -7,6 +7,9 @@
 // visible defect, a few hundred bytes are not. tests/node/katex-glyphs.test.ts renders a broad
 // sample of every writer's TeX and fails if KaTeX puts a character in a font whose subset
 // lacks it. Each font keeps the characters of this set that it has; the rest are dropped.
+// Math-Italic must keep all it has (ASCII letters and digits, Greek): the elements also style
+// their own labels with it (the rotation legend, the u, t and angle labels), which the test
+// checks too.
 
 /** The fonts inlined: KaTeX's file names (katex/dist/fonts/KaTeX_<name>.woff2). */
 export const KATEX_FONTS = ['Main-Regular', 'Main-Bold', 'Math-Italic', 'Size1-Regular', 'Size2-Regular', 'Size3-Regular', 'Size4-Regular'];
