@@ -65,24 +65,43 @@ export class Quaternion {
     this.#z = z;
   }
 
+  // Each getter reads its own field in a try (a receiver not made by Quaternion throws there,
+  // and says so): one shared static reader taking the name cost ~10 ns a read on Node 20,
+  // as much as a whole three.js multiply (measured in the bench's mul loop).
+
   /** The real (scalar) part s. */
-  get w(): number { return Quaternion.#component(this, 'w'); }
+  get w(): number {
+    try {
+      return this.#w;
+    } catch {
+      throw foreign('w', this);
+    }
+  }
 
   /** The i component. */
-  get x(): number { return Quaternion.#component(this, 'x'); }
+  get x(): number {
+    try {
+      return this.#x;
+    } catch {
+      throw foreign('x', this);
+    }
+  }
 
   /** The j component. */
-  get y(): number { return Quaternion.#component(this, 'y'); }
+  get y(): number {
+    try {
+      return this.#y;
+    } catch {
+      throw foreign('y', this);
+    }
+  }
 
   /** The k component. */
-  get z(): number { return Quaternion.#component(this, 'z'); }
-
-  /** A component of `q` (a getter called on something not made by Quaternion says so). */
-  static #component(q: Quaternion, name: 'w' | 'x' | 'y' | 'z'): number {
+  get z(): number {
     try {
-      return name === 'w' ? q.#w : name === 'x' ? q.#x : name === 'y' ? q.#y : q.#z;
+      return this.#z;
     } catch {
-      throw foreign(name, q);
+      throw foreign('z', this);
     }
   }
 
