@@ -7,6 +7,7 @@ import { gzipSync } from 'node:zlib';
 import { mat4, quat, vec3 } from 'gl-matrix';
 import * as THREE from 'three';
 import * as quatlab from '../../dist/index.js';
+import loadCoreGlue from '../../dist/generated/quatlab.js';
 
 const { Quaternion, QuaternionBuffer, Vector3Buffer, Matrix4Buffer, multiplyBuffers, rotateBuffer, slerpBuffers, composeMatrixBuffer, normalizeBuffer, slerp } = quatlab;
 const simd = !process.argv.includes('--scalar');
@@ -66,18 +67,28 @@ const pool = Array.from({ length: K }, () => {
   return { t, q: Quaternion.fromXYZW(t.x, t.y, t.z, t.w), g: quat.fromValues(t.x, t.y, t.z, t.w), v: /** @type {[number, number, number]} */ ([rand(), rand(), rand()]) };
 });
 
+// The boundary floor of a single call: the core's raw export, called with plain numbers
+// (here a THREE.Quaternion's fields) and its result read from the scratch area into a new
+// object, as any API over the export must at least do (no argument or status checks, no
+// crash guard, no private fields). What quatlab's public call adds is the difference.
+const raw = await loadCoreGlue(); // the instance init() loaded (the glue keeps one)
+// (a view made per run: the bulk buffers below grow the memory, which detaches older views)
+const scratch = () => new Float64Array(raw.memory.buffer, raw.scratch_ptr() >>> 0, 4);
 const single = {
   mul: {
+    'raw export': () => { const out = scratch(); for (let i = 0; i < N; i++) { const a = pool[i & 1023].t, b = pool[(i + 1) & 1023].t; raw.q_mul(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z); sink += { w: out[0], x: out[1], y: out[2], z: out[3] }.w; } },
     quatlab: () => { for (let i = 0; i < N; i++) sink += pool[i & 1023].q.mul(pool[(i + 1) & 1023].q).w; },
     three: () => { const o = new THREE.Quaternion(); for (let i = 0; i < N; i++) sink += o.multiplyQuaternions(pool[i & 1023].t, pool[(i + 1) & 1023].t).w; },
     'gl-matrix': () => { const o = quat.create(); for (let i = 0; i < N; i++) sink += quat.multiply(o, pool[i & 1023].g, pool[(i + 1) & 1023].g)[3]; },
   },
   rotate: {
+    'raw export': () => { const out = scratch(); for (let i = 0; i < N; i++) { const { t, v } = pool[i & 1023]; raw.q_rotate(t.w, t.x, t.y, t.z, v[0], v[1], v[2]); sink += [out[0], out[1], out[2]][0]; } },
     quatlab: () => { for (let i = 0; i < N; i++) { const p = pool[i & 1023]; sink += p.q.rotate(p.v)[0]; } },
     three: () => { const o = new THREE.Vector3(); for (let i = 0; i < N; i++) { const p = pool[i & 1023]; sink += o.fromArray(p.v).applyQuaternion(p.t).x; } },
     'gl-matrix': () => { const o = vec3.create(); for (let i = 0; i < N; i++) { const p = pool[i & 1023]; sink += vec3.transformQuat(o, p.v, p.g)[0]; } },
   },
   slerp: {
+    'raw export': () => { const out = scratch(); for (let i = 0; i < N; i++) { const a = pool[i & 1023].t, b = pool[(i + 7) & 1023].t; raw.q_slerp(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z, 0.3, 1); sink += { w: out[0], x: out[1], y: out[2], z: out[3] }.w; } },
     quatlab: () => { for (let i = 0; i < N; i++) sink += slerp(pool[i & 1023].q, pool[(i + 7) & 1023].q, 0.3).w; },
     three: () => { const o = new THREE.Quaternion(); for (let i = 0; i < N; i++) sink += o.slerpQuaternions(pool[i & 1023].t, pool[(i + 7) & 1023].t, 0.3).w; },
     'gl-matrix': () => { const o = quat.create(); for (let i = 0; i < N; i++) sink += quat.slerp(o, pool[i & 1023].g, pool[(i + 7) & 1023].g, 0.3)[3]; },
@@ -220,10 +231,12 @@ function run(group, perOp, unit) {
       operation: name,
       unit,
       quatlab: fmt('quatlab'),
+      'raw export': perOp ? fmt('raw export') : '',
       three: fmt('three'),
       'gl-matrix': fmt('gl-matrix'),
       'quatlab/three': (ms.quatlab / ms.three).toFixed(2),
       'quatlab/gl-matrix': (ms.quatlab / ms['gl-matrix']).toFixed(2),
+      'raw export/three': ms['raw export'] === undefined ? '' : (ms['raw export'] / ms.three).toFixed(2),
       floor: floorMs === undefined ? '' : `${floorMs.toFixed(2)} ms`,
       'quatlab/floor': floorMs === undefined ? '' : (ms.quatlab / floorMs).toFixed(2),
     });
