@@ -77,8 +77,7 @@ export interface SlerpTrace {
 export function slerp(from: Quaternion, to: Quaternion, u: number, options?: InterpolationOptions): Quaternion {
   // The common call, with no objects made for the arguments; anything else is checked below.
   if (options === undefined && typeof u === 'number' && Quaternion.made(from) && Quaternion.made(to)) return Quaternion.interpolate(false, from, to, u);
-  const [a, b, shortest] = args(from, to, u, options);
-  return resultQuaternion(core().q_slerp(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z, u, shortest ? 1 : 0));
+  return interpolateChecked(false, from, to, u, options);
 }
 
 /**
@@ -90,8 +89,19 @@ export function slerp(from: Quaternion, to: Quaternion, u: number, options?: Int
  */
 export function nlerp(from: Quaternion, to: Quaternion, u: number, options?: InterpolationOptions): Quaternion {
   if (options === undefined && typeof u === 'number' && Quaternion.made(from) && Quaternion.made(to)) return Quaternion.interpolate(true, from, to, u);
+  return interpolateChecked(true, from, to, u, options);
+}
+
+/**
+ * slerp or nlerp of any other arguments, checked. A function apart from slerp and nlerp
+ * so that they stay small enough for V8 to inline into the caller's loop: with this path
+ * written inside, slerp cost ~40 ns more a call on Node 20 (169–193 ns against 136–150,
+ * three.js 71–85, in the bench's loop).
+ */
+function interpolateChecked(nlerp: boolean, from: Quaternion, to: Quaternion, u: number, options: InterpolationOptions | undefined): Quaternion {
   const [a, b, shortest] = args(from, to, u, options);
-  return resultQuaternion(core().q_nlerp(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z, u, shortest ? 1 : 0));
+  const c = core();
+  return resultQuaternion((nlerp ? c.q_nlerp : c.q_slerp)(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z, u, shortest ? 1 : 0));
 }
 
 /**
