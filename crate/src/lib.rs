@@ -26,6 +26,7 @@ pub mod parse;
 pub mod quat;
 pub mod slerp;
 pub mod stereo;
+pub mod tape;
 pub mod trace;
 pub mod trig;
 pub mod trs;

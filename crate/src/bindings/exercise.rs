@@ -4,24 +4,25 @@
 //! is not in two modules. A problem is a pure function of (type, seed, level, mode), so
 //! checking regenerates it from those four instead of reading the exercise data back.
 
-use super::traced;
+use super::taped;
 use crate::exercise::ReadAnswer;
 use wasm_bindgen::prelude::*;
 
-/// The exercise as a plain JS object (`undefined` on error: unknown type or mode, level
+/// The exercise, encoded by [`crate::tape`] (no bytes on error: unknown type or mode, level
 /// outside 1–3).
 #[wasm_bindgen]
-pub fn exercise_generate(kind: &str, seed: u32, level: u32, mode: &str) -> JsValue {
-    traced(|| crate::exercise::generate(kind, seed, level, mode))
+pub fn exercise_generate(kind: &str, seed: u32, level: u32, mode: &str) -> Vec<u8> {
+    taped(|| crate::exercise::generate(kind, seed, level, mode))
 }
 
 /// Checks answers read by `exercise_read`: `values` holds them one after the other, and
 /// `lengths` two numbers per part: how many values the answer has, and how many the
 /// quaternion answer read in the other component order has (-1 when it does not read so, or
-/// is not a quaternion). Returns the verdicts per part (`undefined` on error).
+/// is not a quaternion). Returns the verdicts per part, encoded by [`crate::tape`] (no bytes
+/// on error).
 #[wasm_bindgen]
-pub fn exercise_check_read(kind: &str, seed: u32, level: u32, mode: &str, values: &[f64], lengths: &[i32]) -> JsValue {
-    traced(|| {
+pub fn exercise_check_read(kind: &str, seed: u32, level: u32, mode: &str, values: &[f64], lengths: &[i32]) -> Vec<u8> {
+    taped(|| {
         let ex = crate::exercise::generate(kind, seed, level, mode)?;
         let mut rest = values;
         let mut take = |n: i32| -> Option<Vec<f64>> {

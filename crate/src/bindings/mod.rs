@@ -49,9 +49,10 @@ pub(crate) fn fail(e: Error) -> u32 {
     code
 }
 
-// Traces and exercises cross as plain JS objects: the text and the exercise module.
+// Traces cross as plain JS objects (the text module); exercises as a tape that JavaScript
+// decodes into the same objects (crate::tape: the exercise module has no serde-wasm-bindgen).
 /// A trace as a plain JS object (`undefined` after recording the error).
-#[cfg(any(feature = "text-exports", feature = "exercise-exports"))]
+#[cfg(feature = "text-exports")]
 pub(crate) fn object<T: serde::Serialize>(r: crate::Result<T>) -> JsValue {
     match r {
         Ok(v) => serde_wasm_bindgen::to_value(&v).unwrap_or_else(|e| {
@@ -71,14 +72,31 @@ pub(crate) fn object<T: serde::Serialize>(r: crate::Result<T>) -> JsValue {
 #[cfg(any(feature = "text-exports", feature = "exercise-exports"))]
 const TRACE_HEADROOM: usize = 256 * 1024;
 
-/// [`object`] of `f()`, or `OUT_OF_RANGE` when wasm memory is nearly full.
+/// `f()`, or `OUT_OF_RANGE` when wasm memory is nearly full.
 #[cfg(any(feature = "text-exports", feature = "exercise-exports"))]
-pub(crate) fn traced<T: serde::Serialize>(f: impl FnOnce() -> crate::Result<T>) -> JsValue {
+fn with_headroom<T>(f: impl FnOnce() -> crate::Result<T>) -> crate::Result<T> {
     if !crate::buffers::room_for(TRACE_HEADROOM) {
         let message = "wasm memory is full (free some quaternion or vector buffers): no room for the derivation";
-        return object::<()>(Err(Error::new(ErrorCode::OutOfRange, message)));
+        return Err(Error::new(ErrorCode::OutOfRange, message));
     }
-    object(f())
+    f()
+}
+
+/// [`object`] of `f()`, or `OUT_OF_RANGE` when wasm memory is nearly full.
+#[cfg(feature = "text-exports")]
+pub(crate) fn traced<T: serde::Serialize>(f: impl FnOnce() -> crate::Result<T>) -> JsValue {
+    object(with_headroom(f))
+}
+
+/// [`crate::tape::encode`] of `f()`, or no bytes after recording the error (`OUT_OF_RANGE`
+/// when wasm memory is nearly full).
+#[cfg(feature = "exercise-exports")]
+pub(crate) fn taped<T: serde::Serialize>(f: impl FnOnce() -> crate::Result<T>) -> Vec<u8> {
+    let encoded = with_headroom(f).and_then(|v| crate::tape::encode(&v).map_err(|e| Error::new(ErrorCode::InvalidArgument, e.0)));
+    encoded.unwrap_or_else(|e| {
+        fail(e);
+        Vec::new()
+    })
 }
 
 /// Address of the f64 scratch area in wasm memory (16 values).

@@ -11,6 +11,7 @@ import { type AnswerPreview, type CheckResult, type CoreExercise, type CorePart,
 import { described, describePart, promptOf, remarkMessage } from './exercise-words.js';
 import { type ParseDetail, QuatError } from './errors.js';
 import { describe, options as optionsOf } from './args.js';
+import { decodeTape } from './tape.js';
 import { exerciseModule, textModule } from './wasm.js';
 
 export { EXERCISE_TYPES } from './exercise-types.js';
@@ -20,8 +21,13 @@ export { givenTex } from './exercise-format.js';
 export { decimalText, matrixTex, numberTex, numberText, quaternionTex, quaternionText, vectorTex, vectorText } from './format.js';
 export { explain, explainPart, type PartExplanation } from './exercise-words.js';
 
-const exercise_check_read = exerciseModule.guard(exerciseGlue.exercise_check_read);
-const exercise_generate = exerciseModule.guard(exerciseGlue.exercise_generate);
+// The exercise module's results cross as bytes (crate/src/tape.rs), decoded into objects here.
+const exercise_check_read = exerciseModule.guard(function exercise_check_read(...args: Parameters<typeof exerciseGlue.exercise_check_read>) {
+  return decodeTape(exerciseGlue.exercise_check_read(...args));
+});
+const exercise_generate = exerciseModule.guard(function exercise_generate(...args: Parameters<typeof exerciseGlue.exercise_generate>) {
+  return decodeTape(exerciseGlue.exercise_generate(...args));
+});
 const exercise_read = textModule.guard(glue.exercise_read);
 
 /** A random seed (0 – 4294967295), from `crypto.getRandomValues` where available. */
