@@ -24,6 +24,7 @@ pub mod interp;
 pub mod ops;
 pub mod parse;
 pub mod quat;
+pub mod size_classes;
 pub mod slerp;
 pub mod stereo;
 pub mod tape;
