@@ -44,8 +44,11 @@ impl EulerSet {
 
     /// The sequence read backwards (ZYX for XYZ; a proper order is its own reverse).
     pub fn reversed_order(self) -> EulerOrder {
-        let name: String = self.order.name().chars().rev().collect();
-        EulerOrder::parse(&name).unwrap_or(self.order)
+        // Compared letter by letter, not through EulerOrder::parse: its error message (and
+        // the formatting behind it) would be linked into the exercise module for nothing.
+        let name = self.order.name().as_bytes();
+        let reversed = |o: &EulerOrder| o.name().bytes().eq(name.iter().rev().copied());
+        EulerOrder::ALL.into_iter().find(reversed).unwrap_or(self.order)
     }
 
     /// Where (Tait–Bryan orders but XYZ) the angles read in x, y, z order differ from the
