@@ -1,12 +1,12 @@
 // Byte budgets of what a page downloads, min+gzip (gzip -9, as web/scripts/sizes.mjs and the
 // README's table measure), read from the built dist/. Bytes, not times: they do not vary
-// from run to run. Issue 22's targets: embed ≤ 350 KB, each .wasm ≤ 40 KB. The core (39.7 /
-// SIMD 37.5) and text (39.3) modules meet it (were 47.7 / 45.9 and 52.5, before the exercises
-// became a module of their own and the traces moved to the text module); the exercise module
-// does not (44.1 KB since the two Euler exercise types, 38.7 before) and the embed does not
-// (523.8: three modules inlined, each with its own allocator, libm and formatting, and two
-// more elements): both are held a little above today's size, so that a change that grows
-// them is seen.
+// from run to run. Issue 22's targets: embed ≤ 350 KB, each .wasm ≤ 40 KB. Every .wasm meets
+// it: the core 39.7 (SIMD 37.5), text 36.6, exercise 39.1 (were 47.7 / 45.9 and 52.5 before
+// the exercises became a module of their own and the traces moved to the text module; then
+// text 39.3 and exercise 44.1, before those two dropped dlmalloc for a size-class allocator
+// and the exercise module serde-wasm-bindgen for a byte tape). The embed does not (515.5:
+// three modules inlined, each with its own libm and formatting): it is held a little above
+// its size, so that a change that grows it is seen.
 import { readFileSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
 import { describe, expect, it } from 'vitest';
@@ -34,7 +34,7 @@ describe('size budgets (min+gzip, bytes)', () => {
     ['generated/quatlab_bg.wasm', 40 * KB],
     ['generated/quatlab_simd_bg.wasm', 40 * KB],
     ['generated/quatlab_text_bg.wasm', 40 * KB],
-    ['generated/quatlab_exercise_bg.wasm', 45 * KB],
+    ['generated/quatlab_exercise_bg.wasm', 40 * KB],
   ])('%s is at most its budget', (file, budget) => {
     expect(gzipped(file)).toBeLessThanOrEqual(budget);
   });
