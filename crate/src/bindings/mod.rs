@@ -11,7 +11,8 @@
 //! result into [`SCRATCH`] (read from JavaScript through a `Float64Array` view) and return
 //! a status: 0 for success, else an [`ErrorCode`] whose message [`last_error_message`]
 //! returns. No wasm-bindgen object is created per operation and nothing needs `free()`.
-//! Traces, rare and rich, cross as plain JS objects (`undefined` on error).
+//! Traces and exercises, rare and rich, cross as bytes that JavaScript decodes into plain
+//! objects ([`crate::tape`]; no bytes on error).
 //! Error messages carry their numbers as exact markers that the JS side shows (see
 //! [`Error::marked_message`]).
 //! Quaternions cross in display order (w, x, y, z); bulk buffers hold x, y, z, w.
@@ -49,23 +50,9 @@ pub(crate) fn fail(e: Error) -> u32 {
     code
 }
 
-// Traces cross as plain JS objects (the text module); exercises as a tape that JavaScript
-// decodes into the same objects (crate::tape: the exercise module has no serde-wasm-bindgen).
-/// A trace as a plain JS object (`undefined` after recording the error).
-#[cfg(feature = "text-exports")]
-pub(crate) fn object<T: serde::Serialize>(r: crate::Result<T>) -> JsValue {
-    match r {
-        Ok(v) => serde_wasm_bindgen::to_value(&v).unwrap_or_else(|e| {
-            fail(Error::new(ErrorCode::InvalidArgument, e.to_string()));
-            JsValue::UNDEFINED
-        }),
-        Err(e) => {
-            fail(e);
-            JsValue::UNDEFINED
-        }
-    }
-}
-
+// Traces (the text module) and exercises cross as a tape of bytes that JavaScript decodes into
+// plain objects (crate::tape, web/src/core/tape.ts): smaller than serde-wasm-bindgen's objects
+// built field by field through JS calls.
 /// How much free memory a trace must find before it starts: far more than any trace needs,
 /// so that its own allocations do not fail. A failed allocation would abort the module,
 /// leaving a trap and a heap mid-update behind; this fails softly instead.
@@ -82,15 +69,9 @@ fn with_headroom<T>(f: impl FnOnce() -> crate::Result<T>) -> crate::Result<T> {
     f()
 }
 
-/// [`object`] of `f()`, or `OUT_OF_RANGE` when wasm memory is nearly full.
-#[cfg(feature = "text-exports")]
-pub(crate) fn traced<T: serde::Serialize>(f: impl FnOnce() -> crate::Result<T>) -> JsValue {
-    object(with_headroom(f))
-}
-
 /// [`crate::tape::encode`] of `f()`, or no bytes after recording the error (`OUT_OF_RANGE`
 /// when wasm memory is nearly full).
-#[cfg(feature = "exercise-exports")]
+#[cfg(any(feature = "text-exports", feature = "exercise-exports"))]
 pub(crate) fn taped<T: serde::Serialize>(f: impl FnOnce() -> crate::Result<T>) -> Vec<u8> {
     let encoded = with_headroom(f).and_then(|v| crate::tape::encode(&v).map_err(|e| Error::new(ErrorCode::InvalidArgument, e.0)));
     encoded.unwrap_or_else(|e| {

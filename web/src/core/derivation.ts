@@ -3,12 +3,20 @@ import { describe, finite, flag, options as optionsOf, own } from './args.js';
 import { QuatError } from './errors.js';
 import type { Wxyz } from './interpolate.js';
 import { type AngleUnit, Quaternion, type Vec3, toRadians, vec3 } from './quaternion.js';
+import { decodeTape } from './tape.js';
 import { textModule } from './wasm.js';
 
 // The derivations are the text module's (crate/src/bindings/traces.rs): the core stays small.
-const derive_product = textModule.guard(glue.derive_product);
-const derive_rotation_axis_angle = textModule.guard(glue.derive_rotation_axis_angle);
-const derive_rotation_quaternion = textModule.guard(glue.derive_rotation_quaternion);
+// Each crosses as bytes (crate/src/tape.rs), decoded into an object here.
+const derive_product = textModule.guard(function derive_product(...args: Parameters<typeof glue.derive_product>) {
+  return decodeTape(glue.derive_product(...args));
+});
+const derive_rotation_axis_angle = textModule.guard(function derive_rotation_axis_angle(...args: Parameters<typeof glue.derive_rotation_axis_angle>) {
+  return decodeTape(glue.derive_rotation_axis_angle(...args));
+});
+const derive_rotation_quaternion = textModule.guard(function derive_rotation_quaternion(...args: Parameters<typeof glue.derive_rotation_quaternion>) {
+  return decodeTape(glue.derive_rotation_quaternion(...args));
+});
 
 type V3 = [number, number, number];
 

@@ -2,10 +2,14 @@ import { trace_slerp as rawTraceSlerp } from '../generated/quatlab_text.js';
 import { type Wxyz as Components, describe, finite, flag, num, options as optionsOf } from './args.js';
 import { Quaternion, resultQuaternion } from './quaternion.js';
 import { QuatError } from './errors.js';
+import { decodeTape } from './tape.js';
 import { check, core, coreCall, lastError, results, textModule } from './wasm.js';
 
 // The trace is the text module's (crate/src/bindings/traces.rs): the core stays small.
-const trace_slerp = textModule.guard(rawTraceSlerp);
+// The trace crosses as bytes (crate/src/tape.rs), decoded into an object here.
+const trace_slerp = textModule.guard(function trace_slerp(...args: Parameters<typeof rawTraceSlerp>) {
+  return decodeTape(rawTraceSlerp(...args));
+});
 
 /** The checked arguments of slerp, nlerp and traceSlerp: the components (read once, a Quaternion's own) and `shortest`. */
 function args(from: Quaternion, to: Quaternion, u: number, options: InterpolationOptions | undefined): [Components, Components, boolean] {
