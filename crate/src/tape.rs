@@ -1,7 +1,8 @@
 //! A compact byte encoding of serde data, for values that cross to JavaScript as plain
-//! objects (web/src/core/tape.ts decodes it). The exercise module uses it instead of
-//! serde-wasm-bindgen, which builds each object with one JS call per field through a cache
-//! of field names (a hash map): ~3.5 KB of the module gzipped, against ~1 KB for this.
+//! objects (web/src/core/tape.ts decodes it): the traces of the text module and the
+//! exercises and verdicts of the exercise module. It replaced serde-wasm-bindgen, which
+//! builds each object with one JS call per field through a cache of field names (a hash
+//! map): ~2 KB gzipped more in each of the two modules.
 //!
 //! The decoded value is what serde-wasm-bindgen gives for the same data: structs are
 //! objects (fields in order), sequences and tuples arrays, `None` and `()` `undefined`,

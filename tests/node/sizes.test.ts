@@ -1,12 +1,12 @@
 // Byte budgets of what a page downloads, min+gzip (gzip -9, as web/scripts/sizes.mjs and the
 // README's table measure), read from the built dist/. Bytes, not times: they do not vary
 // from run to run. Issue 22's targets: embed ≤ 350 KB, each .wasm ≤ 40 KB. Every .wasm meets
-// it: the core 39.7 (SIMD 37.5), text 36.6, exercise 39.1 (were 47.7 / 45.9 and 52.5 before
+// it: the core 39.7 (SIMD 37.5), text 34.5, exercise 39.1 (were 47.7 / 45.9 and 52.5 before
 // the exercises became a module of their own and the traces moved to the text module; then
 // text 39.3 and exercise 44.1, before those two dropped dlmalloc for a size-class allocator
-// and the exercise module serde-wasm-bindgen for a byte tape). The embed does not (515.5:
-// three modules inlined, each with its own libm and formatting): it is held a little above
-// its size, so that a change that grows it is seen.
+// and serde-wasm-bindgen for a byte tape). The embed does not (three modules inlined, each
+// with its own libm and formatting): it is held a little above its size, so that a change
+// that grows it is seen.
 import { readFileSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
 import { describe, expect, it } from 'vitest';

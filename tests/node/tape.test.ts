@@ -1,4 +1,4 @@
-// The exercise module's results cross as a tape of bytes (crate/src/tape.rs, whose Rust tests
+// The traces and the exercise module's results cross as a tape of bytes (crate/src/tape.rs, whose Rust tests
 // pin the bytes of each kind of value); decodeTape turns them into the objects
 // serde-wasm-bindgen built before: fields in order, undefined kept as a field, -0 and NaN as
 // they are. No bytes is a failed call; a tape with bytes left over or an unknown tag is refused.

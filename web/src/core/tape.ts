@@ -1,7 +1,8 @@
-// Decodes crate/src/tape.rs: the exercise module's results cross as bytes, decoded here
+// Decodes crate/src/tape.rs: the traces (text module) and the exercises and verdicts
+// (exercise module) cross as bytes, decoded here
 // into the plain objects serde-wasm-bindgen would have built (structs as objects with their
 // fields in order, sequences as arrays, None as undefined), without serde-wasm-bindgen and
-// its one JS call per field in the module (issue 22: each .wasm ≤ 40 KB gzipped).
+// its one JS call per field in the modules (issue 22: each .wasm ≤ 40 KB gzipped).
 const UNDEFINED = 0;
 const FALSE = 1;
 const TRUE = 2;
