@@ -58,10 +58,12 @@ impl SizeClasses {
         if stop > self.end {
             // Enough for the block even if the new memory is not next to this.
             let Some((at, len)) = grow(block + (block.min(PAGE) - 1)) else { return 0 };
+            // Checked: at 4 GiB the end of wasm memory is one past usize::MAX.
+            let Some(end) = at.checked_add(len) else { return 0 };
             if at != self.end {
                 self.next = at;
             }
-            self.end = at + len;
+            self.end = end;
             let Some(placed) = place(self.next) else { return 0 };
             (start, stop) = placed;
             if stop > self.end {
@@ -126,7 +128,7 @@ mod wasm {
     fn grow(bytes: usize) -> Option<(usize, usize)> {
         let pages = bytes.div_ceil(PAGE);
         let before = memory_grow(0, pages);
-        (before != usize::MAX).then_some((before * PAGE, pages * PAGE))
+        (before != usize::MAX).then(|| (before.saturating_mul(PAGE), pages.saturating_mul(PAGE)))
     }
 
     unsafe impl GlobalAlloc for Global {
@@ -134,7 +136,7 @@ mod wasm {
             // SAFETY: single-threaded, and no call into the allocator re-enters it.
             let heap = unsafe { &mut *self.0.get() };
             // The memory there at start-up holds the stack and statics: take only what grows.
-            heap.start_at(memory_size(0) * PAGE);
+            heap.start_at(memory_size(0).saturating_mul(PAGE));
             // SAFETY: what it gives is memory grown for it, or blocks freed back to it.
             unsafe { heap.alloc(layout.size(), layout.align(), grow) as *mut u8 }
         }
@@ -261,6 +263,14 @@ mod tests {
         arena.grow(1);
         let big = unsafe { h.alloc(PAGE, 8, |b| arena.grow(b)) };
         assert_eq!(big, arena.base + 2 * PAGE);
+    }
+
+    #[test]
+    fn memory_whose_end_is_past_the_last_address_gives_no_block() {
+        let mut h = SizeClasses::new();
+        h.start_at(usize::MAX - PAGE + 1);
+        // What grow gives would end one past usize::MAX (wasm32 memory at 4 GiB): refused, not wrapped.
+        assert_eq!(unsafe { h.alloc(8, 8, |_| Some((usize::MAX - PAGE + 1, PAGE))) }, 0);
     }
 
     #[test]
