@@ -128,7 +128,9 @@ mod wasm {
     fn grow(bytes: usize) -> Option<(usize, usize)> {
         let pages = bytes.div_ceil(PAGE);
         let before = memory_grow(0, pages);
-        (before != usize::MAX).then(|| (before.saturating_mul(PAGE), pages.saturating_mul(PAGE)))
+        // No overflow: memory that grew is at most 4 GiB, so before + pages ≤ 65536 pages,
+        // and each product below is less than 4 GiB (their sum may be 4 GiB: alloc checks it).
+        (before != usize::MAX).then_some((before * PAGE, pages * PAGE))
     }
 
     unsafe impl GlobalAlloc for Global {
@@ -136,7 +138,8 @@ mod wasm {
             // SAFETY: single-threaded, and no call into the allocator re-enters it.
             let heap = unsafe { &mut *self.0.get() };
             // The memory there at start-up holds the stack and statics: take only what grows.
-            heap.start_at(memory_size(0).saturating_mul(PAGE));
+            // (At the first allocation memory is its initial size, far below 4 GiB: no overflow.)
+            heap.start_at(memory_size(0) * PAGE);
             // SAFETY: what it gives is memory grown for it, or blocks freed back to it.
             unsafe { heap.alloc(layout.size(), layout.align(), grow) as *mut u8 }
         }
