@@ -19,8 +19,8 @@ const gzipped = (file: string) => gzipSync(readFileSync(new URL(`dist/${file}`, 
 
 describe('size budgets (min+gzip, bytes)', () => {
   it.each([
-    ['quatlab-embed.js', 517 * KB],
-    ['quatlab-embed-classic.js', 517 * KB],
+    ['quatlab-embed.js', 507 * KB],
+    ['quatlab-embed-classic.js', 507 * KB],
   ])('%s is at most its budget', (file, budget) => {
     expect(gzipped(file)).toBeLessThanOrEqual(budget);
   });
