@@ -254,9 +254,12 @@ impl Axis {
 pub fn from_euler(angles: [f64; 3], order: EulerOrder, frame: Frame) -> Result<DQuat> {
     let (first, second, third) = order.axes();
     let [a, b, c] = angles;
-    finite_scalar(&format!("first Euler angle (about {})", first.name()), a)?;
-    finite_scalar(&format!("second Euler angle (about {})", second.name()), b)?;
-    finite_scalar(&format!("third Euler angle (about {})", third.name()), c)?;
+    // The angle's name is written only when it is not finite (the checker calls this often).
+    for (k, (axis, angle)) in [(first, a), (second, b), (third, c)].into_iter().enumerate() {
+        if !angle.is_finite() {
+            finite_scalar(&format!("{} Euler angle (about {})", ["first", "second", "third"][k], axis.name()), angle)?;
+        }
+    }
     let (qa, qb, qc) = (first.rotation(a), second.rotation(b), third.rotation(c));
     // q₁ q₂ applies q₂ first: intrinsic applies the last factor first about the world axis,
     // which is the same as applying the first factor first about the body axis.
