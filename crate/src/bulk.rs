@@ -362,6 +362,7 @@ pub unsafe fn slerp_raw(a: *const f32, b: *const f32, u: f32, out: *mut f32, cou
 pub const MAT4: usize = 16;
 
 /// Reads 4 consecutive 3-vectors as x, y, z lanes (one vector per lane).
+#[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
 #[inline(always)]
 unsafe fn load_vec3x4(p: *const f32) -> [Vec4; 3] {
     let v: [f32; 12] = ptr::read_unaligned(p.cast());
@@ -383,8 +384,7 @@ unsafe fn load_vec3x4(p: *const f32) -> [Vec4; 3] {
 pub unsafe fn compose_raw(p: *const f32, q: *const f32, s: *const f32, out: *mut f32, count: usize) {
     let full = count / 4;
     for g in 0..full {
-        let m = compose4(load_vec3x4(p.add(g * 12)), load_quat4(q.add(g * 16)), load_vec3x4(s.add(g * 12)));
-        ptr::write_unaligned(out.add(g * 4 * MAT4).cast::<[f32; 64]>(), m);
+        compose_group(p.add(g * 12), q.add(g * 16), s.add(g * 12), out.add(g * 4 * MAT4));
     }
     let rest = count % 4;
     if rest > 0 {
@@ -393,12 +393,31 @@ pub unsafe fn compose_raw(p: *const f32, q: *const f32, s: *const f32, out: *mut
         ptr::copy_nonoverlapping(p.add(full * 12), tp.as_mut_ptr(), rest * VEC3);
         ptr::copy_nonoverlapping(q.add(full * 16), tq.as_mut_ptr(), rest * QUAT);
         ptr::copy_nonoverlapping(s.add(full * 12), ts.as_mut_ptr(), rest * VEC3);
-        let m = compose4(load_vec3x4(tp.as_ptr()), load_quat4(tq.as_ptr()), load_vec3x4(ts.as_ptr()));
+        let mut m = [0.0f32; 4 * MAT4];
+        compose_group(tp.as_ptr(), tq.as_ptr(), ts.as_ptr(), m.as_mut_ptr());
         ptr::copy_nonoverlapping(m.as_ptr(), out.add(full * 4 * MAT4), rest * MAT4);
     }
 }
 
+#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+mod compose_simd;
+#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+use compose_simd::compose_group;
+
+/// Matrices for elements 0..4 of `p` (12 f32), `q` (16 f32), `s` (12 f32) into `out` (64
+/// f32); the portable body (the SIMD module has its own, with the same operations).
+///
+/// # Safety
+/// The pointers must be valid for those reads and writes; `out` must not overlap an input.
+#[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
+#[inline(always)]
+unsafe fn compose_group(p: *const f32, q: *const f32, s: *const f32, out: *mut f32) {
+    let m = compose4(load_vec3x4(p), load_quat4(q), load_vec3x4(s));
+    ptr::write_unaligned(out.cast::<[f32; 4 * MAT4]>(), m);
+}
+
 /// 4 TRS matrices at once (structure of arrays), written element after element.
+#[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
 #[inline(always)]
 fn compose4(p: [Vec4; 3], q: [Vec4; 4], s: [Vec4; 3]) -> [f32; 64] {
     let q = Mat4::from_cols(q[0], q[1], q[2], q[3]).transpose();
