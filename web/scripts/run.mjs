@@ -5,7 +5,7 @@
 // Plain Node with no dependencies, because `setup` is what runs `npm install`.
 // Extra arguments go to the last tool of the command (vitest for `test`, vite for `start`).
 
-import { spawnSync } from 'node:child_process';
+import { spawn, spawnSync } from 'node:child_process';
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
@@ -288,7 +288,12 @@ function writeExerciseCodes() {
 }
 
 function buildWasm() {
+  buildVariants();
+  // After the variants: under `npm test` the native build it needs is made meanwhile, beside them (startNativeTestBuild).
   writeExerciseCodes();
+}
+
+function buildVariants() {
   const inputs = [...filesUnder('crate/src'), 'Cargo.toml', 'Cargo.lock', 'crate/Cargo.toml', 'web/scripts/run.mjs'];
   const outputs = [...GLUES.flatMap((g) => [`${g}.js`, `${g}.d.ts`]), ...VARIANTS.map((v) => v.out)].map((f) => `${GENERATED}/${f}`);
   const newestInput = Math.max(...inputs.filter(exists).map(mtime));
@@ -445,9 +450,27 @@ function build({ site = true } = {}) {
   reportSizes();
 }
 
+/**
+ * Starts `cargo test --no-run` (the native crate, its tests and the example that writes the
+ * exercise codes) in the background, its output in tmp/cargo-test-build.log: the wasm builds
+ * end in long single-threaded steps (LTO, wasm-opt), and this fills the other core. The
+ * later cargo steps wait for its lock on target/ and find their work done; a failure shows
+ * again when `cargo test` runs.
+ */
+function startNativeTestBuild() {
+  fs.mkdirSync(abs('tmp'), { recursive: true });
+  const log = fs.openSync(abs('tmp/cargo-test-build.log'), 'w');
+  const child = spawn('cargo', ['test', '--workspace', '--no-run'], { cwd: ROOT, stdio: ['ignore', log, log], env: withEnv(), shell: isWindows });
+  fs.closeSync(log);
+  child.on('error', () => {}); // no cargo: the build stops on it by itself, with a hint
+  process.on('exit', () => child.exitCode === null && child.kill());
+  info('started in the background: cargo test --workspace --no-run (log: tmp/cargo-test-build.log)');
+}
+
 /** @param {string[]} extra arguments for vitest */
 function test(extra) {
   needChromium(); // before the build, to fail early; vitest.config.ts checks again for direct `npx vitest`
+  startNativeTestBuild();
   build();
   /** @type {{ name: string, ok: boolean, seconds: number, failures: string[] }[]} */
   const suites = [];
