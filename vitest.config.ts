@@ -3,10 +3,10 @@ import { defineConfig } from 'vitest/config';
 import { CHROMIUM_ARGS, chromiumPath } from './web/scripts/chromium.mjs';
 
 
-// Limits for a machine that may be loaded (CI shares two cores with nothing promised): a hang
-// guard, not a timing check. The defaults (5 s a test, 1 s a poll; 15 s in the browser) failed
-// tests there that take 5 s here.
-const LIMITS = { testTimeout: 60_000, hookTimeout: 120_000, expect: { poll: { timeout: 20_000 } } };
+// Limits for a machine that may be loaded (CI's two cores ran at half and a third of this
+// machine's speed): hang guards, not timing checks. The defaults (5 s a test, 1 s a poll;
+// 15 s in the browser) would fail there tests that take 5 s here.
+const LIMITS = { testTimeout: 120_000, hookTimeout: 120_000, expect: { poll: { timeout: 20_000 } } };
 
 export default defineConfig({
   test: {
@@ -31,8 +31,10 @@ export default defineConfig({
           // Two files at a time: much of their time is waiting (npm installs, page loads,
           // the network going idle), which the other file's Chromium fills.
           maxWorkers: 2,
-          testTimeout: 180_000,
-          hookTimeout: 180_000,
+          // Hang guards for a loaded machine: a11y's site walk takes ~70 s here, and a CI run
+          // at a third of this machine's speed timed two of its tests out at 180 s.
+          testTimeout: 600_000,
+          hookTimeout: 600_000,
         },
       },
       {
@@ -44,8 +46,8 @@ export default defineConfig({
           include: ['tests/notebook/**/*.test.ts'],
           environment: 'node',
           fileParallelism: false,
-          testTimeout: 180_000,
-          hookTimeout: 300_000,
+          testTimeout: 600_000,
+          hookTimeout: 600_000,
         },
       },
       // The checks that matter most in Firefox ESR (puppeteer-core) and WebKitGTK (WebKitWebDriver),
@@ -57,8 +59,8 @@ export default defineConfig({
           name,
           include: [`tests/other-browsers/${name}.test.ts`],
           environment: 'node' as const,
-          testTimeout: 120_000,
-          hookTimeout: 120_000,
+          testTimeout: 300_000,
+          hookTimeout: 300_000,
         },
       })),
       {

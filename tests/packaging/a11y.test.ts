@@ -141,9 +141,7 @@ async function inScheme(page: Page, colorScheme: 'light' | 'dark'): Promise<stri
   return (await axeViolations(page)).map((v) => `(${colorScheme}) ${v}`);
 }
 
-// The site walk and the element states side by side: both mostly wait (pages loading, the
-// network going idle, frames), not compute.
-describe.concurrent('axe-core, WCAG 2.1 AA, light and dark', () => {
+describe('axe-core, WCAG 2.1 AA, light and dark', () => {
   // The site served from a sub-folder, as a project site is. Each page is loaded once, wide
   // and dark, then narrowed to a phone and made light (which also checks that the widgets
   // follow a resize): at each, no sideways scrolling and no axe violation; and no console

@@ -536,12 +536,14 @@ function test(extra) {
  */
 function failedTests(file) {
   if (!exists(file)) return ['(no results written: vitest stopped before reporting)'];
-  /** @type {{ testResults: { name: string, status: string, message?: string, assertionResults: { fullName: string, status: string, failureMessages: string[] }[] }[] }} */
+  /** @type {{ testResults: { name: string, status: string, message?: string, assertionResults: { fullName: string, status: string, duration?: number, failureMessages: string[] }[] }[] }} */
   const report = JSON.parse(fs.readFileSync(abs(file), 'utf8'));
   const short = (/** @type {string} */ m) => m.split('\n').slice(0, 3).map((l) => l.trim()).filter(Boolean).join(' | ').slice(0, 400);
   return report.testResults.flatMap((f) => {
     const where = path.relative(ROOT, f.name);
-    const tests = f.assertionResults.filter((t) => t.status === 'failed').map((t) => `${where} > ${t.fullName}: ${short(t.failureMessages[0] ?? '')}`);
+    // The time says a timeout, whose message in the report is only "STACK_TRACE_ERROR".
+    const after = (/** @type {number | undefined} */ ms) => (ms === undefined ? '' : ` (after ${(ms / 1000).toFixed(1)} s)`);
+    const tests = f.assertionResults.filter((t) => t.status === 'failed').map((t) => `${where} > ${t.fullName}${after(t.duration)}: ${short(t.failureMessages[0] ?? '')}`);
     return tests.length || f.status !== 'failed' ? tests : [`${where}: ${short(f.message ?? 'failed')}`];
   });
 }
