@@ -3,12 +3,12 @@
 // (a data: URL fetch would be refused), and nothing else is refused either. The same without
 // 'unsafe-inline' in style-src, with the formulas laid out as under the first policy. Serves
 // the built dist/ files as shipped (the files the package holds; packaging.test.ts installs them).
-import { copyFileSync, existsSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { copyFileSync, cpSync, existsSync, mkdtempSync, readdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 import type { Browser, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { ROOT, launch, rotationOn, round, serve, visit, type Server, type Visit } from './helpers.js';
+import { ROOT, WIDGET, launch, page, rotationOn, round, serve, visit, type Server, type Visit } from './helpers.js';
 
 /** The policy the README gives, tested verbatim. */
 const POLICY = "default-src 'self'; script-src 'self' 'wasm-unsafe-eval'; style-src 'self' 'unsafe-inline'; img-src 'self' data:; font-src 'self' data:";
@@ -34,6 +34,15 @@ beforeAll(async () => {
   dir = mkdtempSync(path.join(tmpdir(), 'quatlab-csp-'));
   for (const f of ['quatlab-embed.js', 'embed.html', 'embed-page.js']) copyFileSync(path.join(ROOT, 'dist', f), path.join(dir, f));
   writeFileSync(path.join(dir, 'all.html'), ALL);
+  // The embed in parts as a course author copies it: the folder beside the page (no source maps),
+  // and a copy with one part lost.
+  const parts = (to: string) => cpSync(path.join(ROOT, 'dist/embed-parts'), path.join(dir, to), { recursive: true, filter: (f) => !f.endsWith('.map') });
+  parts('embed-parts');
+  parts('broken-parts');
+  for (const f of readdirSync(path.join(dir, 'broken-parts'))) if (f.startsWith('rotation-element-')) rmSync(path.join(dir, 'broken-parts', f));
+  writeFileSync(path.join(dir, 'parts.html'), ALL.replace(SCRIPT, '<script type="module" src="./embed-parts/quatlab-embed.js"></script>'));
+  writeFileSync(path.join(dir, 'parts-rotation.html'), page(WIDGET, '<script type="module" src="./embed-parts/quatlab-embed.js"></script>'));
+  writeFileSync(path.join(dir, 'broken-parts.html'), page(WIDGET, '<script type="module" src="./broken-parts/quatlab-embed.js"></script>'));
   // A site's own icon, which embed.html (having none of its own) leaves the browser to ask for.
   writeFileSync(path.join(dir, 'favicon.ico'), '');
   browser = await launch();
@@ -161,5 +170,62 @@ describe(`under ${NO_INLINE_STYLE} (no 'unsafe-inline' styles)`, () => {
         }
       });
     }
+  });
+});
+
+describe(`the embed in parts (dist/embed-parts/) under ${POLICY}`, () => {
+  it('works as the one file does: the three elements, laid out the same (its fonts are files), with nothing refused', async () => {
+    await withServer(POLICY, async (server) => {
+      const layouts: number[][][] = [];
+      for (const url of ['/all.html', '/parts.html']) {
+        const v = await visit(browser, `${server.url}${url}`);
+        expect(rounded(await computed(v.page)), url).toEqual(expected);
+        expect((await rotationOn(v.page)).canvas, `${url}: the 3D view is shown`).toBe(true);
+        await v.page.evaluate(() => document.fonts.ready);
+        layouts.push(await formulaLayout(v.page));
+        expectClean(v, url);
+      }
+      expect(layouts[1].length).toBeGreaterThan(10);
+      expect(layouts[1], 'the formulas as the one-file embed lays them out').toEqual(layouts[0]);
+      for (const query of EMBEDS) {
+        const v = await visit(browser, `${server.url}/embed-parts/embed.html?${query}`);
+        await v.page.waitForFunction(() => document.querySelector('main > *')); // once its element's part is loaded
+        const widget = new URLSearchParams(query).get('widget')!;
+        expect(rounded(await computed(v.page)), query).toEqual({ [widget]: expected[widget as keyof typeof expected] });
+        expectClean(v, `embed-parts/embed.html?${query}`);
+      }
+    });
+  });
+
+  it('a page fetches only the parts its elements use; an element added later is defined when it arrives', async () => {
+    await withServer(POLICY, async (server) => {
+      const v = await visit(browser, `${server.url}/parts-rotation.html`);
+      expect((await rotationOn(v.page)).result).toEqual([0, 1, 0].map((c) => expect.closeTo(c, 12)));
+      const fetched = () => v.page.evaluate(() => performance.getEntriesByType('resource').map((r) => new URL(r.name).pathname.split('/').pop()!));
+      const before = await fetched();
+      expect(before.some((f) => f.startsWith('rotation-element-')), 'the rotation part').toBe(true);
+      expect(before.filter((f) => /exercise-element|exercise-set-element|quatlab_exercise_bg|slerp-element|euler-element|hypersphere-element/.test(f)), 'no other element, no exercise module').toEqual([]);
+      expect(before.some((f) => f.endsWith('.woff2')), 'the fonts its formulas use').toBe(true);
+      // A script adds a slerp: it is defined, shown and works.
+      await v.page.evaluate(() => document.body.append(Object.assign(document.createElement('quatlab-slerp'), {})));
+      await v.page.waitForFunction(() => (document.querySelector('quatlab-slerp') as HTMLElement & { trace?: unknown } | null)?.trace !== undefined);
+      expect((await fetched()).some((f) => f.startsWith('slerp-element-'))).toBe(true);
+      // The entry exports the core API and loadElement().
+      // (a string, which Vitest leaves as it is: it rewrites import() in functions)
+      const api = await v.page.evaluate(`(async () => {
+        const m = await import('./embed-parts/quatlab-embed.js');
+        await m.loadElement('quatlab-exercise');
+        return { q: m.Quaternion.fromAxisAngle([0, 0, 1], Math.PI).toArray('wxyz').map((c) => Math.round(c * 1e9) / 1e9), exercise: customElements.get('quatlab-exercise') !== undefined, bad: await m.loadElement('quatlab-nope').catch((e) => e.message) };
+      })()`);
+      expect(api).toEqual({ q: [0, 0, 0, 1], exercise: true, bad: 'not a quatlab element tag: "quatlab-nope"' });
+      expectClean(v, 'parts-rotation.html');
+    });
+  });
+
+  it('a part missing from the folder: the console says to keep the folder whole', async () => {
+    await withServer(POLICY, async (server) => {
+      const v = await visit(browser, `${server.url}/broken-parts.html`);
+      await expect.poll(() => v.errors.join('\n')).toMatch(/could not load the part that defines <quatlab-rotation>: keep every file of the embed's folder beside quatlab-embed\.js/);
+    });
   });
 });

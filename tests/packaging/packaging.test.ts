@@ -79,7 +79,7 @@ describe('the npm package', () => {
     for (const f of ['package.json', 'LICENSE', 'README.md', 'dist/index.js', 'dist/index.d.ts', 'dist/elements.js', 'dist/elements.d.ts',
       'dist/quatlab-embed.js', 'dist/embed.html', 'dist/embed-page.js', 'dist/generated/quatlab_bg.wasm', 'dist/generated/quatlab_simd_bg.wasm',
       'dist/generated/quatlab_text_bg.wasm', 'dist/generated/quatlab_text.js', 'dist/generated/quatlab_exercise_bg.wasm', 'dist/generated/quatlab_exercise.js',
-      'dist/custom-elements.json']) {
+      'dist/custom-elements.json', 'dist/embed-parts/quatlab-embed.js', 'dist/embed-parts/embed.html', 'dist/embed-parts/embed-page.js', 'dist/embed-parts/KaTeX_Main-Regular.woff2']) {
       expect(files, `the tarball has ${f}`).toContain(f);
     }
     expect(files.filter((f) => !f.startsWith('dist/') && !['package.json', 'LICENSE', 'README.md'].includes(f)), 'only dist/ and the metadata').toEqual([]);

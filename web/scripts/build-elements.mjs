@@ -10,7 +10,10 @@
 //   dist/quatlab-embed-classic.js  the same bundle as a classic script (global `quatlab`),
 //                          for a page opened from disk: browsers refuse module scripts
 //                          from file: URLs, not classic ones (the course kit's template);
-//   dist/quatlab-scorm-bridge.js  the SCORM runtime bridge, a classic script (web/src/scorm/).
+//   dist/quatlab-scorm-bridge.js  the SCORM runtime bridge, a classic script (web/src/scorm/);
+//   dist/embed-parts/      the embed in parts (web/src/embed-parts.ts): quatlab-embed.js loads
+//                          each element's code, the .wasm and the fonts when a page uses them
+//                          (with embed.html and embed-page.js, so the folder works on its own).
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -20,6 +23,9 @@ import { gzipBase64 } from './gzip-base64.mjs';
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const core = path.join(root, 'web/src/index.ts');
 const embed = path.join(root, 'web/src/embed.ts');
+
+// Library builds inline every asset: let the embeds carry their .wasm as modules (and one core build, not both).
+const embedWasmFiles = { find: /^\.\/wasm-files\.js$/, replacement: path.join(root, 'web/src/embed-wasm-files.ts') };
 
 /** @type {import('vite').InlineConfig} */
 const common = {
@@ -66,11 +72,32 @@ for (const [format, fileName] of embedBuilds) {
       lib: { entry: 'web/src/embed.ts', formats: [format], name: 'quatlab', fileName: () => fileName },
       // minify/comments: Vite keeps the whitespace and the /* @__PURE__ */ marks of an ES
       // library, for the app bundler that tree-shakes it; the embed goes to pages as it is.
-      rollupOptions: { output: classic ? { intro: classicIntro, charset: 'ascii' } : { minify: true, comments: false } },
+      // One file: the parts that the embed in parts loads on use are inlined.
+      rollupOptions: { output: classic ? { intro: classicIntro, charset: 'ascii' } : { minify: true, comments: false, codeSplitting: false } },
     },
-    // Library builds inline every asset: let the embed carry one .wasm, not both.
-    resolve: { alias: [{ find: /^\.\/wasm-files\.js$/, replacement: path.join(root, 'web/src/embed-wasm-files.ts') }] },
+    resolve: { alias: [embedWasmFiles] },
   });
+}
+
+// The embed in parts: one folder, every file beside the entry (import.meta.url of any part
+// is the folder: share.ts finds embed.html there, katex-font-files.ts the fonts).
+const partsDir = path.join(root, 'dist/embed-parts');
+fs.rmSync(partsDir, { recursive: true, force: true });
+await build({
+  ...common,
+  plugins: [gzipBase64],
+  build: {
+    outDir: partsDir,
+    emptyOutDir: false,
+    minify: true,
+    sourcemap: true,
+    lib: { entry: 'web/src/embed-parts.ts', formats: ['es'], fileName: () => 'quatlab-embed.js' },
+    rollupOptions: { output: { minify: true, comments: false, chunkFileNames: '[name]-[hash].js' } },
+  },
+  resolve: { alias: [embedWasmFiles, { find: /^\.\/katex-fonts\.js$/, replacement: path.join(root, 'web/src/elements/shared/katex-font-files.ts') }] },
+});
+for (const font of fs.readdirSync(path.join(root, 'web/src/generated-fonts'))) {
+  fs.copyFileSync(path.join(root, 'web/src/generated-fonts', font), path.join(partsDir, font));
 }
 
 /**
@@ -90,3 +117,5 @@ await smallScript({ entry: 'web/src/scorm-bridge.ts', formats: ['iife'], name: '
 // The iframe page has one source, the site's, which loads its script from source.
 const page = fs.readFileSync(path.join(root, 'web/site/embed.html'), 'utf8');
 fs.writeFileSync(path.join(root, 'dist/embed.html'), page.replace('./embed-page.ts', './embed-page.js'));
+// The folder in parts has the same page and script: its quatlab-embed.js is the one beside them.
+for (const file of ['embed.html', 'embed-page.js']) fs.copyFileSync(path.join(root, 'dist', file), path.join(partsDir, file));

@@ -25,6 +25,8 @@ for (const [entry, fileName] of [['widget.ts', 'quatlab-widget.js'], ['loader.ts
     minify: true,
     sourcemap: false,
     lib: { entry: `web/src/notebook/${entry}`, formats: ['es'], fileName: () => fileName },
+    // One file each (a notebook loads one module): the .wasm, which embed-wasm-files.ts imports on use, inlined.
+    rollupOptions: { output: { codeSplitting: false } },
   },
   // The .wasm inside, gzipped, as in the embed (build-elements.mjs).
   plugins: [gzipBase64],

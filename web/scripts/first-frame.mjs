@@ -1,7 +1,8 @@
 // @ts-check
 // Time from navigation to the first rendered frame of one <quatlab-rotation>, in headless
 // Chromium, on a plain page that loads dist/quatlab-embed.js (the course author's two lines).
-//   node web/scripts/first-frame.mjs [runs]
+//   node web/scripts/first-frame.mjs [runs] [script]   (script: quatlab-embed.js, or
+//   embed-parts/quatlab-embed.js for the embed in parts; a path inside dist/)
 // "Rendered" means the widget's canvas holds drawn pixels and its derivation is in the page.
 // A measurement to report, not a test: it prints the median and the spread of the runs.
 import fs from 'node:fs';
@@ -12,15 +13,16 @@ import { chromium } from 'playwright-core';
 import { CHROMIUM_ARGS, chromiumPath } from './chromium.mjs';
 
 const runs = Number(process.argv[2] ?? 7);
+const script = process.argv[3] ?? 'quatlab-embed.js';
 const dist = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../../dist');
-if (!fs.existsSync(path.join(dist, 'quatlab-embed.js'))) throw new Error('dist/quatlab-embed.js is missing: run `npm run build` first');
+if (!fs.existsSync(path.join(dist, script))) throw new Error(`dist/${script} is missing: run \`npm run build\` first`);
 
 const PAGE = `<!doctype html><html lang="en"><head><meta charset="utf-8"><title>first frame</title><link rel="icon" href="data:,">
-<script type="module" src="quatlab-embed.js"></script></head><body>
+<script type="module" src="${script}"></script></head><body>
 <quatlab-rotation axis="0 0 1" angle="90deg" vector="1 0 0"></quatlab-rotation>
 </body></html>`;
 /** @type {Record<string, string>} */
-const TYPES = { '.js': 'text/javascript', '.wasm': 'application/wasm', '.html': 'text/html' };
+const TYPES = { '.js': 'text/javascript', '.wasm': 'application/wasm', '.html': 'text/html', '.woff2': 'font/woff2' };
 const server = http.createServer((req, res) => {
   // A server's request always has its url (only a client's response lacks it).
   const url = new URL(/** @type {string} */ (req.url), 'http://localhost');
@@ -71,5 +73,5 @@ server.close();
 times.sort((a, b) => a - b);
 /** @param {number} t */
 const ms = (t) => `${t.toFixed(0)} ms`;
-console.log(`navigation → first rendered frame of one widget (embed bundle, headless Chromium, SwiftShader WebGL), ${runs} cold page loads:`);
+console.log(`navigation → first rendered frame of one widget (${script}, headless Chromium, SwiftShader WebGL), ${runs} cold page loads:`);
 console.log(`  median ${ms(times[runs >> 1])}, min ${ms(times[0])}, max ${ms(times[runs - 1])}`);

@@ -8,7 +8,8 @@
  */
 // Imported from the bundle (not from share.ts) so that the page loads ./quatlab-embed.js,
 // which registers the elements, and has no second copy of the helper.
-import { mountEmbed } from './embed.js';
+import { loadElement, mountEmbed } from './embed.js';
+import { elementByWidget } from './elements/registry.js';
 
 // The page's few styles as a constructed sheet, not a <style> element: CSP lets those in
 // without style-src 'unsafe-inline'.
@@ -16,4 +17,8 @@ const sheet = new CSSStyleSheet();
 sheet.replaceSync('html { color-scheme: light dark; } body { margin: 0; } main > * { border: 0; border-radius: 0; }');
 document.adoptedStyleSheets = [...document.adoptedStyleSheets, sheet];
 
-mountEmbed(location.search, document.querySelector('main') ?? document.body);
+// The embed in parts defines an element once its part is loaded (the one file has them all).
+const tag = elementByWidget(new URLSearchParams(location.search).get('widget') ?? 'rotation')?.tag;
+const defined = tag ? loadElement(tag) : Promise.resolve();
+// A part that failed to load is said in the console (loadElement's message); the page then says the widget is unknown.
+defined.catch((error: unknown) => console.error(error)).finally(() => mountEmbed(location.search, document.querySelector('main') ?? document.body));

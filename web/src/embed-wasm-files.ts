@@ -8,9 +8,10 @@
 // page's own gzip cannot shrink base64 text of a .wasm to the .wasm's gzipped size (it
 // left 134 KB for 98), while base64 of gzipped bytes gzips back to about their size. The
 // browser's DecompressionStream inflates them (no decoder of our own).
-import scalarGzip from './generated/quatlab_bg.wasm?gzip-base64';
-import textGzip from './generated/quatlab_text_bg.wasm?gzip-base64';
-import exerciseGzip from './generated/quatlab_exercise_bg.wasm?gzip-base64';
+//
+// Each is imported when first asked for: the one-file bundles inline those imports (Rollup's
+// inlineDynamicImports), while the embed in parts (dist/embed-parts/, web/src/embed-parts.ts)
+// makes each a file of its own, fetched only by a page whose elements use that module.
 
 /** The bytes of base64 text (Uint8Array.fromBase64 where the engine has it). */
 function fromBase64(base64: string): Uint8Array {
@@ -30,7 +31,7 @@ async function inflate(base64: string): Promise<Uint8Array> {
 }
 
 export const wasmFiles: { scalar: () => Promise<Uint8Array>; simd?: () => Promise<Uint8Array>; text: () => Promise<Uint8Array>; exercise: () => Promise<Uint8Array> } = {
-  scalar: () => inflate(scalarGzip),
-  text: () => inflate(textGzip),
-  exercise: () => inflate(exerciseGzip),
+  scalar: async () => inflate((await import('./generated/quatlab_bg.wasm?gzip-base64')).default),
+  text: async () => inflate((await import('./generated/quatlab_text_bg.wasm?gzip-base64')).default),
+  exercise: async () => inflate((await import('./generated/quatlab_exercise_bg.wasm?gzip-base64')).default),
 };
