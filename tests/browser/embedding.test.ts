@@ -4,7 +4,7 @@
 // parent can tell them apart by event.origin and event.source (the README's sample).
 import { beforeAll, describe, expect, it, vi } from 'vitest';
 import { init } from '../../web/src/index.js';
-import '../../web/src/elements.js';
+import { loadElement, loadElements } from '../../web/src/elements.js';
 import type { ExerciseAnswerDetail, QuatlabExercise } from '../../web/src/elements.js';
 import { embeddingOrigin, readTargetOrigin } from '../../web/src/elements/exercise/parent.js';
 import { mountEmbed } from '../../web/src/elements/shared/share.js';
@@ -38,6 +38,15 @@ function answerOf(el: HTMLElement, act: () => void): ExerciseAnswerDetail {
   expect(detail, 'a quatlab-answer event').toBeDefined();
   return detail!;
 }
+
+describe('loadElement (the same call as in the embed in parts, where it loads the part)', () => {
+  it('resolves for every quatlab tag (each is defined here), and rejects another tag by name', async () => {
+    await expect(loadElement('quatlab-rotation')).resolves.toBeUndefined();
+    await expect(loadElements()).resolves.toBeUndefined();
+    expect(customElements.get('quatlab-euler')).toBeDefined();
+    await expect(loadElement('quatlab-nope')).rejects.toThrow('not a quatlab element tag: "quatlab-nope"');
+  });
+});
 
 describe('hide in the link', () => {
   it('embed.html?hide=solution+hints: no solution, even after a right answer, and no hints; Check still checks', async () => {

@@ -11,7 +11,7 @@ import { QuatlabExercise } from './elements/exercise/exercise-element.js';
 import { QuatlabExerciseSet } from './elements/exercise-set/exercise-set-element.js';
 import { QuatlabHypersphere } from './elements/hypersphere/hypersphere-element.js';
 import { QuatlabEuler } from './elements/euler/euler-element.js';
-import { ELEMENT_REGISTRY, type ElementTag } from './elements/registry.js';
+import { ELEMENT_REGISTRY, type ElementTag, elementByTag } from './elements/registry.js';
 
 export { QuatlabRotation, QuatlabSlerp, QuatlabExercise, QuatlabExerciseSet, QuatlabHypersphere, QuatlabEuler };
 export type { RotationChangeDetail } from './elements/rotation/rotation-element.js';
@@ -37,6 +37,20 @@ const ELEMENT_CLASSES = {
 for (const { tag } of ELEMENT_REGISTRY) {
   // A page may load quatlab twice (two bundles, a course page and a widget): keep the first.
   if (!customElements.get(tag)) customElements.define(tag, ELEMENT_CLASSES[tag]);
+}
+
+/**
+ * Resolves once the element `tag` is defined: at once here, where every element is (the embed
+ * in parts, dist/embed-parts/, loads the element's part first: the same call works with both).
+ * Rejects for a tag that is not quatlab's.
+ */
+export function loadElement(tag: ElementTag | (string & {})): Promise<void> {
+  return elementByTag(tag) ? Promise.resolve() : Promise.reject(new TypeError(`not a quatlab element tag: ${JSON.stringify(tag)}`));
+}
+
+/** Resolves once every element is defined: at once here (see {@link loadElement}). */
+export function loadElements(): Promise<void> {
+  return Promise.resolve();
 }
 
 declare global {

@@ -7,5 +7,3 @@
  */
 export * from './elements.js';
 export * from './index.js';
-// As in the embed in parts (embed-parts.ts), where they load an element's part: here every element is defined already.
-export { loadElement, loadElements } from './elements/define-on-use.js';
