@@ -47,12 +47,11 @@ export async function subsetKatexFonts() {
   if (outputs.every((f) => fs.existsSync(f)) && Math.min(...outputs.map(mtime)) > Math.max(...inputs.map(mtime))) return undefined;
   /** @type {(font: Buffer, text: string, options: { targetFormat: 'woff2' }) => Promise<Buffer>} */
   const subset = require('subset-font');
-  const text = glyphText();
   fs.mkdirSync(SUBSET_DIR, { recursive: true });
   const sizes = [];
   for (const name of KATEX_FONTS) {
     const original = fs.readFileSync(originalFont(name));
-    const out = await subset(original, text, { targetFormat: 'woff2' });
+    const out = await subset(original, glyphText(name), { targetFormat: 'woff2' });
     fs.writeFileSync(subsetFont(name), out);
     sizes.push({ name, before: original.length, after: out.length });
   }

@@ -37,7 +37,22 @@ export const GLYPH_GROUPS = [
   ['\ue000\ue001' + range(0xe150, 0xe154), 'KaTeX\'s private pieces of tall parentheses and braces (Size4)'],
 ];
 
-/** Every character of {@link GLYPH_GROUPS}, as the text handed to the subsetter. */
-export function glyphText() {
-  return GLYPH_GROUPS.map(([characters]) => characters).join('');
+/**
+ * Fonts that keep fewer characters than the groups give: bold is drawn only by `\mathbf`,
+ * which quatlab's TeX puts on single letters (𝐯, 𝐚, 𝐚₁: core/exercise-format.ts, the step
+ * writers); its subscripts and primes are in Main-Regular. 17 KB of bold → 4 KB.
+ * @type {Record<string, GlyphGroup>}
+ */
+export const FONT_ONLY = {
+  'Main-Bold': [range(0x41, 0x5a) + range(0x61, 0x7a) + range(0x30, 0x39), 'Latin letters and digits, the only characters \\mathbf is given'],
+};
+
+/**
+ * The text handed to the subsetter for a font: every character of {@link GLYPH_GROUPS}, or the
+ * font's own set of {@link FONT_ONLY}.
+ * @param {string} [font] a KaTeX font file name (Main-Bold); none: the groups' characters
+ */
+export function glyphText(font) {
+  const only = font === undefined ? undefined : FONT_ONLY[font];
+  return only ? only[0] : GLYPH_GROUPS.map(([characters]) => characters).join('');
 }

@@ -2,7 +2,7 @@
 // What a page fetches from the embed in parts (dist/embed-parts/), one page per element and
 // one with every element: min+gzip (gzip -9) of each file the page asked for, as a server
 // that compresses would send it, measured in headless Chromium once the element is ready.
-//   node web/scripts/parts-size.mjs        (after `npm run build`)
+//   node web/scripts/parts-size.mjs [--files]   (after `npm run build`; --files: each page's files)
 import fs from 'node:fs';
 import http from 'node:http';
 import path from 'node:path';
@@ -71,6 +71,7 @@ for (const [name, body] of PAGES) {
   const fonts = [...files].filter((f) => f.endsWith('.woff2')).reduce((sum, f) => sum + gz(f), 0);
   const wasm = [...files].filter((f) => /_bg-/.test(path.basename(f))).reduce((sum, f) => sum + gz(f), 0);
   console.log(`  ${name.padEnd(14)} ${kb(total).padStart(9)}  (${files.size} files; the .wasm ${kb(wasm)}, fonts ${kb(fonts)})`);
+  if (process.argv.includes("--files")) for (const f of [...files].sort((a, b) => gz(b) - gz(a))) console.log(`      ${kb(gz(f)).padStart(9)} ${path.basename(f)}`);
   await tab.close();
 }
 const all = fs.readdirSync(dir).filter((f) => !f.endsWith('.map')).reduce((sum, f) => sum + gz(path.join(dir, f)), 0);
