@@ -6,8 +6,10 @@
 // text 39.3 and exercise 44.1, before those two dropped dlmalloc for a size-class allocator
 // and serde-wasm-bindgen for a byte tape). The embed does not (three modules inlined, each
 // with its own libm and formatting; 523.9 KB before KaTeX's fonts were subset to quatlab's
-// characters and the two modules shrank): it is held a little above its size, so that a
-// change that grows it is seen.
+// characters and the two modules shrank, 496.7 before Main-Bold kept only the letters
+// \mathbf is given): it is held a little above its size, so that a change that grows it is
+// seen. The embed in parts (dist/embed-parts/): what a page fetches depends on its elements
+// (web/scripts/parts-size.mjs measures it in Chromium); here its entry, which every page loads.
 import { readFileSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
 import { describe, expect, it } from 'vitest';
@@ -19,8 +21,9 @@ const gzipped = (file: string) => gzipSync(readFileSync(new URL(`dist/${file}`, 
 
 describe('size budgets (min+gzip, bytes)', () => {
   it.each([
-    ['quatlab-embed.js', 507 * KB],
-    ['quatlab-embed-classic.js', 507 * KB],
+    ['quatlab-embed.js', 497 * KB],
+    ['quatlab-embed-classic.js', 497 * KB],
+    ['embed-parts/quatlab-embed.js', 5 * KB],
   ])('%s is at most its budget', (file, budget) => {
     expect(gzipped(file)).toBeLessThanOrEqual(budget);
   });

@@ -3,14 +3,14 @@
 // file:// in Chromium. The page computes (a module script would be refused there), shows no
 // console error, hides the fallback text inside each tag once the widget starts (and shows
 // it with JavaScript off), and its progress line counts an exercise solved on a visit before.
-import { mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { mkdirSync, mkdtempSync, readdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { unzipSync } from 'fflate';
 import type { Browser, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { ROOT, launch, rotationOn, round, visit } from './helpers.js';
+import { ROOT, launch, rotationOn, round, serve, visit } from './helpers.js';
 
 const FOLDER = 'quatlab-course-kit';
 const TAGS = ['quatlab-rotation', 'quatlab-slerp', 'quatlab-exercise'];
@@ -54,9 +54,11 @@ const widgetsReady = (page: Page) =>
     }), null, { timeout: 20_000 });
 
 describe('the course kit', () => {
-  it('holds the classic and module bundles, embed.html with its script, the template, its SCORM package and the how-to', () => {
-    expect(files).toEqual(['HOW-TO.txt', 'course-page-scorm.zip', 'course-page.html', 'embed-page.js', 'embed.html', 'quatlab-embed-classic.js', 'quatlab-embed.js'].map((f) => `${FOLDER}/${f}`).sort());
-    for (const f of ['quatlab-embed-classic.js', 'quatlab-embed.js', 'embed.html', 'embed-page.js']) {
+  it('holds the classic and module bundles, embed.html with its script, the embed in parts, the template, its SCORM package and the how-to', () => {
+    const parts = readdirSync(path.join(ROOT, 'dist/embed-parts')).filter((f) => !f.endsWith('.map')).map((f) => `embed-parts/${f}`);
+    expect(parts).toContain('embed-parts/quatlab-embed.js');
+    expect(files).toEqual(['HOW-TO.txt', 'course-page-scorm.zip', 'course-page.html', 'embed-page.js', 'embed.html', 'quatlab-embed-classic.js', 'quatlab-embed.js', ...parts].map((f) => `${FOLDER}/${f}`).sort());
+    for (const f of ['quatlab-embed-classic.js', 'quatlab-embed.js', 'embed.html', 'embed-page.js', ...parts]) {
       expect(readFileSync(path.join(kit, f)).equals(readFileSync(path.join(ROOT, 'dist', f))), `${f} is dist/${f}`).toBe(true);
     }
     // A classic script is decoded in the page's encoding: only ASCII reads the same in all of them.
@@ -95,6 +97,27 @@ describe('the course kit', () => {
       expect(v.foreignRequests, 'nothing loaded from elsewhere').toEqual([]);
     } finally {
       await v.page.close();
+    }
+  });
+
+  it('on a server, the template with the how-to\'s line for the embed in parts works the same', async () => {
+    const howTo = readFileSync(path.join(kit, 'HOW-TO.txt'), 'utf8');
+    const line = /<script type="module" src="embed-parts\/quatlab-embed\.js"><\/script>/.exec(howTo)?.[0];
+    expect(line, 'the how-to gives the line').toBeDefined();
+    const page = readFileSync(path.join(kit, 'course-page.html'), 'utf8');
+    writeFileSync(path.join(kit, 'course-page-parts.html'), page.replace('<script src="quatlab-embed-classic.js"></script>', line!));
+    writeFileSync(path.join(kit, 'favicon.ico'), ''); // the site's icon, which a browser asks a server for
+    const server = await serve(kit);
+    const v = await visit(browser, `${server.url}/course-page-parts.html`);
+    try {
+      expect(round((await rotationOn(v.page)).result), 'x turned 90° about z is y').toEqual([0, 1, 0]);
+      await widgetsReady(v.page);
+      for (const tag of TAGS) expect(await fallbackShown(v.page, tag), `<${tag}> hides its fallback text`).toBe(false);
+      expect(v.errors, 'no console errors').toEqual([]);
+      expect(v.foreignRequests, 'nothing loaded from elsewhere').toEqual([]);
+    } finally {
+      await v.page.close();
+      await server.close();
     }
   });
 

@@ -2,7 +2,7 @@
 // The course kit: one zip for a lecturer with no build tools, offered on the docs site's
 // Get started page (web/site/vite.config.mjs puts it in dist-site/). It holds the embed
 // bundle as a classic script (a page opened from disk may not load a module), the module
-// bundle with embed.html for iframes, a complete template page, that page as a ready SCORM
+// bundle with embed.html for iframes, the embed in parts (dist/embed-parts/), a complete template page, that page as a ready SCORM
 // 1.2 package for an LMS, and a plain-text how-to.
 import fs from 'node:fs';
 import path from 'node:path';
@@ -37,6 +37,10 @@ export function courseKitFiles() {
     if (!fs.existsSync(file)) throw new Error(`the course kit needs dist/${name}: build the elements first (npm run build)`);
     files[name] = fs.readFileSync(file);
   }
+  // The embed in parts, for a lighter page on a server: the folder as built, without source maps.
+  const parts = path.join(root, 'dist/embed-parts');
+  if (!fs.existsSync(path.join(parts, 'quatlab-embed.js'))) throw new Error('the course kit needs dist/embed-parts/: build the elements first (npm run build)');
+  for (const name of fs.readdirSync(parts).filter((f) => !f.endsWith('.map'))) files[`embed-parts/${name}`] = fs.readFileSync(path.join(parts, name));
   files['course-page.html'] = new TextEncoder().encode(templatePage());
   files[KIT_SCORM_NAME] = templateScormZip(files['quatlab-embed-classic.js']);
   // CRLF, so that Notepad on an older Windows shows the lines too.
