@@ -3,9 +3,9 @@
 // when read back; answers go to the parent window only at the target origin given, and the
 // parent can tell them apart by event.origin and event.source (the README's sample).
 import { beforeAll, describe, expect, it, vi } from 'vitest';
-import { init } from '../../web/src/index.js';
+import { Quaternion, init } from '../../web/src/index.js';
 import { loadElement, loadElements } from '../../web/src/elements.js';
-import type { ExerciseAnswerDetail, QuatlabExercise } from '../../web/src/elements.js';
+import type { ExerciseAnswerDetail, QuatlabExercise, QuatlabRotation, QuatlabSlerp } from '../../web/src/elements.js';
 import { embeddingOrigin, readTargetOrigin } from '../../web/src/elements/exercise/parent.js';
 import { mountEmbed } from '../../web/src/elements/shared/share.js';
 import { thrown } from '../node/thrown.js';
@@ -45,6 +45,23 @@ describe('loadElement (the same call as in the embed in parts, where it loads th
     await expect(loadElements()).resolves.toBeUndefined();
     expect(customElements.get('quatlab-euler')).toBeDefined();
     await expect(loadElement('quatlab-nope')).rejects.toThrow('not a quatlab element tag: "quatlab-nope"');
+  });
+
+  it('a property set before the element was defined reaches its setter once it is (the embed in parts defines elements late)', async () => {
+    // An element of a document with no browsing context is not upgraded until it joins this one.
+    const early = document.implementation.createHTMLDocument('');
+    const el = early.createElement('quatlab-rotation') as QuatlabRotation;
+    el.setAttribute('vector', '1 0 0');
+    el.quaternion = Quaternion.fromAxisAngle([0, 0, 1], Math.PI / 2);
+    const slider = early.createElement('quatlab-slerp') as QuatlabSlerp;
+    (slider as unknown as { u: unknown }).u = 'nope';
+    expect(Object.hasOwn(el, 'quaternion'), 'an own property before the upgrade').toBe(true);
+    document.body.append(document.adoptNode(el), document.adoptNode(slider));
+    expect(Object.hasOwn(el, 'quaternion'), 'handed to the setter').toBe(false);
+    await expect.poll(() => el.derivation?.result.map((c) => Math.round(c * 1e9) / 1e9 + 0)).toEqual([0, 1, 0]);
+    await expect.poll(() => slider.shadowRoot!.querySelector('[role="alert"]')!.textContent).toContain('u: u must be a number in the closed interval [0, 1], got nope');
+    el.remove();
+    slider.remove();
   });
 });
 

@@ -63,6 +63,15 @@ const REFLECTED = new WeakSet<object>();
  * reported in the alert under `attr:name`, and the last good value (the default, before any)
  * stays; {@link attributeRefused} or {@link attributeAccepted} says which happened.
  */
+/** Whether `key` has a setter on `proto` or the prototypes above it, up to HTMLElement's. */
+function hasSetter(proto: object | null, key: string): boolean {
+  for (let p = proto; p && p !== HTMLElement.prototype; p = Object.getPrototypeOf(p) as object | null) {
+    const descriptor = Object.getOwnPropertyDescriptor(p, key);
+    if (descriptor) return descriptor.set !== undefined;
+  }
+  return false;
+}
+
 export abstract class QuatlabElement<Events extends Record<string, unknown> = Record<string, never>, A extends Declarations = Declarations> extends HTMLElement {
   protected readonly root: ShadowRoot;
   readonly #alert: HTMLElement;
@@ -107,6 +116,7 @@ export abstract class QuatlabElement<Events extends Record<string, unknown> = Re
   }
 
   connectedCallback(): void {
+    this.#upgradeProperties();
     const id = ++this.#connection;
     this.#stopScrollRegions?.();
     this.#stopScrollRegions = watchScrollRegions(this, this.root);
@@ -119,6 +129,26 @@ export abstract class QuatlabElement<Events extends Record<string, unknown> = Re
       },
       (error: unknown) => id === this.#connection && this.setError('init', `The quatlab core failed to load: ${String(error)}`),
     );
+  }
+
+  /**
+   * A property a script set before the element was defined (the embed in parts defines it when
+   * its part arrives) is an own property of the element, which hides the class's accessor:
+   * each such value is handed to its setter now, as if set after the definition. A value the
+   * setter refuses is shown in the alert, as a bad attribute is.
+   */
+  #upgradeProperties(): void {
+    const own = this as unknown as Record<string, unknown>;
+    for (const key of Object.keys(own)) {
+      if (!hasSetter(Object.getPrototypeOf(this) as object, key)) continue;
+      const value = own[key];
+      delete own[key];
+      try {
+        own[key] = value;
+      } catch (error) {
+        this.setError(`property:${key}`, `${key}: ${messageOf(error)}`);
+      }
+    }
   }
 
   disconnectedCallback(): void {
