@@ -27,7 +27,7 @@ export {
   type EulerOptions,
   toDegrees,
 } from './core/quaternion.js';
-export { type Vector3Like } from './core/args.js';
+export { type QuaternionLike, type Vector3Like } from './core/args.js';
 export { squad, composeMatrix4, decomposeMatrix4, MAX_SQUAD_KEYS } from './core/ops.js';
 export { slerp, nlerp, interpolateInto, traceSlerp, type SlerpTrace, type InterpolationOptions, type Wxyz } from './core/interpolate.js';
 export {

@@ -159,8 +159,21 @@ function nonFinite(value: unknown, path: string): string | undefined {
   return undefined;
 }
 
-/** A 3D vector as the API takes it: any `ArrayLike` of 3 numbers (an array, a `Float32Array`) or any `{ x, y, z }` (a `THREE.Vector3`). */
+/**
+ * A 3D vector as the API takes it: any `ArrayLike` of 3 numbers (an array, a `Float32Array`)
+ * or any `{ x, y, z }` (a `THREE.Vector3`); a quaternion only if pure (w = 0).
+ */
 export type Vector3Like = ArrayLike<number> | { readonly x: number; readonly y: number; readonly z: number };
+
+/**
+ * A quaternion as the API takes it where it takes one: a `Quaternion`, or any `{ x, y, z, w }`
+ * (a `THREE.Quaternion`, with its own component order: w is the real part).
+ */
+export type QuaternionLike = { readonly w: number; readonly x: number; readonly y: number; readonly z: number };
+
+/** A quaternion with w ≠ 0 where a vector is asked for (a pure one, w = 0, stands for its vector). */
+const notPure = (name: string, w: number) =>
+  new QuatError('INVALID_ARGUMENT', `${name} must be a vector (three numbers), got a quaternion with w = ${describe(w)}: only a pure quaternion (w = 0) stands for a vector; pass [x, y, z]`);
 
 /**
  * The three numbers of a {@link Vector3Like} argument (an array of 3 numbers is returned as
@@ -170,22 +183,26 @@ export function vector3(name: string, v: unknown): readonly [number, number, num
   if (Array.isArray(v) && v.length === 3 && typeof v[0] === 'number' && typeof v[1] === 'number' && typeof v[2] === 'number') {
     return v as unknown as readonly [number, number, number];
   }
-  // A Quaternion given as a vector: its private x, y, z, whatever was redefined on it.
+  // A pure Quaternion (w = 0) given as a vector: its private x, y, z, whatever was redefined on it.
   const q = privateComponents?.(v);
+  if (q && q.w !== 0) throw notPure(name, q.w);
   if (q) return [q.x, q.y, q.z];
   let xyz: [unknown, unknown, unknown] | undefined;
+  let w: unknown;
   try {
     // Getters may throw, and a Proxy may lie: read each value once.
     if (typeof v === 'object' && v !== null) {
-      const o = v as { length?: unknown; x?: unknown; y?: unknown; z?: unknown } & Record<number, unknown>;
+      const o = v as { length?: unknown; x?: unknown; y?: unknown; z?: unknown; w?: unknown } & Record<number, unknown>;
       // A THREE.Vector3 has a length() method: only a numeric length makes an ArrayLike.
       const length = o.length;
       if (length === 3) xyz = [o[0], o[1], o[2]];
-      else if (typeof length !== 'number') xyz = [o.x, o.y, o.z];
+      else if (typeof length !== 'number') [xyz, w] = [[o.x, o.y, o.z], o.w];
     }
   } catch {
     xyz = undefined;
   }
+  // A THREE.Quaternion or Vector4: its w would be dropped without a word.
+  if (typeof w === 'number' && w !== 0) throw notPure(name, w);
   if (xyz === undefined || typeof xyz[0] !== 'number' || typeof xyz[1] !== 'number' || typeof xyz[2] !== 'number') {
     throw new QuatError('INVALID_ARGUMENT', `${name} must be three numbers: [x, y, z], a Float32Array of 3, or { x, y, z }; got ${describe(v)}`);
   }

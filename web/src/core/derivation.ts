@@ -1,8 +1,8 @@
 import * as glue from '../generated/quatlab_text.js';
-import { describe, finite, flag, options as optionsOf, own } from './args.js';
+import { type QuaternionLike, type Vector3Like, describe, finite, flag, options as optionsOf, own, vector3 } from './args.js';
 import { QuatError } from './errors.js';
 import type { Wxyz } from './interpolate.js';
-import { type AngleUnit, Quaternion, type Vec3, toRadians, vec3 } from './quaternion.js';
+import { type AngleUnit, Quaternion, toRadians } from './quaternion.js';
 import { decodeTape } from './tape.js';
 import { textModule } from './wasm.js';
 
@@ -112,10 +112,20 @@ export interface RotationDerivation {
 
 /** A rotation given as axis and angle, for {@link deriveRotation}. */
 export interface AxisAngleInput {
-  axis: Vec3;
+  /** The axis: `[x, y, z]`, a `Float32Array` of 3 or `{ x, y, z }`. */
+  axis: Vector3Like;
   angle: number;
   /** Unit of `angle`; default 'rad'. */
   unit?: AngleUnit;
+}
+
+/** An object with a numeric w and no axis (a `THREE.Quaternion`), read as a quaternion. */
+function isQuaternionLike(value: unknown): boolean {
+  try {
+    return typeof value === 'object' && value !== null && typeof (value as { w?: unknown }).w === 'number' && own(value, 'axis') === undefined;
+  } catch {
+    return false; // a throwing getter: read as { axis, angle }, which names what is wrong
+  }
 }
 
 /**
@@ -123,28 +133,28 @@ export interface AxisAngleInput {
  * Steps: `axis`, `half-angle` (axis–angle input only), `q`, `p`, `conjugate`,
  * `norm-squared`, `inverse`, `qp`, `qpq-inverse`, (`split`, `left-half`, `right-half` with
  * `{ halfAngle: true }`), `result`, `matrix-check`, `qpq-conjugate`.
- * @param rotation - a non-zero {@link Quaternion}, or an {@link AxisAngleInput}.
- * @param v - the vector `[x, y, z]`.
+ * @param rotation - a non-zero {@link Quaternion} or `{ x, y, z, w }` (a `THREE.Quaternion`), or an {@link AxisAngleInput}.
+ * @param v - the vector: `[x, y, z]`, a `Float32Array` of 3 or `{ x, y, z }` (a `THREE.Vector3`).
  * @param options - {@link DeriveOptions}.
  * @throws QuatError `ZERO_AXIS`, `ZERO_QUATERNION`, `NOT_FINITE`, `INVALID_ARGUMENT`.
  */
-export function deriveRotation(rotation: Quaternion | AxisAngleInput, v: Vec3, options?: DeriveOptions): RotationDerivation {
-  vec3('vector', v);
+export function deriveRotation(rotation: QuaternionLike | AxisAngleInput, v: Vector3Like, options?: DeriveOptions): RotationDerivation {
+  const [vx, vy, vz] = vector3('vector', v);
   const halfAngle = flag('options.halfAngle', optionsOf('options', options).halfAngle, false);
   textModule.get();
   let derivation: unknown;
-  if (Quaternion.made(rotation)) {
+  if (Quaternion.made(rotation) || isQuaternionLike(rotation)) {
     const q = Quaternion.components('rotation', rotation);
-    derivation = derive_rotation_quaternion(q.w, q.x, q.y, q.z, v[0], v[1], v[2], halfAngle);
+    derivation = derive_rotation_quaternion(q.w, q.x, q.y, q.z, vx, vy, vz, halfAngle);
   } else {
     if (typeof rotation !== 'object' || rotation === null) {
       throw new QuatError('INVALID_ARGUMENT', `rotation must be a Quaternion or { axis, angle }, got ${describe(rotation)}`);
     }
     // Own properties only: a polluted Object.prototype.unit must not turn radians into degrees.
-    const [axis, angle, givenUnit] = [own(rotation, 'axis') as Vec3, own(rotation, 'angle') as number, own(rotation, 'unit') as AngleUnit | undefined];
+    const [axis, angle, givenUnit] = [own(rotation, 'axis'), own(rotation, 'angle') as number, own(rotation, 'unit') as AngleUnit | undefined];
     const unit = givenUnit === undefined ? 'rad' : givenUnit;
-    vec3('axis', axis);
-    derivation = derive_rotation_axis_angle(axis[0], axis[1], axis[2], toRadians(angle, unit), v[0], v[1], v[2], halfAngle);
+    const [ax, ay, az] = vector3('axis', axis);
+    derivation = derive_rotation_axis_angle(ax, ay, az, toRadians(angle, unit), vx, vy, vz, halfAngle);
   }
   if (derivation === undefined) throw textModule.error();
   return finite('the derivation of q p q⁻¹', derivation as RotationDerivation);
@@ -157,7 +167,7 @@ export function deriveRotation(rotation: Quaternion | AxisAngleInput, v: Vec3, o
  * @param b - the right factor (s′, v′).
  * @throws QuatError `NOT_FINITE` (a non-finite component or an overflowing product), `INVALID_ARGUMENT`.
  */
-export function deriveProduct(a: Quaternion, b: Quaternion): HamiltonTerms {
+export function deriveProduct(a: QuaternionLike, b: QuaternionLike): HamiltonTerms {
   const [p, q] = [Quaternion.components('a', a), Quaternion.components('b', b)];
   textModule.get();
   const terms: unknown = derive_product(p.w, p.x, p.y, p.z, q.w, q.x, q.y, q.z);

@@ -1,5 +1,5 @@
 import { trace_slerp as rawTraceSlerp } from '../generated/quatlab_text.js';
-import { type Wxyz as Components, describe, finite, flag, num, options as optionsOf } from './args.js';
+import { type QuaternionLike, type Wxyz as Components, describe, finite, flag, num, options as optionsOf } from './args.js';
 import { Quaternion, resultQuaternion } from './quaternion.js';
 import { QuatError } from './errors.js';
 import { decodeTape } from './tape.js';
@@ -12,7 +12,7 @@ const trace_slerp = textModule.guard(function trace_slerp(...args: Parameters<ty
 });
 
 /** The checked arguments of slerp, nlerp and traceSlerp: the components (read once, a Quaternion's own) and `shortest`. */
-function args(from: Quaternion, to: Quaternion, u: number, options: InterpolationOptions | undefined): [Components, Components, boolean] {
+function args(from: QuaternionLike, to: QuaternionLike, u: number, options: InterpolationOptions | undefined): [Components, Components, boolean] {
   const a = Quaternion.components('from', from);
   const b = Quaternion.components('to', to);
   num('u', u);
@@ -78,7 +78,7 @@ export interface SlerpTrace {
  * @param u - in the closed interval [0, 1]; 0 gives `from`, 1 gives `to` (or −`to` on the short way).
  * @throws QuatError `OUT_OF_RANGE` for u outside [0, 1]; `ZERO_QUATERNION`; `NOT_FINITE`.
  */
-export function slerp(from: Quaternion, to: Quaternion, u: number, options?: InterpolationOptions): Quaternion {
+export function slerp(from: QuaternionLike, to: QuaternionLike, u: number, options?: InterpolationOptions): Quaternion {
   // The common call, with no objects made for the arguments; anything else is checked below.
   if (options === undefined && typeof u === 'number' && Quaternion.made(from) && Quaternion.made(to)) return Quaternion.interpolate(false, from, to, u);
   return interpolateChecked(false, from, to, u, options);
@@ -91,7 +91,7 @@ export function slerp(from: Quaternion, to: Quaternion, u: number, options?: Int
  * @throws QuatError `OUT_OF_RANGE`; `ZERO_QUATERNION` (also where the line passes through 0,
  *   q₂ = −q₁ on the long way at u = ½); `NOT_FINITE`.
  */
-export function nlerp(from: Quaternion, to: Quaternion, u: number, options?: InterpolationOptions): Quaternion {
+export function nlerp(from: QuaternionLike, to: QuaternionLike, u: number, options?: InterpolationOptions): Quaternion {
   if (options === undefined && typeof u === 'number' && Quaternion.made(from) && Quaternion.made(to)) return Quaternion.interpolate(true, from, to, u);
   return interpolateChecked(true, from, to, u, options);
 }
@@ -102,7 +102,7 @@ export function nlerp(from: Quaternion, to: Quaternion, u: number, options?: Int
  * written inside, slerp cost ~40 ns more a call on Node 20 (169–193 ns against 136–150,
  * three.js 71–85, in the bench's loop).
  */
-function interpolateChecked(nlerp: boolean, from: Quaternion, to: Quaternion, u: number, options: InterpolationOptions | undefined): Quaternion {
+function interpolateChecked(nlerp: boolean, from: QuaternionLike, to: QuaternionLike, u: number, options: InterpolationOptions | undefined): Quaternion {
   const [a, b, shortest] = args(from, to, u, options);
   const c = core();
   return resultQuaternion((nlerp ? c.q_nlerp : c.q_slerp)(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z, u, shortest ? 1 : 0));
@@ -117,8 +117,8 @@ function interpolateChecked(nlerp: boolean, from: Quaternion, to: Quaternion, u:
 export function interpolateInto(
   out: Float64Array,
   method: 'slerp' | 'nlerp',
-  from: Quaternion,
-  to: Quaternion,
+  from: QuaternionLike,
+  to: QuaternionLike,
   u: number,
   options?: InterpolationOptions,
 ): Float64Array {
@@ -135,7 +135,7 @@ export function interpolateInto(
  * {@link slerp} with every intermediate value, for views that explain it.
  * @throws QuatError as {@link slerp}.
  */
-export function traceSlerp(from: Quaternion, to: Quaternion, u: number, options?: InterpolationOptions): SlerpTrace {
+export function traceSlerp(from: QuaternionLike, to: QuaternionLike, u: number, options?: InterpolationOptions): SlerpTrace {
   const [a, b, shortest] = args(from, to, u, options);
   textModule.get();
   const trace: unknown = trace_slerp(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z, u, shortest);

@@ -1,6 +1,6 @@
 // The operations of app developers that are functions rather than methods: squad through
 // many keys, and translation–rotation–scale matrices (three.js Matrix4.compose/decompose).
-import { describe, num, quat, type Vector3Like, vector3 } from './args.js';
+import { describe, num, quat, type QuaternionLike, type Vector3Like, vector3 } from './args.js';
 import { QuatError } from './errors.js';
 import { Quaternion, resultQuaternion } from './quaternion.js';
 import { check, core, results } from './wasm.js';
@@ -19,7 +19,7 @@ export const MAX_SQUAD_KEYS = 1 << 20;
  * @throws QuatError `OUT_OF_RANGE` for t outside [0, keys.length − 1]; `INVALID_ARGUMENT` for no
  *   keys, too many, or a key that is no quaternion; `ZERO_QUATERNION`; `NOT_FINITE`.
  */
-export function squad(keys: readonly Quaternion[], t: number): Quaternion {
+export function squad(keys: readonly QuaternionLike[], t: number): Quaternion {
   if (!Array.isArray(keys) || keys.length === 0 || keys.length > MAX_SQUAD_KEYS) {
     throw new QuatError('INVALID_ARGUMENT', `keys must be an array of 1 to ${MAX_SQUAD_KEYS} quaternions, got ${describe(keys)}`);
   }
@@ -41,7 +41,7 @@ export function squad(keys: readonly Quaternion[], t: number): Quaternion {
  * @param scale - default [1, 1, 1].
  * @throws QuatError `ZERO_QUATERNION`; `NOT_FINITE`; `INVALID_ARGUMENT`.
  */
-export function composeMatrix4(translation: Vector3Like, rotation: Quaternion, scale: Vector3Like = [1, 1, 1]): number[] {
+export function composeMatrix4(translation: Vector3Like, rotation: QuaternionLike, scale: Vector3Like = [1, 1, 1]): number[] {
   const t = vector3('translation', translation);
   const q = quat('rotation', rotation);
   const s = vector3('scale', scale);

@@ -1,5 +1,5 @@
 import { q_from_euler as rawFromEuler, q_to_euler as rawToEuler } from '../generated/quatlab.js';
-import { type Wxyz, describe, num, quat, setPrivateComponents, tolerance as checkTolerance, type Vector3Like, vector3 } from './args.js';
+import { type QuaternionLike, type Wxyz, describe, num, quat, setPrivateComponents, tolerance as checkTolerance, type Vector3Like, vector3 } from './args.js';
 import { type AngleUnit, type ComponentOrder, DEFAULT_TOLERANCE, type EulerFrame, type EulerOptions, type EulerOrder, eulerNames as names, eulerOptions, freshSeed, toRadians } from './conventions.js';
 import { QuatError } from './errors.js';
 import { check, core, coreCall, coreCrashed, hot, hotCore, results } from './wasm.js';
@@ -250,7 +250,7 @@ export class Quaternion {
    * The sum q + q′, component-wise.
    * @throws QuatError `NOT_FINITE` on overflow.
    */
-  add(other: Quaternion): Quaternion {
+  add(other: QuaternionLike): Quaternion {
     return Quaternion.#binary(this, 'add', other);
   }
 
@@ -258,7 +258,7 @@ export class Quaternion {
    * The difference q − q′, component-wise.
    * @throws QuatError `NOT_FINITE` on overflow.
    */
-  sub(other: Quaternion): Quaternion {
+  sub(other: QuaternionLike): Quaternion {
     return Quaternion.#binary(this, 'sub', other);
   }
 
@@ -267,7 +267,7 @@ export class Quaternion {
    * rotations, `a.mul(b)` applies b first, then a. Not commutative.
    * @throws QuatError `NOT_FINITE` on overflow.
    */
-  mul(other: Quaternion): Quaternion {
+  mul(other: QuaternionLike): Quaternion {
     Quaternion.#check(this, 'mul()');
     const o = Quaternion.#of(other);
     // The raw export, guarded here (see `hot`): the hot path of the single calls.
@@ -319,7 +319,7 @@ export class Quaternion {
   }
 
   /** The core's `q_<op>` of `q` and `other` (both checked first, as in #unary). */
-  static #binary(q: Quaternion, op: 'add' | 'sub' | 'mul', other: Quaternion): Quaternion {
+  static #binary(q: Quaternion, op: 'add' | 'sub' | 'mul', other: QuaternionLike): Quaternion {
     Quaternion.#check(q, `${op}()`);
     const o = Quaternion.#of(other);
     return resultQuaternion(core()[`q_${op}`](q.#w, q.#x, q.#y, q.#z, o.#w, o.#x, o.#y, o.#z));
@@ -368,7 +368,7 @@ export class Quaternion {
    * The 4D dot product s s′ + v·v′.
    * @throws QuatError `NOT_FINITE` when it overflows; `INVALID_ARGUMENT` if other is no quaternion.
    */
-  dot(other: Quaternion): number {
+  dot(other: QuaternionLike): number {
     Quaternion.#check(this, 'dot()');
     const o = Quaternion.#of(other);
     const d = core().q_dot(this.#w, this.#x, this.#y, this.#z, o.#w, o.#x, o.#y, o.#z);
@@ -447,7 +447,7 @@ export class Quaternion {
   }
 
   /** Whether every component differs from `other`'s by at most `tolerance` (default 0). */
-  equals(other: Quaternion, tolerance = 0): boolean {
+  equals(other: QuaternionLike, tolerance = 0): boolean {
     Quaternion.#check(this, 'equals()');
     const o = Quaternion.#of(other);
     checkTolerance('tolerance', tolerance);
@@ -464,7 +464,7 @@ export class Quaternion {
    * cover), within `tolerance` per component (default 1e-9).
    * @throws QuatError `ZERO_QUATERNION` if either is zero.
    */
-  sameRotation(other: Quaternion, tolerance: number = DEFAULT_TOLERANCE): boolean {
+  sameRotation(other: QuaternionLike, tolerance: number = DEFAULT_TOLERANCE): boolean {
     Quaternion.#check(this, 'sameRotation()');
     const o = Quaternion.#of(other);
     checkTolerance('tolerance', tolerance);
@@ -478,7 +478,7 @@ export class Quaternion {
    * need be unit. As three.js `angleTo`, but exact near 0 and π (the core uses atan2, not acos).
    * @throws QuatError `ZERO_QUATERNION` if either is zero; `NOT_FINITE`.
    */
-  angleTo(other: Quaternion): number {
+  angleTo(other: QuaternionLike): number {
     Quaternion.#check(this, 'angleTo()');
     const o = Quaternion.#of(other);
     check(core().q_angle_between(this.#w, this.#x, this.#y, this.#z, o.#w, o.#x, o.#y, o.#z));
@@ -615,7 +615,7 @@ export class Quaternion {
    * `to` in time `dt`: to = exp(ω dt/2) · from, on the short way (|ω| dt ≤ π).
    * @throws QuatError `OUT_OF_RANGE` for dt ≤ 0; `ZERO_QUATERNION`; `NOT_FINITE`; `INVALID_ARGUMENT`.
    */
-  static angularVelocity(from: Quaternion, to: Quaternion, dt: number): [number, number, number] {
+  static angularVelocity(from: QuaternionLike, to: QuaternionLike, dt: number): [number, number, number] {
     const [a, b] = [Quaternion.#of(from), Quaternion.#of(to)];
     num('dt', dt);
     check(core().q_angular_velocity(a.#w, a.#x, a.#y, a.#z, b.#w, b.#x, b.#y, b.#z, dt));
@@ -628,7 +628,7 @@ export class Quaternion {
    * (three.js `rotateTowards`): `target` itself once it is nearer than that. See {@link Quaternion.angleTo}.
    * @throws QuatError `OUT_OF_RANGE` for a negative maxAngle; `ZERO_QUATERNION`; `NOT_FINITE`.
    */
-  rotateTowards(target: Quaternion, maxAngle: number): Quaternion {
+  rotateTowards(target: QuaternionLike, maxAngle: number): Quaternion {
     Quaternion.#check(this, 'rotateTowards()');
     const o = Quaternion.#of(target);
     num('maxAngle', maxAngle);

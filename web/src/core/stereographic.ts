@@ -1,4 +1,5 @@
-import { Quaternion, type Vec3, resultQuaternion, vec3 } from './quaternion.js';
+import { type QuaternionLike, type Vector3Like, vector3 } from './args.js';
+import { Quaternion, resultQuaternion } from './quaternion.js';
 import { check, core, results } from './wasm.js';
 
 /**
@@ -14,7 +15,7 @@ import { check, core, results } from './wasm.js';
  *   so near it (a vector part under ~10⁻³⁰⁸) that the point is beyond the largest number;
  *   `ZERO_QUATERNION`; `NOT_FINITE`; `INVALID_ARGUMENT`.
  */
-export function stereographic(q: Quaternion): [number, number, number] {
+export function stereographic(q: QuaternionLike): [number, number, number] {
   const c = Quaternion.components('q', q);
   check(core().q_stereographic(c.w, c.x, c.y, c.z));
   const r = results();
@@ -24,12 +25,12 @@ export function stereographic(q: Quaternion): [number, number, number] {
 /**
  * The inverse of {@link stereographic}: the unit quaternion
  * ((1 − ‖p‖²) / (1 + ‖p‖²), 2p / (1 + ‖p‖²)) that projects to the point p.
- * @param p - a finite point `[x, y, z]` (the farther out, the nearer −1).
+ * @param p - a finite point: `[x, y, z]`, a `Float32Array` of 3 or `{ x, y, z }` (the farther out, the nearer −1).
  * @throws QuatError `NOT_FINITE`; `INVALID_ARGUMENT`.
  */
-export function inverseStereographic(p: Vec3): Quaternion {
-  vec3('point', p);
-  return resultQuaternion(core().q_inverse_stereographic(p[0], p[1], p[2]));
+export function inverseStereographic(p: Vector3Like): Quaternion {
+  const [x, y, z] = vector3('point', p);
+  return resultQuaternion(core().q_inverse_stereographic(x, y, z));
 }
 
 /**

@@ -30,6 +30,15 @@ const HIDDEN_MARK = 'data-quatlab-hidden';
 /** The classes whose reflected properties are defined (once, when the browser first reads `observedAttributes`). */
 const REFLECTED = new WeakSet<object>();
 
+/** Whether `key` has a setter on `proto` or the prototypes above it, up to HTMLElement's. */
+function hasSetter(proto: object | null, key: string): boolean {
+  for (let p = proto; p && p !== HTMLElement.prototype; p = Object.getPrototypeOf(p) as object | null) {
+    const descriptor = Object.getOwnPropertyDescriptor(p, key);
+    if (descriptor) return descriptor.set !== undefined;
+  }
+  return false;
+}
+
 /**
  * The base class. What it gives every element is in the reference of each (web/scripts/reference.mjs
  * adds these tags to every element's own):
@@ -63,15 +72,6 @@ const REFLECTED = new WeakSet<object>();
  * reported in the alert under `attr:name`, and the last good value (the default, before any)
  * stays; {@link attributeRefused} or {@link attributeAccepted} says which happened.
  */
-/** Whether `key` has a setter on `proto` or the prototypes above it, up to HTMLElement's. */
-function hasSetter(proto: object | null, key: string): boolean {
-  for (let p = proto; p && p !== HTMLElement.prototype; p = Object.getPrototypeOf(p) as object | null) {
-    const descriptor = Object.getOwnPropertyDescriptor(p, key);
-    if (descriptor) return descriptor.set !== undefined;
-  }
-  return false;
-}
-
 export abstract class QuatlabElement<Events extends Record<string, unknown> = Record<string, never>, A extends Declarations = Declarations> extends HTMLElement {
   protected readonly root: ShadowRoot;
   readonly #alert: HTMLElement;
