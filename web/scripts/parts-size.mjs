@@ -26,6 +26,7 @@ const PAGES = [
   ['euler', '<quatlab-euler></quatlab-euler>'],
 ];
 PAGES.push(['every element', PAGES.map(([, html]) => html).join('\n')]);
+/** @param {string} body */
 const page = (body) => `<!doctype html><html lang="en"><head><meta charset="utf-8"><title>parts</title><link rel="icon" href="data:,">
 <script type="module" src="quatlab-embed.js"></script></head><body>${body}</body></html>`;
 
