@@ -64,3 +64,30 @@ describe('a THREE.Vector3 or a Float32Array where a vector is', () => {
     expect(thrown(() => deriveRotation(turn, Quaternion.fromWXYZ(1, 1, 0, 0) as never)).code).toBe('INVALID_ARGUMENT');
   });
 });
+
+describe('Euler angles by axis name: a THREE.Euler as three.js means it', () => {
+  it('fromEuler(new THREE.Euler(x, y, z, order)) is three.js setFromEuler, for the six orders, its own order or the same one passed', () => {
+    const orders = ['XYZ', 'XZY', 'YXZ', 'YZX', 'ZXY', 'ZYX'] as const;
+    for (const order of orders) {
+      for (let i = 0; i < 20; i++) {
+        const e = new THREE.Euler(Math.sin(i) * 3, Math.cos(3 * i) * 1.5, Math.sin(7 * i + 1) * 3, order);
+        const t = new THREE.Quaternion().setFromEuler(e);
+        for (const q of [Quaternion.fromEuler(e), Quaternion.fromEuler(e, order)]) {
+          expect(q.sameRotation(t, 1e-12), `${order} ${e.x} ${e.y} ${e.z}`).toBe(true);
+        }
+      }
+    }
+    // Degrees by name too, and a plain { x, y, z }.
+    expect(Quaternion.fromEuler({ x: 0, y: 0, z: 90 }, 'ZYX', { unit: 'deg' }).sameRotation(Quaternion.fromAxisAngle([0, 0, 1], 90, 'deg'), 1e-12)).toBe(true);
+  });
+
+  it('an order other than the angles\' own, or one that turns about an axis twice, is refused by name', () => {
+    const conflict = thrown(() => Quaternion.fromEuler(new THREE.Euler(0.1, 0.2, 0.3, 'XYZ'), 'ZYX'));
+    expect([conflict.code, conflict.message]).toEqual(['INVALID_ARGUMENT', `the Euler angles' own order "XYZ" is not the order passed, "ZYX": pass one of them`]);
+    const proper = thrown(() => Quaternion.fromEuler({ x: 0.1, y: 0.2, z: 0.3 }, 'ZXZ'));
+    expect(proper.code).toBe('INVALID_ARGUMENT');
+    expect(proper.message).toContain('ZXZ');
+    // In sequence order, ZXZ takes an array.
+    expect(() => Quaternion.fromEuler([0.1, 0.2, 0.3], 'ZXZ')).not.toThrow();
+  });
+});

@@ -25,6 +25,7 @@ export {
   type EulerFrame,
   type ComponentOrder,
   type EulerOptions,
+  type EulerAnglesByAxis,
   toDegrees,
 } from './core/quaternion.js';
 export { type QuaternionLike, type Vector3Like } from './core/args.js';

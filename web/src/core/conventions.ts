@@ -1,6 +1,6 @@
 // The units, component orders, Euler sequences and frames the API names, and the readers of
 // those arguments (apart from quaternion.ts, which is the class).
-import { describe, num } from './args.js';
+import { describe, num, vector3 } from './args.js';
 import { QuatError } from './errors.js';
 import { core } from './wasm.js';
 
@@ -85,6 +85,52 @@ export function eulerOptions(options: unknown): { frame: unknown; unit: AngleUni
   const unit = own('unit') ?? 'rad';
   if (unit !== 'rad' && unit !== 'deg') throw new QuatError('INVALID_ARGUMENT', `angle unit must be 'rad' or 'deg', got ${describe(unit)}`);
   return { frame, unit };
+}
+
+/** Euler angles as an object with an angle per axis name: a `THREE.Euler` (its order too), or any `{ x, y, z }`. */
+export interface EulerAnglesByAxis {
+  readonly x: number;
+  readonly y: number;
+  readonly z: number;
+  /** The axis sequence (a `THREE.Euler` has one): used when no order is passed. */
+  readonly order?: string;
+}
+
+/**
+ * The three angles of an Euler call in the order's sequence, and the order: an array (or any
+ * ArrayLike) is in sequence order already; an object is read by axis name (a `THREE.Euler`
+ * (x, y, z, 'ZYX') is [z, y, x] in its order), which a proper Euler order (Z X Z: an axis
+ * twice) cannot be. An object's own `order` applies when none is passed, and must agree with one
+ * that is.
+ */
+export function eulerAngles(angles: unknown, order: unknown): { angles: readonly [number, number, number]; order: unknown } {
+  let byAxis: { x: unknown; y: unknown; z: unknown; order: unknown } | undefined;
+  try {
+    // Not an ArrayLike, nor a quaternion (its w: vector3 below refuses it).
+    if (typeof angles === 'object' && angles !== null && typeof (angles as { length?: unknown }).length !== 'number') {
+      const o = angles as Record<string, unknown>;
+      if (o.w === undefined) byAxis = { x: o.x, y: o.y, z: o.z, order: o.order };
+    }
+  } catch {
+    byAxis = undefined; // a throwing getter: vector3 below names the argument
+  }
+  if (!byAxis) return { angles: vector3('Euler angles', angles), order: order ?? 'XYZ' };
+  const own = typeof byAxis.order === 'string' ? byAxis.order : undefined;
+  if (order !== undefined && own !== undefined && order !== own) {
+    throw new QuatError('INVALID_ARGUMENT', `the Euler angles' own order ${describe(own)} is not the order passed, ${describe(order)}: pass one of them`);
+  }
+  const sequence = order ?? own ?? 'XYZ';
+  const xyz = vector3('Euler angles', byAxis);
+  if (typeof sequence !== 'string' || !/^[XYZ]{3}$/.test(sequence) || new Set(sequence).size !== 3) {
+    // Not a Tait–Bryan order: the core's check names an unknown one; a proper Euler one repeats an axis.
+    if (typeof sequence === 'string' && /^[XYZ]{3}$/.test(sequence)) {
+      throw new QuatError('INVALID_ARGUMENT', `Euler angles by axis name ({ x, y, z }) cannot give the order ${sequence}, which turns about an axis twice: pass [a, b, c] in sequence order`);
+    }
+    return { angles: xyz, order: sequence };
+  }
+  const index = { X: 0, Y: 1, Z: 2 } as const;
+  const [a, b, c] = [...sequence].map((axis) => xyz[index[axis as 'X' | 'Y' | 'Z']]);
+  return { angles: [a, b, c], order: sequence };
 }
 
 /** A seed for an unseeded {@link Quaternion.random}. */

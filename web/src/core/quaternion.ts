@@ -1,13 +1,13 @@
 import { q_from_euler as rawFromEuler, q_to_euler as rawToEuler } from '../generated/quatlab.js';
 import { type QuaternionLike, type Wxyz, describe, num, quat, setPrivateComponents, tolerance as checkTolerance, type Vector3Like, vector3 } from './args.js';
-import { type AngleUnit, type ComponentOrder, DEFAULT_TOLERANCE, type EulerFrame, type EulerOptions, type EulerOrder, eulerNames as names, eulerOptions, freshSeed, toRadians } from './conventions.js';
+import { type AngleUnit, type ComponentOrder, DEFAULT_TOLERANCE, type EulerFrame, type EulerAnglesByAxis, type EulerOptions, type EulerOrder, eulerAngles, eulerNames as names, eulerOptions, freshSeed, toRadians } from './conventions.js';
 import { QuatError } from './errors.js';
 import { check, core, coreCall, coreCrashed, hot, hotCore, results } from './wasm.js';
 
 const q_from_euler = coreCall(rawFromEuler);
 const q_to_euler = coreCall(rawToEuler);
 
-export { type AngleUnit, type ComponentOrder, DEFAULT_TOLERANCE, type EulerFrame, type EulerOptions, type EulerOrder, toDegrees, toRadians, type Vec3, vec3 } from './conventions.js';
+export { type AngleUnit, type ComponentOrder, DEFAULT_TOLERANCE, type EulerAnglesByAxis, type EulerFrame, type EulerOptions, type EulerOrder, toDegrees, toRadians, type Vec3, vec3 } from './conventions.js';
 
 /** Rejects a component that is not a number (wasm would quietly turn '1' into 1). */
 function components(w: unknown, x: unknown, y: unknown, z: unknown): void {
@@ -228,22 +228,22 @@ export class Quaternion {
 
   /**
    * The rotation given by three Euler angles.
-   * @param angles - `[a, b, c]` in radians: a about the first axis of `order`, and so on
-   *   (three.js `Euler(x, y, z, order)` takes x, y, z whatever the order: for its 'ZYX',
-   *   pass `[z, y, x]`).
-   * @param order - one of the 12 axis sequences; default 'XYZ'.
-   * @param options - {@link EulerOptions} by name: `{ frame, unit }`, e.g.
-   *   `fromEuler([90, 0, 0], 'XYZ', { unit: 'deg' })`. The frame alone may still be given as a
-   *   string: 'intrinsic' (default; the rotation three.js `Euler` means) or 'extrinsic'.
+   * @param angles - `[a, b, c]` in radians: a about the first axis of `order`, and so on; or
+   *   an object with an angle per axis name, `{ x, y, z }`: a `THREE.Euler` is taken as three.js
+   *   means it (`Euler(x, y, z, 'ZYX')` is `[z, y, x]` in 'ZYX', its own order used when none is
+   *   passed). An order that turns about an axis twice (ZXZ) needs the array.
+   * @param order - one of the 12 axis sequences; default the angles' own order, else 'XYZ'.
+   * @param options - {@link EulerOptions} by name: `{ frame, unit }`, e.g. `fromEuler([90, 0, 0], 'XYZ', { unit: 'deg' })`.
+   *   The frame alone may still be a string: 'intrinsic' (default; what three.js `Euler` means) or 'extrinsic'.
    *   Intrinsic 'XYZ' is q = qx(a) qy(b) qz(c); extrinsic 'XYZ' is qz(c) qy(b) qx(a).
-   * @throws QuatError `NOT_FINITE`; `INVALID_ARGUMENT` for an unknown order, frame or unit.
+   * @throws QuatError `NOT_FINITE`; `INVALID_ARGUMENT` (an unknown order, frame or unit; an order not the angles' own).
    */
-  static fromEuler(angles: Vector3Like, order: EulerOrder = 'XYZ', options: EulerFrame | EulerOptions = 'intrinsic'): Quaternion {
-    const a = vector3('Euler angles', angles);
+  static fromEuler(angles: Vector3Like | EulerAnglesByAxis, order?: EulerOrder, options: EulerFrame | EulerOptions = 'intrinsic'): Quaternion {
+    const { angles: a, order: sequence } = eulerAngles(angles, order);
     const { frame, unit } = eulerOptions(options);
-    names(order, frame);
+    names(sequence, frame);
     const k = unit === 'deg' ? Math.PI / 180 : 1;
-    return resultQuaternion(q_from_euler(a[0] * k, a[1] * k, a[2] * k, order, frame as string));
+    return resultQuaternion(q_from_euler(a[0] * k, a[1] * k, a[2] * k, sequence as string, frame as string));
   }
 
   /**
