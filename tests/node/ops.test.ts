@@ -202,6 +202,11 @@ describe('conveniences', () => {
     const q = Quaternion.fromWXYZ(Math.SQRT1_2, 2.22e-16, -1e-17, Math.SQRT1_2);
     expect(q.toString(4)).toBe('0.7071 + 0i + 0j + 0.7071k');
     expect(q.toString()).toContain('2.22e-16i');
+    // −0 (a conjugate's, a negative angle's) and a negative component rounded to 0 read "+ 0".
+    expect(Quaternion.identity().conjugate().toString()).toBe('1 + 0i + 0j + 0k');
+    expect(Quaternion.fromAxisAngle([0, 0, 1], -90, 'deg').toString(4)).toBe('0.7071 + 0i + 0j - 0.7071k');
+    expect(thrown(() => q.toString('4' as never)).code).toBe('INVALID_ARGUMENT');
+    expect(thrown(() => q.toString(0)).code).toBe('OUT_OF_RANGE');
   });
 
   it('toMatrix3 is row-major as printed; the column-major variant is three.js Matrix3', () => {

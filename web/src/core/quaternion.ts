@@ -507,13 +507,13 @@ export class Quaternion {
    */
   toString(digits?: number): string {
     Quaternion.#check(this, 'toString()');
-    if (digits !== undefined && !(Number.isInteger(digits) && digits >= 1 && digits <= 100)) {
-      throw new QuatError('OUT_OF_RANGE', `digits must be a whole number from 1 to 100, got ${describe(digits)}`);
-    }
+    const code = typeof digits === 'number' ? 'OUT_OF_RANGE' : 'INVALID_ARGUMENT';
+    if (digits !== undefined && !(Number.isInteger(digits) && digits >= 1 && digits <= 100)) throw new QuatError(code, `digits must be a whole number from 1 to 100, got ${describe(digits)}`);
     const largest = Math.max(Math.abs(this.#w), Math.abs(this.#x), Math.abs(this.#y), Math.abs(this.#z));
     const tiny = digits === undefined ? 0 : largest * 10 ** -digits;
     const f = (n: number) => (digits === undefined ? String(n) : Math.abs(n) < tiny ? '0' : String(Number(n.toPrecision(digits))));
-    const term = (n: number, unit: string) => `${(n < 0 && !(Math.abs(n) < tiny)) || Object.is(n, -0) ? '-' : '+'} ${f(Math.abs(n))}${unit}`;
+    // A component shown as 0 (−0 too) reads "+ 0i".
+    const term = (n: number, unit: string) => `${n < 0 && !(Math.abs(n) < tiny) ? '-' : '+'} ${f(Math.abs(n))}${unit}`;
     return `${f(this.#w)} ${term(this.#x, 'i')} ${term(this.#y, 'j')} ${term(this.#z, 'k')}`;
   }
 
