@@ -207,14 +207,18 @@ pub fn log(q: DQuat) -> Result<DQuat> {
     if norm == 0.0 {
         return Err(Error::new(ErrorCode::ZeroQuaternion, "log needs a non-zero quaternion (ln 0 is −∞)"));
     }
+    // ‖q‖ may overflow where ln ‖q‖ does not (components near 1e308): ln ‖q‖ = ln m + ln ‖q/m‖
+    // with m the largest component. The angle and the axis do not depend on the scale.
+    let largest = q.w.abs().max(q.x.abs()).max(q.y.abs()).max(q.z.abs());
+    let (q, ln_norm) = if norm.is_finite() { (q, norm.ln()) } else { (q / largest, largest.ln() + crate::quat::norm(q / largest).ln()) };
     let v = DVec3::new(q.x, q.y, q.z);
     let len = v.x.hypot(v.y).hypot(v.z);
     let angle = len.atan2(q.w);
     if len == 0.0 {
-        return Ok(DQuat::from_xyzw(if q.w < 0.0 { std::f64::consts::PI } else { 0.0 }, 0.0, 0.0, norm.ln()));
+        return Ok(DQuat::from_xyzw(if q.w < 0.0 { std::f64::consts::PI } else { 0.0 }, 0.0, 0.0, ln_norm));
     }
     let k = angle / len;
-    result("log", DQuat::from_xyzw(v.x * k, v.y * k, v.z * k, norm.ln()))
+    result("log", DQuat::from_xyzw(v.x * k, v.y * k, v.z * k, ln_norm))
 }
 
 /// The power qᵗ = exp(t log q), for any non-zero q and real t (the principal branch of
@@ -314,5 +318,16 @@ mod tests {
         let l = log(DQuat::from_xyzw(0.0, 0.0, 0.0, -2.0)).unwrap();
         assert!((l.x - std::f64::consts::PI).abs() < 1e-15 && (l.w - 2f64.ln()).abs() < 1e-15);
         assert!(exp(l).unwrap().abs_diff_eq(DQuat::from_xyzw(0.0, 0.0, 0.0, -2.0), 1e-14));
+    }
+
+    #[test]
+    fn log_of_a_quaternion_whose_norm_overflows_is_finite() {
+        // ‖q‖ = 2e308 is beyond f64, ln ‖q‖ = ln 2 + 308 ln 10 is not; the angle is that of (1, 1, 1, 1).
+        let l = log(DQuat::from_xyzw(1e308, 1e308, 1e308, 1e308)).unwrap();
+        let expected = log(DQuat::from_xyzw(1.0, 1.0, 1.0, 1.0)).unwrap();
+        assert!((l.w - (2f64.ln() + 308.0 * 10f64.ln())).abs() < 1e-12, "{}", l.w);
+        assert!((l.x - expected.x).abs() < 1e-15 && (l.y - expected.y).abs() < 1e-15 && (l.z - expected.z).abs() < 1e-15);
+        let negative = log(DQuat::from_xyzw(0.0, 0.0, 0.0, -f64::MAX)).unwrap();
+        assert!((negative.x - std::f64::consts::PI).abs() < 1e-15 && (negative.w - f64::MAX.ln()).abs() < 1e-12);
     }
 }

@@ -131,6 +131,12 @@ describe('operations against references', () => {
     );
   });
 
+  it('log of a quaternion whose norm overflows is finite: ln ‖q‖ = ln 2 + 308 ln 10', () => {
+    const l = Quaternion.fromWXYZ(1e308, 1e308, 1e308, 1e308).log();
+    expect(l.w).toBeCloseTo(Math.LN2 + 308 * Math.LN10, 10);
+    close([l.x, l.y, l.z], [1, 1, 1].map(() => Quaternion.fromWXYZ(1, 1, 1, 1).log().x), 1e-15, 'the angle of (1, 1, 1, 1)');
+  });
+
   it('angularVelocity integrates back; swingTwist multiplies back with the twist about the axis', () => {
     fc.assert(
       fc.property(unitQuat, unitQuat, fc.double({ min: 0.01, max: 5, noNaN: true }), vector, (a, b, dt, axis) => {

@@ -625,7 +625,7 @@ export class Quaternion {
 
   /**
    * This rotation turned towards `target` by at most `maxAngle` radians, on the short way
-   * (three.js `rotateTowards`): `target` itself once it is nearer than that. See {@link Quaternion.angleTo}.
+   * (three.js `rotateTowards`): once nearer than that, `target`, or −target where it is on the far side (the same rotation). See {@link Quaternion.angleTo}.
    * @throws QuatError `OUT_OF_RANGE` for a negative maxAngle; `ZERO_QUATERNION`; `NOT_FINITE`.
    */
   rotateTowards(target: QuaternionLike, maxAngle: number): Quaternion {
