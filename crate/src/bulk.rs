@@ -461,14 +461,37 @@ pub unsafe fn normalize_raw(q: *const f32, out: *mut f32, count: usize) {
         let o = i * QUAT;
         let v = Vec4::from_array(load4(q.add(o)));
         let n2 = v.dot(v);
-        store4(out.add(o), if n2 == 0.0 { [0.0, 0.0, 0.0, 1.0] } else { (v / n2.sqrt()).to_array() });
+        store4(out.add(o), if needs_scaling(n2) { normalize_scaled(v) } else { v / n2.sqrt() }.to_array());
     }
+}
+
+/// Whether ‖q‖² in f32 is too small or too large to normalize by (components under ~1e-15,
+/// whose squares lose their digits or vanish, or over ~1e19, whose squares overflow); zero too.
+#[inline(always)]
+fn needs_scaling(n2: f32) -> bool {
+    n2 < SMALLEST_PLAIN_NORM_SQUARED || n2 == f32::INFINITY
+}
+const SMALLEST_PLAIN_NORM_SQUARED: f32 = 1e-30;
+
+/// q / ‖q‖ computed on q divided by its largest component first; the identity for q = 0.
+#[cold]
+fn normalize_scaled(v: Vec4) -> Vec4 {
+    let largest = v.abs().max_element();
+    if largest == 0.0 {
+        return Vec4::new(0.0, 0.0, 0.0, 1.0);
+    }
+    let s = v / largest;
+    s / s.length()
 }
 
 #[inline(always)]
 fn normalize4(q: [Vec4; 4]) -> [Vec4; 4] {
     let t = Mat4::from_cols(q[0], q[1], q[2], q[3]).transpose();
     let n2 = t.x_axis * t.x_axis + t.y_axis * t.y_axis + t.z_axis * t.z_axis + t.w_axis * t.w_axis;
+    let scaled = n2.cmplt(Vec4::splat(SMALLEST_PLAIN_NORM_SQUARED)) | n2.cmpeq(Vec4::splat(f32::INFINITY));
+    if scaled.any() {
+        return q.map(|v| if needs_scaling(v.dot(v)) { normalize_scaled(v) } else { v / v.dot(v).sqrt() });
+    }
     let zero = n2.cmpeq(Vec4::ZERO);
     let inv = Vec4::ONE / n2.sqrt();
     let (x, y, z) = (t.x_axis * inv, t.y_axis * inv, t.z_axis * inv);

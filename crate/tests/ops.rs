@@ -293,3 +293,35 @@ fn bulk_compose_and_normalize_match_the_f64_core() {
         }
     }
 }
+
+#[test]
+fn bulk_normalize_of_huge_and_tiny_f32_quaternions_is_their_direction() {
+    // Squares of f32 components over ~1.8e19 overflow and under ~1e-19 vanish or lose digits:
+    // these once came out as 0, the identity, or 0.99974. In a group of 4 and in the tail.
+    let cases: [[f32; 4]; 7] = [
+        [2e19, 0.0, 0.0, 0.0],
+        [1e-25, 0.0, 0.0, 0.0],
+        [1e-21, 0.0, 0.0, 0.0],
+        [3e38, -3e38, 0.0, 0.0],
+        [0.0, 0.0, 1e-40, 0.0], // subnormal
+        [0.0, 0.6, 0.0, 0.8],   // plain, beside them
+        [0.0, 0.0, 0.0, 0.0],   // zero: the identity
+    ];
+    let expected: [[f32; 4]; 7] = [
+        [1.0, 0.0, 0.0, 0.0],
+        [1.0, 0.0, 0.0, 0.0],
+        [1.0, 0.0, 0.0, 0.0],
+        [std::f32::consts::FRAC_1_SQRT_2, -std::f32::consts::FRAC_1_SQRT_2, 0.0, 0.0],
+        [0.0, 0.0, 1.0, 0.0],
+        [0.0, 0.6, 0.0, 0.8],
+        [0.0, 0.0, 0.0, 1.0],
+    ];
+    let mut q: Vec<f32> = cases.iter().flatten().copied().collect();
+    // SAFETY: in place over 7 quaternions (a group of 4 and a tail of 3).
+    unsafe { bulk::normalize_raw(q.as_ptr(), q.as_mut_ptr(), cases.len()) };
+    for (i, e) in expected.iter().enumerate() {
+        for k in 0..4 {
+            assert!((q[4 * i + k] - e[k]).abs() < 1e-6, "case {i}: {:?}", &q[4 * i..4 * i + 4]);
+        }
+    }
+}
