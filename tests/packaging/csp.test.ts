@@ -226,6 +226,9 @@ describe(`the embed in parts (dist/embed-parts/) under ${POLICY}`, () => {
     await withServer(POLICY, async (server) => {
       const v = await visit(browser, `${server.url}/broken-parts.html`);
       await expect.poll(() => v.errors.join('\n')).toMatch(/could not load the part that defines <quatlab-rotation>: keep every file of the embed's folder beside quatlab-embed\.js/);
+      // embed.html of that folder says so on the page.
+      const e = await visit(browser, `${server.url}/broken-parts/embed.html?widget=rotation`);
+      await expect.poll(() => e.page.locator('[role="alert"]').textContent()).toMatch(/could not load the part that defines <quatlab-rotation>/);
     });
   });
 });

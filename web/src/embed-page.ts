@@ -20,5 +20,15 @@ document.adoptedStyleSheets = [...document.adoptedStyleSheets, sheet];
 // The embed in parts defines an element once its part is loaded (the one file has them all).
 const tag = elementByWidget(new URLSearchParams(location.search).get('widget') ?? 'rotation')?.tag;
 const defined = tag ? loadElement(tag) : Promise.resolve();
-// A part that failed to load is said in the console (loadElement's message); the page then says the widget is unknown.
-defined.catch((error: unknown) => console.error(error)).finally(() => mountEmbed(location.search, document.querySelector('main') ?? document.body));
+const container = document.querySelector('main') ?? document.body;
+defined.then(
+  () => mountEmbed(location.search, container),
+  (error: unknown) => {
+    // A part of the embed in parts missing: said on the page and in the console.
+    console.error(error);
+    const message = document.createElement('p');
+    message.setAttribute('role', 'alert');
+    message.textContent = error instanceof Error ? error.message : String(error);
+    container.replaceChildren(message);
+  },
+);
