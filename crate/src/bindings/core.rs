@@ -50,22 +50,6 @@ fn quat_status(r: Result<DQuat>) -> u32 {
     }
 }
 
-/// The rest of a single-call export after its inlined common path: the careful function
-/// (the inputs' checks, the fallbacks, the error), kept out of line so that the hot export
-/// stays a leaf with no `Result` in memory.
-#[cold]
-#[inline(never)]
-fn cold_quat(careful: impl FnOnce() -> Result<DQuat>) -> u32 {
-    quat_status(careful())
-}
-
-/// [`cold_quat`] for a vector result.
-#[cold]
-#[inline(never)]
-fn cold_vec(careful: impl FnOnce() -> Result<DVec3>) -> u32 {
-    vec_status(careful())
-}
-
 fn q(w: f64, x: f64, y: f64, z: f64) -> DQuat {
     DQuat::from_xyzw(x, y, z, w)
 }
@@ -101,7 +85,19 @@ pub fn q_mul(aw: f64, ax: f64, ay: f64, az: f64, bw: f64, bx: f64, by: f64, bz: 
         write4([r.w, r.x, r.y, r.z]);
         return 0;
     }
-    cold_quat(|| quat::mul(a, b))
+    mul_careful(aw, ax, ay, az, bw, bx, by, bz)
+}
+
+/// The rest of [`q_mul`] after its inlined common path: the careful function (the inputs'
+/// checks, the error), kept out of line so that the hot export stays a leaf with no `Result`
+/// in memory. It takes the components as values: a closure capturing the inputs (as this
+/// was) made the export keep them in linear memory, a stack frame and 8 stores on every
+/// call, the hot path's included.
+#[cold]
+#[inline(never)]
+#[allow(clippy::too_many_arguments)]
+fn mul_careful(aw: f64, ax: f64, ay: f64, az: f64, bw: f64, bx: f64, by: f64, bz: f64) -> u32 {
+    quat_status(quat::mul(q(aw, ax, ay, az), q(bw, bx, by, bz)))
 }
 
 /// The operations of one quaternion that give one (the result in the scratch area, a status).
@@ -167,7 +163,14 @@ pub fn q_rotate(w: f64, x: f64, y: f64, z: f64, vx: f64, vy: f64, vz: f64) -> u3
         write4([r.x, r.y, r.z, 0.0]);
         return 0;
     }
-    cold_vec(|| quat::rotate(q, v))
+    rotate_careful(w, x, y, z, vx, vy, vz)
+}
+
+/// The rest of [`q_rotate`], out of line, with the inputs as values (as [`mul_careful`]).
+#[cold]
+#[inline(never)]
+fn rotate_careful(w: f64, x: f64, y: f64, z: f64, vx: f64, vy: f64, vz: f64) -> u32 {
+    vec_status(quat::rotate(q(w, x, y, z), DVec3::new(vx, vy, vz)))
 }
 
 /// Writes 16 values, column-major.
@@ -223,7 +226,15 @@ pub fn q_slerp(aw: f64, ax: f64, ay: f64, az: f64, bw: f64, bx: f64, by: f64, bz
         write4([r.w, r.x, r.y, r.z]);
         return 0;
     }
-    cold_quat(|| slerp::slerp(a, b, u, shortest))
+    slerp_careful(aw, ax, ay, az, bw, bx, by, bz, u, shortest)
+}
+
+/// The rest of [`q_slerp`], out of line, with the inputs as values (as [`mul_careful`]).
+#[cold]
+#[inline(never)]
+#[allow(clippy::too_many_arguments)]
+fn slerp_careful(aw: f64, ax: f64, ay: f64, az: f64, bw: f64, bx: f64, by: f64, bz: f64, u: f64, shortest: bool) -> u32 {
+    quat_status(slerp::slerp(q(aw, ax, ay, az), q(bw, bx, by, bz), u, shortest))
 }
 
 #[wasm_bindgen]
