@@ -2,6 +2,7 @@ import { q_from_euler as rawFromEuler, q_to_euler as rawToEuler } from '../gener
 import { type Wxyz, describe, num, quat, setPrivateComponents, tolerance as checkTolerance, type Vector3Like, vector3 } from './args.js';
 import { type AngleUnit, type ComponentOrder, DEFAULT_TOLERANCE, type EulerFrame, type EulerOptions, type EulerOrder, eulerNames as names, eulerOptions, freshSeed, toRadians } from './conventions.js';
 import { QuatError } from './errors.js';
+import { components, foreign, notFinite, show } from './quaternion-text.js';
 import { check, core, coreCall, coreCrashed, hot, hotCore, results } from './wasm.js';
 
 const q_from_euler = coreCall(rawFromEuler);
@@ -9,23 +10,8 @@ const q_to_euler = coreCall(rawToEuler);
 
 export { type AngleUnit, type ComponentOrder, DEFAULT_TOLERANCE, type EulerFrame, type EulerOptions, type EulerOrder, toDegrees, toRadians, type Vec3, vec3 } from './conventions.js';
 
-/** Rejects a component that is not a number (wasm would quietly turn '1' into 1). */
-function components(w: unknown, x: unknown, y: unknown, z: unknown): void {
-  if (typeof w !== 'number' || typeof x !== 'number' || typeof y !== 'number' || typeof z !== 'number') {
-    throw new QuatError('INVALID_ARGUMENT', `quaternion components must be numbers, got ${describe([w, x, y, z])}`);
-  }
-}
-
-/** The constructor's refusal of a component that is not a finite number (apart, so that the constructor stays small to inline). */
-function notFinite(w: unknown, x: unknown, y: unknown, z: unknown): never {
-  components(w, x, y, z);
-  throw new QuatError('NOT_FINITE', `quaternion components must be finite, got (${[w, x, y, z].join(', ')})`);
-}
-
-/** INVALID_ARGUMENT for a method or getter called on something not made by the Quaternion constructor. */
-function foreign(what: string, receiver: unknown): QuatError {
-  return new QuatError('INVALID_ARGUMENT', `Quaternion ${what} must be called on a Quaternion (made by its named constructors), got ${describe(receiver, true)}`);
-}
+/** The token of the constructor's callers whose components the core checked finite. */
+const TRUSTED = Symbol('trusted');
 
 /** The quaternion the last core operation wrote. */
 export function resultQuaternion(status: number): Quaternion {
@@ -44,35 +30,38 @@ export function resultQuaternion(status: number): Quaternion {
  * {@link Quaternion.fromScalarVector}, {@link Quaternion.fromAxisAngle}, …
  */
 export class Quaternion {
-  // Private fields behind getters: no script can make a quaternion NaN after the fact
+  // A private field behind getters: no script can make a quaternion NaN after the fact
   // (Object.freeze does the same, at 3× the cost of a whole mul). A property redefined on
   // an instance (Object.defineProperty(q, 'w', …)) changes what that script reads, never
-  // what quatlab computes: every function reads the private fields
+  // what quatlab computes: every function reads the private field
   // ({@link Quaternion.components}). Methods called on anything else throw INVALID_ARGUMENT.
-  readonly #w: number;
-  readonly #x: number;
-  readonly #y: number;
-  readonly #z: number;
+  // One array of w, x, y, z, not four private fields: a mul reads two fields, not eight
+  // (~2 ns less on Node 20, in the bench's loop). It never leaves the instance.
+  readonly #c: readonly [number, number, number, number];
 
   /**
    * @internal Use the named constructors. Takes finite numbers only (the core's results).
    */
-  constructor(w: number, x: number, y: number, z: number) {
-    if (!(Number.isFinite(w) && Number.isFinite(x) && Number.isFinite(y) && Number.isFinite(z))) notFinite(w, x, y, z);
-    this.#w = w;
-    this.#x = x;
-    this.#y = y;
-    this.#z = z;
+  constructor(w: number, x: number, y: number, z: number, trusted?: unknown) {
+    // `trusted`: a result the core checked finite (mul's hot path), which skips the check.
+    if (trusted !== TRUSTED && !(Number.isFinite(w) && Number.isFinite(x) && Number.isFinite(y) && Number.isFinite(z))) notFinite(w, x, y, z);
+    // A literal of doubles, then the components: every array holds unboxed doubles ([w, x, y, z]
+    // holds the identity's small integers tagged, a second kind of array for the same loads).
+    const c: [number, number, number, number] = [0.5, 0.5, 0.5, 0.5];
+    c[0] = w;
+    c[1] = x;
+    c[2] = y;
+    c[3] = z;
+    this.#c = c;
   }
 
-  // Each getter reads its own field in a try (a receiver not made by Quaternion throws there,
-  // and says so): one shared static reader taking the name cost ~10 ns a read on Node 20,
-  // as much as a whole three.js multiply (measured in the bench's mul loop).
+  // Each getter reads the field in a try (a receiver not made by Quaternion throws there, and
+  // says so): one shared static reader taking the name cost ~10 ns a read on Node 20.
 
   /** The real (scalar) part s. */
   get w(): number {
     try {
-      return this.#w;
+      return this.#c[0];
     } catch {
       throw foreign('w', this);
     }
@@ -81,7 +70,7 @@ export class Quaternion {
   /** The i component. */
   get x(): number {
     try {
-      return this.#x;
+      return this.#c[1];
     } catch {
       throw foreign('x', this);
     }
@@ -90,7 +79,7 @@ export class Quaternion {
   /** The j component. */
   get y(): number {
     try {
-      return this.#y;
+      return this.#c[2];
     } catch {
       throw foreign('y', this);
     }
@@ -99,7 +88,7 @@ export class Quaternion {
   /** The k component. */
   get z(): number {
     try {
-      return this.#z;
+      return this.#c[3];
     } catch {
       throw foreign('z', this);
     }
@@ -108,12 +97,12 @@ export class Quaternion {
   /** `{ w, x, y, z }`, for JSON.stringify (the components are getters, not own properties). */
   toJSON(): { w: number; x: number; y: number; z: number } {
     Quaternion.#check(this, 'toJSON()');
-    return { w: this.#w, x: this.#x, y: this.#y, z: this.#z };
+    return { w: this.#c[0], x: this.#c[1], y: this.#c[2], z: this.#c[3] };
   }
 
   /** @internal Whether `value` was made by this class's constructor (not merely given its prototype). */
   static made(value: unknown): value is Quaternion {
-    return typeof value === 'object' && value !== null && #w in value;
+    return typeof value === 'object' && value !== null && #c in value;
   }
 
   /** Throws INVALID_ARGUMENT unless `q` was made by the constructor (a method's receiver). */
@@ -121,7 +110,7 @@ export class Quaternion {
     // `in` throws for a primitive receiver (null, 5): caught with the rest, and cheaper on
     // the hot path than testing typeof first (measured on mul).
     try {
-      if (!(#w in (q as object))) throw 0;
+      if (!(#c in (q as object))) throw 0;
     } catch {
       throw foreign(what, q);
     }
@@ -133,7 +122,7 @@ export class Quaternion {
    * a `{ w, x, y, z }` object; else INVALID_ARGUMENT naming the argument.
    */
   static components(name: string, value: unknown): Wxyz {
-    if (Quaternion.made(value)) return { w: value.#w, x: value.#x, y: value.#y, z: value.#z };
+    if (Quaternion.made(value)) return { w: value.#c[0], x: value.#c[1], y: value.#c[2], z: value.#c[3] };
     return quat(name, value);
   }
 
@@ -142,12 +131,11 @@ export class Quaternion {
    * of {@link slerp} and {@link nlerp} (the private fields straight to the raw export).
    */
   static interpolate(nlerp: boolean, from: Quaternion, to: Quaternion, u: number): Quaternion {
+    const a = from.#c, b = to.#c;
     const c = hot ?? hotCore();
     let status: number;
     try {
-      status = nlerp
-        ? c.q_nlerp(from.#w, from.#x, from.#y, from.#z, to.#w, to.#x, to.#y, to.#z, u, 1)
-        : c.q_slerp(from.#w, from.#x, from.#y, from.#z, to.#w, to.#x, to.#y, to.#z, u, 1);
+      status = nlerp ? c.q_nlerp(a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3], u, 1) : c.q_slerp(a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3], u, 1);
     } catch (error) {
       throw coreCrashed(error, nlerp ? 'q_nlerp' : 'q_slerp');
     }
@@ -156,10 +144,7 @@ export class Quaternion {
 
   /** The quaternion argument `other`: a Quaternion, or { w, x, y, z } numbers made one. */
   static #of(other: unknown): Quaternion {
-    return Quaternion.made(other) ? other : Quaternion.#coerce(other);
-  }
-
-  static #coerce(other: unknown): Quaternion {
+    if (Quaternion.made(other)) return other;
     const q = quat('other', other);
     return new Quaternion(q.w, q.x, q.y, q.z);
   }
@@ -268,17 +253,31 @@ export class Quaternion {
    * @throws QuatError `NOT_FINITE` on overflow.
    */
   mul(other: Quaternion): Quaternion {
-    Quaternion.#check(this, 'mul()');
-    const o = Quaternion.#of(other);
-    // The raw export, guarded here (see `hot`): the hot path of the single calls.
+    // The hot path of the single calls: the raw export, guarded here (see `hot`). Reading the
+    // private field is the brand check (it throws for anything the constructor did not make),
+    // ~1.5 ns less than asking `#c in` first.
+    let a: readonly number[], b: readonly number[];
+    try {
+      a = this.#c;
+    } catch {
+      throw foreign('mul()', this);
+    }
+    try {
+      b = other.#c;
+    } catch {
+      b = Quaternion.#of(other).#c;
+    }
     const c = hot ?? hotCore();
     let status: number;
     try {
-      status = c.q_mul(this.#w, this.#x, this.#y, this.#z, o.#w, o.#x, o.#y, o.#z);
+      status = c.q_mul(a[0], a[1], a[2], a[3], b[0], b[1], b[2], b[3]);
     } catch (error) {
       throw coreCrashed(error, 'q_mul');
     }
-    return resultQuaternion(status);
+    if (status !== 0) check(status);
+    const r = results();
+    // q_mul returns 0 only for a finite product.
+    return new Quaternion(r[0], r[1], r[2], r[3], TRUSTED);
   }
 
   /**
@@ -288,7 +287,7 @@ export class Quaternion {
   scale(k: number): Quaternion {
     Quaternion.#check(this, 'scale()');
     num('k', k);
-    return resultQuaternion(core().q_scale(this.#w, this.#x, this.#y, this.#z, k));
+    return resultQuaternion(core().q_scale(this.#c[0], this.#c[1], this.#c[2], this.#c[3], k));
   }
 
   /** The conjugate q* = (s, −v). */
@@ -302,7 +301,7 @@ export class Quaternion {
    */
   normSquared(): number {
     Quaternion.#check(this, 'normSquared()');
-    const n = core().q_norm_squared(this.#w, this.#x, this.#y, this.#z);
+    const n = core().q_norm_squared(this.#c[0], this.#c[1], this.#c[2], this.#c[3]);
     if (!Number.isFinite(n)) throw new QuatError('NOT_FINITE', `‖q‖² of ${Quaternion.prototype.toString.call(this)} overflows`);
     return n;
   }
@@ -313,7 +312,7 @@ export class Quaternion {
    */
   norm(): number {
     Quaternion.#check(this, 'norm()');
-    const n = core().q_norm(this.#w, this.#x, this.#y, this.#z);
+    const n = core().q_norm(this.#c[0], this.#c[1], this.#c[2], this.#c[3]);
     if (!Number.isFinite(n)) throw new QuatError('NOT_FINITE', `‖q‖ of ${Quaternion.prototype.toString.call(this)} overflows`);
     return n;
   }
@@ -322,13 +321,13 @@ export class Quaternion {
   static #binary(q: Quaternion, op: 'add' | 'sub' | 'mul', other: Quaternion): Quaternion {
     Quaternion.#check(q, `${op}()`);
     const o = Quaternion.#of(other);
-    return resultQuaternion(core()[`q_${op}`](q.#w, q.#x, q.#y, q.#z, o.#w, o.#x, o.#y, o.#z));
+    return resultQuaternion(core()[`q_${op}`](q.#c[0], q.#c[1], q.#c[2], q.#c[3], o.#c[0], o.#c[1], o.#c[2], o.#c[3]));
   }
 
   /** The core's `q_<op>` of `q` (checked first: a method called on something else says so). */
   static #unary(q: Quaternion, op: 'conjugate' | 'normalize' | 'inverse' | 'exp' | 'log'): Quaternion {
     Quaternion.#check(q, `${op}()`);
-    return resultQuaternion(core()[`q_${op}`](q.#w, q.#x, q.#y, q.#z));
+    return resultQuaternion(core()[`q_${op}`](q.#c[0], q.#c[1], q.#c[2], q.#c[3]));
   }
 
   /**
@@ -371,7 +370,7 @@ export class Quaternion {
   dot(other: Quaternion): number {
     Quaternion.#check(this, 'dot()');
     const o = Quaternion.#of(other);
-    const d = core().q_dot(this.#w, this.#x, this.#y, this.#z, o.#w, o.#x, o.#y, o.#z);
+    const d = core().q_dot(this.#c[0], this.#c[1], this.#c[2], this.#c[3], o.#c[0], o.#c[1], o.#c[2], o.#c[3]);
     if (!Number.isFinite(d)) throw new QuatError('NOT_FINITE', `the dot product of ${Quaternion.prototype.toString.call(this)} and ${describe(other)} overflows`);
     return d;
   }
@@ -380,7 +379,7 @@ export class Quaternion {
   isUnit(tolerance: number = DEFAULT_TOLERANCE): boolean {
     Quaternion.#check(this, 'isUnit()');
     checkTolerance('tolerance', tolerance);
-    return core().q_is_unit(this.#w, this.#x, this.#y, this.#z, tolerance) !== 0;
+    return core().q_is_unit(this.#c[0], this.#c[1], this.#c[2], this.#c[3], tolerance) !== 0;
   }
 
   /**
@@ -390,12 +389,17 @@ export class Quaternion {
    *   not `[x, y, z]`.
    */
   rotate(v: Vector3Like): [number, number, number] {
-    Quaternion.#check(this, 'rotate()');
+    let q: readonly number[];
+    try {
+      q = this.#c; // the brand check, as in mul
+    } catch {
+      throw foreign('rotate()', this);
+    }
     const u = vector3('vector', v);
     const c = hot ?? hotCore();
     let status: number;
     try {
-      status = c.q_rotate(this.#w, this.#x, this.#y, this.#z, u[0], u[1], u[2]);
+      status = c.q_rotate(q[0], q[1], q[2], q[3], u[0], u[1], u[2]);
     } catch (error) {
       throw coreCrashed(error, 'q_rotate');
     }
@@ -411,7 +415,7 @@ export class Quaternion {
    */
   toAxisAngle(): { axis: [number, number, number]; angle: number } {
     Quaternion.#check(this, 'toAxisAngle()');
-    check(core().q_to_axis_angle(this.#w, this.#x, this.#y, this.#z));
+    check(core().q_to_axis_angle(this.#c[0], this.#c[1], this.#c[2], this.#c[3]));
     const r = results();
     return { axis: [r[0], r[1], r[2]], angle: r[3] };
   }
@@ -424,7 +428,7 @@ export class Quaternion {
    */
   toMatrix4(): number[] {
     Quaternion.#check(this, 'toMatrix4()');
-    check(core().q_to_matrix4(this.#w, this.#x, this.#y, this.#z));
+    check(core().q_to_matrix4(this.#c[0], this.#c[1], this.#c[2], this.#c[3]));
     return Array.from(results());
   }
 
@@ -440,7 +444,7 @@ export class Quaternion {
     Quaternion.#check(this, 'toEuler()');
     const { frame, unit } = eulerOptions(options);
     names(order, frame);
-    check(q_to_euler(this.#w, this.#x, this.#y, this.#z, order, frame as string));
+    check(q_to_euler(this.#c[0], this.#c[1], this.#c[2], this.#c[3], order, frame as string));
     const r = results();
     const k = unit === 'deg' ? 180 / Math.PI : 1;
     return [r[0] * k, r[1] * k, r[2] * k];
@@ -452,10 +456,10 @@ export class Quaternion {
     const o = Quaternion.#of(other);
     checkTolerance('tolerance', tolerance);
     return (
-      Math.abs(this.#w - o.#w) <= tolerance &&
-      Math.abs(this.#x - o.#x) <= tolerance &&
-      Math.abs(this.#y - o.#y) <= tolerance &&
-      Math.abs(this.#z - o.#z) <= tolerance
+      Math.abs(this.#c[0] - o.#c[0]) <= tolerance &&
+      Math.abs(this.#c[1] - o.#c[1]) <= tolerance &&
+      Math.abs(this.#c[2] - o.#c[2]) <= tolerance &&
+      Math.abs(this.#c[3] - o.#c[3]) <= tolerance
     );
   }
 
@@ -468,7 +472,7 @@ export class Quaternion {
     Quaternion.#check(this, 'sameRotation()');
     const o = Quaternion.#of(other);
     checkTolerance('tolerance', tolerance);
-    check(core().q_same_rotation(this.#w, this.#x, this.#y, this.#z, o.#w, o.#x, o.#y, o.#z, tolerance));
+    check(core().q_same_rotation(this.#c[0], this.#c[1], this.#c[2], this.#c[3], o.#c[0], o.#c[1], o.#c[2], o.#c[3], tolerance));
     return results()[0] === 1;
   }
 
@@ -481,7 +485,7 @@ export class Quaternion {
   angleTo(other: Quaternion): number {
     Quaternion.#check(this, 'angleTo()');
     const o = Quaternion.#of(other);
-    check(core().q_angle_between(this.#w, this.#x, this.#y, this.#z, o.#w, o.#x, o.#y, o.#z));
+    check(core().q_angle_between(this.#c[0], this.#c[1], this.#c[2], this.#c[3], o.#c[0], o.#c[1], o.#c[2], o.#c[3]));
     return results()[0];
   }
 
@@ -493,8 +497,8 @@ export class Quaternion {
    */
   toArray(order: ComponentOrder = 'xyzw'): [number, number, number, number] {
     Quaternion.#check(this, 'toArray()');
-    if (order === 'wxyz') return [this.#w, this.#x, this.#y, this.#z];
-    if (order === 'xyzw') return [this.#x, this.#y, this.#z, this.#w];
+    if (order === 'wxyz') return [this.#c[0], this.#c[1], this.#c[2], this.#c[3]];
+    if (order === 'xyzw') return [this.#c[1], this.#c[2], this.#c[3], this.#c[0]];
     throw new QuatError('INVALID_ARGUMENT', `component order must be 'wxyz' or 'xyzw', got ${describe(order)}`);
   }
 
@@ -507,14 +511,7 @@ export class Quaternion {
    */
   toString(digits?: number): string {
     Quaternion.#check(this, 'toString()');
-    if (digits !== undefined && !(Number.isInteger(digits) && digits >= 1 && digits <= 100)) {
-      throw new QuatError('OUT_OF_RANGE', `digits must be a whole number from 1 to 100, got ${describe(digits)}`);
-    }
-    const largest = Math.max(Math.abs(this.#w), Math.abs(this.#x), Math.abs(this.#y), Math.abs(this.#z));
-    const tiny = digits === undefined ? 0 : largest * 10 ** -digits;
-    const f = (n: number) => (digits === undefined ? String(n) : Math.abs(n) < tiny ? '0' : String(Number(n.toPrecision(digits))));
-    const term = (n: number, unit: string) => `${(n < 0 && !(Math.abs(n) < tiny)) || Object.is(n, -0) ? '-' : '+'} ${f(Math.abs(n))}${unit}`;
-    return `${f(this.#w)} ${term(this.#x, 'i')} ${term(this.#y, 'j')} ${term(this.#z, 'k')}`;
+    return show(this.#c, digits);
   }
 
   // ---- For app developers: the operations and conveniences of the peer libraries ----
@@ -618,7 +615,7 @@ export class Quaternion {
   static angularVelocity(from: Quaternion, to: Quaternion, dt: number): [number, number, number] {
     const [a, b] = [Quaternion.#of(from), Quaternion.#of(to)];
     num('dt', dt);
-    check(core().q_angular_velocity(a.#w, a.#x, a.#y, a.#z, b.#w, b.#x, b.#y, b.#z, dt));
+    check(core().q_angular_velocity(a.#c[0], a.#c[1], a.#c[2], a.#c[3], b.#c[0], b.#c[1], b.#c[2], b.#c[3], dt));
     const r = results();
     return [r[0], r[1], r[2]];
   }
@@ -632,7 +629,7 @@ export class Quaternion {
     Quaternion.#check(this, 'rotateTowards()');
     const o = Quaternion.#of(target);
     num('maxAngle', maxAngle);
-    return resultQuaternion(core().q_rotate_towards(this.#w, this.#x, this.#y, this.#z, o.#w, o.#x, o.#y, o.#z, maxAngle));
+    return resultQuaternion(core().q_rotate_towards(this.#c[0], this.#c[1], this.#c[2], this.#c[3], o.#c[0], o.#c[1], o.#c[2], o.#c[3], maxAngle));
   }
 
   /**
@@ -643,7 +640,7 @@ export class Quaternion {
   pow(t: number): Quaternion {
     Quaternion.#check(this, 'pow()');
     num('t', t);
-    return resultQuaternion(core().q_pow(this.#w, this.#x, this.#y, this.#z, t));
+    return resultQuaternion(core().q_pow(this.#c[0], this.#c[1], this.#c[2], this.#c[3], t));
   }
 
   /**
@@ -653,7 +650,7 @@ export class Quaternion {
    */
   toRotationVector(): [number, number, number] {
     Quaternion.#check(this, 'toRotationVector()');
-    check(core().q_to_rotation_vector(this.#w, this.#x, this.#y, this.#z));
+    check(core().q_to_rotation_vector(this.#c[0], this.#c[1], this.#c[2], this.#c[3]));
     const r = results();
     return [r[0], r[1], r[2]];
   }
@@ -668,7 +665,7 @@ export class Quaternion {
   swingTwist(axis: Vector3Like): { swing: Quaternion; twist: Quaternion } {
     Quaternion.#check(this, 'swingTwist()');
     const n = vector3('axis', axis);
-    check(core().q_swing_twist(this.#w, this.#x, this.#y, this.#z, n[0], n[1], n[2]));
+    check(core().q_swing_twist(this.#c[0], this.#c[1], this.#c[2], this.#c[3], n[0], n[1], n[2]));
     const r = results();
     return { swing: new Quaternion(r[0], r[1], r[2], r[3]), twist: new Quaternion(r[4], r[5], r[6], r[7]) };
   }
