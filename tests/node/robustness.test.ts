@@ -154,6 +154,11 @@ describe('no NaN or ∞ comes back silently', () => {
     expect(outcome(() => deriveRotation(Quaternion.fromWXYZ(1e170, 0, 0, 0), [1e-200, 0, 0]))).toBe('NOT_FINITE');
     expect(outcome(() => new Quaternion(NaN, 0, 0, 0))).toBe('NOT_FINITE');
     expect(outcome(() => new Quaternion('1' as unknown as number, 0, 0, 0))).toBe('INVALID_ARGUMENT');
+    // The constructor skips its check only for the core's own finite results, by a token no
+    // caller can make: whatever is passed as a fifth argument, NaN is refused.
+    for (const token of [Symbol('trusted'), Symbol.for('trusted'), true, {}, 'trusted']) {
+      expect(outcome(() => new (Quaternion as unknown as new (...a: unknown[]) => Quaternion)(NaN, 0, 0, 0, token))).toBe('NOT_FINITE');
+    }
   });
 
   it('quaternions are immutable: a write is refused and changes nothing', () => {

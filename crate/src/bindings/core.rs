@@ -50,6 +50,16 @@ fn quat_status(r: Result<DQuat>) -> u32 {
     }
 }
 
+/// [`quat_status`] that never gives 0 for a non-finite quaternion: the TypeScript API builds
+/// the results of mul, slerp and nlerp without checking them again, on this promise. (Their
+/// operations give finite results or errors; this makes it hold whatever they give.)
+fn finite_quat_status(r: Result<DQuat>) -> u32 {
+    match r {
+        Ok(q) if !q.is_finite() => fail(crate::Error::new(crate::ErrorCode::NotFinite, "the result is not finite")),
+        r => quat_status(r),
+    }
+}
+
 fn q(w: f64, x: f64, y: f64, z: f64) -> DQuat {
     DQuat::from_xyzw(x, y, z, w)
 }
@@ -97,7 +107,7 @@ pub fn q_mul(aw: f64, ax: f64, ay: f64, az: f64, bw: f64, bx: f64, by: f64, bz: 
 #[inline(never)]
 #[allow(clippy::too_many_arguments)]
 fn mul_careful(aw: f64, ax: f64, ay: f64, az: f64, bw: f64, bx: f64, by: f64, bz: f64) -> u32 {
-    quat_status(quat::mul(q(aw, ax, ay, az), q(bw, bx, by, bz)))
+    finite_quat_status(quat::mul(q(aw, ax, ay, az), q(bw, bx, by, bz)))
 }
 
 /// The operations of one quaternion that give one (the result in the scratch area, a status).
@@ -222,7 +232,7 @@ pub fn q_angle_between(aw: f64, ax: f64, ay: f64, az: f64, bw: f64, bx: f64, by:
 #[allow(clippy::too_many_arguments)]
 pub fn q_slerp(aw: f64, ax: f64, ay: f64, az: f64, bw: f64, bx: f64, by: f64, bz: f64, u: f64, shortest: bool) -> u32 {
     let (a, b) = (q(aw, ax, ay, az), q(bw, bx, by, bz));
-    if let Some(r) = slerp::slerp_plain(a, b, u, shortest) {
+    if let Some(r) = slerp::slerp_plain(a, b, u, shortest).filter(|r| r.is_finite()) {
         write4([r.w, r.x, r.y, r.z]);
         return 0;
     }
@@ -234,13 +244,13 @@ pub fn q_slerp(aw: f64, ax: f64, ay: f64, az: f64, bw: f64, bx: f64, by: f64, bz
 #[inline(never)]
 #[allow(clippy::too_many_arguments)]
 fn slerp_careful(aw: f64, ax: f64, ay: f64, az: f64, bw: f64, bx: f64, by: f64, bz: f64, u: f64, shortest: bool) -> u32 {
-    quat_status(slerp::slerp(q(aw, ax, ay, az), q(bw, bx, by, bz), u, shortest))
+    finite_quat_status(slerp::slerp(q(aw, ax, ay, az), q(bw, bx, by, bz), u, shortest))
 }
 
 #[wasm_bindgen]
 #[allow(clippy::too_many_arguments)]
 pub fn q_nlerp(aw: f64, ax: f64, ay: f64, az: f64, bw: f64, bx: f64, by: f64, bz: f64, u: f64, shortest: bool) -> u32 {
-    quat_status(slerp::nlerp(q(aw, ax, ay, az), q(bw, bx, by, bz), u, shortest))
+    finite_quat_status(slerp::nlerp(q(aw, ax, ay, az), q(bw, bx, by, bz), u, shortest))
 }
 
 /// Writes the stereographic projection (x, y, z) of q / ‖q‖ from −1.
@@ -460,4 +470,45 @@ pub fn q_squad(count: u32, t: f64) -> u32 {
         keys.chunks_exact(4).take(count as usize).map(|c| q(c[0], c[1], c[2], c[3])).collect::<Vec<_>>()
     });
     quat_status(interp::squad(&keys, t))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn scratch4() -> [f64; 4] {
+        read::<4>()
+    }
+
+    /// The promise the TypeScript API builds on (it skips its own check): status 0 only with
+    /// four finite numbers written, for every mix of ordinary and extreme components. (One
+    /// test: the scratch area is one static, which tests on other threads would share.)
+    #[test]
+    fn mul_slerp_and_nlerp_give_status_0_only_for_finite_results() {
+        assert_eq!(finite_quat_status(Ok(DQuat::from_xyzw(0.0, 0.0, 0.0, f64::NAN))), crate::ErrorCode::NotFinite as u32);
+        assert_eq!(finite_quat_status(Ok(DQuat::from_xyzw(f64::INFINITY, 0.0, 0.0, 1.0))), crate::ErrorCode::NotFinite as u32);
+        assert_eq!(finite_quat_status(Ok(DQuat::from_xyzw(1.0, 2.0, 3.0, 4.0))), 0);
+        assert_eq!(scratch4(), [4.0, 1.0, 2.0, 3.0]);
+        let values = [0.0, -0.0, 1.0, -0.5, 0.3, 1e-300, 5e-324, 1e154, 1e300, f64::MAX, f64::INFINITY, f64::NAN];
+        let mut ok = 0;
+        for (i, &a) in values.iter().enumerate() {
+            for &b in &values {
+                let (p, r) = ([a, 0.5, -0.25, b], [b, a, 0.75, 0.1]);
+                for u in [0.0, 1e-9, 0.3, 0.5, 1.0] {
+                    let shortest = i % 2 == 0;
+                    for status in [
+                        q_mul(p[0], p[1], p[2], p[3], r[0], r[1], r[2], r[3]),
+                        q_slerp(p[0], p[1], p[2], p[3], r[0], r[1], r[2], r[3], u, shortest),
+                        q_nlerp(p[0], p[1], p[2], p[3], r[0], r[1], r[2], r[3], u, shortest),
+                    ] {
+                        if status == 0 {
+                            ok += 1;
+                            assert!(scratch4().iter().all(|v| v.is_finite()), "{p:?} {r:?} u = {u}: {:?}", scratch4());
+                        }
+                    }
+                }
+            }
+        }
+        assert!(ok > 1000, "only {ok} calls succeeded");
+    }
 }

@@ -43,7 +43,7 @@ export class Quaternion {
    * @internal Use the named constructors. Takes finite numbers only (the core's results).
    */
   constructor(w: number, x: number, y: number, z: number, trusted?: unknown) {
-    // `trusted`: a result the core checked finite (mul's hot path), which skips the check.
+    // `trusted`: a result the core checked finite (mul, slerp, nlerp), which skips the check.
     if (trusted !== TRUSTED && !(Number.isFinite(w) && Number.isFinite(x) && Number.isFinite(y) && Number.isFinite(z))) notFinite(w, x, y, z);
     // A literal of doubles, then the components: every array holds unboxed doubles ([w, x, y, z]
     // holds the identity's small integers tagged, a second kind of array for the same loads).
@@ -126,10 +126,7 @@ export class Quaternion {
     return quat(name, value);
   }
 
-  /**
-   * @internal slerp (or nlerp) of two Quaternions on the short way, u a number: the hot path
-   * of {@link slerp} and {@link nlerp} (the private fields straight to the raw export).
-   */
+  /** @internal slerp (or nlerp) of two Quaternions on the short way, u a number: the hot path of {@link slerp} and {@link nlerp}. */
   static interpolate(nlerp: boolean, from: Quaternion, to: Quaternion, u: number): Quaternion {
     const a = from.#c, b = to.#c;
     const c = hot ?? hotCore();
@@ -139,7 +136,10 @@ export class Quaternion {
     } catch (error) {
       throw coreCrashed(error, nlerp ? 'q_nlerp' : 'q_slerp');
     }
-    return resultQuaternion(status);
+    if (status !== 0) check(status);
+    const r = results();
+    // Trusted, as mul's: with no check left, V8 can drop an object only read (90 -> 80 ns).
+    return new Quaternion(r[0], r[1], r[2], r[3], TRUSTED);
   }
 
   /** The quaternion argument `other`: a Quaternion, or { w, x, y, z } numbers made one. */
@@ -276,7 +276,7 @@ export class Quaternion {
     }
     if (status !== 0) check(status);
     const r = results();
-    // q_mul returns 0 only for a finite product.
+    // q_mul returns 0 only for a finite product (crate/src/bindings/core.rs).
     return new Quaternion(r[0], r[1], r[2], r[3], TRUSTED);
   }
 
