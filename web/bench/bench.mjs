@@ -74,6 +74,10 @@ const pool = Array.from({ length: K }, () => {
 const raw = await loadCoreGlue(); // the instance init() loaded (the glue keeps one)
 // (a view made per run: the bulk buffers below grow the memory, which detaches older views)
 const scratch = () => new Float64Array(raw.memory.buffer, raw.scratch_ptr() >>> 0, 4);
+// Where 'rotate (kept)' keeps its results: one vector per pool entry, per library.
+const kept = Array.from({ length: K }, () => [0, 0, 0]);
+const keptThree = Array.from({ length: K }, () => new THREE.Vector3());
+const keptGl = Array.from({ length: K }, () => vec3.create());
 const single = {
   mul: {
     'raw export': () => { const out = scratch(); for (let i = 0; i < N; i++) { const a = pool[i & 1023].t, b = pool[(i + 1) & 1023].t; raw.q_mul(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z); sink += { w: out[0], x: out[1], y: out[2], z: out[3] }.w; } },
@@ -84,8 +88,19 @@ const single = {
   rotate: {
     'raw export': () => { const out = scratch(); for (let i = 0; i < N; i++) { const { t, v } = pool[i & 1023]; raw.q_rotate(t.w, t.x, t.y, t.z, v[0], v[1], v[2]); sink += [out[0], out[1], out[2]][0]; } },
     quatlab: () => { for (let i = 0; i < N; i++) { const p = pool[i & 1023]; sink += p.q.rotate(p.v)[0]; } },
+    // rotate's `out`: written into an array the caller keeps, as three.js and gl-matrix do.
+    'quatlab (out)': () => { const o = [0, 0, 0]; for (let i = 0; i < N; i++) { const p = pool[i & 1023]; sink += p.q.rotate(p.v, o)[0]; } },
     three: () => { const o = new THREE.Vector3(); for (let i = 0; i < N; i++) { const p = pool[i & 1023]; sink += o.fromArray(p.v).applyQuaternion(p.t).x; } },
     'gl-matrix': () => { const o = vec3.create(); for (let i = 0; i < N; i++) { const p = pool[i & 1023]; sink += vec3.transformQuat(o, p.v, p.g)[0]; } },
+  },
+  // The same call with each result kept (stored where the app holds its vectors), as an app
+  // does: a new array is then made for real (in the row above, V8 may drop it, as only [0] is read).
+  'rotate (kept)': {
+    'raw export': () => { const out = scratch(); for (let i = 0; i < N; i++) { const { t, v } = pool[i & 1023]; raw.q_rotate(t.w, t.x, t.y, t.z, v[0], v[1], v[2]); sink += (kept[i & 1023] = [out[0], out[1], out[2]])[0]; } },
+    quatlab: () => { for (let i = 0; i < N; i++) { const p = pool[i & 1023]; sink += (kept[i & 1023] = p.q.rotate(p.v))[0]; } },
+    'quatlab (out)': () => { for (let i = 0; i < N; i++) { const p = pool[i & 1023]; sink += p.q.rotate(p.v, kept[i & 1023])[0]; } },
+    three: () => { for (let i = 0; i < N; i++) { const p = pool[i & 1023]; sink += keptThree[i & 1023].fromArray(p.v).applyQuaternion(p.t).x; } },
+    'gl-matrix': () => { for (let i = 0; i < N; i++) { const p = pool[i & 1023]; sink += vec3.transformQuat(keptGl[i & 1023], p.v, p.g)[0]; } },
   },
   slerp: {
     'raw export': () => { const out = scratch(); for (let i = 0; i < N; i++) { const a = pool[i & 1023].t, b = pool[(i + 7) & 1023].t; raw.q_slerp(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z, 0.3, 1); sink += { w: out[0], x: out[1], y: out[2], z: out[3] }.w; } },
@@ -232,10 +247,12 @@ function run(group, perOp, unit) {
       unit,
       quatlab: fmt('quatlab'),
       'raw export': perOp ? fmt('raw export') : '',
+      'quatlab (out)': ms['quatlab (out)'] === undefined ? '' : fmt('quatlab (out)'),
       three: fmt('three'),
       'gl-matrix': fmt('gl-matrix'),
       'quatlab/three': (ms.quatlab / ms.three).toFixed(2),
       'quatlab/gl-matrix': (ms.quatlab / ms['gl-matrix']).toFixed(2),
+      'quatlab (out)/three': ms['quatlab (out)'] === undefined ? '' : (ms['quatlab (out)'] / ms.three).toFixed(2),
       'raw export/three': ms['raw export'] === undefined ? '' : (ms['raw export'] / ms.three).toFixed(2),
       floor: floorMs === undefined ? '' : `${floorMs.toFixed(2)} ms`,
       'quatlab/floor': floorMs === undefined ? '' : (ms.quatlab / floorMs).toFixed(2),

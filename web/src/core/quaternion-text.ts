@@ -1,5 +1,5 @@
-// The Quaternion class's words: the messages of its argument checks and its written form
-// (apart from quaternion.ts, which holds the class and its operations).
+// The Quaternion class's words: the messages and readers of its argument checks and its
+// written form (apart from quaternion.ts, which holds the class and its operations).
 import { describe } from './args.js';
 import { QuatError } from './errors.js';
 
@@ -19,6 +19,33 @@ export function notFinite(w: unknown, x: unknown, y: unknown, z: unknown): never
 /** INVALID_ARGUMENT for a method or getter called on something not made by the Quaternion constructor. */
 export function foreign(what: string, receiver: unknown): QuatError {
   return new QuatError('INVALID_ARGUMENT', `Quaternion ${what} must be called on a Quaternion (made by its named constructors), got ${describe(receiver, true)}`);
+}
+
+/** The four numbers of `Quaternion.fromArray`'s array; else INVALID_ARGUMENT. */
+export function fourNumbers(a: unknown): [number, number, number, number] {
+  let c: unknown[] | undefined;
+  try {
+    const l = a as ArrayLike<unknown>;
+    if (typeof a === 'object' && a !== null && l.length === 4) c = [l[0], l[1], l[2], l[3]];
+  } catch {
+    c = undefined;
+  }
+  if (c === undefined || !c.every((n) => typeof n === 'number')) {
+    throw new QuatError('INVALID_ARGUMENT', `a quaternion array is 4 numbers, got ${describe(a)}`);
+  }
+  return c as [number, number, number, number];
+}
+
+/** The seed of `Quaternion.random`'s options (undefined when none is given); else INVALID_ARGUMENT. */
+export function seedOption(options: unknown): number | undefined {
+  if (options !== undefined && (typeof options !== 'object' || options === null)) {
+    throw new QuatError('INVALID_ARGUMENT', `options must be { seed } or left out, got ${describe(options)}`);
+  }
+  const seed = options && Object.hasOwn(options, 'seed') ? (options as { seed?: unknown }).seed : undefined;
+  if (seed !== undefined && !(Number.isInteger(seed) && (seed as number) >= 0 && (seed as number) <= 0xffff_ffff)) {
+    throw new QuatError('INVALID_ARGUMENT', `seed must be a whole number from 0 to 4294967295, got ${describe(seed)}`);
+  }
+  return seed as number | undefined;
 }
 
 /**

@@ -2,7 +2,8 @@ import { q_from_euler as rawFromEuler, q_to_euler as rawToEuler } from '../gener
 import { type Wxyz, describe, num, quat, setPrivateComponents, tolerance as checkTolerance, type Vector3Like, vector3 } from './args.js';
 import { type AngleUnit, type ComponentOrder, DEFAULT_TOLERANCE, type EulerFrame, type EulerOptions, type EulerOrder, eulerNames as names, eulerOptions, freshSeed, toRadians } from './conventions.js';
 import { QuatError } from './errors.js';
-import { components, foreign, notFinite, show } from './quaternion-text.js';
+import { intoVector3, type Vector3Out } from './out.js';
+import { components, foreign, fourNumbers, notFinite, seedOption, show } from './quaternion-text.js';
 import { check, core, coreCall, coreCrashed, hot, hotCore, results } from './wasm.js';
 
 const q_from_euler = coreCall(rawFromEuler);
@@ -384,11 +385,23 @@ export class Quaternion {
 
   /**
    * Rotates v by q p q⁻¹ with p = (0, v). Works for any non-zero q and never scales.
-   * @returns the rotated vector `[x, y, z]`.
+   * @param v - any `[x, y, z]`, `Float32Array` of 3 or `{ x, y, z }` (a `THREE.Vector3`).
+   * @returns the rotated vector, a new `[x, y, z]`.
    * @throws QuatError `ZERO_QUATERNION` for q = 0; `NOT_FINITE`; `INVALID_ARGUMENT` if v is
    *   not `[x, y, z]`.
    */
-  rotate(v: Vector3Like): [number, number, number] {
+  rotate(v: Vector3Like): [number, number, number];
+  /**
+   * Rotates v by q p q⁻¹ into `out`, which is returned: no object is made, as three.js
+   * `v.applyQuaternion(q)` and gl-matrix `vec3.transformQuat(out, v, q)` (~10 ns less a call
+   * when results are kept). `out` may be `v` itself (`q.rotate(v3, v3)`).
+   * @param out - an array, `Float32Array` or `Float64Array` of at least 3 (x, y, z at 0, 1, 2),
+   *   or an object with writable `x`, `y`, `z` (a `THREE.Vector3`): see {@link Vector3Out}.
+   * @throws QuatError as above, with `out` left as it was; `INVALID_ARGUMENT` for an `out` that
+   *   is none of those or refuses a write (a frozen array, a Quaternion).
+   */
+  rotate<T extends Vector3Out>(v: Vector3Like, out: T): T;
+  rotate(v: Vector3Like, out?: Vector3Out): [number, number, number] | Vector3Out {
     let q: readonly number[];
     try {
       q = this.#c; // the brand check, as in mul
@@ -403,9 +416,9 @@ export class Quaternion {
     } catch (error) {
       throw coreCrashed(error, 'q_rotate');
     }
-    check(status);
+    if (status !== 0) check(status);
     const r = results();
-    return [r[0], r[1], r[2]];
+    return out === undefined ? [r[0], r[1], r[2]] : intoVector3(out, r);
   }
 
   /**
@@ -523,16 +536,7 @@ export class Quaternion {
    * @throws QuatError `NOT_FINITE`; `INVALID_ARGUMENT` for anything but 4 numbers or another order.
    */
   static fromArray(a: ArrayLike<number>, order: ComponentOrder = 'xyzw'): Quaternion {
-    let c: unknown[] | undefined;
-    try {
-      if (typeof a === 'object' && a !== null && a.length === 4) c = [a[0], a[1], a[2], a[3]];
-    } catch {
-      c = undefined;
-    }
-    if (c === undefined || !c.every((n) => typeof n === 'number')) {
-      throw new QuatError('INVALID_ARGUMENT', `a quaternion array is 4 numbers, got ${describe(a)}`);
-    }
-    const [p, q, r, t] = c as number[];
+    const [p, q, r, t] = fourNumbers(a);
     if (order === 'xyzw') return Quaternion.fromXYZW(p, q, r, t);
     if (order === 'wxyz') return Quaternion.fromWXYZ(p, q, r, t);
     throw new QuatError('INVALID_ARGUMENT', `component order must be 'wxyz' or 'xyzw', got ${describe(order)}`);
@@ -588,14 +592,7 @@ export class Quaternion {
    * @throws QuatError `INVALID_ARGUMENT` for another seed or options that are not an object.
    */
   static random(options?: { seed?: number }): Quaternion {
-    if (options !== undefined && (typeof options !== 'object' || options === null)) {
-      throw new QuatError('INVALID_ARGUMENT', `options must be { seed } or left out, got ${describe(options)}`);
-    }
-    const seed = options && Object.hasOwn(options, 'seed') ? options.seed : undefined;
-    if (seed !== undefined && !(Number.isInteger(seed) && seed >= 0 && seed <= 0xffff_ffff)) {
-      throw new QuatError('INVALID_ARGUMENT', `seed must be a whole number from 0 to 4294967295, got ${describe(seed)}`);
-    }
-    return resultQuaternion(core().q_random(seed ?? freshSeed()));
+    return resultQuaternion(core().q_random(seedOption(options) ?? freshSeed()));
   }
 
   /**
