@@ -161,6 +161,22 @@ describe('no NaN or ∞ comes back silently', () => {
     }
   });
 
+  it('a revoked Proxy as an argument is INVALID_ARGUMENT (describing it for the message threw a TypeError)', () => {
+    const { proxy, revoke } = Proxy.revocable({}, {});
+    revoke();
+    const q = Quaternion.identity();
+    const outcome = (f: () => unknown) => {
+      try {
+        f();
+        return 'ok';
+      } catch (e) {
+        return e instanceof QuatError ? e.code : (e as Error).constructor.name;
+      }
+    };
+    const calls = [() => q.mul(proxy as never), () => q.rotate(proxy as never), () => slerp(q, proxy as never, 0.5), () => q.dot(proxy as never), () => Quaternion.fromMatrix4(proxy as never)];
+    expect(calls.map(outcome)).toEqual(calls.map(() => 'INVALID_ARGUMENT'));
+  });
+
   it('quaternions are immutable: a write is refused and changes nothing', () => {
     const q = Quaternion.fromWXYZ(1, 0, 0, 0);
     expect(() => {

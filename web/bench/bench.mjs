@@ -9,7 +9,7 @@ import * as THREE from 'three';
 import * as quatlab from '../../dist/index.js';
 import loadCoreGlue from '../../dist/generated/quatlab.js';
 
-const { Quaternion, QuaternionBuffer, Vector3Buffer, Matrix4Buffer, multiplyBuffers, rotateBuffer, slerpBuffers, composeMatrixBuffer, normalizeBuffer, slerp } = quatlab;
+const { Quaternion, QuaternionBuffer, Vector3Buffer, Matrix4Buffer, multiplyBuffers, rotateBuffer, slerpBuffers, composeMatrixBuffer, normalizeBuffer, slerp, interpolateInto } = quatlab;
 const simd = !process.argv.includes('--scalar');
 await quatlab.init({ simd });
 
@@ -74,16 +74,32 @@ const pool = Array.from({ length: K }, () => {
 const raw = await loadCoreGlue(); // the instance init() loaded (the glue keeps one)
 // (a view made per run: the bulk buffers below grow the memory, which detaches older views)
 const scratch = () => new Float64Array(raw.memory.buffer, raw.scratch_ptr() >>> 0, 4);
-// Where 'rotate (kept)' keeps its results: one vector per pool entry, per library.
+// Where the '(kept)' rows keep their results: one per pool entry, per library.
+/** @type {number[][]} */
 const kept = Array.from({ length: K }, () => [0, 0, 0]);
+const keptOut = Array.from({ length: K }, () => [0, 0, 0]);
 const keptThree = Array.from({ length: K }, () => new THREE.Vector3());
 const keptGl = Array.from({ length: K }, () => vec3.create());
+/** @type {{ w: number, x: number, y: number, z: number }[]} */
+const keptQ = Array.from({ length: K }, () => ({ w: 0, x: 0, y: 0, z: 0 }));
+const keptOutQ = Array.from({ length: K }, () => ({ w: 0, x: 0, y: 0, z: 0 }));
+const keptThreeQ = Array.from({ length: K }, () => new THREE.Quaternion());
+const keptGlQ = Array.from({ length: K }, () => quat.create());
 const single = {
   mul: {
     'raw export': () => { const out = scratch(); for (let i = 0; i < N; i++) { const a = pool[i & 1023].t, b = pool[(i + 1) & 1023].t; raw.q_mul(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z); sink += { w: out[0], x: out[1], y: out[2], z: out[3] }.w; } },
     quatlab: () => { for (let i = 0; i < N; i++) sink += pool[i & 1023].q.mul(pool[(i + 1) & 1023].q).w; },
+    'quatlab (out)': () => { const o = { w: 0, x: 0, y: 0, z: 0 }; for (let i = 0; i < N; i++) sink += pool[i & 1023].q.mul(pool[(i + 1) & 1023].q, o).w; },
     three: () => { const o = new THREE.Quaternion(); for (let i = 0; i < N; i++) sink += o.multiplyQuaternions(pool[i & 1023].t, pool[(i + 1) & 1023].t).w; },
     'gl-matrix': () => { const o = quat.create(); for (let i = 0; i < N; i++) sink += quat.multiply(o, pool[i & 1023].g, pool[(i + 1) & 1023].g)[3]; },
+  },
+  // As 'rotate (kept)' below: each product kept where the app holds its quaternions.
+  'mul (kept)': {
+    'raw export': () => { const out = scratch(); for (let i = 0; i < N; i++) { const a = pool[i & 1023].t, b = pool[(i + 1) & 1023].t; raw.q_mul(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z); sink += (keptQ[i & 1023] = { w: out[0], x: out[1], y: out[2], z: out[3] }).w; } },
+    quatlab: () => { for (let i = 0; i < N; i++) sink += (keptQ[i & 1023] = pool[i & 1023].q.mul(pool[(i + 1) & 1023].q)).w; },
+    'quatlab (out)': () => { for (let i = 0; i < N; i++) sink += pool[i & 1023].q.mul(pool[(i + 1) & 1023].q, keptOutQ[i & 1023]).w; },
+    three: () => { for (let i = 0; i < N; i++) sink += keptThreeQ[i & 1023].multiplyQuaternions(pool[i & 1023].t, pool[(i + 1) & 1023].t).w; },
+    'gl-matrix': () => { for (let i = 0; i < N; i++) sink += quat.multiply(keptGlQ[i & 1023], pool[i & 1023].g, pool[(i + 1) & 1023].g)[3]; },
   },
   rotate: {
     'raw export': () => { const out = scratch(); for (let i = 0; i < N; i++) { const { t, v } = pool[i & 1023]; raw.q_rotate(t.w, t.x, t.y, t.z, v[0], v[1], v[2]); sink += [out[0], out[1], out[2]][0]; } },
@@ -98,13 +114,14 @@ const single = {
   'rotate (kept)': {
     'raw export': () => { const out = scratch(); for (let i = 0; i < N; i++) { const { t, v } = pool[i & 1023]; raw.q_rotate(t.w, t.x, t.y, t.z, v[0], v[1], v[2]); sink += (kept[i & 1023] = [out[0], out[1], out[2]])[0]; } },
     quatlab: () => { for (let i = 0; i < N; i++) { const p = pool[i & 1023]; sink += (kept[i & 1023] = p.q.rotate(p.v))[0]; } },
-    'quatlab (out)': () => { for (let i = 0; i < N; i++) { const p = pool[i & 1023]; sink += p.q.rotate(p.v, kept[i & 1023])[0]; } },
+    'quatlab (out)': () => { for (let i = 0; i < N; i++) { const p = pool[i & 1023]; sink += p.q.rotate(p.v, keptOut[i & 1023])[0]; } },
     three: () => { for (let i = 0; i < N; i++) { const p = pool[i & 1023]; sink += keptThree[i & 1023].fromArray(p.v).applyQuaternion(p.t).x; } },
     'gl-matrix': () => { for (let i = 0; i < N; i++) { const p = pool[i & 1023]; sink += vec3.transformQuat(keptGl[i & 1023], p.v, p.g)[0]; } },
   },
   slerp: {
     'raw export': () => { const out = scratch(); for (let i = 0; i < N; i++) { const a = pool[i & 1023].t, b = pool[(i + 7) & 1023].t; raw.q_slerp(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z, 0.3, 1); sink += { w: out[0], x: out[1], y: out[2], z: out[3] }.w; } },
     quatlab: () => { for (let i = 0; i < N; i++) sink += slerp(pool[i & 1023].q, pool[(i + 7) & 1023].q, 0.3).w; },
+    'quatlab (out)': () => { const o = { w: 0, x: 0, y: 0, z: 0 }; for (let i = 0; i < N; i++) sink += interpolateInto(o, 'slerp', pool[i & 1023].q, pool[(i + 7) & 1023].q, 0.3).w; },
     three: () => { const o = new THREE.Quaternion(); for (let i = 0; i < N; i++) sink += o.slerpQuaternions(pool[i & 1023].t, pool[(i + 7) & 1023].t, 0.3).w; },
     'gl-matrix': () => { const o = quat.create(); for (let i = 0; i < N; i++) sink += quat.slerp(o, pool[i & 1023].g, pool[(i + 7) & 1023].g, 0.3)[3]; },
   },

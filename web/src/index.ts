@@ -28,7 +28,7 @@ export {
   toDegrees,
 } from './core/quaternion.js';
 export { type Vector3Like } from './core/args.js';
-export { type Vector3Out } from './core/out.js';
+export { type Vector3Out, type QuaternionOut } from './core/out.js';
 export { squad, composeMatrix4, decomposeMatrix4, MAX_SQUAD_KEYS } from './core/ops.js';
 export { slerp, nlerp, interpolateInto, traceSlerp, type SlerpTrace, type InterpolationOptions, type Wxyz } from './core/interpolate.js';
 export {

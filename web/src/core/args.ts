@@ -27,7 +27,11 @@ export function describe(value: unknown, opaque = false): string {
           // cyclic, or holding a BigInt: fall through to its kind
         }
       }
-      return Array.isArray(value) ? `an array of ${value.length}` : 'an object';
+      try {
+        return Array.isArray(value) ? `an array of ${value.length}` : 'an object';
+      } catch {
+        return 'an object'; // Array.isArray throws for a revoked Proxy
+      }
     default:
       return String(value);
   }
@@ -167,8 +171,12 @@ export type Vector3Like = ArrayLike<number> | { readonly x: number; readonly y: 
  * it is: no copy on the hot path); else INVALID_ARGUMENT naming the argument.
  */
 export function vector3(name: string, v: unknown): readonly [number, number, number] {
-  if (Array.isArray(v) && v.length === 3 && typeof v[0] === 'number' && typeof v[1] === 'number' && typeof v[2] === 'number') {
-    return v as unknown as readonly [number, number, number];
+  try {
+    if (Array.isArray(v) && v.length === 3 && typeof v[0] === 'number' && typeof v[1] === 'number' && typeof v[2] === 'number') {
+      return v as unknown as readonly [number, number, number];
+    }
+  } catch {
+    // Array.isArray of a revoked Proxy throws: refused below
   }
   // A Quaternion given as a vector: its private x, y, z, whatever was redefined on it.
   const q = privateComponents?.(v);

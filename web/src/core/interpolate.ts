@@ -2,6 +2,7 @@ import { trace_slerp as rawTraceSlerp } from '../generated/quatlab_text.js';
 import { type Wxyz as Components, describe, finite, flag, num, options as optionsOf } from './args.js';
 import { Quaternion, resultQuaternion } from './quaternion.js';
 import { QuatError } from './errors.js';
+import { intoQuaternion, isQuaternionOut, type QuaternionOut } from './out.js';
 import { decodeTape } from './tape.js';
 import { check, core, coreCall, lastError, results, textModule } from './wasm.js';
 
@@ -109,26 +110,34 @@ function interpolateChecked(nlerp: boolean, from: Quaternion, to: Quaternion, u:
 }
 
 /**
- * {@link slerp} or {@link nlerp} written into `out` as w, x, y, z: no object is made, so an
- * animation can call it every frame. `out` is returned; on an error it is left as it was.
- * @param out - a Float64Array of at least 4 numbers.
- * @throws QuatError as {@link slerp}; `INVALID_ARGUMENT` for an `out` that is no such array.
+ * {@link slerp} or {@link nlerp} written into `out`: no object is made, so an animation can
+ * call it every frame (three.js `slerpQuaternions`, gl-matrix `quat.slerp(out, a, b, t)`).
+ * `out` is returned; on an error it is left as it was.
+ * @param out - a `Float64Array` of at least 4 numbers, written w, x, y, z; or an object with
+ *   writable `w`, `x`, `y`, `z` (a `THREE.Quaternion`, a plain object): {@link QuaternionOut}.
+ * @throws QuatError as {@link slerp}; `INVALID_ARGUMENT` for an `out` that is neither (or
+ *   refuses a write: a frozen object, a Quaternion) and for another method.
  */
-export function interpolateInto(
-  out: Float64Array,
+export function interpolateInto<T extends QuaternionOut>(
+  out: T,
   method: 'slerp' | 'nlerp',
   from: Quaternion,
   to: Quaternion,
   u: number,
   options?: InterpolationOptions,
-): Float64Array {
-  if (!(out instanceof Float64Array) || out.length < 4) throw new QuatError('INVALID_ARGUMENT', `out must be a Float64Array of at least 4 numbers, got ${describe(out)}`);
+): T {
+  if (!isQuaternionOut(out)) {
+    throw new QuatError('INVALID_ARGUMENT', `out must be a Float64Array of at least 4 numbers or an object with w, x, y, z, got ${describe(out)}`);
+  }
   if (method !== 'slerp' && method !== 'nlerp') throw new QuatError('INVALID_ARGUMENT', `method must be 'slerp' or 'nlerp', got ${describe(method)}`);
+  // The common call as slerp's, with no objects made; anything else checked first.
+  if (options === undefined && typeof u === 'number' && Quaternion.made(from) && Quaternion.made(to)) {
+    return intoQuaternion(out, Quaternion.interpolated(method === 'nlerp', from, to, u));
+  }
   const [a, b, shortest] = args(from, to, u, options);
   const c = core();
   check((method === 'slerp' ? c.q_slerp : c.q_nlerp)(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z, u, shortest ? 1 : 0));
-  out.set(results().subarray(0, 4));
-  return out;
+  return intoQuaternion(out, results());
 }
 
 /**

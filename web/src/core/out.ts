@@ -1,4 +1,5 @@
-// Results written into the caller's own object (the optional `out` of `Quaternion.rotate`):
+// Results written into the caller's own object (the optional `out` of `Quaternion.rotate` and
+// `Quaternion.mul`, and `interpolateInto`'s):
 // no object is made per call, as in three.js (`v.applyQuaternion(q)` changes v) and gl-matrix
 // (`vec3.transformQuat(out, v, q)`). An app that keeps its results saves an allocation a call.
 import { describe } from './args.js';
@@ -11,6 +12,56 @@ import { isStackOverflow } from './wasm.js';
  * (a `THREE.Vector3`, a plain object).
  */
 export type Vector3Out = number[] | Float32Array | Float64Array | { x: number; y: number; z: number };
+
+/**
+ * Where a quaternion result can be written: an object with writable `w`, `x`, `y`, `z` (a
+ * `THREE.Quaternion`, a plain object), by name; or a `Float64Array` of at least 4, in display
+ * order w, x, y, z (as `interpolateInto` has always written; not three.js's x, y, z, w, so
+ * other arrays are refused rather than guessed). A `Quaternion` is immutable: no out.
+ */
+export type QuaternionOut = Float64Array | { w: number; x: number; y: number; z: number };
+
+/** Writes the quaternion r[0..3] (w, x, y, z) into `out` and returns it; else INVALID_ARGUMENT, as {@link intoVector3}. */
+export function intoQuaternion<T extends QuaternionOut>(out: T, r: Float64Array): T {
+  try {
+    if (typeof out === 'object' && out !== null && !Array.isArray(out) && !ArrayBuffer.isView(out)) {
+      const o = out as { w: number; x: number; y: number; z: number };
+      o.w = r[0];
+      o.x = r[1];
+      o.y = r[2];
+      o.z = r[3];
+      return out;
+    }
+    if (out instanceof Float64Array && out.length >= 4) {
+      out[0] = r[0];
+      out[1] = r[1];
+      out[2] = r[2];
+      out[3] = r[3];
+      return out;
+    }
+  } catch (error) {
+    throw unwritable(error);
+  }
+  throw new QuatError('INVALID_ARGUMENT', `out must be an object with w, x, y, z (a THREE.Quaternion) or a Float64Array of at least 4 (w, x, y, z); got ${describe(out)}`);
+}
+
+/** Whether `out` is a {@link QuaternionOut} by its kind (before anything is computed); never throws. */
+export function isQuaternionOut(out: unknown): boolean {
+  try {
+    return out instanceof Float64Array ? out.length >= 4 : isNamed(out);
+  } catch {
+    return false; // instanceof asks a Proxy for its prototype: a revoked one throws
+  }
+}
+
+/** Whether `out` is written by name: an object, but no array or typed array (which would take w… as stray properties). */
+export function isNamed(out: unknown): boolean {
+  try {
+    return typeof out === 'object' && out !== null && !Array.isArray(out) && !ArrayBuffer.isView(out);
+  } catch {
+    return false; // Array.isArray of a revoked Proxy throws
+  }
+}
 
 /**
  * Writes the vector r[0], r[1], r[2] into `out` and returns `out`; else INVALID_ARGUMENT (for
@@ -40,7 +91,7 @@ function intoOther<T extends Vector3Out>(out: T, r: Float64Array): T {
       out[2] = r[2];
       return out;
     }
-    if (typeof out === 'object' && out !== null && !Array.isArray(out) && !ArrayBuffer.isView(out)) {
+    if (isNamed(out)) {
       const o = out as { x: number; y: number; z: number };
       o.x = r[0];
       o.y = r[1];

@@ -21,6 +21,15 @@ export function foreign(what: string, receiver: unknown): QuatError {
   return new QuatError('INVALID_ARGUMENT', `Quaternion ${what} must be called on a Quaternion (made by its named constructors), got ${describe(receiver, true)}`);
 }
 
+/** Whether `value` is an object whose `length` is `n`; never throws (a getter may, or a revoked Proxy). */
+export function hasLength(value: unknown, n: number): boolean {
+  try {
+    return typeof value === 'object' && value !== null && (value as ArrayLike<unknown>).length === n;
+  } catch {
+    return false;
+  }
+}
+
 /** The four numbers of `Quaternion.fromArray`'s array; else INVALID_ARGUMENT. */
 export function fourNumbers(a: unknown): [number, number, number, number] {
   let c: unknown[] | undefined;

@@ -2,8 +2,8 @@ import { q_from_euler as rawFromEuler, q_to_euler as rawToEuler } from '../gener
 import { type Wxyz, describe, num, quat, setPrivateComponents, tolerance as checkTolerance, type Vector3Like, vector3 } from './args.js';
 import { type AngleUnit, type ComponentOrder, DEFAULT_TOLERANCE, type EulerFrame, type EulerOptions, type EulerOrder, eulerNames as names, eulerOptions, freshSeed, toRadians } from './conventions.js';
 import { QuatError } from './errors.js';
-import { intoVector3, type Vector3Out } from './out.js';
-import { components, foreign, fourNumbers, notFinite, seedOption, show } from './quaternion-text.js';
+import { intoQuaternion, intoVector3, type QuaternionOut, type Vector3Out } from './out.js';
+import { components, foreign, fourNumbers, hasLength, notFinite, seedOption, show } from './quaternion-text.js';
 import { check, core, coreCall, coreCrashed, hot, hotCore, results } from './wasm.js';
 
 const q_from_euler = coreCall(rawFromEuler);
@@ -129,6 +129,12 @@ export class Quaternion {
 
   /** @internal slerp (or nlerp) of two Quaternions on the short way, u a number: the hot path of {@link slerp} and {@link nlerp}. */
   static interpolate(nlerp: boolean, from: Quaternion, to: Quaternion, u: number): Quaternion {
+    const r = Quaternion.interpolated(nlerp, from, to, u); // trusted, as mul's: 90 -> 80 ns in the bench
+    return new Quaternion(r[0], r[1], r[2], r[3], TRUSTED);
+  }
+
+  /** @internal {@link Quaternion.interpolate}'s result (w, x, y, z) in the core's results area, for `interpolateInto`. */
+  static interpolated(nlerp: boolean, from: Quaternion, to: Quaternion, u: number): Float64Array {
     const a = from.#c, b = to.#c;
     const c = hot ?? hotCore();
     let status: number;
@@ -138,9 +144,7 @@ export class Quaternion {
       throw coreCrashed(error, nlerp ? 'q_nlerp' : 'q_slerp');
     }
     if (status !== 0) check(status);
-    const r = results();
-    // Trusted, as mul's: with no check left, V8 can drop an object only read (90 -> 80 ns).
-    return new Quaternion(r[0], r[1], r[2], r[3], TRUSTED);
+    return results();
   }
 
   /** The quaternion argument `other`: a Quaternion, or { w, x, y, z } numbers made one. */
@@ -203,7 +207,7 @@ export class Quaternion {
    *   (tolerance 1e-6); `NOT_FINITE`; `INVALID_ARGUMENT` if it is not 16 numbers.
    */
   static fromMatrix4(m16: ArrayLike<number>): Quaternion {
-    if (m16 === null || typeof m16 !== 'object' || m16.length !== 16) {
+    if (!hasLength(m16, 16)) {
       throw new QuatError('INVALID_ARGUMENT', `a 4×4 matrix is 16 numbers (column-major), got ${describe(m16)}`);
     }
     const wasm = core();
@@ -253,10 +257,15 @@ export class Quaternion {
    * rotations, `a.mul(b)` applies b first, then a. Not commutative.
    * @throws QuatError `NOT_FINITE` on overflow.
    */
-  mul(other: Quaternion): Quaternion {
-    // The hot path of the single calls: the raw export, guarded here (see `hot`). Reading the
-    // private field is the brand check (it throws for anything the constructor did not make),
-    // ~1.5 ns less than asking `#c in` first.
+  mul(other: Quaternion): Quaternion;
+  /**
+   * The product written into `out` ({@link QuaternionOut}), returned: no object is made (three.js `multiplyQuaternions`).
+   * @throws QuatError as above, with `out` left as it was; `INVALID_ARGUMENT` for another `out`.
+   */
+  mul<T extends QuaternionOut>(other: Quaternion, out: T): T;
+  mul(other: Quaternion, out?: QuaternionOut): Quaternion | QuaternionOut {
+    // The hot path: the raw export, guarded here (see `hot`). Reading the private field is the
+    // brand check (it throws for anything the constructor did not make): ~1.5 ns less than `in`.
     let a: readonly number[], b: readonly number[];
     try {
       a = this.#c;
@@ -278,7 +287,7 @@ export class Quaternion {
     if (status !== 0) check(status);
     const r = results();
     // q_mul returns 0 only for a finite product (crate/src/bindings/core.rs).
-    return new Quaternion(r[0], r[1], r[2], r[3], TRUSTED);
+    return out === undefined ? new Quaternion(r[0], r[1], r[2], r[3], TRUSTED) : intoQuaternion(out, r);
   }
 
   /**
@@ -392,13 +401,9 @@ export class Quaternion {
    */
   rotate(v: Vector3Like): [number, number, number];
   /**
-   * Rotates v by q p q⁻¹ into `out`, which is returned: no object is made, as three.js
-   * `v.applyQuaternion(q)` and gl-matrix `vec3.transformQuat(out, v, q)` (~10 ns less a call
-   * when results are kept). `out` may be `v` itself (`q.rotate(v3, v3)`).
-   * @param out - an array, `Float32Array` or `Float64Array` of at least 3 (x, y, z at 0, 1, 2),
-   *   or an object with writable `x`, `y`, `z` (a `THREE.Vector3`): see {@link Vector3Out}.
-   * @throws QuatError as above, with `out` left as it was; `INVALID_ARGUMENT` for an `out` that
-   *   is none of those or refuses a write (a frozen array, a Quaternion).
+   * Rotates v into `out` ({@link Vector3Out}: an array or typed array of 3, or `{ x, y, z }`, `v`
+   * too), returned: no array is made (three.js `v.applyQuaternion(q)`, gl-matrix `vec3.transformQuat`).
+   * @throws QuatError as above, with `out` left as it was; `INVALID_ARGUMENT` for another `out`.
    */
   rotate<T extends Vector3Out>(v: Vector3Like, out: T): T;
   rotate(v: Vector3Like, out?: Vector3Out): [number, number, number] | Vector3Out {
