@@ -259,8 +259,8 @@ export class Quaternion {
    */
   mul(other: Quaternion): Quaternion;
   /**
-   * The product written into `out` ({@link QuaternionOut}), returned: no object is made (three.js `multiplyQuaternions`).
-   * @throws QuatError as above, with `out` left as it was; `INVALID_ARGUMENT` for another `out`.
+   * With `out` ({@link QuaternionOut}) the product is written into it, and `out` returned: no object is made (three.js `multiplyQuaternions`).
+   * @throws QuatError as without `out`, which is then left as it was; `INVALID_ARGUMENT` for an `out` of another kind.
    */
   mul<T extends QuaternionOut>(other: Quaternion, out: T): T;
   mul(other: Quaternion, out?: QuaternionOut): Quaternion | QuaternionOut {
@@ -401,9 +401,9 @@ export class Quaternion {
    */
   rotate(v: Vector3Like): [number, number, number];
   /**
-   * Rotates v into `out` ({@link Vector3Out}: an array or typed array of 3, or `{ x, y, z }`, `v`
-   * too), returned: no array is made (three.js `v.applyQuaternion(q)`, gl-matrix `vec3.transformQuat`).
-   * @throws QuatError as above, with `out` left as it was; `INVALID_ARGUMENT` for another `out`.
+   * With `out` ({@link Vector3Out}: an array or typed array of 3, or `{ x, y, z }`, `v` too) the vector
+   * is written into it, and `out` returned: no array is made (three.js `applyQuaternion`, gl-matrix `transformQuat`).
+   * @throws QuatError as without `out`, which is then left as it was; `INVALID_ARGUMENT` for an `out` of another kind.
    */
   rotate<T extends Vector3Out>(v: Vector3Like, out: T): T;
   rotate(v: Vector3Like, out?: Vector3Out): [number, number, number] | Vector3Out {
