@@ -78,11 +78,13 @@ const scratch = () => new Float64Array(raw.memory.buffer, raw.scratch_ptr() >>> 
 /** @type {number[][]} */
 const kept = Array.from({ length: K }, () => [0, 0, 0]);
 const keptOut = Array.from({ length: K }, () => [0, 0, 0]);
+const keptRaw = Array.from({ length: K }, () => [0, 0, 0]);
 const keptThree = Array.from({ length: K }, () => new THREE.Vector3());
 const keptGl = Array.from({ length: K }, () => vec3.create());
 /** @type {{ w: number, x: number, y: number, z: number }[]} */
 const keptQ = Array.from({ length: K }, () => ({ w: 0, x: 0, y: 0, z: 0 }));
 const keptOutQ = Array.from({ length: K }, () => ({ w: 0, x: 0, y: 0, z: 0 }));
+const keptRawQ = Array.from({ length: K }, () => ({ w: 0, x: 0, y: 0, z: 0 }));
 const keptThreeQ = Array.from({ length: K }, () => new THREE.Quaternion());
 const keptGlQ = Array.from({ length: K }, () => quat.create());
 const single = {
@@ -95,7 +97,7 @@ const single = {
   },
   // As 'rotate (kept)' below: each product kept where the app holds its quaternions.
   'mul (kept)': {
-    'raw export': () => { const out = scratch(); for (let i = 0; i < N; i++) { const a = pool[i & 1023].t, b = pool[(i + 1) & 1023].t; raw.q_mul(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z); sink += (keptQ[i & 1023] = { w: out[0], x: out[1], y: out[2], z: out[3] }).w; } },
+    'raw export': () => { const out = scratch(); for (let i = 0; i < N; i++) { const a = pool[i & 1023].t, b = pool[(i + 1) & 1023].t; raw.q_mul(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z); sink += (keptRawQ[i & 1023] = { w: out[0], x: out[1], y: out[2], z: out[3] }).w; } },
     quatlab: () => { for (let i = 0; i < N; i++) sink += (keptQ[i & 1023] = pool[i & 1023].q.mul(pool[(i + 1) & 1023].q)).w; },
     'quatlab (out)': () => { for (let i = 0; i < N; i++) sink += pool[i & 1023].q.mul(pool[(i + 1) & 1023].q, keptOutQ[i & 1023]).w; },
     three: () => { for (let i = 0; i < N; i++) sink += keptThreeQ[i & 1023].multiplyQuaternions(pool[i & 1023].t, pool[(i + 1) & 1023].t).w; },
@@ -112,7 +114,7 @@ const single = {
   // The same call with each result kept (stored where the app holds its vectors), as an app
   // does: a new array is then made for real (in the row above, V8 may drop it, as only [0] is read).
   'rotate (kept)': {
-    'raw export': () => { const out = scratch(); for (let i = 0; i < N; i++) { const { t, v } = pool[i & 1023]; raw.q_rotate(t.w, t.x, t.y, t.z, v[0], v[1], v[2]); sink += (kept[i & 1023] = [out[0], out[1], out[2]])[0]; } },
+    'raw export': () => { const out = scratch(); for (let i = 0; i < N; i++) { const { t, v } = pool[i & 1023]; raw.q_rotate(t.w, t.x, t.y, t.z, v[0], v[1], v[2]); sink += (keptRaw[i & 1023] = [out[0], out[1], out[2]])[0]; } },
     quatlab: () => { for (let i = 0; i < N; i++) { const p = pool[i & 1023]; sink += (kept[i & 1023] = p.q.rotate(p.v))[0]; } },
     'quatlab (out)': () => { for (let i = 0; i < N; i++) { const p = pool[i & 1023]; sink += p.q.rotate(p.v, keptOut[i & 1023])[0]; } },
     three: () => { for (let i = 0; i < N; i++) { const p = pool[i & 1023]; sink += keptThree[i & 1023].fromArray(p.v).applyQuaternion(p.t).x; } },
@@ -124,6 +126,13 @@ const single = {
     'quatlab (out)': () => { const o = { w: 0, x: 0, y: 0, z: 0 }; for (let i = 0; i < N; i++) sink += interpolateInto(o, 'slerp', pool[i & 1023].q, pool[(i + 7) & 1023].q, 0.3).w; },
     three: () => { const o = new THREE.Quaternion(); for (let i = 0; i < N; i++) sink += o.slerpQuaternions(pool[i & 1023].t, pool[(i + 7) & 1023].t, 0.3).w; },
     'gl-matrix': () => { const o = quat.create(); for (let i = 0; i < N; i++) sink += quat.slerp(o, pool[i & 1023].g, pool[(i + 7) & 1023].g, 0.3)[3]; },
+  },
+  'slerp (kept)': {
+    'raw export': () => { const out = scratch(); for (let i = 0; i < N; i++) { const a = pool[i & 1023].t, b = pool[(i + 7) & 1023].t; raw.q_slerp(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z, 0.3, 1); sink += (keptRawQ[i & 1023] = { w: out[0], x: out[1], y: out[2], z: out[3] }).w; } },
+    quatlab: () => { for (let i = 0; i < N; i++) sink += (keptQ[i & 1023] = slerp(pool[i & 1023].q, pool[(i + 7) & 1023].q, 0.3)).w; },
+    'quatlab (out)': () => { for (let i = 0; i < N; i++) sink += interpolateInto(keptOutQ[i & 1023], 'slerp', pool[i & 1023].q, pool[(i + 7) & 1023].q, 0.3).w; },
+    three: () => { for (let i = 0; i < N; i++) sink += keptThreeQ[i & 1023].slerpQuaternions(pool[i & 1023].t, pool[(i + 7) & 1023].t, 0.3).w; },
+    'gl-matrix': () => { for (let i = 0; i < N; i++) sink += quat.slerp(keptGlQ[i & 1023], pool[i & 1023].g, pool[(i + 7) & 1023].g, 0.3)[3]; },
   },
 };
 
