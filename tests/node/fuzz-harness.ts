@@ -82,7 +82,7 @@ function hostileValues(): unknown[] {
 const liveBuffers = () => [new QuaternionBuffer(0), new QuaternionBuffer(1), new QuaternionBuffer(3), new Vector3Buffer(1), new Vector3Buffer(3)];
 
 /** What a parameter usually takes; a call draws that most of the time, and anything else otherwise. */
-type Kind = 'num' | 'quat' | 'vec' | 'text' | 'unit' | 'order' | 'frame' | 'matrix' | 'options' | 'qbuffer' | 'vbuffer' | 'exercise' | 'answers' | 'type' | 'code' | 'count';
+type Kind = 'num' | 'quat' | 'vec' | 'text' | 'unit' | 'order' | 'frame' | 'matrix' | 'options' | 'qbuffer' | 'vbuffer' | 'exercise' | 'answers' | 'type' | 'code' | 'count' | 'out';
 
 function kinds(hostile: unknown[], buffers: unknown[], exercises: unknown[]): Record<Kind | 'any', fc.Arbitrary<unknown>> {
   const num = fc.oneof(fc.constantFrom(...specialNumbers), fc.double(), fc.integer({ min: -5, max: 400 }));
@@ -128,6 +128,11 @@ function kinds(hostile: unknown[], buffers: unknown[], exercises: unknown[]): Re
     type: fc.constantFrom(...EXERCISE_TYPES),
     code: fc.constantFrom('full-angle', 'cross-sign', 'reversed-order', 'transpose', 'negated', 'sin-cos-swapped', 'nope'),
     count: fc.oneof(fc.integer({ min: 0, max: 64 }), num),
+    // issue 22: where rotate, mul and interpolateInto write (made fresh for each call)
+    out: fc.constantFrom(
+      () => [0, 0, 0], () => new Float32Array(3), () => new Float64Array(4), () => ({ x: 0, y: 0, z: 0 }), () => ({ w: 0, x: 0, y: 0, z: 0 }),
+      () => Object.freeze([0, 0, 0]), () => Object.freeze({ w: 0, x: 0, y: 0, z: 0 }), () => [0, 0], () => new Int8Array(4),
+    ).map((make) => make()),
   };
   const any = fc.oneof(
     { weight: 3, arbitrary: fc.constantFrom(...hostile) },
@@ -168,6 +173,12 @@ const methods: [string, Kind[]][] = [
   ['toMatrix3', []], ['toMatrix3ColumnMajor', []],
 ];
 
+/** The components an out call wrote: the first ones of an array or typed array, else the named ones. */
+function written(out: unknown, names: 'xyz' | 'wxyz'): unknown[] {
+  const o = out as Record<string | number, unknown> & { length?: number };
+  return Array.isArray(out) || ArrayBuffer.isView(out) ? [...names].map((_, i) => o[i]) : [...names].map((n) => o[n]);
+}
+
 /** A method (or getter) of a class's prototype called on whatever `a[0]` is; returns nothing (a view's data is not judged). */
 const foreign = (cls: { prototype: object }, label: string, name: string): Target => [
   `foreign ${label}.${name}`,
@@ -197,6 +208,10 @@ const targets: Target[] = [
   fn('nlerp', ['quat', 'quat', 'num', 'options']),
   fn('traceSlerp', ['quat', 'quat', 'num', 'options']),
   ['interpolateInto', ['quat', 'quat', 'num', 'options'], (a) => quatlab.interpolateInto(new Float64Array(4), 'slerp', a[0] as Quaternion, a[1] as Quaternion, a[2] as number, a[3] as never)[0]],
+  // (what an out call gives is what it wrote: whatever else the out held is the caller's)
+  ['interpolateInto (out)', ['out', 'quat', 'quat', 'num'], (a) => written(quatlab.interpolateInto(a[0] as Float64Array, 'nlerp', a[1] as Quaternion, a[2] as Quaternion, a[3] as number), 'wxyz')],
+  ['q.rotate (out)', ['quat', 'vec', 'out'], (a) => written((Quaternion.made(a[0]) ? a[0] : Quaternion.identity()).rotate(a[1] as number[], a[2] as number[]), 'xyz')],
+  ['q.mul (out)', ['quat', 'quat', 'out'], (a) => written((Quaternion.made(a[0]) ? a[0] : Quaternion.identity()).mul(a[1] as Quaternion, a[2] as Float64Array), 'wxyz')],
   fn('toDegrees', ['num']),
   fn('deriveRotation', ['quat', 'vec', 'options']),
   fn('deriveProduct', ['quat', 'quat']),

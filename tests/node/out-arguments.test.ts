@@ -71,6 +71,12 @@ describe('q.rotate(v, out)', () => {
       ['NOT_FINITE', () => Quaternion.fromWXYZ(1, 1, 0, 0).rotate([Number.MAX_VALUE, Number.MAX_VALUE, 0], out)],
       ['INVALID_ARGUMENT', () => Quaternion.identity().rotate('v' as never, out)],
     ];
+    // Found by the fuzz suite: a finite f64 result beyond f32's range would be ±∞ in a Float32Array.
+    const f32 = new Float32Array([5, 6, 7]);
+    expect(outcome(() => Quaternion.identity().rotate([1e300, 1, 1], f32))).toBe('NOT_FINITE');
+    expect(outcome(() => Quaternion.identity().rotate([1, 1, -1e39], f32))).toBe('NOT_FINITE');
+    expect(Array.from(f32)).toEqual([5, 6, 7]);
+    expect(Array.from(Quaternion.identity().rotate([1e38, 1e-50, 1], f32))).toEqual([Math.fround(1e38), 0, 1]);
     for (const [code, f] of failing) {
       expect(outcome(f)).toBe(code);
       expect(out).toEqual([5, 6, 7]);

@@ -9,7 +9,8 @@ import { isStackOverflow } from './wasm.js';
 /**
  * Where a vector result can be written: an array, `Float32Array` or `Float64Array` of at least
  * 3 numbers (x, y, z at 0, 1, 2; the rest left alone), or an object with writable `x`, `y`, `z`
- * (a `THREE.Vector3`, a plain object).
+ * (a `THREE.Vector3`, a plain object). A `Float32Array` takes a result rounded to f32; one
+ * beyond its range (±3.4e38, which would be ±∞) is `NOT_FINITE`, the array left as it was.
  */
 export type Vector3Out = number[] | Float32Array | Float64Array | { x: number; y: number; z: number };
 
@@ -84,6 +85,10 @@ export function intoVector3<T extends Vector3Out>(out: T, r: Float64Array): T {
 }
 
 function intoOther<T extends Vector3Out>(out: T, r: Float64Array): T {
+  // A finite result beyond ±3.4e38 would be ±∞ in f32: refused, with out left as it was.
+  if (out instanceof Float32Array && ![r[0], r[1], r[2]].every((c) => Number.isFinite(Math.fround(c)))) {
+    throw new QuatError('NOT_FINITE', `the vector (${r[0]}, ${r[1]}, ${r[2]}) does not fit a Float32Array (beyond ±3.4e38)`);
+  }
   try {
     if ((out instanceof Float64Array || out instanceof Float32Array) && out.length >= 3) {
       out[0] = r[0];
