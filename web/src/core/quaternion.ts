@@ -129,7 +129,7 @@ export class Quaternion {
 
   /** @internal slerp (or nlerp) of two Quaternions on the short way, u a number: the hot path of {@link slerp} and {@link nlerp}. */
   static interpolate(nlerp: boolean, from: Quaternion, to: Quaternion, u: number): Quaternion {
-    const r = Quaternion.interpolated(nlerp, from, to, u); // trusted, as mul's: 90 -> 80 ns in the bench
+    const r = Quaternion.interpolated(nlerp, from, to, u); // trusted, as mul's (V8 may drop an object only read)
     return new Quaternion(r[0], r[1], r[2], r[3], TRUSTED);
   }
 
