@@ -1,7 +1,7 @@
 // The reproducers of an adversarial review (issue 11): what a script can pass to the core
 // breaks neither the call nor the core for the rest of the page.
 import { beforeAll, describe, expect, it } from 'vitest';
-import { Quaternion, QuatError, QuaternionBuffer, Vector3Buffer, deriveProduct, deriveRotation, init, multiplyBuffers, nlerp, parseNumber, parseQuaternion, rotateBuffer, slerp, slerpBuffers, traceSlerp } from '../../web/src/index.js';
+import { Quaternion, QuatError, QuaternionBuffer, Vector3Buffer, decomposeMatrix4, deriveProduct, deriveRotation, init, multiplyBuffers, nlerp, parseNumber, parseQuaternion, rotateBuffer, slerp, slerpBuffers, traceSlerp } from '../../web/src/index.js';
 import { core } from '../../web/src/core/wasm.js';
 import { thrown } from './thrown.js';
 
@@ -175,6 +175,9 @@ describe('no NaN or ∞ comes back silently', () => {
     };
     const calls = [() => q.mul(proxy as never), () => q.rotate(proxy as never), () => slerp(q, proxy as never, 0.5), () => q.dot(proxy as never), () => Quaternion.fromMatrix4(proxy as never)];
     expect(calls.map(outcome)).toEqual(calls.map(() => 'INVALID_ARGUMENT'));
+    // A matrix whose element getter throws: a raw Error came out of both before.
+    const throwing = new Proxy(new Array<number>(16).fill(0), { get: (t, k) => (k === '3' ? (() => { throw new Error('no'); })() : t[k as unknown as number]) });
+    expect([() => Quaternion.fromMatrix4(throwing), () => decomposeMatrix4(throwing)].map(outcome)).toEqual(['INVALID_ARGUMENT', 'INVALID_ARGUMENT']);
   });
 
   it('quaternions are immutable: a write is refused and changes nothing', () => {

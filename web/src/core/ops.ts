@@ -3,6 +3,7 @@
 import { describe, num, quat, type Vector3Like, vector3 } from './args.js';
 import { QuatError } from './errors.js';
 import { Quaternion, resultQuaternion } from './quaternion.js';
+import { matrixElements } from './quaternion-text.js';
 import { check, core, results } from './wasm.js';
 
 /** The most keys {@link squad} takes. */
@@ -65,8 +66,7 @@ export function decomposeMatrix4(m16: ArrayLike<number>): { translation: [number
   }
   if (length !== 16) throw new QuatError('INVALID_ARGUMENT', `a 4×4 matrix is 16 numbers (column-major), got ${describe(m16)}`);
   const wasm = core();
-  const values = Array.from({ length: 16 }, (_, i) => num(`matrix element ${i}`, m16[i]));
-  results().set(values);
+  results().set(matrixElements(m16));
   check(wasm.q_decompose_matrix4());
   const r = results(); // again: the call may have grown memory, which detaches the old view
   return {

@@ -1,7 +1,8 @@
 // The Quaternion class's words: the messages and readers of its argument checks and its
 // written form (apart from quaternion.ts, which holds the class and its operations).
-import { describe } from './args.js';
+import { describe, num } from './args.js';
 import { QuatError } from './errors.js';
+import { isStackOverflow } from './wasm.js';
 
 /** Rejects a component that is not a number (wasm would quietly turn '1' into 1). */
 export function components(w: unknown, x: unknown, y: unknown, z: unknown): void {
@@ -28,6 +29,21 @@ export function hasLength(value: unknown, n: number): boolean {
   } catch {
     return false;
   }
+}
+
+/**
+ * The 16 numbers of a 4×4 matrix argument of length 16, each read once; INVALID_ARGUMENT for
+ * one that is no number or whose reading threw (a getter, a Proxy), a full stack as it is.
+ */
+export function matrixElements(m16: ArrayLike<unknown>): number[] {
+  const values: unknown[] = [];
+  try {
+    for (let i = 0; i < 16; i++) values.push(m16[i]);
+  } catch (error) {
+    if (isStackOverflow(error)) throw error;
+    throw new QuatError('INVALID_ARGUMENT', `a 4×4 matrix could not be read (element ${values.length} threw)`);
+  }
+  return values.map((v, i) => num(`matrix element ${i}`, v));
 }
 
 /** The four numbers of `Quaternion.fromArray`'s array; else INVALID_ARGUMENT. */

@@ -3,7 +3,7 @@ import { type Wxyz, describe, num, quat, setPrivateComponents, tolerance as chec
 import { type AngleUnit, type ComponentOrder, DEFAULT_TOLERANCE, type EulerFrame, type EulerOptions, type EulerOrder, eulerNames as names, eulerOptions, freshSeed, toRadians } from './conventions.js';
 import { QuatError } from './errors.js';
 import { intoQuaternion, intoVector3, type QuaternionOut, type Vector3Out } from './out.js';
-import { components, foreign, fourNumbers, hasLength, notFinite, seedOption, show } from './quaternion-text.js';
+import { components, foreign, fourNumbers, hasLength, matrixElements, notFinite, seedOption, show } from './quaternion-text.js';
 import { check, core, coreCall, coreCrashed, hot, hotCore, results } from './wasm.js';
 
 const q_from_euler = coreCall(rawFromEuler);
@@ -211,8 +211,7 @@ export class Quaternion {
       throw new QuatError('INVALID_ARGUMENT', `a 4×4 matrix is 16 numbers (column-major), got ${describe(m16)}`);
     }
     const wasm = core();
-    const r = results();
-    for (let i = 0; i < 16; i++) r[i] = num(`matrix element ${i}`, m16[i]);
+    results().set(matrixElements(m16));
     return resultQuaternion(wasm.q_from_matrix4());
   }
 
