@@ -460,49 +460,29 @@ pub unsafe fn normalize_raw(q: *const f32, out: *mut f32, count: usize) {
     for i in full * 4..count {
         let o = i * QUAT;
         let v = Vec4::from_array(load4(q.add(o)));
-        let n2 = v.dot(v);
-        store4(out.add(o), if needs_scaling(n2) { normalize_scaled(v) } else { v / n2.sqrt() }.to_array());
+        store4(out.add(o), normalize_one(v).to_array());
     }
 }
 
-/// Whether ‖q‖² in f32 is too small or too large to normalize by (components under ~1e-15,
-/// whose squares lose their digits or vanish, or over ~1e19, whose squares overflow); zero too.
-#[inline(always)]
-fn needs_scaling(n2: f32) -> bool {
-    n2 < SMALLEST_PLAIN_NORM_SQUARED || n2 == f32::INFINITY
-}
-const SMALLEST_PLAIN_NORM_SQUARED: f32 = 1e-30;
-
-/// q / ‖q‖ computed on q divided by its largest component first; the identity for q = 0.
-#[cold]
-fn normalize_scaled(v: Vec4) -> Vec4 {
-    let largest = v.abs().max_element();
-    if largest == 0.0 {
-        return Vec4::new(0.0, 0.0, 0.0, 1.0);
-    }
-    let s = v / largest;
-    s / s.length()
+/// q / ‖q‖, or the identity for q = 0, whatever q's scale: in f64, where the square of an f32
+/// neither overflows nor loses its digits (in f32, components over ~1e19 or under ~1e-19 do).
+#[inline(never)]
+fn normalize_one(v: Vec4) -> Vec4 {
+    let d = v.as_dvec4();
+    let n2 = d.dot(d);
+    if n2 == 0.0 { Vec4::new(0.0, 0.0, 0.0, 1.0) } else { (d / n2.sqrt()).as_vec4() }
 }
 
 #[inline(always)]
 fn normalize4(q: [Vec4; 4]) -> [Vec4; 4] {
     let t = Mat4::from_cols(q[0], q[1], q[2], q[3]).transpose();
     let n2 = t.x_axis * t.x_axis + t.y_axis * t.y_axis + t.z_axis * t.z_axis + t.w_axis * t.w_axis;
-    let scaled = n2.cmplt(Vec4::splat(SMALLEST_PLAIN_NORM_SQUARED)) | n2.cmpeq(Vec4::splat(f32::INFINITY));
-    if scaled.any() {
-        return q.map(|v| if needs_scaling(v.dot(v)) { normalize_scaled(v) } else { v / v.dot(v).sqrt() });
+    // Rare: a ‖q‖² too small or too large for f32 (zero too: it becomes the identity there).
+    if (n2.cmplt(Vec4::splat(1e-30)) | n2.cmpeq(Vec4::splat(f32::INFINITY))).any() {
+        return q.map(normalize_one);
     }
-    let zero = n2.cmpeq(Vec4::ZERO);
     let inv = Vec4::ONE / n2.sqrt();
-    let (x, y, z) = (t.x_axis * inv, t.y_axis * inv, t.z_axis * inv);
-    let w = t.w_axis * inv;
-    let r = Mat4::from_cols(
-        Vec4::select(zero, Vec4::ZERO, x),
-        Vec4::select(zero, Vec4::ZERO, y),
-        Vec4::select(zero, Vec4::ZERO, z),
-        Vec4::select(zero, Vec4::ONE, w),
-    )
-    .transpose();
+    let r = Mat4::from_cols(t.x_axis * inv, t.y_axis * inv, t.z_axis * inv, t.w_axis * inv).transpose();
     [r.x_axis, r.y_axis, r.z_axis, r.w_axis]
 }
 

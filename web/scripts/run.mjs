@@ -29,13 +29,15 @@ const isWindows = process.platform === 'win32';
 // loops SIMD helps. Separate target dirs for the RUSTFLAGS, so that switching them does not
 // make cargo rebuild everything; the text and exercise builds differ only in features, so
 // they share the scalar dir.
-/** @typedef {{ name: string, glue: string, targetDir: string, rustflags: string, features: string[], out: string }} Variant */
+/** @typedef {{ name: string, glue: string, targetDir: string, rustflags: string, features: string[], out: string, opt: string[] }} Variant */
 /** @type {Variant[]} */
 const VARIANTS = [
-  { name: 'scalar', glue: 'quatlab', targetDir: 'target/wasm-scalar', rustflags: '', features: [], out: 'quatlab_bg.wasm' },
-  { name: 'simd', glue: 'quatlab', targetDir: 'target/wasm-simd', rustflags: '-C target-feature=+simd128', features: [], out: 'quatlab_simd_bg.wasm' },
-  { name: 'text', glue: 'quatlab_text', targetDir: 'target/wasm-scalar', rustflags: '', features: ['--no-default-features', '--features', 'text-exports'], out: 'quatlab_text_bg.wasm' },
-  { name: 'exercise', glue: 'quatlab_exercise', targetDir: 'target/wasm-scalar', rustflags: '', features: ['--no-default-features', '--features', 'exercise-exports'], out: 'quatlab_exercise_bg.wasm' },
+  // opt: wasm-opt's passes. --converge (-O3 again until nothing changes) makes the core and
+  // the text module ~100 bytes smaller gzipped, and the exercise module ~100 bigger.
+  { name: 'scalar', glue: 'quatlab', targetDir: 'target/wasm-scalar', rustflags: '', features: [], out: 'quatlab_bg.wasm', opt: ['-O3', '--converge'] },
+  { name: 'simd', glue: 'quatlab', targetDir: 'target/wasm-simd', rustflags: '-C target-feature=+simd128', features: [], out: 'quatlab_simd_bg.wasm', opt: ['-O3', '--converge'] },
+  { name: 'text', glue: 'quatlab_text', targetDir: 'target/wasm-scalar', rustflags: '', features: ['--no-default-features', '--features', 'text-exports'], out: 'quatlab_text_bg.wasm', opt: ['-O3', '--converge'] },
+  { name: 'exercise', glue: 'quatlab_exercise', targetDir: 'target/wasm-scalar', rustflags: '', features: ['--no-default-features', '--features', 'exercise-exports'], out: 'quatlab_exercise_bg.wasm', opt: ['-O3'] },
 ];
 const GLUES = [...new Set(VARIANTS.map((v) => v.glue))];
 
@@ -320,14 +322,18 @@ function buildVariants() {
     const built = path.join(v.targetDir, WASM_TARGET, 'release', 'quatlab.wasm');
     run('wasm-bindgen', ['--target', 'web', '--out-dir', outDir(v), '--out-name', v.glue, built]);
 
-    step(`wasm (${v.name}): wasm-opt -O3`);
+    step(`wasm (${v.name}): wasm-opt ${v.opt.join(' ')}`);
     const cfg = capture('rustc', ['--print', 'cfg', '--target', WASM_TARGET, ...v.rustflags.split(' ').filter(Boolean)]);
     const features = [...(cfg ?? '').matchAll(/target_feature="([^"]+)"/g)].map((m) => m[1]);
     const unknown = features.filter((f) => !BINARYEN_FLAGS[f]);
     if (unknown.length) info(`warning: no wasm-opt flag known for rustc feature(s) ${unknown.join(', ')}`);
     info(`rustc enables: ${features.join(' ')}`);
-    run(wasmOpt, ['-O3', ...features.map((f) => BINARYEN_FLAGS[f]).filter(Boolean),
+    run(wasmOpt, [...v.opt, ...features.map((f) => BINARYEN_FLAGS[f]).filter(Boolean),
       path.join(outDir(v), `${v.glue}_bg.wasm`), '-o', optimized(v)]);
+    // The producers and target_features sections say which tools and features made the file:
+    // nothing a browser reads, ~250 bytes gzipped of each module's 40 KB (issue 22). Stripped
+    // after optimizing: the optimizer reads the features from that section.
+    run(wasmOpt, [optimized(v), '--strip-producers', '--strip-target-features', '-o', optimized(v)]);
   }
 
   const [scalar, simd] = VARIANTS;
