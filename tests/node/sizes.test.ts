@@ -1,7 +1,7 @@
 // Byte budgets of what a page downloads, min+gzip (gzip -9, as web/scripts/sizes.mjs and the
 // README's table measure), read from the built dist/. Bytes, not times: they do not vary
 // from run to run. Issue 22's targets: embed ≤ 350 KB, each .wasm ≤ 40 KB. Every .wasm meets
-// it: the core 39.7 (SIMD 37.5), text 34.5, exercise 39.1 (were 47.7 / 45.9 and 52.5 before
+// it: the core 39.9 (SIMD 37.8), text 34.3, exercise 39.0 (were 47.7 / 45.9 and 52.5 before
 // the exercises became a module of their own and the traces moved to the text module; then
 // text 39.3 and exercise 44.1, before those two dropped dlmalloc for a size-class allocator
 // and serde-wasm-bindgen for a byte tape). The embed does not (three modules inlined, each
