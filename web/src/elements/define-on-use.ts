@@ -3,6 +3,7 @@
 // neither the exercises' code nor their wasm module. The page is watched until every element
 // is defined; an element created by a script and not yet in the page is defined once it is
 // put there, or at once by loadElement().
+import { init } from '../index.js';
 import { ELEMENT_REGISTRY, type ElementTag } from './registry.js';
 
 type Definitions = [ElementTag, CustomElementConstructor][];
@@ -33,6 +34,9 @@ export function loadElement(tag: ElementTag | (string & {})): Promise<void> {
   if (!done) {
     const load = Object.hasOwn(LOADERS, tag) ? (LOADERS[tag as ElementTag] as () => Promise<Definitions>) : undefined;
     if (!load) return Promise.reject(new TypeError(`not a quatlab element tag: ${JSON.stringify(tag)}`));
+    // The wasm modules the element will ask for, fetched beside its code rather than after it
+    // (the element's own init() gets the same load, and shows its failure inline).
+    init({ exercises: tag === 'quatlab-exercise' || tag === 'quatlab-exercise-set' }).catch(() => undefined);
     done = load().then(
       (definitions) => {
         // A page may load quatlab twice (two bundles, a course page and a widget): keep the first.
