@@ -290,6 +290,10 @@ describe('named edge cases and errors', () => {
       expect(e).toBeInstanceOf(QuatError);
       expect(e.code, e.message).toBe(code);
     }
+    // The zero key and the zero rotation are named; a unit as a 4th argument is not ignored.
+    expect(thrown(() => squad([id, id, Quaternion.fromWXYZ(0, 0, 0, 0)], 0)).message).toContain('keys[2]');
+    expect(thrown(() => composeMatrix4([0, 0, 0], { w: 0, x: 0, y: 0, z: 0 })).message).toContain('rotation');
+    expect(thrown(() => (Quaternion.fromEuler as (...a: unknown[]) => Quaternion)([90, 0, 0], 'XYZ', 'intrinsic', 'deg')).message).toContain("{ unit: 'deg' }");
   });
 
   it('a 180° swing has the identity twist; antiparallel vectors a half turn', () => {

@@ -25,6 +25,8 @@ export function squad(keys: readonly QuaternionLike[], t: number): Quaternion {
     throw new QuatError('INVALID_ARGUMENT', `keys must be an array of 1 to ${MAX_SQUAD_KEYS} quaternions, got ${describe(keys)}`);
   }
   const read = keys.map((k, i) => quat(`keys[${i}]`, k));
+  const zero = read.findIndex((k) => k.w === 0 && k.x === 0 && k.y === 0 && k.z === 0);
+  if (zero >= 0) throw new QuatError('ZERO_QUATERNION', `keys[${zero}] is the zero quaternion, which is no rotation`);
   num('t', t);
   const wasm = core();
   const address = wasm.squad_keys(read.length) >>> 0;
@@ -45,6 +47,7 @@ export function squad(keys: readonly QuaternionLike[], t: number): Quaternion {
 export function composeMatrix4(translation: Vector3Like, rotation: QuaternionLike, scale: Vector3Like = [1, 1, 1]): number[] {
   const t = vector3('translation', translation);
   const q = quat('rotation', rotation);
+  if (q.w === 0 && q.x === 0 && q.y === 0 && q.z === 0) throw new QuatError('ZERO_QUATERNION', 'rotation is the zero quaternion, which is no rotation');
   const s = vector3('scale', scale);
   check(core().q_compose_matrix4(t[0], t[1], t[2], q.w, q.x, q.y, q.z, s[0], s[1], s[2]));
   return Array.from(results());

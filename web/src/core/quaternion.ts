@@ -228,6 +228,7 @@ export class Quaternion {
    * @throws QuatError `NOT_FINITE`; `INVALID_ARGUMENT` (an unknown order, frame or unit; an order not the angles' own).
    */
   static fromEuler(angles: Vector3Like | EulerAnglesByAxis, order?: EulerOrder, options: EulerFrame | EulerOptions = 'intrinsic'): Quaternion {
+    if (arguments.length > 3) throw new QuatError('INVALID_ARGUMENT', `fromEuler takes (angles, order, options): pass the unit in options, { unit: 'deg' }`);
     const { angles: a, order: sequence } = eulerAngles(angles, order);
     const { frame, unit } = eulerOptions(options);
     names(sequence, frame);
