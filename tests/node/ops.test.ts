@@ -201,7 +201,9 @@ describe('conveniences', () => {
     expect(deg.equals(Quaternion.fromEuler([Math.PI / 2, 0, 0]), 1e-15)).toBe(true);
     expect(Quaternion.fromEuler([0.1, 0.2, 0.3], 'XYZ', 'extrinsic').equals(Quaternion.fromEuler([0.1, 0.2, 0.3], 'XYZ', { frame: 'extrinsic' }))).toBe(true);
     close(deg.toEuler('XYZ', { unit: 'deg' }), [90, 0, 0], 1e-12, 'toEuler in degrees');
-    expect(thrown(() => Quaternion.fromEuler([90, 0, 0], 'XYZ', 'deg' as never)).message).toContain("{ unit: 'deg' }");
+    // A unit alone in the frame's place is the unit (no frame is called 'deg'), in the default frame.
+    expect(Quaternion.fromEuler([90, 0, 0], 'XYZ', 'deg').equals(deg)).toBe(true);
+    close(deg.toEuler('XYZ', 'deg'), [90, 0, 0], 1e-12, 'toEuler in degrees, the unit alone');
   });
 
   it('toString(digits) rounds components too small to show', () => {

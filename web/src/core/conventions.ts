@@ -72,9 +72,8 @@ export interface EulerOptions {
 /** The frame and unit of an Euler call's last argument: a frame name or {@link EulerOptions}. */
 export function eulerOptions(options: unknown): { frame: unknown; unit: AngleUnit } {
   if (typeof options === 'string') {
-    if (options === 'deg' || options === 'rad') {
-      throw new QuatError('INVALID_ARGUMENT', `the third argument is the frame or { frame, unit }: pass { unit: '${options}' } for ${options === 'deg' ? 'degrees' : 'radians'}`);
-    }
+    // A unit alone ('deg', 'rad') cannot be a frame's name: it is the unit, in the default frame.
+    if (options === 'deg' || options === 'rad') return { frame: 'intrinsic', unit: options };
     return { frame: options, unit: 'rad' };
   }
   if (typeof options !== 'object' || options === null || Array.isArray(options)) {

@@ -223,11 +223,11 @@ export class Quaternion {
    *   passed). An order that turns about an axis twice (ZXZ) needs the array.
    * @param order - one of the 12 axis sequences; default the angles' own order, else 'XYZ'.
    * @param options - {@link EulerOptions} by name: `{ frame, unit }`, e.g. `fromEuler([90, 0, 0], 'XYZ', { unit: 'deg' })`.
-   *   The frame alone may still be a string: 'intrinsic' (default; what three.js `Euler` means) or 'extrinsic'.
+   *   A string is the frame, 'intrinsic' (default; what three.js `Euler` means) or 'extrinsic', or the unit ('deg', 'rad').
    *   Intrinsic 'XYZ' is q = qx(a) qy(b) qz(c); extrinsic 'XYZ' is qz(c) qy(b) qx(a).
    * @throws QuatError `NOT_FINITE`; `INVALID_ARGUMENT` (an unknown order, frame or unit; an order not the angles' own).
    */
-  static fromEuler(angles: Vector3Like | EulerAnglesByAxis, order?: EulerOrder, options: EulerFrame | EulerOptions = 'intrinsic'): Quaternion {
+  static fromEuler(angles: Vector3Like | EulerAnglesByAxis, order?: EulerOrder, options: EulerFrame | AngleUnit | EulerOptions = 'intrinsic'): Quaternion {
     if (arguments.length > 3) throw new QuatError('INVALID_ARGUMENT', `fromEuler takes (angles, order, options): pass the unit in options, { unit: 'deg' }`);
     const { angles: a, order: sequence } = eulerAngles(angles, order);
     const { frame, unit } = eulerOptions(options);
@@ -455,10 +455,10 @@ export class Quaternion {
    * {@link Quaternion.fromEuler}. Tait–Bryan orders give b in [−π/2, π/2], proper Euler
    * orders b in [0, π]; a and c in (−π, π]. At gimbal lock the third angle is 0.
    * @param options - {@link EulerOptions} by name (`{ frame, unit }`: `{ unit: 'deg' }` gives
-   *   degrees), or the frame alone as a string, as {@link Quaternion.fromEuler}.
+   *   degrees), or the frame or the unit alone as a string, as {@link Quaternion.fromEuler}.
    * @throws QuatError `ZERO_QUATERNION`; `INVALID_ARGUMENT` for an unknown order, frame or unit.
    */
-  toEuler(order: EulerOrder = 'XYZ', options: EulerFrame | EulerOptions = 'intrinsic'): [number, number, number] {
+  toEuler(order: EulerOrder = 'XYZ', options: EulerFrame | AngleUnit | EulerOptions = 'intrinsic'): [number, number, number] {
     Quaternion.#check(this, 'toEuler()');
     const { frame, unit } = eulerOptions(options);
     names(order, frame);
