@@ -4,14 +4,10 @@ import fc from 'fast-check';
 import * as THREE from 'three';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { ERROR_CODES, QuatError, Quaternion, buildInfo, deriveProduct, deriveRotation, init, interpolateInto, nlerp, slerp, toDegrees, traceSlerp, type EulerOrder, type QuatErrorCode } from '../../web/src/index.js';
+import { coord, quat } from './arbitraries.js';
 
 beforeAll(() => init());
 
-const coord = fc.double({ min: -10, max: 10, noNaN: true });
-const quat = fc
-  .tuple(coord, coord, coord, coord)
-  .filter(([w, x, y, z]) => Math.hypot(w, x, y, z) > 1e-3)
-  .map(([w, x, y, z]) => Quaternion.fromWXYZ(w, x, y, z));
 const unitQuat = quat.map((q) => q.normalize());
 const vec = fc.tuple(coord, coord, coord);
 const unitInterval = fc.double({ min: 0, max: 1, noNaN: true });

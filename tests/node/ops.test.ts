@@ -18,15 +18,12 @@ import {
   squad,
 } from '../../web/src/index.js';
 import { thrown } from './thrown.js';
+import { coord, quat } from './arbitraries.js';
 
 beforeAll(() => init());
 
-const coord = fc.double({ min: -10, max: 10, noNaN: true });
 const vector = fc.tuple(coord, coord, coord).filter((v) => Math.hypot(...v) > 1e-3);
-const unitQuat = fc
-  .tuple(coord, coord, coord, coord)
-  .filter((c) => Math.hypot(...c) > 1e-3)
-  .map(([w, x, y, z]) => Quaternion.fromWXYZ(w, x, y, z).normalize());
+const unitQuat = quat.map((q) => q.normalize());
 const three = (q: Quaternion) => new THREE.Quaternion(q.x, q.y, q.z, q.w);
 const fromThree = (t: THREE.Quaternion) => Quaternion.fromXYZW(t.x, t.y, t.z, t.w);
 

@@ -8,25 +8,13 @@ import fc from 'fast-check';
 import * as THREE from 'three';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { Quaternion, QuatError, init, interpolateInto, slerp, nlerp, type QuaternionOut, type Vector3Out } from '../../web/src/index.js';
+import { coord, quat } from './arbitraries.js';
+import { outcome } from './thrown.js';
 
 beforeAll(() => init());
 
-const coord = fc.double({ min: -10, max: 10, noNaN: true });
-const quat = fc
-  .tuple(coord, coord, coord, coord)
-  .filter(([w, x, y, z]) => Math.hypot(w, x, y, z) > 1e-3)
-  .map(([w, x, y, z]) => Quaternion.fromWXYZ(w, x, y, z));
 const vec = fc.tuple(coord, coord, coord);
 
-/** The code of the QuatError f throws, or the class of what else it throws, or 'ok'. */
-function outcome(f: () => unknown): string {
-  try {
-    f();
-    return 'ok';
-  } catch (e) {
-    return e instanceof QuatError ? e.code : (e as Error).constructor.name;
-  }
-}
 
 describe('q.rotate(v, out)', () => {
   it('writes what q.rotate(v) returns into each kind of out, returns out, and agrees with three.js', () => {

@@ -4,6 +4,7 @@
 // INVALID_ARGUMENT (not a TypeError); a buffer's count is read-only.
 import { beforeAll, describe, expect, it } from 'vitest';
 import { Quaternion, QuatError, QuaternionBuffer, Vector3Buffer, deriveProduct, deriveRotation, init, interpolateInto, nlerp, slerp, stereographic, traceSlerp } from '../../web/src/index.js';
+import { outcome } from './thrown.js';
 
 beforeAll(() => init());
 
@@ -53,15 +54,6 @@ describe('redefined properties', () => {
   });
 });
 
-/** What calling f gave: 'ok', a QuatError's code, or the other error's class. */
-function outcome(f: () => unknown): string {
-  try {
-    f();
-    return 'ok';
-  } catch (e) {
-    return e instanceof QuatError ? e.code : (e as Error).constructor.name;
-  }
-}
 
 describe('foreign receivers', () => {
   const receivers: [string, unknown][] = [

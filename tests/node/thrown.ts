@@ -12,3 +12,13 @@ export function thrown(f: () => unknown): QuatError {
   }
   throw new Error('expected a QuatError, nothing was thrown');
 }
+
+/** What calling f gave: 'ok', a QuatError's code, or the other error's class. */
+export function outcome(f: () => unknown): string {
+  try {
+    f();
+    return 'ok';
+  } catch (e) {
+    return e instanceof QuatError ? e.code : (e as Error).constructor.name;
+  }
+}
