@@ -7,7 +7,7 @@
 import fc from 'fast-check';
 import * as THREE from 'three';
 import { beforeAll, describe, expect, it } from 'vitest';
-import { Quaternion, QuatError, init, interpolateInto, slerp, nlerp, type QuaternionOut, type Vector3Out } from '../../web/src/index.js';
+import { Quaternion, init, interpolateInto, slerp, nlerp, type QuaternionOut, type Vector3Out } from '../../web/src/index.js';
 import { coord, quat } from './arbitraries.js';
 import { outcome } from './thrown.js';
 

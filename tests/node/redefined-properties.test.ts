@@ -3,7 +3,7 @@
 // computes or shows; methods called on anything their class did not make throw
 // INVALID_ARGUMENT (not a TypeError); a buffer's count is read-only.
 import { beforeAll, describe, expect, it } from 'vitest';
-import { Quaternion, QuatError, QuaternionBuffer, Vector3Buffer, deriveProduct, deriveRotation, init, interpolateInto, nlerp, slerp, stereographic, traceSlerp } from '../../web/src/index.js';
+import { Quaternion, QuaternionBuffer, Vector3Buffer, deriveProduct, deriveRotation, init, interpolateInto, nlerp, slerp, stereographic, traceSlerp } from '../../web/src/index.js';
 import { outcome } from './thrown.js';
 
 beforeAll(() => init());
