@@ -5,6 +5,7 @@
 import { readFileSync, readdirSync } from 'node:fs';
 import { gzipSync } from 'node:zlib';
 import { mat4, quat, vec3 } from 'gl-matrix';
+import binaryen from 'binaryen';
 import * as THREE from 'three';
 import * as quatlab from '../../dist/index.js';
 import loadCoreGlue from '../../dist/generated/quatlab.js';
@@ -74,6 +75,43 @@ const pool = Array.from({ length: K }, () => {
 const raw = await loadCoreGlue(); // the instance init() loaded (the glue keeps one)
 // (a view made per run: the bulk buffers below grow the memory, which detaches older views)
 const scratch = () => new Float64Array(raw.memory.buffer, raw.scratch_ptr() >>> 0, 4);
+
+// The engine's floor of any call into wasm: the same arithmetic written by hand in a wasm
+// module of its own, with no checks at all (q assumed unit in rotate), called as the raw
+// export is. No API over wasm can be faster than this in the same engine; slerp has none
+// (wasm has no sin or acos to write it with in a few lines).
+const BARE_WAT = `(module (memory (export "memory") 1)
+  (func (export "mul") (param $aw f64) (param $ax f64) (param $ay f64) (param $az f64) (param $bw f64) (param $bx f64) (param $by f64) (param $bz f64)
+    (f64.store offset=0 (i32.const 0) (f64.sub (f64.sub (f64.sub (f64.mul (local.get $aw) (local.get $bw)) (f64.mul (local.get $ax) (local.get $bx))) (f64.mul (local.get $ay) (local.get $by))) (f64.mul (local.get $az) (local.get $bz))))
+    (f64.store offset=8 (i32.const 0) (f64.sub (f64.add (f64.add (f64.mul (local.get $aw) (local.get $bx)) (f64.mul (local.get $ax) (local.get $bw))) (f64.mul (local.get $ay) (local.get $bz))) (f64.mul (local.get $az) (local.get $by))))
+    (f64.store offset=16 (i32.const 0) (f64.add (f64.add (f64.sub (f64.mul (local.get $aw) (local.get $by)) (f64.mul (local.get $ax) (local.get $bz))) (f64.mul (local.get $ay) (local.get $bw))) (f64.mul (local.get $az) (local.get $bx))))
+    (f64.store offset=24 (i32.const 0) (f64.add (f64.sub (f64.add (f64.mul (local.get $aw) (local.get $bz)) (f64.mul (local.get $ax) (local.get $by))) (f64.mul (local.get $ay) (local.get $bx))) (f64.mul (local.get $az) (local.get $bw)))))
+  (func (export "rotate") (param $w f64) (param $x f64) (param $y f64) (param $z f64) (param $vx f64) (param $vy f64) (param $vz f64)
+    (local $tx f64) (local $ty f64) (local $tz f64)
+    ;; t = 2 (u × v); v' = v + w t + u × t
+    (local.set $tx (f64.mul (f64.const 2) (f64.sub (f64.mul (local.get $y) (local.get $vz)) (f64.mul (local.get $z) (local.get $vy)))))
+    (local.set $ty (f64.mul (f64.const 2) (f64.sub (f64.mul (local.get $z) (local.get $vx)) (f64.mul (local.get $x) (local.get $vz)))))
+    (local.set $tz (f64.mul (f64.const 2) (f64.sub (f64.mul (local.get $x) (local.get $vy)) (f64.mul (local.get $y) (local.get $vx)))))
+    (f64.store offset=0 (i32.const 0) (f64.add (f64.add (local.get $vx) (f64.mul (local.get $w) (local.get $tx))) (f64.sub (f64.mul (local.get $y) (local.get $tz)) (f64.mul (local.get $z) (local.get $ty)))))
+    (f64.store offset=8 (i32.const 0) (f64.add (f64.add (local.get $vy) (f64.mul (local.get $w) (local.get $ty))) (f64.sub (f64.mul (local.get $z) (local.get $tx)) (f64.mul (local.get $x) (local.get $tz)))))
+    (f64.store offset=16 (i32.const 0) (f64.add (f64.add (local.get $vz) (f64.mul (local.get $w) (local.get $tz))) (f64.sub (f64.mul (local.get $x) (local.get $ty)) (f64.mul (local.get $y) (local.get $tx)))))))`;
+const bareModule = binaryen.parseText(BARE_WAT);
+const bare = /** @type {{ memory: WebAssembly.Memory, mul: (...q: number[]) => void, rotate: (...qv: number[]) => void }} */ (
+  /** @type {unknown} */ (new WebAssembly.Instance(new WebAssembly.Module(Uint8Array.from(bareModule.emitBinary()))).exports)
+);
+bareModule.dispose();
+const bareOut = new Float64Array(bare.memory.buffer, 0, 4);
+{
+  // The floor must compute what the others do: checked once here against three.js.
+  const [a, b] = [pool[0].t, pool[1].t];
+  const near = (/** @type {ArrayLike<number>} */ x, /** @type {number[]} */ y) => y.every((v, i) => Math.abs(v - x[i]) < 1e-12);
+  const m = new THREE.Quaternion().multiplyQuaternions(a, b);
+  bare.mul(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z);
+  if (!near(bareOut, [m.w, m.x, m.y, m.z])) throw new Error('bench: the bare wasm mul disagrees with three.js');
+  const r = new THREE.Vector3(...pool[0].v).applyQuaternion(a);
+  bare.rotate(a.w, a.x, a.y, a.z, ...pool[0].v);
+  if (!near(bareOut, [r.x, r.y, r.z])) throw new Error('bench: the bare wasm rotate disagrees with three.js');
+}
 // Where the '(kept)' rows keep their results: one per pool entry, per library.
 /** @type {number[][]} */
 const kept = Array.from({ length: K }, () => [0, 0, 0]);
@@ -90,6 +128,7 @@ const keptGlQ = Array.from({ length: K }, () => quat.create());
 const single = {
   mul: {
     'raw export': () => { const out = scratch(); for (let i = 0; i < N; i++) { const a = pool[i & 1023].t, b = pool[(i + 1) & 1023].t; raw.q_mul(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z); sink += { w: out[0], x: out[1], y: out[2], z: out[3] }.w; } },
+    'bare wasm': () => { const out = bareOut; for (let i = 0; i < N; i++) { const a = pool[i & 1023].t, b = pool[(i + 1) & 1023].t; bare.mul(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z); sink += { w: out[0], x: out[1], y: out[2], z: out[3] }.w; } },
     quatlab: () => { for (let i = 0; i < N; i++) sink += pool[i & 1023].q.mul(pool[(i + 1) & 1023].q).w; },
     'quatlab (out)': () => { const o = { w: 0, x: 0, y: 0, z: 0 }; for (let i = 0; i < N; i++) sink += pool[i & 1023].q.mul(pool[(i + 1) & 1023].q, o).w; },
     three: () => { const o = new THREE.Quaternion(); for (let i = 0; i < N; i++) sink += o.multiplyQuaternions(pool[i & 1023].t, pool[(i + 1) & 1023].t).w; },
@@ -98,6 +137,7 @@ const single = {
   // As 'rotate (kept)' below: each product kept where the app holds its quaternions.
   'mul (kept)': {
     'raw export': () => { const out = scratch(); for (let i = 0; i < N; i++) { const a = pool[i & 1023].t, b = pool[(i + 1) & 1023].t; raw.q_mul(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z); sink += (keptRawQ[i & 1023] = { w: out[0], x: out[1], y: out[2], z: out[3] }).w; } },
+    'bare wasm': () => { const out = bareOut; for (let i = 0; i < N; i++) { const a = pool[i & 1023].t, b = pool[(i + 1) & 1023].t; bare.mul(a.w, a.x, a.y, a.z, b.w, b.x, b.y, b.z); sink += (keptRawQ[i & 1023] = { w: out[0], x: out[1], y: out[2], z: out[3] }).w; } },
     quatlab: () => { for (let i = 0; i < N; i++) sink += (keptQ[i & 1023] = pool[i & 1023].q.mul(pool[(i + 1) & 1023].q)).w; },
     'quatlab (out)': () => { for (let i = 0; i < N; i++) sink += pool[i & 1023].q.mul(pool[(i + 1) & 1023].q, keptOutQ[i & 1023]).w; },
     three: () => { for (let i = 0; i < N; i++) sink += keptThreeQ[i & 1023].multiplyQuaternions(pool[i & 1023].t, pool[(i + 1) & 1023].t).w; },
@@ -105,6 +145,7 @@ const single = {
   },
   rotate: {
     'raw export': () => { const out = scratch(); for (let i = 0; i < N; i++) { const { t, v } = pool[i & 1023]; raw.q_rotate(t.w, t.x, t.y, t.z, v[0], v[1], v[2]); sink += [out[0], out[1], out[2]][0]; } },
+    'bare wasm': () => { const out = bareOut; for (let i = 0; i < N; i++) { const { t, v } = pool[i & 1023]; bare.rotate(t.w, t.x, t.y, t.z, v[0], v[1], v[2]); sink += [out[0], out[1], out[2]][0]; } },
     quatlab: () => { for (let i = 0; i < N; i++) { const p = pool[i & 1023]; sink += p.q.rotate(p.v)[0]; } },
     // rotate's `out`: written into an array the caller keeps, as three.js and gl-matrix do.
     'quatlab (out)': () => { const o = [0, 0, 0]; for (let i = 0; i < N; i++) { const p = pool[i & 1023]; sink += p.q.rotate(p.v, o)[0]; } },
@@ -115,6 +156,7 @@ const single = {
   // does: a new array is then made for real (in the row above, V8 may drop it, as only [0] is read).
   'rotate (kept)': {
     'raw export': () => { const out = scratch(); for (let i = 0; i < N; i++) { const { t, v } = pool[i & 1023]; raw.q_rotate(t.w, t.x, t.y, t.z, v[0], v[1], v[2]); sink += (keptRaw[i & 1023] = [out[0], out[1], out[2]])[0]; } },
+    'bare wasm': () => { const out = bareOut; for (let i = 0; i < N; i++) { const { t, v } = pool[i & 1023]; bare.rotate(t.w, t.x, t.y, t.z, v[0], v[1], v[2]); sink += (keptRaw[i & 1023] = [out[0], out[1], out[2]])[0]; } },
     quatlab: () => { for (let i = 0; i < N; i++) { const p = pool[i & 1023]; sink += (kept[i & 1023] = p.q.rotate(p.v))[0]; } },
     'quatlab (out)': () => { for (let i = 0; i < N; i++) { const p = pool[i & 1023]; sink += p.q.rotate(p.v, keptOut[i & 1023])[0]; } },
     three: () => { for (let i = 0; i < N; i++) { const p = pool[i & 1023]; sink += keptThree[i & 1023].fromArray(p.v).applyQuaternion(p.t).x; } },
@@ -273,6 +315,7 @@ function run(group, perOp, unit) {
       unit,
       quatlab: fmt('quatlab'),
       'raw export': perOp ? fmt('raw export') : '',
+      'bare wasm': ms['bare wasm'] === undefined ? '' : fmt('bare wasm'),
       'quatlab (out)': ms['quatlab (out)'] === undefined ? '' : fmt('quatlab (out)'),
       three: fmt('three'),
       'gl-matrix': fmt('gl-matrix'),
@@ -280,6 +323,7 @@ function run(group, perOp, unit) {
       'quatlab/gl-matrix': (ms.quatlab / ms['gl-matrix']).toFixed(2),
       'quatlab (out)/three': ms['quatlab (out)'] === undefined ? '' : (ms['quatlab (out)'] / ms.three).toFixed(2),
       'raw export/three': ms['raw export'] === undefined ? '' : (ms['raw export'] / ms.three).toFixed(2),
+      'bare wasm/three': ms['bare wasm'] === undefined ? '' : (ms['bare wasm'] / ms.three).toFixed(2),
       floor: floorMs === undefined ? '' : `${floorMs.toFixed(2)} ms`,
       'quatlab/floor': floorMs === undefined ? '' : (ms.quatlab / floorMs).toFixed(2),
     });
@@ -294,7 +338,7 @@ console.table(rows);
 console.log(
   'Ratios < 1 mean quatlab is faster. Targets: single calls ≤ 1.5 of three.js; bulk ≤ 1.2 of the floor ' +
     '(one typed-array copy of the same bytes: ' + Object.entries(MOVED).map(([op, mb]) => `${op.replace(' 1M', '')} ${mb} MB`).join(', ') +
-    ' per 1M), compose ≤ 0.25 of three.js.',
+    ' per 1M), compose ≤ 0.25 of three.js. bare wasm/three: the engine\'s own floor of a call into wasm (see BARE_WAT).',
 );
 if (process.argv.includes('--json')) console.log(`bench-json ${JSON.stringify(rows)}`);
 
