@@ -10,11 +10,10 @@
 // A measurement to report, not a test: it prints the medians, the spread and their ratio.
 import fs from 'node:fs';
 import http from 'node:http';
-import os from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
-import { build } from 'vite';
+import { bundle } from './bundle.mjs';
 import { CHROMIUM_ARGS, chromiumPath } from './chromium.mjs';
 
 const runs = Number(process.argv[2] ?? 7);
@@ -22,19 +21,7 @@ const script = process.argv[3] ?? 'quatlab-embed.js';
 const here = path.dirname(fileURLToPath(import.meta.url));
 const dist = path.resolve(here, '../../dist');
 if (!fs.existsSync(path.join(dist, script))) throw new Error(`dist/${script} is missing: run \`npm run build\` first`);
-const floorDir = fs.mkdtempSync(path.join(os.tmpdir(), 'quatlab-three-alone-'));
-await build({
-  configFile: false,
-  logLevel: 'warn',
-  build: {
-    outDir: floorDir,
-    emptyOutDir: true,
-    minify: true,
-    lib: { entry: path.join(here, 'three-alone.mjs'), formats: ['es'], fileName: () => 'three-alone.js' },
-  },
-});
-const floorScript = fs.readFileSync(path.join(floorDir, 'three-alone.js'));
-fs.rmSync(floorDir, { recursive: true, force: true });
+const floorScript = await bundle(path.join(here, 'three-alone.mjs'));
 
 const PAGE = `<!doctype html><html lang="en"><head><meta charset="utf-8"><title>first frame</title><link rel="icon" href="data:,">
 <script type="module" src="${script}"></script></head><body>

@@ -2,6 +2,9 @@
 // What a page fetches from the embed in parts (dist/embed-parts/), one page per element and
 // one with every element: min+gzip (gzip -9) of each file the page asked for, as a server
 // that compresses would send it, measured in headless Chromium once the element is ready.
+// Then the floor every page with a 3D view carries whatever quatlab does: three.js alone
+// drawing the same kinds of object (three-alone.mjs, bundled and minified as the embed is)
+// and KaTeX's own minified release (JS and CSS), gzip -9 the same way.
 //   node web/scripts/parts-size.mjs [--files]   (after `npm run build`; --files: each page's files)
 import fs from 'node:fs';
 import http from 'node:http';
@@ -9,6 +12,7 @@ import path from 'node:path';
 import zlib from 'node:zlib';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
+import { bundle } from './bundle.mjs';
 import { CHROMIUM_ARGS, chromiumPath } from './chromium.mjs';
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
@@ -79,3 +83,6 @@ const all = fs.readdirSync(dir).filter((f) => !f.endsWith('.map')).reduce((sum, 
 console.log(`  the whole folder (no source maps): ${kb(all)}`);
 await browser.close();
 server.close();
+const three = zlib.gzipSync(await bundle(path.join(root, 'web/scripts/three-alone.mjs')), { level: 9 }).length;
+const katex = gz(path.join(root, 'node_modules/katex/dist/katex.min.js')) + gz(path.join(root, 'node_modules/katex/dist/katex.min.css'));
+console.log(`the floor: three.js alone with the same kinds of object ${kb(three)}; KaTeX (JS + CSS) ${kb(katex)}; together ${kb(three + katex)}, before any font, .wasm or quatlab code`);
