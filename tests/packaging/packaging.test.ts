@@ -54,11 +54,12 @@ async function expectWidget(v: Visit, what: string): Promise<void> {
 }
 
 /** A production webpack 5 build of `entry` in `dir` into `outDir`/main.js; fails on any error. */
-async function webpackBuild(dir: string, entry: string, outDir: string): Promise<import('webpack').Stats> {
+async function webpackBuild(dir: string, entry: string, outDir: string, { minimize = true } = {}): Promise<import('webpack').Stats> {
   const { default: webpack } = await import('webpack');
   const stats = await new Promise<import('webpack').Stats>((resolve, reject) =>
     webpack({
       mode: 'production',
+      optimization: { minimize },
       context: dir,
       entry,
       output: { path: path.join(dir, outDir), filename: 'main.js' },
@@ -183,7 +184,9 @@ document.getElementById('out').textContent = JSON.stringify(Quaternion.fromAxisA
       'src/main.js': `import * as THREE from 'three';\nwindow.appThree = THREE.REVISION;\n${BUNDLER_SAMPLE}${SAME_CORE}`,
       'dist/index.html': page('', '<script defer src="./main.js"></script>'),
     });
-    const stats = await webpackBuild(dir, './src/main.js', 'dist');
+    // Not minified: this test is about which three.js is bundled (Terser would take most of its
+    // time; the app above is minified, as apps are).
+    const stats = await webpackBuild(dir, './src/main.js', 'dist', { minimize: false });
     const modules = (stats.toJson({ modules: true, nestedModules: true }).modules ?? []).flatMap((m) => [m, ...(m.modules ?? [])]);
     const threeCores = new Set(modules.map((m) => m.nameForCondition ?? '').filter((n) => /three[\\/]build[\\/]three\.(core|module)\.js$/.test(n)));
     expect([...threeCores].every((n) => n.startsWith(path.join(dir, 'node_modules', 'three'))), `three.js comes from the app's node_modules: ${[...threeCores]}`).toBe(true);

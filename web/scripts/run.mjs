@@ -26,18 +26,21 @@ const isWindows = process.platform === 'win32';
 // buffers), in a scalar and a SIMD build sharing one JS glue (checked identical below); the
 // text module (reading typed text, exercise answers included) and the exercise module
 // (generating exercises, checking answers the text module read), scalar only: they have no
-// loops SIMD helps. Separate target dirs for the RUSTFLAGS, so that switching them does not
-// make cargo rebuild everything; the text and exercise builds differ only in features, so
-// they share the scalar dir.
+// loops SIMD helps. One target dir for all four: cargo keeps the dependencies built with each
+// RUSTFLAGS apart (their hash includes the flags), so the SIMD build compiles only the crates
+// for the wasm target again, not the host's proc-macros (syn and the rest) a second dir
+// built from scratch (~11 s here). Each build overwrites quatlab.wasm, which wasm-bindgen
+// reads before the next build starts.
+const WASM_DIR = 'target/wasm';
 /** @typedef {{ name: string, glue: string, targetDir: string, rustflags: string, features: string[], out: string, opt: string[] }} Variant */
 /** @type {Variant[]} */
 const VARIANTS = [
   // opt: wasm-opt's passes. --converge (-O3 again until nothing changes) makes the core and
   // the text module ~100 bytes smaller gzipped, and the exercise module ~100 bigger.
-  { name: 'scalar', glue: 'quatlab', targetDir: 'target/wasm-scalar', rustflags: '', features: [], out: 'quatlab_bg.wasm', opt: ['-O3', '--converge'] },
-  { name: 'simd', glue: 'quatlab', targetDir: 'target/wasm-simd', rustflags: '-C target-feature=+simd128', features: [], out: 'quatlab_simd_bg.wasm', opt: ['-O3', '--converge'] },
-  { name: 'text', glue: 'quatlab_text', targetDir: 'target/wasm-scalar', rustflags: '', features: ['--no-default-features', '--features', 'text-exports'], out: 'quatlab_text_bg.wasm', opt: ['-O3', '--converge'] },
-  { name: 'exercise', glue: 'quatlab_exercise', targetDir: 'target/wasm-scalar', rustflags: '', features: ['--no-default-features', '--features', 'exercise-exports'], out: 'quatlab_exercise_bg.wasm', opt: ['-O3'] },
+  { name: 'scalar', glue: 'quatlab', targetDir: WASM_DIR, rustflags: '', features: [], out: 'quatlab_bg.wasm', opt: ['-O3', '--converge'] },
+  { name: 'simd', glue: 'quatlab', targetDir: WASM_DIR, rustflags: '-C target-feature=+simd128', features: [], out: 'quatlab_simd_bg.wasm', opt: ['-O3', '--converge'] },
+  { name: 'text', glue: 'quatlab_text', targetDir: WASM_DIR, rustflags: '', features: ['--no-default-features', '--features', 'text-exports'], out: 'quatlab_text_bg.wasm', opt: ['-O3', '--converge'] },
+  { name: 'exercise', glue: 'quatlab_exercise', targetDir: WASM_DIR, rustflags: '', features: ['--no-default-features', '--features', 'exercise-exports'], out: 'quatlab_exercise_bg.wasm', opt: ['-O3'] },
 ];
 const GLUES = [...new Set(VARIANTS.map((v) => v.glue))];
 
@@ -133,6 +136,21 @@ function run(cmd, args = [], { env, allowFail = false, hint } = {}) {
   if (r.error) throw r.error;
   if (r.status !== 0 && !allowFail) stop(`\`${[path.basename(cmd), ...args].join(' ')}\` failed (exit ${r.status ?? r.signal}).`);
   return r.status === 0;
+}
+
+/**
+ * {@link run} without waiting: resolves when the command exits 0, rejects with the same stop otherwise.
+ * @param {string} cmd
+ * @param {string[]} args
+ * @returns {Promise<void>}
+ */
+function runAsync(cmd, args) {
+  console.log(`    $ ${[cmd, ...args].join(' ')}`);
+  return new Promise((resolve, reject) => {
+    const child = spawn(cmd, args, { cwd: ROOT, stdio: 'inherit', env: withEnv(), shell: isWindows });
+    child.on('error', reject);
+    child.on('exit', (code, signal) => (code === 0 ? resolve() : reject(new Stop(`\`${[path.basename(cmd), ...args].join(' ')}\` failed (exit ${code ?? signal}).`))));
+  });
 }
 
 /**
@@ -289,13 +307,13 @@ function writeExerciseCodes() {
   info(`wrote ${outputs.join(', ')}`);
 }
 
-function buildWasm() {
-  buildVariants();
+async function buildWasm() {
+  await buildVariants();
   // After the variants: under `npm test` the native build it needs is made meanwhile, beside them (startNativeTestBuild).
   writeExerciseCodes();
 }
 
-function buildVariants() {
+async function buildVariants() {
   const inputs = [...filesUnder('crate/src'), 'Cargo.toml', 'Cargo.lock', 'crate/Cargo.toml', 'web/scripts/run.mjs'];
   const outputs = [...GLUES.flatMap((g) => [`${g}.js`, `${g}.d.ts`]), ...VARIANTS.map((v) => v.out)].map((f) => `${GENERATED}/${f}`);
   const newestInput = Math.max(...inputs.filter(exists).map(mtime));
@@ -310,6 +328,10 @@ function buildVariants() {
   const outDir = (v) => path.join(tmp, v.name);
   /** wasm-opt's output for a variant. @param {Variant} v */
   const optimized = (v) => path.join(outDir(v), v.out);
+  // Each variant's wasm-opt runs while cargo builds the next one: both end in long
+  // single-threaded steps (LTO, the optimizer), and this puts them on the two cores.
+  /** @type {Promise<void>[]} */
+  const optimizing = [];
   for (const v of VARIANTS) {
     const flags = [v.rustflags && `RUSTFLAGS="${v.rustflags}"`, ...v.features].filter(Boolean).join(' ');
     step(`wasm (${v.name}): cargo build --release${flags ? ` ${flags}` : ''}`);
@@ -328,13 +350,14 @@ function buildVariants() {
     const unknown = features.filter((f) => !BINARYEN_FLAGS[f]);
     if (unknown.length) info(`warning: no wasm-opt flag known for rustc feature(s) ${unknown.join(', ')}`);
     info(`rustc enables: ${features.join(' ')}`);
-    run(wasmOpt, [...v.opt, ...features.map((f) => BINARYEN_FLAGS[f]).filter(Boolean),
-      path.join(outDir(v), `${v.glue}_bg.wasm`), '-o', optimized(v)]);
     // The producers and target_features sections say which tools and features made the file:
     // nothing a browser reads, ~250 bytes gzipped of each module's 40 KB (issue 22). Stripped
     // after optimizing: the optimizer reads the features from that section.
-    run(wasmOpt, [optimized(v), '--strip-producers', '--strip-target-features', '-o', optimized(v)]);
+    const opt = [...v.opt, ...features.map((f) => BINARYEN_FLAGS[f]).filter(Boolean), path.join(outDir(v), `${v.glue}_bg.wasm`), '-o', optimized(v)];
+    optimizing.push(runAsync(wasmOpt, opt).then(() => runAsync(wasmOpt, [optimized(v), '--strip-producers', '--strip-target-features', '-o', optimized(v)])));
   }
+  step('wasm: waiting for wasm-opt');
+  await Promise.all(optimizing);
 
   const [scalar, simd] = VARIANTS;
   if (fs.readFileSync(optimized(scalar)).equals(fs.readFileSync(optimized(simd)))) {
@@ -444,9 +467,9 @@ function buildSite() {
   run(npmBin('vite'), ['build', '--config', `${SITE}/vite.config.mjs`, '--logLevel', 'warn']);
 }
 
-function build({ site = true } = {}) {
+async function build({ site = true } = {}) {
   setup();
-  buildWasm();
+  await buildWasm();
   buildFonts();
   buildTs();
   buildElements();
@@ -474,10 +497,10 @@ function startNativeTestBuild() {
 }
 
 /** @param {string[]} extra arguments for vitest */
-function test(extra) {
+async function test(extra) {
   needChromium(); // before the build, to fail early; vitest.config.ts checks again for direct `npx vitest`
   startNativeTestBuild();
-  build();
+  await build();
   /** @type {{ name: string, ok: boolean, seconds: number, failures: string[] }[]} */
   const suites = [];
   /**
@@ -582,8 +605,8 @@ function testOtherBrowsers(suite, vitest) {
 }
 
 /** @param {string[]} extra arguments for vite */
-function start(extra) {
-  build({ site: false });
+async function start(extra) {
+  await build({ site: false });
   const port = process.env.PORT ?? '5173';
   step(`start: serving ${SITE}/ at http://localhost:${port}/ (Ctrl+C to stop)`);
   // --strictPort: fail rather than silently move to another port than the one printed.
@@ -591,8 +614,8 @@ function start(extra) {
 }
 
 /** @param {string[]} extra arguments for bench.mjs */
-function bench(extra) {
-  build();
+async function bench(extra) {
+  await build();
   step('bench: node web/bench/bench.mjs');
   run(process.execPath, ['web/bench/bench.mjs', ...extra]);
 }
@@ -602,8 +625,8 @@ function bench(extra) {
  * and the expression-tree property of the answer reader: 200,000 trees (QUATLAB_EXPRESSION_RUNS).
  * @param {string[]} extra arguments for vitest
  */
-function fuzz(extra) {
-  build({ site: false });
+async function fuzz(extra) {
+  await build({ site: false });
   const calls = process.env.QUATLAB_FUZZ_CALLS ?? '1000000';
   step(`fuzz: ${calls} calls (tests/node/fuzz.test.ts, the last tenth past 2 GiB in fuzz-high.test.ts)`);
   run(npmBin('vitest'), ['run', '--project', 'node', 'tests/node/fuzz.test.ts', 'tests/node/fuzz-high.test.ts', ...extra], { env: { QUATLAB_FUZZ_CALLS: calls } });
@@ -615,7 +638,7 @@ function fuzz(extra) {
 // ---------------------------------------------------------------------------------------
 
 // `build` takes options, not the extra arguments (which it has no tool to pass to).
-/** @type {Record<string, (extra: string[]) => void>} */
+/** @type {Record<string, (extra: string[]) => void | Promise<void>>} */
 const COMMANDS = { setup, build: () => build(), test, start, bench, fuzz };
 const [cmd, ...extra] = process.argv.slice(2);
 if (!COMMANDS[cmd]) {
@@ -624,7 +647,7 @@ if (!COMMANDS[cmd]) {
 }
 const t0 = performance.now();
 try {
-  COMMANDS[cmd](extra);
+  await COMMANDS[cmd](extra);
   console.log(`\n${cmd}: done in ${((performance.now() - t0) / 1000).toFixed(1)} s`);
 } catch (e) {
   if (!(e instanceof Stop)) throw e;

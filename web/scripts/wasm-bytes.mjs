@@ -110,8 +110,8 @@ const kb = (n) => `${(n / 1024).toFixed(1)} KB`;
 const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'quatlab-wasm-bytes-'));
 for (const m of MODULES) {
   const dir = path.join(tmp, m.name.split(' ')[0]);
-  run('cargo', ['build', '-q', '--release', '--target', TARGET, '-p', 'quatlab', '--target-dir', 'target/wasm-scalar', ...m.features], { RUSTFLAGS: '' });
-  run('wasm-bindgen', ['--target', 'web', '--keep-debug', '--out-dir', dir, '--out-name', 'm', `target/wasm-scalar/${TARGET}/release/quatlab.wasm`]);
+  run('cargo', ['build', '-q', '--release', '--target', TARGET, '-p', 'quatlab', '--target-dir', 'target/wasm', ...m.features], { RUSTFLAGS: '' });
+  run('wasm-bindgen', ['--target', 'web', '--keep-debug', '--out-dir', dir, '--out-name', 'm', `target/wasm/${TARGET}/release/quatlab.wasm`]);
   const named = path.join(dir, 'named.wasm');
   const shipped = path.join(dir, 'shipped.wasm');
   const wasmOpt = path.join(ROOT, 'node_modules/.bin/wasm-opt');
