@@ -74,10 +74,6 @@ export default defineConfig({
           name: 'chromium',
           include: ['tests/browser/**/*.test.ts'],
           ...LIMITS,
-          // Two files at a time (each in a page of its own): much of a browser test is waiting
-          // for frames and the GPU process, which the other file fills (~225 s → ~170 s here
-          // for this project alone; Vitest's default on 2 cores is one).
-          maxWorkers: 2,
           browser: {
             enabled: true,
             headless: true,
