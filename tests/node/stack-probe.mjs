@@ -1,25 +1,22 @@
 // @ts-check
 // Run by stack-overflow.test.ts in a plain Node process, against the built dist/: vitest's
 // module wrappers (a getter call per imported name) would add frames of their own near the
-// stack's end. Calls quatlab k = 1 … 3000 frames above the bottom of the JS stack and prints
-// what came out, then whether everything works again at a normal depth.
+// stack's end. Calls quatlab k = 1 … 3000 frames above the bottom of the JS stack, nearest
+// first, in one descent (deep-stack.mjs, nearestFirst), and prints what came out, then
+// whether everything works again at a normal depth.
 import { core } from '../../dist/core/wasm.js';
 import * as quatlab from '../../dist/index.js';
-import { dive, isStackOverflow, stackDepth } from './deep-stack.mjs';
+import { RETURNED, isStackOverflow, nearestFirst } from './deep-stack.mjs';
 
 const { Quaternion, QuatError, QuaternionBuffer } = quatlab;
 await quatlab.init();
 
-function nearTheLimit(/** @type {number} */ k, /** @type {() => unknown} */ f) {
-  const bottom = stackDepth();
-  try {
-    dive(0, bottom - k, f);
-    return 'result';
-  } catch (error) {
-    if (error instanceof QuatError) return error.code;
-    if (isStackOverflow(error)) return 'stack overflow';
-    return `raw ${String(error)}`;
-  }
+/** What a call's outcome is named (read at a normal depth, after the descent). @param {unknown} kept */
+function outcome(kept) {
+  if (kept === RETURNED) return 'result';
+  if (kept instanceof QuatError) return kept.code;
+  if (isStackOverflow(kept)) return 'stack overflow';
+  return `raw ${String(kept)}`;
 }
 
 const calls = {
@@ -62,12 +59,12 @@ function health() {
 const which = /** @type {keyof typeof calls} */ (process.argv[2]);
 const buffer = new QuaternionBuffer(2);
 buffer.array().set([0, 0, 0, 1, 0, 0, 1, 0]);
+/** @type {unknown[]} what the call k frames above the end gave, at [k - 1] */
+const kept = new Array(3000).fill(null);
+nearestFirst(kept, calls[which]);
 /** @type {Record<string, number>} */
 const outcomes = {};
-for (let k = 1; k <= 3000; k++) {
-  const o = nearTheLimit(k, calls[which]);
-  outcomes[o] = (outcomes[o] ?? 0) + 1;
-}
+for (const o of kept.map((k) => (k === null ? 'not called' : outcome(k)))) outcomes[o] = (outcomes[o] ?? 0) + 1;
 // The first call at a normal depth may settle a restart the stack cut short (and say so).
 let firstCall;
 try {
