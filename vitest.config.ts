@@ -18,6 +18,10 @@ export default defineConfig({
           include: ['tests/node/**/*.test.ts'],
           environment: 'node',
           ...LIMITS,
+          // Two files at a time, as the chromium project with which it runs (Vitest wants one
+          // figure for projects run together; its default on 2 cores is one): the node and
+          // chromium projects together took 213 s at one and 185 s at two here.
+          maxWorkers: 2,
         },
       },
       {
@@ -74,6 +78,8 @@ export default defineConfig({
           name: 'chromium',
           include: ['tests/browser/**/*.test.ts'],
           ...LIMITS,
+          // Two files at a time, each in a page of its own (see the node project).
+          maxWorkers: 2,
           browser: {
             enabled: true,
             headless: true,
