@@ -44,7 +44,9 @@ describe('loadElement (the same call as in the embed in parts, where it loads th
     await expect(loadElement('quatlab-rotation')).resolves.toBeUndefined();
     await expect(loadElements()).resolves.toBeUndefined();
     expect(customElements.get('quatlab-euler')).toBeDefined();
-    await expect(loadElement('quatlab-nope')).rejects.toThrow('not a quatlab element tag: "quatlab-nope"');
+    await expect(loadElement('quatlab-nope')).rejects.toMatchObject({ name: 'QuatError', code: 'INVALID_ARGUMENT', message: 'not a quatlab element tag: "quatlab-nope"' });
+    // Anything a script may pass: a rejection naming its kind, never a throw.
+    await expect(loadElement(1n as unknown as string)).rejects.toMatchObject({ code: 'INVALID_ARGUMENT', message: 'not a quatlab element tag: a bigint' });
   });
 
   it('a property set before the element was defined reaches its setter once it is (the embed in parts defines elements late)', async () => {

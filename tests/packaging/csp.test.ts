@@ -215,9 +215,9 @@ describe(`the embed in parts (dist/embed-parts/) under ${POLICY}`, () => {
       const api = await v.page.evaluate(`(async () => {
         const m = await import('./embed-parts/quatlab-embed.js');
         await m.loadElement('quatlab-exercise');
-        return { q: m.Quaternion.fromAxisAngle([0, 0, 1], Math.PI).toArray('wxyz').map((c) => Math.round(c * 1e9) / 1e9), exercise: customElements.get('quatlab-exercise') !== undefined, bad: await m.loadElement('quatlab-nope').catch((e) => e.message) };
+        return { q: m.Quaternion.fromAxisAngle([0, 0, 1], Math.PI).toArray('wxyz').map((c) => Math.round(c * 1e9) / 1e9), exercise: customElements.get('quatlab-exercise') !== undefined, bad: await m.loadElement('quatlab-nope').catch((e) => e.code + ': ' + e.message), bigint: await m.loadElement(1n).catch((e) => e.code + ': ' + e.message) };
       })()`);
-      expect(api).toEqual({ q: [0, 0, 0, 1], exercise: true, bad: 'not a quatlab element tag: "quatlab-nope"' });
+      expect(api).toEqual({ q: [0, 0, 0, 1], exercise: true, bad: 'INVALID_ARGUMENT: not a quatlab element tag: "quatlab-nope"', bigint: 'INVALID_ARGUMENT: not a quatlab element tag: a bigint' });
       expectClean(v, 'parts-rotation.html');
     });
   });

@@ -9,7 +9,7 @@ import path from 'node:path';
 import type { Browser } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { ELEMENT_TAGS } from '../../web/src/elements/registry.js';
-import { ROOT, STEPS, WIDGET, cleanUp, launch, pack, packedFiles, page, project, rotationOn, round, serve, visit, type Visit } from './helpers.js';
+import { ROOT, STEPS, WIDGET, cleanUp, launch, pack, packedFiles, page, project, rotationOn, round, serve, visit, widgetsReady, type Visit } from './helpers.js';
 
 
 // The site's "Get started" page shows the install command and the bundler code: the Vite and
@@ -26,6 +26,10 @@ const INSTALL = sample('class="language-sh"').trim().split(/\s+/);
 
 // After the sample: is what the element hands out the app's own Quaternion class (one core)?
 const SAME_CORE = `\nwindow.sameCore = () => document.querySelector('quatlab-rotation').quaternion instanceof Quaternion;\n`;
+// Every other element on the bundler apps' page, beside the sample's rotation: each must draw
+// through the app's one core (a core module bundled again into dist/elements.js once made the
+// hypersphere's view throw NOT_INITIALIZED: that copy was never given the app's init()).
+const OTHER_ELEMENTS = ELEMENT_TAGS.filter((t) => t !== 'quatlab-rotation').map((t) => `<${t}${t === 'quatlab-exercise' ? ' type="multiply" seed="7"' : t === 'quatlab-exercise-set' ? ' count="3" seed="7"' : ''}></${t}>`).join('\n');
 
 let tarball: string;
 let browser: Browser;
@@ -130,7 +134,7 @@ Quaternion.fromAxisAngle([0, 0, 1]);`,
   it('works in a Vite app and a webpack app made by `npm install quatlab` alone, and a core-only Vite app bundles no three.js or KaTeX', async () => {
     expect(INSTALL, 'the install sample is `npm install quatlab` alone: npm installs the peer dependencies').toEqual(['npm', 'install', 'quatlab']);
     const dir = project('vite', tarball, {}, {
-      'index.html': page('', '<script type="module" src="./main.js"></script>'),
+      'index.html': page(OTHER_ELEMENTS, '<script type="module" src="./main.js"></script>'),
       'main.js': BUNDLER_SAMPLE + SAME_CORE,
       'core.html': page('<output id="out"></output>', '<script type="module" src="./core.js"></script>'),
       'core.js': `import { init, Quaternion } from 'quatlab';
@@ -146,7 +150,7 @@ document.getElementById('out').textContent = JSON.stringify(Quaternion.fromAxisA
     await build(options('core.html', 'dist-core'));
     // The same app through webpack, from the same install.
     await webpackBuild(dir, './main.js', 'dist-webpack');
-    writeFileSync(path.join(dir, 'dist-webpack/index.html'), page('', '<script defer src="./main.js"></script>'));
+    writeFileSync(path.join(dir, 'dist-webpack/index.html'), page(OTHER_ELEMENTS, '<script defer src="./main.js"></script>'));
     for (const name of ['three', 'katex']) {
       expect(existsSync(path.join(dir, 'node_modules', name, 'package.json')), `npm installed the peer dependency ${name}`).toBe(true);
     }
@@ -166,6 +170,12 @@ document.getElementById('out').textContent = JSON.stringify(Quaternion.fromAxisA
         const v = await visit(browser, `${url}/`);
         await expectWidget(v, what);
         expect(await v.page.evaluate(() => (window as unknown as { sameCore(): boolean }).sameCore()), `${what}: elements and app share one core`).toBe(true);
+        await widgetsReady(v.page);
+        // Two frames more, so that every view has drawn (the hypersphere's curves draw through the core).
+        await v.page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+        const alerts = await v.page.evaluate((tags) => tags.map((t) => `${t}: ${document.querySelector(t)?.shadowRoot?.querySelector('[role="alert"]')?.textContent ?? 'not rendered'}`), ELEMENT_TAGS);
+        expect(alerts, `${what}: every element rendered, with no alert`).toEqual(ELEMENT_TAGS.map((t) => `${t}: `));
+        expect(v.errors, `${what}: console errors with every element`).toEqual([]);
       }
       const c = await visit(browser, `${coreServer.url}/core.html`);
       await c.page.waitForFunction(() => document.getElementById('out')?.textContent, undefined, { timeout: 20_000 });

@@ -23,6 +23,9 @@ import { gzipBase64 } from './gzip-base64.mjs';
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 const core = path.join(root, 'web/src/index.ts');
 const embed = path.join(root, 'web/src/embed.ts');
+const coreDir = path.join(root, 'web/src/core') + path.sep;
+/** A module of web/src/core/ (resolved), which tsc builds to dist/core/. @param {string} id */
+const isCoreModule = (id) => id.startsWith(coreDir) && id.endsWith('.ts');
 
 // Library builds inline every asset: let the embeds carry their .wasm as modules (and one core build, not both).
 const embedWasmFiles = { find: /^\.\/wasm-files\.js$/, replacement: path.join(root, 'web/src/embed-wasm-files.ts') };
@@ -44,9 +47,11 @@ await build({
     sourcemap: true,
     lib: { entry: 'web/src/elements.ts', formats: ['es'], fileName: () => 'elements.js' },
     rollupOptions: {
-      // The core is dist/index.js (built by tsc): import it rather than bundle a second copy.
-      external: (id) => id === core || id === 'three' || id.startsWith('three/') || id === 'katex',
-      output: { paths: (id) => (id === core ? './index.js' : id) },
+      // The core is dist/index.js and dist/core/ (built by tsc): import them rather than bundle a
+      // second copy. A copy of a core module an element imports directly (stereographic.ts,
+      // format.ts) would bring its own wasm state, never initialized by the app's init().
+      external: (id) => id === core || isCoreModule(id) || id === 'three' || id.startsWith('three/') || id === 'katex',
+      output: { paths: (id) => (id === core ? './index.js' : isCoreModule(id) ? `./core/${path.basename(id, '.ts')}.js` : id) },
     },
   },
 });

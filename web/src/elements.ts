@@ -12,6 +12,7 @@ import { QuatlabExerciseSet } from './elements/exercise-set/exercise-set-element
 import { QuatlabHypersphere } from './elements/hypersphere/hypersphere-element.js';
 import { QuatlabEuler } from './elements/euler/euler-element.js';
 import { ELEMENT_REGISTRY, type ElementTag, elementByTag } from './elements/registry.js';
+import { QuatError } from './index.js';
 
 export { QuatlabRotation, QuatlabSlerp, QuatlabExercise, QuatlabExerciseSet, QuatlabHypersphere, QuatlabEuler };
 export type { RotationChangeDetail } from './elements/rotation/rotation-element.js';
@@ -42,10 +43,10 @@ for (const { tag } of ELEMENT_REGISTRY) {
 /**
  * Resolves once the element `tag` is defined: at once here, where every element is (the embed
  * in parts, dist/embed-parts/, loads the element's part first: the same call works with both).
- * Rejects for a tag that is not quatlab's.
+ * Rejects for a tag that is not quatlab's, with a QuatError `INVALID_ARGUMENT` naming it.
  */
 export function loadElement(tag: ElementTag | (string & {})): Promise<void> {
-  return elementByTag(tag) ? Promise.resolve() : Promise.reject(new TypeError(`not a quatlab element tag: ${JSON.stringify(tag)}`));
+  return elementByTag(tag) ? Promise.resolve() : Promise.reject(new QuatError('INVALID_ARGUMENT', `not a quatlab element tag: ${typeof tag === 'string' ? JSON.stringify(tag) : `a ${typeof tag}`}`));
 }
 
 /** Resolves once every element is defined: at once here (see {@link loadElement}). */

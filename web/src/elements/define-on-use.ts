@@ -3,7 +3,7 @@
 // neither the exercises' code nor their wasm module. The page is watched until every element
 // is defined; an element created by a script and not yet in the page is defined once it is
 // put there, or at once by loadElement().
-import { init } from '../index.js';
+import { QuatError, init } from '../index.js';
 import { ELEMENT_REGISTRY, type ElementTag } from './registry.js';
 
 type Definitions = [ElementTag, CustomElementConstructor][];
@@ -27,13 +27,14 @@ const loading = new Map<string, Promise<void>>();
 /**
  * Defines the element `tag` (and those it needs), loading its part of the bundle first;
  * resolves once it is defined. A part that cannot be fetched (a file of the folder missing)
- * rejects, with the folder's name in the message.
+ * rejects, with the folder's name in the message; a tag that is not quatlab's rejects with a
+ * QuatError `INVALID_ARGUMENT` naming it.
  */
 export function loadElement(tag: ElementTag | (string & {})): Promise<void> {
   let done = loading.get(tag);
   if (!done) {
     const load = Object.hasOwn(LOADERS, tag) ? (LOADERS[tag as ElementTag] as () => Promise<Definitions>) : undefined;
-    if (!load) return Promise.reject(new TypeError(`not a quatlab element tag: ${JSON.stringify(tag)}`));
+    if (!load) return Promise.reject(new QuatError('INVALID_ARGUMENT', `not a quatlab element tag: ${typeof tag === 'string' ? JSON.stringify(tag) : `a ${typeof tag}`}`));
     // The wasm modules the element will ask for, fetched beside its code rather than after it
     // (the element's own init() gets the same load, and shows its failure inline).
     init({ exercises: tag === 'quatlab-exercise' || tag === 'quatlab-exercise-set' }).catch(() => undefined);
