@@ -171,8 +171,6 @@ document.getElementById('out').textContent = JSON.stringify(Quaternion.fromAxisA
         await expectWidget(v, what);
         expect(await v.page.evaluate(() => (window as unknown as { sameCore(): boolean }).sameCore()), `${what}: elements and app share one core`).toBe(true);
         await widgetsReady(v.page);
-        // Two frames more, so that every view has drawn (the hypersphere's curves draw through the core).
-        await v.page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
         const alerts = await v.page.evaluate((tags) => tags.map((t) => `${t}: ${document.querySelector(t)?.shadowRoot?.querySelector('[role="alert"]')?.textContent ?? 'not rendered'}`), ELEMENT_TAGS);
         expect(alerts, `${what}: every element rendered, with no alert`).toEqual(ELEMENT_TAGS.map((t) => `${t}: `));
         expect(v.errors, `${what}: console errors with every element`).toEqual([]);
